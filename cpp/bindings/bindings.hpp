@@ -1,0 +1,9 @@
+// One bind_* function per concept; module.cpp only assembles them.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace impedance_transfer::bindings {
+void bind_plants(pybind11::module_& m);
+void bind_dynamics(pybind11::module_& m);
+}  // namespace impedance_transfer::bindings

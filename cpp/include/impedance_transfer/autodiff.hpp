@@ -1,0 +1,236 @@
+// Forward-mode automatic differentiation with fixed-size gradients.
+//
+// Dual<T, N> carries a value and N directional derivatives. Nesting
+// (Dual<Dual<double, M>, N>) gives exact second derivatives. Everything is
+// fixed size, so evaluating a plant on Duals never touches the heap; this is
+// what lets the real-time tracker use exact derivatives.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+namespace impedance_transfer {
+
+template <class T, int N>
+struct Dual {
+  T v{};                 // value
+  std::array<T, N> d{};  // d[i] = d value / d z_i
+
+  Dual() { d.fill(T(0)); }
+  Dual(double x) : v(x) { d.fill(T(0)); }  // NOLINT: implicit like a scalar
+  template <class U = T, class = std::enable_if_t<!std::is_arithmetic<U>::value>>
+  Dual(const T& x) : v(x) {  // NOLINT
+    d.fill(T(0));
+  }
+
+  // A seed variable: value x, derivative 1 in direction i.
+  static Dual variable(const T& x, int i) {
+    Dual r(x);
+    r.d[i] = T(1);
+    return r;
+  }
+
+  Dual& operator+=(const Dual& o) {
+    v += o.v;
+    for (int i = 0; i < N; ++i) d[i] += o.d[i];
+    return *this;
+  }
+  Dual& operator-=(const Dual& o) {
+    v -= o.v;
+    for (int i = 0; i < N; ++i) d[i] -= o.d[i];
+    return *this;
+  }
+  Dual& operator*=(const Dual& o) {
+    for (int i = 0; i < N; ++i) d[i] = d[i] * o.v + v * o.d[i];
+    v *= o.v;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {
+    const T inv = T(1) / o.v;
+    v *= inv;
+    for (int i = 0; i < N; ++i) d[i] = (d[i] - v * o.d[i]) * inv;
+    return *this;
+  }
+};
+
+// Value of a (possibly nested) dual, down to double.
+inline double value_of(double x) { return x; }
+template <class T, int N>
+double value_of(const Dual<T, N>& x) {
+  return value_of(x.v);
+}
+
+// Chain rule helper: f(a) with f'(a) = df.
+template <class T, int N>
+Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df) {
+  Dual<T, N> r(f);
+  for (int i = 0; i < N; ++i) r.d[i] = df * a.d[i];
+  return r;
+}
+
+template <class T, int N>
+Dual<T, N> operator-(const Dual<T, N>& a) {
+  Dual<T, N> r;
+  r.v = -a.v;
+  for (int i = 0; i < N; ++i) r.d[i] = -a.d[i];
+  return r;
+}
+template <class T, int N>
+Dual<T, N> operator+(Dual<T, N> a, const Dual<T, N>& b) {
+  return a += b;
+}
+template <class T, int N>
+Dual<T, N> operator-(Dual<T, N> a, const Dual<T, N>& b) {
+  return a -= b;
+}
+template <class T, int N>
+Dual<T, N> operator*(Dual<T, N> a, const Dual<T, N>& b) {
+  return a *= b;
+}
+template <class T, int N>
+Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) {
+  return a /= b;
+}
+
+// Mixed operations with plain arithmetic scalars (double, int).
+#define IT_DUAL_SCALAR_OPS(OP)                                               \
+  template <class T, int N, class S,                                         \
+            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
+  Dual<T, N> operator OP(const Dual<T, N>& a, S b) {                         \
+    return a OP Dual<T, N>(static_cast<double>(b));                          \
+  }                                                                          \
+  template <class T, int N, class S,                                         \
+            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
+  Dual<T, N> operator OP(S a, const Dual<T, N>& b) {                         \
+    return Dual<T, N>(static_cast<double>(a)) OP b;                          \
+  }
+IT_DUAL_SCALAR_OPS(+)
+IT_DUAL_SCALAR_OPS(-)
+IT_DUAL_SCALAR_OPS(*)
+IT_DUAL_SCALAR_OPS(/)
+#undef IT_DUAL_SCALAR_OPS
+
+#define IT_DUAL_COMPARE(OP)                                                  \
+  template <class T, int N>                                                  \
+  bool operator OP(const Dual<T, N>& a, const Dual<T, N>& b) {               \
+    return value_of(a) OP value_of(b);                                       \
+  }                                                                          \
+  template <class T, int N, class S,                                         \
+            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
+  bool operator OP(const Dual<T, N>& a, S b) {                               \
+    return value_of(a) OP static_cast<double>(b);                            \
+  }                                                                          \
+  template <class T, int N, class S,                                         \
+            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
+  bool operator OP(S a, const Dual<T, N>& b) {                               \
+    return static_cast<double>(a) OP value_of(b);                            \
+  }
+IT_DUAL_COMPARE(<)
+IT_DUAL_COMPARE(>)
+IT_DUAL_COMPARE(<=)
+IT_DUAL_COMPARE(>=)
+IT_DUAL_COMPARE(==)
+IT_DUAL_COMPARE(!=)
+#undef IT_DUAL_COMPARE
+
+// Elementary functions; `using std::sin` etc. inside keeps nesting working.
+template <class T, int N>
+Dual<T, N> sin(const Dual<T, N>& a) {
+  using std::cos;
+  using std::sin;
+  return chain(a, T(sin(a.v)), T(cos(a.v)));
+}
+template <class T, int N>
+Dual<T, N> cos(const Dual<T, N>& a) {
+  using std::cos;
+  using std::sin;
+  return chain(a, T(cos(a.v)), T(-sin(a.v)));
+}
+template <class T, int N>
+Dual<T, N> tan(const Dual<T, N>& a) {
+  using std::tan;
+  const T t = tan(a.v);
+  return chain(a, t, T(1 + t * t));
+}
+template <class T, int N>
+Dual<T, N> sqrt(const Dual<T, N>& a) {
+  using std::sqrt;
+  const T s = sqrt(a.v);
+  return chain(a, s, T(0.5 / s));
+}
+template <class T, int N>
+Dual<T, N> exp(const Dual<T, N>& a) {
+  using std::exp;
+  const T e = exp(a.v);
+  return chain(a, e, e);
+}
+template <class T, int N>
+Dual<T, N> log(const Dual<T, N>& a) {
+  using std::log;
+  return chain(a, T(log(a.v)), T(1 / a.v));
+}
+template <class T, int N>
+Dual<T, N> tanh(const Dual<T, N>& a) {
+  using std::tanh;
+  const T t = tanh(a.v);
+  return chain(a, t, T(1 - t * t));
+}
+template <class T, int N>
+Dual<T, N> atan(const Dual<T, N>& a) {
+  using std::atan;
+  return chain(a, T(atan(a.v)), T(1 / (1 + a.v * a.v)));
+}
+template <class T, int N>
+Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
+  using std::atan2;
+  const T r2 = x.v * x.v + y.v * y.v;
+  Dual<T, N> r(T(atan2(y.v, x.v)));
+  for (int i = 0; i < N; ++i) r.d[i] = (x.v * y.d[i] - y.v * x.d[i]) / r2;
+  return r;
+}
+template <class T, int N>
+Dual<T, N> abs(const Dual<T, N>& a) {
+  return a < 0 ? -a : a;
+}
+template <class T, int N>
+Dual<T, N> pow(const Dual<T, N>& a, double p) {
+  using std::pow;
+  return chain(a, T(pow(a.v, p)), T(p * pow(a.v, p - 1)));
+}
+template <class T, int N>
+bool isfinite(const Dual<T, N>& a) {
+  return std::isfinite(value_of(a));
+}
+
+}  // namespace impedance_transfer
+
+// Let Eigen build fixed-size matrices of Duals.
+namespace Eigen {
+template <class T, int N>
+struct NumTraits<impedance_transfer::Dual<T, N>> : NumTraits<double> {
+  using Real = impedance_transfer::Dual<T, N>;
+  using NonInteger = Real;
+  using Nested = Real;
+  using Literal = Real;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = (N + 1) * NumTraits<T>::ReadCost,
+    AddCost = (N + 1) * NumTraits<T>::AddCost,
+    MulCost = (2 * N + 1) * NumTraits<T>::MulCost
+  };
+};
+template <class T, int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<impedance_transfer::Dual<T, N>, double, BinaryOp> {
+  using ReturnType = impedance_transfer::Dual<T, N>;
+};
+template <class T, int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, impedance_transfer::Dual<T, N>, BinaryOp> {
+  using ReturnType = impedance_transfer::Dual<T, N>;
+};
+}  // namespace Eigen

@@ -1,0 +1,129 @@
+// State-space joint dynamics xdot = f(x, u) (eqs. 25, 30) and integrators
+// with exact discrete-time Jacobians.
+//
+//   x = (q, qdot)                      without servo lag,
+//   x = (q, qdot, theta, thetadot)     with the second-order servo model
+//        thetaddot = alpha^2 (u - theta) - 2 alpha thetadot  (MODELS.md),
+//   I qddot + b qdot = tau(q, qdot, theta or u) + tau_ext.
+#pragma once
+
+#include "impedance_transfer/plant.hpp"
+
+namespace impedance_transfer {
+
+enum class Integrator { Euler = 0, RK4 = 1 };
+
+template <class Plant_, bool kServo = false>
+class JointDynamics {
+ public:
+  using Plant = Plant_;
+  static constexpr int P = Plant::P;
+  static constexpr int S = Plant::S;
+  static constexpr bool kHasServo = kServo;
+  static constexpr int NX = 2 * P + (kServo ? 2 * S : 0);
+  static constexpr int NU = S;
+  using StateVec = Vec<double, NX>;
+  using ControlVec = Vec<double, NU>;
+
+  explicit JointDynamics(const Plant& plant, double servo_alpha = 25.0)
+      : plant_(plant), servo_alpha_(servo_alpha) {
+    if (kServo) require_positive("servo_alpha", servo_alpha);
+    inertia_inv_ = plant.joint().inertia.inverse();
+    tau_ext_.setZero();
+  }
+
+  const Plant& plant() const { return plant_; }
+  double servo_alpha() const { return servo_alpha_; }
+  const Vec<double, P>& tau_ext() const { return tau_ext_; }
+  void set_tau_ext(const Vec<double, P>& tau_ext) { tau_ext_ = tau_ext; }
+
+  // The command that reaches the actuator: the servo position with lag, else u.
+  template <class T>
+  Vec<T, S> motor_position(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    if constexpr (kServo) {
+      (void)u;
+      return x.template segment<S>(2 * P);
+    } else {
+      (void)x;
+      return u;
+    }
+  }
+
+  // Actuator torque along the state (what the effort cost of eq. 33 integrates).
+  template <class T>
+  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    const Vec<T, P> q = x.template head<P>();
+    const Vec<T, P> qdot = x.template segment<P>(P);
+    return plant_.template torque<T>(q, qdot, motor_position<T>(x, u));
+  }
+
+  // xdot = f(x, u), eq. (30).
+  template <class T>
+  Vec<T, NX> f(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    const Vec<T, P> qdot = x.template segment<P>(P);
+    const Vec<T, P> tau = actuator_torque<T>(x, u);
+    Vec<T, P> rhs = tau - plant_.joint().damping.template cast<T>() * qdot + tau_ext_.template cast<T>();
+    Vec<T, NX> xdot;
+    xdot.template head<P>() = qdot;
+    xdot.template segment<P>(P) = inertia_inv_.template cast<T>() * rhs;
+    if constexpr (kServo) {
+      const Vec<T, S> theta = x.template segment<S>(2 * P);
+      const Vec<T, S> thetadot = x.template segment<S>(2 * P + S);
+      const double a = servo_alpha_;
+      xdot.template segment<S>(2 * P) = thetadot;
+      xdot.template segment<S>(2 * P + S) = (a * a) * (u - theta) - (2.0 * a) * thetadot;
+    }
+    return xdot;
+  }
+
+  // One integrator step x_{t+1} = F(x_t, u_t) (zero-order hold on u).
+  template <class T>
+  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u, double dt, Integrator method) const {
+    if (method == Integrator::Euler) return x + dt * f<T>(x, u);
+    const Vec<T, NX> k1 = f<T>(x, u);
+    const Vec<T, NX> k2 = f<T>(Vec<T, NX>(x + (0.5 * dt) * k1), u);
+    const Vec<T, NX> k3 = f<T>(Vec<T, NX>(x + (0.5 * dt) * k2), u);
+    const Vec<T, NX> k4 = f<T>(Vec<T, NX>(x + dt * k3), u);
+    return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+
+  // Exact continuous-time Jacobians fx = df/dx, fu = df/du.
+  void f_jacobians(const StateVec& x, const ControlVec& u, StateVec* xdot, Mat<double, NX, NX>* fx,
+                   Mat<double, NX, NU>* fu) const {
+    jacobians_of([&](const auto& xd, const auto& ud) { return f(xd, ud); }, x, u, xdot, fx, fu);
+  }
+
+  // Exact discrete-time Jacobians A = dx_{t+1}/dx_t, B = dx_{t+1}/du_t of the
+  // integrator step (forward-mode AD through all RK4 stages).
+  void step_jacobians(const StateVec& x, const ControlVec& u, double dt, Integrator method,
+                      StateVec* x_next, Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) const {
+    jacobians_of([&](const auto& xd, const auto& ud) { return step(xd, ud, dt, method); }, x, u,
+                 x_next, A, B);
+  }
+
+ private:
+  template <class F>
+  static void jacobians_of(F&& fun, const StateVec& x, const ControlVec& u, StateVec* value,
+                           Mat<double, NX, NX>* jx, Mat<double, NX, NU>* ju) {
+    using D = Dual<double, NX + NU>;
+    Vec<D, NX> xd;
+    Vec<D, NU> ud;
+    for (int i = 0; i < NX; ++i) xd[i] = D::variable(x[i], i);
+    for (int k = 0; k < NU; ++k) ud[k] = D::variable(u[k], NX + k);
+    const Vec<D, NX> y = fun(xd, ud);
+    for (int i = 0; i < NX; ++i) {
+      if (value) (*value)[i] = y[i].v;
+      if (jx)
+        for (int j = 0; j < NX; ++j) (*jx)(i, j) = y[i].d[j];
+      if (ju)
+        for (int k = 0; k < NU; ++k) (*ju)(i, k) = y[i].d[NX + k];
+    }
+  }
+
+  Plant plant_;
+  double servo_alpha_;
+  Mat<double, P, P> inertia_inv_;
+  Vec<double, P> tau_ext_;
+};
+
+}  // namespace impedance_transfer

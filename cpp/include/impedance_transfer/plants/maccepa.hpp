@@ -1,0 +1,78 @@
+// MACCEPA, eq. (7): a lever at angle u1 (motor 1) pulls the link through a
+// spring whose pretension is set by winding a drum of radius r (motor 2).
+//   tau = kappa B C sin(u1 - q) (1 + (r u2 - (C - B)) / A(q, u1)),
+//   A = sqrt(B^2 + C^2 - 2 B C cos(u1 - q)).
+// At equilibrium q0 = u1 and k = kappa B C r u2 / (C - B) (MODELS.md).
+#pragma once
+
+#include "impedance_transfer/plant.hpp"
+
+namespace impedance_transfer {
+
+class Maccepa {
+ public:
+  static constexpr int P = 1;
+  static constexpr int S = 2;
+  static constexpr const char* kName = "maccepa";
+
+  struct Params {
+    double B = 0.03;    // lever arm on the joint [m] (Braun et al. hardware)
+    double C = 0.125;   // lever length on motor 1 [m]
+    double r = 0.01;    // pretension drum radius [m]
+    // Spring constant [N/m]: calibrated so that k(u2 = pi/2) = 1.976 N m/rad,
+    // the default wrist's maximum stiffness (calibration.py reproduces it).
+    double kappa = 3186.8;
+    double u1_max = 1.857;                  // |u1| <= u1_max [rad], the wrist's q0 range
+    double u2_min = 0.0;                    // pretension motor range [rad]
+    double u2_max = 1.5707963267948966;     // pi/2
+    JointInertia<1> joint;
+  };
+
+  Maccepa() : Maccepa(Params{}) {}
+  explicit Maccepa(const Params& p) : p_(p) {
+    require_positive("B", p.B);
+    require_positive("C", p.C);
+    require_positive("r", p.r);
+    require_positive("kappa", p.kappa);
+    require_positive("u1_max", p.u1_max);
+    require_nonnegative("u2_min", p.u2_min);
+    require_finite("u2_max", p.u2_max);
+    if (!(p.C > p.B))
+      throw InvalidArgument("MACCEPA needs C > B, got C = " + format_value(p.C) +
+                            ", B = " + format_value(p.B));
+    p.joint.validate();
+    box_.lower << -p.u1_max, p.u2_min;
+    box_.upper << p.u1_max, p.u2_max;
+    box_.validate();
+  }
+
+  template <class T>
+  Vec<T, P> torque(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u) const {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const T phi = u[0] - q[0];
+    const double B = p_.B, C = p_.C;
+    const T A = sqrt(B * B + C * C - 2.0 * B * C * cos(phi));
+    Vec<T, P> tau;
+    tau[0] = p_.kappa * B * C * sin(phi) * (1.0 + (p_.r * u[1] - (C - B)) / A);  // eq. (7)
+    return tau;
+  }
+
+  Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const { return u.head<1>(); }
+  const CommandBox<S>& command_box() const { return box_; }
+  const JointInertia<P>& joint() const { return p_.joint; }
+  const Params& params() const { return p_; }
+
+  // Closed forms at equilibrium (MODELS.md), for tests and calibration.
+  double closed_form_equilibrium(const Vec<double, S>& u) const { return u[0]; }
+  double closed_form_stiffness(const Vec<double, S>& u) const {
+    return p_.kappa * p_.B * p_.C * p_.r * u[1] / (p_.C - p_.B);
+  }
+
+ private:
+  Params p_;
+  CommandBox<S> box_;
+};
+
+}  // namespace impedance_transfer

@@ -1,0 +1,111 @@
+// Antagonistic Kelvin-Voigt muscle model of the human wrist, eqs. (25)-(29),
+// in the consistent form of MODELS.md, written for P joints and M muscles:
+//   tau = A' [ K_m(u) (l_q0 - l_0 + diag(g_r) u - A q) - B_m(u) A qdot ],
+//   K_m = diag(k0 + g_k u), B_m = diag(b0 + g_b u),
+// with A the M x P moment-arm matrix. Closed forms: eqs. (31)-(32).
+#pragma once
+
+#include "impedance_transfer/plant.hpp"
+
+namespace impedance_transfer {
+
+template <int P_, int M_>
+class MuscleJoint {
+ public:
+  static constexpr int P = P_;
+  static constexpr int S = M_;  // one activation per muscle
+  static constexpr const char* kName = "human_wrist";
+
+  struct Params {
+    Mat<double, M_, P_> A = default_moment_arms();         // moment arms [m], flexor first
+    double k0 = 121.62;                                  // muscle base stiffness [N/m]
+    double g_k = 1459.44;                                // stiffness gain [N/m]
+    double b0 = 0.0;      // muscle base damping [N s/m]; 54.1 for the full model (Sec. IV-C)
+    double g_b = 0.0;     // damping gain [N s/m]; 108.1 for the full model
+    Vec<double, M_> g_r = Vec<double, M_>::Constant(0.05);  // rest-length gain [m]
+    Vec<double, M_> pretension = Vec<double, M_>::Zero();   // l_(q=0) - l_0 [m]
+    double u_min = 0.0;   // activations in [u_min, u_max]
+    double u_max = 1.0;
+    JointInertia<P_> joint;
+  };
+
+  static Mat<double, M_, P_> default_moment_arms() {
+    Mat<double, M_, P_> A = Mat<double, M_, P_>::Zero();
+    if (P_ == 1 && M_ == 2) A << 0.025, -0.025;
+    return A;
+  }
+
+  MuscleJoint() : MuscleJoint(Params{}) {}
+  explicit MuscleJoint(const Params& p) : p_(p) {
+    require_nonnegative("k0", p.k0);
+    require_nonnegative("g_k", p.g_k);
+    require_nonnegative("b0", p.b0);
+    require_nonnegative("g_b", p.g_b);
+    require_finite("u_min", p.u_min);
+    require_finite("u_max", p.u_max);
+    if (!(p.u_min >= 0))
+      throw InvalidArgument("u_min must be >= 0 (activations), got " + format_value(p.u_min));
+    for (int m = 0; m < M_; ++m) {
+      require_finite("g_r", p.g_r[m]);
+      require_finite("pretension", p.pretension[m]);
+      for (int j = 0; j < P_; ++j) require_finite("A", p.A(m, j));
+    }
+    if (!(p.k0 + p.g_k * p.u_min > 0))
+      throw InvalidArgument("muscle stiffness k0 + g_k u_min must be > 0, got k0 = " +
+                            format_value(p.k0));
+    // A' K_m A must be positive definite for a stable equilibrium.
+    const Mat<double, P_, P_> k = p.A.transpose() * (p.k0 * p.A);
+    if (!(k.determinant() > 0))
+      throw InvalidArgument("moment arms A give a singular joint stiffness A' K_m A");
+    p.joint.validate();
+    box_.lower.setConstant(p.u_min);
+    box_.upper.setConstant(p.u_max);
+    box_.validate();
+  }
+
+  template <class T>
+  Vec<T, P> torque(const Vec<T, P>& q, const Vec<T, P>& qdot, const Vec<T, S>& u) const {
+    Vec<T, P> tau = Vec<T, P>::Zero();
+    for (int m = 0; m < M_; ++m) {
+      T dl = T(p_.pretension[m]) + p_.g_r[m] * u[m];  // l_r(u) - l(0)
+      T dldot = T(0.0);
+      for (int j = 0; j < P_; ++j) {
+        dl -= p_.A(m, j) * q[j];          // - A q: muscle shortens as q grows
+        dldot += p_.A(m, j) * qdot[j];    // A qdot
+      }
+      const T tension = (p_.k0 + p_.g_k * u[m]) * dl - (p_.b0 + p_.g_b * u[m]) * dldot;  // eq. (27)
+      for (int j = 0; j < P_; ++j) tau[j] += p_.A(m, j) * tension;                      // eq. (26)
+    }
+    return tau;
+  }
+
+  // Eq. (31): q0 = (A' K_m A)^-1 A' K_m (l_q0 - l_0 + diag(g_r) u).
+  Vec<double, P> closed_form_equilibrium(const Vec<double, S>& u) const {
+    const Vec<double, S> km = (Vec<double, S>::Constant(p_.k0) + p_.g_k * u);
+    const Mat<double, P, P> k = p_.A.transpose() * km.asDiagonal() * p_.A;
+    const Vec<double, P> rhs =
+        p_.A.transpose() * km.asDiagonal() * (p_.pretension + p_.g_r.cwiseProduct(u));
+    return k.lu().solve(rhs);
+  }
+  // Eq. (32): K = A' K_m A.
+  Mat<double, P, P> closed_form_stiffness(const Vec<double, S>& u) const {
+    const Vec<double, S> km = (Vec<double, S>::Constant(p_.k0) + p_.g_k * u);
+    return p_.A.transpose() * km.asDiagonal() * p_.A;
+  }
+
+  Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const {
+    (void)u;  // generic start: Newton must do the work (tests compare with eq. 31)
+    return Vec<double, P>::Zero();
+  }
+  const CommandBox<S>& command_box() const { return box_; }
+  const JointInertia<P>& joint() const { return p_.joint; }
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+  CommandBox<S> box_;
+};
+
+using HumanWrist = MuscleJoint<1, 2>;
+
+}  // namespace impedance_transfer

@@ -1,0 +1,1 @@
+"""impedance-transfer: transfer human impedance behaviour to variable impedance actuators."""
