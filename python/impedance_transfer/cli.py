@@ -1,0 +1,59 @@
+"""Command line interface: ``impedance-transfer [COMMAND] ...``.
+
+Each subcommand lives in its own ``add_*`` function below and calls into the library; running
+``impedance-transfer`` with no command runs the default job on built-in defaults.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def add_ranges(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "ranges",
+        help="print each plant's admissible q0/k ranges and draw q0 and k over the command box",
+    )
+    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
+    p.add_argument("--grid", type=int, default=61, help="grid points per command axis in plots")
+    p.set_defaults(func=run_ranges)
+
+
+def run_ranges(args: argparse.Namespace) -> int:
+    from .experiments import ranges_report
+
+    ranges_report.main(out=args.out, grid=args.grid)
+    return 0
+
+
+# Registered subcommands, in help order.
+SUBCOMMANDS = [add_ranges]
+DEFAULT_COMMAND = ["ranges"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="impedance-transfer",
+        description="Transfer human impedance behaviour to variable impedance actuators "
+        "(Howard et al., IEEE T-RO 2013). Without a command, runs the default job.",
+    )
+    sub = parser.add_subparsers(dest="command")
+    for add in SUBCOMMANDS:
+        add(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    args = parser.parse_args(argv or DEFAULT_COMMAND)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
