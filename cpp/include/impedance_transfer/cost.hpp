@@ -1,0 +1,308 @@
+// Cost functions of the optimal control problem as weighted sums of bases:
+//
+//   J(x_0..N, u_0..N-1) = sum_i w_i psi_i,
+//   psi_i = h_i(x_N)                                  (terminal basis)
+//   psi_i = s * sum_{t=0}^{N-1} l_i(x_t, u_t, t)      (running basis)
+//
+// with s = dt when running costs are integrated (eq. 33: int tau^2 dt) and
+// s = 1 for plain per-step sums (the VSA pendulum benchmark). The per-basis
+// values psi are what MWAL needs (eqs. 20-23). Gradients and Hessians are
+// exact: closed forms for the quadratic bases, nested forward-mode AD through
+// the plant's actuator torque for the torque-squared basis.
+//
+// Bases are data (an enum plus index/target), so costs compose from Python
+// without callbacks in the inner loop.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "impedance_transfer/plant.hpp"
+
+namespace impedance_transfer {
+
+enum class BasisKind {
+  TerminalSquaredError = 0,  // (x_N[i] - r)^2, e.g. (q(T) - q*)^2 of eq. 33
+  TerminalNegative = 1,      // -x_N[i], e.g. -qdot(T) of eq. 33
+  RunningSquaredError = 2,   // (x_t[i] - r)^2
+  CommandSquared = 3,        // (u_t[k] - r)^2, k = -1: all commands
+  CommandRateSquared = 4,    // ((u_t[k] - u_{t-1}[k]) / dt)^2, needs a model that carries u_{t-1}
+  TorqueSquared = 5,         // tau_j(x_t, u_t)^2, j = -1: all joints (eq. 33 effort)
+};
+
+inline const char* basis_kind_name(BasisKind k) {
+  switch (k) {
+    case BasisKind::TerminalSquaredError: return "terminal_squared_error";
+    case BasisKind::TerminalNegative: return "terminal_negative";
+    case BasisKind::RunningSquaredError: return "running_squared_error";
+    case BasisKind::CommandSquared: return "command_squared";
+    case BasisKind::CommandRateSquared: return "command_rate_squared";
+    case BasisKind::TorqueSquared: return "torque_squared";
+  }
+  return "unknown";
+}
+
+inline bool is_terminal(BasisKind k) {
+  return k == BasisKind::TerminalSquaredError || k == BasisKind::TerminalNegative;
+}
+
+struct CostBasis {
+  BasisKind kind = BasisKind::TerminalSquaredError;
+  int index = 0;        // state, command or joint index (-1: all, where allowed)
+  double target = 0.0;  // reference r of the squared-error bases
+  double weight = 1.0;  // w_i
+};
+
+// The cost of one problem for a discrete model with NX states, NU commands,
+// P joints (actuator torque size). Model-dependent index ranges are checked by
+// validate(); derivative code assumes a validated cost.
+template <int NX, int NU>
+struct Cost {
+  std::vector<CostBasis> bases;
+  double dt = 0.01;              // time step [s] (command-rate basis, integration)
+  bool integrate_running = true; // s = dt (true) or s = 1 (false)
+  // Offset in x of the previous command u_{t-1} (rate-augmented models), -1 if absent.
+  int previous_command_offset = -1;
+  // Whether x_0 carries a meaningful u_{-1}; otherwise the rate basis starts at t = 1.
+  bool rate_from_start = false;
+
+  double running_scale() const { return integrate_running ? dt : 1.0; }
+  bool has_torque() const {
+    for (const auto& b : bases)
+      if (b.kind == BasisKind::TorqueSquared) return true;
+    return false;
+  }
+
+  void validate(int n_joints) const {
+    require_positive("dt", dt);
+    if (bases.empty()) throw InvalidArgument("cost must have at least one basis, got none");
+    for (std::size_t n = 0; n < bases.size(); ++n) {
+      const auto& b = bases[n];
+      const std::string at = "cost basis " + std::to_string(n) + " (" + basis_kind_name(b.kind) + ")";
+      if (!std::isfinite(b.weight))
+        throw InvalidArgument(at + ": weight must be finite, got " + format_value(b.weight));
+      if (!std::isfinite(b.target))
+        throw InvalidArgument(at + ": target must be finite, got " + format_value(b.target));
+      int limit = 0;
+      bool all_ok = false;
+      switch (b.kind) {
+        case BasisKind::TerminalSquaredError:
+        case BasisKind::TerminalNegative:
+        case BasisKind::RunningSquaredError: limit = NX; break;
+        case BasisKind::CommandSquared: limit = NU; all_ok = true; break;
+        case BasisKind::CommandRateSquared:
+          limit = NU;
+          all_ok = true;
+          if (previous_command_offset < 0)
+            throw InvalidArgument(at + ": needs a model that carries the previous command");
+          break;
+        case BasisKind::TorqueSquared: limit = n_joints; all_ok = true; break;
+        default: throw InvalidArgument(at + ": unknown basis kind");
+      }
+      if (!((b.index >= 0 && b.index < limit) || (all_ok && b.index == -1)))
+        throw InvalidArgument(at + ": index must be in [" + (all_ok ? std::string("-1") : "0") +
+                              ", " + std::to_string(limit - 1) + "], got " +
+                              std::to_string(b.index));
+    }
+  }
+};
+
+// Second-order expansion of a scalar function of (x, u).
+template <int NX, int NU>
+struct CostDerivatives {
+  double l = 0;
+  Vec<double, NX> lx;
+  Vec<double, NU> lu;
+  Mat<double, NX, NX> lxx;
+  Mat<double, NU, NU> luu;
+  Mat<double, NU, NX> lux;
+  void set_zero() {
+    l = 0;
+    lx.setZero();
+    lu.setZero();
+    lxx.setZero();
+    luu.setZero();
+    lux.setZero();
+  }
+};
+
+namespace cost_detail {
+template <class T>
+T sq(const T& a) {
+  return a * a;
+}
+}  // namespace cost_detail
+
+// Value of running basis b at (x_t, u_t, t), unscaled and unweighted.
+template <class Model>
+double running_basis_value(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                           const CostBasis& b, const Vec<double, Model::NX>& x,
+                           const Vec<double, Model::NU>& u, int t) {
+  using cost_detail::sq;
+  constexpr int NU = Model::NU;
+  switch (b.kind) {
+    case BasisKind::RunningSquaredError: return sq(x[b.index] - b.target);
+    case BasisKind::CommandSquared: {
+      if (b.index >= 0) return sq(u[b.index] - b.target);
+      double s = 0;
+      for (int k = 0; k < NU; ++k) s += sq(u[k] - b.target);
+      return s;
+    }
+    case BasisKind::CommandRateSquared: {
+      if (t == 0 && !c.rate_from_start) return 0.0;
+      const int o = c.previous_command_offset;
+      double s = 0;
+      for (int k = 0; k < NU; ++k)
+        if (b.index < 0 || b.index == k) s += sq((u[k] - x[o + k]) / c.dt);
+      return s;
+    }
+    case BasisKind::TorqueSquared: {
+      const auto tau = model.template actuator_torque<double>(x, u);
+      if (b.index >= 0) return sq(tau[b.index]);
+      return tau.squaredNorm();
+    }
+    default: return 0.0;
+  }
+}
+
+template <int NX, int NU>
+double terminal_basis_value(const CostBasis& b, const Vec<double, NX>& x) {
+  if (b.kind == BasisKind::TerminalSquaredError) return cost_detail::sq(x[b.index] - b.target);
+  if (b.kind == BasisKind::TerminalNegative) return -x[b.index];
+  return 0.0;
+}
+
+// Weighted running cost s * sum_i w_i l_i(x, u, t).
+template <class Model>
+double running_cost(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                    const Vec<double, Model::NX>& x, const Vec<double, Model::NU>& u, int t) {
+  double s = 0;
+  for (const auto& b : c.bases)
+    if (!is_terminal(b.kind)) s += b.weight * running_basis_value(model, c, b, x, u, t);
+  return c.running_scale() * s;
+}
+
+template <int NX, int NU>
+double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
+  double s = 0;
+  for (const auto& b : c.bases)
+    if (is_terminal(b.kind)) s += b.weight * terminal_basis_value<NX, NU>(b, x);
+  return s;
+}
+
+// Exact expansion of the weighted running cost (scaled by s) at (x, u, t).
+template <class Model>
+void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                              const Vec<double, Model::NX>& x, const Vec<double, Model::NU>& u,
+                              int t, CostDerivatives<Model::NX, Model::NU>* d) {
+  constexpr int NX = Model::NX, NU = Model::NU;
+  d->set_zero();
+  const double s = c.running_scale();
+  for (const auto& b : c.bases) {
+    if (is_terminal(b.kind)) continue;
+    const double w = s * b.weight;
+    switch (b.kind) {
+      case BasisKind::RunningSquaredError: {
+        const double e = x[b.index] - b.target;
+        d->l += w * e * e;
+        d->lx[b.index] += 2 * w * e;
+        d->lxx(b.index, b.index) += 2 * w;
+        break;
+      }
+      case BasisKind::CommandSquared: {
+        for (int k = 0; k < NU; ++k) {
+          if (b.index >= 0 && b.index != k) continue;
+          const double e = u[k] - b.target;
+          d->l += w * e * e;
+          d->lu[k] += 2 * w * e;
+          d->luu(k, k) += 2 * w;
+        }
+        break;
+      }
+      case BasisKind::CommandRateSquared: {
+        if (t == 0 && !c.rate_from_start) break;
+        const int o = c.previous_command_offset;
+        const double g = w / (c.dt * c.dt);
+        for (int k = 0; k < NU; ++k) {
+          if (b.index >= 0 && b.index != k) continue;
+          const double e = u[k] - x[o + k];
+          d->l += g * e * e;
+          d->lu[k] += 2 * g * e;
+          d->lx[o + k] -= 2 * g * e;
+          d->luu(k, k) += 2 * g;
+          d->lxx(o + k, o + k) += 2 * g;
+          d->lux(k, o + k) -= 2 * g;
+        }
+        break;
+      }
+      case BasisKind::TorqueSquared: {
+        // tau^2 on nested duals over z = (x, u): value, gradient and Hessian in one pass.
+        constexpr int NZ = NX + NU;
+        using Di = Dual<double, NZ>;
+        using D = Dual<Di, NZ>;
+        Vec<D, NX> xd;
+        Vec<D, NU> ud;
+        for (int i = 0; i < NX; ++i) xd[i] = D::variable(Di::variable(x[i], i), i);
+        for (int k = 0; k < NU; ++k) ud[k] = D::variable(Di::variable(u[k], NX + k), NX + k);
+        const auto tau = model.template actuator_torque<D>(xd, ud);
+        D e(0.0);
+        for (int j = 0; j < tau.size(); ++j)
+          if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
+        d->l += w * e.v.v;
+        for (int i = 0; i < NZ; ++i) {
+          const double gi = w * e.d[i].v;
+          if (i < NX) d->lx[i] += gi; else d->lu[i - NX] += gi;
+          for (int j = 0; j < NZ; ++j) {
+            const double h = w * e.d[i].d[j];
+            if (i < NX && j < NX) d->lxx(i, j) += h;
+            else if (i >= NX && j >= NX) d->luu(i - NX, j - NX) += h;
+            else if (i >= NX && j < NX) d->lux(i - NX, j) += h;
+          }
+        }
+        break;
+      }
+      default: break;
+    }
+  }
+}
+
+// Exact expansion of the weighted terminal cost at x_N.
+template <int NX, int NU>
+void terminal_cost_derivatives(const Cost<NX, NU>& c, const Vec<double, NX>& x, double* h,
+                               Vec<double, NX>* hx, Mat<double, NX, NX>* hxx) {
+  *h = 0;
+  hx->setZero();
+  hxx->setZero();
+  for (const auto& b : c.bases) {
+    if (b.kind == BasisKind::TerminalSquaredError) {
+      const double e = x[b.index] - b.target;
+      *h += b.weight * e * e;
+      (*hx)[b.index] += 2 * b.weight * e;
+      (*hxx)(b.index, b.index) += 2 * b.weight;
+    } else if (b.kind == BasisKind::TerminalNegative) {
+      *h -= b.weight * x[b.index];
+      (*hx)[b.index] -= b.weight;
+    }
+  }
+}
+
+// Per-basis values psi_i of a trajectory X (N+1 states), U (N commands).
+template <class Model, class StateSeq, class ControlSeq>
+std::vector<double> basis_values(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                                 const StateSeq& X, const ControlSeq& U) {
+  const int N = static_cast<int>(U.size());
+  std::vector<double> psi(c.bases.size(), 0.0);
+  for (std::size_t i = 0; i < c.bases.size(); ++i) {
+    const auto& b = c.bases[i];
+    if (is_terminal(b.kind)) {
+      psi[i] = terminal_basis_value<Model::NX, Model::NU>(b, X[N]);
+    } else {
+      double s = 0;
+      for (int t = 0; t < N; ++t) s += running_basis_value(model, c, b, X[t], U[t], t);
+      psi[i] = c.running_scale() * s;
+    }
+  }
+  return psi;
+}
+
+}  // namespace impedance_transfer

@@ -1,0 +1,580 @@
+// Iterative LQG (Li & Todorov 2005; Todorov & Li 2005), the forward optimal
+// control of Sec. III-B.3, with
+//   - control box limits by a projected-Newton box QP in the backward pass
+//     and zeroed clamped rows of the feedback gain (Tassa et al. 2014),
+//   - Levenberg-Marquardt regularisation mu I on Q_uu with the adaptive
+//     schedule of Tassa et al. 2012; the cap mu_max bounds mu, it does not
+//     stop the solver (MODELS.md),
+//   - backtracking line search on the actual vs predicted decrease,
+//   - optional second-order dynamics terms V_x . F_zz (full DDP),
+//   - control-multiplicative (signal-dependent) noise
+//       u_noisy = u + diag(sigma_add + sigma_mult .* u) eps,  eps ~ N(0, I):
+//     the expected cost to second order adds 0.5 tr(V_xx' B C C' B') per step,
+//     which enters Q_u, Q_uu (so the gains account for it); zero noise = iLQR.
+//
+// Time convention: x_{t+1} = F(x_t, u_t), t = 0..N-1, running costs on
+// (x_t, u_t), terminal cost on x_N (cost.hpp).
+//
+// Exact derivatives by forward-mode AD on the model's templated step; all
+// per-step storage is fixed-size Eigen in a workspace sized once per horizon.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "impedance_transfer/box_qp.hpp"
+#include "impedance_transfer/cost.hpp"
+#include "impedance_transfer/ilqg_models.hpp"
+
+namespace impedance_transfer {
+
+enum class IlqgStatus {
+  Converged = 0,      // projected gradient or relative cost change below tolerance
+  MaxIterations = 1,  // iteration budget spent
+  Stalled = 2,        // no acceptable step with mu at its cap for max_stall iterations
+  Diverged = 3,       // the initial rollout is not finite
+};
+
+inline const char* ilqg_status_name(IlqgStatus s) {
+  switch (s) {
+    case IlqgStatus::Converged: return "converged";
+    case IlqgStatus::MaxIterations: return "max_iterations";
+    case IlqgStatus::Stalled: return "stalled";
+    case IlqgStatus::Diverged: return "diverged";
+  }
+  return "unknown";
+}
+
+struct IlqgSettings {
+  int max_iterations = 200;
+  double cost_tolerance = 1e-12;      // |J_old - J_new| <= tol (1 + |J|) after a full step
+  double gradient_tolerance = 1e-9;   // || u - clamp(u - dJ/du) ||_inf <= tol
+  bool second_order = false;          // full DDP: add V_x . F_zz to Q_xx, Q_ux, Q_uu
+  double mu_init = 1e-6;              // LM regulariser on Q_uu
+  double mu_min = 1e-10;              // below this mu is set to 0
+  double mu_max = 1e10;               // cap (bounds mu, does not stop the solver)
+  double mu_factor = 1.6;             // schedule factor (Tassa et al. 2012)
+  int line_search_steps = 12;         // alphas 1, f, f^2, ...
+  double line_search_factor = 0.5;
+  double armijo = 1e-4;               // accept if actual >= armijo * predicted decrease
+  int max_stall = 20;                 // rejected iterations at mu_max before Stalled
+  int box_qp_iterations = 50;
+
+  void validate() const {
+    if (max_iterations < 0)
+      throw InvalidArgument("max_iterations must be >= 0, got " + std::to_string(max_iterations));
+    require_nonnegative("cost_tolerance", cost_tolerance);
+    require_nonnegative("gradient_tolerance", gradient_tolerance);
+    require_nonnegative("mu_init", mu_init);
+    require_positive("mu_min", mu_min);
+    require_positive("mu_max", mu_max);
+    if (!(mu_max >= mu_min))
+      throw InvalidArgument("mu_max must be >= mu_min, got " + format_value(mu_max));
+    require_positive("mu_factor", mu_factor);
+    if (!(mu_factor > 1)) throw InvalidArgument("mu_factor must be > 1, got " + format_value(mu_factor));
+    if (line_search_steps < 1)
+      throw InvalidArgument("line_search_steps must be >= 1, got " + std::to_string(line_search_steps));
+    require_positive("line_search_factor", line_search_factor);
+    if (!(line_search_factor < 1))
+      throw InvalidArgument("line_search_factor must be < 1, got " + format_value(line_search_factor));
+    require_nonnegative("armijo", armijo);
+    if (max_stall < 1) throw InvalidArgument("max_stall must be >= 1, got " + std::to_string(max_stall));
+    if (box_qp_iterations < 1)
+      throw InvalidArgument("box_qp_iterations must be >= 1, got " + std::to_string(box_qp_iterations));
+  }
+};
+
+// Control-multiplicative noise: the command applied is
+// u + diag(additive + multiplicative .* u) eps, eps ~ N(0, I) (Todorov & Li 2005).
+template <int NU>
+struct NoiseModel {
+  Vec<double, NU> additive = Vec<double, NU>::Zero();
+  Vec<double, NU> multiplicative = Vec<double, NU>::Zero();
+  bool active() const { return additive.any() || multiplicative.any(); }
+  Vec<double, NU> scale(const Vec<double, NU>& u) const {
+    return additive + multiplicative.cwiseProduct(u);
+  }
+  void validate() const {
+    for (int k = 0; k < NU; ++k) {
+      require_finite("noise additive", additive[k]);
+      require_finite("noise multiplicative", multiplicative[k]);
+    }
+  }
+};
+
+template <int NX, int NU>
+struct IlqgProblem {
+  Vec<double, NX> x0 = Vec<double, NX>::Zero();
+  int horizon = 0;  // N steps
+  Cost<NX, NU> cost;
+  Vec<double, NU> lower, upper;  // command box
+  NoiseModel<NU> noise;
+};
+
+struct IlqgIteration {
+  double cost = 0;                // (expected) cost of the nominal after this iteration
+  double mu = 0;                  // regulariser used in the backward pass
+  double alpha = 0;               // accepted step size, 0 if rejected
+  double expected_reduction = 0;  // predicted decrease of the full step
+  double gradient = 0;            // projected gradient inf-norm at the start of the iteration
+  bool accepted = false;
+};
+
+struct IlqgInfo {
+  IlqgStatus status = IlqgStatus::MaxIterations;
+  int iterations = 0;
+  double cost = 0;           // deterministic cost of the nominal trajectory
+  double expected_cost = 0;  // cost + noise term (= cost without noise)
+  double mu = 0;
+  double projected_gradient = 0;  // || u - clamp(u - dJ/du) ||_inf at the solution
+  int backward_failures = 0;
+  double solve_time_s = 0;
+  std::vector<IlqgIteration> history;
+};
+
+template <int NX, int NU>
+struct IlqgResult {
+  std::vector<Vec<double, NX>> states;     // x_0..x_N
+  std::vector<Vec<double, NU>> controls;   // u_0..u_{N-1}
+  std::vector<Mat<double, NU, NX>> gains;  // L_t: u = u_t + L_t (x - x_t)
+  std::vector<Vec<double, NU>> feedforward;
+  std::vector<double> psi;  // per-basis values (MWAL)
+  IlqgInfo info;
+};
+
+// Exact step derivatives by forward-mode AD: first order (A, B) in one pass,
+// or with the second derivatives F_zz (z = (x, u)) by a nested pass.
+template <class Model>
+struct StepDerivatives {
+  static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
+  using Hessians = std::array<Mat<double, NZ, NZ>, NX>;
+
+  static void first(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                    Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
+    using D = Dual<double, NZ>;
+    Vec<D, NX> xd;
+    Vec<D, NU> ud;
+    for (int i = 0; i < NX; ++i) xd[i] = D::variable(x[i], i);
+    for (int k = 0; k < NU; ++k) ud[k] = D::variable(u[k], NX + k);
+    const Vec<D, NX> y = m.template step<D>(xd, ud);
+    for (int i = 0; i < NX; ++i) {
+      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j];
+      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k];
+    }
+  }
+  static void second(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                     Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
+    using Di = Dual<double, NZ>;
+    using D = Dual<Di, NZ>;
+    Vec<D, NX> xd;
+    Vec<D, NU> ud;
+    for (int i = 0; i < NX; ++i) xd[i] = D::variable(Di::variable(x[i], i), i);
+    for (int k = 0; k < NU; ++k) ud[k] = D::variable(Di::variable(u[k], NX + k), NX + k);
+    const Vec<D, NX> y = m.template step<D>(xd, ud);
+    for (int i = 0; i < NX; ++i) {
+      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j].v;
+      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k].v;
+      for (int a = 0; a < NZ; ++a)
+        for (int b = 0; b < NZ; ++b) (*H)[i](a, b) = y[i].d[a].d[b];
+    }
+  }
+};
+
+template <class Model>
+class IlqgSolver {
+ public:
+  static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
+  using StateVec = Vec<double, NX>;
+  using ControlVec = Vec<double, NU>;
+  using Problem = IlqgProblem<NX, NU>;
+  using Result = IlqgResult<NX, NU>;
+
+  explicit IlqgSolver(const Model& model) : model_(model) {}
+
+  // A problem with the model's own command box.
+  Problem make_problem(const StateVec& x0, int horizon, const Cost<NX, NU>& cost) const {
+    Problem p;
+    p.x0 = x0;
+    p.horizon = horizon;
+    p.cost = cost;
+    p.lower = model_.command_lower();
+    p.upper = model_.command_upper();
+    return p;
+  }
+
+  void validate(const Problem& p, const IlqgSettings& s) const {
+    s.validate();
+    if (p.horizon < 1) throw InvalidArgument("horizon must be >= 1 step, got " + std::to_string(p.horizon));
+    for (int i = 0; i < NX; ++i)
+      if (!std::isfinite(p.x0[i]))
+        throw InvalidArgument("x0[" + std::to_string(i) + "] must be finite, got " + format_value(p.x0[i]));
+    CommandBox<NU> box{p.lower, p.upper};
+    box.validate();
+    p.cost.validate(Model::P);
+    p.noise.validate();
+  }
+
+  // Solves from u_init (N commands, clamped into the box; empty: box midpoint).
+  Result solve(const Problem& p, const std::vector<ControlVec>& u_init, const IlqgSettings& s) {
+    validate(p, s);
+    const int N = p.horizon;
+    if (!u_init.empty() && static_cast<int>(u_init.size()) != N)
+      throw InvalidArgument("u_init must have horizon = " + std::to_string(N) + " rows, got " +
+                            std::to_string(u_init.size()));
+    for (const auto& u : u_init)
+      for (int k = 0; k < NU; ++k)
+        if (!std::isfinite(u[k])) throw InvalidArgument("u_init contains a non-finite value");
+    const auto t_start = std::chrono::steady_clock::now();
+    resize(N);
+    Result r;
+    r.info.history.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
+    p_ = &p;
+    s_ = &s;
+    const ControlVec mid = 0.5 * (p.lower + p.upper);
+    for (int t = 0; t < N; ++t) {
+      U_[t] = u_init.empty() ? mid : ControlVec(u_init[t].cwiseMax(p.lower).cwiseMin(p.upper));
+      k_[t].setZero();
+      K_[t].setZero();
+      W_[t].setZero();
+    }
+    IlqgInfo& info = r.info;
+    J_ = rollout_open_loop();
+    if (!std::isfinite(J_)) {
+      info.status = IlqgStatus::Diverged;
+      finish(&r, t_start, false);
+      return r;
+    }
+    compute_derivatives();
+    double mu = s.mu_init, delta = 1.0;
+    int stall = 0;
+    info.status = IlqgStatus::MaxIterations;
+    for (int iter = 0; iter < s.max_iterations; ++iter) {
+      IlqgIteration h;
+      h.mu = mu;
+      info.iterations = iter + 1;
+      if (!backward_pass(mu)) {  // Q_uu not positive definite on the free set
+        ++info.backward_failures;
+        increase(&mu, &delta);
+        h.cost = J_;
+        info.history.push_back(h);
+        if (mu >= s.mu_max && ++stall >= s.max_stall) {
+          info.status = IlqgStatus::Stalled;
+          break;
+        }
+        continue;
+      }
+      // The (expected) objective of the nominal under the freshly computed noise weights.
+      J_ = nominal_cost();
+      h.gradient = projected_gradient();
+      h.expected_reduction = -(dV_[0] + dV_[1]);
+      if (h.gradient <= s.gradient_tolerance) {
+        h.cost = J_;
+        info.history.push_back(h);
+        info.status = IlqgStatus::Converged;
+        break;
+      }
+      bool accepted = false;
+      double alpha = 1.0, J_new = J_;
+      for (int ls = 0; ls < s.line_search_steps; ++ls, alpha *= s.line_search_factor) {
+        J_new = forward_pass(alpha);
+        if (!std::isfinite(J_new)) continue;
+        const double predicted = -(alpha * dV_[0] + alpha * alpha * dV_[1]);
+        const double actual = J_ - J_new;
+        const double z = predicted > 0 ? actual / predicted : (actual > 0 ? 1.0 : -1.0);
+        if (z > s.armijo) {
+          accepted = true;
+          break;
+        }
+      }
+      if (accepted) {
+        const double change = J_ - J_new;
+        std::swap(X_, Xn_);
+        std::swap(U_, Un_);
+        J_ = J_new;
+        compute_derivatives();
+        decrease(&mu, &delta);
+        stall = 0;
+        h.alpha = alpha;
+        h.accepted = true;
+        h.cost = J_;
+        info.history.push_back(h);
+        if (alpha == 1.0 && std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(J_))) {
+          info.status = IlqgStatus::Converged;
+          break;
+        }
+      } else {
+        increase(&mu, &delta);
+        h.cost = J_;
+        info.history.push_back(h);
+        if (mu >= s.mu_max && ++stall >= s.max_stall) {
+          info.status = IlqgStatus::Stalled;
+          break;
+        }
+      }
+    }
+    info.mu = mu;
+    finish(&r, t_start, true);
+    return r;
+  }
+
+  const Model& model() const { return model_; }
+
+ private:
+  // Workspace: allocated when the horizon changes, reused across solves.
+  void resize(int N) {
+    if (N_ == N) return;
+    N_ = N;
+    X_.assign(N + 1, StateVec::Zero());
+    Xn_ = X_;
+    U_.assign(N, ControlVec::Zero());
+    Un_ = U_;
+    A_.resize(N);
+    B_.resize(N);
+    Fzz_.resize(N);
+    L_.resize(N);
+    k_.resize(N);
+    K_.resize(N);
+    W_.resize(N);
+    qp_.resize(N);
+  }
+
+  void increase(double* mu, double* delta) const {
+    *delta = std::max(s_->mu_factor, *delta * s_->mu_factor);
+    *mu = std::min(s_->mu_max, std::max(s_->mu_min, *mu * *delta));
+  }
+  void decrease(double* mu, double* delta) const {
+    *delta = std::min(1.0 / s_->mu_factor, *delta / s_->mu_factor);
+    *mu = *mu * *delta;
+    if (*mu < s_->mu_min) *mu = 0.0;
+  }
+
+  double noise_cost(const ControlVec& u, const ControlVec& W) const {
+    if (!p_->noise.active()) return 0.0;
+    return W.dot(p_->noise.scale(u).cwiseAbs2());
+  }
+
+  double rollout_open_loop() {
+    const auto& c = p_->cost;
+    X_[0] = p_->x0;
+    double J = 0;
+    for (int t = 0; t < N_; ++t) {
+      J += running_cost(model_, c, X_[t], U_[t], t);
+      X_[t + 1] = model_.template step<double>(X_[t], U_[t]);
+    }
+    J += terminal_cost(c, X_[N_]);
+    return J;
+  }
+
+  // Cost of the nominal with the current noise weights W (expected cost).
+  double nominal_cost() const {
+    const auto& c = p_->cost;
+    double J = 0;
+    for (int t = 0; t < N_; ++t) J += running_cost(model_, c, X_[t], U_[t], t) + noise_cost(U_[t], W_[t]);
+    return J + terminal_cost(c, X_[N_]);
+  }
+
+  void compute_derivatives() {
+    for (int t = 0; t < N_; ++t) {
+      if (s_->second_order)
+        StepDerivatives<Model>::second(model_, X_[t], U_[t], &A_[t], &B_[t], &Fzz_[t]);
+      else
+        StepDerivatives<Model>::first(model_, X_[t], U_[t], &A_[t], &B_[t]);
+      running_cost_derivatives(model_, p_->cost, X_[t], U_[t], t, &L_[t]);
+    }
+    double h;
+    terminal_cost_derivatives(p_->cost, X_[N_], &h, &hx_, &hxx_);
+  }
+
+  // Add the noise term sum_k W_k (a_k + m_k u_k)^2 of step t to Q_u, Q_uu.
+  void add_noise(int t, const Mat<double, NX, NX>& Vxx, ControlVec* Qu, Mat<double, NU, NU>* Quu) {
+    const auto& nz = p_->noise;
+    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * B_[t].col(k).dot(Vxx * B_[t].col(k));
+    const ControlVec g = nz.scale(U_[t]);
+    for (int k = 0; k < NU; ++k) {
+      (*Qu)[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
+      (*Quu)(k, k) += 2.0 * W_[t][k] * nz.multiplicative[k] * nz.multiplicative[k];
+    }
+  }
+
+  bool backward_pass(double mu) {
+    StateVec Vx = hx_;
+    Mat<double, NX, NX> Vxx = hxx_;
+    dV_ = {0.0, 0.0};
+    BoxQpSettings qs;
+    qs.max_iterations = s_->box_qp_iterations;
+    const bool noisy = p_->noise.active();
+    for (int t = N_ - 1; t >= 0; --t) {
+      const auto& A = A_[t];
+      const auto& B = B_[t];
+      const auto& l = L_[t];
+      const StateVec Qx = l.lx + A.transpose() * Vx;
+      ControlVec Qu = l.lu + B.transpose() * Vx;
+      const Mat<double, NX, NX> VA = Vxx * A;
+      const Mat<double, NX, NU> VB = Vxx * B;
+      Mat<double, NX, NX> Qxx = l.lxx + A.transpose() * VA;
+      Mat<double, NU, NU> Quu = l.luu + B.transpose() * VB;
+      Mat<double, NU, NX> Qux = l.lux + B.transpose() * VA;
+      if (s_->second_order) {
+        Mat<double, NZ, NZ> H = Mat<double, NZ, NZ>::Zero();
+        for (int i = 0; i < NX; ++i) H.noalias() += Vx[i] * Fzz_[t][i];
+        Qxx += H.template topLeftCorner<NX, NX>();
+        Quu += H.template bottomRightCorner<NU, NU>();
+        Qux += H.template bottomLeftCorner<NU, NX>();
+      }
+      if (noisy) add_noise(t, Vxx, &Qu, &Quu);
+      Quu = 0.5 * (Quu + Quu.transpose()).eval();
+      const Mat<double, NU, NU> Quu_reg = Quu + mu * Mat<double, NU, NU>::Identity();
+      ControlVec kt = k_[t];
+      auto& ws = qp_[t];
+      if (!box_qp<NU>(Quu_reg, Qu, ControlVec(p_->lower - U_[t]), ControlVec(p_->upper - U_[t]), &kt,
+                      &ws, qs))
+        return false;
+      Mat<double, NU, NX> Kt = Mat<double, NU, NX>::Zero();
+      if (ws.free.sum() > 0.0) {
+        Mat<double, NU, NX> rhs = Qux;
+        for (int k = 0; k < NU; ++k)
+          if (ws.free[k] == 0.0) rhs.row(k).setZero();
+        Kt = -ws.llt.solve(rhs);
+      }
+      k_[t] = kt;
+      K_[t] = Kt;
+      dV_[0] += kt.dot(Qu);
+      dV_[1] += 0.5 * kt.dot(Quu * kt);
+      const Mat<double, NX, NU> KtQuu = Kt.transpose() * Quu;
+      Vx = Qx + KtQuu * kt + Kt.transpose() * Qu + Qux.transpose() * kt;
+      Vxx = Qxx + KtQuu * Kt + Kt.transpose() * Qux + Qux.transpose() * Kt;
+      Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+    }
+    return true;
+  }
+
+  // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_.
+  double forward_pass(double alpha) {
+    const auto& c = p_->cost;
+    Xn_[0] = p_->x0;
+    double J = 0;
+    for (int t = 0; t < N_; ++t) {
+      Un_[t] = (U_[t] + alpha * k_[t] + K_[t] * (Xn_[t] - X_[t])).cwiseMax(p_->lower).cwiseMin(p_->upper);
+      J += running_cost(model_, c, Xn_[t], Un_[t], t) + noise_cost(Un_[t], W_[t]);
+      Xn_[t + 1] = model_.template step<double>(Xn_[t], Un_[t]);
+    }
+    J += terminal_cost(c, Xn_[N_]);
+    return J;
+  }
+
+  // || u - clamp(u - dJ/du) ||_inf of the single-shooting objective (adjoint).
+  double projected_gradient() const {
+    StateVec lam = hx_;
+    double pg = 0;
+    const bool noisy = p_->noise.active();
+    for (int t = N_ - 1; t >= 0; --t) {
+      ControlVec g = L_[t].lu + B_[t].transpose() * lam;
+      if (noisy) {
+        const ControlVec sc = p_->noise.scale(U_[t]);
+        for (int k = 0; k < NU; ++k) g[k] += 2.0 * W_[t][k] * sc[k] * p_->noise.multiplicative[k];
+      }
+      const ControlVec step = U_[t] - (U_[t] - g).cwiseMax(p_->lower).cwiseMin(p_->upper);
+      pg = std::max(pg, step.cwiseAbs().maxCoeff());
+      lam = L_[t].lx + A_[t].transpose() * lam;
+    }
+    return pg;
+  }
+
+  void finish(Result* r, std::chrono::steady_clock::time_point t0, bool ok) {
+    const int N = N_;
+    IlqgInfo& info = r->info;
+    if (ok) {
+      // Gains at the final nominal: unregularised when Q_uu allows (the exact
+      // sensitivity of the optimal control in DDP mode), else the smallest mu that works.
+      double mu = 0.0;
+      bool done = backward_pass(mu);
+      for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
+      if (!done) {
+        for (int t = 0; t < N; ++t) K_[t].setZero();
+      }
+      info.projected_gradient = projected_gradient();
+    }
+    double J = 0, Jn = 0;
+    for (int t = 0; t < N; ++t) {
+      J += running_cost(model_, p_->cost, X_[t], U_[t], t);
+      Jn += noise_cost(U_[t], W_[t]);
+    }
+    J += terminal_cost(p_->cost, X_[N]);
+    info.cost = J;
+    info.expected_cost = J + Jn;
+    r->states = X_;
+    r->controls = U_;
+    r->gains = std::vector<Mat<double, NU, NX>>(K_.begin(), K_.end());
+    r->feedforward = std::vector<ControlVec>(k_.begin(), k_.end());
+    r->psi = basis_values(model_, p_->cost, X_, U_);
+    info.solve_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  Model model_;
+  const Problem* p_ = nullptr;
+  const IlqgSettings* s_ = nullptr;
+  int N_ = -1;
+  double J_ = 0;
+  std::array<double, 2> dV_{{0.0, 0.0}};
+  std::vector<StateVec> X_, Xn_;
+  std::vector<ControlVec> U_, Un_;
+  std::vector<Mat<double, NX, NX>> A_;
+  std::vector<Mat<double, NX, NU>> B_;
+  std::vector<typename StepDerivatives<Model>::Hessians> Fzz_;
+  std::vector<CostDerivatives<NX, NU>> L_;
+  std::vector<ControlVec> k_;
+  std::vector<Mat<double, NU, NX>> K_;
+  std::vector<ControlVec> W_;  // noise weights 0.5 b_k' V_xx(t+1) b_k
+  std::vector<BoxQpWorkspace<NU>> qp_;
+  StateVec hx_;
+  Mat<double, NX, NX> hxx_;
+};
+
+// Solves many problems (e.g. start states) in parallel threads; each thread
+// owns a solver, so results are bitwise identical to serial solves.
+template <class Model>
+std::vector<IlqgResult<Model::NX, Model::NU>> solve_batch(
+    const Model& model, const std::vector<IlqgProblem<Model::NX, Model::NU>>& problems,
+    const std::vector<std::vector<Vec<double, Model::NU>>>& u_init, const IlqgSettings& s,
+    int threads) {
+  const int n = static_cast<int>(problems.size());
+  if (!u_init.empty() && static_cast<int>(u_init.size()) != n)
+    throw InvalidArgument("u_init must be empty or hold one sequence per problem, got " +
+                          std::to_string(u_init.size()) + " for " + std::to_string(n) + " problems");
+  {
+    IlqgSolver<Model> check(model);
+    for (int i = 0; i < n; ++i) {  // throw before any thread starts
+      check.validate(problems[i], s);
+      if (!u_init.empty() && !u_init[i].empty() &&
+          static_cast<int>(u_init[i].size()) != problems[i].horizon)
+        throw InvalidArgument("u_init[" + std::to_string(i) + "] must have horizon = " +
+                              std::to_string(problems[i].horizon) + " rows, got " +
+                              std::to_string(u_init[i].size()));
+    }
+  }
+  std::vector<IlqgResult<Model::NX, Model::NU>> out(n);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, n));
+  static const std::vector<Vec<double, Model::NU>> none;
+  auto work = [&](int first) {
+    IlqgSolver<Model> solver(model);
+    for (int i = first; i < n; i += threads)
+      out[i] = solver.solve(problems[i], u_init.empty() ? none : u_init[i], s);
+  };
+  if (threads == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(threads);
+    for (int i = 0; i < threads; ++i) pool.emplace_back(work, i);
+    for (auto& th : pool) th.join();
+  }
+  return out;
+}
+
+}  // namespace impedance_transfer

@@ -1,0 +1,127 @@
+// Discrete-time models for the ILQG solver (ilqg.hpp). A model is
+//
+//   static constexpr int NX, NU, P;
+//   template <class T> Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const;
+//   template <class T> Vec<T, P> actuator_torque(const Vec<T, NX>&, const Vec<T, NU>&) const;
+//   Vec<double, NU> command_lower() const, command_upper() const;
+//
+// step is templated on the scalar so that forward-mode AD (autodiff.hpp)
+// gives the exact Jacobians and, nested, the second-order terms of DDP.
+#pragma once
+
+#include "impedance_transfer/dynamics.hpp"
+
+namespace impedance_transfer {
+
+// JointDynamics<Plant, servo> discretised with a fixed time step and integrator.
+template <class Dyn>
+class DiscreteJointModel {
+ public:
+  static constexpr int NX = Dyn::NX;
+  static constexpr int NU = Dyn::NU;
+  static constexpr int P = Dyn::P;
+  using Dynamics = Dyn;
+
+  DiscreteJointModel(const Dyn& dyn, double dt, Integrator method)
+      : dyn_(dyn), dt_(dt), method_(method) {
+    require_positive("dt", dt);
+  }
+
+  template <class T>
+  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    return dyn_.template step<T>(x, u, dt_, method_);
+  }
+  template <class T>
+  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    return dyn_.template actuator_torque<T>(x, u);
+  }
+  Vec<double, NU> command_lower() const { return dyn_.plant().command_box().lower; }
+  Vec<double, NU> command_upper() const { return dyn_.plant().command_box().upper; }
+  double dt() const { return dt_; }
+  const Dyn& dynamics() const { return dyn_; }
+
+ private:
+  Dyn dyn_;
+  double dt_;
+  Integrator method_;
+};
+
+// The "VSA pendulum" benchmark problem of issue 4: x = (q, qdot),
+// u = (u1 equilibrium, u2 added stiffness),
+//   I qddot = -m g l sin q - b qdot + (1 + u2)(u1 - q),   explicit Euler.
+struct VsaPendulum {
+  static constexpr int NX = 2;
+  static constexpr int NU = 2;
+  static constexpr int P = 1;
+
+  double gravity_torque = 4.905;  // m g l [N m]
+  double damping = 0.1;           // b [N m s/rad]
+  double inertia = 1.0;           // I [kg m^2]
+  double base_stiffness = 1.0;    // k0 in (k0 + u2)(u1 - q) [N m/rad]
+  double dt = 0.01;               // [s]
+  Vec<double, 2> lower = Vec<double, 2>(-2.0, 0.0);
+  Vec<double, 2> upper = Vec<double, 2>(2.0, 5.0);
+
+  void validate() const {
+    require_finite("gravity_torque", gravity_torque);
+    require_nonnegative("damping", damping);
+    require_positive("inertia", inertia);
+    require_finite("base_stiffness", base_stiffness);
+    require_positive("dt", dt);
+    CommandBox<2> box{lower, upper};
+    box.validate();
+  }
+
+  template <class T>
+  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    Vec<T, P> tau;
+    tau[0] = (base_stiffness + u[1]) * (u[0] - x[0]);
+    return tau;
+  }
+  template <class T>
+  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    using std::sin;
+    const T qddot =
+        (-gravity_torque * sin(x[0]) - damping * x[1] + actuator_torque<T>(x, u)[0]) / inertia;
+    Vec<T, NX> xn;
+    xn[0] = x[0] + dt * x[1];
+    xn[1] = x[1] + dt * qddot;
+    return xn;
+  }
+  Vec<double, NU> command_lower() const { return lower; }
+  Vec<double, NU> command_upper() const { return upper; }
+};
+
+// A model whose state also carries the previous command, x' = (x, u_{t-1}),
+// so that command-rate costs ((u_t - u_{t-1}) / dt)^2 stay Markov.
+template <class Base>
+class WithPreviousCommand {
+ public:
+  static constexpr int NXB = Base::NX;
+  static constexpr int NU = Base::NU;
+  static constexpr int NX = NXB + NU;
+  static constexpr int P = Base::P;
+  static constexpr int kPreviousCommandOffset = NXB;
+
+  explicit WithPreviousCommand(const Base& base) : base_(base) {}
+
+  template <class T>
+  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    Vec<T, NX> xn;
+    xn.template head<NXB>() = base_.template step<T>(Vec<T, NXB>(x.template head<NXB>()), u);
+    xn.template tail<NU>() = u;
+    return xn;
+  }
+  template <class T>
+  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    return base_.template actuator_torque<T>(Vec<T, NXB>(x.template head<NXB>()), u);
+  }
+  Vec<double, NU> command_lower() const { return base_.command_lower(); }
+  Vec<double, NU> command_upper() const { return base_.command_upper(); }
+  const Base& base() const { return base_; }
+
+ private:
+  Base base_;
+};
+
+}  // namespace impedance_transfer
