@@ -57,6 +57,18 @@ bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<doubl
   using box_qp_detail::clamped_set;
   using box_qp_detail::masked;
   Vec<double, n>& x = *x_io;
+  // Fast path: the unconstrained Newton point is strictly inside the box.
+  ws->llt.compute(H);
+  if (ws->llt.info() == Eigen::Success) {
+    const Vec<double, n> xn = -ws->llt.solve(g);
+    if (((xn - lo).array() > 0).all() && ((hi - xn).array() > 0).all()) {
+      x = xn;
+      ws->free.setOnes();
+      ws->factored = true;
+      ws->iterations = 0;
+      return true;
+    }
+  }
   x = x.cwiseMax(lo).cwiseMin(hi);
   auto value = [&](const Vec<double, n>& y) { return g.dot(y) + 0.5 * y.dot(H * y); };
   double f = value(x);

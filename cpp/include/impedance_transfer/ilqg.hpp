@@ -53,7 +53,9 @@ struct IlqgSettings {
   int max_iterations = 200;
   double cost_tolerance = 1e-12;      // |J_old - J_new| <= tol (1 + |J|) after a full step
   double gradient_tolerance = 1e-9;   // || u - clamp(u - dJ/du) ||_inf <= tol
-  bool second_order = false;          // full DDP: add V_x . F_zz to Q_xx, Q_ux, Q_uu
+  // Full DDP: add V_x . F_zz to Q_xx, Q_ux, Q_uu. On by default: the bilinear
+  // stiffness terms of VSAs make it cut iterations 5-10x (bench/README.md).
+  bool second_order = true;
   double mu_init = 1e-6;              // LM regulariser on Q_uu
   double mu_min = 1e-10;              // below this mu is set to 0
   double mu_max = 1e10;               // cap (bounds mu, does not stop the solver)
