@@ -19,10 +19,6 @@
 #include "impedance_transfer/ilqg.hpp"
 #include "impedance_transfer/plants.hpp"
 
-#ifdef IT_WITH_CROCODDYL
-#include "crocoddyl_pendulum.hpp"
-#endif
-
 using namespace impedance_transfer;
 
 namespace {
@@ -110,6 +106,10 @@ void finish_group(std::vector<Row>& rows, std::size_t first, const std::string& 
 }
 
 }  // namespace
+
+#ifdef IT_WITH_CROCODDYL
+#include "crocoddyl_pendulum.hpp"  // needs Row; peer target only
+#endif
 
 int main(int argc, char** argv) {
   bool json = false;

@@ -391,10 +391,14 @@ class IlqgSolver {
     terminal_cost_derivatives(p_->cost, X_[N_], &h, &hx_, &hxx_);
   }
 
-  // Add the noise term sum_k W_k (a_k + m_k u_k)^2 of step t to Q_u, Q_uu.
-  void add_noise(int t, const Mat<double, NX, NX>& Vxx, ControlVec* Qu, Mat<double, NU, NU>* Quu) {
+  // Noise term of step t. The applied command u + C(u) eps, C = diag(a + m .* u), enters
+  // both the running cost and the dynamics, so to second order the expected cost-to-go
+  // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
+  // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu]). W is frozen for the line search and its
+  // u-dependence through C(u) is added to Q_u, Q_uu (Todorov & Li 2005).
+  void add_noise(int t, ControlVec* Qu, Mat<double, NU, NU>* Quu) {
     const auto& nz = p_->noise;
-    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * B_[t].col(k).dot(Vxx * B_[t].col(k));
+    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * (*Quu)(k, k);
     const ControlVec g = nz.scale(U_[t]);
     for (int k = 0; k < NU; ++k) {
       (*Qu)[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
@@ -427,7 +431,7 @@ class IlqgSolver {
         Quu += H.template bottomRightCorner<NU, NU>();
         Qux += H.template bottomLeftCorner<NU, NX>();
       }
-      if (noisy) add_noise(t, Vxx, &Qu, &Quu);
+      if (noisy) add_noise(t, &Qu, &Quu);
       Quu = 0.5 * (Quu + Quu.transpose()).eval();
       const Mat<double, NU, NU> Quu_reg = Quu + mu * Mat<double, NU, NU>::Identity();
       ControlVec kt = k_[t];
@@ -531,7 +535,7 @@ class IlqgSolver {
   std::vector<CostDerivatives<NX, NU>> L_;
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
-  std::vector<ControlVec> W_;  // noise weights 0.5 b_k' V_xx(t+1) b_k
+  std::vector<ControlVec> W_;  // noise weights 0.5 diag(Q_uu) per step
   std::vector<BoxQpWorkspace<NU>> qp_;
   StateVec hx_;
   Mat<double, NX, NX> hxx_;
