@@ -77,6 +77,7 @@ Row run_crocoddyl_pendulum(const impedance_transfer::VsaPendulum& model,
   auto terminal = std::make_shared<VsaPendulumAction>(model, true);
   std::vector<std::shared_ptr<crocoddyl::ActionModelAbstract>> models(T, running);
   auto problem = std::make_shared<crocoddyl::ShootingProblem>(Eigen::VectorXd(p.x0), models, terminal);
+  problem->set_nthreads(1);  // single-threaded like ours (OpenMP spin-waits distort timings)
   std::vector<Eigen::VectorXd> us(T), xs(T + 1);
   xs[0] = p.x0;
   for (int t = 0; t < T; ++t) {  // feasible warm start: the rollout of u0
