@@ -145,8 +145,16 @@ class FeatureRanges:
     def k_max(self) -> np.ndarray:
         return self.upper[self.P :]
 
+    @property
+    def span(self) -> np.ndarray:
+        return self.upper - self.lower
+
     def normalise(self, phi: np.ndarray) -> np.ndarray:
-        return (np.asarray(phi, dtype=float) - self.lower) / (self.upper - self.lower)
+        """Map to [0, 1]; a degenerate feature (zero span, e.g. an off-diagonal stiffness that no
+        command can change) maps to 0."""
+        span = self.span
+        d = np.asarray(phi, dtype=float) - self.lower
+        return np.divide(d, span, out=np.zeros(np.broadcast(d, span).shape), where=span > 0)
 
     def denormalise(self, phi_hat: np.ndarray) -> np.ndarray:
         return self.lower + np.asarray(phi_hat, dtype=float) * (self.upper - self.lower)

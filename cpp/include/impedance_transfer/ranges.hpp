@@ -58,9 +58,15 @@ struct FeatureRanges {
   Vec<double, NF> lower;
   Vec<double, NF> upper;
 
-  // 0 at the lower bound, 1 at the upper bound.
+  // 0 at the lower bound, 1 at the upper bound; a degenerate feature (zero
+  // span: no command changes it) maps to 0.
   Vec<double, NF> normalise(const Vec<double, NF>& phi) const {
-    return (phi - lower).cwiseQuotient(upper - lower);
+    Vec<double, NF> out;
+    for (int i = 0; i < NF; ++i) {
+      const double span = upper[i] - lower[i];
+      out[i] = span > 0 ? (phi[i] - lower[i]) / span : 0.0;
+    }
+    return out;
   }
   Vec<double, NF> denormalise(const Vec<double, NF>& phi_hat) const {
     return lower + phi_hat.cwiseProduct(upper - lower);
