@@ -1,0 +1,67 @@
+"""Default job: each plant's admissible equilibrium and stiffness ranges (computed over its
+command box) and Fig. 3-style maps of q0(u) and k(u) (evaluated at the equilibrium)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import plotting
+from ..plants import REGISTRY, Plant
+
+AXIS_LABELS = {
+    "ideal_vsa": ("$u_1 = q_0$ [rad]", "$u_2 = k$ [N m/rad]"),
+    "maccepa": ("$u_1$ lever [rad]", "$u_2$ pretension [rad]"),
+    "edinburgh_sea": ("$u_1$ servo 1 [rad]", "$u_2$ servo 2 [rad]"),
+    "human_wrist": ("$u_1$ flexor activation", "$u_2$ extensor activation"),
+}
+
+
+def command_map(plant: Plant, grid: int) -> dict[str, Any]:
+    """q0 and k on a grid x grid lattice of a 2-command plant's box."""
+    lo, hi = plant.command_bounds
+    u1 = np.linspace(lo[0], hi[0], grid)
+    u2 = np.linspace(lo[1], hi[1], grid)
+    U1, U2 = np.meshgrid(u1, u2)
+    imp = plant.impedance(np.column_stack([U1.ravel(), U2.ravel()]))
+    return {
+        "name": plant.name,
+        "u1": u1,
+        "u2": u2,
+        "q0": np.asarray(imp.q0)[:, 0].reshape(grid, grid),
+        "k": np.asarray(imp.K)[:, 0, 0].reshape(grid, grid),
+        "labels": AXIS_LABELS.get(plant.name, ("$u_1$", "$u_2$")),
+    }
+
+
+def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    report: dict[str, Any] = {}
+    maps = []
+    print(f"{'plant':<16}{'P':>2}{'S':>3}  {'q0 range [deg]':<36} k range [N m/rad] (vech K)")
+    for name, cls in REGISTRY.items():
+        plant = cls()
+        r = plant.ranges()
+        lo, hi = plant.command_bounds
+        report[name] = {
+            "P": plant.P,
+            "S": plant.S,
+            "command_lower": lo.tolist(),
+            "command_upper": hi.tolist(),
+            **r.as_dict(),
+        }
+        q0 = ", ".join(
+            f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]" for a, b in zip(r.q0_min, r.q0_max)
+        )
+        k = ", ".join(f"[{a + 0.0:.3f}, {b + 0.0:.3f}]" for a, b in zip(r.k_min, r.k_max))
+        print(f"{name:<16}{plant.P:>2}{plant.S:>3}  {q0:<36} {k}")
+        if plant.P == 1 and plant.S == 2:
+            maps.append(command_map(plant, grid))
+    (out / "ranges.json").write_text(json.dumps(report, indent=2))
+    png = plotting.plot_command_maps(maps, out / "ranges.png")
+    print(f"wrote {out / 'ranges.json'} and {png}")
+    return report
