@@ -16,10 +16,12 @@ namespace impedance_transfer {
 
 template <class T, int N>
 struct Dual {
-  T v{};                 // value
-  std::array<T, N> d{};  // d[i] = d value / d z_i
+  T v;                 // value
+  std::array<T, N> d;  // d[i] = d value / d z_i
 
-  Dual() { d.fill(T(0)); }
+  struct Uninit {};
+  explicit Dual(Uninit) {}  // for results whose every entry is written next
+  Dual() : v(0.0) { d.fill(T(0)); }
   Dual(double x) : v(x) { d.fill(T(0)); }  // NOLINT: implicit like a scalar
   template <class U = T, class = std::enable_if_t<!std::is_arithmetic<U>::value>>
   Dual(const T& x) : v(x) {  // NOLINT
@@ -66,14 +68,15 @@ double value_of(const Dual<T, N>& x) {
 // Chain rule helper: f(a) with f'(a) = df.
 template <class T, int N>
 Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df) {
-  Dual<T, N> r(f);
+  Dual<T, N> r(typename Dual<T, N>::Uninit{});
+  r.v = f;
   for (int i = 0; i < N; ++i) r.d[i] = df * a.d[i];
   return r;
 }
 
 template <class T, int N>
 Dual<T, N> operator-(const Dual<T, N>& a) {
-  Dual<T, N> r;
+  Dual<T, N> r(typename Dual<T, N>::Uninit{});
   r.v = -a.v;
   for (int i = 0; i < N; ++i) r.d[i] = -a.d[i];
   return r;
@@ -95,23 +98,64 @@ Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) {
   return a /= b;
 }
 
-// Mixed operations with plain arithmetic scalars (double, int).
-#define IT_DUAL_SCALAR_OPS(OP)                                               \
-  template <class T, int N, class S,                                         \
-            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
-  Dual<T, N> operator OP(const Dual<T, N>& a, S b) {                         \
-    return a OP Dual<T, N>(static_cast<double>(b));                          \
-  }                                                                          \
-  template <class T, int N, class S,                                         \
-            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
-  Dual<T, N> operator OP(S a, const Dual<T, N>& b) {                         \
-    return Dual<T, N>(static_cast<double>(a)) OP b;                          \
-  }
-IT_DUAL_SCALAR_OPS(+)
-IT_DUAL_SCALAR_OPS(-)
-IT_DUAL_SCALAR_OPS(*)
-IT_DUAL_SCALAR_OPS(/)
-#undef IT_DUAL_SCALAR_OPS
+// Mixed operations with plain arithmetic scalars (double, int): no promotion
+// to a Dual, so a constant costs N (not 2N) operations.
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator+(Dual<T, N> a, S b) {
+  a.v += static_cast<double>(b);
+  return a;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator+(S a, Dual<T, N> b) {
+  b.v += static_cast<double>(a);
+  return b;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator-(Dual<T, N> a, S b) {
+  a.v -= static_cast<double>(b);
+  return a;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator-(S a, const Dual<T, N>& b) {
+  Dual<T, N> r = -b;
+  r.v += static_cast<double>(a);
+  return r;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator*(Dual<T, N> a, S b) {
+  const double c = static_cast<double>(b);
+  a.v *= c;
+  for (int i = 0; i < N; ++i) a.d[i] *= c;
+  return a;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator*(S a, Dual<T, N> b) {
+  return b * a;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator/(Dual<T, N> a, S b) {
+  return a * (1.0 / static_cast<double>(b));
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N> operator/(S a, const Dual<T, N>& b) {
+  const T inv = T(1) / b.v;
+  const T f = static_cast<double>(a) * inv;
+  return chain(b, f, T(-(f * inv)));
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N>& operator*=(Dual<T, N>& a, S b) {
+  return a = a * b;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N>& operator+=(Dual<T, N>& a, S b) {
+  a.v += static_cast<double>(b);
+  return a;
+}
+template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+Dual<T, N>& operator-=(Dual<T, N>& a, S b) {
+  a.v -= static_cast<double>(b);
+  return a;
+}
 
 #define IT_DUAL_COMPARE(OP)                                                  \
   template <class T, int N>                                                  \
@@ -187,7 +231,8 @@ template <class T, int N>
 Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
   using std::atan2;
   const T r2 = x.v * x.v + y.v * y.v;
-  Dual<T, N> r(T(atan2(y.v, x.v)));
+  Dual<T, N> r(typename Dual<T, N>::Uninit{});
+  r.v = T(atan2(y.v, x.v));
   for (int i = 0; i < N; ++i) r.d[i] = (x.v * y.d[i] - y.v * x.d[i]) / r2;
   return r;
 }

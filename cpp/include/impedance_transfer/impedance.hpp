@@ -59,6 +59,11 @@ namespace detail {
 // flow dq ~ r, which moves toward a stable equilibrium (tau points to it).
 template <int P>
 Vec<double, P> newton_direction(const Mat<double, P, P>& K, const Vec<double, P>& r, double tol) {
+  if constexpr (P == 1) {
+    // Scalar fast path: Newton where the slope is stable, gradient flow otherwise.
+    const double k = K(0, 0);
+    return Vec<double, 1>(k > tol ? r[0] / k : r[0] / std::max(std::abs(k) + 1e-6, 1.0));
+  }
   const Mat<double, P, P> Ks = 0.5 * (K + K.transpose());
   Eigen::LLT<Mat<double, P, P>> llt(Ks);
   if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > std::sqrt(tol))
@@ -78,6 +83,12 @@ Vec<double, P> newton_direction(const Mat<double, P, P>& K, const Vec<double, P>
 template <int P, int C>
 Mat<double, P, C> stiffness_solve(const Mat<double, P, P>& K, const Mat<double, P, C>& Y, double tol,
                                   bool* singular) {
+  if constexpr (P == 1) {
+    const double k = K(0, 0);
+    *singular = !(std::abs(k) > tol);
+    if (!*singular) return Y / k;
+    return Y * (k / (k * k + tol * tol));  // Tikhonov: finite as k -> 0
+  }
   Eigen::PartialPivLU<Mat<double, P, P>> lu(K);
   const double scale = std::max(K.cwiseAbs().maxCoeff(), 1e-300);
   const double det = std::abs(lu.determinant());
@@ -103,7 +114,7 @@ EquilibriumResult<Plant::P> equilibrium(const Plant& plant, const Vec<double, Pl
   constexpr int P = Plant::P;
   EquilibriumResult<P> res;
   Vec<double, P> q = q_init;
-  auto jac = torque_jacobians(plant, q, qdot, u);
+  auto jac = torque_slope(plant, q, qdot, u);
   Vec<double, P> r = jac.tau + tau_ext;
   double rnorm = r.cwiseAbs().maxCoeff();
   res.q0 = q;
@@ -127,7 +138,7 @@ EquilibriumResult<Plant::P> equilibrium(const Plant& plant, const Vec<double, Pl
     bool accepted = false;
     for (int bt = 0; bt <= settings.max_backtracks; ++bt, alpha *= 0.5) {
       const Vec<double, P> q_try = q + alpha * dq;
-      auto jac_try = torque_jacobians(plant, q_try, qdot, u);
+      auto jac_try = torque_slope(plant, q_try, qdot, u);
       const Vec<double, P> r_try = jac_try.tau + tau_ext;
       const double n_try = r_try.cwiseAbs().maxCoeff();
       if (settings.max_backtracks == 0 || (std::isfinite(n_try) && n_try < rnorm * (1 - 1e-4 * alpha))) {
@@ -169,7 +180,7 @@ Mat<double, Plant::P, Plant::P> stiffness(const Plant& plant, const Vec<double, 
                                           const Vec<double, Plant::S>& u,
                                           const Vec<double, Plant::P>& qdot =
                                               Vec<double, Plant::P>::Zero()) {
-  return -torque_jacobians(plant, q, qdot, u).dtau_dq;
+  return -torque_slope(plant, q, qdot, u).dtau_dq;
 }
 
 // Equilibrium impedance as a function of the command alone: q0(u), K(u) =

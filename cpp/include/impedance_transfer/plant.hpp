@@ -173,6 +173,34 @@ TorqueJacobiansOf<Plant> torque_jacobians(const Plant& plant, const Vec<double, 
   return r;
 }
 
+// Torque and d tau / d q only (P directions): what Newton and K need.
+template <int P>
+struct TorqueSlope {
+  Vec<double, P> tau;
+  Mat<double, P, P> dtau_dq;
+};
+template <class Plant>
+TorqueSlope<Plant::P> torque_slope(const Plant& plant, const Vec<double, Plant::P>& q,
+                                   const Vec<double, Plant::P>& qdot,
+                                   const Vec<double, Plant::S>& u) {
+  constexpr int P = Plant::P, S = Plant::S;
+  using D = Dual<double, P>;
+  Vec<D, P> qd, qdotd;
+  Vec<D, S> ud;
+  for (int i = 0; i < P; ++i) {
+    qd[i] = D::variable(q[i], i);
+    qdotd[i] = D(qdot[i]);
+  }
+  for (int k = 0; k < S; ++k) ud[k] = D(u[k]);
+  const Vec<D, P> tau = plant.template torque<D>(qd, qdotd, ud);
+  TorqueSlope<P> r;
+  for (int i = 0; i < P; ++i) {
+    r.tau[i] = tau[i].v;
+    for (int j = 0; j < P; ++j) r.dtau_dq(i, j) = tau[i].d[j];
+  }
+  return r;
+}
+
 // Value, first and the mixed second derivatives, by one nested pass:
 // inner duals over q (P directions), outer duals over z = (q, qdot, u).
 template <class Plant>
