@@ -1,0 +1,288 @@
+"""Similar capabilities" calibration of the robots to the expert (Sec. IV-A).
+
+The paper: "the actuator parameters (e.g., spring constants, geometric parameters) are optimized
+so that the human and robots have similar capabilities in terms of the approximate torque,
+equilibrium position, and stiffness ranges". MODELS.md fixes what that means here:
+
+- MACCEPA: u1 spans the expert's equilibrium range (|u1| <= max q0 of the wrist) and the spring
+  constant kappa makes the stiffness at full pretension, k(u2 = u2_max), equal the expert's
+  maximum stiffness. The stiffness is linear in kappa, so kappa = k_max / k(kappa = 1), with
+  k(kappa = 1) computed on the plant itself (Newton equilibrium, exact K), not from a closed form.
+- Edinburgh SEA: the geometry (L, h, d, a) and spring (kappa, s0) are fitted by Nelder-Mead (in
+  log-parameters, from Howard's hardware device) so that the stiffness range over the command box
+  equals the expert's and the equilibrium range is +-q0_target (1 rad by default).
+
+The SEA fit has six parameters for three targets: it is underdetermined, and different starts or
+objective scalings land on different solutions. The shipped EdinburghSEA defaults
+(L = 0.0515, h = 0.0513, d = 0.0749, a = 0.0208, kappa = 672, s0 = 0.0404) are one solution; the
+fit started there stays within 5 % of them and meets the targets to 1e-4 (tests). Started from
+the hardware device, Nelder-Mead instead finds geometries that meet the targets on the coarse
+command grids it evaluates (7 x 7 plus a fine scan of the box edges, refined by projected gradient)
+while the full-resolution ranges show a narrow stiffness dip below k_min (e.g. 0.114 vs 0.152):
+``SEAFit.relative_error`` is always computed at full resolution, so such a result is visible,
+never silent. The study (``calibrated_robots``) uses the fit from the shipped geometry.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize
+
+from .plants import EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
+
+__all__ = [
+    "CapabilityTargets",
+    "MaccepaCalibration",
+    "SEAFitSettings",
+    "SEAFit",
+    "capability_targets",
+    "calibrate_maccepa",
+    "fit_edinburgh_sea",
+    "calibrated_robots",
+]
+
+SEA_FIT_PARAMETERS = ("L", "h", "d", "a", "kappa", "s0")
+
+
+@dataclass(frozen=True)
+class CapabilityTargets:
+    """The expert's capability ranges the robots are calibrated to [rad, N m/rad]."""
+
+    q0_max: float
+    k_min: float
+    k_max: float
+
+    def as_dict(self) -> dict[str, float]:
+        return {"q0_max": self.q0_max, "k_min": self.k_min, "k_max": self.k_max}
+
+
+def capability_targets(expert: Plant | None = None) -> CapabilityTargets:
+    """Equilibrium and stiffness ranges of the expert (the default wrist) over its box."""
+    e = HumanWrist() if expert is None else expert
+    if e.P != 1:
+        raise ValueError(f"capability calibration is defined for one joint, got P = {e.P}")
+    r = e.ranges()
+    return CapabilityTargets(
+        q0_max=float(max(abs(r.q0_min[0]), abs(r.q0_max[0]))),
+        k_min=float(r.k_min[0]),
+        k_max=float(r.k_max[0]),
+    )
+
+
+# -- MACCEPA ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class MaccepaCalibration:
+    """kappa [N/m] and u1_max [rad] of the calibrated MACCEPA, and its achieved ranges."""
+
+    kappa: float
+    u1_max: float
+    targets: CapabilityTargets
+    ranges: FeatureRanges
+
+    def params(self) -> dict[str, float]:
+        return {"kappa": self.kappa, "u1_max": self.u1_max}
+
+    def plant(self, **overrides: Any) -> Maccepa:
+        kw: dict[str, Any] = dict(self.params())
+        kw.update(overrides)
+        return Maccepa(**kw)
+
+
+def calibrate_maccepa(
+    targets: CapabilityTargets | None = None, **maccepa_params: Any
+) -> MaccepaCalibration:
+    """kappa such that k(u1 = 0, u2 = u2_max) = targets.k_max; u1_max = targets.q0_max.
+
+    Other MACCEPA parameters (B, C, r, u2 range, inertia, damping) are taken from
+    ``maccepa_params`` or the defaults.
+    """
+    t = capability_targets() if targets is None else targets
+    if not (np.isfinite(t.k_max) and t.k_max > 0):
+        raise ValueError(f"targets.k_max must be positive, got {t.k_max!r}")
+    if not (np.isfinite(t.q0_max) and t.q0_max > 0):
+        raise ValueError(f"targets.q0_max must be positive, got {t.q0_max!r}")
+    unit = Maccepa(**{**maccepa_params, "kappa": 1.0, "u1_max": t.q0_max})
+    lo, hi = unit.command_bounds
+    k_unit = unit.stiffness(u=np.array([0.0, hi[1]]))  # K is linear in kappa (eq. 7)
+    if not k_unit > 0:
+        raise ValueError(f"MACCEPA stiffness at full pretension is {k_unit!r}; check u2_max")
+    kappa = t.k_max / k_unit
+    robot = Maccepa(**{**maccepa_params, "kappa": kappa, "u1_max": t.q0_max})
+    return MaccepaCalibration(kappa=float(kappa), u1_max=t.q0_max, targets=t,
+                              ranges=robot.ranges())
+
+
+# -- Edinburgh SEA ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SEAFitSettings:
+    """Nelder-Mead fit of the SEA geometry.
+
+    q0_target: the equilibrium range +-q0_target [rad] (MODELS.md: 1 rad).
+    grids: command grids per axis of the range computations inside the fit (each one's
+        extremes are refined by projected gradient in C++; the union of a few interleaved
+        coarse grids is cheap and much harder to fool than one). The result is checked on the
+        full-resolution ranges afterwards (``SEAFit.relative_error``).
+    xatol, fatol, max_evaluations: Nelder-Mead stopping rules (log-parameters, objective).
+    """
+
+    q0_target: float = 1.0
+    grids: tuple[int, ...] = (7,)
+    xatol: float = 1e-6
+    fatol: float = 1e-14
+    max_evaluations: int = 4000
+
+
+@dataclass(frozen=True)
+class SEAFit:
+    """Fitted SEA parameters, the relative errors of the achieved ranges, and solver info."""
+
+    params: dict[str, float]
+    targets: CapabilityTargets
+    q0_target: float
+    ranges: FeatureRanges
+    relative_error: dict[str, float]
+    evaluations: int
+    status: str
+    start: dict[str, float] = field(default_factory=dict)
+
+    def plant(self, **overrides: Any) -> EdinburghSEA:
+        kw: dict[str, Any] = dict(self.params)
+        kw.update(overrides)
+        return EdinburghSEA(**kw)
+
+
+def _edge_commands(n: int = 41, lo: float = 0.0, hi: float = np.pi) -> np.ndarray:
+    g = np.linspace(lo, hi, n)
+    c, z = np.full(n, lo), np.full(n, hi)
+    return np.concatenate([np.stack(e, axis=1) for e in ((g, c), (g, z), (c, g), (z, g))])
+
+
+_EDGE_COMMANDS = _edge_commands()
+
+
+def _sea_ranges(params: dict[str, float], grids: tuple[int, ...]) -> np.ndarray | None:
+    """(k_min, k_max, q0_max) over the union of a few coarse, interleaved command grids (each
+    refined by projected gradient in C++): a single coarse grid lets the fit hide a narrow
+    stiffness dip between its points."""
+    try:
+        robot = EdinburghSEA(**params)
+        rs = [robot.ranges(g) for g in grids]
+        k_edges = robot.impedance(_EDGE_COMMANDS).K.reshape(-1)
+    except ValueError:
+        return None
+    v = np.array([min(min(r.k_min[0] for r in rs), k_edges.min()),
+                  max(max(r.k_max[0] for r in rs), k_edges.max()),
+                  max(r.q0_max[0] for r in rs)])
+    return v if np.all(np.isfinite(v)) else None
+
+
+def fit_edinburgh_sea(
+    targets: CapabilityTargets | None = None,
+    settings: SEAFitSettings | None = None,
+    start: dict[str, float] | None = None,
+) -> SEAFit:
+    """Fit L, h, d, a, kappa, s0 so that k spans [targets.k_min, targets.k_max] and q0 spans
+    +-q0_target over the box (Nelder-Mead on squared relative errors, log-parameters).
+
+    start: initial parameters (default: the hardware device, EdinburghSEA.hardware()).
+    """
+    t = capability_targets() if targets is None else targets
+    s = SEAFitSettings() if settings is None else settings
+    if not (np.isfinite(s.q0_target) and s.q0_target > 0):
+        raise ValueError(f"q0_target must be positive [rad], got {s.q0_target!r}")
+    if not s.grids or min(s.grids) < 3:
+        raise ValueError(f"grids must hold grid sizes >= 3, got {s.grids!r}")
+    hw = EdinburghSEA.hardware().params
+    p0 = {n: float(hw[n]) for n in SEA_FIT_PARAMETERS}
+    if start is not None:
+        unknown = set(start) - set(SEA_FIT_PARAMETERS)
+        if unknown:
+            raise ValueError(f"start has unknown parameters {sorted(unknown)}; "
+                             f"fit parameters are {SEA_FIT_PARAMETERS}")
+        p0.update({k: float(v) for k, v in start.items()})
+        bad = {k: v for k, v in p0.items() if not (np.isfinite(v) and v > 0)}
+        if bad:
+            raise ValueError(f"start parameters must be positive and finite, got {bad}")
+    goal = np.array([t.k_min, t.k_max, s.q0_target])
+
+    def objective(x: np.ndarray) -> float:
+        v = _sea_ranges(dict(zip(SEA_FIT_PARAMETERS, np.exp(x))), tuple(s.grids))
+        if v is None:
+            return 1e3  # invalid geometry: outside the feasible set
+        return float(np.sum((v / goal - 1.0) ** 2))
+
+    x0 = np.log([p0[n] for n in SEA_FIT_PARAMETERS])
+    res = minimize(
+        objective,
+        x0,
+        method="Nelder-Mead",
+        options={"xatol": s.xatol, "fatol": s.fatol, "maxfev": s.max_evaluations,
+                 "maxiter": s.max_evaluations},
+    )
+    params = {n: float(v) for n, v in zip(SEA_FIT_PARAMETERS, np.exp(res.x))}
+    robot = EdinburghSEA(**params)
+    r = robot.ranges()
+    achieved = np.array([r.k_min[0], r.k_max[0], r.q0_max[0]])
+    rel = achieved / goal - 1.0
+    return SEAFit(
+        params=params,
+        targets=t,
+        q0_target=s.q0_target,
+        ranges=r,
+        relative_error={"k_min": float(rel[0]), "k_max": float(rel[1]), "q0_max": float(rel[2])},
+        evaluations=int(res.nfev),
+        status="converged" if res.success else f"stopped: {res.message}",
+        start=p0,
+    )
+
+
+def shipped_sea_geometry() -> dict[str, float]:
+    """The EdinburghSEA default geometry (MODELS.md), as a start for the fit."""
+    p = EdinburghSEA().params
+    return {n: float(p[n]) for n in SEA_FIT_PARAMETERS}
+
+
+@lru_cache(maxsize=4)
+def _calibrated_default(q0_target: float) -> tuple[MaccepaCalibration, SEAFit]:
+    t = capability_targets()
+    sea = fit_edinburgh_sea(t, SEAFitSettings(q0_target=q0_target), start=shipped_sea_geometry())
+    return calibrate_maccepa(t), sea
+
+
+def calibrated_robots(
+    q0_target: float = 1.0,
+) -> tuple[dict[str, Plant], dict[str, Any]]:
+    """The two robots of the simulation study, calibrated to the default wrist.
+
+    The MACCEPA's kappa and u1 range are computed from the wrist's ranges. The SEA is the fit
+    started from the shipped geometry (MODELS.md's solution; the fit polishes it onto the exact
+    targets): from the hardware start Nelder-Mead reaches other exact solutions of the coarse
+    objective whose stiffness dips below the target between grid points (see the module
+    docstring), so the study does not take that path.
+
+    Returns ({"edinburgh_sea": ..., "maccepa": ...}, a JSON-ready record of the calibration).
+    Cached per q0_target (the SEA fit costs about a second).
+    """
+    mc, sea = _calibrated_default(float(q0_target))
+    robots: dict[str, Plant] = {"edinburgh_sea": sea.plant(), "maccepa": mc.plant()}
+    record = {
+        "targets": mc.targets.as_dict(),
+        "maccepa": {**mc.params(), "ranges": mc.ranges.as_dict()},
+        "edinburgh_sea": {
+            **sea.params,
+            "q0_target": sea.q0_target,
+            "relative_error": sea.relative_error,
+            "evaluations": sea.evaluations,
+            "status": sea.status,
+            "ranges": sea.ranges.as_dict(),
+        },
+    }
+    return robots, record
