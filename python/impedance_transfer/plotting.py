@@ -42,3 +42,53 @@ def plot_command_maps(maps: list[dict[str, Any]], path: Path) -> Path:
             ax.set_ylabel(m["labels"][1])
     fig.tight_layout()
     return save(fig, path)
+
+
+# -- Table I study (Sec. IV-A): Figs. 5 and 6 -------------------------------------------------
+
+
+def _steps(t: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Piecewise-constant samples v (T,) over t (T+1,) for a step plot."""
+    return t, np.append(v, v[-1])
+
+
+def plot_fig5(columns: list[tuple[str, Any]], q_target: float, path: Path) -> Path:
+    """Fig. 5: joint position, stiffness, torque and velocity for each (title, trajectory).
+
+    Each trajectory is a transfer.RobotTrajectory (t, q, q0, k, torque, qdot, cost).
+    """
+    fig, axes = plt.subplots(4, len(columns), figsize=(2.6 * len(columns), 8.0), sharex=True,
+                             squeeze=False)
+    labels = ("q [deg]", "k [N m/rad]", "tau [N m]", "qdot [rad/s]")
+    for c, (title, tr) in enumerate(columns):
+        ax = axes[:, c]
+        ax[0].plot(tr.t, np.rad2deg(tr.q), "k", label="q")
+        ax[0].step(*_steps(tr.t, np.rad2deg(tr.q0)), "b--", where="post", lw=0.8, label="q0")
+        ax[0].axhline(np.rad2deg(q_target), color="r", lw=0.8, ls=":")
+        ax[1].step(*_steps(tr.t, tr.k), "k", where="post")
+        ax[2].step(*_steps(tr.t, tr.torque), "k", where="post")
+        ax[3].plot(tr.t, tr.qdot, "k")
+        ax[0].set_title(f"{title}\nJ = {tr.cost:.4f}", fontsize=9)
+        ax[3].set_xlabel("t [s]")
+    axes[0, 0].legend(fontsize=7)
+    for r, lab in enumerate(labels):
+        axes[r, 0].set_ylabel(lab)
+    ymax = max(float(np.max(tr.k)) for _, tr in columns)
+    for c in range(len(columns)):
+        axes[1, c].set_ylim(0, 1.05 * ymax)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def plot_fig6(columns: list[tuple[str, Any, tuple[str, str]]], path: Path) -> Path:
+    """Fig. 6: command profiles, one column per (title, trajectory, command labels)."""
+    fig, axes = plt.subplots(2, len(columns), figsize=(2.8 * len(columns), 4.5), sharex=True,
+                             squeeze=False)
+    for c, (title, tr, names) in enumerate(columns):
+        for r in range(2):
+            axes[r, c].step(*_steps(tr.t, tr.controls[:, r]), "k", where="post")
+            axes[r, c].set_ylabel(names[r])
+        axes[0, c].set_title(title, fontsize=9)
+        axes[1, c].set_xlabel("t [s]")
+    fig.tight_layout()
+    return save(fig, path)
