@@ -1,0 +1,359 @@
+"""The simulation study of Sec. IV-A: Table I and Figs. 5-6.
+
+Expert: the default wrist, cost (33) with the paper's weights, demonstrations by ILQG from
+q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded). Robots: the Edinburgh SEA and the MACCEPA,
+calibrated to the wrist by ``calibration.calibrated_robots`` (computed, not typed in).
+MWAL (Algorithm 1, alpha = -300, P = 150) learns the weights on the expert's dynamics, pooled
+over the demonstrations and per demonstration. Evaluation on fresh random start states: the
+expert's optimal trajectory from each is transferred directly (SEA only) and by features; the
+inverse-optimal route solves ILQG on each robot with the learnt weights. Every robot trajectory
+is scored with the true expert cost (33) (``transfer.hitting_values``, ILQG's discretisation).
+
+``run`` computes, ``write`` stores DIR/table1.json, DIR/table1.md, DIR/fig5.png, DIR/fig6.png.
+The JSON is a pure function of the settings (seed included) except its ``seconds`` entry.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..calibration import calibrated_robots
+from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
+from ..plants import HumanWrist, Plant
+from ..transfer import (
+    BASIS_NAMES,
+    FeatureTransferSettings,
+    HittingTask,
+    RobotTrajectory,
+    direct_transfer,
+    feature_transfer,
+    hitting_values,
+    inverse_optimal_transfer,
+    solve_hitting,
+    trajectory_from_commands,
+)
+
+#: Table I of the paper (mean, sd), and the expert's demonstration cost.
+PAPER = {
+    "expert": (-0.026, 0.002),
+    "edinburgh_sea": {"direct": (-0.014, 0.005), "feature": (-0.017, 0.007),
+                      "inverse_optimal": (-0.027, 0.004)},
+    "maccepa": {"feature": (-0.017, 0.006), "inverse_optimal": (-0.066, 0.003)},
+}
+ROBOT_LABELS = {"edinburgh_sea": "Edinburgh SEA (Swinger)", "maccepa": "MACCEPA"}
+ROUTES = {"edinburgh_sea": ("direct", "feature", "inverse_optimal"),
+          "maccepa": ("feature", "inverse_optimal")}
+
+
+@dataclass(frozen=True)
+class Table1Settings:
+    """Study size and parameters (defaults: the paper's Sec. IV-A)."""
+
+    seed: int = 0
+    n_demonstrations: int = 20
+    n_evaluation: int = 50
+    start_deg: tuple[float, float] = (-20.0, 0.0)
+    mwal_iterations: int = 150
+    alpha: float = -300.0
+    per_demonstration: bool = True
+    task: HittingTask = field(default_factory=HittingTask)
+    feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
+    sea_q0_target: float = 1.0
+    reach_tolerance_deg: float = 2.0
+
+    @classmethod
+    def quick(cls, seed: int = 0) -> Table1Settings:
+        """A reduced study for CI: 6 demonstrations, 12 evaluation starts, 60 MWAL iterations."""
+        return cls(seed=seed, n_demonstrations=6, n_evaluation=12, mwal_iterations=60)
+
+    def validate(self) -> None:
+        for name in ("n_demonstrations", "n_evaluation", "mwal_iterations"):
+            v = getattr(self, name)
+            if int(v) != v or v < 1:
+                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        lo, hi = self.start_deg
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+            raise ValueError(f"start_deg must be a finite (low, high) pair, got {self.start_deg!r}")
+
+
+@dataclass
+class Table1Result:
+    """Everything the study computed: the JSON summary, trajectories for the figures, MWAL."""
+
+    summary: dict[str, Any]
+    seconds: dict[str, float]
+    examples: dict[str, RobotTrajectory]
+    mwal_pooled: MWALResult
+    mwal_per_demonstration: MWALResult | None
+
+
+def stats(values: Any) -> dict[str, float | int]:
+    v = np.asarray(values, dtype=float)
+    return {"mean": float(np.mean(v)), "sd": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
+            "n": int(v.size)}
+
+
+def start_states(rng: np.random.Generator, n: int, start_deg: tuple[float, float]) -> np.ndarray:
+    q = np.deg2rad(rng.uniform(start_deg[0], start_deg[1], n))
+    return np.stack([q, np.zeros(n)], axis=1)
+
+
+def ilqg_forward(plant: Plant, task: HittingTask):
+    """MWAL's step 6 on ``plant``: batched ILQG, warm started from the previous iteration."""
+
+    def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
+        sol = solve_hitting(plant, x0, weights, task, u_init=warm)
+        return ForwardResult(psi=sol["psi"], warm_start=sol["controls"], states=sol["states"],
+                             controls=sol["controls"], ok=sol["ok"])
+
+    return forward
+
+
+def run(settings: Table1Settings | None = None, progress: bool = False) -> Table1Result:
+    s = Table1Settings() if settings is None else settings
+    s.validate()
+    task = s.task
+    w_true = np.asarray(task.weights, dtype=float)
+    seconds: dict[str, float] = {}
+    n_mwal = s.mwal_iterations * (2 if s.per_demonstration else 1)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n_mwal + 6, desc="table1", unit="step", leave=False)
+
+    def tick(n: int = 1) -> None:
+        if bar is not None:
+            bar.update(n)
+
+    t0 = time.perf_counter()
+    robots, calibration = calibrated_robots(s.sea_q0_target)
+    expert = HumanWrist()
+    seconds["calibration"] = time.perf_counter() - t0
+    tick()
+
+    rng = np.random.default_rng(s.seed)
+    X0_demo = start_states(rng, s.n_demonstrations, s.start_deg)
+    X0_eval = start_states(rng, s.n_evaluation, s.start_deg)
+
+    # Demonstrations: ILQG on the expert with the true weights.
+    t0 = time.perf_counter()
+    demo = solve_hitting(expert, X0_demo, w_true, task)
+    D = Demonstrations(demo["states"], demo["controls"])
+    seconds["demos"] = time.perf_counter() - t0
+    tick()
+
+    # MWAL on the expert's dynamics (pooled, and one chain per demonstration).
+    t0 = time.perf_counter()
+
+    def bases(X: np.ndarray, U: np.ndarray) -> np.ndarray:
+        return hitting_values(expert, X, U, task)
+
+    forward = ilqg_forward(expert, task)
+    ms = MWALSettings(alpha=s.alpha, iterations=s.mwal_iterations, convention="cost")
+    pooled = mwal(D, bases, forward, ms, w_true=w_true, callback=lambda p: tick())
+    per_demo = None
+    if s.per_demonstration:
+        per_demo = mwal(D, bases, forward,
+                        MWALSettings(alpha=s.alpha, iterations=s.mwal_iterations,
+                                     mode="per_demonstration"),
+                        w_true=w_true, callback=lambda p: tick())
+    seconds["mwal"] = time.perf_counter() - t0
+
+    # Evaluation starts: the expert's own optimal trajectories (the material of the direct and
+    # feature routes, and the expert's reference score).
+    t0 = time.perf_counter()
+    ev = solve_hitting(expert, X0_eval, w_true, task)
+    seconds["evaluation"] = time.perf_counter() - t0
+    tick()
+
+    # Transfer to each robot by each route; every trajectory scored by the true cost (33).
+    t0 = time.perf_counter()
+    scored: dict[str, dict[str, list[RobotTrajectory]]] = {}
+    for name, robot in robots.items():
+        routes: dict[str, list[RobotTrajectory]] = {}
+        if "direct" in ROUTES[name]:
+            routes["direct"] = [direct_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+                                                name) for i in range(s.n_evaluation)]
+        routes["feature"] = [feature_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+                                              name, s.feature) for i in range(s.n_evaluation)]
+        routes["inverse_optimal"] = inverse_optimal_transfer(robot, X0_eval, pooled.weights,
+                                                             task, name)
+        if per_demo is not None:
+            W_eval = per_demo.weights[np.arange(s.n_evaluation) % s.n_demonstrations]
+            routes["inverse_optimal_per_demonstration"] = inverse_optimal_transfer(
+                robot, X0_eval, W_eval, task, name)
+        scored[name] = routes
+        tick()
+    seconds["transfer"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev["controls"][i], task,
+                                            "expert", "human_wrist", states=ev["states"][i],
+                                            ok=bool(ev["ok"][i]))
+                   for i in range(s.n_evaluation)]
+    summary = summarise(s, w_true, demo, pooled, per_demo, expert_eval, scored, calibration)
+    seconds["evaluation"] += time.perf_counter() - t0
+    tick()
+    if bar is not None:
+        bar.close()
+    seconds["total"] = float(sum(seconds.values()))
+    examples = {"expert": expert_eval[0]}
+    for name, routes in scored.items():
+        for route, trs in routes.items():
+            examples[f"{name}/{route}"] = trs[0]
+    return Table1Result(summary=summary, seconds=seconds, examples=examples,
+                        mwal_pooled=pooled, mwal_per_demonstration=per_demo)
+
+
+def summarise(
+    s: Table1Settings,
+    w_true: np.ndarray,
+    demo: dict[str, np.ndarray],
+    pooled: MWALResult,
+    per_demo: MWALResult | None,
+    expert_eval: list[RobotTrajectory],
+    scored: dict[str, dict[str, list[RobotTrajectory]]],
+    calibration: dict[str, Any],
+) -> dict[str, Any]:
+    tol = np.deg2rad(s.reach_tolerance_deg)
+    angle, norm = weight_error(pooled.weights, w_true)
+    out: dict[str, Any] = {
+        "expert": stats(demo["psi"] @ w_true),
+        "expert_evaluation_starts": stats([t.cost for t in expert_eval]),
+    }
+    ordering: dict[str, Any] = {}
+    for name, routes in scored.items():
+        block: dict[str, Any] = {}
+        for route, trs in routes.items():
+            if route.endswith("per_demonstration"):
+                continue
+            c = [t.cost for t in trs]
+            err = np.array([abs(t.states[-1, 0] - s.task.q_target) for t in trs])
+            block[route] = {**stats(c), "reached_fraction": float(np.mean(err < tol)),
+                            "terminal_error_deg_mean": float(np.rad2deg(err.mean())),
+                            "impact_velocity_mean": float(np.mean([t.states[-1, 1] for t in trs])),
+                            "solver_ok_fraction": float(np.mean([t.ok for t in trs]))}
+        out[name] = block
+        means = {r: block[r]["mean"] for r in block}
+        ordering[name] = {
+            "best_to_worst": sorted(means, key=means.get),
+            "inverse_optimal_beats_feature": means["inverse_optimal"] < means["feature"],
+            "inverse_optimal_beats_direct": (means["inverse_optimal"] < means["direct"])
+            if "direct" in means else None,
+            "inverse_optimal_beats_expert": means["inverse_optimal"] < out["expert"]["mean"],
+            "feature_reaches_target": block["feature"]["reached_fraction"] >= 0.5,
+        }
+    out["ordering"] = ordering
+    out["weights"] = {
+        "true": w_true.tolist(),
+        "learned": np.asarray(pooled.weights).tolist(),
+        "angle_deg": float(angle),
+        "norm_error": float(norm),
+        "mwal_status": pooled.status,
+        "angle_deg_history_every_10": pooled.history.angle_deg[::10, 0].tolist(),
+        "delta_w_last": float(pooled.history.delta_w[-1, 0]),
+        "forward_failures": int(pooled.history.forward_failures.sum()),
+    }
+    if per_demo is not None:
+        a, _ = weight_error(per_demo.weights, w_true)
+        out["per_demonstration"] = {
+            "weights": np.asarray(per_demo.weights).tolist(),
+            "angle_deg": a.tolist(),
+            "angle_deg_median": float(np.median(a)),
+            **{name: {"inverse_optimal": stats([t.cost for t in
+                                                routes["inverse_optimal_per_demonstration"]])}
+               for name, routes in scored.items()},
+        }
+    st = asdict(s)
+    st["task"]["basis_names"] = list(BASIS_NAMES)
+    st["robots"] = calibration
+    st["mwal"] = {"alpha": s.alpha, "iterations": s.mwal_iterations, "beta": pooled.beta,
+                  "convention": "cost", "normalise_values": True, "select": "last"}
+    out["settings"] = st
+    return out
+
+
+def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
+    def cell(d: dict[str, Any] | None) -> str:
+        return "-" if d is None else f"{d['mean']:.4f} ± {d['sd']:.4f}"
+
+    def pcell(p: tuple[float, float] | None) -> str:
+        return "-" if p is None else f"{p[0]:.3f} ± {p[1]:.3f}"
+
+    lines = [
+        "# Table I: average cost (33) of imitated trajectories",
+        "",
+        f"{summary['settings']['n_evaluation']} random start states; ours (paper).",
+        "",
+        "| robot | direct | feature | inverse optimal |",
+        "|---|---|---|---|",
+    ]
+    for name in ("edinburgh_sea", "maccepa"):
+        b = summary[name]
+        row = [ROBOT_LABELS[name]]
+        for r in ("direct", "feature", "inverse_optimal"):
+            row.append(f"{cell(b.get(r))} ({pcell(PAPER[name].get(r))})")
+        lines.append("| " + " | ".join(row) + " |")
+    e = summary["expert"]
+    lines += [
+        "",
+        f"Expert during demonstrations: {cell(e)} (paper: {pcell(PAPER['expert'])}).",
+        "",
+        "Ordering (best to worst): "
+        + "; ".join(f"{ROBOT_LABELS[n]}: {' < '.join(o['best_to_worst'])}"
+                    for n, o in summary["ordering"].items()),
+        "",
+        f"MWAL weights: learned {np.round(summary['weights']['learned'], 5).tolist()}, true "
+        f"{summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg.",
+        "",
+        "Absolute numbers differ from the paper: with the printed wrist parameters the expert's "
+        "converged optimum is about -0.11, not -0.026 (see README and MODELS.md); the ordering "
+        "is what reproduces.",
+        "",
+        "Seconds: " + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()),
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write(result: Table1Result, out: Path) -> dict[str, Path]:
+    from ..plotting import plot_fig5, plot_fig6
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    doc = dict(result.summary)
+    doc["seconds"] = {k: round(v, 4) for k, v in result.seconds.items()}
+    paths = {"json": out / "table1.json", "md": out / "table1.md"}
+    paths["json"].write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
+    paths["md"].write_text(markdown(result.summary, result.seconds))
+    ex = result.examples
+    q_target = result.summary["settings"]["task"]["q_target"]
+    cols5 = [("Expert (wrist)", ex["expert"])]
+    for key, title in (("edinburgh_sea/direct", "SEA direct"),
+                       ("edinburgh_sea/feature", "SEA feature"),
+                       ("edinburgh_sea/inverse_optimal", "SEA inv. opt."),
+                       ("maccepa/feature", "MACCEPA feature"),
+                       ("maccepa/inverse_optimal", "MACCEPA inv. opt.")):
+        cols5.append((title, ex[key]))
+    paths["fig5"] = plot_fig5(cols5, q_target, out / "fig5.png")
+    cols6 = [("Expert (wrist)", ex["expert"], ("u1 (flexor)", "u2 (extensor)")),
+             ("SEA feature", ex["edinburgh_sea/feature"], ("u1 [rad]", "u2 [rad]")),
+             ("MACCEPA feature", ex["maccepa/feature"], ("u1 [rad]", "u2 [rad]")),
+             ("SEA inv. opt.", ex["edinburgh_sea/inverse_optimal"], ("u1 [rad]", "u2 [rad]")),
+             ("MACCEPA inv. opt.", ex["maccepa/inverse_optimal"], ("u1 [rad]", "u2 [rad]"))]
+    paths["fig6"] = plot_fig6(cols6, out / "fig6.png")
+    return paths
+
+
+def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True) -> Table1Result:
+    s = Table1Settings.quick(seed) if quick else Table1Settings(seed=seed)
+    res = run(s, progress=progress)
+    write(res, out)
+    return res
