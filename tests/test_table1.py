@@ -1,0 +1,70 @@
+"""The Sec. IV-A study in --quick mode: outputs, ordering of Table I, determinism, CLI."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
+pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
+
+from impedance_transfer.cli import main as cli_main  # noqa: E402
+from impedance_transfer.experiments import table1  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    out = tmp_path_factory.mktemp("table1")
+    assert cli_main(["reproduce", "table1", "--quick", "--out", str(out), "--no-progress"]) == 0
+    return out, json.loads((out / "table1.json").read_text())
+
+
+def test_outputs(quick):
+    out, doc = quick
+    for f in ("table1.json", "table1.md", "fig5.png", "fig6.png"):
+        assert (out / f).stat().st_size > 0
+    assert {"expert", "edinburgh_sea", "maccepa", "weights", "settings", "seconds"} <= set(doc)
+    assert set(doc["edinburgh_sea"]) == {"direct", "feature", "inverse_optimal"}
+    assert set(doc["maccepa"]) == {"feature", "inverse_optimal"}
+    n = doc["settings"]["n_evaluation"]
+    for robot in ("edinburgh_sea", "maccepa"):
+        for r in doc[robot].values():
+            assert r["n"] == n and np.isfinite(r["mean"]) and r["sd"] >= 0
+    assert set(doc["weights"]) >= {"true", "learned", "angle_deg"}
+    assert {"demos", "mwal", "transfer", "evaluation"} <= set(doc["seconds"])
+    assert "-0.027" in (out / "table1.md").read_text()  # the paper's numbers beside ours
+
+
+def test_ordering_of_table1_holds(quick):
+    _, doc = quick
+    for robot in ("edinburgh_sea", "maccepa"):
+        o = doc["ordering"][robot]
+        assert o["inverse_optimal_beats_feature"], doc[robot]
+        assert doc[robot]["inverse_optimal"]["reached_fraction"] == 1.0
+        assert o["feature_reaches_target"], doc[robot]["feature"]
+    assert doc["ordering"]["edinburgh_sea"]["inverse_optimal_beats_direct"]
+    assert doc["ordering"]["maccepa"]["inverse_optimal_beats_expert"]
+
+
+def test_mwal_learns_the_expert_weights(quick):
+    _, doc = quick
+    assert doc["weights"]["angle_deg"] < 1.0
+    h = doc["weights"]["angle_deg_history_every_10"]
+    assert h[-1] < h[0]
+
+
+def test_same_seed_same_json(quick, tmp_path):
+    _, doc = quick
+    res = table1.run(table1.Table1Settings.quick(seed=0))
+    again = json.loads(json.dumps(res.summary, sort_keys=True))
+    first = {k: v for k, v in doc.items() if k != "seconds"}
+    assert again == first
+
+
+def test_bad_settings():
+    with pytest.raises(ValueError, match="n_demonstrations"):
+        table1.run(table1.Table1Settings(n_demonstrations=0))
+    with pytest.raises(ValueError, match="start_deg"):
+        table1.run(table1.Table1Settings(start_deg=(0.0, -20.0)))
