@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
-
 from impedance_transfer.mwal import ForwardResult
 
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
 from impedance_transfer.calibration import (
     CapabilityTargets,

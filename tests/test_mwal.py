@@ -15,9 +15,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from lq_problem import LQHitting  # noqa: E402
-
-from impedance_transfer.mwal import (  # noqa: E402
+from impedance_transfer.mwal import (
     Demonstrations,
     ForwardResult,
     MWALSettings,
@@ -25,6 +23,7 @@ from impedance_transfer.mwal import (  # noqa: E402
     mwal_beta,
     weight_error,
 )
+from lq_problem import LQHitting
 
 
 @pytest.fixture(scope="module")

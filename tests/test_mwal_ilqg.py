@@ -7,10 +7,10 @@ import pytest
 
 pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
 
-from impedance_transfer import HumanWrist  # noqa: E402
-from impedance_transfer.experiments.table1 import ilqg_forward, start_states  # noqa: E402
-from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal, weight_error  # noqa: E402
-from impedance_transfer.transfer import HittingTask, hitting_values, solve_hitting  # noqa: E402
+from impedance_transfer import HumanWrist
+from impedance_transfer.experiments.table1 import ilqg_forward, start_states
+from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal, weight_error
+from impedance_transfer.transfer import HittingTask, hitting_values, solve_hitting
 
 
 @pytest.mark.parametrize("w_true", [(0.9970, 0.0025, 0.0005), (0.9900, 0.0080, 0.0020)])

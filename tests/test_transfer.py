@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
 from impedance_transfer.calibration import calibrated_robots
 from impedance_transfer.transfer import (
@@ -105,7 +104,7 @@ def _reached(tr, tol_deg=3.0):
 
 
 def test_expert_reaches_target(expert_solution):
-    X0, sol = expert_solution
+    _, sol = expert_solution
     assert sol["ok"].all()
     assert np.all(np.abs(np.rad2deg(sol["states"][:, -1, 0] - TASK.q_target)) < 1.0)
     assert np.all(sol["states"][:, -1, 1] > 5.0)  # it hits: positive impact velocity

@@ -37,12 +37,12 @@ from .plants import EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
 __all__ = [
     "CapabilityTargets",
     "MaccepaCalibration",
-    "SEAFitSettings",
     "SEAFit",
-    "capability_targets",
+    "SEAFitSettings",
     "calibrate_maccepa",
-    "fit_edinburgh_sea",
     "calibrated_robots",
+    "capability_targets",
+    "fit_edinburgh_sea",
 ]
 
 SEA_FIT_PARAMETERS = ("L", "h", "d", "a", "kappa", "s0")
@@ -108,7 +108,7 @@ def calibrate_maccepa(
     if not (np.isfinite(t.q0_max) and t.q0_max > 0):
         raise ValueError(f"targets.q0_max must be positive, got {t.q0_max!r}")
     unit = Maccepa(**{**maccepa_params, "kappa": 1.0, "u1_max": t.q0_max})
-    lo, hi = unit.command_bounds
+    _, hi = unit.command_bounds
     k_unit = unit.stiffness(u=np.array([0.0, hi[1]]))  # K is linear in kappa (eq. 7)
     if not k_unit > 0:
         raise ValueError(f"MACCEPA stiffness at full pretension is {k_unit!r}; check u2_max")

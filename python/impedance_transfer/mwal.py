@@ -23,8 +23,9 @@ forward solve per iteration.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Callable, Literal, Protocol, Sequence
+from typing import Any, Callable, Literal, Protocol
 
 import numpy as np
 
@@ -32,9 +33,9 @@ __all__ = [
     "Demonstrations",
     "ForwardResult",
     "ForwardSolver",
-    "MWALSettings",
     "MWALHistory",
     "MWALResult",
+    "MWALSettings",
     "mwal",
     "mwal_beta",
     "weight_error",

@@ -27,17 +27,17 @@ import numpy as np
 from .plants import Plant
 
 __all__ = [
+    "FeatureTransferSettings",
     "HittingTask",
     "RobotTrajectory",
-    "hitting_values",
-    "hitting_cost",
-    "trajectory_from_commands",
-    "map_commands",
     "direct_transfer",
     "feature_transfer",
-    "FeatureTransferSettings",
+    "hitting_cost",
+    "hitting_values",
     "inverse_optimal_transfer",
+    "map_commands",
     "solve_hitting",
+    "trajectory_from_commands",
 ]
 
 #: The three bases of eq. (33), in order.
@@ -80,7 +80,7 @@ class HittingTask:
 
     @property
     def steps(self) -> int:
-        return int(round(self.horizon / self.dt))
+        return round(self.horizon / self.dt)
 
     def with_weights(self, weights: Any) -> HittingTask:
         w = tuple(float(v) for v in np.asarray(weights, dtype=float).reshape(-1))

@@ -310,12 +310,16 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
         + "; ".join(f"{ROBOT_LABELS[n]}: {' < '.join(o['best_to_worst'])}"
                     for n, o in summary["ordering"].items()),
         "",
-        f"MWAL weights: learned {np.round(summary['weights']['learned'], 5).tolist()}, true "
-        f"{summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg.",
+        (
+            f"MWAL weights: learned {np.round(summary['weights']['learned'], 5).tolist()}, "
+            f"true {summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg."
+        ),
         "",
-        "Absolute numbers differ from the paper: with the printed wrist parameters the expert's "
-        "converged optimum is about -0.11, not -0.026 (see README and MODELS.md); the ordering "
-        "is what reproduces.",
+        (
+            "Absolute numbers differ from the paper: with the printed wrist parameters the "
+            "expert's converged optimum is about -0.11, not -0.026 (see README and MODELS.md); "
+            "the ordering is what reproduces."
+        ),
         "",
         "Seconds: " + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()),
         "",
