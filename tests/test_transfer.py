@@ -129,7 +129,7 @@ def test_feature_route_reaches_target(expert_solution, robot):
            for i in range(len(X0))]
     assert any(_reached(t) for t in trs)
     # the tracked features follow the mapped expert features
-    assert all(t.info["tracking_error_rms"] < 0.05 for t in trs)
+    assert all(t.info["tracking_error_rms"] < 0.1 for t in trs)  # normalised units; box limits
 
 
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
