@@ -12,6 +12,20 @@ namespace impedance_transfer::bindings {
 template <class Plant>
 py::dict impedance_dict(const std::vector<ImpedanceOf<Plant>>& res);
 
+// Commands must lie in the admissible box (equilibrium and impedance are only
+// meaningful, and only guaranteed to converge, there).
+template <class Plant>
+void check_in_box(const Plant& p, const RowMatrixRef& u, double tol = 1e-9) {
+  const auto& box = p.command_box();
+  for (Eigen::Index n = 0; n < u.rows(); ++n)
+    if (!box.contains(u.row(n).transpose(), tol)) {
+      std::ostringstream os;
+      os << "u[" << n << "] = [" << u.row(n) << "] is outside the admissible command box [["
+         << box.lower.transpose() << "], [" << box.upper.transpose() << "]] of " << Plant::kName;
+      throw InvalidArgument(os.str());
+    }
+}
+
 template <class Plant, class Params>
 py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) {
   static constexpr int P = Plant::P, S = Plant::S;
@@ -47,6 +61,20 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
       },
       py::arg("q"), py::arg("qdot"), py::arg("u"),
       "Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)");
+
+  cls.def(
+      "stiffness",
+      [](const Plant& p, RowMatrixRef q, RowMatrixRef qdot, RowMatrixRef u) {
+        check_batch("q", q, P);
+        check_batch("qdot", qdot, P, q.rows());
+        check_batch("u", u, S, q.rows());
+        auto K = new_array3(q.rows(), P, P);
+        for (Eigen::Index n = 0; n < q.rows(); ++n)
+          set3(K, n, stiffness(p, row<P>(q, n), row<S>(u, n), row<P>(qdot, n)));
+        return K;
+      },
+      py::arg("q"), py::arg("qdot"), py::arg("u"),
+      "Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)");
 
   cls.def(
       "torque_derivatives",
@@ -89,6 +117,7 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
          std::optional<RowMatrix> qdot, std::optional<Eigen::VectorXd> tau_ext,
          const NewtonSettings& s) {
         check_batch("u", u, S);
+        check_in_box(p, u);
         const Eigen::Index N = u.rows();
         if (q_init) check_batch("q_init", *q_init, P, N);
         if (qdot) check_batch("qdot", *qdot, P, N);
@@ -135,6 +164,7 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
       [](const Plant& p, RowMatrixRef u, std::optional<RowMatrix> q_init,
          std::optional<Eigen::VectorXd> tau_ext, const NewtonSettings& s) {
         check_batch("u", u, S);
+        check_in_box(p, u);
         const Eigen::Index N = u.rows();
         if (q_init) check_batch("q_init", *q_init, P, N);
         Vec<double, P> te = Vec<double, P>::Zero();

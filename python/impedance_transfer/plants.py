@@ -41,6 +41,7 @@ __all__ = [
 
 Integrator = _core.Integrator
 SolveStatus = _core.SolveStatus
+_DEFAULT_NEWTON = _core.NewtonSettings()
 
 
 class ConvergenceWarning(RuntimeWarning):
@@ -50,7 +51,8 @@ class ConvergenceWarning(RuntimeWarning):
 def as_batch(a: Any, d: int, name: str) -> tuple[np.ndarray, bool]:
     """Return (rows of shape (N, d), whether the input was a single point).
 
-    Raises ValueError naming ``name`` on a wrong shape or a non-finite value.
+    Raises ValueError naming ``name`` on a wrong shape. Non-finite values are rejected, with
+    the argument named, by the C++ side of every call.
     """
     arr = np.asarray(a, dtype=float)
     if arr.ndim == 0:
@@ -68,9 +70,6 @@ def as_batch(a: Any, d: int, name: str) -> tuple[np.ndarray, bool]:
         out, single = arr, False
     else:
         raise ValueError(f"{name} must have shape ({d},) or (N, {d}), got {arr.shape}")
-    if not np.all(np.isfinite(out)):
-        bad = out[~np.isfinite(out)][0]
-        raise ValueError(f"{name} contains a non-finite value {bad!r}")
     return np.ascontiguousarray(out), single
 
 
@@ -180,6 +179,21 @@ def vech_indices(P: int) -> list[int]:
     return [i + P * j for i in range(P) for j in range(i, P)]
 
 
+_OK = (int(SolveStatus.converged), int(SolveStatus.singular))
+
+
+def _warn_unconverged(what: str, status: np.ndarray, residual: np.ndarray) -> None:
+    bad = np.flatnonzero((status != _OK[0]) & (status != _OK[1]))
+    if bad.size:
+        i = int(bad[0])
+        warnings.warn(
+            f"{what} did not converge for {bad.size} command(s), first row {i}: "
+            f"{SolveStatus(int(status[i])).name}, residual {residual[i]:.3g}",
+            ConvergenceWarning,
+            stacklevel=3,
+        )
+
+
 class Plant:
     """A variable impedance actuator with P joints and S commands (the plant contract)."""
 
@@ -249,13 +263,16 @@ class Plant:
             return float(rows[0, 0]) if self.P == 1 else rows[0].copy()
         return rows[:, 0].copy() if self.P == 1 else rows
 
-    def check_commands(self, u: np.ndarray, name: str = "u", tol: float = 1e-9) -> None:
-        lo, hi = self.command_bounds
-        bad = np.any((u < lo - tol) | (u > hi + tol), axis=1)
-        if np.any(bad):
-            i = int(np.argmax(bad))
+
+    def check_commands(self, u: Any, name: str = "u", tol: float = 1e-9) -> None:
+        """Raise ValueError naming ``name`` and the row if a command leaves the admissible box."""
+        ur, _ = as_batch(u, self.S, name)
+        lo, hi = self._impl.command_lower, self._impl.command_upper
+        bad = np.flatnonzero(np.any((ur < lo - tol) | (ur > hi + tol) | ~np.isfinite(ur), axis=1))
+        if bad.size:
+            i = int(bad[0])
             raise ValueError(
-                f"{name}[{i}] = {u[i].tolist()} is outside the admissible command box "
+                f"{name}[{i}] = {ur[i].tolist()} is outside the admissible command box "
                 f"[{lo.tolist()}, {hi.tolist()}] of {type(self).__name__}"
             )
 
@@ -295,27 +312,17 @@ class Plant:
         ``full_output=True``. Rows that did not converge raise a ConvergenceWarning.
         """
         ur, single = as_batch(u, self.S, "u")
-        self.check_commands(ur)
         qi = None
         if q_init is not None:
             qi, _ = as_batch(q_init, self.P, "q_init")
             qi, ur = broadcast_rows(qi, ur)
         te = None if tau_ext is None else np.asarray(tau_ext, dtype=float).reshape(self.P)
-        d = self._impl.equilibrium(
-            ur, qi, None, te, _core.NewtonSettings() if settings is None else settings
-        )
-        status = [SolveStatus(int(s)) for s in d["status"]]
-        if any(s not in (SolveStatus.converged, SolveStatus.singular) for s in status):
-            bad = [i for i, s in enumerate(status) if s != SolveStatus.converged]
-            warnings.warn(
-                f"equilibrium did not converge for {len(bad)} command(s), first row {bad[0]}: "
-                f"{status[bad[0]].name}, residual {d['residual'][bad[0]]:.3g}",
-                ConvergenceWarning,
-                stacklevel=2,
-            )
+        d = self._impl.equilibrium(ur, qi, None, te, settings or _DEFAULT_NEWTON)
+        _warn_unconverged("equilibrium", d["status"], d["residual"])
         q0 = self._out_joint(d["q0"], single)
         if not full_output:
             return q0
+        status = [SolveStatus(int(s)) for s in d["status"]]
         return EquilibriumResult(
             q0=q0,
             status=status[:1] if single else status,
@@ -326,13 +333,13 @@ class Plant:
     def impedance(self, u: Any, q_init: Any = None, tau_ext: Any = None) -> Impedance:
         """q0, K and their command Jacobians at the equilibrium of each command (eqs. 14-17)."""
         ur, single = as_batch(u, self.S, "u")
-        self.check_commands(ur)
         qi = None
         if q_init is not None:
             qi, _ = as_batch(q_init, self.P, "q_init")
             qi, ur = broadcast_rows(qi, ur)
         te = None if tau_ext is None else np.asarray(tau_ext, dtype=float).reshape(self.P)
-        d = self._impl.impedance(ur, qi, te, _core.NewtonSettings())
+        d = self._impl.impedance(ur, qi, te, _DEFAULT_NEWTON)
+        _warn_unconverged("impedance", d["status"], d["residual"])
         status = [SolveStatus(int(s)) for s in d["status"]]
         pick = (lambda a: a[0]) if single else (lambda a: a)
         return Impedance(
@@ -355,8 +362,13 @@ class Plant:
         if q is None:
             K = self.impedance(u).K
         else:
-            d = self.torque_derivatives(q, np.zeros(self.P) if qdot is None else qdot, u)
-            K = -np.asarray(d["dtau_dq"])
+            qr, s1 = as_batch(q, self.P, "q")
+            qdr, _ = as_batch(np.zeros(self.P) if qdot is None else qdot, self.P, "qdot")
+            ur, s2 = as_batch(u, self.S, "u")
+            qr, qdr, ur = broadcast_rows(qr, qdr, ur)
+            K = self._impl.stiffness(qr, qdr, ur)
+            if s1 and s2:
+                K = K[0]
         if self.P == 1:
             return float(K.reshape(-1)[0]) if K.ndim == 2 else K.reshape(-1)
         return K

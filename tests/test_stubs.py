@@ -1,0 +1,40 @@
+"""The shipped _core.pyi stub is in sync with the compiled extension."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from impedance_transfer import _core
+
+STUB = Path(_core.__file__).with_name("_core.pyi")
+
+
+def test_stub_declares_every_public_name() -> None:
+    text = STUB.read_text()
+    declared = set(re.findall(r"^class (\w+)", text, flags=re.M))
+    public = {n for n in dir(_core) if not n.startswith("_") and isinstance(getattr(_core, n), type)}
+    assert public <= declared, f"missing from _core.pyi: {sorted(public - declared)}"
+    for cls in public:
+        for meth in (m for m in vars(getattr(_core, cls)) if not m.startswith("_")):
+            assert re.search(rf"\b{meth}\b", text), f"{cls}.{meth} missing from _core.pyi"
+
+
+@pytest.mark.skipif(
+    importlib.util.find_spec("pybind11_stubgen") is None, reason="pybind11-stubgen not installed"
+)
+def test_stub_matches_generated() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run(
+            [sys.executable, "-m", "pybind11_stubgen", "impedance_transfer._core", "-o", tmp],
+            check=True,
+            capture_output=True,
+        )
+        generated = (Path(tmp) / "impedance_transfer" / "_core.pyi").read_text()
+    assert generated == STUB.read_text(), "run tools/generate_stubs.py and commit _core.pyi"
