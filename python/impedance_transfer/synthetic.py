@@ -1,0 +1,312 @@
+"""Realistic synthetic recordings of the hitting experiment (Sec. IV-C, Fig. 8).
+
+No public recordings of the rig exist, so this module plays the human subject: a wrist with
+the full muscle model (command-dependent damping, eqs. 25-29) and its own, hidden parameters
+hits a ball at q* = 34 deg as hard as possible, optimally for chosen hidden weights of eq. 33,
+from 5 start positions {10, 0, -10, -20, -30} deg, 3 trials each, 0.2 s movements, sampled at
+500 Hz. What makes it a recording rather than a simulation:
+
+- motor noise: the executed activation of each control step is u (1 + sigma_motor eps),
+  signal-dependent (control-multiplicative, Todorov's model), clipped to [0, 1];
+- EMG-like activations: the electrodes record the executed activation with multiplicative
+  and additive band-limited noise (envelope noise), never negative;
+- sensor noise: white noise on the measured angle (the magnetic tracker);
+- timing jitter: a random rest before movement onset, and the start angle scattered around
+  its nominal position;
+- an impact: when the paddle reaches q* the ball takes part of its momentum (velocity drops
+  by a restitution factor) and the rig logs the impact time; the recording runs on after it.
+
+The optimal commands come from a forward solver (``solver``): ILQG (``"ilqg"``, when
+``impedance_transfer.ilqg`` is available) or the independent single-shooting solver
+(``"shooting"``). Everything is seeded.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+from scipy import optimize, signal
+
+from .plants import HumanWrist
+from .recordings import DEFAULT_CHANNELS, Recording, write_recording
+
+__all__ = [
+    "SubjectParams",
+    "SyntheticSettings",
+    "SyntheticStudy",
+    "holding_command",
+    "optimal_commands",
+    "generate_recordings",
+    "write_study",
+]
+
+
+@dataclass(frozen=True)
+class SubjectParams:
+    """The hidden wrist of the synthetic subject (full muscle model, Sec. IV-C).
+
+    Deliberately not the textbook values of MODELS.md, so identification has work to do.
+    """
+
+    inertia: float = 5.0e-3  # [kg m^2]
+    g_r: tuple[float, float] = (0.054, 0.047)  # rest-length gains [m]
+    b0: float = 48.0  # muscle base damping [N s/m]
+    g_b: float = 125.0  # damping gain [N s/m]
+    damping: float = 5e-3  # joint damping b [N m s/rad]
+
+    def plant(self) -> HumanWrist:
+        return HumanWrist.full_muscle_model(
+            inertia=self.inertia, g_r=np.array(self.g_r), b0=self.b0, g_b=self.g_b,
+            damping=self.damping,
+        )
+
+
+@dataclass(frozen=True)
+class SyntheticSettings:
+    """Design of the synthetic experiment.
+
+    weights: hidden weights of eq. 33 (w1 accuracy, w2 speed, w3 effort), sum 1;
+    q_target_deg: ball position q*; start_positions_deg, trials_per_start; horizon T [s];
+    control_dt: step of the optimal command [s]; fs: sample rate [Hz];
+    sigma_motor: signal-dependent motor noise (relative, per control step);
+    sigma_emg_mult, sigma_emg_add: EMG envelope noise (relative and absolute), band-limited
+    at emg_noise_hz; sigma_angle_deg: tracker noise; start_jitter_deg: scatter of the start
+    angle; rest_range: random rest before onset [s]; post_impact: recording after impact [s];
+    restitution: fraction of the paddle velocity kept at impact; solver: 'ilqg' or
+    'shooting'; seed.
+    """
+
+    weights: tuple[float, float, float] = (0.997, 0.0025, 0.0005)
+    q_target_deg: float = 34.0
+    start_positions_deg: tuple[float, ...] = (10.0, 0.0, -10.0, -20.0, -30.0)
+    trials_per_start: int = 3
+    horizon: float = 0.2
+    control_dt: float = 0.01
+    fs: float = 500.0
+    sigma_motor: float = 0.05
+    sigma_emg_mult: float = 0.10
+    sigma_emg_add: float = 0.01
+    emg_noise_hz: float = 60.0
+    sigma_angle_deg: float = 0.15
+    start_jitter_deg: float = 0.5
+    rest_range: tuple[float, float] = (0.04, 0.10)
+    post_impact: float = 0.04
+    restitution: float = 0.6
+    solver: str = "auto"
+    seed: int = 0
+
+    def validate(self) -> None:
+        w = np.asarray(self.weights, dtype=float)
+        if w.shape != (3,) or np.any(w <= 0) or not np.all(np.isfinite(w)):
+            raise ValueError(f"weights must be 3 positive numbers, got {self.weights!r}")
+        if self.trials_per_start < 1:
+            raise ValueError(f"trials_per_start must be >= 1, got {self.trials_per_start!r}")
+        if not self.start_positions_deg:
+            raise ValueError("start_positions_deg is empty")
+        r = self.fs * self.control_dt
+        if abs(r - round(r)) > 1e-9 or r < 1:
+            raise ValueError(
+                f"control_dt * fs must be a positive integer, got {self.control_dt!r} * {self.fs!r}"
+            )
+        n = self.horizon / self.control_dt
+        if abs(n - round(n)) > 1e-9:
+            raise ValueError(f"horizon / control_dt must be an integer, got {self.horizon!r}")
+        for name in ("sigma_motor", "sigma_emg_mult", "sigma_emg_add", "sigma_angle_deg",
+                     "start_jitter_deg", "post_impact"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"{name} must be >= 0, got {v!r}")
+        if not (0 <= self.restitution <= 1):
+            raise ValueError(f"restitution must lie in [0, 1], got {self.restitution!r}")
+        lo, hi = self.rest_range
+        if not (0 <= lo <= hi):
+            raise ValueError(f"rest_range must be 0 <= lo <= hi, got {self.rest_range!r}")
+        if self.solver not in ("auto", "ilqg", "shooting"):
+            raise ValueError(f"solver must be 'auto', 'ilqg' or 'shooting', got {self.solver!r}")
+
+
+@dataclass
+class SyntheticStudy:
+    """Generated recordings with the ground truth that produced them."""
+
+    recordings: list[Recording]
+    subject: SubjectParams
+    settings: SyntheticSettings
+    optimal_controls: dict[float, np.ndarray]  # per start (deg): (N, 2) noiseless optimum
+    optimal_states: dict[float, np.ndarray]
+    solver: str
+    info: dict[str, Any] = field(default_factory=dict)
+
+    def truth(self) -> dict[str, Any]:
+        return {
+            "subject": asdict(self.subject),
+            "weights": list(self.settings.weights),
+            "settings": asdict(self.settings),
+            "solver": self.solver,
+        }
+
+
+def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
+    """Least-effort activation that holds the wrist at q (one muscle at rest)."""
+    lo, hi = plant.command_bounds
+    if abs(q) < 1e-12:
+        return lo.copy()
+    k = 0 if q > 0 else 1
+
+    def resid(a: float) -> float:
+        u = lo.copy()
+        u[k] = a
+        return float(plant.equilibrium(u)) - q
+
+    if resid(hi[k]) * resid(lo[k]) > 0:
+        raise ValueError(f"q = {q!r} rad cannot be held inside the command box")
+    a = optimize.brentq(resid, lo[k], hi[k], xtol=1e-12)
+    u = lo.copy()
+    u[k] = a
+    return u
+
+
+def _resolve_solver(name: str) -> str:
+    if name in ("ilqg", "shooting"):
+        return name
+    try:
+        from . import ilqg  # noqa: F401
+    except ImportError:
+        return "shooting"
+    return "ilqg"
+
+
+def optimal_commands(
+    plant: Any, x0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
+    solver: str = "auto",
+) -> tuple[np.ndarray, np.ndarray, str]:
+    """Optimal (U (N, S), X (N+1, NX)) of eq. 33 from x0, and the solver used."""
+    name = _resolve_solver(solver)
+    if name == "ilqg":
+        from .forward import ilqg_hitting
+
+        r = ilqg_hitting(plant, x0, weights, q_target, horizon, dt)
+        return r.controls, r.states, name
+    from .shooting import solve_hitting
+
+    r = solve_hitting(plant, x0, weights, q_target, horizon, dt)
+    return r.controls, r.states, name
+
+
+def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:
+    """Unit-variance Gaussian noise low-passed at cutoff [Hz]."""
+    x = rng.standard_normal((n + 200, cols))
+    if cutoff < 0.5 * fs:
+        sos = signal.butter(2, cutoff, fs=fs, output="sos")
+        x = signal.sosfilt(sos, x, axis=0)
+        x = x / x[200:].std(axis=0)
+    return x[200:]
+
+
+def generate_recordings(
+    settings: SyntheticSettings | None = None,
+    subject: SubjectParams | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> SyntheticStudy:
+    """Generate the synthetic experiment: trials_per_start trials from each start position."""
+    s = settings or SyntheticSettings()
+    s.validate()
+    subj = subject or SubjectParams()
+    plant = subj.plant()
+    rng = np.random.default_rng(s.seed)
+    q_target = math.radians(s.q_target_deg)
+    fs = s.fs
+    dt = 1.0 / fs
+    rep = int(round(s.control_dt * fs))
+    lo, hi = plant.command_bounds
+    recs: list[Recording] = []
+    opt_U: dict[float, np.ndarray] = {}
+    opt_X: dict[float, np.ndarray] = {}
+    used = ""
+    redraws = 0
+    for start in s.start_positions_deg:
+        q_s = math.radians(start)
+        U, X, used = optimal_commands(
+            plant, np.array([q_s, 0.0]), s.weights, q_target, s.horizon, s.control_dt, s.solver
+        )
+        opt_U[start], opt_X[start] = U, X
+        if progress:
+            progress(f"optimal commands from {start:+.0f} deg ({used}): q(T) = "
+                     f"{math.degrees(X[-1, 0]):.1f} deg, qdot(T) = {X[-1, 1]:.2f} rad/s")
+        for trial in range(s.trials_per_start):
+            for _attempt in range(10):
+                q0 = q_s + math.radians(s.start_jitter_deg) * rng.standard_normal()
+                u_hold = holding_command(plant, q0)
+                n_rest = int(round(rng.uniform(*s.rest_range) * fs))
+                n_post = int(round(s.post_impact * fs)) + rep * 4  # room for a late impact
+                eps = 1.0 + s.sigma_motor * rng.standard_normal(U.shape)
+                U_exec = np.clip(U * eps, lo, hi)
+                cmd = np.vstack([
+                    np.tile(u_hold, (n_rest, 1)),
+                    np.repeat(U_exec, rep, axis=0),
+                    np.tile(U_exec[-1], (n_post, 1)),
+                ])
+                x_start = np.array([q0, 0.0])
+                Xs = plant.simulate(x_start, cmd, dt)
+                t = np.arange(Xs.shape[0]) * dt
+                k_imp = next(
+                    (k for k in range(n_rest + 1, Xs.shape[0]) if Xs[k, 0] >= q_target), None
+                )
+                if k_imp is not None and k_imp < Xs.shape[0] - int(round(s.post_impact * fs)):
+                    break
+                redraws += 1
+            else:
+                raise RuntimeError(
+                    f"the subject missed the ball 10 times from {start} deg: the hidden weights "
+                    f"{s.weights} do not give a hitting movement"
+                )
+            fr = (q_target - Xs[k_imp - 1, 0]) / (Xs[k_imp, 0] - Xs[k_imp - 1, 0])
+            t_imp = float(t[k_imp - 1] + fr * dt)
+            # ball impact: the paddle keeps a fraction of its velocity, recording runs on
+            x_after = Xs[k_imp].copy()
+            x_after[1] *= s.restitution
+            rest = plant.simulate(x_after, cmd[k_imp:], dt)
+            Xs = np.vstack([Xs[: k_imp + 1], rest[1:]])
+            n_keep = k_imp + int(round(s.post_impact * fs)) + 1
+            Xs, t, cmd_k = Xs[:n_keep], t[:n_keep], cmd[:n_keep]
+            # cmd row k is held over [t_k, t_k+1); the sample at t_k records it
+            noise_m = _band_noise(rng, n_keep, s.emg_noise_hz, fs, 2)
+            noise_a = _band_noise(rng, n_keep, s.emg_noise_hz, fs, 2)
+            emg = np.maximum(cmd_k * (1 + s.sigma_emg_mult * noise_m) + s.sigma_emg_add * noise_a, 0.0)
+            angle = Xs[:, 0] + math.radians(s.sigma_angle_deg) * rng.standard_normal(n_keep)
+            recs.append(
+                Recording(
+                    time=t,
+                    angle=angle,
+                    emg=emg,
+                    channels=DEFAULT_CHANNELS,
+                    start_position_deg=float(start),
+                    impact_time=t_imp,
+                    source=f"synthetic/start{start:+.0f}_trial{trial + 1}",
+                    metadata={"subject": "synthetic", "trial": str(trial + 1)},
+                ).validated()
+            )
+    return SyntheticStudy(
+        recordings=recs, subject=subj, settings=s, optimal_controls=opt_U,
+        optimal_states=opt_X, solver=used, info={"redraws": redraws},
+    )
+
+
+def write_study(study: SyntheticStudy, directory: str | Path, fmt: str = "csv") -> list[Path]:
+    """Write each recording as ``start<deg>_trial<k>.<fmt>`` and the truth as truth.json."""
+    if fmt not in ("csv", "npz"):
+        raise ValueError(f"fmt must be 'csv' or 'npz', got {fmt!r}")
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for r in study.recordings:
+        name = r.source.split("/")[-1]
+        paths.append(write_recording(r, d / f"{name}.{fmt}"))
+    (d / "truth.json").write_text(json.dumps(study.truth(), indent=2))
+    return paths
