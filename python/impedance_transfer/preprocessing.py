@@ -40,6 +40,7 @@ __all__ = [
     "align_trials",
     "mean_trajectories",
     "interval_average",
+    "zoh_sample",
 ]
 
 
@@ -116,10 +117,10 @@ class AlignedTrial:
     def segment(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """(x0 (2,), U (n-1, S), X (n, 2), dt): the trial as a rollout problem.
 
-        U holds each interval's midpoint command (the mean of its two end samples), the
-        zero-order-hold input that best matches a smooth activation.
+        The recording convention is a zero-order hold: the EMG sample at t_k is the
+        activation over [t_k, t_k+1), so U holds the first n-1 samples.
         """
-        U = 0.5 * (self.u[1:] + self.u[:-1])
+        U = self.u[:-1]
         return self.states[0].copy(), U, self.states, self.dt
 
 
@@ -231,6 +232,7 @@ def align_trial(rec: Recording, settings: PreprocessSettings | None = None) -> A
     t = t_imp + tau
     q = np.interp(t, time, q_s)
     qd = np.interp(t, time, qd_s)
+    # linear interpolation of held samples = the average over the shifted hold interval
     u = np.column_stack([np.interp(t, time, u_s[:, c]) for c in range(u_s.shape[1])])
     return AlignedTrial(
         tau=tau,
@@ -254,14 +256,24 @@ def align_trials(recs: Sequence[Recording], settings: PreprocessSettings | None 
     return [align_trial(r, settings) for r in recs]
 
 
+def zoh_sample(t: np.ndarray, time: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Sample a zero-order-hold signal (y[k] held over [time[k], time[k+1])) at times t."""
+    k = np.clip(np.searchsorted(time, np.asarray(t) + 1e-12, side="right") - 1, 0, len(time) - 1)
+    return np.asarray(y)[k]
+
+
 def interval_average(tau: np.ndarray, y: np.ndarray, edges: np.ndarray) -> np.ndarray:
-    """Mean of the piecewise-linear signal y(tau) over each interval [edges[k], edges[k+1]]."""
+    """Mean over each interval [edges[k], edges[k+1]] of the zero-order-hold signal y(tau)
+    (y[k] held over [tau[k], tau[k+1]), the last sample held on)."""
     y = np.asarray(y, dtype=float)
     y2 = y.reshape(y.shape[0], -1)
-    # cumulative trapezoid integral, then differences at the edges
-    inc = 0.5 * (y2[1:] + y2[:-1]) * np.diff(tau)[:, None]
-    cum = np.vstack([np.zeros((1, y2.shape[1])), np.cumsum(inc, axis=0)])
-    at = np.column_stack([np.interp(edges, tau, cum[:, c]) for c in range(y2.shape[1])])
+    tau = np.asarray(tau, dtype=float)
+    # the cumulative integral of a held signal is piecewise linear: interpolation is exact
+    step = np.diff(tau)
+    cum = np.vstack([np.zeros((1, y2.shape[1])), np.cumsum(y2[:-1] * step[:, None], axis=0)])
+    tt = np.append(tau, tau[-1] + step[-1])
+    cum = np.vstack([cum, cum[-1] + y2[-1] * step[-1]])
+    at = np.column_stack([np.interp(edges, tt, cum[:, c]) for c in range(y2.shape[1])])
     out = np.diff(at, axis=0) / np.diff(edges)[:, None]
     return out.reshape((len(edges) - 1,) + y.shape[1:])
 
