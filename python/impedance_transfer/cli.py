@@ -28,8 +28,44 @@ def run_ranges(args: argparse.Namespace) -> int:
     return 0
 
 
+def reproduce_human_hitting(args: argparse.Namespace) -> int:
+    from .experiments import human_hitting
+
+    r = human_hitting.main(out=args.out, recordings=args.recordings, quick=args.quick,
+                           seed=args.seed, progress=not args.no_progress)
+    sec = ", ".join(f"{k} {v:.2f} s" for k, v in r.seconds.items())
+    print(f"wrote {args.out}/human_hitting.json, fig9_human_hitting.png ({sec})")
+    return 0
+
+
+#: Studies of ``impedance-transfer reproduce NAME``: name -> (help, runner(args) -> exit code).
+#: Add a study by adding one entry.
+REPRODUCE_STUDIES: dict = {
+    "human-hitting": (
+        "Sec. IV-C: learning from recorded human hitting, transfer to the Edinburgh SEA, Fig. 9",
+        reproduce_human_hitting,
+    ),
+}
+
+
+def add_reproduce(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "reproduce",
+        help="reproduce a study of the paper: "
+        + "; ".join(f"{k} ({v[0]})" for k, v in REPRODUCE_STUDIES.items()),
+    )
+    p.add_argument("study", choices=sorted(REPRODUCE_STUDIES), help="which study")
+    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
+    p.add_argument("--quick", action="store_true", help="reduced study for CI")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--recordings", type=Path, default=None,
+                   help="human-hitting: folder of .csv/.npz recordings (default: synthetic)")
+    p.set_defaults(func=lambda a: REPRODUCE_STUDIES[a.study][1](a))
+
+
 # Registered subcommands, in help order.
-SUBCOMMANDS = [add_ranges]
+SUBCOMMANDS = [add_ranges, add_reproduce]
 DEFAULT_COMMAND = ["ranges"]
 
 

@@ -78,7 +78,11 @@ def torque_gradients(
 @dataclass(frozen=True)
 class ImpactMetrics:
     """How a hit went: terminal angle and velocity, miss |q(T) - q*| [rad], and the first
-    crossing of q* (time [s] and velocity [rad/s]; None when q never reaches q*)."""
+    crossing of q* (time [s] and velocity [rad/s]; None when q never reaches q*).
+
+    ``impact_velocity``: the paddle meets the ball at the first crossing of q*, or at T when
+    it ends within ``reach_tol`` of q* without crossing; 0 when it never gets there (a miss).
+    """
 
     q_T: float
     qdot_T: float
@@ -86,6 +90,13 @@ class ImpactMetrics:
     crossing_time: float | None
     crossing_velocity: float | None
     peak_velocity: float
+    reach_tol: float = math.radians(1.0)
+
+    @property
+    def impact_velocity(self) -> float:
+        if self.crossing_velocity is not None:
+            return self.crossing_velocity
+        return self.qdot_T if self.miss <= self.reach_tol else 0.0
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -95,6 +106,7 @@ class ImpactMetrics:
             "crossing_time": self.crossing_time,
             "crossing_velocity": self.crossing_velocity,
             "peak_velocity": self.peak_velocity,
+            "impact_velocity": self.impact_velocity,
         }
 
 

@@ -42,3 +42,61 @@ def plot_command_maps(maps: list[dict[str, Any]], path: Path) -> Path:
             ax.set_ylabel(m["labels"][1])
     fig.tight_layout()
     return save(fig, path)
+
+
+def plot_fig9(
+    human: dict[str, Any],
+    robot: dict[str, dict[str, Any]],
+    q_target: float,
+    start_deg: float,
+    path: Path,
+) -> Path:
+    """Fig. 9-style figure: (a)-(c) human EMG, angle, velocity up to impact (aligned trials,
+    mean thick); (d)-(f) robot commands, angle, velocity for direct (thick green) and inverse
+    optimal (thin black) imitation.
+
+    ``human``: trials (list of dicts tau, q, qdot, u), mean_t, mean_q, mean_qdot;
+    ``robot``: route name -> t, q, qdot, u (commands, one row per step), crossing_time,
+    crossing_velocity. Angles in rad (drawn in deg).
+    """
+    fig, ax = plt.subplots(2, 3, figsize=(13, 6.5))
+    for tr in human["trials"]:
+        ax[0, 0].plot(tr["tau"], tr["u"][:, 0], color="tab:red", lw=0.8, alpha=0.7)
+        ax[0, 0].plot(tr["tau"], tr["u"][:, 1], color="tab:blue", lw=0.8, alpha=0.7)
+        ax[0, 1].plot(tr["tau"], np.rad2deg(tr["q"]), color="0.6", lw=0.8)
+        ax[0, 2].plot(tr["tau"], tr["qdot"], color="0.6", lw=0.8)
+    ax[0, 0].plot([], [], color="tab:red", label="flexor ($u_1$)")
+    ax[0, 0].plot([], [], color="tab:blue", label="extensor ($u_2$)")
+    ax[0, 1].plot(human["mean_t"], np.rad2deg(human["mean_q"]), "k", lw=2, label="mean")
+    ax[0, 2].plot(human["mean_t"], human["mean_qdot"], "k", lw=2, label="mean")
+    ax[0, 1].axhline(np.rad2deg(q_target), color="k", lw=0.6)
+    for a in ax[0]:
+        a.axvline(0.0, color="k", ls="--", lw=0.8)
+        a.set_xlabel("time to impact [s]")
+    ax[0, 2].axhline(float(human["mean_qdot"][-1]), color="k", ls="--", lw=0.8)
+    ax[0, 0].set_title(f"(a) filtered EMG, start {start_deg:+.0f} deg")
+    ax[0, 1].set_title("(b) human wrist angle [deg]")
+    ax[0, 2].set_title("(c) wrist velocity [rad/s]")
+    style = {"direct": dict(color="tab:green", lw=3.0), "inverse_optimal": dict(color="k", lw=1.0)}
+    for name, r in robot.items():
+        st = style.get(name, dict(lw=1.5))
+        t = np.asarray(r["t"])
+        u = np.asarray(r["u"])
+        ax[1, 0].step(t[:-1], u[:, 0], where="post", **st, label=f"{name} $u_1$")
+        ax[1, 0].step(t[:-1], u[:, 1], where="post", ls=":", **st, label=f"{name} $u_2$")
+        ax[1, 1].plot(t, np.rad2deg(r["q"]), **st, label=name)
+        ax[1, 2].plot(t, r["qdot"], **st, label=name)
+        if r.get("crossing_time") is not None:
+            for a in ax[1, 1:]:
+                a.axvline(r["crossing_time"], color=st["color"], ls="--", lw=0.8)
+            ax[1, 2].axhline(r["crossing_velocity"], color=st["color"], ls="--", lw=0.8)
+    ax[1, 1].axhline(np.rad2deg(q_target), color="k", lw=0.6)
+    ax[1, 0].set_title("(d) robot motor commands [rad]")
+    ax[1, 1].set_title("(e) robot joint angle [deg]")
+    ax[1, 2].set_title("(f) robot joint velocity [rad/s]")
+    for a in ax[1]:
+        a.set_xlabel("time [s]")
+    for a in ax.flat:
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    return save(fig, path)

@@ -171,31 +171,15 @@ def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
     return u
 
 
-def _resolve_solver(name: str) -> str:
-    if name in ("ilqg", "shooting"):
-        return name
-    try:
-        from . import ilqg  # noqa: F401
-    except ImportError:
-        return "shooting"
-    return "ilqg"
-
-
 def optimal_commands(
     plant: Any, x0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
     solver: str = "auto",
 ) -> tuple[np.ndarray, np.ndarray, str]:
     """Optimal (U (N, S), X (N+1, NX)) of eq. 33 from x0, and the solver used."""
-    name = _resolve_solver(solver)
-    if name == "ilqg":
-        from .forward import ilqg_hitting
+    from .forward import solve_hitting_batch
 
-        r = ilqg_hitting(plant, x0, weights, q_target, horizon, dt)
-        return r.controls, r.states, name
-    from .shooting import solve_hitting
-
-    r = solve_hitting(plant, x0, weights, q_target, horizon, dt)
-    return r.controls, r.states, name
+    r = solve_hitting_batch(plant, x0, weights, q_target, horizon, dt, solver=solver)
+    return r.controls[0], r.states[0], r.solver
 
 
 def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:

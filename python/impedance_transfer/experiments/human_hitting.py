@@ -1,0 +1,330 @@
+"""Sec. IV-C: learning hitting from recorded human demonstrations, transfer to the Edinburgh SEA.
+
+Pipeline (Fig. 2, outer path, on recordings):
+1. read and validate the recordings (``--recordings DIR``), or generate the synthetic
+   experiment (:mod:`impedance_transfer.synthetic`) when none are given;
+2. preprocess: Butterworth smoothing, alignment around impact, J = 5 mean trajectories;
+3. identify the wrist model from the aligned trials (:mod:`impedance_transfer.identification`);
+4. MWAL (Algorithm 1) on the mean trajectories with the fitted model: P = 20 iterations,
+   alpha = +300 in the *reward* convention (bases are rewards r = -psi, higher is better, as
+   in Syed and Schapire and Sec. IV-C; equivalent to alpha = -300 on the cost bases psi);
+   effort psi_3 uses the fitted model's torque (eq. 26), as the paper does;
+5. transfer to the Edinburgh SEA with servo lag, time-scaled to 0.5 s: ILQG with the learnt
+   weights (inverse optimal), and direct imitation (mean EMG normalised to the robot's command
+   box, each command held 2.5 times as long), from each start position;
+6. JSON summary (fitted parameters, learnt weights, impact velocity and accuracy per route)
+   and a Fig. 9-style PNG.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..forward import ForwardBatch, available_solver, solve_hitting_batch
+from ..hitting import BASIS_NAMES, hitting_psi, impact_metrics
+from ..identification import Identification, IdentificationSettings, Segment, identify_wrist
+from ..plants import EdinburghSEA, HumanWrist
+from ..preprocessing import (
+    AlignedTrial,
+    MeanTrajectory,
+    PreprocessSettings,
+    align_trials,
+    mean_trajectories,
+)
+from ..recordings import Recording, read_recordings
+from ..shooting import ShootingSettings
+from ..synthetic import SubjectParams, SyntheticSettings, generate_recordings, holding_command
+
+__all__ = ["HumanHittingSettings", "HumanHittingResult", "run", "summarise", "write", "main",
+           "scaled_angle"]
+
+
+@dataclass(frozen=True)
+class HumanHittingSettings:
+    """Settings of the study.
+
+    recordings: folder of recordings (None: synthetic experiment with ``synthetic`` and
+    ``subject``); preprocess; identification; initial: the model identification starts from
+    (None: the textbook full muscle model); mwal_iterations P; mwal_alpha (reward convention,
+    > 0); robot_horizon [s] (time-scaled movement on the robot); servo, servo_alpha: motor lag
+    of the robot; example_start_deg: the start position shown in the figure; solver: forward
+    solver ('auto' = ILQG when available, else shooting); shooting: its settings.
+    """
+
+    recordings: Path | None = None
+    synthetic: SyntheticSettings = field(default_factory=SyntheticSettings)
+    subject: SubjectParams = field(default_factory=SubjectParams)
+    preprocess: PreprocessSettings = field(default_factory=PreprocessSettings)
+    identification: IdentificationSettings = field(default_factory=IdentificationSettings)
+    mwal_iterations: int = 20
+    mwal_alpha: float = 300.0
+    robot_horizon: float = 0.5
+    servo: bool = True
+    servo_alpha: float = 25.0
+    example_start_deg: float = 0.0
+    robot: str = "hardware"
+    solver: str = "auto"
+    shooting: ShootingSettings = field(default_factory=lambda: ShootingSettings(starts=2))
+
+    @classmethod
+    def quick(cls, seed: int = 0) -> HumanHittingSettings:
+        """Reduced study for tests and CI: 2 start positions x 3 trials, P = 8."""
+        return cls(
+            synthetic=SyntheticSettings(start_positions_deg=(0.0, -20.0), trials_per_start=3,
+                                        seed=seed),
+            mwal_iterations=8,
+            shooting=ShootingSettings(starts=1, max_iterations=200),
+        )
+
+    def validate(self) -> None:
+        if int(self.mwal_iterations) != self.mwal_iterations or self.mwal_iterations < 1:
+            raise ValueError(f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}")
+        if not (self.mwal_alpha > 0 and math.isfinite(self.mwal_alpha)):
+            raise ValueError(
+                f"mwal_alpha must be > 0: it is the reward-convention rate (Sec. IV-C: +300), "
+                f"got {self.mwal_alpha!r}"
+            )
+        if self.robot not in ("hardware", "rescaled"):
+            raise ValueError(f"robot must be 'hardware' or 'rescaled', got {self.robot!r}")
+        if not (self.robot_horizon > 0 and math.isfinite(self.robot_horizon)):
+            raise ValueError(f"robot_horizon must be positive [s], got {self.robot_horizon!r}")
+        self.preprocess.validate()
+
+
+@dataclass
+class HumanHittingResult:
+    settings: HumanHittingSettings
+    recordings: list[Recording]
+    aligned: list[AlignedTrial]
+    means: list[MeanTrajectory]
+    identification: Identification
+    mwal: Any
+    expert_psi: np.ndarray
+    weights: np.ndarray
+    robot: dict[str, dict[str, Any]]  # route -> {"t", "states", "controls", "metrics"}
+    truth: dict[str, Any] | None
+    solver: str
+    seconds: dict[str, float]
+
+
+def scaled_angle(w: np.ndarray, w_ref: np.ndarray, scale: np.ndarray) -> float:
+    """Angle [deg] between w * scale and w_ref * scale: weights compared by the share of the
+    cost each basis carries (scale = typical |psi_i|), which raw weights of very different
+    basis magnitudes hide."""
+    a = np.asarray(w, dtype=float) * scale
+    b = np.asarray(w_ref, dtype=float) * scale
+    c = float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)))
+    return math.degrees(math.acos(min(1.0, max(-1.0, c))))
+
+
+def _robot_start(robot: EdinburghSEA, q: float, servo: bool) -> np.ndarray:
+    u = holding_command(robot, q)
+    if not servo:
+        return np.array([q, 0.0])
+    return np.concatenate([[q, 0.0], u, np.zeros(robot.S)])
+
+
+def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> HumanHittingResult:
+    """Run the study; ``progress`` is an optional callable taking a status line."""
+    from ..mwal import Demonstrations, ForwardResult, MWALSettings, mwal
+
+    s = settings or HumanHittingSettings()
+    s.validate()
+    say = progress or (lambda msg: None)
+    seconds: dict[str, float] = {}
+    solver = available_solver(s.solver)
+    t0 = time.perf_counter()
+    truth = None
+    if s.recordings is None:
+        syn = replace(s.synthetic, solver=solver)
+        study = generate_recordings(syn, s.subject, progress=say)
+        recs = study.recordings
+        truth = study.truth()
+    else:
+        recs = read_recordings(s.recordings, expected_channels=s.preprocess.channels)
+        tf = Path(s.recordings) / "truth.json"
+        truth = json.loads(tf.read_text()) if tf.is_file() else None
+    seconds["recordings"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    pp = s.preprocess
+    if truth is not None:
+        pp = replace(pp, q_target=math.radians(truth["settings"]["q_target_deg"]))
+    aligned = align_trials(recs, pp)
+    means = mean_trajectories(aligned, pp)
+    seconds["preprocessing"] = time.perf_counter() - t0
+    say(f"{len(recs)} recordings -> {len(means)} mean trajectories")
+
+    t0 = time.perf_counter()
+    segs = [Segment(*a.segment(), source=a.source) for a in aligned]
+    ident = identify_wrist(segs, None, s.identification)
+    wrist = ident.plant
+    seconds["identification"] = time.perf_counter() - t0
+    say(f"identified {ident.params} (NMSE {ident.nmse_initial:.4f} -> {ident.nmse:.4f})")
+
+    # MWAL on the mean trajectories with the fitted model (reward convention, alpha > 0)
+    t0 = time.perf_counter()
+    dt, T, q_t = pp.dt, pp.horizon, pp.q_target
+    demo = Demonstrations(
+        states=np.stack([m.states for m in means]), controls=np.stack([m.controls for m in means])
+    )
+    dyn = wrist.dynamics()
+
+    def rewards(X: np.ndarray, U: np.ndarray) -> np.ndarray:
+        return -np.stack([hitting_psi(wrist, x, u, dt, q_t, dyn) for x, u in zip(X, U)])
+
+    def forward(W: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
+        fb = solve_hitting_batch(wrist, x0, W, q_t, T, dt, u_init=warm, solver=solver,
+                                 shooting_settings=s.shooting)
+        return ForwardResult(psi=-fb.psi, warm_start=fb.controls, states=fb.states,
+                             controls=fb.controls, ok=fb.ok)
+
+    w_true = None if truth is None else np.asarray(truth["weights"], dtype=float)
+    ms = MWALSettings(alpha=s.mwal_alpha, iterations=s.mwal_iterations, convention="reward")
+    learnt = mwal(demo, rewards, forward, ms, w_true=w_true,
+                  callback=lambda p: say(f"MWAL iteration {p}"))
+    w = np.asarray(learnt.weights, dtype=float).reshape(-1)
+    expert_psi = -rewards(demo.states, demo.controls)
+    seconds["mwal"] = time.perf_counter() - t0
+
+    # transfer to the Edinburgh SEA, time-scaled to robot_horizon
+    t0 = time.perf_counter()
+    robot = EdinburghSEA.hardware() if s.robot == "hardware" else EdinburghSEA()
+    N = pp.steps
+    dt_r = s.robot_horizon / N
+    starts = [m.start_position_deg for m in means]
+    X0 = np.stack([_robot_start(robot, math.radians(d), s.servo) for d in starts])
+    rdyn = robot.dynamics(servo=s.servo, servo_alpha=s.servo_alpha)
+    t_r = np.arange(N + 1) * dt_r
+    inv = solve_hitting_batch(robot, X0, w, q_t, s.robot_horizon, dt_r, servo=s.servo,
+                              solver=solver, shooting_settings=s.shooting)
+    lo, hi = robot.command_bounds
+    direct_U = np.stack([lo + np.clip(m.controls, 0.0, 1.0) * (hi - lo) for m in means])
+    direct_X = np.stack([rdyn.rollout(x0, u, dt_r) for x0, u in zip(X0, direct_U)])
+    routes = {}
+    for name, Xr, Ur in (("inverse_optimal", inv.states, inv.controls),
+                         ("direct", direct_X, direct_U)):
+        routes[name] = {
+            "t": t_r,
+            "states": Xr,
+            "controls": Ur,
+            "metrics": [impact_metrics(t_r, x, q_t) for x in Xr],
+            "psi": np.stack([hitting_psi(robot, x, u, dt_r, q_t, rdyn) for x, u in zip(Xr, Ur)]),
+        }
+    routes["inverse_optimal"]["ok"] = inv.ok
+    seconds["transfer"] = time.perf_counter() - t0
+    return HumanHittingResult(
+        settings=s, recordings=recs, aligned=aligned, means=means, identification=ident,
+        mwal=learnt, expert_psi=expert_psi, weights=w, robot=routes, truth=truth,
+        solver=solver, seconds=seconds,
+    )
+
+
+def summarise(r: HumanHittingResult) -> dict[str, Any]:
+    s = r.settings
+    starts = [m.start_position_deg for m in r.means]
+    h = r.mwal.history
+    out: dict[str, Any] = {
+        "study": "human-hitting (Sec. IV-C, Fig. 9)",
+        "source": "synthetic" if s.recordings is None else str(s.recordings),
+        "solver": r.solver,
+        "n_recordings": len(r.recordings),
+        "start_positions_deg": starts,
+        "trials_per_start": [m.n_trials for m in r.means],
+        "identification": r.identification.as_dict(),
+        "mwal": {
+            "convention": "reward (bases r = -psi), alpha = +%g; equivalent to alpha = -%g on "
+                          "the cost bases psi" % (s.mwal_alpha, s.mwal_alpha),
+            "iterations": int(r.mwal.iterations),
+            "beta": float(r.mwal.beta),
+            "status": r.mwal.status,
+            "bases": list(BASIS_NAMES),
+            "weights": r.weights.tolist(),
+            "delta_w": np.asarray(h.delta_w).reshape(len(h.delta_w), -1)[:, 0].tolist(),
+            "expert_psi_mean": r.expert_psi.mean(axis=0).tolist(),
+        },
+        "robot": {
+            "plant": f"EdinburghSEA ({s.robot} geometry)",
+            "servo": s.servo,
+            "servo_alpha": s.servo_alpha,
+            "horizon_s": s.robot_horizon,
+        },
+        "seconds": r.seconds,
+    }
+    for name, route in r.robot.items():
+        ms = route["metrics"]
+        out["robot"][name] = {
+            "per_start": [dict(start_deg=d, **m.as_dict()) for d, m in zip(starts, ms)],
+            "mean_impact_velocity": float(np.mean([m.impact_velocity for m in ms])),
+            "mean_qdot_T": float(np.mean([m.qdot_T for m in ms])),
+            "mean_miss_deg": float(np.mean([math.degrees(m.miss) for m in ms])),
+            "hits": int(sum(m.crossing_time is not None for m in ms)),
+            "mean_cost_learnt_weights": float(np.mean(route["psi"] @ r.weights)),
+        }
+    if r.truth is not None:
+        wt = np.asarray(r.truth["weights"], dtype=float)
+        scale = np.abs(r.expert_psi).mean(axis=0)
+        ang = math.degrees(math.acos(min(1.0, float(r.weights @ wt / np.linalg.norm(r.weights)
+                                                    / np.linalg.norm(wt)))))
+        subj = r.truth["subject"]
+        true_p = {"inertia": subj["inertia"], "g_r1": subj["g_r"][0], "g_r2": subj["g_r"][1],
+                  "b0": subj["b0"], "g_b": subj["g_b"], "damping": subj["damping"]}
+        fitted = r.identification.params
+        out["truth"] = {
+            "weights": wt.tolist(),
+            "weight_angle_deg": ang,
+            "weight_angle_value_scaled_deg": scaled_angle(r.weights, wt, scale),
+            "subject": subj,
+            "relative_parameter_error": {k: (fitted[k] - true_p[k]) / true_p[k]
+                                         for k in fitted if k in true_p and true_p[k] != 0},
+            "damping_sum_true": 2 * subj["b0"] + subj["g_b"],
+        }
+    return out
+
+
+def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
+    from ..plotting import plot_fig9
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = summarise(r)
+    paths = {"json": out / "human_hitting.json"}
+    paths["json"].write_text(json.dumps(summary, indent=2))
+    ex = r.settings.example_start_deg
+    starts = [m.start_position_deg for m in r.means]
+    j = int(np.argmin([abs(d - ex) for d in starts]))
+    lab = starts[j]
+    trials = [a for a in r.aligned if a.start_position_deg == lab]
+    paths["png"] = plot_fig9(
+        human={"trials": [{"tau": a.tau, "q": a.q, "qdot": a.qdot, "u": a.u} for a in trials],
+               "mean_t": r.means[j].t - r.means[j].t[-1],
+               "mean_q": r.means[j].states[:, 0], "mean_qdot": r.means[j].states[:, 1]},
+        robot={name: {"t": route["t"], "q": route["states"][j, :, 0],
+                      "qdot": route["states"][j, :, 1], "u": route["controls"][j],
+                      "crossing_time": route["metrics"][j].crossing_time,
+                      "crossing_velocity": route["metrics"][j].crossing_velocity}
+               for name, route in r.robot.items()},
+        q_target=r.settings.preprocess.q_target if r.truth is None
+        else math.radians(r.truth["settings"]["q_target_deg"]),
+        start_deg=lab,
+        path=out / "fig9_human_hitting.png",
+    )
+    return paths
+
+
+def main(out: Path, recordings: Path | None = None, quick: bool = False, seed: int = 0,
+         progress: bool = True) -> HumanHittingResult:
+    s = HumanHittingSettings.quick(seed) if quick else HumanHittingSettings(
+        synthetic=SyntheticSettings(seed=seed))
+    if recordings is not None:
+        s = replace(s, recordings=Path(recordings))
+    r = run(s, progress=print if progress else None)
+    write(r, out)
+    return r
