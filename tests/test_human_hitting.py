@@ -7,7 +7,6 @@ import math
 
 import numpy as np
 import pytest
-
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, integrator
 from impedance_transfer.shooting import hitting_objective, solve_hitting
 

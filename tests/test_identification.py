@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from impedance_transfer.identification import (
     IdentificationSettings,
     Segment,

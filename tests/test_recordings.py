@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-
 from impedance_transfer.preprocessing import (
     PreprocessSettings,
     align_trial,

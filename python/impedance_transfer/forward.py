@@ -16,7 +16,7 @@ import numpy as np
 
 from .hitting import hitting_psi
 
-__all__ = ["ForwardBatch", "available_solver", "solve_hitting_batch", "ilqg_hitting"]
+__all__ = ["ForwardBatch", "available_solver", "ilqg_hitting", "solve_hitting_batch"]
 
 
 def available_solver(name: str = "auto") -> str:

@@ -18,11 +18,11 @@ import numpy as np
 
 __all__ = [
     "BASIS_NAMES",
-    "hitting_psi",
-    "actuator_torque",
-    "torque_gradients",
     "ImpactMetrics",
+    "actuator_torque",
+    "hitting_psi",
     "impact_metrics",
+    "torque_gradients",
 ]
 
 BASIS_NAMES = ("accuracy (q(T)-q*)^2", "speed -qdot(T)", "effort int tau^2 dt")

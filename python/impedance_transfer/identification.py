@@ -26,8 +26,9 @@ sqrt(correlation length in samples).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from scipy import optimize
@@ -35,12 +36,12 @@ from scipy import optimize
 from .plants import HumanWrist, SolveStatus  # noqa: F401  (SolveStatus: documented type)
 
 __all__ = [
-    "PARAMETERS",
-    "DEFAULT_FREE",
     "DEFAULT_BOUNDS",
-    "Segment",
-    "IdentificationSettings",
+    "DEFAULT_FREE",
+    "PARAMETERS",
     "Identification",
+    "IdentificationSettings",
+    "Segment",
     "identify_wrist",
     "simulate_segments",
     "wrist_from",

@@ -21,8 +21,8 @@ J = 5 mean trajectories used as training data. In code:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 from scipy import signal
@@ -30,16 +30,16 @@ from scipy import signal
 from .recordings import DEFAULT_CHANNELS, Recording, RecordingError
 
 __all__ = [
-    "PreprocessSettings",
     "AlignedTrial",
     "MeanTrajectory",
-    "butter_smooth",
-    "velocity",
-    "detect_impact",
+    "PreprocessSettings",
     "align_trial",
     "align_trials",
-    "mean_trajectories",
+    "butter_smooth",
+    "detect_impact",
     "interval_average",
+    "mean_trajectories",
+    "velocity",
     "zoh_sample",
 ]
 

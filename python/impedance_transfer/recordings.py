@@ -39,15 +39,16 @@ from __future__ import annotations
 import csv
 import io
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
 __all__ = [
-    "FORMAT_TAG",
     "DEFAULT_CHANNELS",
+    "FORMAT_TAG",
     "Recording",
     "RecordingError",
     "read_recording",

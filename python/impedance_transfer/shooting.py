@@ -22,7 +22,7 @@ from scipy import optimize
 
 from .hitting import hitting_psi, torque_gradients
 
-__all__ = ["ShootingSettings", "ShootingResult", "solve_hitting", "hitting_objective"]
+__all__ = ["ShootingResult", "ShootingSettings", "hitting_objective", "solve_hitting"]
 
 
 @dataclass(frozen=True)

@@ -39,9 +39,9 @@ __all__ = [
     "SubjectParams",
     "SyntheticSettings",
     "SyntheticStudy",
+    "generate_recordings",
     "holding_command",
     "optimal_commands",
-    "generate_recordings",
     "write_study",
 ]
 

@@ -21,16 +21,16 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..forward import ForwardBatch, available_solver, solve_hitting_batch
+from ..forward import available_solver, solve_hitting_batch
 from ..hitting import BASIS_NAMES, hitting_psi, impact_metrics
 from ..identification import Identification, IdentificationSettings, Segment, identify_wrist
-from ..plants import EdinburghSEA, HumanWrist
+from ..plants import EdinburghSEA
 from ..preprocessing import (
     AlignedTrial,
     MeanTrajectory,
@@ -42,8 +42,15 @@ from ..recordings import Recording, read_recordings
 from ..shooting import ShootingSettings
 from ..synthetic import SubjectParams, SyntheticSettings, generate_recordings, holding_command
 
-__all__ = ["HumanHittingSettings", "HumanHittingResult", "run", "summarise", "write", "main",
-           "scaled_angle"]
+__all__ = [
+    "HumanHittingResult",
+    "HumanHittingSettings",
+    "main",
+    "run",
+    "scaled_angle",
+    "summarise",
+    "write",
+]
 
 
 @dataclass(frozen=True)
