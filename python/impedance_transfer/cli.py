@@ -38,10 +38,24 @@ def reproduce_table1(args: argparse.Namespace) -> int:
     return 0
 
 
+def reproduce_human_hitting(args: argparse.Namespace) -> int:
+    from .experiments import human_hitting
+
+    r = human_hitting.main(out=args.out, recordings=args.recordings, quick=args.quick,
+                           seed=args.seed, progress=not args.no_progress)
+    sec = ", ".join(f"{k} {v:.2f} s" for k, v in r.seconds.items())
+    print(f"wrote {args.out}/human_hitting.json, fig9_human_hitting.png ({sec})")
+    return 0
+
+
 #: Studies of ``impedance-transfer reproduce NAME``: name -> (help, runner(args) -> exit code).
 #: Add a study by adding one entry.
 REPRODUCE_STUDIES: dict = {
     "table1": ("Sec. IV-A simulation study: Table I, Figs. 5-6", reproduce_table1),
+    "human-hitting": (
+        "Sec. IV-C: learning from recorded human hitting, transfer to the Edinburgh SEA, Fig. 9",
+        reproduce_human_hitting,
+    ),
 }
 
 
@@ -56,6 +70,8 @@ def add_reproduce(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--quick", action="store_true", help="reduced study for CI")
     p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--recordings", type=Path, default=None,
+                   help="human-hitting: folder of .csv/.npz recordings (default: synthetic)")
     p.set_defaults(func=lambda a: REPRODUCE_STUDIES[a.study][1](a))
 
 
