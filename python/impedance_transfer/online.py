@@ -1,0 +1,238 @@
+"""Online EMG-to-impedance chain, one chunk at a time (transport-free; see lsl.py for LSL).
+
+raw EMG chunk -> :class:`~impedance_transfer.emg.StreamingEmgFilter` (causal, state carried)
+-> :class:`~impedance_transfer.emg.Normaliser` -> wrist model q0, k (eqs. 31-32) -> robot
+ranges (Fig. 7 caption) -> optional tracker step (eq. 18) per sample.
+
+Stream faults are reported, never raised, in each chunk's :class:`ChunkInfo`:
+
+- non-finite raw samples (NaN/inf) are replaced by the channel's last finite raw sample (0
+  before the first), so the filter state stays finite; they are counted in ``nan_samples``;
+- timestamp steps longer than ``gap_tolerance / fs`` count as dropped samples
+  (``dropped_samples``, ``gaps``); the filter runs on the samples received;
+- out-of-order or repeated timestamps are counted in ``disordered``.
+
+Fed the same samples in any chunking, the outputs equal one causal pass over the whole signal
+(:func:`causal_reference`), sample for sample.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .emg import ActivationToImpedance, EmgFilter, Normaliser, as_signal
+
+__all__ = [
+    "OnlineSettings",
+    "StreamStatus",
+    "ChunkInfo",
+    "ChunkOutput",
+    "OnlinePipeline",
+    "causal_reference",
+]
+
+
+class StreamStatus(enum.Enum):
+    """What happened to the stream in one chunk (or one run, see lsl.run_online)."""
+
+    ok = "ok"
+    nan_samples = "nan_samples"  # non-finite raw samples were replaced (see module doc)
+    dropped_samples = "dropped_samples"  # timestamp gaps: samples missing upstream
+    disordered = "disordered"  # timestamps not increasing
+    stalled = "stalled"  # no sample arrived within the stall timeout
+    completed = "completed"  # the requested number of samples was consumed
+    duration = "duration"  # the requested wall-clock duration elapsed
+
+
+@dataclass(frozen=True)
+class OnlineSettings:
+    """gap_tolerance: a timestamp step above gap_tolerance / fs is a gap (dropped samples)."""
+
+    gap_tolerance: float = 1.5
+
+    def __post_init__(self) -> None:
+        if not float(self.gap_tolerance) > 1.0:
+            raise ValueError(f"gap_tolerance must exceed 1 (sample periods), got "
+                             f"{self.gap_tolerance!r}")
+
+
+@dataclass
+class ChunkInfo:
+    """Per-chunk stream report; ``status`` lists every fault seen, or [ok]."""
+
+    n_samples: int = 0
+    nan_samples: int = 0
+    dropped_samples: int = 0
+    gaps: list[tuple[int, int]] = field(default_factory=list)  # (sample index, missing count)
+    disordered: int = 0
+    tracker_status: list[Any] = field(default_factory=list)
+
+    @property
+    def status(self) -> list[StreamStatus]:
+        out = []
+        if self.nan_samples:
+            out.append(StreamStatus.nan_samples)
+        if self.dropped_samples:
+            out.append(StreamStatus.dropped_samples)
+        if self.disordered:
+            out.append(StreamStatus.disordered)
+        return out or [StreamStatus.ok]
+
+    def merge(self, other: ChunkInfo) -> None:
+        self.n_samples += other.n_samples
+        self.nan_samples += other.nan_samples
+        self.dropped_samples += other.dropped_samples
+        self.gaps += other.gaps
+        self.disordered += other.disordered
+        self.tracker_status += other.tracker_status
+
+
+@dataclass(frozen=True)
+class ChunkOutput:
+    """Outputs for one chunk of n samples.
+
+    activation (n, C); phi_human (n, NF) the wrist's (q0, k); phi_target (n, NF) on the robot's
+    ranges (None without a robot); u (n, S) the tracker's commands after each sample's step
+    (None without a tracker); timestamps (n,) as received (None if not given).
+    """
+
+    activation: np.ndarray
+    phi_human: np.ndarray
+    phi_target: np.ndarray | None
+    u: np.ndarray | None
+    timestamps: np.ndarray | None
+    info: ChunkInfo
+
+
+class OnlinePipeline:
+    """Stateful chunk-wise EMG -> activation -> impedance targets -> tracker commands.
+
+    filt: the envelope filter (its fs is the stream's rate); normaliser: rest/m.v.c. levels per
+    channel, channels in (flexor, extensor) order; mapping: activations to human and robot
+    features; tracker: an object with ``step(u, phi_target) -> (u_next, info)`` (the eq. 18
+    tracker), run once per sample from ``u_init``.
+    """
+
+    def __init__(
+        self,
+        filt: EmgFilter,
+        normaliser: Normaliser,
+        mapping: ActivationToImpedance | None = None,
+        tracker: Any = None,
+        u_init: Any = None,
+        settings: OnlineSettings | None = None,
+    ) -> None:
+        self.filter = filt
+        self.normaliser = normaliser
+        self.mapping = ActivationToImpedance() if mapping is None else mapping
+        if normaliser.channels != self.mapping.human.S:
+            raise ValueError(
+                f"normaliser has {normaliser.channels} channels, the wrist model needs "
+                f"{self.mapping.human.S} (flexor, extensor)"
+            )
+        if tracker is not None and self.mapping.robot is None:
+            raise ValueError("a tracker needs mapping with a robot (robot targets)")
+        self.tracker = tracker
+        self.settings = OnlineSettings() if settings is None else settings
+        self._u_init = None
+        if tracker is not None:
+            if u_init is None:
+                raise ValueError("u_init (the robot's initial command) is required with a tracker")
+            self._u_init = np.asarray(u_init, dtype=float).reshape(-1).copy()
+            S = self.mapping.robot.S
+            if self._u_init.shape != (S,) or not np.all(np.isfinite(self._u_init)):
+                raise ValueError(f"u_init must be {S} finite commands, got {u_init!r}")
+        self.reset()
+
+    @property
+    def channels(self) -> int:
+        return self.normaliser.channels
+
+    def reset(self) -> None:
+        self.stream = self.filter.stream(self.channels)
+        self._last_finite = np.zeros(self.channels)
+        self._last_t: float | None = None
+        self.u = None if self._u_init is None else self._u_init.copy()
+        self.samples = 0
+
+    def _clean(self, x: np.ndarray, info: ChunkInfo) -> np.ndarray:
+        bad = ~np.isfinite(x)
+        if not bad.any():
+            if x.shape[0]:
+                self._last_finite = x[-1].copy()
+            return x
+        info.nan_samples += int(bad.any(axis=1).sum())
+        x = x.copy()
+        for i in range(x.shape[0]):  # sample-and-hold per channel
+            row = bad[i]
+            x[i, row] = self._last_finite[row]
+            self._last_finite = x[i].copy()
+        return x
+
+    def _check_time(self, ts: np.ndarray, info: ChunkInfo) -> None:
+        if ts.shape[0] == 0:
+            return
+        prev = np.concatenate([[ts[0] if self._last_t is None else self._last_t], ts])
+        dt = np.diff(prev)
+        period = 1.0 / self.filter.fs
+        if self._last_t is None:
+            dt = dt[1:]
+            offset = 1
+        else:
+            offset = 0
+        info.disordered += int(np.sum(dt <= 0))
+        for j in np.flatnonzero(dt > self.settings.gap_tolerance * period):
+            missing = int(round(dt[j] / period)) - 1
+            if missing > 0:
+                info.dropped_samples += missing
+                info.gaps.append((self.samples + int(j) + offset, missing))
+        self._last_t = float(ts[-1])
+
+    def process(self, samples: Any, timestamps: Any = None) -> ChunkOutput:
+        """Consume the next chunk (n, C) (and its n timestamps [s]); n may be 0."""
+        x = as_signal(samples, "samples", self.channels)
+        info = ChunkInfo(n_samples=x.shape[0])
+        ts = None
+        if timestamps is not None:
+            ts = np.asarray(timestamps, dtype=float).reshape(-1)
+            if ts.shape[0] != x.shape[0]:
+                raise ValueError(f"timestamps has {ts.shape[0]} entries for {x.shape[0]} samples")
+            self._check_time(ts, info)
+        x = self._clean(x, info)
+        env = self.stream.process(x)
+        act = self.normaliser(env)
+        if not self.normaliser.clip:  # the wrist model's command box is [0, 1]
+            act = np.clip(act, 0.0, 1.0)
+        phi_h = self.mapping.human_features(act)
+        phi_t = None
+        if self.mapping.robot is not None:
+            phi_t = self.mapping.robot_ranges.map_from(self.mapping.human_ranges, phi_h)
+        u_out = None
+        if self.tracker is not None:
+            u_out = np.empty((x.shape[0], self.u.shape[0]))
+            for i in range(x.shape[0]):
+                u_next, tinfo = self.tracker.step(self.u, phi_t[i])
+                self.u = np.asarray(u_next, dtype=float).reshape(-1)
+                u_out[i] = self.u
+                status = getattr(tinfo, "status", tinfo)
+                if i == x.shape[0] - 1 or str(status) not in ("ok", "converged"):
+                    info.tracker_status.append(status)
+        self.samples += x.shape[0]
+        return ChunkOutput(act, phi_h, phi_t, u_out, ts, info)
+
+
+def causal_reference(
+    raw: Any, filt: EmgFilter, normaliser: Normaliser, mapping: ActivationToImpedance
+) -> dict[str, np.ndarray]:
+    """One causal pass over a whole finite recording (N, C): what a stream must reproduce."""
+    env = filt.causal(raw)
+    act = np.clip(normaliser(env), 0.0, 1.0)
+    phi_h = mapping.human_features(act)
+    out = {"activation": act, "phi_human": phi_h}
+    if mapping.robot is not None:
+        out["phi_target"] = mapping.robot_ranges.map_from(mapping.human_ranges, phi_h)
+    return out
