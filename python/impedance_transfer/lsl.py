@@ -1,0 +1,290 @@
+"""Lab Streaming Layer (pylsl) transport for the online chain of :mod:`impedance_transfer.online`.
+
+- :class:`EmgInlet` resolves an EMG stream by ``source_id`` (and/or name), reads its rate and
+  channel labels, and pulls chunks as (samples (n, C), timestamps (n,)) NumPy arrays.
+- :class:`ImpedanceOutlet` publishes, per EMG sample, the activations, the robot's target
+  features (q0, k) and, when a tracker runs, the robot commands u, stamped with the EMG sample's
+  timestamp.
+- :func:`run_online` pulls until a number of samples or a duration is reached, or the stream
+  stalls (no sample for ``stall_timeout`` s), and returns every output with a status.
+- :class:`ReplayOutlet` plays a recording as an LSL stream (tests, demos); it can drop samples,
+  inject NaN and stop early to exercise the fault paths.
+
+pylsl is an optional dependency (``pip install impedance-transfer[lsl]``), imported on use.
+To keep streams on one machine, give liblsl a config with ``[multicast] ResolveScope = machine``
+(``pylsl.set_config_content`` before the first LSL call, or the LSLAPICFG variable).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any, Sequence
+
+import numpy as np
+
+from .emg import EmgRecording
+from .online import ChunkInfo, OnlinePipeline, StreamStatus
+
+__all__ = ["EmgInlet", "ImpedanceOutlet", "ReplayOutlet", "OnlineRun", "run_online",
+           "emg_stream_info"]
+
+
+def _pylsl() -> Any:
+    try:
+        import pylsl
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError("LSL streaming needs pylsl: pip install 'impedance-transfer[lsl]'") from e
+    return pylsl
+
+
+def _stream_info(name: str, stype: str, labels: Sequence[str], fs: float, source_id: str) -> Any:
+    pylsl = _pylsl()
+    info = pylsl.StreamInfo(name, stype, len(labels), float(fs), pylsl.cf_double64, source_id)
+    chans = info.desc().append_child("channels")
+    for lab in labels:
+        chans.append_child("channel").append_child_value("label", str(lab))
+    return info
+
+
+def emg_stream_info(name: str, channels: Sequence[str], fs: float, source_id: str) -> Any:
+    """StreamInfo for an EMG stream (type 'EMG', double precision, labelled channels)."""
+    return _stream_info(name, "EMG", channels, fs, source_id)
+
+
+class EmgInlet:
+    """An inlet on the EMG stream with ``source_id`` (and ``name``, when given).
+
+    Raises LookupError naming the query when no stream is found within ``resolve_timeout`` s.
+    """
+
+    def __init__(self, *, source_id: str | None = None, name: str | None = None,
+                 resolve_timeout: float = 5.0, max_buflen: int = 60) -> None:
+        pylsl = _pylsl()
+        terms = []
+        if source_id is not None:
+            terms.append(f"source_id='{source_id}'")
+        if name is not None:
+            terms.append(f"name='{name}'")
+        if not terms:
+            raise ValueError("EmgInlet needs a source_id or a name to resolve the stream")
+        self.query = " and ".join(terms)
+        found = pylsl.resolve_bypred(self.query, 1, float(resolve_timeout))
+        if not found:
+            raise LookupError(f"no LSL stream matches {self.query!r} within {resolve_timeout} s")
+        self._inlet = pylsl.StreamInlet(found[0], max_buflen=max_buflen, recover=False)
+        full = self._inlet.info(timeout=float(resolve_timeout))
+        self.fs = float(full.nominal_srate())
+        if not self.fs > 0:
+            raise ValueError(f"stream {self.query!r} has no regular rate (nominal_srate "
+                             f"{self.fs}); the EMG filter needs one")
+        self.n_channels = int(full.channel_count())
+        labels = []
+        ch = full.desc().child("channels").child("channel")
+        while not ch.empty() and len(labels) < self.n_channels:
+            labels.append(ch.child_value("label"))
+            ch = ch.next_sibling()
+        if len(labels) != self.n_channels:
+            labels = [f"ch{i + 1}" for i in range(self.n_channels)]
+        self.channels = tuple(labels)
+        self._inlet.open_stream(timeout=float(resolve_timeout))
+        self._buf = np.empty((4096, self.n_channels))
+
+    def pull(self, timeout: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+        """Samples (n, C) and timestamps (n,) waiting in the inlet (n = 0 after ``timeout``)."""
+        _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=self._buf.shape[0],
+                                       dest_obj=self._buf)
+        n = len(ts)
+        return self._buf[:n].copy(), np.asarray(ts, dtype=float)
+
+    def close(self) -> None:
+        self._inlet.close_stream()
+
+
+class ImpedanceOutlet:
+    """Outlet 'impedance' stream: activations, robot targets (q0, k) and commands u per sample."""
+
+    def __init__(self, *, name: str, source_id: str, fs: float, activation_labels: Sequence[str],
+                 feature_labels: Sequence[str] = ("q0_target", "k_target"),
+                 command_labels: Sequence[str] = ()) -> None:
+        pylsl = _pylsl()
+        self.labels = (*(f"a_{a}" for a in activation_labels), *feature_labels, *command_labels)
+        self._outlet = pylsl.StreamOutlet(
+            _stream_info(name, "Impedance", self.labels, fs, source_id))
+
+    def push(self, rows: np.ndarray, timestamps: np.ndarray) -> None:
+        rows = np.asarray(rows, dtype=float)
+        if rows.ndim != 2 or rows.shape[1] != len(self.labels):
+            raise ValueError(f"rows must be (n, {len(self.labels)}), got {rows.shape}")
+        if rows.shape[0]:
+            self._outlet.push_chunk(rows, [float(t) for t in timestamps], pushthrough=True)
+
+
+@dataclass
+class OnlineRun:
+    """Everything :func:`run_online` consumed and produced, in arrival order.
+
+    status: why the run ended (completed, duration, stalled); info: stream faults seen
+    (NaN samples, dropped samples and gaps, disordered timestamps) over the whole run.
+    """
+
+    status: StreamStatus
+    samples: np.ndarray
+    timestamps: np.ndarray
+    activation: np.ndarray
+    phi_target: np.ndarray | None
+    u: np.ndarray | None
+    info: ChunkInfo
+    chunks: int = 0
+    wall_time: float = 0.0
+    faults: list[StreamStatus] = field(default_factory=list)
+
+
+def run_online(
+    inlet: EmgInlet,
+    pipeline: OnlinePipeline,
+    outlet: ImpedanceOutlet | None = None,
+    *,
+    max_samples: int | None = None,
+    duration: float | None = None,
+    stall_timeout: float = 1.0,
+    pull_timeout: float = 0.02,
+) -> OnlineRun:
+    """Pull EMG chunks through ``pipeline`` (and publish on ``outlet``) until one of:
+    ``max_samples`` consumed (status completed), ``duration`` s elapsed (duration), or no
+    sample for ``stall_timeout`` s (stalled). Never raises on stream faults.
+    """
+    if max_samples is None and duration is None:
+        raise ValueError("give max_samples or duration, or the run could not end but by a stall")
+    if not float(stall_timeout) > 0:
+        raise ValueError(f"stall_timeout must be positive, got {stall_timeout!r}")
+    if pipeline.channels != inlet.n_channels:
+        raise ValueError(f"pipeline expects {pipeline.channels} channels, stream "
+                         f"{inlet.query!r} has {inlet.n_channels}")
+    if abs(pipeline.filter.fs - inlet.fs) > 1e-9 * inlet.fs:
+        raise ValueError(f"pipeline filter rate {pipeline.filter.fs} Hz differs from the "
+                         f"stream's {inlet.fs} Hz")
+    total = ChunkInfo()
+    keep: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "t", "a", "phi", "u")}
+    t_start = time.monotonic()
+    last_data = t_start
+    chunks = 0
+    status = StreamStatus.completed
+    while True:
+        now = time.monotonic()
+        if duration is not None and now - t_start >= duration:
+            status = StreamStatus.duration
+            break
+        if max_samples is not None and total.n_samples >= max_samples:
+            status = StreamStatus.completed
+            break
+        x, ts = inlet.pull(pull_timeout)
+        if x.shape[0] == 0:
+            if time.monotonic() - last_data >= stall_timeout:
+                status = StreamStatus.stalled
+                break
+            continue
+        if max_samples is not None and total.n_samples + x.shape[0] > max_samples:
+            # unlikely: more samples than asked for; keep the rest out of this run
+            n = max_samples - total.n_samples
+            x, ts = x[:n], ts[:n]
+        last_data = time.monotonic()
+        out = pipeline.process(x, ts)
+        chunks += 1
+        total.merge(out.info)
+        keep["x"].append(x)
+        keep["t"].append(ts)
+        keep["a"].append(out.activation)
+        if out.phi_target is not None:
+            keep["phi"].append(out.phi_target)
+        if out.u is not None:
+            keep["u"].append(out.u)
+        if outlet is not None:
+            cols = [out.activation]
+            if out.phi_target is not None:
+                cols.append(out.phi_target)
+            if out.u is not None:
+                cols.append(out.u)
+            outlet.push(np.hstack(cols), ts)
+    C = pipeline.channels
+
+    def cat(k: str, width: int) -> np.ndarray:
+        return np.concatenate(keep[k]) if keep[k] else np.zeros((0, width))
+
+    nf = pipeline.mapping.human_ranges.lower.shape[0]
+    s = 0 if pipeline.u is None else pipeline.u.shape[0]
+    return OnlineRun(
+        status=status,
+        samples=cat("x", C),
+        timestamps=np.concatenate(keep["t"]) if keep["t"] else np.zeros(0),
+        activation=cat("a", C),
+        phi_target=cat("phi", nf) if pipeline.mapping.robot is not None else None,
+        u=cat("u", s) if pipeline.tracker is not None else None,
+        info=total,
+        chunks=chunks,
+        wall_time=time.monotonic() - t_start,
+        faults=[f for f in total.status if f is not StreamStatus.ok],
+    )
+
+
+class ReplayOutlet:
+    """Replay a recording on LSL in a background thread, sample timestamps t0 + i / fs.
+
+    ``speed`` > 1 plays faster than real time (the stamps keep the nominal spacing); ``drop``
+    lists sample indices never sent (a timestamp gap downstream); ``nan_at`` lists indices sent
+    as NaN; ``stop_after`` ends the replay early (a stalled stream). Call :meth:`start` after
+    the inlet is open, :meth:`join` at the end.
+    """
+
+    def __init__(self, rec: EmgRecording, *, name: str, source_id: str, speed: float = 1.0,
+                 chunk: int = 10, drop: Sequence[int] = (), nan_at: Sequence[int] = (),
+                 stop_after: int | None = None, wait_for_consumer: float = 5.0) -> None:
+        pylsl = _pylsl()
+        self.rec = rec
+        self.speed = float(speed)
+        if not self.speed > 0:
+            raise ValueError(f"speed must be positive, got {speed!r}")
+        self.chunk = int(chunk)
+        self.drop = set(int(i) for i in drop)
+        self.nan_at = set(int(i) for i in nan_at)
+        self.stop_after = rec.n_samples if stop_after is None else int(stop_after)
+        self.wait_for_consumer = float(wait_for_consumer)
+        self._outlet = pylsl.StreamOutlet(
+            emg_stream_info(name, rec.channels, rec.fs, source_id), chunk_size=0,
+            max_buffered=max(60, int(np.ceil(rec.duration)) + 5))
+        self._clock = pylsl.local_clock
+        self._thread: threading.Thread | None = None
+        self.sent: list[int] = []
+        self.error: BaseException | None = None
+
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def join(self, timeout: float = 10.0) -> None:
+        if self._thread is not None:
+            self._thread.join(timeout)
+
+    def _run(self) -> None:
+        try:
+            if not self._outlet.wait_for_consumers(self.wait_for_consumer):
+                raise TimeoutError("no consumer connected to the replay stream")
+            fs = self.rec.fs
+            t0 = self._clock()
+            w0 = time.monotonic()
+            n = min(self.stop_after, self.rec.n_samples)
+            for a in range(0, n, self.chunk):
+                idx = [i for i in range(a, min(a + self.chunk, n)) if i not in self.drop]
+                if idx:
+                    rows = self.rec.data[idx].copy()
+                    for j, i in enumerate(idx):
+                        if i in self.nan_at:
+                            rows[j] = np.nan
+                    self._outlet.push_chunk(rows, [t0 + i / fs for i in idx], pushthrough=True)
+                    self.sent += idx
+                delay = w0 + min(a + self.chunk, n) / fs / self.speed - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+        except BaseException as e:  # reported to the test through .error
+            self.error = e
