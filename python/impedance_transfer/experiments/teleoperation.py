@@ -1,0 +1,324 @@
+"""Teleoperation study (Sec. IV-B, Fig. 7): human EMG -> impedance -> tracked on simulated robots.
+
+Chain: raw EMG (synthetic 25 s three-phase protocol by default, or a recording) -> causal
+envelope filter and rest/m.v.c. normalisation (the online chain, :mod:`..emg`) -> activations
+resampled to the control period -> the wrist's q0 and k (eqs. 31-32) -> mapped onto each robot's
+admissible ranges (Fig. 7 caption) -> tracked by the eq. 18 tracker on the simulated robot with
+servo lag (``Tracker.track(simulate=True, servo=True)``).
+
+Reported per robot: RMSE of q0 and k between target and realised, both normalised by the
+robot's ranges, after the first ``skip`` s (start-up from the command box centre); the lag of the
+realised q0 and k behind the target (peak of the cross-correlation); the correlation of each
+command with the stiffness target (the paper: the MACCEPA realises stiffness mainly with u2);
+and the match between co-contraction spikes and stiffness spikes in phase 2.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+import scipy.signal
+from tqdm import tqdm
+
+from .. import emg, plants
+
+__all__ = [
+    "TeleopSettings",
+    "EmgInput",
+    "RobotTracking",
+    "TeleopResult",
+    "load_emg_input",
+    "synthetic_input",
+    "tracking_rmse",
+    "tracking_lag",
+    "spike_match",
+    "run",
+    "main",
+]
+
+
+@dataclass(frozen=True)
+class TeleopSettings:
+    """Study settings; defaults follow Sec. IV-B where the paper gives values.
+
+    control_dt: tracker / simulation period [s]; kappa_p: tracking gain of eq. 18 [1/s];
+    servo: simulate servo lag (MODELS.md, alpha about 25 1/s); skip: start-up excluded from the
+    RMSE [s]; max_lag: largest lag searched by the cross-correlation [s]; causal: the online
+    (causal) envelope filter, else zero-phase; robots: REGISTRY names tracked.
+    """
+
+    control_dt: float = 1e-3
+    kappa_p: float = 50.0
+    servo: bool = True
+    skip: float = 0.5
+    max_lag: float = 1.0
+    causal: bool = True
+    robots: tuple[str, ...] = ("maccepa", "edinburgh_sea")
+    filter: emg.FilterSettings = field(default_factory=emg.FilterSettings)
+
+
+@dataclass(frozen=True)
+class EmgInput:
+    """Raw EMG (flexor, extensor) with the levels that normalise it, and protocol phases [s]."""
+
+    recording: emg.EmgRecording
+    normaliser: emg.Normaliser
+    phases: dict[str, tuple[float, float]]
+    true_activation: np.ndarray | None = None
+    description: str = ""
+
+
+def synthetic_input(fs: float = 500.0, seed: int = 0,
+                    protocol: emg.TeleopProtocol | None = None,
+                    settings: emg.FilterSettings | None = None,
+                    **emg_kw: Any) -> EmgInput:
+    """The built-in 25 s protocol, calibrated on its own rest and m.v.c. recordings."""
+    s = emg.synthetic_teleop_emg(fs, seed=seed, protocol=protocol, **emg_kw)
+    f = emg.EmgFilter(fs, settings)
+    norm = emg.Normaliser.from_calibration(f.offline(s.rest.data), f.offline(s.mvc.data))
+    return EmgInput(s.recording, norm, s.protocol.phase_bounds(), s.activation,
+                    f"synthetic 3-phase protocol, fs = {fs:g} Hz, seed = {seed}")
+
+
+def load_emg_input(path: Any, channels: Sequence[str] | None = None,
+                   settings: emg.FilterSettings | None = None,
+                   movements: Sequence[str] = ("Extend Hand", "Flex Hand", "Close Hand"),
+                   ) -> EmgInput:
+    """A recording as study input.
+
+    BioPatRec .mat: ``movements`` back to back, channels (flexor, extensor) = (ch3, ch1) unless
+    given; rest level = median envelope over the rest periods, m.v.c. = 99th percentile over the
+    contractions (no separate m.v.c. trial exists). CSV/NPZ: ``channels`` (default 'flexor',
+    'extensor') name the columns; with no calibration trials, rest = 5th and m.v.c. = 99th
+    percentile of the recording's own envelope.
+    """
+    src = emg.read_emg(path)
+    if isinstance(src, emg.BioPatRecSession):
+        rec = src.concatenate(list(movements))
+        names = list(channels) if channels else [src.channels[i]
+                                                 for i in emg.BIOPATREC_WRIST_CHANNELS]
+        rec = rec.select(names, rename=emg.WRIST_CHANNELS)
+        f = emg.EmgFilter(rec.fs, settings)
+        env = f.offline(rec.data)
+        norm = emg.Normaliser.from_calibration(
+            env[rec.segment_mask("rest")], env[rec.segment_mask("contraction")],
+            rest_stat="median", mvc_stat=99.0)
+        n = src.tdata.shape[0] / rec.fs
+        phases = {m: (j * n, (j + 1) * n) for j, m in enumerate(movements)}
+        desc = f"BioPatRec {path} {list(movements)}, channels {names} as (flexor, extensor)"
+    else:
+        names = list(channels) if channels else list(emg.WRIST_CHANNELS)
+        rec = src.select(names, rename=emg.WRIST_CHANNELS)
+        f = emg.EmgFilter(rec.fs, settings)
+        env = f.offline(rec.data)
+        norm = emg.Normaliser.from_calibration(env, env, rest_stat=5.0, mvc_stat=99.0)
+        phases = {}
+        desc = f"{path}, channels {names} as (flexor, extensor)"
+    return EmgInput(rec, norm, phases, None, desc)
+
+
+# -- metrics ----------------------------------------------------------------------------------
+def tracking_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
+                  ranges: plants.FeatureRanges, skip: float) -> np.ndarray:
+    """RMSE per feature of (realised - target), both normalised to [0, 1] by ``ranges``, over
+    t >= t[0] + skip."""
+    keep = t >= t[0] + skip
+    if not keep.any():
+        raise ValueError(f"skip = {skip} s leaves no samples of a {t[-1] - t[0]:.3g} s run")
+    e = ranges.normalise(realised[keep]) - ranges.normalise(target[keep])
+    return np.sqrt(np.mean(e**2, axis=0))
+
+
+def tracking_lag(t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: float,
+                 max_lag: float) -> np.ndarray:
+    """Delay [s] of ``realised`` behind ``target`` per column: the argmax of their normalised
+    cross-correlation (means removed) over lags in [-max_lag, max_lag], after ``skip`` s.
+    NaN for a column without variation."""
+    keep = t >= t[0] + skip
+    dt = float(np.median(np.diff(t)))
+    L = int(round(max_lag / dt))
+    out = []
+    for j in range(target.shape[1]):
+        a = target[keep, j] - target[keep, j].mean()
+        b = realised[keep, j] - realised[keep, j].mean()
+        if np.std(a) < 1e-12 or np.std(b) < 1e-12:
+            out.append(float("nan"))
+            continue
+        c = scipy.signal.correlate(b, a, mode="full", method="fft")
+        lags = np.arange(-len(a) + 1, len(a))
+        win = np.abs(lags) <= L
+        out.append(float(lags[win][np.argmax(c[win])] * dt))
+    return np.array(out)
+
+
+def spike_match(t: np.ndarray, drive: np.ndarray, response: np.ndarray,
+                window: tuple[float, float], height: float, tolerance: float = 0.3
+                ) -> dict[str, Any]:
+    """Peaks of ``drive`` (above ``height`` of its range) and of ``response`` inside ``window``;
+    each drive peak is matched when a response peak lies within ``tolerance`` s."""
+    m = (t >= window[0]) & (t < window[1])
+    if m.sum() < 3:
+        return {"drive_peaks": [], "response_peaks": [], "matched": 0}
+    dt = float(np.median(np.diff(t)))
+
+    def peaks(x: np.ndarray) -> np.ndarray:
+        x = x[m]
+        lo, hi = float(x.min()), float(x.max())
+        if hi - lo < 1e-12:
+            return np.zeros(0)
+        idx, _ = scipy.signal.find_peaks(x, height=lo + height * (hi - lo),
+                                         prominence=0.3 * (hi - lo),
+                                         distance=max(1, int(0.2 / dt)))
+        return t[m][idx]
+
+    pd, pr = peaks(drive), peaks(response)
+    matched = sum(bool(np.any(np.abs(pr - p) <= tolerance)) for p in pd)
+    return {"drive_peaks": pd.tolist(), "response_peaks": pr.tolist(), "matched": int(matched)}
+
+
+# -- study ------------------------------------------------------------------------------------
+@dataclass
+class RobotTracking:
+    """One robot's run: targets, realised features, commands, metrics."""
+
+    name: str
+    phi_target: np.ndarray  # (T, NF) on the robot's ranges
+    phi: np.ndarray  # (T, NF) realised (q0, k)
+    u: np.ndarray  # (T, S) commands
+    x: np.ndarray | None  # (T+1, NX) simulated state
+    ranges: plants.FeatureRanges
+    command_lower: np.ndarray
+    command_upper: np.ndarray
+    status: Any
+    rmse: np.ndarray  # normalised (q0, k)
+    lag: np.ndarray  # [s] (q0, k)
+    k_command_corr: np.ndarray  # corr(u_i, k target) per command
+    spikes: dict[str, Any]
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "rmse_q0": float(self.rmse[0]),
+            "rmse_k": float(self.rmse[1]),
+            "lag_q0_s": float(self.lag[0]),
+            "lag_k_s": float(self.lag[1]),
+            "k_command_corr": self.k_command_corr.tolist(),
+            "spikes": self.spikes,
+            "status": str(self.status),
+            "ranges": self.ranges.as_dict(),
+        }
+
+
+@dataclass
+class TeleopResult:
+    """The whole study: EMG, activations, human features, and each robot's tracking."""
+
+    description: str
+    settings: TeleopSettings
+    t_emg: np.ndarray
+    emg: np.ndarray  # (N, 2) raw (flexor, extensor)
+    activation_emg: np.ndarray  # (N, 2)
+    t: np.ndarray  # (T,) control times
+    activation: np.ndarray  # (T, 2)
+    phi_human: np.ndarray  # (T, 2) wrist (q0, k)
+    phases: dict[str, tuple[float, float]]
+    normaliser: emg.Normaliser
+    robots: dict[str, RobotTracking]
+    activation_error: float | None = None  # mean |a - a_true| for synthetic input
+
+    def summary(self) -> dict[str, Any]:
+        s = asdict(self.settings)
+        return {
+            "description": self.description,
+            "settings": s,
+            "duration_s": float(self.t[-1] - self.t[0] + self.settings.control_dt),
+            "phases": {k: list(v) for k, v in self.phases.items()},
+            "normaliser": self.normaliser.as_dict(),
+            "activation_mean_abs_error": self.activation_error,
+            "robots": {n: r.summary() for n, r in self.robots.items()},
+        }
+
+
+def activations_on_grid(inp: EmgInput, settings: TeleopSettings) -> tuple[np.ndarray, ...]:
+    """Envelope -> activations at the EMG rate, then linearly resampled to the control grid."""
+    f = emg.EmgFilter(inp.recording.fs, settings.filter)
+    raw = inp.recording.data
+    env = f.causal(raw) if settings.causal else f.offline(raw)
+    a_emg = np.clip(inp.normaliser(env), 0.0, 1.0)
+    t_emg = inp.recording.time
+    dt = plants.check_dt(settings.control_dt)
+    t = np.arange(int(np.floor(t_emg[-1] / dt)) + 1) * dt
+    a = np.column_stack([np.interp(t, t_emg, a_emg[:, j]) for j in range(a_emg.shape[1])])
+    return t_emg, a_emg, t, a
+
+
+def track_robot(name: str, phi_target_human: np.ndarray, human_ranges: plants.FeatureRanges,
+                t: np.ndarray, activation: np.ndarray, phases: dict[str, tuple[float, float]],
+                settings: TeleopSettings) -> RobotTracking:
+    from ..tracker import Tracker, TrackerSettings
+
+    if name not in plants.ROBOTS:
+        raise ValueError(f"robot {name!r} is not one of {sorted(plants.ROBOTS)}")
+    robot = plants.ROBOTS[name]()
+    rr = robot.ranges()
+    phi_t = rr.map_from(human_ranges, phi_target_human)
+    lo, hi = robot.command_bounds
+    tracker = Tracker(robot, TrackerSettings(kappa_p=settings.kappa_p, dt=settings.control_dt))
+    res = tracker.track(phi_t, 0.5 * (lo + hi), simulate=True, servo=settings.servo)
+    phi = np.asarray(res.phi)
+    u = np.asarray(res.u)
+    rmse = tracking_rmse(t, phi_t, phi, rr, settings.skip)
+    lag = tracking_lag(t, phi_t, phi, settings.skip, settings.max_lag)
+    corr = np.array([
+        float(np.corrcoef(u[:, i], phi_t[:, 1])[0, 1]) if np.std(u[:, i]) > 1e-12 else 0.0
+        for i in range(u.shape[1])
+    ])
+    window = phases.get("cocontraction", (t[0], t[-1] + 1))
+    spikes = spike_match(t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window,
+                         height=0.4)
+    return RobotTracking(name, phi_t, phi, u, None if res.x is None else np.asarray(res.x), rr,
+                         lo, hi, res.status, rmse, lag, corr, spikes)
+
+
+def run(inp: EmgInput | None = None, settings: TeleopSettings | None = None,
+        progress: bool = False) -> TeleopResult:
+    """Run the study on ``inp`` (default: the synthetic 25 s protocol)."""
+    settings = TeleopSettings() if settings is None else settings
+    inp = synthetic_input(settings=settings.filter) if inp is None else inp
+    t_emg, a_emg, t, a = activations_on_grid(inp, settings)
+    mapping = emg.ActivationToImpedance()
+    phi_h = mapping.human_features(a)
+    err = None
+    if inp.true_activation is not None:
+        err = float(np.mean(np.abs(a_emg - inp.true_activation)))
+    robots = {}
+    for name in tqdm(settings.robots, desc="tracking", disable=not progress):
+        robots[name] = track_robot(name, phi_h, mapping.human_ranges, t, a, inp.phases, settings)
+    return TeleopResult(inp.description, settings, t_emg, inp.recording.data, a_emg, t, a, phi_h,
+                        inp.phases, inp.normaliser, robots, err)
+
+
+def main(emg_path: Path | None = None, out: Path = Path("out"), channels: Sequence[str] | None
+         = None, settings: TeleopSettings | None = None, seed: int = 0) -> TeleopResult:
+    """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
+    from .. import plotting
+
+    settings = TeleopSettings() if settings is None else settings
+    inp = (synthetic_input(seed=seed, settings=settings.filter) if emg_path is None
+           else load_emg_input(emg_path, channels, settings.filter))
+    res = run(inp, settings, progress=True)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "teleop.json").write_text(json.dumps(res.summary(), indent=2))
+    for name in res.robots:
+        plotting.plot_teleop(res, name, out / f"teleop_{name}.png")
+    print(res.description)
+    print(f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
+          f"  corr(u, k target)")
+    for name, r in res.robots.items():
+        print(f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
+              f"  {np.round(r.k_command_corr, 3).tolist()}")
+    return res
