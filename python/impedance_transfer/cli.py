@@ -28,8 +28,39 @@ def run_ranges(args: argparse.Namespace) -> int:
     return 0
 
 
+def add_teleop(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "teleop",
+        help="teleoperation study (Sec. IV-B, Fig. 7): EMG -> human q0, k -> tracked by the "
+        "simulated MACCEPA and Edinburgh SEA",
+    )
+    p.add_argument("--emg", type=Path, default=None,
+                   help="EMG recording (.csv, .npz, or BioPatRec .mat); default: the built-in "
+                   "synthetic 25 s protocol")
+    p.add_argument("--channels", default=None,
+                   help="comma-separated (flexor, extensor) channel names in the recording "
+                   "(default: flexor,extensor; BioPatRec: ch3,ch1)")
+    p.add_argument("--duration", type=float, default=None,
+                   help="use only the first DURATION seconds of the EMG")
+    p.add_argument("--seed", type=int, default=0, help="seed of the synthetic EMG")
+    p.add_argument("--no-servo", action="store_true", help="simulate without servo lag")
+    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
+    p.set_defaults(func=run_teleop)
+
+
+def run_teleop(args: argparse.Namespace) -> int:
+    from .experiments import teleoperation
+
+    settings = teleoperation.TeleopSettings(servo=not args.no_servo)
+    channels = args.channels.split(",") if args.channels else None
+    teleoperation.main(emg_path=args.emg, out=args.out, channels=channels, settings=settings,
+                       seed=args.seed, duration=args.duration)
+    return 0
+
+
 # Registered subcommands, in help order.
 SUBCOMMANDS = [add_ranges]
+SUBCOMMANDS.append(add_teleop)
 DEFAULT_COMMAND = ["ranges"]
 
 

@@ -35,6 +35,7 @@ __all__ = [
     "synthetic_input",
     "tracking_rmse",
     "tracking_lag",
+    "aligned_rmse",
     "spike_match",
     "run",
     "main",
@@ -70,6 +71,22 @@ class EmgInput:
     phases: dict[str, tuple[float, float]]
     true_activation: np.ndarray | None = None
     description: str = ""
+
+    def cropped(self, duration: float | None) -> EmgInput:
+        """The first ``duration`` s (all of it when None or longer)."""
+        if duration is None:
+            return self
+        d = float(duration)
+        if not d > 0:
+            raise ValueError(f"duration must be positive [s], got {duration!r}")
+        n = min(self.recording.n_samples, int(round(d * self.recording.fs)))
+        rec = emg.EmgRecording(self.recording.data[:n], self.recording.fs,
+                               self.recording.channels, self.recording.source)
+        phases = {k: (a, min(b, n / rec.fs)) for k, (a, b) in self.phases.items()
+                  if a < n / rec.fs}
+        act = None if self.true_activation is None else self.true_activation[:n]
+        return EmgInput(rec, self.normaliser, phases, act,
+                        f"{self.description}, first {n / rec.fs:g} s")
 
 
 def synthetic_input(fs: float = 500.0, seed: int = 0,
@@ -155,6 +172,19 @@ def tracking_lag(t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: 
     return np.array(out)
 
 
+def aligned_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
+                 ranges: plants.FeatureRanges, skip: float, lag: np.ndarray) -> np.ndarray:
+    """:func:`tracking_rmse` after shifting each realised column back by its lag [s] (the error
+    that remains once the delay is taken out); NaN lags count as zero."""
+    dt = float(np.median(np.diff(t)))
+    out = []
+    for j in range(target.shape[1]):
+        n = 0 if not np.isfinite(lag[j]) else max(0, int(round(lag[j] / dt)))
+        tt, a, b = t[: t.size - n], target[: t.size - n], realised[n:]
+        out.append(tracking_rmse(tt, a, b, ranges, skip)[j])
+    return np.array(out)
+
+
 def spike_match(t: np.ndarray, drive: np.ndarray, response: np.ndarray,
                 window: tuple[float, float], height: float, tolerance: float = 0.3
                 ) -> dict[str, Any]:
@@ -196,6 +226,7 @@ class RobotTracking:
     status: Any
     rmse: np.ndarray  # normalised (q0, k)
     lag: np.ndarray  # [s] (q0, k)
+    rmse_aligned: np.ndarray  # normalised (q0, k) with the lag taken out
     k_command_corr: np.ndarray  # corr(u_i, k target) per command
     spikes: dict[str, Any]
 
@@ -205,6 +236,8 @@ class RobotTracking:
             "rmse_k": float(self.rmse[1]),
             "lag_q0_s": float(self.lag[0]),
             "lag_k_s": float(self.lag[1]),
+            "rmse_aligned_q0": float(self.rmse_aligned[0]),
+            "rmse_aligned_k": float(self.rmse_aligned[1]),
             "k_command_corr": self.k_command_corr.tolist(),
             "spikes": self.spikes,
             "status": str(self.status),
@@ -272,6 +305,7 @@ def track_robot(name: str, phi_target_human: np.ndarray, human_ranges: plants.Fe
     u = np.asarray(res.u)
     rmse = tracking_rmse(t, phi_t, phi, rr, settings.skip)
     lag = tracking_lag(t, phi_t, phi, settings.skip, settings.max_lag)
+    aligned = aligned_rmse(t, phi_t, phi, rr, settings.skip, lag)
     corr = np.array([
         float(np.corrcoef(u[:, i], phi_t[:, 1])[0, 1]) if np.std(u[:, i]) > 1e-12 else 0.0
         for i in range(u.shape[1])
@@ -280,7 +314,7 @@ def track_robot(name: str, phi_target_human: np.ndarray, human_ranges: plants.Fe
     spikes = spike_match(t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window,
                          height=0.4)
     return RobotTracking(name, phi_t, phi, u, None if res.x is None else np.asarray(res.x), rr,
-                         lo, hi, res.status, rmse, lag, corr, spikes)
+                         lo, hi, res.status, rmse, lag, aligned, corr, spikes)
 
 
 def run(inp: EmgInput | None = None, settings: TeleopSettings | None = None,
@@ -302,13 +336,14 @@ def run(inp: EmgInput | None = None, settings: TeleopSettings | None = None,
 
 
 def main(emg_path: Path | None = None, out: Path = Path("out"), channels: Sequence[str] | None
-         = None, settings: TeleopSettings | None = None, seed: int = 0) -> TeleopResult:
+         = None, settings: TeleopSettings | None = None, seed: int = 0,
+         duration: float | None = None) -> TeleopResult:
     """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
     from .. import plotting
 
     settings = TeleopSettings() if settings is None else settings
     inp = (synthetic_input(seed=seed, settings=settings.filter) if emg_path is None
-           else load_emg_input(emg_path, channels, settings.filter))
+           else load_emg_input(emg_path, channels, settings.filter)).cropped(duration)
     res = run(inp, settings, progress=True)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -317,8 +352,9 @@ def main(emg_path: Path | None = None, out: Path = Path("out"), channels: Sequen
         plotting.plot_teleop(res, name, out / f"teleop_{name}.png")
     print(res.description)
     print(f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-          f"  corr(u, k target)")
+          f"{'aligned q0':>12}{'aligned k':>11}  corr(u, k target)")
     for name, r in res.robots.items():
         print(f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
+              f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}"
               f"  {np.round(r.k_command_corr, 3).tolist()}")
     return res

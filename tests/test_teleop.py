@@ -1,0 +1,183 @@
+"""Teleoperation study (Sec. IV-B, Fig. 7): metrics, inputs, and the paper's qualitative results."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from conftest import shared_data_dir
+
+from impedance_transfer import emg, plants
+from impedance_transfer.cli import main as cli_main
+from impedance_transfer.experiments import teleoperation as tele
+
+DATA = shared_data_dir()
+BIOPATREC = None if DATA is None else DATA / "biopatrec" / "1.mat"
+has_biopatrec = pytest.mark.skipif(
+    BIOPATREC is None or not BIOPATREC.is_file(),
+    reason="BioPatRec recordings (../shared/data/biopatrec) not present")
+
+# A reduced protocol: the same three phases in 6 s (two left-right cycles, two spikes, ...)
+SHORT = emg.TeleopProtocol(duration=6.0, t1=2.0, t2=4.0, period=1.0, spikes=2, spike_width=0.5,
+                           ramp=0.25)
+
+
+# -- metrics on signals with known answers ---------------------------------------------------
+def test_rmse_is_normalised_by_robot_ranges_and_skips_start():
+    r = plants.Maccepa().ranges()
+    t = np.arange(2000) * 1e-3
+    target = np.column_stack([np.sin(t), 1.0 + 0 * t])
+    realised = target + 0.1 * (r.upper - r.lower)
+    realised[:500] += 5.0  # start-up transient, excluded
+    np.testing.assert_allclose(tele.tracking_rmse(t, target, realised, r, skip=0.5), [0.1, 0.1])
+    with pytest.raises(ValueError, match="skip"):
+        tele.tracking_rmse(t, target, realised, r, skip=10.0)
+
+
+def test_lag_recovers_a_known_delay():
+    t = np.arange(6000) * 1e-3
+    rng = np.random.default_rng(2)
+    x = np.convolve(rng.standard_normal(t.size + 400), np.ones(200) / 200, "same")[:t.size + 73]
+    target = x[73:][:, None]
+    realised = x[:-73][:, None]  # realised(t) = target(t - 73 ms)
+    target = np.hstack([target, np.ones_like(target)])
+    realised = np.hstack([realised, np.ones_like(realised)])
+    lag = tele.tracking_lag(t, target, realised, skip=0.5, max_lag=0.5)
+    assert lag[0] == pytest.approx(0.073, abs=1e-9)
+    assert np.isnan(lag[1])  # constant column: no lag defined
+    r = plants.FeatureRanges(lower=np.array([-1.0, 0.0]), upper=np.array([1.0, 2.0]), P=1)
+    assert tele.tracking_rmse(t, target, realised, r, 0.5)[0] > 0.01
+    np.testing.assert_allclose(tele.aligned_rmse(t, target, realised, r, 0.5, lag), 0.0,
+                               atol=1e-15)
+
+
+def test_spike_match_counts_matched_peaks():
+    t = np.arange(4000) * 1e-3
+    drive = sum(np.exp(-((t - c) / 0.05) ** 2) for c in (1.0, 2.0, 3.0))
+    response = sum(np.exp(-((t - c - 0.1) / 0.08) ** 2) for c in (1.0, 3.0))
+    m = tele.spike_match(t, drive, response, (0.5, 3.5), height=0.4, tolerance=0.2)
+    assert len(m["drive_peaks"]) == 3 and len(m["response_peaks"]) == 2
+    assert m["matched"] == 2
+
+
+# -- inputs ----------------------------------------------------------------------------------
+def test_csv_input_round_trip_and_crop(tmp_path):
+    s = emg.synthetic_teleop_emg(seed=1, protocol=SHORT)
+    path = emg.write_csv(s.recording.select(["extensor", "flexor"], rename=["EXT", "FLX"]),
+                         tmp_path / "session.csv")
+    inp = tele.load_emg_input(path, channels=["FLX", "EXT"])
+    np.testing.assert_array_equal(inp.recording.data, s.recording.data)
+    assert inp.recording.channels == emg.WRIST_CHANNELS
+    c = inp.cropped(1.5)
+    assert c.recording.n_samples == 750
+    with pytest.raises(ValueError, match="channel 'flexor' not in"):
+        tele.load_emg_input(path)
+
+
+@has_biopatrec
+def test_biopatrec_input_phases_and_calibration():
+    inp = tele.load_emg_input(BIOPATREC)
+    assert inp.recording.fs == 2000.0 and inp.recording.n_samples == 3 * 36000
+    assert list(inp.phases) == ["Extend Hand", "Flex Hand", "Close Hand"]
+    assert np.all(inp.normaliser.mvc > 3 * inp.normaliser.rest)
+
+
+# -- the study (needs the eq. 18 tracker) ----------------------------------------------------
+def _has_tracker() -> bool:
+    try:
+        import impedance_transfer.tracker  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+pytestmark_tracker = pytest.mark.skipif(not _has_tracker(),
+                                        reason="the eq. 18 tracker API is not on this branch yet")
+
+
+@pytest.fixture(scope="module")
+def short_result():
+    return tele.run(tele.synthetic_input(seed=0, protocol=SHORT))
+
+
+@pytestmark_tracker
+def test_short_study_tracks_q0_and_k_with_small_delay(short_result):
+    res = short_result
+    assert set(res.robots) == {"maccepa", "edinburgh_sea"}
+    # causal EMG envelope vs the generator's true activation (includes the filter's ~0.1 s delay)
+    assert res.activation_error < 0.12
+    for name, r in res.robots.items():
+        assert np.all(np.isfinite(r.phi)) and np.all(np.isfinite(r.u))
+        assert np.all(r.u >= r.command_lower - 1e-9) and np.all(r.u <= r.command_upper + 1e-9)
+        # normalised RMSE after 0.5 s; this protocol moves twice as fast as the 25 s one
+        assert r.rmse[0] < 0.08 and r.rmse[1] < 0.18, (name, r.rmse)
+        assert 0.0 < r.lag[0] < 0.25, (name, r.lag)  # q0 follows with a small delay (servos)
+        # the error is mostly that delay: with it taken out, it more than halves
+        assert np.all(r.rmse_aligned < 0.5 * r.rmse), (name, r.rmse_aligned, r.rmse)
+
+
+@pytestmark_tracker
+def test_maccepa_realises_stiffness_with_u2(short_result):
+    r = short_result.robots["maccepa"]
+    assert r.k_command_corr[1] > 0.95  # k linear in the pretension u2 at equilibrium
+    assert abs(r.k_command_corr[0]) < 0.3
+    phase2 = (short_result.t >= SHORT.t1) & (short_result.t < SHORT.t2)
+    span = (r.command_upper - r.command_lower)
+    swing = np.ptp(r.u[phase2], axis=0) / span
+    assert swing[1] > 3 * swing[0]  # co-contraction spikes move u2, barely u1
+
+
+@pytestmark_tracker
+def test_each_cocontraction_spike_gives_a_stiffness_spike(short_result):
+    for name, r in short_result.robots.items():
+        assert len(r.spikes["drive_peaks"]) == SHORT.spikes, (name, r.spikes)
+        assert r.spikes["matched"] == SHORT.spikes, (name, r.spikes)
+
+
+@pytestmark_tracker
+def test_flexor_activation_raises_robot_q0(short_result):
+    res = short_result
+    d = res.activation[:, 0] - res.activation[:, 1]
+    for name, r in res.robots.items():
+        n = int(round(r.lag[0] / res.settings.control_dt))  # compare at the tracking delay
+        assert np.corrcoef(d[: d.size - n], r.phi[n:, 0])[0, 1] > 0.9, name
+
+
+@pytestmark_tracker
+def test_cli_writes_json_and_figures(tmp_path):
+    assert cli_main(["teleop", "--out", str(tmp_path), "--duration", "2.0"]) == 0
+    rep = json.loads((tmp_path / "teleop.json").read_text())
+    assert rep["duration_s"] == pytest.approx(2.0, abs=2e-3)
+    assert set(rep["robots"]) == {"maccepa", "edinburgh_sea"}
+    assert all(np.isfinite(v["rmse_q0"]) for v in rep["robots"].values())
+    for name in rep["robots"]:
+        png = (tmp_path / f"teleop_{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+
+
+@pytestmark_tracker
+@pytest.mark.slow
+def test_full_25s_study():
+    res = tele.run()
+    for name, r in res.robots.items():
+        assert r.rmse[0] < 0.08 and r.rmse[1] < 0.12, (name, r.rmse)
+        assert 0.0 < r.lag[0] < 0.25
+        assert r.spikes["matched"] == 3
+    assert res.robots["maccepa"].k_command_corr[1] > 0.95
+
+
+@pytestmark_tracker
+@has_biopatrec
+def test_biopatrec_study_flexion_moves_q0_up():
+    inp = tele.load_emg_input(BIOPATREC)
+    res = tele.run(inp, tele.TeleopSettings(robots=("maccepa",)))
+    r = res.robots["maccepa"]
+    t = res.t
+
+    def mean_in(phase: str) -> float:
+        a, b = inp.phases[phase]
+        return float(r.phi[(t >= a) & (t < b), 0].mean())
+
+    assert mean_in("Flex Hand") > mean_in("Close Hand") > mean_in("Extend Hand")
+    assert np.all(np.isfinite(r.phi))
