@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 import scipy.io
 import scipy.signal
-
 from impedance_transfer import emg, online, plants
 
-DATA = Path(os.environ.get("IT_SHARED_DATA",
-                           Path(__file__).resolve().parents[1].parent / "shared" / "data"))
+DATA = Path(
+    os.environ.get("IT_SHARED_DATA", Path(__file__).resolve().parents[1].parent / "shared" / "data")
+)
 BIOPATREC = DATA / "biopatrec" / "1.mat"
 
 
@@ -38,7 +38,7 @@ def test_band_clipped_below_nyquist_and_validated():
 
 def test_frequency_response_passes_band_and_rejects_outside():
     f = emg.EmgFilter(2000.0, emg.FilterSettings(powerline=50.0))
-    w, h = scipy.signal.sosfreqz(f.pre_sos, worN=[5.0, 50.0, 150.0, 900.0], fs=2000.0)
+    _, h = scipy.signal.sosfreqz(f.pre_sos, worN=[5.0, 50.0, 150.0, 900.0], fs=2000.0)
     g = np.abs(h)
     assert g[2] > 0.95  # 150 Hz: in band
     assert g[0] < 1e-2 and g[3] < 0.1  # 5 Hz (motion artefact), 900 Hz
@@ -82,8 +82,9 @@ def test_zero_phase_has_no_delay_and_causal_lags(session):
 
 def test_envelope_tracks_true_activation(session):
     f = emg.EmgFilter(500.0)
-    norm = emg.Normaliser.from_calibration(f.offline(session.rest.data),
-                                           f.offline(session.mvc.data))
+    norm = emg.Normaliser.from_calibration(
+        f.offline(session.rest.data), f.offline(session.mvc.data)
+    )
     a = norm(f.offline(session.recording.data))
     for c in range(2):
         assert np.corrcoef(a[:, c], session.activation[:, c])[0, 1] > 0.95
@@ -139,8 +140,9 @@ def test_normaliser_maps_calibration_rest_and_mvc_to_0_and_1(session):
     norm = emg.Normaliser.from_calibration(rest_env, mvc_env, clip=False)
     np.testing.assert_allclose(norm(rest_env).mean(axis=0), 0.0, atol=1e-12)
     np.testing.assert_allclose(norm(mvc_env).mean(axis=0), 1.0, atol=1e-12)
-    peak = emg.Normaliser.from_calibration(rest_env, mvc_env, rest_stat="median",
-                                           mvc_stat=99.0, clip=False)
+    peak = emg.Normaliser.from_calibration(
+        rest_env, mvc_env, rest_stat="median", mvc_stat=99.0, clip=False
+    )
     np.testing.assert_allclose(np.median(peak(rest_env), axis=0), 0.0, atol=1e-12)
     np.testing.assert_allclose(np.percentile(peak(mvc_env), 99.0, axis=0), 1.0, atol=1e-12)
     clipped = emg.Normaliser(norm.rest, norm.mvc, clip=True)
@@ -150,8 +152,9 @@ def test_normaliser_maps_calibration_rest_and_mvc_to_0_and_1(session):
 
 def test_normaliser_given_values_and_bad_input():
     n = emg.Normaliser(rest=[0.1, 0.2], mvc=[1.1, 0.7], clip=False)
-    np.testing.assert_allclose(n([[0.1, 0.2], [1.1, 0.7], [0.6, 0.45]]),
-                               [[0, 0], [1, 1], [0.5, 0.5]])
+    np.testing.assert_allclose(
+        n([[0.1, 0.2], [1.1, 0.7], [0.6, 0.45]]), [[0, 0], [1, 1], [0.5, 0.5]]
+    )
     with pytest.raises(ValueError, match=r"mvc\[1\]"):
         emg.Normaliser(rest=[0.1, 0.8], mvc=[1.0, 0.7])
     with pytest.raises(ValueError, match="rest_stat"):
@@ -237,12 +240,14 @@ def test_biopatrec_flexion_raises_flexor_and_q0():
     f = emg.EmgFilter(s.fs)
     ch = list(emg.BIOPATREC_WRIST_CHANNELS)
     rec = s.concatenate(["Extend Hand", "Flex Hand", "Close Hand"]).select(
-        ch, rename=emg.WRIST_CHANNELS)
+        ch, rename=emg.WRIST_CHANNELS
+    )
     env = f.offline(rec.data)
     rest = rec.segment_mask("rest")
     contraction = rec.segment_mask("contraction")
-    norm = emg.Normaliser.from_calibration(env[rest], env[contraction], rest_stat="median",
-                                           mvc_stat=99.0)
+    norm = emg.Normaliser.from_calibration(
+        env[rest], env[contraction], rest_stat="median", mvc_stat=99.0
+    )
     a = norm(env)
     m = emg.ActivationToImpedance()
     q0 = m.human_features(a)[:, 0]
@@ -251,7 +256,7 @@ def test_biopatrec_flexion_raises_flexor_and_q0():
     def mean_in(mov, x):
         return x[rec.segment_mask(mov) & contraction].mean(axis=0)
 
-    flex, ext, close = (mean_in(n, a) for n in ("Flex Hand", "Extend Hand", "Close Hand"))
+    flex, ext = (mean_in(n, a) for n in ("Flex Hand", "Extend Hand"))
     assert flex[0] > flex[1] + 0.1  # flexion: flexor over extensor
     assert ext[1] > ext[0] + 0.1  # extension: extensor over flexor
     q_rest = np.median(q0[rest])

@@ -15,7 +15,7 @@ import pytest
 
 pylsl = pytest.importorskip("pylsl")
 
-from impedance_transfer import emg, lsl, online, plants  # noqa: E402
+from impedance_transfer import emg, lsl, online, plants
 
 _SESSION = f"impedance-transfer-test-{os.getpid()}-{uuid.uuid4().hex[:8]}"
 pylsl.set_config_content(
@@ -45,8 +45,9 @@ def _replay_and_run(rec, f, norm, mapping, *, max_samples=None, stall_timeout=1.
     pipe = online.OnlinePipeline(f, norm, mapping)
     rp.start()
     try:
-        run = lsl.run_online(inlet, pipe, max_samples=max_samples, duration=10.0,
-                             stall_timeout=stall_timeout)
+        run = lsl.run_online(
+            inlet, pipe, max_samples=max_samples, duration=10.0, stall_timeout=stall_timeout
+        )
     finally:
         rp.join()
         inlet.close()
@@ -56,7 +57,7 @@ def _replay_and_run(rec, f, norm, mapping, *, max_samples=None, stall_timeout=1.
 
 def test_every_sample_in_order_and_output_matches_offline_causal(chain):
     rec, f, norm, mapping = chain
-    run, rp = _replay_and_run(rec, f, norm, mapping, max_samples=rec.n_samples)
+    run, _ = _replay_and_run(rec, f, norm, mapping, max_samples=rec.n_samples)
     assert run.status is online.StreamStatus.completed
     assert run.faults == [] and run.info.dropped_samples == 0
     assert run.samples.shape == rec.data.shape
@@ -73,8 +74,9 @@ def test_dropped_samples_reported_and_nan_samples_held(chain):
     rec, f, norm, mapping = chain
     drop = list(range(200, 215))
     nan_at = [100, 101, 350]
-    run, rp = _replay_and_run(rec, f, norm, mapping, max_samples=rec.n_samples - len(drop),
-                              drop=drop, nan_at=nan_at)
+    run, _ = _replay_and_run(
+        rec, f, norm, mapping, max_samples=rec.n_samples - len(drop), drop=drop, nan_at=nan_at
+    )
     assert run.status is online.StreamStatus.completed
     assert online.StreamStatus.dropped_samples in run.faults
     assert online.StreamStatus.nan_samples in run.faults
@@ -94,8 +96,9 @@ def test_dropped_samples_reported_and_nan_samples_held(chain):
 
 def test_stalled_stream_ends_with_stalled_status(chain):
     rec, f, norm, mapping = chain
-    run, rp = _replay_and_run(rec, f, norm, mapping, max_samples=rec.n_samples,
-                              stop_after=140, stall_timeout=0.3)
+    run, _ = _replay_and_run(
+        rec, f, norm, mapping, max_samples=rec.n_samples, stop_after=140, stall_timeout=0.3
+    )
     assert run.status is online.StreamStatus.stalled
     assert run.samples.shape[0] == 140
     np.testing.assert_array_equal(run.samples, rec.data[:140])
@@ -104,8 +107,9 @@ def test_stalled_stream_ends_with_stalled_status(chain):
 def test_outlet_publishes_targets_on_loopback(chain):
     rec, f, norm, mapping = chain
     sid = f"it-test-out-{uuid.uuid4().hex}"
-    out = lsl.ImpedanceOutlet(name="it-impedance", source_id=sid, fs=FS,
-                              activation_labels=emg.WRIST_CHANNELS)
+    out = lsl.ImpedanceOutlet(
+        name="it-impedance", source_id=sid, fs=FS, activation_labels=emg.WRIST_CHANNELS
+    )
     found = pylsl.resolve_bypred(f"source_id='{sid}'", 1, 5.0)
     assert found
     inlet = pylsl.StreamInlet(found[0], recover=False)
@@ -129,9 +133,42 @@ def test_outlet_publishes_targets_on_loopback(chain):
         out.push(np.zeros((2, 3)), ts[:2])
 
 
-def test_inlet_not_found_and_bad_run_arguments(chain):
-    rec, f, norm, mapping = chain
+def test_inlet_not_found_and_bad_arguments():
     with pytest.raises(LookupError, match="no LSL stream"):
         lsl.EmgInlet(source_id=f"absent-{uuid.uuid4().hex}", resolve_timeout=0.2)
     with pytest.raises(ValueError, match="source_id or a name"):
         lsl.EmgInlet()
+
+
+def _has_tracker() -> bool:
+    try:
+        import impedance_transfer.tracker  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@pytest.mark.skipif(not _has_tracker(), reason="the eq. 18 tracker API is not on this branch yet")
+def test_live_chain_with_tracker_matches_offline_track(chain):
+    from impedance_transfer.tracker import Tracker, TrackerSettings
+
+    rec, f, norm, mapping = chain
+    robot = mapping.robot
+    lo, hi = robot.command_bounds
+    u0 = 0.5 * (lo + hi)
+    tracker = Tracker(robot, TrackerSettings(kappa_p=50.0, dt=1 / FS))
+    sid = f"it-test-{uuid.uuid4().hex}"
+    rp = lsl.ReplayOutlet(rec, name="it-emg-tracker", source_id=sid, speed=8.0, chunk=9)
+    inlet = lsl.EmgInlet(source_id=sid, resolve_timeout=5.0)
+    pipe = online.OnlinePipeline(f, norm, mapping, tracker=tracker, u_init=u0)
+    rp.start()
+    try:
+        run = lsl.run_online(inlet, pipe, max_samples=rec.n_samples, duration=10.0)
+    finally:
+        rp.join()
+        inlet.close()
+    assert run.status is online.StreamStatus.completed
+    ref = online.causal_reference(rec.data, f, norm, mapping)
+    offline = tracker.track(ref["phi_target"], u0)
+    np.testing.assert_allclose(run.u, np.asarray(offline.u), rtol=0, atol=1e-10)
+    assert np.all(run.u >= lo - 1e-12) and np.all(run.u <= hi + 1e-12)

@@ -7,7 +7,6 @@ import json
 import numpy as np
 import pytest
 from conftest import shared_data_dir
-
 from impedance_transfer import emg, plants
 from impedance_transfer.cli import main as cli_main
 from impedance_transfer.experiments import teleoperation as tele
@@ -16,11 +15,13 @@ DATA = shared_data_dir()
 BIOPATREC = None if DATA is None else DATA / "biopatrec" / "1.mat"
 has_biopatrec = pytest.mark.skipif(
     BIOPATREC is None or not BIOPATREC.is_file(),
-    reason="BioPatRec recordings (../shared/data/biopatrec) not present")
+    reason="BioPatRec recordings (../shared/data/biopatrec) not present",
+)
 
 # A reduced protocol: the same three phases in 6 s (two left-right cycles, two spikes, ...)
-SHORT = emg.TeleopProtocol(duration=6.0, t1=2.0, t2=4.0, period=1.0, spikes=2, spike_width=0.5,
-                           ramp=0.25)
+SHORT = emg.TeleopProtocol(
+    duration=6.0, t1=2.0, t2=4.0, period=1.0, spikes=2, spike_width=0.5, ramp=0.25
+)
 
 
 # -- metrics on signals with known answers ---------------------------------------------------
@@ -38,7 +39,7 @@ def test_rmse_is_normalised_by_robot_ranges_and_skips_start():
 def test_lag_recovers_a_known_delay():
     t = np.arange(6000) * 1e-3
     rng = np.random.default_rng(2)
-    x = np.convolve(rng.standard_normal(t.size + 400), np.ones(200) / 200, "same")[:t.size + 73]
+    x = np.convolve(rng.standard_normal(t.size + 400), np.ones(200) / 200, "same")[: t.size + 73]
     target = x[73:][:, None]
     realised = x[:-73][:, None]  # realised(t) = target(t - 73 ms)
     target = np.hstack([target, np.ones_like(target)])
@@ -48,14 +49,13 @@ def test_lag_recovers_a_known_delay():
     assert np.isnan(lag[1])  # constant column: no lag defined
     r = plants.FeatureRanges(lower=np.array([-1.0, 0.0]), upper=np.array([1.0, 2.0]), P=1)
     assert tele.tracking_rmse(t, target, realised, r, 0.5)[0] > 0.01
-    np.testing.assert_allclose(tele.aligned_rmse(t, target, realised, r, 0.5, lag), 0.0,
-                               atol=1e-15)
+    np.testing.assert_allclose(tele.aligned_rmse(t, target, realised, r, 0.5, lag), 0.0, atol=1e-15)
 
 
 def test_spike_match_counts_matched_peaks():
     t = np.arange(4000) * 1e-3
-    drive = sum(np.exp(-((t - c) / 0.05) ** 2) for c in (1.0, 2.0, 3.0))
-    response = sum(np.exp(-((t - c - 0.1) / 0.08) ** 2) for c in (1.0, 3.0))
+    drive = sum(np.exp(-(((t - c) / 0.05) ** 2)) for c in (1.0, 2.0, 3.0))
+    response = sum(np.exp(-(((t - c - 0.1) / 0.08) ** 2)) for c in (1.0, 3.0))
     m = tele.spike_match(t, drive, response, (0.5, 3.5), height=0.4, tolerance=0.2)
     assert len(m["drive_peaks"]) == 3 and len(m["response_peaks"]) == 2
     assert m["matched"] == 2
@@ -64,8 +64,9 @@ def test_spike_match_counts_matched_peaks():
 # -- inputs ----------------------------------------------------------------------------------
 def test_csv_input_round_trip_and_crop(tmp_path):
     s = emg.synthetic_teleop_emg(seed=1, protocol=SHORT)
-    path = emg.write_csv(s.recording.select(["extensor", "flexor"], rename=["EXT", "FLX"]),
-                         tmp_path / "session.csv")
+    path = emg.write_csv(
+        s.recording.select(["extensor", "flexor"], rename=["EXT", "FLX"]), tmp_path / "session.csv"
+    )
     inp = tele.load_emg_input(path, channels=["FLX", "EXT"])
     np.testing.assert_array_equal(inp.recording.data, s.recording.data)
     assert inp.recording.channels == emg.WRIST_CHANNELS
@@ -92,8 +93,9 @@ def _has_tracker() -> bool:
     return True
 
 
-pytestmark_tracker = pytest.mark.skipif(not _has_tracker(),
-                                        reason="the eq. 18 tracker API is not on this branch yet")
+pytestmark_tracker = pytest.mark.skipif(
+    not _has_tracker(), reason="the eq. 18 tracker API is not on this branch yet"
+)
 
 
 @pytest.fixture(scope="module")
@@ -123,7 +125,7 @@ def test_maccepa_realises_stiffness_with_u2(short_result):
     assert r.k_command_corr[1] > 0.95  # k linear in the pretension u2 at equilibrium
     assert abs(r.k_command_corr[0]) < 0.3
     phase2 = (short_result.t >= SHORT.t1) & (short_result.t < SHORT.t2)
-    span = (r.command_upper - r.command_lower)
+    span = r.command_upper - r.command_lower
     swing = np.ptp(r.u[phase2], axis=0) / span
     assert swing[1] > 3 * swing[0]  # co-contraction spikes move u2, barely u1
 

@@ -4,13 +4,15 @@ Reference implementation of Howard et al., "Transferring Human Impedance Behavio
 Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports.
 """
 
-from . import plants
+from . import emg, online, plants
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
 
 __version__ = "0.1.0"
 
 __all__ = [
     "plants",
+    "emg",
+    "online",
     "REGISTRY",
     "IdealVSA",
     "IdealVSA2",

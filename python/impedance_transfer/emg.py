@@ -21,9 +21,11 @@ Channel convention: activations are ordered (flexor, extensor), the wrist model'
 from __future__ import annotations
 
 import csv
+import zipfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 import scipy.io
@@ -32,26 +34,26 @@ import scipy.signal
 from . import plants
 
 __all__ = [
-    "FilterSettings",
-    "EmgFilter",
-    "StreamingEmgFilter",
-    "Normaliser",
-    "EmgRecording",
-    "BioPatRecSession",
-    "read_csv",
-    "write_csv",
-    "read_npz",
-    "write_npz",
-    "read_biopatrec",
-    "read_emg",
-    "TeleopProtocol",
-    "teleop_activations",
-    "synthesise_emg",
-    "SyntheticEmg",
-    "synthetic_teleop_emg",
-    "ActivationToImpedance",
-    "WRIST_CHANNELS",
     "BIOPATREC_WRIST_CHANNELS",
+    "WRIST_CHANNELS",
+    "ActivationToImpedance",
+    "BioPatRecSession",
+    "EmgFilter",
+    "EmgRecording",
+    "FilterSettings",
+    "Normaliser",
+    "StreamingEmgFilter",
+    "SyntheticEmg",
+    "TeleopProtocol",
+    "read_biopatrec",
+    "read_csv",
+    "read_emg",
+    "read_npz",
+    "synthesise_emg",
+    "synthetic_teleop_emg",
+    "teleop_activations",
+    "write_csv",
+    "write_npz",
 ]
 
 #: Activation order used everywhere: the wrist model's u = (u1 flexor, u2 extensor).
@@ -151,8 +153,9 @@ class EmgFilter:
                 raise ValueError(
                     f"settings.powerline = {f0} Hz is not below the Nyquist frequency {nyq} Hz"
                 )
-            b, a = scipy.signal.iirnotch(f0, _positive("settings.powerline_q", s.powerline_q),
-                                         fs=self.fs)
+            b, a = scipy.signal.iirnotch(
+                f0, _positive("settings.powerline_q", s.powerline_q), fs=self.fs
+            )
             sections.append(scipy.signal.tf2sos(b, a))
         self.pre_sos = np.vstack(sections) if sections else None
         fc = _positive("settings.envelope_cutoff", s.envelope_cutoff)
@@ -161,8 +164,11 @@ class EmgFilter:
                 f"settings.envelope_cutoff = {fc} Hz is not below the Nyquist frequency {nyq} Hz"
             )
         self.envelope_sos = scipy.signal.butter(
-            _order("settings.envelope_order", s.envelope_order), fc, btype="lowpass",
-            fs=self.fs, output="sos",
+            _order("settings.envelope_order", s.envelope_order),
+            fc,
+            btype="lowpass",
+            fs=self.fs,
+            output="sos",
         )
 
     def __repr__(self) -> str:
@@ -249,8 +255,9 @@ def _statistic(env: np.ndarray, stat: str | float, name: str) -> np.ndarray:
             return env.max(axis=0)
         if stat == "min":
             return env.min(axis=0)
-        raise ValueError(f"{name} must be 'mean', 'median', 'max', 'min' or a percentile, got "
-                         f"{stat!r}")
+        raise ValueError(
+            f"{name} must be 'mean', 'median', 'max', 'min' or a percentile, got {stat!r}"
+        )
     p = float(stat)
     if not 0 <= p <= 100:
         raise ValueError(f"{name} percentile must be in [0, 100], got {stat!r}")
@@ -377,22 +384,27 @@ class EmgRecording:
                 f"{list(self.channels)}"
             ) from None
 
-    def select(self, names: Sequence[str | int], rename: Sequence[str] | None = None
-               ) -> EmgRecording:
+    def select(
+        self, names: Sequence[str | int], rename: Sequence[str] | None = None
+    ) -> EmgRecording:
         """Columns by name or 0-based index, in the given order (optionally renamed)."""
         idx = [n if isinstance(n, (int, np.integer)) else self.index(n) for n in names]
         for i in idx:
             if not 0 <= i < self.data.shape[1]:
-                raise ValueError(f"channel index {i} out of range for {self.data.shape[1]} "
-                                 f"channels in {self.source or '<memory>'}")
+                raise ValueError(
+                    f"channel index {i} out of range for {self.data.shape[1]} "
+                    f"channels in {self.source or '<memory>'}"
+                )
         chans = tuple(rename) if rename is not None else tuple(self.channels[i] for i in idx)
         return replace(self, data=self.data[:, idx], channels=chans)
 
     def segment_mask(self, label: str) -> np.ndarray:
         """Boolean (N,) mask of the samples in the segments labelled ``label``."""
         if label not in self.segments:
-            raise ValueError(f"no segment {label!r} in {self.source or '<memory>'}; "
-                             f"labels: {sorted(self.segments)}")
+            raise ValueError(
+                f"no segment {label!r} in {self.source or '<memory>'}; "
+                f"labels: {sorted(self.segments)}"
+            )
         m = np.zeros(self.n_samples, dtype=bool)
         for a, b in self.segments[label]:
             m[a:b] = True
@@ -486,7 +498,7 @@ def read_npz(path: Any) -> EmgRecording:
     p = _file(path)
     try:
         z = np.load(p, allow_pickle=False)
-    except Exception as e:  # numpy raises several types for a corrupt file
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
         raise ValueError(f"{p}: not a readable NPZ file ({e})") from None
     with z:
         key = next((k for k in ("emg", "data") if k in z.files), None)
@@ -565,8 +577,11 @@ class BioPatRecSession:
         """One movement's recording, with 'contraction' and 'rest' segments."""
         m = self.movement_index(name)
         return EmgRecording(
-            self.tdata[:, :, m], self.fs, self.channels,
-            source=f"{self.source} [{self.movements[m]}]", segments=self._segments(),
+            self.tdata[:, :, m],
+            self.fs,
+            self.channels,
+            source=f"{self.source} [{self.movements[m]}]",
+            segments=self._segments(),
         )
 
     def concatenate(self, names: Sequence[str]) -> EmgRecording:
@@ -583,8 +598,13 @@ class BioPatRecSession:
             segs.setdefault(self.movements[m], []).append((off, off + n))
             for lab in ("contraction", "rest"):
                 segs[lab] += [(a + off, b + off) for a, b in base[lab]]
-        return EmgRecording(np.concatenate(data), self.fs, self.channels,
-                            source=f"{self.source} {list(names)}", segments=segs)
+        return EmgRecording(
+            np.concatenate(data),
+            self.fs,
+            self.channels,
+            source=f"{self.source} {list(names)}",
+            segments=segs,
+        )
 
 
 def read_biopatrec(path: Any) -> BioPatRecSession:
@@ -592,7 +612,7 @@ def read_biopatrec(path: Any) -> BioPatRecSession:
     p = _file(path)
     try:
         mat = scipy.io.loadmat(p, squeeze_me=True, struct_as_record=False)
-    except Exception as e:  # scipy raises several types for non-MAT input
+    except (OSError, ValueError, TypeError, IndexError, NotImplementedError) as e:  # not MAT
         raise ValueError(f"{p}: not a readable MATLAB .mat file ({e})") from None
     if "recSession" not in mat:
         keys = [k for k in mat if not k.startswith("__")]
@@ -606,12 +626,14 @@ def read_biopatrec(path: Any) -> BioPatRecSession:
     if tdata.ndim == 2:
         tdata = tdata[:, :, None]
     if tdata.ndim != 3:
-        raise ValueError(f"{p}: recSession.tdata must be (samples, channels, movements), got "
-                         f"shape {tdata.shape}")
+        raise ValueError(
+            f"{p}: recSession.tdata must be (samples, channels, movements), got shape {tdata.shape}"
+        )
     movs = tuple(str(m) for m in np.atleast_1d(r.mov))
     if len(movs) != tdata.shape[2]:
-        raise ValueError(f"{p}: {len(movs)} movement names for tdata with {tdata.shape[2]} "
-                         "movements")
+        raise ValueError(
+            f"{p}: {len(movs)} movement names for tdata with {tdata.shape[2]} movements"
+        )
     if not np.all(np.isfinite(tdata)):
         raise ValueError(f"{p}: recSession.tdata contains non-finite samples")
     fs = float(r.sF)
@@ -709,8 +731,9 @@ def teleop_activations(t: Any, protocol: TeleopProtocol | None = None) -> np.nda
     # phase 2: raised-cosine spikes on both muscles
     for tc in p.spike_times():
         x = (t - tc) / p.spike_width
-        c = c + p.spike_amplitude * np.where(np.abs(x) < 0.5, 0.5 * (1 + np.cos(2 * np.pi * x)),
-                                             0.0)
+        c = c + p.spike_amplitude * np.where(
+            np.abs(x) < 0.5, 0.5 * (1 + np.cos(2 * np.pi * x)), 0.0
+        )
     flex = c + m * np.maximum(s, 0.0)
     ext = c + m * np.maximum(-s, 0.0)
     # left-right bursts rise smoothly from rest at each phase start (sin is 0 there when the
@@ -790,12 +813,11 @@ def synthetic_teleop_emg(
     nc = int(round(_positive("calibration_time", calibration_time) * fs))
     rest = synthesise_emg(np.zeros((nc, 2)), fs, seed=seed + 1, **emg_kw)
     mvc = synthesise_emg(np.ones((nc, 2)), fs, seed=seed + 2, **emg_kw)
-    segs = {
-        k: [(int(round(a * fs)), int(round(b * fs)))] for k, (a, b) in p.phase_bounds().items()
-    }
+    segs = {k: [(int(round(a * fs)), int(round(b * fs)))] for k, (a, b) in p.phase_bounds().items()}
     return SyntheticEmg(
-        recording=EmgRecording(raw, fs, WRIST_CHANNELS, source=f"synthetic(seed={seed})",
-                               segments=segs),
+        recording=EmgRecording(
+            raw, fs, WRIST_CHANNELS, source=f"synthetic(seed={seed})", segments=segs
+        ),
         activation=act,
         rest=EmgRecording(rest, fs, WRIST_CHANNELS, source="synthetic rest"),
         mvc=EmgRecording(mvc, fs, WRIST_CHANNELS, source="synthetic mvc"),
@@ -813,8 +835,9 @@ class ActivationToImpedance:
     the robot's (Fig. 7 caption).
     """
 
-    def __init__(self, robot: plants.Plant | None = None,
-                 human: plants.HumanWrist | None = None) -> None:
+    def __init__(
+        self, robot: plants.Plant | None = None, human: plants.HumanWrist | None = None
+    ) -> None:
         self.human = plants.HumanWrist() if human is None else human
         self.robot = robot
         self.human_ranges = self.human.ranges()

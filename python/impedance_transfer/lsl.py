@@ -19,16 +19,23 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
 from .emg import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
 
-__all__ = ["EmgInlet", "ImpedanceOutlet", "ReplayOutlet", "OnlineRun", "run_online",
-           "emg_stream_info"]
+__all__ = [
+    "EmgInlet",
+    "ImpedanceOutlet",
+    "OnlineRun",
+    "ReplayOutlet",
+    "emg_stream_info",
+    "run_online",
+]
 
 
 def _pylsl() -> Any:
@@ -59,8 +66,14 @@ class EmgInlet:
     Raises LookupError naming the query when no stream is found within ``resolve_timeout`` s.
     """
 
-    def __init__(self, *, source_id: str | None = None, name: str | None = None,
-                 resolve_timeout: float = 5.0, max_buflen: int = 60) -> None:
+    def __init__(
+        self,
+        *,
+        source_id: str | None = None,
+        name: str | None = None,
+        resolve_timeout: float = 5.0,
+        max_buflen: int = 60,
+    ) -> None:
         pylsl = _pylsl()
         terms = []
         if source_id is not None:
@@ -77,8 +90,10 @@ class EmgInlet:
         full = self._inlet.info(timeout=float(resolve_timeout))
         self.fs = float(full.nominal_srate())
         if not self.fs > 0:
-            raise ValueError(f"stream {self.query!r} has no regular rate (nominal_srate "
-                             f"{self.fs}); the EMG filter needs one")
+            raise ValueError(
+                f"stream {self.query!r} has no regular rate (nominal_srate "
+                f"{self.fs}); the EMG filter needs one"
+            )
         self.n_channels = int(full.channel_count())
         labels = []
         ch = full.desc().child("channels").child("channel")
@@ -93,8 +108,9 @@ class EmgInlet:
 
     def pull(self, timeout: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
         """Samples (n, C) and timestamps (n,) waiting in the inlet (n = 0 after ``timeout``)."""
-        _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=self._buf.shape[0],
-                                       dest_obj=self._buf)
+        _, ts = self._inlet.pull_chunk(
+            timeout=float(timeout), max_samples=self._buf.shape[0], dest_obj=self._buf
+        )
         n = len(ts)
         return self._buf[:n].copy(), np.asarray(ts, dtype=float)
 
@@ -105,13 +121,21 @@ class EmgInlet:
 class ImpedanceOutlet:
     """Outlet 'impedance' stream: activations, robot targets (q0, k) and commands u per sample."""
 
-    def __init__(self, *, name: str, source_id: str, fs: float, activation_labels: Sequence[str],
-                 feature_labels: Sequence[str] = ("q0_target", "k_target"),
-                 command_labels: Sequence[str] = ()) -> None:
+    def __init__(
+        self,
+        *,
+        name: str,
+        source_id: str,
+        fs: float,
+        activation_labels: Sequence[str],
+        feature_labels: Sequence[str] = ("q0_target", "k_target"),
+        command_labels: Sequence[str] = (),
+    ) -> None:
         pylsl = _pylsl()
         self.labels = (*(f"a_{a}" for a in activation_labels), *feature_labels, *command_labels)
         self._outlet = pylsl.StreamOutlet(
-            _stream_info(name, "Impedance", self.labels, fs, source_id))
+            _stream_info(name, "Impedance", self.labels, fs, source_id)
+        )
 
     def push(self, rows: np.ndarray, timestamps: np.ndarray) -> None:
         rows = np.asarray(rows, dtype=float)
@@ -160,11 +184,14 @@ def run_online(
     if not float(stall_timeout) > 0:
         raise ValueError(f"stall_timeout must be positive, got {stall_timeout!r}")
     if pipeline.channels != inlet.n_channels:
-        raise ValueError(f"pipeline expects {pipeline.channels} channels, stream "
-                         f"{inlet.query!r} has {inlet.n_channels}")
+        raise ValueError(
+            f"pipeline expects {pipeline.channels} channels, stream "
+            f"{inlet.query!r} has {inlet.n_channels}"
+        )
     if abs(pipeline.filter.fs - inlet.fs) > 1e-9 * inlet.fs:
-        raise ValueError(f"pipeline filter rate {pipeline.filter.fs} Hz differs from the "
-                         f"stream's {inlet.fs} Hz")
+        raise ValueError(
+            f"pipeline filter rate {pipeline.filter.fs} Hz differs from the stream's {inlet.fs} Hz"
+        )
     total = ChunkInfo()
     keep: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "t", "a", "phi", "u")}
     t_start = time.monotonic()
@@ -237,22 +264,34 @@ class ReplayOutlet:
     the inlet is open, :meth:`join` at the end.
     """
 
-    def __init__(self, rec: EmgRecording, *, name: str, source_id: str, speed: float = 1.0,
-                 chunk: int = 10, drop: Sequence[int] = (), nan_at: Sequence[int] = (),
-                 stop_after: int | None = None, wait_for_consumer: float = 5.0) -> None:
+    def __init__(
+        self,
+        rec: EmgRecording,
+        *,
+        name: str,
+        source_id: str,
+        speed: float = 1.0,
+        chunk: int = 10,
+        drop: Sequence[int] = (),
+        nan_at: Sequence[int] = (),
+        stop_after: int | None = None,
+        wait_for_consumer: float = 5.0,
+    ) -> None:
         pylsl = _pylsl()
         self.rec = rec
         self.speed = float(speed)
         if not self.speed > 0:
             raise ValueError(f"speed must be positive, got {speed!r}")
         self.chunk = int(chunk)
-        self.drop = set(int(i) for i in drop)
-        self.nan_at = set(int(i) for i in nan_at)
+        self.drop = {int(i) for i in drop}
+        self.nan_at = {int(i) for i in nan_at}
         self.stop_after = rec.n_samples if stop_after is None else int(stop_after)
         self.wait_for_consumer = float(wait_for_consumer)
         self._outlet = pylsl.StreamOutlet(
-            emg_stream_info(name, rec.channels, rec.fs, source_id), chunk_size=0,
-            max_buffered=max(60, int(np.ceil(rec.duration)) + 5))
+            emg_stream_info(name, rec.channels, rec.fs, source_id),
+            chunk_size=0,
+            max_buffered=max(60, int(np.ceil(rec.duration)) + 5),
+        )
         self._clock = pylsl.local_clock
         self._thread: threading.Thread | None = None
         self.sent: list[int] = []
@@ -286,5 +325,5 @@ class ReplayOutlet:
                 delay = w0 + min(a + self.chunk, n) / fs / self.speed - time.monotonic()
                 if delay > 0:
                     time.sleep(delay)
-        except BaseException as e:  # reported to the test through .error
+        except Exception as e:  # noqa: BLE001 - a thread reports any failure through .error
             self.error = e

@@ -27,11 +27,11 @@ import numpy as np
 from .emg import ActivationToImpedance, EmgFilter, Normaliser, as_signal
 
 __all__ = [
-    "OnlineSettings",
-    "StreamStatus",
     "ChunkInfo",
     "ChunkOutput",
     "OnlinePipeline",
+    "OnlineSettings",
+    "StreamStatus",
     "causal_reference",
 ]
 
@@ -56,8 +56,9 @@ class OnlineSettings:
 
     def __post_init__(self) -> None:
         if not float(self.gap_tolerance) > 1.0:
-            raise ValueError(f"gap_tolerance must exceed 1 (sample periods), got "
-                             f"{self.gap_tolerance!r}")
+            raise ValueError(
+                f"gap_tolerance must exceed 1 (sample periods), got {self.gap_tolerance!r}"
+            )
 
 
 @dataclass

@@ -16,9 +16,10 @@ and the match between co-contraction spikes and stiffness spikes in phase 2.
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 import scipy.signal
@@ -27,18 +28,18 @@ from tqdm import tqdm
 from .. import emg, plants
 
 __all__ = [
-    "TeleopSettings",
     "EmgInput",
     "RobotTracking",
     "TeleopResult",
-    "load_emg_input",
-    "synthetic_input",
-    "tracking_rmse",
-    "tracking_lag",
+    "TeleopSettings",
     "aligned_rmse",
-    "spike_match",
-    "run",
+    "load_emg_input",
     "main",
+    "run",
+    "spike_match",
+    "synthetic_input",
+    "tracking_lag",
+    "tracking_rmse",
 ]
 
 
@@ -80,31 +81,45 @@ class EmgInput:
         if not d > 0:
             raise ValueError(f"duration must be positive [s], got {duration!r}")
         n = min(self.recording.n_samples, int(round(d * self.recording.fs)))
-        rec = emg.EmgRecording(self.recording.data[:n], self.recording.fs,
-                               self.recording.channels, self.recording.source)
-        phases = {k: (a, min(b, n / rec.fs)) for k, (a, b) in self.phases.items()
-                  if a < n / rec.fs}
+        rec = emg.EmgRecording(
+            self.recording.data[:n],
+            self.recording.fs,
+            self.recording.channels,
+            self.recording.source,
+        )
+        phases = {k: (a, min(b, n / rec.fs)) for k, (a, b) in self.phases.items() if a < n / rec.fs}
         act = None if self.true_activation is None else self.true_activation[:n]
-        return EmgInput(rec, self.normaliser, phases, act,
-                        f"{self.description}, first {n / rec.fs:g} s")
+        return EmgInput(
+            rec, self.normaliser, phases, act, f"{self.description}, first {n / rec.fs:g} s"
+        )
 
 
-def synthetic_input(fs: float = 500.0, seed: int = 0,
-                    protocol: emg.TeleopProtocol | None = None,
-                    settings: emg.FilterSettings | None = None,
-                    **emg_kw: Any) -> EmgInput:
+def synthetic_input(
+    fs: float = 500.0,
+    seed: int = 0,
+    protocol: emg.TeleopProtocol | None = None,
+    settings: emg.FilterSettings | None = None,
+    **emg_kw: Any,
+) -> EmgInput:
     """The built-in 25 s protocol, calibrated on its own rest and m.v.c. recordings."""
     s = emg.synthetic_teleop_emg(fs, seed=seed, protocol=protocol, **emg_kw)
     f = emg.EmgFilter(fs, settings)
     norm = emg.Normaliser.from_calibration(f.offline(s.rest.data), f.offline(s.mvc.data))
-    return EmgInput(s.recording, norm, s.protocol.phase_bounds(), s.activation,
-                    f"synthetic 3-phase protocol, fs = {fs:g} Hz, seed = {seed}")
+    return EmgInput(
+        s.recording,
+        norm,
+        s.protocol.phase_bounds(),
+        s.activation,
+        f"synthetic 3-phase protocol, fs = {fs:g} Hz, seed = {seed}",
+    )
 
 
-def load_emg_input(path: Any, channels: Sequence[str] | None = None,
-                   settings: emg.FilterSettings | None = None,
-                   movements: Sequence[str] = ("Extend Hand", "Flex Hand", "Close Hand"),
-                   ) -> EmgInput:
+def load_emg_input(
+    path: Any,
+    channels: Sequence[str] | None = None,
+    settings: emg.FilterSettings | None = None,
+    movements: Sequence[str] = ("Extend Hand", "Flex Hand", "Close Hand"),
+) -> EmgInput:
     """A recording as study input.
 
     BioPatRec .mat: ``movements`` back to back, channels (flexor, extensor) = (ch3, ch1) unless
@@ -116,14 +131,18 @@ def load_emg_input(path: Any, channels: Sequence[str] | None = None,
     src = emg.read_emg(path)
     if isinstance(src, emg.BioPatRecSession):
         rec = src.concatenate(list(movements))
-        names = list(channels) if channels else [src.channels[i]
-                                                 for i in emg.BIOPATREC_WRIST_CHANNELS]
+        names = (
+            list(channels) if channels else [src.channels[i] for i in emg.BIOPATREC_WRIST_CHANNELS]
+        )
         rec = rec.select(names, rename=emg.WRIST_CHANNELS)
         f = emg.EmgFilter(rec.fs, settings)
         env = f.offline(rec.data)
         norm = emg.Normaliser.from_calibration(
-            env[rec.segment_mask("rest")], env[rec.segment_mask("contraction")],
-            rest_stat="median", mvc_stat=99.0)
+            env[rec.segment_mask("rest")],
+            env[rec.segment_mask("contraction")],
+            rest_stat="median",
+            mvc_stat=99.0,
+        )
         n = src.tdata.shape[0] / rec.fs
         phases = {m: (j * n, (j + 1) * n) for j, m in enumerate(movements)}
         desc = f"BioPatRec {path} {list(movements)}, channels {names} as (flexor, extensor)"
@@ -139,8 +158,13 @@ def load_emg_input(path: Any, channels: Sequence[str] | None = None,
 
 
 # -- metrics ----------------------------------------------------------------------------------
-def tracking_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
-                  ranges: plants.FeatureRanges, skip: float) -> np.ndarray:
+def tracking_rmse(
+    t: np.ndarray,
+    target: np.ndarray,
+    realised: np.ndarray,
+    ranges: plants.FeatureRanges,
+    skip: float,
+) -> np.ndarray:
     """RMSE per feature of (realised - target), both normalised to [0, 1] by ``ranges``, over
     t >= t[0] + skip."""
     keep = t >= t[0] + skip
@@ -150,8 +174,9 @@ def tracking_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
     return np.sqrt(np.mean(e**2, axis=0))
 
 
-def tracking_lag(t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: float,
-                 max_lag: float) -> np.ndarray:
+def tracking_lag(
+    t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: float, max_lag: float
+) -> np.ndarray:
     """Delay [s] of ``realised`` behind ``target`` per column: the argmax of their normalised
     cross-correlation (means removed) over lags in [-max_lag, max_lag], after ``skip`` s.
     NaN for a column without variation."""
@@ -172,8 +197,14 @@ def tracking_lag(t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: 
     return np.array(out)
 
 
-def aligned_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
-                 ranges: plants.FeatureRanges, skip: float, lag: np.ndarray) -> np.ndarray:
+def aligned_rmse(
+    t: np.ndarray,
+    target: np.ndarray,
+    realised: np.ndarray,
+    ranges: plants.FeatureRanges,
+    skip: float,
+    lag: np.ndarray,
+) -> np.ndarray:
     """:func:`tracking_rmse` after shifting each realised column back by its lag [s] (the error
     that remains once the delay is taken out); NaN lags count as zero."""
     dt = float(np.median(np.diff(t)))
@@ -185,9 +216,14 @@ def aligned_rmse(t: np.ndarray, target: np.ndarray, realised: np.ndarray,
     return np.array(out)
 
 
-def spike_match(t: np.ndarray, drive: np.ndarray, response: np.ndarray,
-                window: tuple[float, float], height: float, tolerance: float = 0.3
-                ) -> dict[str, Any]:
+def spike_match(
+    t: np.ndarray,
+    drive: np.ndarray,
+    response: np.ndarray,
+    window: tuple[float, float],
+    height: float,
+    tolerance: float = 0.3,
+) -> dict[str, Any]:
     """Peaks of ``drive`` (above ``height`` of its range) and of ``response`` inside ``window``;
     each drive peak is matched when a response peak lies within ``tolerance`` s."""
     m = (t >= window[0]) & (t < window[1])
@@ -200,9 +236,12 @@ def spike_match(t: np.ndarray, drive: np.ndarray, response: np.ndarray,
         lo, hi = float(x.min()), float(x.max())
         if hi - lo < 1e-12:
             return np.zeros(0)
-        idx, _ = scipy.signal.find_peaks(x, height=lo + height * (hi - lo),
-                                         prominence=0.3 * (hi - lo),
-                                         distance=max(1, int(0.2 / dt)))
+        idx, _ = scipy.signal.find_peaks(
+            x,
+            height=lo + height * (hi - lo),
+            prominence=0.3 * (hi - lo),
+            distance=max(1, int(0.2 / dt)),
+        )
         return t[m][idx]
 
     pd, pr = peaks(drive), peaks(response)
@@ -288,9 +327,15 @@ def activations_on_grid(inp: EmgInput, settings: TeleopSettings) -> tuple[np.nda
     return t_emg, a_emg, t, a
 
 
-def track_robot(name: str, phi_target_human: np.ndarray, human_ranges: plants.FeatureRanges,
-                t: np.ndarray, activation: np.ndarray, phases: dict[str, tuple[float, float]],
-                settings: TeleopSettings) -> RobotTracking:
+def track_robot(
+    name: str,
+    phi_target_human: np.ndarray,
+    human_ranges: plants.FeatureRanges,
+    t: np.ndarray,
+    activation: np.ndarray,
+    phases: dict[str, tuple[float, float]],
+    settings: TeleopSettings,
+) -> RobotTracking:
     from ..tracker import Tracker, TrackerSettings
 
     if name not in plants.ROBOTS:
@@ -306,19 +351,37 @@ def track_robot(name: str, phi_target_human: np.ndarray, human_ranges: plants.Fe
     rmse = tracking_rmse(t, phi_t, phi, rr, settings.skip)
     lag = tracking_lag(t, phi_t, phi, settings.skip, settings.max_lag)
     aligned = aligned_rmse(t, phi_t, phi, rr, settings.skip, lag)
-    corr = np.array([
-        float(np.corrcoef(u[:, i], phi_t[:, 1])[0, 1]) if np.std(u[:, i]) > 1e-12 else 0.0
-        for i in range(u.shape[1])
-    ])
+    corr = np.array(
+        [
+            float(np.corrcoef(u[:, i], phi_t[:, 1])[0, 1]) if np.std(u[:, i]) > 1e-12 else 0.0
+            for i in range(u.shape[1])
+        ]
+    )
     window = phases.get("cocontraction", (t[0], t[-1] + 1))
-    spikes = spike_match(t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window,
-                         height=0.4)
-    return RobotTracking(name, phi_t, phi, u, None if res.x is None else np.asarray(res.x), rr,
-                         lo, hi, res.status, rmse, lag, aligned, corr, spikes)
+    spikes = spike_match(
+        t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window, height=0.4
+    )
+    return RobotTracking(
+        name,
+        phi_t,
+        phi,
+        u,
+        None if res.x is None else np.asarray(res.x),
+        rr,
+        lo,
+        hi,
+        res.status,
+        rmse,
+        lag,
+        aligned,
+        corr,
+        spikes,
+    )
 
 
-def run(inp: EmgInput | None = None, settings: TeleopSettings | None = None,
-        progress: bool = False) -> TeleopResult:
+def run(
+    inp: EmgInput | None = None, settings: TeleopSettings | None = None, progress: bool = False
+) -> TeleopResult:
     """Run the study on ``inp`` (default: the synthetic 25 s protocol)."""
     settings = TeleopSettings() if settings is None else settings
     inp = synthetic_input(settings=settings.filter) if inp is None else inp
@@ -331,19 +394,39 @@ def run(inp: EmgInput | None = None, settings: TeleopSettings | None = None,
     robots = {}
     for name in tqdm(settings.robots, desc="tracking", disable=not progress):
         robots[name] = track_robot(name, phi_h, mapping.human_ranges, t, a, inp.phases, settings)
-    return TeleopResult(inp.description, settings, t_emg, inp.recording.data, a_emg, t, a, phi_h,
-                        inp.phases, inp.normaliser, robots, err)
+    return TeleopResult(
+        inp.description,
+        settings,
+        t_emg,
+        inp.recording.data,
+        a_emg,
+        t,
+        a,
+        phi_h,
+        inp.phases,
+        inp.normaliser,
+        robots,
+        err,
+    )
 
 
-def main(emg_path: Path | None = None, out: Path = Path("out"), channels: Sequence[str] | None
-         = None, settings: TeleopSettings | None = None, seed: int = 0,
-         duration: float | None = None) -> TeleopResult:
+def main(
+    emg_path: Path | None = None,
+    out: Path = Path("out"),
+    channels: Sequence[str] | None = None,
+    settings: TeleopSettings | None = None,
+    seed: int = 0,
+    duration: float | None = None,
+) -> TeleopResult:
     """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
     from .. import plotting
 
     settings = TeleopSettings() if settings is None else settings
-    inp = (synthetic_input(seed=seed, settings=settings.filter) if emg_path is None
-           else load_emg_input(emg_path, channels, settings.filter)).cropped(duration)
+    inp = (
+        synthetic_input(seed=seed, settings=settings.filter)
+        if emg_path is None
+        else load_emg_input(emg_path, channels, settings.filter)
+    ).cropped(duration)
     res = run(inp, settings, progress=True)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -351,10 +434,14 @@ def main(emg_path: Path | None = None, out: Path = Path("out"), channels: Sequen
     for name in res.robots:
         plotting.plot_teleop(res, name, out / f"teleop_{name}.png")
     print(res.description)
-    print(f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-          f"{'aligned q0':>12}{'aligned k':>11}  corr(u, k target)")
+    print(
+        f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
+        f"{'aligned q0':>12}{'aligned k':>11}  corr(u, k target)"
+    )
     for name, r in res.robots.items():
-        print(f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
-              f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}"
-              f"  {np.round(r.k_command_corr, 3).tolist()}")
+        print(
+            f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
+            f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}"
+            f"  {np.round(r.k_command_corr, 3).tolist()}"
+        )
     return res
