@@ -61,6 +61,13 @@ def test_spike_match_counts_matched_peaks():
     assert m["matched"] == 2
 
 
+def test_settings_validate():
+    with pytest.raises(ValueError, match="robot 'pr2'"):
+        tele.TeleopSettings(robots=("pr2",))
+    with pytest.raises(ValueError, match="control_dt"):
+        tele.TeleopSettings(control_dt=0.0)
+
+
 # -- inputs ----------------------------------------------------------------------------------
 def test_csv_input_round_trip_and_crop(tmp_path):
     s = emg.synthetic_teleop_emg(seed=1, protocol=SHORT)
@@ -148,10 +155,11 @@ def test_flexor_activation_raises_robot_q0(short_result):
 
 @pytestmark_tracker
 def test_cli_writes_json_and_figures(tmp_path):
-    assert cli_main(["teleop", "--out", str(tmp_path), "--duration", "2.0"]) == 0
+    argv = ["teleop", "--out", str(tmp_path), "--duration", "2.0", "--robots", "maccepa"]
+    assert cli_main(argv) == 0
     rep = json.loads((tmp_path / "teleop.json").read_text())
     assert rep["duration_s"] == pytest.approx(2.0, abs=2e-3)
-    assert set(rep["robots"]) == {"maccepa", "edinburgh_sea"}
+    assert set(rep["robots"]) == {"maccepa"}
     assert all(np.isfinite(v["rmse_q0"]) for v in rep["robots"].values())
     for name in rep["robots"]:
         png = (tmp_path / f"teleop_{name}.png").read_bytes()

@@ -44,6 +44,8 @@ def add_teleop(sub: argparse._SubParsersAction) -> None:
                    help="use only the first DURATION seconds of the EMG")
     p.add_argument("--seed", type=int, default=0, help="seed of the synthetic EMG")
     p.add_argument("--no-servo", action="store_true", help="simulate without servo lag")
+    p.add_argument("--robots", default="maccepa,edinburgh_sea",
+                   help="comma-separated robots to track (default: maccepa,edinburgh_sea)")
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
     p.set_defaults(func=run_teleop)
 
@@ -51,7 +53,9 @@ def add_teleop(sub: argparse._SubParsersAction) -> None:
 def run_teleop(args: argparse.Namespace) -> int:
     from .experiments import teleoperation
 
-    settings = teleoperation.TeleopSettings(servo=not args.no_servo)
+    settings = teleoperation.TeleopSettings(
+        servo=not args.no_servo, robots=tuple(r.strip() for r in args.robots.split(","))
+    )
     channels = args.channels.split(",") if args.channels else None
     teleoperation.main(emg_path=args.emg, out=args.out, channels=channels, settings=settings,
                        seed=args.seed, duration=args.duration)

@@ -62,6 +62,19 @@ class TeleopSettings:
     robots: tuple[str, ...] = ("maccepa", "edinburgh_sea")
     filter: emg.FilterSettings = field(default_factory=emg.FilterSettings)
 
+    def __post_init__(self) -> None:
+        for n in ("control_dt", "kappa_p", "max_lag"):
+            v = float(getattr(self, n))
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{n} must be positive and finite, got {getattr(self, n)!r}")
+        if not float(self.skip) >= 0:
+            raise ValueError(f"skip must be >= 0 [s], got {self.skip!r}")
+        if not self.robots:
+            raise ValueError("robots must name at least one robot")
+        for r in self.robots:
+            if r not in plants.ROBOTS:
+                raise ValueError(f"robot {r!r} is not one of {sorted(plants.ROBOTS)}")
+
 
 @dataclass(frozen=True)
 class EmgInput:
