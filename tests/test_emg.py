@@ -269,3 +269,44 @@ def test_biopatrec_flexion_raises_flexor_and_q0():
     got = np.concatenate([pipe.process(c).activation for c in chunks])
     ref = online.causal_reference(rec.data[:8000], f, norm, m)["activation"]
     np.testing.assert_allclose(got, ref, atol=1e-12)
+
+
+def test_online_pipeline_chunking_nan_gap_and_disorder(session):
+    f = emg.EmgFilter(500.0)
+    norm = emg.Normaliser.from_calibration(
+        f.offline(session.rest.data), f.offline(session.mvc.data)
+    )
+    mapping = emg.ActivationToImpedance(plants.EdinburghSEA())
+    x = session.recording.data[:1000]
+    ts = np.arange(1000) / 500.0
+    ref = online.causal_reference(x, f, norm, mapping)
+    pipe = online.OnlinePipeline(f, norm, mapping)
+    outs = [pipe.process(x[a:b], ts[a:b]) for a, b in ((0, 1), (1, 333), (333, 334), (334, 1000))]
+    np.testing.assert_allclose(
+        np.concatenate([o.phi_target for o in outs]), ref["phi_target"], atol=1e-12
+    )
+    assert all(o.info.status == [online.StreamStatus.ok] for o in outs)
+    # NaN in the very first sample is held at 0; a gap of 4 samples
+    pipe.reset()
+    y = x[:50].copy()
+    y[0] = np.nan
+    t = ts[:50].copy()
+    t[20:] += 4 / 500.0
+    out = pipe.process(y, t)
+    assert out.info.nan_samples == 1 and out.info.dropped_samples == 4
+    assert out.info.gaps == [(20, 4)] and out.info.disordered == 0
+    assert set(out.info.status) == {
+        online.StreamStatus.nan_samples,
+        online.StreamStatus.dropped_samples,
+    }
+    y[0] = 0.0
+    np.testing.assert_allclose(
+        out.activation, online.causal_reference(y, f, norm, mapping)["activation"], atol=1e-12
+    )
+    # a repeated stamp (across a chunk boundary) is reported as disordered
+    nxt = pipe.process(x[50:52], [t[-1], t[-1] + 1 / 500.0])
+    assert nxt.info.disordered == 1 and nxt.info.status == [online.StreamStatus.disordered]
+    with pytest.raises(ValueError, match="timestamps has 3 entries"):
+        pipe.process(x[:4], ts[:3])
+    with pytest.raises(ValueError, match="u_init"):
+        online.OnlinePipeline(f, norm, mapping, tracker=object())

@@ -10,7 +10,8 @@ Stream faults are reported, never raised, in each chunk's :class:`ChunkInfo`:
   before the first), so the filter state stays finite; they are counted in ``nan_samples``;
 - timestamp steps longer than ``gap_tolerance / fs`` count as dropped samples
   (``dropped_samples``, ``gaps``); the filter runs on the samples received;
-- out-of-order or repeated timestamps are counted in ``disordered``.
+- out-of-order or repeated timestamps are counted in ``disordered`` (the step after one may
+  then also read as a gap: stamps are taken as sent).
 
 Fed the same samples in any chunking, the outputs equal one causal pass over the whole signal
 (:func:`causal_reference`), sample for sample.
@@ -70,7 +71,8 @@ class ChunkInfo:
     dropped_samples: int = 0
     gaps: list[tuple[int, int]] = field(default_factory=list)  # (sample index, missing count)
     disordered: int = 0
-    tracker_status: list[Any] = field(default_factory=list)
+    # (sample index, tracker status) at the first sample and wherever the status changes
+    tracker_status: list[tuple[int, Any]] = field(default_factory=list)
 
     @property
     def status(self) -> list[StreamStatus]:
@@ -158,6 +160,7 @@ class OnlinePipeline:
         self._last_finite = np.zeros(self.channels)
         self._last_t: float | None = None
         self.u = None if self._u_init is None else self._u_init.copy()
+        self._last_status: Any = None
         self.samples = 0
 
     def _clean(self, x: np.ndarray, info: ChunkInfo) -> np.ndarray:
@@ -220,8 +223,9 @@ class OnlinePipeline:
                 self.u = np.asarray(u_next, dtype=float).reshape(-1)
                 u_out[i] = self.u
                 status = getattr(tinfo, "status", tinfo)
-                if i == x.shape[0] - 1 or str(status) not in ("ok", "converged"):
-                    info.tracker_status.append(status)
+                if self.samples + i == 0 or status != self._last_status:
+                    info.tracker_status.append((self.samples + i, status))
+                self._last_status = status
         self.samples += x.shape[0]
         return ChunkOutput(act, phi_h, phi_t, u_out, ts, info)
 
