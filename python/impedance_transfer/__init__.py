@@ -5,6 +5,7 @@ Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re
 """
 
 from . import emg, online, plants
+from . import ilqg
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
 
 __version__ = "0.1.0"
@@ -13,6 +14,7 @@ __all__ = [
     "plants",
     "emg",
     "online",
+    "ilqg",
     "REGISTRY",
     "IdealVSA",
     "IdealVSA2",
