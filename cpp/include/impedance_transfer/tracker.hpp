@@ -1,0 +1,384 @@
+// Resolved equilibrium & stiffness tracking, eq. (18) of Sec. III-A:
+//
+//   u_dot = J^+ r_dot + (I - J^+ J) u0_dot,   r_dot = kappa_p (phi_target - phi(u)),
+//
+// on the features phi = (q0, vech(K)) of the plant at the equilibrium of the
+// current command (ranges.hpp), with J = d phi / du = (J_q0; J_k) from the
+// implicit function theorem (impedance.hpp).
+//
+// Design choices (documented here once):
+// - Normalisation. Features are normalised by the robot's admissible
+//   FeatureRanges (0..1 over each range) and commands by the command box, so
+//   kappa_p is a plain rate [1/s], the pseudoinverse's minimum-norm choice is
+//   unit free, and singular values are comparable across plants.
+// - Feature selection and priorities (Sec. III-A, "eliminating rows of J" or
+//   "pushing these features into the nullspace"): each feature has a
+//   priority, 0 = not tracked (row dropped), 1 = primary, 2 = secondary. The
+//   secondary task is resolved in the nullspace of the primary one with the
+//   strict-priority rule (Siciliano & Slotine 1991):
+//     u_dot = J1^+ r1 + (J2 N1)^+ (r2 - J2 J1^+ r1) + N12 u0_dot.
+// - Nullspace objective u0_dot = -nullspace_gain (u_hat - u_hat_pref): a
+//   gradient step toward a preferred command (box centre by default; e.g. the
+//   lower pretension end of the MACCEPA's u2).
+// - Damped least squares (Maciejewski & Klein 1988, Chiaverini 1997): with
+//   sigma_min the smallest of the min(rows, free commands) singular values of
+//   the normalised J, lambda^2 = lambda_max^2 (1 - (sigma_min/epsilon)^2) if
+//   sigma_min < epsilon, else 0, and J^+ = V diag(1/(sigma^2 + lambda^2)) V' J'
+//   from the eigen-decomposition of J'J (fixed size, closed form for s <= 3).
+// - Command box: a command that sits on its bound while the resolved rate
+//   pushes it outward is removed from J (its column zeroed) and the rate is
+//   resolved again with the remaining commands (at most S passes); the
+//   integrated command is then clamped to the box. A target outside the
+//   admissible set is therefore approached to a least-squares point on the
+//   boundary instead of winding up.
+// - Rate limits (servo speed): the whole rate vector is scaled by one factor
+//   so that |u_dot_i| <= rate_limit_i, which keeps its direction.
+// - Discrete integration: u_next = clamp(u + dt u_dot) (explicit Euler at the
+//   control period, as a servo that receives position set points).
+// - Bounded, allocation-free work: fixed-size Eigen only; the equilibrium is
+//   found by at most `newton_iterations` Newton steps (each with at most
+//   `newton_backtracks` halvings) warm-started from the previous step's q0.
+//   A step never throws and never loops unbounded: bad inputs are reported in
+//   the status flags and the command is held.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "impedance_transfer/ranges.hpp"
+
+namespace impedance_transfer {
+
+// Status of one tracker step: a bit set, 0 means tracking normally.
+enum TrackerFlag : unsigned {
+  kTrackerOk = 0,
+  kTrackerBoxActive = 1u << 0,          // a command is held on the command box
+  kTrackerRateLimited = 1u << 1,        // the rate was scaled down to the rate limit
+  kTrackerDamped = 1u << 2,             // damped least squares active (near-singular J)
+  kTrackerNotConverged = 1u << 3,       // Newton budget spent; features from the best iterate
+  kTrackerNonFiniteTarget = 1u << 4,    // target NaN/inf: command held
+  kTrackerNonFiniteCommand = 1u << 5,   // input command NaN/inf: last good command returned
+  kTrackerNonFiniteImpedance = 1u << 6, // impedance evaluated non-finite: command held
+};
+
+template <int S, int NF>
+struct TrackerSettings {
+  double kappa_p = 50.0;  // feedback gain of r_dot [1/s] (Sec. III-A)
+  double dt = 1e-3;       // control period [s]
+  // Maximum |u_dot_i| [command unit/s] (servo speed); +inf = unlimited.
+  Vec<double, S> rate_limit = Vec<double, S>::Constant(std::numeric_limits<double>::infinity());
+  // Per feature: 0 = not tracked, 1 = primary, 2 = secondary (nullspace of primary).
+  Eigen::Matrix<int, NF, 1> priority = Eigen::Matrix<int, NF, 1>::Ones();
+  double nullspace_gain = 0.0;  // gain of u0_dot toward the preferred command [1/s]
+  // Preferred command of the nullspace objective; NaN entries = box centre.
+  Vec<double, S> preferred_command =
+      Vec<double, S>::Constant(std::numeric_limits<double>::quiet_NaN());
+  double dls_epsilon = 1e-2;     // singular-value threshold of the damping rule (normalised)
+  double dls_lambda_max = 5e-2;  // damping at sigma_min = 0 (normalised)
+  int newton_iterations = 3;     // Newton steps per control period (warm started)
+  int newton_backtracks = 4;     // line-search halvings per Newton step
+  double newton_tol = 1e-13;     // equilibrium residual [N m] accepted as converged
+};
+
+template <int P, int S>
+struct TrackerInfo {
+  static constexpr int NF = num_features<P>();
+  unsigned status = kTrackerOk;
+  Vec<double, NF> phi = Vec<double, NF>::Zero();    // features at the input command (robot units)
+  Vec<double, NF> error = Vec<double, NF>::Zero();  // normalised target - phi (0 if not tracked)
+  Vec<double, S> u_dot = Vec<double, S>::Zero();    // applied command rate [command unit/s]
+  double sigma_min = 0;      // smallest relevant singular value of the normalised primary J
+  double lambda = 0;         // DLS damping used on the primary task
+  int newton_iterations = 0; // Newton steps this period
+  double residual = 0;       // equilibrium residual |tau(q0, u)| [N m]
+};
+
+namespace detail {
+
+// Damped pseudoinverse of A (M x S) with k meaningful singular values (the
+// others are structurally zero: dropped rows or frozen commands). Returns
+// sigma_min of those k and the damping used (rule above).
+template <int M, int S>
+void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambda_max,
+                 Mat<double, S, M>* pinv, double* sigma_min, double* lambda) {
+  if (k <= 0) {
+    pinv->setZero();
+    *sigma_min = 0;
+    *lambda = 0;
+    return;
+  }
+  const Mat<double, S, S> G = A.transpose() * A;
+  Eigen::SelfAdjointEigenSolver<Mat<double, S, S>> es;
+  if constexpr (S <= 3)
+    es.computeDirect(G);
+  else
+    es.compute(G);
+  const Vec<double, S>& ev = es.eigenvalues();  // ascending
+  const double s2min = std::max(ev[S - k], 0.0);
+  const double smin = std::sqrt(s2min);
+  double lambda2 = 0;
+  if (smin < epsilon) {
+    const double ratio = smin / epsilon;
+    lambda2 = lambda_max * lambda_max * (1 - ratio * ratio);
+  }
+  const double floor = 1e-14 * std::max(ev[S - 1], 1e-300);
+  Vec<double, S> d;
+  for (int i = 0; i < S; ++i) {
+    const double e = std::max(ev[i], 0.0) + lambda2;
+    d[i] = (i >= S - k && e > floor) ? 1.0 / e : 0.0;
+  }
+  const auto& V = es.eigenvectors();
+  *pinv = V * d.asDiagonal() * V.transpose() * A.transpose();
+  *sigma_min = smin;
+  *lambda = std::sqrt(lambda2);
+}
+
+}  // namespace detail
+
+template <class Plant>
+class Tracker {
+ public:
+  static constexpr int P = Plant::P;
+  static constexpr int S = Plant::S;
+  static constexpr int NF = num_features<P>();
+  using Settings = TrackerSettings<S, NF>;
+  using Info = TrackerInfo<P, S>;
+  using CommandVec = Vec<double, S>;
+  using FeatureVec = Vec<double, NF>;
+
+  Tracker(const Plant& plant, const FeatureRanges<P>& ranges, const Settings& settings = {})
+      : plant_(plant), ranges_(ranges), settings_(settings) {
+    validate();
+    const CommandBox<S>& box = plant_.command_box();
+    box_width_ = box.upper - box.lower;
+    // A feature that is constant over the box (e.g. the off-diagonal stiffness
+    // of decoupled joints) has an empty range: it is kept in robot units.
+    for (int f = 0; f < NF; ++f) {
+      const double w = ranges_.upper[f] - ranges_.lower[f];
+      range_inv_[f] = w > 1e-12 * (1.0 + std::abs(ranges_.upper[f])) ? 1.0 / w : 1.0;
+    }
+    for (int i = 0; i < S; ++i)
+      if (std::isnan(settings_.preferred_command[i]))
+        settings_.preferred_command[i] = 0.5 * (box.lower[i] + box.upper[i]);
+    preferred_hat_ = box.normalise(settings_.preferred_command);
+    newton_.max_iterations = settings_.newton_iterations;
+    newton_.max_backtracks = settings_.newton_backtracks;
+    newton_.residual_tol = settings_.newton_tol;
+    last_good_u_ = box.clamp(settings_.preferred_command);
+  }
+
+  const Plant& plant() const { return plant_; }
+  const Settings& settings() const { return settings_; }
+  const FeatureRanges<P>& ranges() const { return ranges_; }
+
+  // Start from command u: a full (default-budget, still bounded) Newton solve
+  // gives the warm start of the following steps. Not needed before step():
+  // the first step does it itself.
+  void reset(const CommandVec& u) {
+    const CommandVec uc = plant_.command_box().clamp(u);
+    const auto eq = equilibrium(plant_, uc, plant_.equilibrium_guess(uc), Vec<double, P>::Zero(),
+                                Vec<double, P>::Zero(), NewtonSettings{});
+    warm_ = eq.q0.allFinite();
+    q0_warm_ = eq.q0;
+    J_q0_warm_.setZero();
+    u_warm_ = uc;
+    if (uc.allFinite()) last_good_u_ = uc;
+  }
+  void invalidate() { warm_ = false; }
+  const Vec<double, P>& warm_start() const { return q0_warm_; }
+
+  // One control period of eq. (18): current command u and target features
+  // (robot units) -> next command. Allocation free, bounded, never throws.
+  unsigned step(const CommandVec& u, const FeatureVec& phi_target, CommandVec* u_next, Info* info) {
+    const CommandBox<S>& box = plant_.command_box();
+    info->status = kTrackerOk;
+    info->u_dot.setZero();
+    info->error.setZero();
+    if (!u.allFinite()) {
+      *u_next = last_good_u_;
+      info->status = kTrackerNonFiniteCommand;
+      return info->status;
+    }
+    const CommandVec uc = box.clamp(u);
+    if (!warm_) reset(uc);
+
+    const Vec<double, P> zero = Vec<double, P>::Zero();
+    // Warm start with a first-order predictor q0 + J_q0 (u - u_prev): the
+    // Newton error starts at O(|du|^2), so one or two steps converge.
+    Vec<double, P> q_init = q0_warm_ + J_q0_warm_ * (uc - u_warm_);
+    if (!q_init.allFinite()) q_init = q0_warm_;
+    const auto imp = impedance_at_equilibrium(plant_, uc, q_init, zero, newton_);
+    info->newton_iterations = imp.info.iterations;
+    info->residual = imp.info.residual;
+    if (imp.info.status != SolveStatus::Converged && imp.info.status != SolveStatus::Singular)
+      info->status |= kTrackerNotConverged;
+    const FeatureVec phi = features(imp);
+    const Mat<double, NF, S> J = feature_jacobian(imp);
+    info->phi = phi;
+    if (!phi.allFinite() || !J.allFinite() || !imp.q0.allFinite()) {
+      warm_ = false;  // re-solve from the plant's guess next time
+      *u_next = uc;
+      info->status |= kTrackerNonFiniteImpedance;
+      return info->status;
+    }
+    q0_warm_ = imp.q0;
+    J_q0_warm_ = imp.J_q0;
+    u_warm_ = uc;
+    last_good_u_ = uc;
+    if (!phi_target.allFinite()) {
+      *u_next = uc;
+      info->status |= kTrackerNonFiniteTarget;
+      return info->status;
+    }
+
+    // Normalised task: J_hat = diag(1/range) J diag(box width), e = (target - phi)/range.
+    const Mat<double, NF, S> Jh = range_inv_.asDiagonal() * J * box_width_.asDiagonal();
+    FeatureVec e = range_inv_.cwiseProduct(phi_target - phi);
+    for (int f = 0; f < NF; ++f)
+      if (settings_.priority[f] == 0) e[f] = 0;
+    info->error = e;
+    const FeatureVec r_dot = settings_.kappa_p * e;
+    const CommandVec u_hat = box.normalise(uc);
+    const CommandVec u0_dot = -settings_.nullspace_gain * (u_hat - preferred_hat_);
+
+    // Resolve the rate; freeze commands pushed outward at the box (<= S passes).
+    CommandVec free = CommandVec::Ones();
+    CommandVec uh_dot = CommandVec::Zero();
+    bool box_active = false;
+    for (int pass = 0; pass <= S; ++pass) {
+      uh_dot = resolve(Jh, r_dot, u0_dot, free, info);
+      bool changed = false;
+      for (int i = 0; i < S; ++i) {
+        if (free[i] == 0) continue;
+        const double tol = 1e-12 * box_width_[i];
+        if ((uc[i] <= box.lower[i] + tol && uh_dot[i] < 0) ||
+            (uc[i] >= box.upper[i] - tol && uh_dot[i] > 0)) {
+          free[i] = 0;
+          changed = true;
+          box_active = true;
+        }
+      }
+      if (!changed) break;
+    }
+    CommandVec u_dot = box_width_.cwiseProduct(uh_dot);
+    double scale = 1.0;
+    for (int i = 0; i < S; ++i) {
+      const double a = std::abs(u_dot[i]);
+      if (a > settings_.rate_limit[i]) scale = std::min(scale, settings_.rate_limit[i] / a);
+    }
+    if (scale < 1.0) {
+      u_dot *= scale;
+      info->status |= kTrackerRateLimited;
+    }
+    const CommandVec u_raw = uc + settings_.dt * u_dot;
+    *u_next = box.clamp(u_raw);
+    if (box_active || (*u_next - u_raw).cwiseAbs().maxCoeff() > 0) info->status |= kTrackerBoxActive;
+    info->u_dot = (*u_next - uc) / settings_.dt;
+    if (info->lambda > 0) info->status |= kTrackerDamped;
+    return info->status;
+  }
+
+ private:
+  // Eq. (18) with two strict priority levels, on the free commands.
+  CommandVec resolve(const Mat<double, NF, S>& Jh, const FeatureVec& r_dot, const CommandVec& u0_dot,
+                     const CommandVec& free, Info* info) const {
+    Mat<double, NF, S> J1 = Jh * free.asDiagonal(), J2 = J1;
+    FeatureVec r1 = r_dot, r2 = r_dot;
+    int m1 = 0, m2 = 0;
+    for (int f = 0; f < NF; ++f) {
+      const int pr = settings_.priority[f];
+      if (pr != 1) J1.row(f).setZero(), r1[f] = 0;
+      else ++m1;
+      if (pr != 2) J2.row(f).setZero(), r2[f] = 0;
+      else ++m2;
+    }
+    const int nfree = static_cast<int>(free.sum());
+    const int k1 = std::min(m1, nfree), k2 = std::min(m2, nfree - k1);
+    Mat<double, S, NF> J1p;
+    double smin = 0, lambda = 0;
+    detail::damped_pinv<NF, S>(J1, k1, settings_.dls_epsilon, settings_.dls_lambda_max, &J1p, &smin,
+                               &lambda);
+    info->sigma_min = smin;
+    info->lambda = lambda;
+    CommandVec ud = J1p * r1;
+    Mat<double, S, S> N = Mat<double, S, S>::Identity() - J1p * J1;
+    if (k2 > 0) {
+      const Mat<double, NF, S> J2t = J2 * N;
+      Mat<double, S, NF> J2tp;
+      double s2 = 0, l2 = 0;
+      detail::damped_pinv<NF, S>(J2t, k2, settings_.dls_epsilon, settings_.dls_lambda_max, &J2tp,
+                                 &s2, &l2);
+      ud += J2tp * (r2 - J2 * ud);
+      N -= J2tp * J2t;
+    }
+    ud += N * free.cwiseProduct(u0_dot);
+    return free.cwiseProduct(ud);
+  }
+
+  void validate() const {
+    const Settings& s = settings_;
+    require_positive("kappa_p", s.kappa_p);
+    require_positive("dt", s.dt);
+    for (int i = 0; i < S; ++i) {
+      const std::string n = "rate_limit[" + std::to_string(i) + "]";
+      if (std::isnan(s.rate_limit[i]) || !(s.rate_limit[i] > 0))
+        throw InvalidArgument(n + " must be > 0 (inf = unlimited), got " +
+                              format_value(s.rate_limit[i]));
+    }
+    int tracked = 0;
+    for (int f = 0; f < NF; ++f) {
+      if (s.priority[f] < 0 || s.priority[f] > 2)
+        throw InvalidArgument("priority[" + std::to_string(f) +
+                              "] must be 0 (ignored), 1 or 2, got " + std::to_string(s.priority[f]));
+      tracked += s.priority[f] > 0;
+    }
+    if (tracked == 0) throw InvalidArgument("priority: at least one feature must be tracked");
+    require_nonnegative("nullspace_gain", s.nullspace_gain);
+    require_positive("dls_epsilon", s.dls_epsilon);
+    require_nonnegative("dls_lambda_max", s.dls_lambda_max);
+    require_nonnegative("newton_tol", s.newton_tol);
+    if (s.newton_iterations < 1 || s.newton_iterations > 1000)
+      throw InvalidArgument("newton_iterations must be in [1, 1000], got " +
+                            std::to_string(s.newton_iterations));
+    if (s.newton_backtracks < 0 || s.newton_backtracks > 60)
+      throw InvalidArgument("newton_backtracks must be in [0, 60], got " +
+                            std::to_string(s.newton_backtracks));
+    const CommandBox<S>& box = plant_.command_box();
+    for (int i = 0; i < S; ++i) {
+      const double v = s.preferred_command[i];
+      if (std::isnan(v)) continue;
+      if (!std::isfinite(v) || v < box.lower[i] || v > box.upper[i])
+        throw InvalidArgument("preferred_command[" + std::to_string(i) + "] = " + format_value(v) +
+                              " must lie in the command box [" + format_value(box.lower[i]) +
+                              ", " + format_value(box.upper[i]) + "]");
+    }
+    for (int f = 0; f < NF; ++f) {
+      require_finite("ranges.lower", ranges_.lower[f]);
+      require_finite("ranges.upper", ranges_.upper[f]);
+      if (!(ranges_.upper[f] >= ranges_.lower[f]))
+        throw InvalidArgument("ranges: upper[" + std::to_string(f) + "] = " +
+                              format_value(ranges_.upper[f]) + " must be >= lower = " +
+                              format_value(ranges_.lower[f]));
+    }
+  }
+
+  Plant plant_;
+  FeatureRanges<P> ranges_;
+  Settings settings_;
+  NewtonSettings newton_;
+  CommandVec box_width_;
+  FeatureVec range_inv_;
+  CommandVec preferred_hat_;
+  // Workspace carried between steps.
+  Vec<double, P> q0_warm_ = Vec<double, P>::Zero();
+  Mat<double, P, S> J_q0_warm_ = Mat<double, P, S>::Zero();
+  CommandVec u_warm_ = CommandVec::Zero();
+  CommandVec last_good_u_;
+  bool warm_ = false;
+};
+
+}  // namespace impedance_transfer
