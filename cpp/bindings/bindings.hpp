@@ -6,4 +6,5 @@
 namespace impedance_transfer::bindings {
 void bind_plants(pybind11::module_& m);
 void bind_dynamics(pybind11::module_& m);
+void bind_tracker(pybind11::module_& m);
 }  // namespace impedance_transfer::bindings

@@ -4,13 +4,18 @@ Reference implementation of Howard et al., "Transferring Human Impedance Behavio
 Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports.
 """
 
-from . import plants
+from . import plants, tracker
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
+from .tracker import Tracker, TrackerSettings, TrackResult
 
 __version__ = "0.1.0"
 
 __all__ = [
     "plants",
+    "tracker",
+    "Tracker",
+    "TrackerSettings",
+    "TrackResult",
     "REGISTRY",
     "IdealVSA",
     "IdealVSA2",

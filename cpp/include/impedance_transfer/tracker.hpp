@@ -23,14 +23,19 @@
 // - Damped least squares (Maciejewski & Klein 1988, Chiaverini 1997): with
 //   sigma_min the smallest of the min(rows, free commands) singular values of
 //   the normalised J, lambda^2 = lambda_max^2 (1 - (sigma_min/epsilon)^2) if
-//   sigma_min < epsilon, else 0, and J^+ = V diag(1/(sigma^2 + lambda^2)) V' J'
+//   sigma_min < epsilon, else 0, plus the Levenberg-Marquardt term
+//   dls_error_gain |e|^2 of the level's normalised error (Sugihara 2011,
+//   "solvability-unconcerned" IK: bounded, convergent steps toward a
+//   least-squares point for unreachable targets, no effect at e = 0), and
+//   J^+ = V diag(1/(sigma^2 + lambda^2)) V' J'
 //   from the eigen-decomposition of J'J (fixed size, closed form for s <= 3).
-// - Command box: a command that sits on its bound while the resolved rate
-//   pushes it outward is removed from J (its column zeroed) and the rate is
-//   resolved again with the remaining commands (at most S passes); the
-//   integrated command is then clamped to the box. A target outside the
-//   admissible set is therefore approached to a least-squares point on the
-//   boundary instead of winding up.
+// - Command box: a bounded active-set loop on the linearised step (as in
+//   bounded-variable least squares): a free command whose step would leave
+//   the box is fixed on its bound (its column removed from J, the rest
+//   resolved again), a fixed one is released when the task gradient pulls it
+//   inward. A target outside the admissible set is therefore approached to a
+//   KKT point of the box-constrained least-squares feature error instead of
+//   winding up, and the command never leaves the box.
 // - Rate limits (servo speed): the whole rate vector is scaled by one factor
 //   so that |u_dot_i| <= rate_limit_i, which keeps its direction.
 // - Discrete integration: u_next = clamp(u + dt u_dot) (explicit Euler at the
@@ -79,6 +84,10 @@ struct TrackerSettings {
       Vec<double, S>::Constant(std::numeric_limits<double>::quiet_NaN());
   double dls_epsilon = 1e-2;     // singular-value threshold of the damping rule (normalised)
   double dls_lambda_max = 5e-2;  // damping at sigma_min = 0 (normalised)
+  // Error-dependent Levenberg-Marquardt term lambda^2 += dls_error_gain |e|^2
+  // (Sugihara 2011): keeps the steps bounded and convergent when the target
+  // is unreachable, vanishes as a reachable target is approached.
+  double dls_error_gain = 0.5;
   int newton_iterations = 3;     // Newton steps per control period (warm started)
   int newton_backtracks = 4;     // line-search halvings per Newton step
   double newton_tol = 1e-13;     // equilibrium residual [N m] accepted as converged
@@ -104,11 +113,13 @@ namespace detail {
 // sigma_min of those k and the damping used (rule above).
 template <int M, int S>
 void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambda_max,
-                 Mat<double, S, M>* pinv, double* sigma_min, double* lambda) {
+                 double lambda2_error, Mat<double, S, M>* pinv, double* sigma_min, double* lambda,
+                 bool* near_singular) {
   if (k <= 0) {
     pinv->setZero();
     *sigma_min = 0;
     *lambda = 0;
+    *near_singular = false;
     return;
   }
   const Mat<double, S, S> G = A.transpose() * A;
@@ -121,10 +132,13 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
   const double s2min = std::max(ev[S - k], 0.0);
   const double smin = std::sqrt(s2min);
   double lambda2 = 0;
+  *near_singular = false;
   if (smin < epsilon) {
     const double ratio = smin / epsilon;
     lambda2 = lambda_max * lambda_max * (1 - ratio * ratio);
+    *near_singular = lambda2 > 0;
   }
+  lambda2 += lambda2_error;
   const double floor = 1e-14 * std::max(ev[S - 1], 1e-300);
   Vec<double, S> d;
   for (int i = 0; i < S; ++i) {
@@ -245,25 +259,58 @@ class Tracker {
     const CommandVec u_hat = box.normalise(uc);
     const CommandVec u0_dot = -settings_.nullspace_gain * (u_hat - preferred_hat_);
 
-    // Resolve the rate; freeze commands pushed outward at the box (<= S passes).
-    CommandVec free = CommandVec::Ones();
-    CommandVec uh_dot = CommandVec::Zero();
-    bool box_active = false;
-    for (int pass = 0; pass <= S; ++pass) {
-      uh_dot = resolve(Jh, r_dot, u0_dot, free, info);
-      bool changed = false;
+    // Resolve the rate under the box: a small active-set loop (bounded) on the
+    // linearised problem. A free command that would leave the box is fixed on
+    // its bound; a fixed one is released when the task gradient pulls it
+    // inward (KKT multiplier of the wrong sign). At a fixed point the command
+    // is a KKT point of the box-constrained least-squares feature error.
+    const double dt = settings_.dt;
+    CommandVec free = CommandVec::Ones(), fixed_rate = CommandVec::Zero();
+    FeatureVec w_tracked;
+    for (int f = 0; f < NF; ++f) w_tracked[f] = settings_.priority[f] > 0 ? 1.0 : 0.0;
+    {  // start with the commands on a bound that the task gradient pushes outward
+      const CommandVec g = Jh.transpose() * w_tracked.cwiseProduct(r_dot);
       for (int i = 0; i < S; ++i) {
-        if (free[i] == 0) continue;
-        const double tol = 1e-12 * box_width_[i];
-        if ((uc[i] <= box.lower[i] + tol && uh_dot[i] < 0) ||
-            (uc[i] >= box.upper[i] - tol && uh_dot[i] > 0)) {
+        if ((u_hat[i] <= 1e-12 && g[i] < 0) || (u_hat[i] >= 1 - 1e-12 && g[i] > 0)) {
           free[i] = 0;
-          changed = true;
-          box_active = true;
+          fixed_rate[i] = ((u_hat[i] <= 0.5 ? 0.0 : 1.0) - u_hat[i]) / dt;
         }
       }
-      if (!changed) break;
     }
+    CommandVec uh_dot = CommandVec::Zero();
+    bool box_active = false;
+    for (int pass = 0; pass < 3 * S + 1; ++pass) {
+      const CommandVec fixed = (CommandVec::Ones() - free).cwiseProduct(fixed_rate);
+      uh_dot = resolve(Jh, r_dot - Jh * fixed, u0_dot, free, info) + fixed;
+      // Most violating free command -> fixed on its bound.
+      int worst = -1;
+      double worst_v = 1e-12;
+      for (int i = 0; i < S; ++i) {
+        if (free[i] == 0) continue;
+        const double next = u_hat[i] + dt * uh_dot[i];
+        const double v = std::max(-next, next - 1.0);
+        if (v > worst_v) worst_v = v, worst = i;
+      }
+      if (worst >= 0) {
+        const double next = u_hat[worst] + dt * uh_dot[worst];
+        free[worst] = 0;
+        fixed_rate[worst] = ((next < 0 ? 0.0 : 1.0) - u_hat[worst]) / dt;
+        continue;
+      }
+      // Fixed command whose multiplier has the wrong sign -> released.
+      const CommandVec g = Jh.transpose() * w_tracked.cwiseProduct(r_dot - Jh * uh_dot);
+      int release = -1;
+      double best = 1e-12 * (1.0 + g.cwiseAbs().maxCoeff());
+      for (int i = 0; i < S; ++i) {
+        if (free[i] != 0) continue;
+        const bool at_lower = u_hat[i] + dt * uh_dot[i] <= 0.5;
+        const double pull = at_lower ? g[i] : -g[i];  // > 0: moving inward lowers the error
+        if (pull > best) best = pull, release = i;
+      }
+      if (release < 0) break;
+      free[release] = 1;
+    }
+    for (int i = 0; i < S; ++i) box_active = box_active || free[i] == 0;
     CommandVec u_dot = box_width_.cwiseProduct(uh_dot);
     double scale = 1.0;
     for (int i = 0; i < S; ++i) {
@@ -278,7 +325,6 @@ class Tracker {
     *u_next = box.clamp(u_raw);
     if (box_active || (*u_next - u_raw).cwiseAbs().maxCoeff() > 0) info->status |= kTrackerBoxActive;
     info->u_dot = (*u_next - uc) / settings_.dt;
-    if (info->lambda > 0) info->status |= kTrackerDamped;
     return info->status;
   }
 
@@ -286,6 +332,7 @@ class Tracker {
   // Eq. (18) with two strict priority levels, on the free commands.
   CommandVec resolve(const Mat<double, NF, S>& Jh, const FeatureVec& r_dot, const CommandVec& u0_dot,
                      const CommandVec& free, Info* info) const {
+    info->status &= ~static_cast<unsigned>(kTrackerDamped);
     Mat<double, NF, S> J1 = Jh * free.asDiagonal(), J2 = J1;
     FeatureVec r1 = r_dot, r2 = r_dot;
     int m1 = 0, m2 = 0;
@@ -300,19 +347,24 @@ class Tracker {
     const int k1 = std::min(m1, nfree), k2 = std::min(m2, nfree - k1);
     Mat<double, S, NF> J1p;
     double smin = 0, lambda = 0;
-    detail::damped_pinv<NF, S>(J1, k1, settings_.dls_epsilon, settings_.dls_lambda_max, &J1p, &smin,
-                               &lambda);
+    bool near_singular = false;
+    const double eg = settings_.dls_error_gain / (settings_.kappa_p * settings_.kappa_p);
+    detail::damped_pinv<NF, S>(J1, k1, settings_.dls_epsilon, settings_.dls_lambda_max,
+                               eg * r1.squaredNorm(), &J1p, &smin, &lambda, &near_singular);
     info->sigma_min = smin;
     info->lambda = lambda;
+    if (near_singular) info->status |= kTrackerDamped;
     CommandVec ud = J1p * r1;
     Mat<double, S, S> N = Mat<double, S, S>::Identity() - J1p * J1;
     if (k2 > 0) {
       const Mat<double, NF, S> J2t = J2 * N;
       Mat<double, S, NF> J2tp;
       double s2 = 0, l2 = 0;
-      detail::damped_pinv<NF, S>(J2t, k2, settings_.dls_epsilon, settings_.dls_lambda_max, &J2tp,
-                                 &s2, &l2);
-      ud += J2tp * (r2 - J2 * ud);
+      bool ns2 = false;
+      const FeatureVec r2_res = r2 - J2 * ud;
+      detail::damped_pinv<NF, S>(J2t, k2, settings_.dls_epsilon, settings_.dls_lambda_max,
+                                 eg * r2_res.squaredNorm(), &J2tp, &s2, &l2, &ns2);
+      ud += J2tp * r2_res;
       N -= J2tp * J2t;
     }
     ud += N * free.cwiseProduct(u0_dot);
@@ -340,6 +392,7 @@ class Tracker {
     require_nonnegative("nullspace_gain", s.nullspace_gain);
     require_positive("dls_epsilon", s.dls_epsilon);
     require_nonnegative("dls_lambda_max", s.dls_lambda_max);
+    require_nonnegative("dls_error_gain", s.dls_error_gain);
     require_nonnegative("newton_tol", s.newton_tol);
     if (s.newton_iterations < 1 || s.newton_iterations > 1000)
       throw InvalidArgument("newton_iterations must be in [1, 1000], got " +
