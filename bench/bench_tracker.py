@@ -18,7 +18,6 @@ import json
 import time
 
 import numpy as np
-
 from impedance_transfer import plants
 from impedance_transfer.tracker import Tracker
 
@@ -33,7 +32,7 @@ def reference(ranges, T, dt):
     t = np.arange(T) * dt
     lo, hi = ranges.lower, ranges.upper
     f = np.arange(lo.size)
-    return (0.5 * (lo + hi) + 0.4 * (hi - lo) * np.sin(2 * np.pi * (0.5 + 0.37 * f) * t[:, None] + f))
+    return 0.5 * (lo + hi) + 0.4 * (hi - lo) * np.sin(2 * np.pi * (0.5 + 0.37 * f) * t[:, None] + f)
 
 
 def numpy_step(robot, lo_r, w_r, lo, hi, u, target, kappa, dt, h=1e-6):
@@ -74,8 +73,11 @@ def bench_robot(name, steps, repeats):
         tr.core.track(targets, u0, False, False, None, 25.0, plants.Integrator.rk4)
 
     med, mn, mx = timed(run_batch, repeats)
-    out["batch_ns_per_step"] = {"median": 1e9 * med / steps, "min": 1e9 * mn / steps,
-                                "max": 1e9 * mx / steps}
+    out["batch_ns_per_step"] = {
+        "median": 1e9 * med / steps,
+        "min": 1e9 * mn / steps,
+        "max": 1e9 * mx / steps,
+    }
     out["batch_steps_per_s"] = steps / med
 
     def loop(call, n):
@@ -83,6 +85,7 @@ def bench_robot(name, steps, repeats):
             u = u0
             for i in range(n):
                 u = call(u, targets[i])[0]
+
         return f
 
     for key, call in [
@@ -92,11 +95,16 @@ def bench_robot(name, steps, repeats):
     ]:
         tr.reset(u0)
         med, mn, mx = timed(loop(call, n_single), repeats)
-        out[key + "_ns"] = {"median": 1e9 * med / n_single, "min": 1e9 * mn / n_single,
-                            "max": 1e9 * mx / n_single}
+        out[key + "_ns"] = {
+            "median": 1e9 * med / n_single,
+            "min": 1e9 * mn / n_single,
+            "max": 1e9 * mx / n_single,
+        }
 
-    lo_r, w_r = ranges.lower, np.where(ranges.upper - ranges.lower > 1e-12,
-                                       ranges.upper - ranges.lower, 1.0)
+    lo_r, w_r = (
+        ranges.lower,
+        np.where(ranges.upper - ranges.lower > 1e-12, ranges.upper - ranges.lower, 1.0),
+    )
 
     def run_numpy():
         u = u0
@@ -104,8 +112,11 @@ def bench_robot(name, steps, repeats):
             u = numpy_step(robot, lo_r, w_r, lo, hi, u, targets[i], kappa, dt)
 
     med, mn, mx = timed(run_numpy, repeats)
-    out["numpy_ns_per_step"] = {"median": 1e9 * med / n_numpy, "min": 1e9 * mn / n_numpy,
-                                "max": 1e9 * mx / n_numpy}
+    out["numpy_ns_per_step"] = {
+        "median": 1e9 * med / n_numpy,
+        "min": 1e9 * mn / n_numpy,
+        "max": 1e9 * mx / n_numpy,
+    }
     base = out["numpy_ns_per_step"]["median"]
     out["ratio_numpy_over_batch"] = base / out["batch_ns_per_step"]["median"]
     for key in ("Tracker.step", "core.step", "core.step_status"):
@@ -133,20 +144,35 @@ def main():
     if a.json:
         print(json.dumps({"bench": "bench_tracker.py", "rows": rows}, indent=1))
         return
-    print("eq. (18) tracker from Python [ns per step, median of repeats]; baseline NumPy "
-          "(FD Jacobian + pinv) in the same process")
-    hdr = ("plant", "batch", "steps/s", "step_status", "core.step", "Tracker.step", "numpy",
-           "numpy/batch", "numpy/step", "overhead")
-    print("%-14s %8s %10s %11s %10s %12s %9s %11s %10s %9s" % hdr)
+    print(
+        "eq. (18) tracker from Python [ns per step, median of repeats]; baseline NumPy "
+        "(FD Jacobian + pinv) in the same process"
+    )
+    hdr = (
+        "plant",
+        "batch",
+        "steps/s",
+        "step_status",
+        "core.step",
+        "Tracker.step",
+        "numpy",
+        "numpy/batch",
+        "numpy/step",
+        "overhead",
+    )
+    print("{:<14} {:>8} {:>10} {:>11} {:>10} {:>12} {:>9} {:>11} {:>10} {:>9}".format(*hdr))
     for r in rows:
-        print("%-14s %8.0f %10.3g %11.0f %10.0f %12.0f %9.0f %10.0fx %9.1fx %9.0f" % (
-            r["plant"], r["batch_ns_per_step"]["median"], r["batch_steps_per_s"],
-            r["core.step_status_ns"]["median"], r["core.step_ns"]["median"],
-            r["Tracker.step_ns"]["median"], r["numpy_ns_per_step"]["median"],
-            r["ratio_numpy_over_batch"], r["ratio_numpy_over_core.step"],
-            r["overhead_core.step_ns"]))
-    print("overhead = core.step - batch per step; numpy vs C++ final command differs by "
-          + ", ".join(f"{r['numpy_vs_cpp_final_command_diff']:.1e}" for r in rows))
+        print(
+            f"{r['plant']:<14} {r['batch_ns_per_step']['median']:8.0f} "
+            f"{r['batch_steps_per_s']:10.3g} {r['core.step_status_ns']['median']:11.0f} "
+            f"{r['core.step_ns']['median']:10.0f} {r['Tracker.step_ns']['median']:12.0f} "
+            f"{r['numpy_ns_per_step']['median']:9.0f} {r['ratio_numpy_over_batch']:10.0f}x "
+            f"{r['ratio_numpy_over_core.step']:9.1f}x {r['overhead_core.step_ns']:9.0f}"
+        )
+    print(
+        "overhead = core.step - batch per step; numpy vs C++ final command differs by "
+        + ", ".join(f"{r['numpy_vs_cpp_final_command_diff']:.1e}" for r in rows)
+    )
 
 
 if __name__ == "__main__":

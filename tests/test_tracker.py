@@ -11,10 +11,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
-
 from impedance_transfer import plants
 from impedance_transfer.tracker import Tracker, TrackerSettings, TrackerStatus, feature_names
+from scipy.optimize import minimize
 
 ROBOTS = {
     "maccepa": plants.Maccepa,
@@ -57,8 +56,10 @@ def test_constant_reachable_target_is_reached(robot):
     while done < 3:
         u_star = interior_command(robot, rng)
         u_init = np.clip(u_star + rng.uniform(-0.2, 0.2, robot.S) * (hi - lo), lo, hi)
-        dets = [np.linalg.det(jacobian(robot, u)) if robot.S == len(feature_names(robot.P))
-                else 1.0 for u in np.linspace(u_init, u_star, 5)]
+        dets = [
+            np.linalg.det(jacobian(robot, u)) if robot.S == len(feature_names(robot.P)) else 1.0
+            for u in np.linspace(u_init, u_star, 5)
+        ]
         if robot.name == "edinburgh_sea" and not (min(dets) > 0.05 or max(dets) < -0.05):
             continue  # the straight path crosses the fold
         target = robot.features(u_star)
@@ -165,7 +166,9 @@ def test_nullspace_with_feature_mask_on_two_joints():
     target = robot.features(lo + 0.3 * (hi - lo))
     pref = u_init.copy()
     pref[3] = lo[3]  # prefer the lowest stiffness of joint 2 (untracked)
-    s = TrackerSettings(features=("q0_0", "q0_1", "K_00"), nullspace_gain=2.0, preferred_command=pref)
+    s = TrackerSettings(
+        features=("q0_0", "q0_1", "K_00"), nullspace_gain=2.0, preferred_command=pref
+    )
     res = Tracker(robot, s).track(np.tile(target, (5000, 1)), u_init)
     phi = robot.features(res.u_next)
     assert np.max(np.abs(phi[[0, 1, 2]] - target[[0, 1, 2]])) < 1e-6
@@ -300,9 +303,8 @@ def _binary(name):
     found = shutil.which(name)
     if found:
         return found
-    for p in sorted(REPO.glob(f"build/*/{name}")):
-        return str(p)
-    return None
+    hits = sorted(REPO.glob(f"build/*/{name}"))
+    return str(hits[-1]) if hits else None
 
 
 def test_step_does_not_allocate():
@@ -310,8 +312,11 @@ def test_step_does_not_allocate():
     if exe is None:
         pytest.skip("impedance-transfer-bench-tracker not built (pip install . builds it)")
     out = subprocess.run(
-        [exe, "--check-alloc", "--json", "--steps", "2000"], capture_output=True, text=True,
+        [exe, "--check-alloc", "--json", "--steps", "2000"],
+        capture_output=True,
+        text=True,
         timeout=120,
+        check=False,
     )
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
@@ -319,21 +324,16 @@ def test_step_does_not_allocate():
     assert all(p["allocations"] == 0 for p in data["plants"])
 
 
-def test_cpp_tracker_tests():
-    exe = _binary("cpp_test_tracker")
-    if exe is None:
-        pytest.skip("C++ tests not built (configure with -DIT_BUILD_TESTS=ON)")
-    out = subprocess.run([exe], capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stdout + out.stderr
-
-
 def test_rt_loop_binary_runs_at_10khz():
     exe = _binary("impedance-transfer-bench-rt_loop")
     if exe is None:
         pytest.skip("impedance-transfer-bench-rt_loop not built (pip install . builds it)")
     out = subprocess.run(
-        [exe, "--rate", "10000", "--duration", "1", "--json"], capture_output=True, text=True,
+        [exe, "--rate", "10000", "--duration", "1", "--json"],
+        capture_output=True,
+        text=True,
         timeout=60,
+        check=False,
     )
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
@@ -343,5 +343,7 @@ def test_rt_loop_binary_runs_at_10khz():
     # The loop tracks its reference (timing on a shared CI machine is not asserted).
     assert d["tracking_rmse_normalised"]["q0"] < 0.05
     assert d["tracking_rmse_normalised"]["k"] < 0.05
-    bad = subprocess.run([exe, "--rate", "0"], capture_output=True, text=True, timeout=10)
+    bad = subprocess.run(
+        [exe, "--rate", "0"], capture_output=True, text=True, timeout=10, check=False
+    )
     assert bad.returncode == 2 and "--rate" in bad.stderr

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'NewtonSettings', 'SolveStatus']
+__all__: list[str] = ['EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'SolveStatus', 'TRACKER_FLAGS', 'TrackerStepInfo']
 class EdinburghSEA:
     """
     Edinburgh SEA, eq. (8)
@@ -261,6 +261,44 @@ class EdinburghSEAServoDynamics:
     @tau_ext.setter
     def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
+class EdinburghSEATracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 2
+    P: typing.ClassVar[int] = 1
+    S: typing.ClassVar[int] = 2
+    def __init__(self, plant: EdinburghSEA, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
+        Never raises on NaN: the status flags say what happened.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
+        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
+        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
+        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
+        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
 class HumanWrist:
     """
     Two-muscle human wrist, eqs. (25)-(29)
@@ -479,6 +517,44 @@ class HumanWristParams:
         """
     @u_min.setter
     def u_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HumanWristTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 2
+    P: typing.ClassVar[int] = 1
+    S: typing.ClassVar[int] = 2
+    def __init__(self, plant: HumanWrist, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
+        Never raises on NaN: the status flags say what happened.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
+        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
+        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
+        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
+        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
 class IdealVSA:
     """
@@ -713,6 +789,44 @@ class IdealVSA2Params:
     @q0_max.setter
     def q0_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class IdealVSA2Tracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 5
+    P: typing.ClassVar[int] = 2
+    S: typing.ClassVar[int] = 4
+    def __init__(self, plant: IdealVSA2, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
+        Never raises on NaN: the status flags say what happened.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
+        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
+        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
+        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
+        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
 class IdealVSADynamics:
     """
     State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
@@ -852,6 +966,44 @@ class IdealVSAServoDynamics:
         """
     @tau_ext.setter
     def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class IdealVSATracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 2
+    P: typing.ClassVar[int] = 1
+    S: typing.ClassVar[int] = 2
+    def __init__(self, plant: IdealVSA, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
+        Never raises on NaN: the status flags say what happened.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
+        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
+        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
+        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
+        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
 class Integrator:
     """
@@ -1146,6 +1298,44 @@ class MaccepaServoDynamics:
     @tau_ext.setter
     def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
+class MaccepaTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 2
+    P: typing.ClassVar[int] = 1
+    S: typing.ClassVar[int] = 2
+    def __init__(self, plant: Maccepa, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
+        Never raises on NaN: the status flags say what happened.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
+        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
+        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
+        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
+        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
 class NewtonSettings:
     """
     Settings of the equilibrium Newton solve
@@ -1244,3 +1434,46 @@ class SolveStatus:
     @property
     def value(self) -> int:
         ...
+class TrackerStepInfo:
+    """
+    Diagnostics of one tracker step
+    """
+    @property
+    def damping(self) -> float:
+        """
+        DLS damping lambda used
+        """
+    @property
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        normalised target - phi (0 for untracked features)
+        """
+    @property
+    def newton_iterations(self) -> int:
+        ...
+    @property
+    def phi(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        features (q0, vech K) at the input command
+        """
+    @property
+    def residual(self) -> float:
+        """
+        equilibrium residual [N m]
+        """
+    @property
+    def sigma_min(self) -> float:
+        """
+        smallest singular value of normalised J
+        """
+    @property
+    def status(self) -> int:
+        """
+        TrackerFlag bit set (0 = tracking normally)
+        """
+    @property
+    def u_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        applied command rate [command unit/s]
+        """
+TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}

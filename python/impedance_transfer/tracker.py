@@ -25,9 +25,9 @@ from . import _core
 from .plants import FeatureRanges, Plant, integrator
 
 __all__ = [
-    "TrackerSettings",
-    "Tracker",
     "TrackResult",
+    "Tracker",
+    "TrackerSettings",
     "TrackerStatus",
     "feature_names",
 ]
@@ -75,9 +75,7 @@ def _feature_index(spec: Any, P: int, name: str) -> np.ndarray:
                 raise ValueError(f"{name}: feature index {v!r} outside [0, {nf})")
             mask[int(v)] = True
         else:
-            raise TypeError(
-                f"{name} must hold feature names, indices or {nf} booleans, got {v!r}"
-            )
+            raise TypeError(f"{name} must hold feature names, indices or {nf} booleans, got {v!r}")
     return mask
 
 
