@@ -162,6 +162,38 @@ void bind_tracker_for(py::module_& m, const std::string& name) {
           "One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).\n"
           "Never raises on NaN: the status flags say what happened.")
       .def(
+          "step_checked",
+          [](T& t, const Eigen::VectorXd& u, const Eigen::VectorXd& phi_target) {
+            if (u.size() != S)
+              throw InvalidArgument("u must have shape (" + std::to_string(S) + ",), got " +
+                                    std::to_string(u.size()) + " elements");
+            if (phi_target.size() != NF)
+              throw InvalidArgument("phi_target must have shape (" + std::to_string(NF) +
+                                    ",), got " + std::to_string(phi_target.size()) + " elements");
+            const CommandBox<S>& box = t.plant().command_box();
+            for (int i = 0; i < S; ++i) {
+              if (!std::isfinite(u[i]))
+                throw InvalidArgument("u contains a non-finite value " + format_value(u[i]) +
+                                      " at [" + std::to_string(i) + "]");
+              if (u[i] < box.lower[i] - 1e-9 || u[i] > box.upper[i] + 1e-9)
+                throw InvalidArgument("u[" + std::to_string(i) + "] = " + format_value(u[i]) +
+                                      " is outside the admissible command box [" +
+                                      format_value(box.lower[i]) + ", " + format_value(box.upper[i]) +
+                                      "] of " + Plant::kName);
+            }
+            for (int f = 0; f < NF; ++f)
+              if (!std::isfinite(phi_target[f]))
+                throw InvalidArgument("phi_target contains a non-finite value " +
+                                      format_value(phi_target[f]) + " at [" + std::to_string(f) + "]");
+            Vec<double, S> un;
+            TrackerInfo<P, S> info;
+            t.step(Vec<double, S>(u), Vec<double, NF>(phi_target), &un, &info);
+            return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
+          },
+          py::arg("u"), py::arg("phi_target"),
+          "As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite\n"
+          "value or a command outside the box (what Tracker.step in Python calls).")
+      .def(
           "step_status",
           [](T& t, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
             Vec<double, S> un;

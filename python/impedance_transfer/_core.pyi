@@ -284,6 +284,11 @@ class EdinburghSEATracker:
         One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
         Never raises on NaN: the status flags say what happened.
         """
+    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box (what Tracker.step in Python calls).
+        """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
@@ -540,6 +545,11 @@ class HumanWristTracker:
         """
         One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
         Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box (what Tracker.step in Python calls).
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
@@ -812,6 +822,11 @@ class IdealVSA2Tracker:
         One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
         Never raises on NaN: the status flags say what happened.
         """
+    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box (what Tracker.step in Python calls).
+        """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
@@ -989,6 +1004,11 @@ class IdealVSATracker:
         """
         One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
         Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box (what Tracker.step in Python calls).
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
@@ -1320,6 +1340,11 @@ class MaccepaTracker:
         """
         One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
         Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box (what Tracker.step in Python calls).
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """

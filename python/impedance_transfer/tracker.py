@@ -217,6 +217,8 @@ class Tracker:
             if pref.shape != (self.S,) or not np.all(np.isfinite(pref)):
                 raise ValueError(f"preferred_command must be {self.S} finite values, got {pref}")
         self.priority = priority
+        lo, hi = robot.command_bounds
+        self._lo_tol, self._hi_tol = lo - 1e-9, hi + 1e-9  # check_commands' tolerance
         self._core = core_cls(
             robot.core,
             np.asarray(r.lower, dtype=float),
@@ -249,19 +251,22 @@ class Tracker:
         return np.asarray(self._core.preferred_command)
 
     def _command(self, u: Any, name: str) -> np.ndarray:
-        arr = np.asarray(u, dtype=float).reshape(-1)
+        arr = np.asarray(u, dtype=float)
         if arr.shape != (self.S,):
-            raise ValueError(f"{name} must have shape ({self.S},), got {np.shape(u)}")
-        if not np.all(np.isfinite(arr)):
+            arr = arr.reshape(-1) if arr.size == self.S and self.S == 1 else arr
+            if arr.shape != (self.S,):
+                raise ValueError(f"{name} must have shape ({self.S},), got {np.shape(u)}")
+        if not np.isfinite(arr).all():
             raise ValueError(f"{name} contains a non-finite value: {arr.tolist()}")
-        self.robot.check_commands(arr.reshape(1, -1), name)
+        if (arr < self._lo_tol).any() or (arr > self._hi_tol).any():
+            self.robot.check_commands(arr.reshape(1, -1), name)  # raises, naming the box
         return arr
 
     def _target(self, phi: Any, name: str = "phi_target") -> np.ndarray:
         arr = np.asarray(phi, dtype=float)
         if arr.shape != (self.NF,):
             raise ValueError(f"{name} must have shape ({self.NF},), got {arr.shape}")
-        if not np.all(np.isfinite(arr)):
+        if not np.isfinite(arr).all():
             raise ValueError(f"{name} contains a non-finite value: {arr.tolist()}")
         return arr
 
@@ -277,7 +282,12 @@ class Tracker:
         target or command raises ValueError (the C++ step itself never raises: it holds the
         command and sets a status bit).
         """
-        return self._core.step(self._command(u, "u"), self._target(phi_target))
+        try:  # the checks (shape, NaN, box) run in C++: a few microseconds per call
+            return self._core.step_checked(
+                np.asarray(u, dtype=float).reshape(-1), np.asarray(phi_target, dtype=float)
+            )
+        except TypeError as exc:  # not convertible to a float vector
+            raise ValueError(f"u and phi_target must be float vectors: {exc}") from None
 
     def track(
         self,
