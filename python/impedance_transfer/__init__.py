@@ -4,9 +4,9 @@ Reference implementation of Howard et al., "Transferring Human Impedance Behavio
 Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports.
 """
 
-from . import emg, online, plants
-from . import ilqg
+from . import emg, ilqg, online, plants, tracker
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
+from .tracker import Tracker, TrackerSettings, TrackResult
 
 __version__ = "0.1.0"
 
@@ -15,6 +15,10 @@ __all__ = [
     "emg",
     "online",
     "ilqg",
+    "tracker",
+    "Tracker",
+    "TrackerSettings",
+    "TrackResult",
     "REGISTRY",
     "IdealVSA",
     "IdealVSA2",
