@@ -15,10 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
-
 from impedance_transfer import HumanWrist, ilqg
 from impedance_transfer.plants import Integrator
+from scipy.optimize import minimize
 
 DT = 0.01
 Q0 = np.deg2rad(-10.0)
@@ -95,7 +94,7 @@ def hitting(wrist):
 def test_hitting_matches_lbfgsb(wrist, hitting):
     lo, hi = wrist.command_bounds
     x0 = np.array([Q0, 0.0])
-    J_ref, U_ref, fun = lbfgsb(lambda U: wrist_costs(wrist, U, x0), 18, lo, hi, np.full((18, 2), 0.5))
+    J_ref, _U_ref, fun = lbfgsb(lambda U: wrist_costs(wrist, U, x0), 18, lo, hi, np.full((18, 2), 0.5))
     assert hitting.converged
     # Our cost, re-evaluated independently, equals the solver's report and the reference.
     J_ours = wrist_costs(wrist, hitting.controls[None], x0)[0]
@@ -165,7 +164,7 @@ def _sensitivity(A, B, L, e):
 def test_gains_are_optimal_control_sensitivities(problem, wrist):
     h = 1e-4  # central differences; smaller h hits the re-solve tolerance
     if problem == "pendulum":
-        model, x0, kw = ilqg.VsaPendulum(), np.array([0.3, 0.0]), dict(horizon=0.5)
+        model, x0, kw = ilqg.VsaPendulum(), np.array([0.3, 0.0]), {"horizon": 0.5}
         cost = ilqg.pendulum_cost()
         method = "euler"
     else:
@@ -195,7 +194,7 @@ def test_gains_are_optimal_control_sensitivities(problem, wrist):
 
 
 def _pendulum_jac(x, u):
-    q, v = x
+    q, _v = x
     A = np.array([[1, DT], [DT * (-4.905 * np.cos(q) - (1 + u[1])), 1 - DT * 0.1]])
     B = np.array([[0, 0], [DT * (1 + u[1]), DT * (u[0] - q)]])
     return A, B
@@ -225,7 +224,7 @@ def _pendulum_mc(r, noise: ilqg.Noise, n: int, seed: int) -> np.ndarray:
 def noisy_pendulum():
     model = ilqg.VsaPendulum()
     noise = ilqg.Noise(additive=[0.3, 0.0], multiplicative=[0.0, 0.4])
-    kw = dict(horizon=0.5, u_init=np.zeros(2))
+    kw = {"horizon": 0.5, "u_init": np.zeros(2)}
     clean = ilqg.solve(model, [0, 0], ilqg.pendulum_cost(), **kw)
     noisy = ilqg.solve(model, [0, 0], ilqg.pendulum_cost(), noise=noise, **kw)
     return clean, noisy, noise
@@ -327,22 +326,22 @@ def test_every_plant_solves():
 @pytest.mark.parametrize(
     "kw, match",
     [
-        (dict(x0=[np.nan, 0.0]), "x0"),
-        (dict(x0=[0.0, 0.0, 0.0]), "x0"),
-        (dict(horizon=0.185), "horizon"),
-        (dict(dt=-0.01), "dt"),
-        (dict(u_init=np.zeros((5, 2))), "u_init"),
-        (dict(cost=ilqg.Cost((ilqg.Basis("no_such_basis"),))), "basis kind"),
-        (dict(cost=ilqg.Cost((ilqg.Basis("terminal_squared_error", 7),))), "index"),
-        (dict(cost=ilqg.Cost((ilqg.Basis("torque_squared", 0, 0.0, np.inf),))), "weight"),
-        (dict(settings=ilqg.Settings(max_iterations=-1)), "max_iterations"),
-        (dict(settings=ilqg.Settings(mu_factor=0.5)), "mu_factor"),
-        (dict(noise=ilqg.Noise(additive=np.nan)), "noise"),
-        (dict(method="midpoint"), "method"),
+        ({"x0": [np.nan, 0.0]}, "x0"),
+        ({"x0": [0.0, 0.0, 0.0]}, "x0"),
+        ({"horizon": 0.185}, "horizon"),
+        ({"dt": -0.01}, "dt"),
+        ({"u_init": np.zeros((5, 2))}, "u_init"),
+        ({"cost": ilqg.Cost((ilqg.Basis("no_such_basis"),))}, "basis kind"),
+        ({"cost": ilqg.Cost((ilqg.Basis("terminal_squared_error", 7),))}, "index"),
+        ({"cost": ilqg.Cost((ilqg.Basis("torque_squared", 0, 0.0, np.inf),))}, "weight"),
+        ({"settings": ilqg.Settings(max_iterations=-1)}, "max_iterations"),
+        ({"settings": ilqg.Settings(mu_factor=0.5)}, "mu_factor"),
+        ({"noise": ilqg.Noise(additive=np.nan)}, "noise"),
+        ({"method": "midpoint"}, "method"),
     ],
 )
 def test_bad_inputs_raise_value_error(wrist, kw, match):
-    args = dict(x0=[Q0, 0.0], cost=ilqg.hitting_cost())
+    args = {"x0": [Q0, 0.0], "cost": ilqg.hitting_cost()}
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         ilqg.solve(wrist, **args)

@@ -18,8 +18,9 @@ Example (the hitting task of eq. 33 for the wrist)::
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, fields
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -29,22 +30,22 @@ from .plants import Plant, integrator
 __all__ = [
     "Basis",
     "Cost",
-    "Settings",
     "Noise",
     "Result",
+    "Settings",
     "Status",
     "VsaPendulum",
+    "command_rate_squared",
+    "command_squared",
+    "hitting_cost",
+    "negative_terminal_velocity",
+    "pendulum_cost",
     "solve",
     "solve_batch",
-    "hitting_cost",
-    "pendulum_cost",
+    "state_error",
     "terminal_position_error",
-    "negative_terminal_velocity",
     "terminal_velocity_squared",
     "torque_squared",
-    "command_squared",
-    "command_rate_squared",
-    "state_error",
 ]
 
 Status = _core.IlqgStatus
@@ -247,7 +248,7 @@ def _steps(horizon: float, dt: float) -> int:
         raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
     if not np.isfinite(horizon) or horizon <= 0:
         raise ValueError(f"horizon must be a positive finite duration [s], got {horizon!r}")
-    n = int(round(horizon / dt))
+    n = round(horizon / dt)
     if n < 1 or abs(n * dt - horizon) > 1e-9 * max(1.0, horizon):
         raise ValueError(f"horizon = {horizon!r} s must be a whole number of steps dt = {dt!r} s")
     return n
