@@ -269,6 +269,17 @@ def test_batch_identical_to_serial(wrist):
         assert rb.cost == rs.cost and rb.iterations == rs.iterations
 
 
+def test_batch_per_row_warm_starts(wrist):
+    X0 = np.c_[np.deg2rad([-20.0, -5.0, 0.0]), np.zeros(3)]
+    U0 = np.stack([np.full((18, 2), v) for v in (0.2, 0.5, 0.8)])
+    batch = ilqg.solve_batch(wrist, X0, ilqg.hitting_cost(), u_init=U0, threads=2)
+    for x0, u0, rb in zip(X0, U0, batch):
+        rs = ilqg.solve(wrist, x0, ilqg.hitting_cost(), u_init=u0)
+        np.testing.assert_array_equal(rb.controls, rs.controls)
+    with pytest.raises(ValueError, match="u_init"):
+        ilqg.solve_batch(wrist, X0, ilqg.hitting_cost(), u_init=U0[:2])
+
+
 def test_psi_per_basis(wrist, hitting):
     dyn = wrist.dynamics()
     X, U = hitting.states, hitting.controls

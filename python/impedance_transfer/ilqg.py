@@ -18,7 +18,9 @@ Example (the hitting task of eq. 33 for the wrist)::
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -335,7 +337,8 @@ def solve_batch(
     threads: int = 0,
 ) -> list[Result]:
     """Solve from every start state (rows of X0, (B, NX)) in parallel C++ threads (0: all
-    cores); identical to serial solves. Other arguments as :func:`solve`."""
+    cores); identical to serial solves. u_init: None, (NU,), (N, NU) shared, or (B, N, NU)
+    one warm start per start state. Other arguments as :func:`solve`."""
     model, NX, NU, _ = _model(plant, servo, servo_alpha)
     if isinstance(model, _core.VsaPendulum):
         dt = model.dt
@@ -350,8 +353,30 @@ def solve_batch(
         raise ValueError("x0 contains a non-finite value")
     if not isinstance(threads, (int, np.integer)) or threads < 0:
         raise ValueError(f"threads must be an integer >= 0, got {threads!r}")
-    a = _args(cost, n, dt, NU, u_init, settings, noise, u_previous)
-    out = _core.ilqg_solve(model, np.ascontiguousarray(X), a, integrator(method), int(threads))
+    meth = integrator(method)
+    U = None if u_init is None else np.asarray(u_init, dtype=float)
+    if U is not None and U.ndim == 3:
+        # One warm start per start state: one C++ call per row (each releases the GIL),
+        # run on a thread pool; results are identical to serial solves.
+        if U.shape[0] != X.shape[0]:
+            raise ValueError(
+                f"u_init of shape {U.shape} must hold one (N, NU) sequence per start state "
+                f"({X.shape[0]})"
+            )
+        args = [_args(cost, n, dt, NU, U[i], settings, noise, u_previous) for i in range(len(X))]
+
+        def one(i: int) -> Any:
+            return _core.ilqg_solve(model, np.ascontiguousarray(X[i : i + 1]), args[i], meth, 1)[0]
+
+        workers = int(threads) or (os.cpu_count() or 1)
+        if workers == 1 or len(X) == 1:
+            out = [one(i) for i in range(len(X))]
+        else:
+            with ThreadPoolExecutor(max_workers=min(workers, len(X))) as pool:
+                out = list(pool.map(one, range(len(X))))
+        return [_result(d, NX, dt) for d in out]
+    a = _args(cost, n, dt, NU, U, settings, noise, u_previous)
+    out = _core.ilqg_solve(model, np.ascontiguousarray(X), a, meth, int(threads))
     return [_result(d, NX, dt) for d in out]
 
 
