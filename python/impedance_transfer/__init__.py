@@ -4,7 +4,7 @@ Reference implementation of Howard et al., "Transferring Human Impedance Behavio
 Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports.
 """
 
-from . import plants, tracker
+from . import emg, ilqg, online, plants, tracker
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
 from .tracker import Tracker, TrackerSettings, TrackResult
 
@@ -16,6 +16,9 @@ __all__ = [
     "Tracker",
     "TrackerSettings",
     "TrackResult",
+    "emg",
+    "online",
+    "ilqg",
     "REGISTRY",
     "IdealVSA",
     "IdealVSA2",
