@@ -1,4 +1,4 @@
-"""The three transfer routes of Fig. 2 (Sec. III, IV-A) and the hitting task's cost (eq. 33).
+"""The three transfer routes of Fig. 2 (Sec. III, IV-A), scored by the hitting task of eq. (33).
 
 - direct: expert commands normalised by the expert's command box, mapped onto the robot's box,
   fed to the robot open loop (``e_u_hat == l_u_hat``; only meaningful for a biomimetic robot,
@@ -9,7 +9,8 @@
 - inverse optimal: the weights learnt by MWAL on the expert, then ILQG on the robot with the
   corresponding bases ((q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's own torque).
 
-Every route returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the
+The task, eq. (33) and its ILQG solve live in :mod:`impedance_transfer.hitting` (re-exported
+here). Every route returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the
 trajectory's per-basis values and true-cost score), so they are scored and plotted alike.
 
 Discretisation (shared with ILQG so scores and MWAL values are comparable): N = T / dt steps,
@@ -24,9 +25,14 @@ from typing import Any
 
 import numpy as np
 
+from .hitting import BASIS_NAMES, HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
 
+#: J = w' psi (eq. 33) of per-basis values; the same function as ``hitting.eq33_cost``.
+hitting_cost = eq33_cost
+
 __all__ = [
+    "BASIS_NAMES",
     "FeatureTransferSettings",
     "HittingTask",
     "RobotTrajectory",
@@ -39,101 +45,6 @@ __all__ = [
     "solve_hitting",
     "trajectory_from_commands",
 ]
-
-#: The three bases of eq. (33), in order.
-BASIS_NAMES = ("(q(T) - q*)^2", "-qdot(T)", "int tau^2 dt")
-
-
-@dataclass(frozen=True)
-class HittingTask:
-    """The hitting task of Sec. IV-A: cost (33) with its weights, target and horizon.
-
-    weights: w = (w1, w2, w3) of eq. (33) (the paper: (0.9970, 0.0025, 0.0005)).
-    q_target: q* [rad] (30 deg). horizon: T [s] (0.18). dt: time step [s] (MODELS.md: 0.01,
-    the paper does not give it). method: integrator, "rk4" or "euler".
-    """
-
-    weights: tuple[float, float, float] = (0.9970, 0.0025, 0.0005)
-    q_target: float = float(np.deg2rad(30.0))
-    horizon: float = 0.18
-    dt: float = 0.01
-    method: str = "rk4"
-
-    def __post_init__(self) -> None:
-        w = np.asarray(self.weights, dtype=float)
-        if w.shape != (3,) or not np.all(np.isfinite(w)):
-            raise ValueError(f"weights must be 3 finite values (eq. 33), got {self.weights!r}")
-        if not np.isfinite(self.q_target):
-            raise ValueError(f"q_target must be finite [rad], got {self.q_target!r}")
-        if not (np.isfinite(self.dt) and self.dt > 0):
-            raise ValueError(f"dt must be a positive time step [s], got {self.dt!r}")
-        if not (np.isfinite(self.horizon) and self.horizon > 0):
-            raise ValueError(f"horizon must be a positive duration [s], got {self.horizon!r}")
-        n = self.horizon / self.dt
-        if round(n) < 1 or abs(n - round(n)) > 1e-9 * max(1.0, n):
-            raise ValueError(
-                f"horizon = {self.horizon!r} s must be a positive whole number of steps of "
-                f"dt = {self.dt!r} s"
-            )
-        if self.method not in ("rk4", "euler"):
-            raise ValueError(f"method must be 'rk4' or 'euler', got {self.method!r}")
-
-    @property
-    def steps(self) -> int:
-        return round(self.horizon / self.dt)
-
-    def with_weights(self, weights: Any) -> HittingTask:
-        w = tuple(float(v) for v in np.asarray(weights, dtype=float).reshape(-1))
-        return HittingTask(weights=w, q_target=self.q_target, horizon=self.horizon,  # type: ignore[arg-type]
-                           dt=self.dt, method=self.method)
-
-
-def hitting_values(
-    plant: Plant, states: np.ndarray, controls: np.ndarray, task: HittingTask
-) -> np.ndarray:
-    """Per-basis values psi = ((q_N - q*)^2, -qdot_N, dt sum_t tau(x_t, u_t)^2) (eq. 33).
-
-    states (N, T+1, NX) or (T+1, NX) with x = (q, qdot, ...); controls (N, T, S) or (T, S).
-    Returns (N, 3) or (3,).
-    """
-    X = np.asarray(states, dtype=float)
-    U = np.asarray(controls, dtype=float)
-    single = X.ndim == 2
-    if single:
-        X, U = X[None], U[None]
-    if X.ndim != 3 or U.ndim != 3:
-        raise ValueError(f"states and controls must be 2-d or 3-d, got {X.shape}, {U.shape}")
-    if X.shape[0] != U.shape[0] or X.shape[1] != U.shape[1] + 1:
-        raise ValueError(
-            f"states {X.shape} and controls {U.shape} disagree: need (N, T+1, NX) and (N, T, S)"
-        )
-    if U.shape[1] != task.steps:
-        raise ValueError(f"controls hold {U.shape[1]} steps, the task has {task.steps}")
-    if U.shape[2] != plant.S or X.shape[2] < 2 * plant.P:
-        raise ValueError(
-            f"controls need {plant.S} commands and states >= {2 * plant.P} entries for "
-            f"{type(plant).__name__}, got {U.shape[2]} and {X.shape[2]}"
-        )
-    n, T = U.shape[:2]
-    P = plant.P
-    q = X[:, :-1, :P].reshape(-1, P)
-    qd = X[:, :-1, P : 2 * P].reshape(-1, P)
-    tau = np.asarray(plant.torque(q, qd, U.reshape(-1, plant.S))).reshape(n, T, -1)
-    psi = np.stack(
-        [
-            np.sum((X[:, -1, :P] - task.q_target) ** 2, axis=1),
-            -np.sum(X[:, -1, P : 2 * P], axis=1),
-            task.dt * np.sum(tau**2, axis=(1, 2)),
-        ],
-        axis=1,
-    )
-    return psi[0] if single else psi
-
-
-def hitting_cost(psi: np.ndarray, weights: Any) -> np.ndarray:
-    """J = w' psi (eq. 21/33) for values psi (..., 3)."""
-    return np.asarray(psi, dtype=float) @ np.asarray(weights, dtype=float)
-
 
 # ---------------------------------------------------------------------------------------------
 # One result type for every route
@@ -215,89 +126,10 @@ def trajectory_from_commands(
         k=np.asarray(imp.K).reshape(task.steps),
         torque=tau,
         psi=psi,
-        cost=float(hitting_cost(psi, task.weights)),
+        cost=float(eq33_cost(psi, task.weights)),
         ok=bool(ok),
         info=inf,
     )
-
-
-# ---------------------------------------------------------------------------------------------
-# Forward optimal control on a plant (ILQG), the expert's and the inverse-optimal route's solver
-# ---------------------------------------------------------------------------------------------
-
-
-def solve_hitting(
-    plant: Plant,
-    X0: Any,
-    weights: Any,
-    task: HittingTask,
-    u_init: np.ndarray | None = None,
-    settings: Any = None,
-) -> dict[str, np.ndarray]:
-    """ILQG on ``plant`` for cost (33) with per-start weights, from each start state.
-
-    X0 (N, NX); weights (3,) shared or (N, 3) per start; u_init (N, T, S) warm start or None.
-    Returns states (N, T+1, NX), controls (N, T, S), psi (N, 3), cost (N,) under the given
-    weights, ok (N,) (ILQG converged), iterations (N,), status (N,) names.
-    """
-    from . import ilqg
-
-    X0 = np.atleast_2d(np.asarray(X0, dtype=float))
-    W = np.asarray(weights, dtype=float)
-    W = np.broadcast_to(W, (X0.shape[0], 3)) if W.ndim == 1 else W
-    if W.shape != (X0.shape[0], 3):
-        raise ValueError(f"weights must have shape (3,) or ({X0.shape[0]}, 3), got {W.shape}")
-    return ilqg_hitting_batch(ilqg, plant, X0, W, task, u_init, settings)
-
-
-def ilqg_hitting_batch(
-    ilqg: Any,
-    plant: Plant,
-    X0: np.ndarray,
-    W: np.ndarray,
-    task: HittingTask,
-    u_init: np.ndarray | None,
-    settings: Any,
-) -> dict[str, np.ndarray]:
-    """Adapter onto the ILQG module's batch solver (one call per distinct weight vector)."""
-    n, T = X0.shape[0], task.steps
-    out_X = np.empty((n, T + 1, X0.shape[1]))
-    out_U = np.empty((n, T, plant.S))
-    ok = np.zeros(n, dtype=bool)
-    iters = np.zeros(n, dtype=int)
-    status: list[str] = [""] * n
-    uniq, inverse = np.unique(W, axis=0, return_inverse=True)
-    inverse = np.asarray(inverse).reshape(-1)
-    for g, w in enumerate(uniq):
-        rows = np.flatnonzero(inverse == g)
-        cost = ilqg.hitting_cost(weights=tuple(float(v) for v in w), q_target=task.q_target)
-        res = ilqg.solve_batch(
-            plant,
-            X0[rows],
-            cost,
-            horizon=task.horizon,
-            dt=task.dt,
-            method=task.method,
-            u_init=None if u_init is None else np.ascontiguousarray(u_init[rows]),
-            settings=settings,
-        )
-        for i, r in zip(rows, res):
-            out_X[i] = r.states
-            out_U[i] = r.controls
-            name = getattr(r.status, "name", str(r.status))
-            status[i] = name
-            ok[i] = name in ("converged",)
-            iters[i] = int(r.iterations)
-    psi = hitting_values(plant, out_X, out_U, task)
-    return {
-        "states": out_X,
-        "controls": out_U,
-        "psi": psi,
-        "cost": np.einsum("ni,ni->n", psi, W),
-        "ok": ok,
-        "iterations": iters,
-        "status": np.array(status),
-    }
 
 
 # ---------------------------------------------------------------------------------------------
