@@ -372,11 +372,12 @@ def mwal(
         p_v[p] = chain_mean(psi)  # step 7
         p_hat[p] = _normalise_rows(p_v[p], "policy value vector") if s.normalise_values else p_v[p]
         # Step 8: w_i <- w_i beta^(-alpha (e_i - p_i)), in logs; step 9: re-normalise.
+        # The log-weights are kept (shifted by their max, i.e. re-normalised in log space):
+        # taking log(W) back would turn a weight that underflowed to 0 into -inf for good.
         log_w = log_w - s.alpha * (e_hat - p_hat[p]) * log_beta
         log_w -= log_w.max(axis=1, keepdims=True)
         w = np.exp(log_w)
         W[p + 1] = w / w.sum(axis=1, keepdims=True)
-        log_w = np.log(W[p + 1])
         if callback is not None:
             callback(p + 1)
         if s.tol > 0 and np.all(np.linalg.norm(W[p + 1] - W[p], axis=1) < s.tol):

@@ -176,7 +176,7 @@ class FeatureTransferSettings:
     """
 
     substeps: int = 5
-    gain: float = 0.5
+    gain: float = 1.0  # a full correction per period: wrist -> wrist reproduces the expert exactly
     settle_periods: int = 200
 
     def __post_init__(self) -> None:

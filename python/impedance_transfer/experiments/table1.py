@@ -3,8 +3,13 @@
 Expert: the default wrist, cost (33) with the paper's weights, demonstrations by ILQG from
 q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded). Robots: the Edinburgh SEA and the MACCEPA,
 calibrated to the wrist by ``calibration.calibrated_robots`` (computed, not typed in).
-MWAL (Algorithm 1, alpha = -300, P = 150) learns the weights on the expert's dynamics, pooled
-over the demonstrations and per demonstration. Evaluation on fresh random start states: the
+MWAL (Algorithm 1, P = 150) learns the weights on the expert's dynamics, pooled over the
+demonstrations and per demonstration. alpha = -1e4, not the paper's -300: with the printed wrist
+the impact velocity (about 46 rad/s) dominates the footnote-11 normalised value vectors, so the
+normalised value differences are ~1e-3 .. 1e-6 and at -300 the weights barely move in 150
+iterations (55 -> 50 deg from the truth, value gap 1e-4); -1e4 is the rate with the smallest
+final value gap |e_hat - p_hat| (a criterion that needs no true weights; 3e-6, 4.7 deg), -2e4
+overshoots onto (1, 0, 0) (see README, "Simulation study"). Evaluation on fresh random start states: the
 expert's optimal trajectory from each is transferred directly (SEA only) and by features; the
 inverse-optimal route solves ILQG on each robot with the learnt weights. Every robot trajectory
 is scored with the true expert cost (33) (``transfer.hitting_values``, ILQG's discretisation).
@@ -26,16 +31,13 @@ import numpy as np
 from ..calibration import calibrated_robots
 from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
 from ..plants import HumanWrist, Plant
+from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
 from ..transfer import (
-    BASIS_NAMES,
     FeatureTransferSettings,
-    HittingTask,
     RobotTrajectory,
     direct_transfer,
     feature_transfer,
-    hitting_values,
     inverse_optimal_transfer,
-    solve_hitting,
     trajectory_from_commands,
 )
 
@@ -60,7 +62,7 @@ class Table1Settings:
     n_evaluation: int = 50
     start_deg: tuple[float, float] = (-20.0, 0.0)
     mwal_iterations: int = 150
-    alpha: float = -300.0
+    alpha: float = -1.0e4  # the paper's -300 is too slow here; see the module docstring
     per_demonstration: bool = True
     task: HittingTask = field(default_factory=HittingTask)
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
@@ -274,8 +276,13 @@ def summarise(
     st = asdict(s)
     st["task"]["basis_names"] = list(BASIS_NAMES)
     st["robots"] = calibration
-    st["mwal"] = {"alpha": s.alpha, "iterations": s.mwal_iterations, "beta": pooled.beta,
-                  "convention": "cost", "normalise_values": True, "select": "last"}
+    st["mwal"] = {"alpha": s.alpha, "alpha_paper": -300.0,
+                  "alpha_reason": "the paper's -300 leaves the weights about 50 deg from the truth "
+                  "after 150 iterations (value gap 1e-4): the impact velocity dominates the "
+                  "normalised value vectors; -1e4 gives the smallest final value gap",
+                  "iterations": s.mwal_iterations, "beta": pooled.beta,
+                  "convention": "cost", "normalise_values": True, "select": "last",
+                  "value_gap_final": float(pooled.history.value_gap[-1, 0])}
     out["settings"] = st
     return out
 
