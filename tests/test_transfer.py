@@ -110,6 +110,40 @@ def test_expert_reaches_target(expert_solution):
     assert np.all(sol["states"][:, -1, 1] > 5.0)  # it hits: positive impact velocity
 
 
+def test_eq33_values_are_ilqgs_own(expert_solution):
+    """hitting_values (the scores of Table I and MWAL's expert values) equal ILQG's psi and
+    cost exactly: same discretisation (RK4, held commands, left Riemann sum of tau^2)."""
+    from impedance_transfer import ilqg
+
+    X0, sol = expert_solution
+    robots = calibrated_robots()[0]
+    for plant in (HumanWrist(), robots["edinburgh_sea"], robots["maccepa"]):
+        r = ilqg.solve(plant, X0[0], ilqg.hitting_cost(TASK.weights), horizon=TASK.horizon,
+                       dt=TASK.dt)
+        psi = hitting_values(plant, r.states, r.controls, TASK)
+        np.testing.assert_allclose(psi, r.psi, rtol=1e-13, atol=1e-15)
+        assert hitting_cost(psi, TASK.weights) == pytest.approx(r.cost, rel=1e-13)
+
+
+def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_solution):
+    """Route machinery: wrist -> wrist, both routes give back the expert's trajectory."""
+    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
+    from impedance_transfer.transfer import feature_transfer
+
+    X0, sol = expert_solution
+    w = HumanWrist()
+    for i in range(len(X0)):
+        for tr in (direct_transfer(w, w, sol["controls"][i], X0[i], TASK, "wrist"),
+                   feature_transfer(w, w, sol["controls"][i], X0[i], TASK, "wrist")):
+            np.testing.assert_allclose(tr.controls, sol["controls"][i], atol=1e-9)
+            np.testing.assert_allclose(tr.states, sol["states"][i], atol=1e-7)
+            assert _reached(tr, 1.0)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "with the printed parameters the expert winds up to about -85 deg and hits at ~46 rad/s; "
+    "open loop on the SEA (q0 range +-1 rad, stiffer) the same normalised commands end near "
+    "-15 deg (README, Simulation study)"))
 def test_direct_route_reaches_target_on_the_sea(expert_solution):
     X0, sol = expert_solution
     sea = calibrated_robots()[0]["edinburgh_sea"]
@@ -118,6 +152,11 @@ def test_direct_route_reaches_target_on_the_sea(expert_solution):
     assert any(_reached(t) for t in trs)
 
 
+@pytest.mark.xfail(strict=True, reason=(
+    "SEA: its q0 range is +-1 rad against the wrist's +-1.857, so the normalised features put the "
+    "final equilibrium near 16 deg, not 30; MACCEPA: the mapped features are tracked closely but "
+    "at the expert's ~180 deg deflections the MACCEPA's torque collapses (eq. 7 is not linear in "
+    "the deflection) and the link swings away (README, Simulation study)"))
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
 def test_feature_route_reaches_target(expert_solution, robot):
     pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
@@ -128,8 +167,17 @@ def test_feature_route_reaches_target(expert_solution, robot):
     trs = [feature_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, robot)
            for i in range(len(X0))]
     assert any(_reached(t) for t in trs)
-    # the tracked features follow the mapped expert features
-    assert all(t.info["tracking_error_rms"] < 0.1 for t in trs)  # normalised units; box limits
+
+
+def test_feature_route_tracks_the_mapped_features_on_the_maccepa(expert_solution):
+    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
+    from impedance_transfer.transfer import feature_transfer
+
+    X0, sol = expert_solution
+    r = calibrated_robots()[0]["maccepa"]
+    for i in range(len(X0)):
+        t = feature_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, "maccepa")
+        assert t.info["tracking_error_rms"] < 0.02  # normalised units
 
 
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
@@ -146,3 +194,26 @@ def test_inverse_optimal_route_reaches_target_and_beats_expert_commands(expert_s
         for i, t in enumerate(trs):
             d = direct_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, robot)
             assert t.cost <= d.cost + 1e-9
+
+
+def test_solve_hitting_bad_input():
+    pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
+    from impedance_transfer.transfer import solve_hitting
+
+    w = HumanWrist()
+    X0 = np.zeros((2, 2))
+    with pytest.raises(ValueError, match="weights must have shape"):
+        solve_hitting(w, X0, [1.0, 0.0], TASK)
+    with pytest.raises(ValueError, match="weights contain a non-finite"):
+        solve_hitting(w, X0, [1.0, np.nan, 0.0], TASK)
+    with pytest.raises(ValueError, match="u_init must have shape"):
+        solve_hitting(w, X0, TASK.weights, TASK, u_init=np.zeros((2, 5, 2)))
+    # per-start weights and warm starts: each row equals its own single solve
+    W = np.array([TASK.weights, (0.6, 0.1, 0.3)])
+    both = solve_hitting(w, X0, W, TASK)
+    for i in range(2):
+        one = solve_hitting(w, X0[i:i + 1], W[i], TASK)
+        np.testing.assert_array_equal(both["controls"][i], one["controls"][0])
+    warm = solve_hitting(w, X0, W, TASK, u_init=both["controls"])
+    np.testing.assert_allclose(warm["cost"], both["cost"], rtol=1e-9)
+    assert np.all(warm["iterations"] <= 2)

@@ -90,6 +90,10 @@ def plot_fig6(columns: list[tuple[str, Any, tuple[str, str]]], path: Path) -> Pa
             axes[r, c].set_ylabel(names[r])
         axes[0, c].set_title(title, fontsize=9)
         axes[1, c].set_xlabel("t [s]")
+    fig.tight_layout()
+    return save(fig, path)
+
+
 def plot_fig9(
     human: dict[str, Any],
     robot: dict[str, dict[str, Any]],
