@@ -84,3 +84,17 @@ def test_bad_settings():
         table1.run(table1.Table1Settings(n_demonstrations=0))
     with pytest.raises(ValueError, match="start_deg"):
         table1.run(table1.Table1Settings(start_deg=(0.0, -20.0)))
+
+
+@pytest.mark.slow
+def test_full_study(tmp_path):
+    """The full Sec. IV-A study (20 demonstrations, 50 evaluation starts, P = 150)."""
+    res = table1.main(tmp_path, quick=False, progress=False)
+    doc = res.summary
+    assert doc["settings"]["n_evaluation"] == 50 and doc["settings"]["n_demonstrations"] == 20
+    for robot in ("edinburgh_sea", "maccepa"):
+        assert doc["ordering"][robot]["inverse_optimal_beats_feature"]
+    assert doc["ordering"]["edinburgh_sea"]["inverse_optimal_beats_direct"]
+    assert doc["ordering"]["maccepa"]["inverse_optimal_beats_expert"]
+    assert doc["weights"]["angle_deg"] < 6.0
+    assert {"demos", "mwal", "transfer", "evaluation"} <= set(res.seconds)

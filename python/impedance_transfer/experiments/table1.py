@@ -189,8 +189,10 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
                                                              task, name)
         if per_demo is not None:
             W_eval = per_demo.weights[np.arange(s.n_evaluation) % s.n_demonstrations]
+            # warm started from the pooled weights' optimum (same robot, nearby weights)
+            warm = np.stack([t.controls for t in routes["inverse_optimal"]])
             routes["inverse_optimal_per_demonstration"] = inverse_optimal_transfer(
-                robot, X0_eval, W_eval, task, name)
+                robot, X0_eval, W_eval, task, name, u_init=warm)
         scored[name] = routes
         tick()
     seconds["transfer"] = time.perf_counter() - t0
@@ -322,10 +324,47 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
             f"true {summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg."
         ),
         "",
+        f"Mean |q(T) - q*| [deg] and fraction within {summary['settings']['reach_tolerance_deg']}"
+        " deg, mean qdot(T) [rad/s]:",
+        "",
+        "| robot | direct | feature | inverse optimal |",
+        "|---|---|---|---|",
+    ]
+    for name in ("edinburgh_sea", "maccepa"):
+        b = summary[name]
+        row = [ROBOT_LABELS[name]] + [
+            "-" if r not in b else (f"{b[r]['terminal_error_deg_mean']:.1f}, "
+                                    f"{b[r]['reached_fraction']:.2f}, "
+                                    f"{b[r]['impact_velocity_mean']:.1f}")
+            for r in ("direct", "feature", "inverse_optimal")]
+        lines.append("| " + " | ".join(row) + " |")
+    pd = summary.get("per_demonstration")
+    if pd is not None:
+        lines += [
+            "",
+            "Per-demonstration MWAL (one chain per demonstration; evaluation start i uses chain "
+            f"i mod J): median angle {pd['angle_deg_median']:.2f} deg; inverse optimal "
+            + "; ".join(f"{ROBOT_LABELS[n]} {cell(pd[n]['inverse_optimal'])}"
+                        for n in ("edinburgh_sea", "maccepa")) + ".",
+        ]
+    m = summary["settings"]["mwal"]
+    checks = []
+    for n, o in summary["ordering"].items():
+        items = [k for k in ("inverse_optimal_beats_feature", "inverse_optimal_beats_direct",
+                             "inverse_optimal_beats_expert", "feature_reaches_target")
+                 if o.get(k) is not None]
+        checks.append(f"{ROBOT_LABELS[n]}: " + ", ".join(f"{k} {o[k]}" for k in items))
+    lines += [
+        "",
+        "Ordering checks: " + "; ".join(checks) + ".",
+        "",
+        f"MWAL alpha = {m['alpha']:g} (paper {m['alpha_paper']:g}: {m['alpha_reason']}); "
+        f"P = {m['iterations']}, final value gap {m['value_gap_final']:.2e}.",
+        "",
         (
             "Absolute numbers differ from the paper: with the printed wrist parameters the "
-            "expert's converged optimum is about -0.11, not -0.026 (see README and MODELS.md); "
-            "the ordering is what reproduces."
+            "expert's converged optimum is about -0.11, not -0.026 (impact velocity about 46 "
+            "rad/s; see README and MODELS.md); the ordering is what is compared."
         ),
         "",
         "Seconds: " + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()),
