@@ -115,7 +115,7 @@ def test_eq33_values_are_ilqgs_own(expert_solution):
     cost exactly: same discretisation (RK4, held commands, left Riemann sum of tau^2)."""
     from impedance_transfer import ilqg
 
-    X0, sol = expert_solution
+    X0, _ = expert_solution
     robots = calibrated_robots()[0]
     for plant in (HumanWrist(), robots["edinburgh_sea"], robots["maccepa"]):
         r = ilqg.solve(plant, X0[0], ilqg.hitting_cost(TASK.weights), horizon=TASK.horizon,

@@ -29,9 +29,9 @@ from typing import Any
 import numpy as np
 
 from ..calibration import calibrated_robots
+from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
 from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
 from ..plants import HumanWrist, Plant
-from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
 from ..transfer import (
     FeatureTransferSettings,
     RobotTrajectory,
@@ -324,8 +324,8 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
             f"true {summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg."
         ),
         "",
-        f"Mean |q(T) - q*| [deg] and fraction within {summary['settings']['reach_tolerance_deg']}"
-        " deg, mean qdot(T) [rad/s]:",
+        (f"Mean |q(T) - q*| [deg] and fraction within {summary['settings']['reach_tolerance_deg']}"
+        " deg, mean qdot(T) [rad/s]:"),
         "",
         "| robot | direct | feature | inverse optimal |",
         "|---|---|---|---|",
@@ -358,8 +358,8 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
         "",
         "Ordering checks: " + "; ".join(checks) + ".",
         "",
-        f"MWAL alpha = {m['alpha']:g} (paper {m['alpha_paper']:g}: {m['alpha_reason']}); "
-        f"P = {m['iterations']}, final value gap {m['value_gap_final']:.2e}.",
+        (f"MWAL alpha = {m['alpha']:g} (paper {m['alpha_paper']:g}: {m['alpha_reason']}); "
+        f"P = {m['iterations']}, final value gap {m['value_gap_final']:.2e}."),
         "",
         (
             "Absolute numbers differ from the paper: with the printed wrist parameters the "
