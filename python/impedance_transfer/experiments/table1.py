@@ -68,6 +68,15 @@ class Table1Settings:
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
     sea_q0_target: float = 1.0
     reach_tolerance_deg: float = 2.0
+    # ILQG's projected-gradient tolerance: at 1e-9 (the solver default) about 1 % of the
+    # warm-started MWAL solves end 'stalled' at 1e-9..7e-9 after ~50 iterations, at the same
+    # optimum as a cold converged solve (cost equal to 1e-15); 1e-8 accepts them at once.
+    ilqg_gradient_tolerance: float = 1e-8
+
+    def ilqg_settings(self) -> Any:
+        from ..ilqg import Settings
+
+        return Settings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
     @classmethod
     def quick(cls, seed: int = 0) -> Table1Settings:
@@ -106,11 +115,12 @@ def start_states(rng: np.random.Generator, n: int, start_deg: tuple[float, float
     return np.stack([q, np.zeros(n)], axis=1)
 
 
-def ilqg_forward(plant: Plant, task: HittingTask):
-    """MWAL's step 6 on ``plant``: batched ILQG, warm started from the previous iteration."""
+def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
+    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.Settings`` or None), warm started per
+    start state from the previous iteration."""
 
     def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
-        sol = solve_hitting(plant, x0, weights, task, u_init=warm)
+        sol = solve_hitting(plant, x0, weights, task, u_init=warm, settings=settings)
         return ForwardResult(psi=sol["psi"], warm_start=sol["controls"], states=sol["states"],
                              controls=sol["controls"], ok=sol["ok"])
 
@@ -146,7 +156,8 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
 
     # Demonstrations: ILQG on the expert with the true weights.
     t0 = time.perf_counter()
-    demo = solve_hitting(expert, X0_demo, w_true, task)
+    ils = s.ilqg_settings()
+    demo = solve_hitting(expert, X0_demo, w_true, task, settings=ils)
     D = Demonstrations(demo["states"], demo["controls"])
     seconds["demos"] = time.perf_counter() - t0
     tick()
@@ -157,7 +168,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     def bases(X: np.ndarray, U: np.ndarray) -> np.ndarray:
         return hitting_values(expert, X, U, task)
 
-    forward = ilqg_forward(expert, task)
+    forward = ilqg_forward(expert, task, ils)
     ms = MWALSettings(alpha=s.alpha, iterations=s.mwal_iterations, convention="cost")
     pooled = mwal(D, bases, forward, ms, w_true=w_true, callback=lambda p: tick())
     per_demo = None
@@ -171,7 +182,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     # Evaluation starts: the expert's own optimal trajectories (the material of the direct and
     # feature routes, and the expert's reference score).
     t0 = time.perf_counter()
-    ev = solve_hitting(expert, X0_eval, w_true, task)
+    ev = solve_hitting(expert, X0_eval, w_true, task, settings=ils)
     seconds["evaluation"] = time.perf_counter() - t0
     tick()
 
@@ -186,13 +197,13 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
         routes["feature"] = [feature_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
                                               name, s.feature) for i in range(s.n_evaluation)]
         routes["inverse_optimal"] = inverse_optimal_transfer(robot, X0_eval, pooled.weights,
-                                                             task, name)
+                                                             task, name, settings=ils)
         if per_demo is not None:
             W_eval = per_demo.weights[np.arange(s.n_evaluation) % s.n_demonstrations]
             # warm started from the pooled weights' optimum (same robot, nearby weights)
             warm = np.stack([t.controls for t in routes["inverse_optimal"]])
             routes["inverse_optimal_per_demonstration"] = inverse_optimal_transfer(
-                robot, X0_eval, W_eval, task, name, u_init=warm)
+                robot, X0_eval, W_eval, task, name, u_init=warm, settings=ils)
         scored[name] = routes
         tick()
     seconds["transfer"] = time.perf_counter() - t0
