@@ -170,5 +170,5 @@ def test_live_chain_with_tracker_matches_offline_track(chain):
     assert run.status is online.StreamStatus.completed
     ref = online.causal_reference(rec.data, f, norm, mapping)
     offline = tracker.track(ref["phi_target"], u0)
-    np.testing.assert_allclose(run.u, np.asarray(offline.u), rtol=0, atol=1e-10)
+    np.testing.assert_allclose(run.u, np.asarray(offline.u_after), rtol=0, atol=1e-10)
     assert np.all(run.u >= lo - 1e-12) and np.all(run.u <= hi + 1e-12)

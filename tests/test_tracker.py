@@ -276,6 +276,7 @@ def test_step_equals_batch(robot):
         np.testing.assert_array_equal(info.phi, batch.phi[i])
         assert info.status == batch.status[i]
     np.testing.assert_array_equal(u, batch.u_next)
+    np.testing.assert_array_equal(batch.u_after[:-1], batch.u[1:])
 
 
 @pytest.mark.parametrize("servo", [False, True])
@@ -347,3 +348,16 @@ def test_rt_loop_binary_runs_at_10khz():
         [exe, "--rate", "0"], capture_output=True, text=True, timeout=10, check=False
     )
     assert bad.returncode == 2 and "--rate" in bad.stderr
+
+
+def test_command_for_finds_the_target_on_a_folded_map():
+    """The SEA's box centre sits on its fold; command_for starts on the right sheet."""
+    robot = plants.EdinburghSEA()
+    tr = Tracker(robot)
+    lo, hi = robot.command_bounds
+    rng = np.random.default_rng(17)
+    for _ in range(3):
+        target = robot.features(lo + rng.uniform(0.05, 0.95, 2) * (hi - lo))
+        u = tr.command_for(target)
+        assert np.all(u >= lo) and np.all(u <= hi)
+        assert np.max(normalised_error(robot, robot.features(u), target)) < 1e-6

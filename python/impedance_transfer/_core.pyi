@@ -2,10 +2,95 @@
 C++ core of impedance_transfer: plants, impedance, dynamics (Eigen, exact AD derivatives)
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'SolveStatus', 'TRACKER_FLAGS', 'TrackerStepInfo']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgArgs', 'IlqgSettings', 'IlqgStatus', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'SolveStatus', 'TRACKER_FLAGS', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
+class BasisKind:
+    """
+    Cost basis functions (cost.hpp)
+    
+    Members:
+    
+      terminal_squared_error
+    
+      terminal_negative
+    
+      running_squared_error
+    
+      command_squared
+    
+      command_rate_squared
+    
+      torque_squared
+    """
+    __members__: typing.ClassVar[dict[str, BasisKind]]  # value = {'terminal_squared_error': <BasisKind.terminal_squared_error: 0>, 'terminal_negative': <BasisKind.terminal_negative: 1>, 'running_squared_error': <BasisKind.running_squared_error: 2>, 'command_squared': <BasisKind.command_squared: 3>, 'command_rate_squared': <BasisKind.command_rate_squared: 4>, 'torque_squared': <BasisKind.torque_squared: 5>}
+    command_rate_squared: typing.ClassVar[BasisKind]  # value = <BasisKind.command_rate_squared: 4>
+    command_squared: typing.ClassVar[BasisKind]  # value = <BasisKind.command_squared: 3>
+    running_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.running_squared_error: 2>
+    terminal_negative: typing.ClassVar[BasisKind]  # value = <BasisKind.terminal_negative: 1>
+    terminal_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.terminal_squared_error: 0>
+    torque_squared: typing.ClassVar[BasisKind]  # value = <BasisKind.torque_squared: 5>
+    @typing.overload
+    def __eq__(self, other: BasisKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: BasisKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CostBasis:
+    """
+    One weighted cost basis: kind, index, target, weight
+    """
+    kind: BasisKind
+    def __init__(self, kind: BasisKind, index: typing.SupportsInt | typing.SupportsIndex = 0, target: typing.SupportsFloat | typing.SupportsIndex = 0.0, weight: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    @property
+    def index(self) -> int:
+        ...
+    @index.setter
+    def index(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target(self) -> float:
+        ...
+    @target.setter
+    def target(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def weight(self) -> float:
+        ...
+    @weight.setter
+    def weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class EdinburghSEA:
     """
     Edinburgh SEA, eq. (8)
@@ -1025,6 +1110,218 @@ class IdealVSATracker:
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
+class IlqgArgs:
+    """
+    Problem description of an ILQG solve (besides model, x0)
+    """
+    command_rate: bool
+    settings: IlqgSettings
+    def __init__(self) -> None:
+        ...
+    @property
+    def bases(self) -> list[CostBasis]:
+        ...
+    @bases.setter
+    def bases(self, arg0: collections.abc.Sequence[CostBasis]) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        time step [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> int:
+        """
+        number of steps N
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def integrate_running(self) -> bool:
+        """
+        running costs times dt (True) or plain per-step sums (False)
+        """
+    @integrate_running.setter
+    def integrate_running(self, arg0: bool) -> None:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        """
+        command box lower (NU,) or None: the plant's
+        """
+    @lower.setter
+    def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+    @property
+    def noise_additive(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        ...
+    @noise_additive.setter
+    def noise_additive(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+    @property
+    def noise_multiplicative(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        ...
+    @noise_multiplicative.setter
+    def noise_multiplicative(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+    @property
+    def u_init(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"] | None:
+        """
+        (N, NU) warm start or None (box midpoint)
+        """
+    @u_init.setter
+    def u_init(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None) -> None:
+        ...
+    @property
+    def u_previous(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        """
+        u_{-1} for command-rate costs
+        """
+    @u_previous.setter
+    def u_previous(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+        ...
+    @upper.setter
+    def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+        ...
+class IlqgSettings:
+    """
+    ILQG solver settings (ilqg.hpp)
+    """
+    second_order: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def armijo(self) -> float:
+        ...
+    @armijo.setter
+    def armijo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def box_qp_iterations(self) -> int:
+        ...
+    @box_qp_iterations.setter
+    def box_qp_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cost_tolerance(self) -> float:
+        ...
+    @cost_tolerance.setter
+    def cost_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gradient_tolerance(self) -> float:
+        ...
+    @gradient_tolerance.setter
+    def gradient_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def line_search_factor(self) -> float:
+        ...
+    @line_search_factor.setter
+    def line_search_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def line_search_steps(self) -> int:
+        ...
+    @line_search_steps.setter
+    def line_search_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_stall(self) -> int:
+        ...
+    @max_stall.setter
+    def max_stall(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_factor(self) -> float:
+        ...
+    @mu_factor.setter
+    def mu_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_init(self) -> float:
+        ...
+    @mu_init.setter
+    def mu_init(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_max(self) -> float:
+        ...
+    @mu_max.setter
+    def mu_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_min(self) -> float:
+        ...
+    @mu_min.setter
+    def mu_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class IlqgStatus:
+    """
+    Termination status of an ILQG solve
+    
+    Members:
+    
+      converged
+    
+      max_iterations
+    
+      stalled
+    
+      diverged
+    """
+    __members__: typing.ClassVar[dict[str, IlqgStatus]]  # value = {'converged': <IlqgStatus.converged: 0>, 'max_iterations': <IlqgStatus.max_iterations: 1>, 'stalled': <IlqgStatus.stalled: 2>, 'diverged': <IlqgStatus.diverged: 3>}
+    converged: typing.ClassVar[IlqgStatus]  # value = <IlqgStatus.converged: 0>
+    diverged: typing.ClassVar[IlqgStatus]  # value = <IlqgStatus.diverged: 3>
+    max_iterations: typing.ClassVar[IlqgStatus]  # value = <IlqgStatus.max_iterations: 1>
+    stalled: typing.ClassVar[IlqgStatus]  # value = <IlqgStatus.stalled: 2>
+    @typing.overload
+    def __eq__(self, other: IlqgStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: IlqgStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class Integrator:
     """
     Time discretisation of xdot = f(x, u)
@@ -1501,4 +1798,137 @@ class TrackerStepInfo:
         """
         applied command rate [command unit/s]
         """
+class VsaPendulum:
+    """
+    Benchmark VSA pendulum: I qddot = -mgl sin q - b qdot + (k0 + u2)(u1 - q), explicit Euler
+    """
+    def __init__(self) -> None:
+        ...
+    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        states (T+1, 2) under commands U (T, 2)
+        """
+    @property
+    def base_stiffness(self) -> float:
+        ...
+    @base_stiffness.setter
+    def base_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def damping(self) -> float:
+        ...
+    @damping.setter
+    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gravity_torque(self) -> float:
+        ...
+    @gravity_torque.setter
+    def gravity_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        ...
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @lower.setter
+    def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @upper.setter
+    def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+@typing.overload
+def ilqg_solve(dynamics: VsaPendulum, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: IdealVSADynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: MaccepaDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: EdinburghSEADynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: MaccepaServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
+@typing.overload
+def ilqg_solve(dynamics: EdinburghSEAServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+    """
+    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
+    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
+    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
+    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
+    With command_rate the state is augmented by the previous command (NX + NU columns).
+    """
 TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}

@@ -114,6 +114,9 @@ class TrackerSettings:
 class TrackResult:
     """A tracked trajectory: u[t] is the command held over period t, phi[t] its features.
 
+    u[0] = u_init; u[t + 1] = step(u[t], phi_target[t]) (the response to target t, see
+    ``u_after``); x[t + 1] is the state after period t under u[t].
+
     Shapes: u (T, S), phi (T, NF) = (q0, vech K) at u[t] (robot units), error (T, NF) the
     normalised target - phi, status (T,) TrackerStatus bits, x (T+1, NX) simulated states
     (simulate=True) else None; u_next (S,) is the command after the last period.
@@ -131,6 +134,12 @@ class TrackResult:
     P: int
     servo: bool = False
     extra: dict = field(default_factory=dict)
+
+    @property
+    def u_after(self) -> np.ndarray:
+        """(T, S): the command once target t is processed, u[1:] then u_next (what a
+        step-by-step loop outputs per sample: u_after[t] = step(u[t], phi_target[t]))."""
+        return np.vstack([self.u[1:], self.u_next[None, :]])
 
     @property
     def t(self) -> np.ndarray:
@@ -330,6 +339,43 @@ class Tracker:
             P=self.P,
             servo=bool(servo and simulate),
         )
+
+    def command_for(self, phi_target: Any, grid: int = 0, refine_steps: int = 3000) -> np.ndarray:
+        """A command (S,) whose features best match phi_target: a start for ``track``.
+
+        Eq. (18) is local: where the feature map folds (the Edinburgh SEA's det J changes sign
+        inside its box, near the box centre) the sheet it starts on decides where it ends. This
+        searches a grid over the box (``grid`` points per command; 0 = about 4000 in all) for
+        the least normalised feature error, preferring well-conditioned commands on ties
+        (within 1e-3), then refines with the tracker on the constant target.
+        """
+        target = self._target(phi_target)
+        lo, hi = self.robot.command_bounds
+        n = grid if grid > 0 else max(3, round(4000 ** (1.0 / self.S)))
+        axes = [np.linspace(lo[i], hi[i], n) for i in range(self.S)]
+        U = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, self.S)
+        w = self.ranges.upper - self.ranges.lower
+        w = np.where(w > 1e-12, w, 1.0)
+        tracked = self.priority > 0
+        err = np.sum((((self.robot.features(U) - target) / w)[:, tracked]) ** 2, axis=1)
+        near = np.flatnonzero(err <= err.min() + 1e-3)
+        if near.size > 1:
+            imp = self.robot.impedance(U[near])
+            J = np.concatenate(
+                [
+                    imp.J_q0.reshape(near.size, self.P, self.S),
+                    imp.J_k.reshape(near.size, -1, self.S),
+                ],
+                axis=1,
+            )
+            sv = np.linalg.svd(J * (hi - lo), compute_uv=False)[:, -1]
+            best = near[int(np.argmax(sv - 1e3 * (err[near] - err.min())))]
+        else:
+            best = int(near[0])
+        u = U[best]
+        if refine_steps > 0:
+            u = self.track(np.tile(target, (int(refine_steps), 1)), u).u_next
+        return np.asarray(u, dtype=float)
 
     def target_from(self, phi_expert: Any, expert_ranges: FeatureRanges) -> np.ndarray:
         """Map expert features onto this robot's ranges (FeatureRanges.map_from, Fig. 7)."""
