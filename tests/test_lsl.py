@@ -170,5 +170,9 @@ def test_live_chain_with_tracker_matches_offline_track(chain):
     assert run.status is online.StreamStatus.completed
     ref = online.causal_reference(rec.data, f, norm, mapping)
     offline = tracker.track(ref["phi_target"], u0)
-    np.testing.assert_allclose(run.u, np.asarray(offline.u), rtol=0, atol=1e-10)
+    # run.u[i] is the command sent after sample i; offline.u[t] the one held over period t
+    # (offline.u[0] = u0), so the live commands are offline.u[1:] followed by u_next
+    sent = np.vstack([offline.u[1:], offline.u_next[None, :]])
+    np.testing.assert_allclose(run.u, sent, rtol=0, atol=1e-10)
+    assert np.ptp(run.u[:, 1]) > 0.1 * (hi[1] - lo[1])  # the commands really moved
     assert np.all(run.u >= lo - 1e-12) and np.all(run.u <= hi + 1e-12)

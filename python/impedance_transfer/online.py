@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from .emg import ActivationToImpedance, EmgFilter, Normaliser, as_signal
+from .tracker import TrackerStatus
 
 __all__ = [
     "ChunkInfo",
@@ -99,8 +100,11 @@ class ChunkOutput:
     """Outputs for one chunk of n samples.
 
     activation (n, C); phi_human (n, NF) the wrist's (q0, k); phi_target (n, NF) on the robot's
-    ranges (None without a robot); u (n, S) the tracker's commands after each sample's step
-    (None without a tracker); timestamps (n,) as received (None if not given).
+    ranges (None without a robot); u (n, S) the command sent after each sample's tracker step,
+    i.e. the one held over the next control period (None without a tracker). For a stream
+    started at ``u_init``, u[i] equals ``Tracker.track(phi_target, u_init).u[i + 1]`` (and
+    ``u_next`` for the last sample): TrackResult.u[t] is the command held over period t, so its
+    row 0 is u_init itself. timestamps (n,) as received (None if not given).
     """
 
     activation: np.ndarray
@@ -116,8 +120,9 @@ class OnlinePipeline:
 
     filt: the envelope filter (its fs is the stream's rate); normaliser: rest/m.v.c. levels per
     channel, channels in (flexor, extensor) order; mapping: activations to human and robot
-    features; tracker: an object with ``step(u, phi_target) -> (u_next, info)`` (the eq. 18
-    tracker), run once per sample from ``u_init``.
+    features; tracker: a :class:`~impedance_transfer.tracker.Tracker` (or any object with
+    ``step(u, phi_target) -> (u_next, info)``, ``info.status`` a TrackerStatus), stepped once
+    per sample from ``u_init``, so its ``settings.dt`` should be the stream's sample period.
     """
 
     def __init__(
@@ -223,6 +228,8 @@ class OnlinePipeline:
                 self.u = np.asarray(u_next, dtype=float).reshape(-1)
                 u_out[i] = self.u
                 status = getattr(tinfo, "status", tinfo)
+                if isinstance(status, (int, np.integer)):  # C++ bits -> named TrackerStatus
+                    status = TrackerStatus(int(status))
                 if self.samples + i == 0 or status != self._last_status:
                     info.tracker_status.append((self.samples + i, status))
                 self._last_status = status
