@@ -3,14 +3,23 @@
 Chain: raw EMG (synthetic 25 s three-phase protocol by default, or a recording) -> causal
 envelope filter and rest/m.v.c. normalisation (the online chain, :mod:`..emg`) -> activations
 resampled to the control period -> the wrist's q0 and k (eqs. 31-32) -> mapped onto each robot's
-admissible ranges (Fig. 7 caption) -> tracked by the eq. 18 tracker on the simulated robot with
-servo lag (``Tracker.track(simulate=True, servo=True)``).
+admissible ranges (Fig. 7 caption, ``FeatureRanges.map_from``) -> tracked by the eq. 18 tracker
+(commands rate-limited to the servo speed) on the simulated robot with servo lag
+(``Tracker.track(simulate=True, servo=True)``).
+
+"Realised" (Fig. 7, black dashed) is the equilibrium position and stiffness of the actuator as it
+is: the features at the simulated servo positions theta, which trail the commands by the servo
+lag (about 2 / alpha = 80 ms); the tracker itself feeds back the model features of its commands,
+as in the paper. Without servo lag the two coincide.
 
 Reported per robot: RMSE of q0 and k between target and realised, both normalised by the
 robot's ranges, after the first ``skip`` s (start-up from the command box centre); the lag of the
-realised q0 and k behind the target (peak of the cross-correlation); the correlation of each
-command with the stiffness target (the paper: the MACCEPA realises stiffness mainly with u2);
-and the match between co-contraction spikes and stiffness spikes in phase 2.
+realised q0 and k behind the target (peak of the cross-correlation) and the RMSE with that lag
+taken out; the RMS distance of the targets to the robot's reachable (q0, k) set (the part of the
+error no tracker can remove: the per-feature range mapping of Fig. 7 can ask for (q0, k) pairs
+a robot cannot realise together); the correlation of each command with the stiffness target
+(the paper: the MACCEPA realises stiffness mainly with u2); the match between co-contraction
+spikes and stiffness spikes in phase 2; and the fraction of periods with each tracker status.
 """
 
 from __future__ import annotations
@@ -47,15 +56,22 @@ __all__ = [
 class TeleopSettings:
     """Study settings; defaults follow Sec. IV-B where the paper gives values.
 
-    control_dt: tracker / simulation period [s]; kappa_p: tracking gain of eq. 18 [1/s];
-    servo: simulate servo lag (MODELS.md, alpha about 25 1/s); skip: start-up excluded from the
-    RMSE [s]; max_lag: largest lag searched by the cross-correlation [s]; causal: the online
-    (causal) envelope filter, else zero-phase; robots: REGISTRY names tracked.
+    control_dt: tracker / simulation period [s]; kappa_p: tracking gain of eq. 18 [1/s] (time
+    constant 1 / kappa_p = 20 ms, well inside the servo lag); servo: simulate servo lag;
+    servo_alpha: its bandwidth (MODELS.md: about 25 1/s, fitted on one MACCEPA); rate_limit:
+    largest commanded servo speed [rad/s] (None = unlimited; default 2 pi rad/s, i.e. 60 deg
+    in 0.17 s, a typical hobby-servo figure and a free choice); skip: start-up excluded from
+    the RMSE [s]; max_lag: largest lag searched by the cross-correlation [s]; causal: the online
+    (causal) envelope filter, else zero-phase; robots: REGISTRY names tracked; reach_grid:
+    points per command of the grid that samples the reachable (q0, k) set.
     """
 
     control_dt: float = 1e-3
     kappa_p: float = 50.0
     servo: bool = True
+    servo_alpha: float = 25.0
+    rate_limit: float | None = 2 * np.pi
+    reach_grid: int = 201
     skip: float = 0.5
     max_lag: float = 1.0
     causal: bool = True
@@ -63,12 +79,16 @@ class TeleopSettings:
     filter: emg.FilterSettings = field(default_factory=emg.FilterSettings)
 
     def __post_init__(self) -> None:
-        for n in ("control_dt", "kappa_p", "max_lag"):
+        for n in ("control_dt", "kappa_p", "max_lag", "servo_alpha") + (
+            ("rate_limit",) if self.rate_limit is not None else ()
+        ):
             v = float(getattr(self, n))
             if not (np.isfinite(v) and v > 0):
                 raise ValueError(f"{n} must be positive and finite, got {getattr(self, n)!r}")
         if not float(self.skip) >= 0:
             raise ValueError(f"skip must be >= 0 [s], got {self.skip!r}")
+        if int(self.reach_grid) < 2:
+            raise ValueError(f"reach_grid must be >= 2 points per command, got {self.reach_grid!r}")
         if not self.robots:
             raise ValueError("robots must name at least one robot")
         for r in self.robots:
@@ -229,6 +249,26 @@ def aligned_rmse(
     return np.array(out)
 
 
+def command_grid(lower: np.ndarray, upper: np.ndarray, points: int) -> np.ndarray:
+    """All (points^S, S) commands of a regular grid over the box [lower, upper]."""
+    axes = [np.linspace(a, b, int(points)) for a, b in zip(lower, upper, strict=True)]
+    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
+
+
+def reachable_distance(
+    robot: plants.Plant, ranges: plants.FeatureRanges, target: np.ndarray, points: int
+) -> np.ndarray:
+    """Normalised distance (T,) of each target (T, NF) to the robot's reachable feature set,
+    sampled at the features of a ``points``-per-command grid over the command box (the grid
+    spacing bounds the resolution: distances below about 1 / points are sampling noise)."""
+    from scipy.spatial import cKDTree
+
+    lo, hi = robot.command_bounds
+    reach = ranges.normalise(robot.features(command_grid(lo, hi, points)))
+    d, _ = cKDTree(reach).query(ranges.normalise(target))
+    return np.asarray(d)
+
+
 def spike_match(
     t: np.ndarray,
     drive: np.ndarray,
@@ -269,18 +309,34 @@ class RobotTracking:
 
     name: str
     phi_target: np.ndarray  # (T, NF) on the robot's ranges
-    phi: np.ndarray  # (T, NF) realised (q0, k)
+    phi: np.ndarray  # (T, NF) realised (q0, k): features at the servo positions
+    phi_command: np.ndarray  # (T, NF) model features of the commands (the tracker's feedback)
     u: np.ndarray  # (T, S) commands
+    theta: np.ndarray  # (T, S) servo positions (= u without servo lag)
     x: np.ndarray | None  # (T+1, NX) simulated state
     ranges: plants.FeatureRanges
     command_lower: np.ndarray
     command_upper: np.ndarray
-    status: Any
+    status: np.ndarray  # (T,) TrackerStatus bits
     rmse: np.ndarray  # normalised (q0, k)
     lag: np.ndarray  # [s] (q0, k)
     rmse_aligned: np.ndarray  # normalised (q0, k) with the lag taken out
+    rmse_command: np.ndarray  # normalised (q0, k) of the command features (tracker alone)
+    reach_distance: np.ndarray  # (T,) normalised distance of the target to the reachable set
     k_command_corr: np.ndarray  # corr(u_i, k target) per command
     spikes: dict[str, Any]
+    reach_rmse: float = float("nan")  # RMS reach_distance after skip: the error floor
+
+    def status_fractions(self) -> dict[str, float]:
+        """Fraction of control periods with each TrackerStatus bit set (only bits seen)."""
+        from ..tracker import TrackerStatus
+
+        st = np.asarray(self.status)
+        out = {}
+        for f in TrackerStatus:
+            if int(f) and np.any(st & int(f)):
+                out[f.name] = float(np.mean((st & int(f)) != 0))
+        return out
 
     def summary(self) -> dict[str, Any]:
         return {
@@ -290,9 +346,12 @@ class RobotTracking:
             "lag_k_s": float(self.lag[1]),
             "rmse_aligned_q0": float(self.rmse_aligned[0]),
             "rmse_aligned_k": float(self.rmse_aligned[1]),
+            "rmse_command_q0": float(self.rmse_command[0]),
+            "rmse_command_k": float(self.rmse_command[1]),
+            "reach_rmse": float(self.reach_rmse),
             "k_command_corr": self.k_command_corr.tolist(),
             "spikes": self.spikes,
-            "status": str(self.status),
+            "status_fractions": self.status_fractions(),
             "ranges": self.ranges.as_dict(),
         }
 
@@ -355,15 +414,33 @@ def track_robot(
         raise ValueError(f"robot {name!r} is not one of {sorted(plants.ROBOTS)}")
     robot = plants.ROBOTS[name]()
     rr = robot.ranges()
-    phi_t = rr.map_from(human_ranges, phi_target_human)
+    phi_t = rr.map_from(human_ranges, phi_target_human)  # Fig. 7 caption: human -> robot ranges
     lo, hi = robot.command_bounds
-    tracker = Tracker(robot, TrackerSettings(kappa_p=settings.kappa_p, dt=settings.control_dt))
-    res = tracker.track(phi_t, 0.5 * (lo + hi), simulate=True, servo=settings.servo)
-    phi = np.asarray(res.phi)
+    tracker = Tracker(
+        robot,
+        TrackerSettings(
+            kappa_p=settings.kappa_p, dt=settings.control_dt, rate_limit=settings.rate_limit
+        ),
+    )
+    res = tracker.track(
+        phi_t, 0.5 * (lo + hi), simulate=True, servo=settings.servo,
+        servo_alpha=settings.servo_alpha,
+    )
+    phi_cmd = np.asarray(res.phi)
     u = np.asarray(res.u)
+    x = np.asarray(res.x)
+    if settings.servo:  # x = (q, qdot, theta, thetadot): the actuator's motors at time t
+        P, S = robot.P, robot.S
+        theta = np.clip(x[:-1, 2 * P : 2 * P + S], lo, hi)  # clip: rounding at the box faces
+        phi = robot.features(theta)
+    else:
+        theta, phi = u, phi_cmd
     rmse = tracking_rmse(t, phi_t, phi, rr, settings.skip)
     lag = tracking_lag(t, phi_t, phi, settings.skip, settings.max_lag)
     aligned = aligned_rmse(t, phi_t, phi, rr, settings.skip, lag)
+    rmse_cmd = tracking_rmse(t, phi_t, phi_cmd, rr, settings.skip)
+    reach = reachable_distance(robot, rr, phi_t, settings.reach_grid)
+    keep = t >= t[0] + settings.skip
     corr = np.array(
         [
             float(np.corrcoef(u[:, i], phi_t[:, 1])[0, 1]) if np.std(u[:, i]) > 1e-12 else 0.0
@@ -375,20 +452,25 @@ def track_robot(
         t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window, height=0.4
     )
     return RobotTracking(
-        name,
-        phi_t,
-        phi,
-        u,
-        None if res.x is None else np.asarray(res.x),
-        rr,
-        lo,
-        hi,
-        res.status,
-        rmse,
-        lag,
-        aligned,
-        corr,
-        spikes,
+        name=name,
+        phi_target=phi_t,
+        phi=phi,
+        phi_command=phi_cmd,
+        u=u,
+        theta=theta,
+        x=x,
+        ranges=rr,
+        command_lower=lo,
+        command_upper=hi,
+        status=np.asarray(res.status),
+        rmse=rmse,
+        lag=lag,
+        rmse_aligned=aligned,
+        rmse_command=rmse_cmd,
+        reach_distance=reach,
+        k_command_corr=corr,
+        spikes=spikes,
+        reach_rmse=float(np.sqrt(np.mean(reach[keep] ** 2))),
     )
 
 
@@ -449,12 +531,15 @@ def main(
     print(res.description)
     print(
         f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-        f"{'aligned q0':>12}{'aligned k':>11}  corr(u, k target)"
+        f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)"
     )
     for name, r in res.robots.items():
         print(
             f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
-            f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}"
+            f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}{r.reach_rmse:>8.4f}"
             f"  {np.round(r.k_command_corr, 3).tolist()}"
         )
+    print("RMSE normalised by each robot's ranges, after the first "
+          f"{settings.skip:g} s; realised = features at the servo positions; reach = RMS "
+          "distance of the targets to the robot's reachable (q0, k) set")
     return res
