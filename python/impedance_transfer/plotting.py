@@ -149,45 +149,67 @@ def plot_fig9(
 
 
 def plot_teleop(result: Any, robot: str, path: Path) -> Path:
-    """Fig. 7: (a) EMG and activations, (b) robot commands, (c) q0 and (d) k, desired (red)
-    vs realised (black dashed), phases 1 and 3 shaded.
+    """Fig. 7: (a) EMG and activations, (b) robot commands (and servo positions), (c) q0 and
+    (d) k, desired (red) vs realised (black dashed), protocol phases shaded and labelled.
 
     ``result``: a teleoperation.TeleopResult (fields t_emg, emg, activation_emg, t, phases,
-    robots[robot] with phi_target, phi, u, command_lower/upper, rmse, lag).
+    settings.skip, robots[robot] with phi_target, phi, u, theta, phi_reachable,
+    command_lower/upper, rmse, rmse_aligned, reach_rmse, lag).
     """
     r = result.robots[robot]
-    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
-    shade = [v for k, v in result.phases.items() if k in ("relaxed", "tensed")]
+    fig, axes = plt.subplots(4, 1, figsize=(11, 10), sharex=True)
     colours = ("tab:blue", "tab:orange")
+    legend = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "fontsize": 8, "frameon": False}
+    labels = {"relaxed": "1) relaxed", "cocontraction": "2) co-contraction", "tensed": "3) tensed"}
+    phases = list(result.phases.items())
     ax = axes[0]
     for j, name in enumerate(("flexor", "extensor")):
-        ax.plot(result.t_emg, result.emg[:, j], lw=0.3, color=colours[j], alpha=0.5)
+        ax.plot(result.t_emg, result.emg[:, j], lw=0.2, color=colours[j], alpha=0.3)
+    ax.set_ylabel("raw EMG")
+    lim = np.percentile(np.abs(result.emg), 99.9) if result.emg.size else 1.0
+    ax.set_ylim(-1.1 * lim, 1.1 * lim)
     ax2 = ax.twinx()
     for j, name in enumerate(("flexor", "extensor")):
-        ax2.plot(result.t_emg, result.activation_emg[:, j], lw=1.2, color=colours[j],
+        ax2.plot(result.t_emg, result.activation_emg[:, j], lw=1.4, color=colours[j],
                  label=f"{name} activation")
-    ax2.set_ylim(-0.05, 1.05)
+    ax2.set_ylim(-0.05, 1.15)
     ax2.set_ylabel("activation")
-    ax2.legend(loc="upper right", fontsize=8)
-    ax.set_ylabel("raw EMG")
-    ax.set_title(f"(a) EMG  -  {result.description}", fontsize=9)
+    ax2.legend(**{**legend, "bbox_to_anchor": (1.07, 1.0)})
+    ax.set_title(f"(a) EMG (raw, faint) and activations  -  {result.description}", fontsize=9)
+    for name, (a, b) in phases:
+        ax2.text(0.5 * (a + b), 1.1, labels.get(name, name), ha="center", va="center", fontsize=8)
     ax = axes[1]
     for i in range(r.u.shape[1]):
-        ax.plot(result.t, r.u[:, i], lw=1.0, label=f"$u_{i + 1}$")
+        c = f"C{i}"
+        ax.plot(result.t, r.u[:, i], lw=1.1, color=c, label=f"$u_{i + 1}$ command")
+        if r.theta is not r.u:
+            ax.plot(result.t, r.theta[:, i], ":", lw=1.0, color=c, label=f"servo $\\theta_{i + 1}$")
+        for v in (r.command_lower[i], r.command_upper[i]):
+            ax.axhline(v, color=c, lw=0.6, alpha=0.4)
     ax.set_ylabel("command [rad]")
-    ax.set_title(f"(b) {robot} motor commands", fontsize=9)
-    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(f"(b) {robot} motor commands (thin lines: command box)", fontsize=9)
+    ax.legend(**legend)
     for ax, j, title, unit in ((axes[2], 0, "(c) equilibrium position", "$q_0$ [rad]"),
                                (axes[3], 1, "(d) stiffness", "$k$ [N m/rad]")):
-        ax.plot(result.t, r.phi_target[:, j], color="red", lw=1.2, label="desired")
+        ax.plot(result.t, r.phi_target[:, j], color="red", lw=1.3, label="desired")
+        if getattr(r, "reach_rmse", 0.0) > 0.01:  # only where it differs visibly
+            ax.plot(result.t, r.phi_reachable[:, j], color="tab:green", lw=0.8, alpha=0.8,
+                    label="nearest reachable")
         ax.plot(result.t, r.phi[:, j], "k--", lw=1.0, label="realised")
+        lo, hi = r.ranges.lower[j], r.ranges.upper[j]
+        ax.axhline(lo, color="0.5", lw=0.6)
+        ax.axhline(hi, color="0.5", lw=0.6)
         ax.set_ylabel(unit)
-        ax.set_title(f"{title}: normalised RMSE {r.rmse[j]:.3f}, lag {r.lag[j] * 1e3:.0f} ms",
-                     fontsize=9)
-        ax.legend(loc="upper right", fontsize=8)
+        ax.set_title(
+            f"{title}: normalised RMSE {r.rmse[j]:.3f} (after {result.settings.skip:g} s), "
+            f"lag {r.lag[j] * 1e3:.0f} ms, RMSE without lag {r.rmse_aligned[j]:.3f}; "
+            f"grey: robot range", fontsize=9)
+        ax.legend(**legend)
     for ax in axes:
-        for a, b in shade:
+        for n, (a, b) in phases[0::2]:
             ax.axvspan(a, b, color="0.9", zorder=0)
+        ax.axvline(result.t[0] + result.settings.skip, color="0.6", lw=0.6, ls=":")
     axes[-1].set_xlabel("time [s]")
+    axes[-1].set_xlim(result.t[0], result.t[-1])
     fig.tight_layout()
     return save(fig, path)

@@ -178,7 +178,10 @@ def load_emg_input(
         )
         n = src.tdata.shape[0] / rec.fs
         phases = {m: (j * n, (j + 1) * n) for j, m in enumerate(movements)}
-        desc = f"BioPatRec {path} {list(movements)}, channels {names} as (flexor, extensor)"
+        desc = (
+            f"BioPatRec {Path(path).name} {list(movements)}, channels {names} "
+            "as (flexor, extensor)"
+        )
     else:
         names = list(channels) if channels else list(emg.WRIST_CHANNELS)
         rec = src.select(names, rename=emg.WRIST_CHANNELS)
@@ -186,7 +189,7 @@ def load_emg_input(
         env = f.offline(rec.data)
         norm = emg.Normaliser.from_calibration(env, env, rest_stat=5.0, mvc_stat=99.0)
         phases = {}
-        desc = f"{path}, channels {names} as (flexor, extensor)"
+        desc = f"{Path(path).name}, channels {names} as (flexor, extensor)"
     return EmgInput(rec, norm, phases, None, desc)
 
 
@@ -257,16 +260,17 @@ def command_grid(lower: np.ndarray, upper: np.ndarray, points: int) -> np.ndarra
 
 def reachable_distance(
     robot: plants.Plant, ranges: plants.FeatureRanges, target: np.ndarray, points: int
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """Normalised distance (T,) of each target (T, NF) to the robot's reachable feature set,
-    sampled at the features of a ``points``-per-command grid over the command box (the grid
-    spacing bounds the resolution: distances below about 1 / points are sampling noise)."""
+    and the nearest reachable features (T, NF) in robot units; the set is sampled at the
+    features of a ``points``-per-command grid over the command box (the grid spacing bounds
+    the resolution: distances below about 1 / points are sampling noise)."""
     from scipy.spatial import cKDTree
 
     lo, hi = robot.command_bounds
-    reach = ranges.normalise(robot.features(command_grid(lo, hi, points)))
-    d, _ = cKDTree(reach).query(ranges.normalise(target))
-    return np.asarray(d)
+    phi = robot.features(command_grid(lo, hi, points))
+    d, i = cKDTree(ranges.normalise(phi)).query(ranges.normalise(target))
+    return np.asarray(d), phi[i]
 
 
 def spike_match(
@@ -323,6 +327,7 @@ class RobotTracking:
     rmse_aligned: np.ndarray  # normalised (q0, k) with the lag taken out
     rmse_command: np.ndarray  # normalised (q0, k) of the command features (tracker alone)
     reach_distance: np.ndarray  # (T,) normalised distance of the target to the reachable set
+    phi_reachable: np.ndarray  # (T, NF) nearest reachable features to the target
     k_command_corr: np.ndarray  # corr(u_i, k target) per command
     spikes: dict[str, Any]
     reach_rmse: float = float("nan")  # RMS reach_distance after skip: the error floor
@@ -439,7 +444,7 @@ def track_robot(
     lag = tracking_lag(t, phi_t, phi, settings.skip, settings.max_lag)
     aligned = aligned_rmse(t, phi_t, phi, rr, settings.skip, lag)
     rmse_cmd = tracking_rmse(t, phi_t, phi_cmd, rr, settings.skip)
-    reach = reachable_distance(robot, rr, phi_t, settings.reach_grid)
+    reach, phi_reach = reachable_distance(robot, rr, phi_t, settings.reach_grid)
     keep = t >= t[0] + settings.skip
     corr = np.array(
         [
@@ -468,6 +473,7 @@ def track_robot(
         rmse_aligned=aligned,
         rmse_command=rmse_cmd,
         reach_distance=reach,
+        phi_reachable=phi_reach,
         k_command_corr=corr,
         spikes=spikes,
         reach_rmse=float(np.sqrt(np.mean(reach[keep] ** 2))),
