@@ -116,14 +116,57 @@ def test_short_study_tracks_q0_and_k_with_small_delay(short_result):
     assert set(res.robots) == {"maccepa", "edinburgh_sea"}
     # causal EMG envelope vs the generator's true activation (includes the filter's ~0.1 s delay)
     assert res.activation_error < 0.12
+    s = res.settings
+    # expected delay: tracker time constant 1 / kappa_p plus the servo's 2 / alpha (80 ms)
+    delay = 1.0 / s.kappa_p + 2.0 / s.servo_alpha
     for name, r in res.robots.items():
         assert np.all(np.isfinite(r.phi)) and np.all(np.isfinite(r.u))
         assert np.all(r.u >= r.command_lower - 1e-9) and np.all(r.u <= r.command_upper + 1e-9)
-        # normalised RMSE after 0.5 s; this protocol moves twice as fast as the 25 s one
+        # commanded servo speed stays within the rate limit
+        assert np.abs(np.diff(r.u, axis=0)).max() <= s.rate_limit * s.control_dt * (1 + 1e-9)
+        # normalised RMSE after 0.5 s (realised = at the servo positions); this protocol moves
+        # twice as fast as the 25 s one, so the delay costs more here
         assert r.rmse[0] < 0.08 and r.rmse[1] < 0.18, (name, r.rmse)
-        assert 0.0 < r.lag[0] < 0.25, (name, r.lag)  # q0 follows with a small delay (servos)
-        # the error is mostly that delay: with it taken out, it more than halves
+        for j in range(2):  # q0 and k follow with a small delay, the servos' (Sec. IV-B)
+            assert 0.5 * delay < r.lag[j] < 1.5 * delay, (name, r.lag, delay)
+        # the error is mostly that delay: with it taken out, it more than halves, and what is
+        # left is small ("tracks this movement with considerable accuracy")
         assert np.all(r.rmse_aligned < 0.5 * r.rmse), (name, r.rmse_aligned, r.rmse)
+        assert r.rmse_aligned[0] < 0.03 and r.rmse_aligned[1] < 0.05, (name, r.rmse_aligned)
+    # the MACCEPA reaches every (q0, k) pair of its ranges (q0 = u1, k linear in u2)
+    assert res.robots["maccepa"].reach_rmse < 0.005
+
+
+@pytestmark_tracker
+def test_servo_lag_is_the_delay(short_result):
+    """Without servo lag realised = the commands' features and only the tracker's delay is
+    left; the servo adds about 2 / alpha to it."""
+    s = tele.TeleopSettings(servo=False, robots=("maccepa",))
+    free = tele.run(tele.synthetic_input(seed=0, protocol=SHORT), s).robots["maccepa"]
+    np.testing.assert_array_equal(free.phi, free.phi_command)
+    np.testing.assert_array_equal(free.theta, free.u)
+    assert np.all(free.lag < 2.0 / s.kappa_p), free.lag
+    lagged = short_result.robots["maccepa"]
+    extra = lagged.lag - free.lag
+    servo = 2.0 / short_result.settings.servo_alpha
+    assert np.all((extra > 0.7 * servo) & (extra < 1.3 * servo)), (extra, servo)
+    # the servo run's tracker is the same: its command features track as well as without lag
+    np.testing.assert_allclose(lagged.rmse_command, free.rmse, rtol=0.05)
+
+
+def test_reachable_distance_of_the_sea_and_maccepa():
+    sea, mac = plants.EdinburghSEA(), plants.Maccepa()
+    rs, rm = sea.ranges(), mac.ranges()
+    inside = sea.features(np.array([[0.3, 1.9], [2.0, 0.5], [1.0, 1.0]]))
+    d, near = tele.reachable_distance(sea, rs, inside, 101)
+    assert np.all(d < 2.0 / 100)  # at most about a grid spacing
+    assert np.all(np.abs(rs.normalise(near) - rs.normalise(inside)) <= d[:, None] + 1e-12)
+    corners = rs.denormalise(np.array([[0.0, 0.0], [1.0, 0.0], [0.5, 0.5]]))
+    d, _ = tele.reachable_distance(sea, rs, corners, 101)
+    assert d[0] > 0.1 and d[1] > 0.1  # extreme q0 at the lowest stiffness: not reachable
+    assert d[2] < 0.02  # the centre is
+    d, _ = tele.reachable_distance(mac, rm, rm.denormalise(np.array([[0.0, 0.0], [1, 1]])), 101)
+    assert np.all(d < 0.02)  # the MACCEPA's reachable set is its whole range rectangle
 
 
 @pytestmark_tracker
@@ -170,18 +213,25 @@ def test_cli_writes_json_and_figures(tmp_path):
 @pytest.mark.slow
 def test_full_25s_study():
     res = tele.run()
+    delay = 1.0 / res.settings.kappa_p + 2.0 / res.settings.servo_alpha
     for name, r in res.robots.items():
         assert r.rmse[0] < 0.08 and r.rmse[1] < 0.12, (name, r.rmse)
-        assert 0.0 < r.lag[0] < 0.25
+        assert np.all((r.lag > 0.5 * delay) & (r.lag < 1.5 * delay)), (name, r.lag)
+        assert r.rmse_aligned[0] < 0.03 and r.rmse_aligned[1] < 0.03, (name, r.rmse_aligned)
         assert r.spikes["matched"] == 3
     assert res.robots["maccepa"].k_command_corr[1] > 0.95
 
 
+@pytest.fixture(scope="module")
+def biopatrec_result():
+    inp = tele.load_emg_input(BIOPATREC)
+    return inp, tele.run(inp)
+
+
 @pytestmark_tracker
 @has_biopatrec
-def test_biopatrec_study_flexion_moves_q0_up():
-    inp = tele.load_emg_input(BIOPATREC)
-    res = tele.run(inp, tele.TeleopSettings(robots=("maccepa",)))
+def test_biopatrec_study_flexion_moves_q0_up(biopatrec_result):
+    inp, res = biopatrec_result
     r = res.robots["maccepa"]
     t = res.t
 
@@ -191,3 +241,31 @@ def test_biopatrec_study_flexion_moves_q0_up():
 
     assert mean_in("Flex Hand") > mean_in("Close Hand") > mean_in("Extend Hand")
     assert np.all(np.isfinite(r.phi))
+
+
+@pytestmark_tracker
+@has_biopatrec
+def test_biopatrec_sea_q0_error_is_its_reachable_set(biopatrec_result):
+    """The Edinburgh SEA's q0 error on the recording stays high with the lag removed because
+    the per-feature range mapping (Fig. 7 caption) asks for strong extension at moderate
+    stiffness, which the SEA cannot realise together; the MACCEPA can."""
+    inp, res = biopatrec_result
+    human = emg.ActivationToImpedance().human_ranges
+    for r in res.robots.values():  # targets: the human features mapped onto the robot ranges
+        np.testing.assert_allclose(r.phi_target, r.ranges.map_from(human, res.phi_human))
+        nh, nr = human.normalise(res.phi_human), r.ranges.normalise(r.phi_target)
+        np.testing.assert_allclose(nh, nr, atol=1e-12)
+    mac, sea = res.robots["maccepa"], res.robots["edinburgh_sea"]
+    assert mac.reach_rmse < 0.005 and mac.rmse_aligned[0] < 0.02
+    assert sea.reach_rmse > 0.03  # a real floor, far above the grid resolution
+    # the SEA's lag-free q0 error is that floor: the tracker finds the nearest reachable point
+    assert 0.8 * sea.reach_rmse < sea.rmse_aligned[0] < 1.3 * sea.reach_rmse
+
+    def floor(phase: str) -> float:
+        a, b = inp.phases[phase]
+        m = (res.t >= a + res.settings.skip) & (res.t < b)
+        return float(np.sqrt(np.mean(sea.reach_distance[m] ** 2)))
+
+    # it sits in the extension trials (extensor alone: q0 far negative at moderate k)
+    ext, flex, close = floor("Extend Hand"), floor("Flex Hand"), floor("Close Hand")
+    assert ext > 1.5 * sea.reach_rmse and max(flex, close) < 0.5 * ext, (ext, flex, close)
