@@ -44,6 +44,12 @@ def add_teleop(sub: argparse._SubParsersAction) -> None:
                    help="use only the first DURATION seconds of the EMG")
     p.add_argument("--seed", type=int, default=0, help="seed of the synthetic EMG")
     p.add_argument("--no-servo", action="store_true", help="simulate without servo lag")
+    p.add_argument("--servo-alpha", type=float, default=25.0,
+                   help="servo bandwidth alpha [1/s] (default 25: lag about 2/alpha = 80 ms)")
+    p.add_argument("--rate-limit", type=float, default=2 * 3.141592653589793,
+                   help="largest commanded servo speed [rad/s] (default 2 pi; 0 = unlimited)")
+    p.add_argument("--kappa-p", type=float, default=50.0,
+                   help="tracking gain of eq. 18 [1/s] (default 50)")
     p.add_argument("--robots", default="maccepa,edinburgh_sea",
                    help="comma-separated robots to track (default: maccepa,edinburgh_sea)")
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
@@ -54,7 +60,11 @@ def run_teleop(args: argparse.Namespace) -> int:
     from .experiments import teleoperation
 
     settings = teleoperation.TeleopSettings(
-        servo=not args.no_servo, robots=tuple(r.strip() for r in args.robots.split(","))
+        servo=not args.no_servo,
+        servo_alpha=args.servo_alpha,
+        rate_limit=None if args.rate_limit == 0 else args.rate_limit,
+        kappa_p=args.kappa_p,
+        robots=tuple(r.strip() for r in args.robots.split(",")),
     )
     channels = args.channels.split(",") if args.channels else None
     teleoperation.main(emg_path=args.emg, out=args.out, channels=channels, settings=settings,
