@@ -18,8 +18,11 @@ Example (the hitting task of eq. 33 for the wrist)::
 
 from __future__ import annotations
 
+import os
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, fields
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -29,22 +32,22 @@ from .plants import Plant, integrator
 __all__ = [
     "Basis",
     "Cost",
-    "Settings",
     "Noise",
     "Result",
+    "Settings",
     "Status",
     "VsaPendulum",
+    "command_rate_squared",
+    "command_squared",
+    "hitting_cost",
+    "negative_terminal_velocity",
+    "pendulum_cost",
     "solve",
     "solve_batch",
-    "hitting_cost",
-    "pendulum_cost",
+    "state_error",
     "terminal_position_error",
-    "negative_terminal_velocity",
     "terminal_velocity_squared",
     "torque_squared",
-    "command_squared",
-    "command_rate_squared",
-    "state_error",
 ]
 
 Status = _core.IlqgStatus
@@ -247,7 +250,7 @@ def _steps(horizon: float, dt: float) -> int:
         raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
     if not np.isfinite(horizon) or horizon <= 0:
         raise ValueError(f"horizon must be a positive finite duration [s], got {horizon!r}")
-    n = int(round(horizon / dt))
+    n = round(horizon / dt)
     if n < 1 or abs(n * dt - horizon) > 1e-9 * max(1.0, horizon):
         raise ValueError(f"horizon = {horizon!r} s must be a whole number of steps dt = {dt!r} s")
     return n
@@ -334,7 +337,8 @@ def solve_batch(
     threads: int = 0,
 ) -> list[Result]:
     """Solve from every start state (rows of X0, (B, NX)) in parallel C++ threads (0: all
-    cores); identical to serial solves. Other arguments as :func:`solve`."""
+    cores); identical to serial solves. u_init: None, (NU,), (N, NU) shared, or (B, N, NU)
+    one warm start per start state. Other arguments as :func:`solve`."""
     model, NX, NU, _ = _model(plant, servo, servo_alpha)
     if isinstance(model, _core.VsaPendulum):
         dt = model.dt
@@ -349,8 +353,30 @@ def solve_batch(
         raise ValueError("x0 contains a non-finite value")
     if not isinstance(threads, (int, np.integer)) or threads < 0:
         raise ValueError(f"threads must be an integer >= 0, got {threads!r}")
-    a = _args(cost, n, dt, NU, u_init, settings, noise, u_previous)
-    out = _core.ilqg_solve(model, np.ascontiguousarray(X), a, integrator(method), int(threads))
+    meth = integrator(method)
+    U = None if u_init is None else np.asarray(u_init, dtype=float)
+    if U is not None and U.ndim == 3:
+        # One warm start per start state: one C++ call per row (each releases the GIL),
+        # run on a thread pool; results are identical to serial solves.
+        if U.shape[0] != X.shape[0]:
+            raise ValueError(
+                f"u_init of shape {U.shape} must hold one (N, NU) sequence per start state "
+                f"({X.shape[0]})"
+            )
+        args = [_args(cost, n, dt, NU, U[i], settings, noise, u_previous) for i in range(len(X))]
+
+        def one(i: int) -> Any:
+            return _core.ilqg_solve(model, np.ascontiguousarray(X[i : i + 1]), args[i], meth, 1)[0]
+
+        workers = int(threads) or (os.cpu_count() or 1)
+        if workers == 1 or len(X) == 1:
+            out = [one(i) for i in range(len(X))]
+        else:
+            with ThreadPoolExecutor(max_workers=min(workers, len(X))) as pool:
+                out = list(pool.map(one, range(len(X))))
+        return [_result(d, NX, dt) for d in out]
+    a = _args(cost, n, dt, NU, U, settings, noise, u_previous)
+    out = _core.ilqg_solve(model, np.ascontiguousarray(X), a, meth, int(threads))
     return [_result(d, NX, dt) for d in out]
 
 

@@ -13,7 +13,7 @@ lag (about 2 / alpha = 80 ms); the tracker itself feeds back the model features 
 as in the paper. Without servo lag the two coincide.
 
 Reported per robot: RMSE of q0 and k between target and realised, both normalised by the
-robot's ranges, after the first ``skip`` s (start-up from the command box centre); the lag of the
+robot's ranges, after the first ``skip`` s (start-up: the EMG filter settling); the lag of the
 realised q0 and k behind the target (peak of the cross-correlation) and the RMSE with that lag
 taken out; the RMS distance of the targets to the robot's reachable (q0, k) set (the part of the
 error no tracker can remove: the per-feature range mapping of Fig. 7 can ask for (q0, k) pairs
@@ -427,8 +427,11 @@ def track_robot(
             kappa_p=settings.kappa_p, dt=settings.control_dt, rate_limit=settings.rate_limit
         ),
     )
+    # start on the sheet of the feature map that matches the first target (the SEA's map folds
+    # near its box centre; eq. 18 is local), at rest with the servos settled there
+    u_init = tracker.command_for(phi_t[0])
     res = tracker.track(
-        phi_t, 0.5 * (lo + hi), simulate=True, servo=settings.servo,
+        phi_t, u_init, simulate=True, servo=settings.servo,
         servo_alpha=settings.servo_alpha,
     )
     phi_cmd = np.asarray(res.phi)
