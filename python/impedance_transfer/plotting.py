@@ -191,11 +191,11 @@ def plot_teleop(result: Any, robot: str, path: Path) -> Path:
     ax.legend(**legend)
     for ax, j, title, unit in ((axes[2], 0, "(c) equilibrium position", "$q_0$ [rad]"),
                                (axes[3], 1, "(d) stiffness", "$k$ [N m/rad]")):
-        ax.plot(result.t, r.phi_target[:, j], color="red", lw=1.3, label="desired")
         if getattr(r, "reach_rmse", 0.0) > 0.01:  # only where it differs visibly
-            ax.plot(result.t, r.phi_reachable[:, j], color="tab:green", lw=0.8, alpha=0.8,
-                    label="nearest reachable")
-        ax.plot(result.t, r.phi[:, j], "k--", lw=1.0, label="realised")
+            ax.plot(result.t, r.phi_reachable[:, j], color="tab:green", lw=3.0, alpha=0.35,
+                    label="nearest reachable", zorder=1)
+        ax.plot(result.t, r.phi_target[:, j], color="red", lw=1.3, label="desired", zorder=2)
+        ax.plot(result.t, r.phi[:, j], "k--", lw=1.0, label="realised", zorder=3)
         lo, hi = r.ranges.lower[j], r.ranges.upper[j]
         ax.axhline(lo, color="0.5", lw=0.6)
         ax.axhline(hi, color="0.5", lw=0.6)
