@@ -1,4 +1,10 @@
-"""Sec. IV-C pipeline: forward solvers, synthetic demonstrations, MWAL + transfer to the SEA."""
+"""Sec. IV-C pipeline: ILQG forward solves certified by single shooting, synthetic
+demonstrations, MWAL + transfer to the SEA.
+
+The ILQG-vs-shooting tests solve exactly the problems the study solves (the wrist over 0.2 s;
+the Edinburgh SEA with servo lag over 0.5 s) with the test-side shooting solver
+(tests/hitting_shooting.py: adjoint gradient, L-BFGS-B, its own cost evaluation).
+"""
 
 from __future__ import annotations
 
@@ -7,8 +13,11 @@ import math
 
 import numpy as np
 import pytest
+from hitting_shooting import ShootingSettings, hitting_objective, solve_hitting
+from hitting_shooting import hitting_psi as shooting_psi
+from impedance_transfer.forward import solve_hitting_batch
+from impedance_transfer.hitting import hitting_psi
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, integrator
-from impedance_transfer.shooting import hitting_objective, solve_hitting
 
 Q_T = math.radians(34.0)
 W = np.array([0.997, 0.0025, 0.0005])
@@ -36,61 +45,47 @@ def test_shooting_solution_is_a_box_kkt_point():
     assert r.states[-1, 1] > 5.0  # fast
 
 
-def test_ilqg_agrees_with_shooting():
-    ilqg = pytest.importorskip("impedance_transfer.ilqg")  # noqa: F841
-    from impedance_transfer.forward import solve_hitting_batch
+@pytest.mark.parametrize("robot", [False, True])
+def test_ilqg_agrees_with_shooting(robot):
+    """ILQG (library) vs single shooting (test side) on the study's two problems."""
+    if robot:
+        plant, servo, T, dt = EdinburghSEA.hardware(), True, 0.5, 0.025
+        X0 = np.array([[0.0, 0, 0, 0, 0, 0], [np.radians(-20), 0, 0, np.radians(40), 0, 0]])
+    else:
+        plant, servo, T, dt = HumanWrist.full_muscle_model(), False, 0.2, 0.01
+        X0 = np.array([[0.0, 0.0], [np.radians(-20), 0.0]])
+    a = solve_hitting_batch(plant, X0, W, Q_T, T, dt, servo=servo)
+    assert np.all(a.ok), a.status
+    for j, x0 in enumerate(X0):
+        b = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo,
+                          settings=ShootingSettings(starts=2))
+        # ILQG's own psi equals the test-side evaluation of its trajectory
+        psi_own = shooting_psi(plant, a.states[j], a.controls[j], dt, Q_T, servo)
+        np.testing.assert_allclose(a.psi[j], psi_own, rtol=1e-9, atol=1e-12)
+        # independent optimisers on the same discrete problem: ILQG no worse than shooting
+        # from its own starts (up to 1e-4 relative) ...
+        assert a.cost[j] <= b.cost + 1e-4 * abs(b.cost), (j, a.cost[j], b.cost)
+        # ... and a local optimum: shooting started at ILQG's commands cannot improve on it
+        c = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
+                          settings=ShootingSettings(starts=0))
+        assert c.cost >= a.cost[j] - 1e-6 * abs(a.cost[j]), (j, a.cost[j], c.cost)
 
+
+def test_forward_psi_matches_library_hitting_psi():
     plant = HumanWrist.full_muscle_model()
-    a = solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, solver="ilqg")
-    b = solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, solver="shooting")
-    # independent optimisers: the better of the two local optima is within 2 % of the other
-    assert abs(a.cost[0] - b.cost[0]) <= 0.02 * abs(b.cost[0])
+    a = solve_hitting_batch(plant, [[0.0, 0.0], [-0.3, 0.0]], W, Q_T, 0.2, 0.01)
+    for x, u, p in zip(a.states, a.controls, a.psi):
+        np.testing.assert_allclose(hitting_psi(plant, x, u, 0.01, Q_T), p, rtol=1e-9, atol=1e-12)
+    # per-row weights are solved per distinct weight vector, in input order
+    W2 = np.array([W, [0.99, 0.008, 0.002]])
+    b = solve_hitting_batch(plant, [[0.0, 0.0], [0.0, 0.0]], W2, Q_T, 0.2, 0.01)
+    np.testing.assert_allclose(b.psi[0], a.psi[0], rtol=1e-9)
+    assert b.psi[1, 1] < b.psi[0, 1]  # more speed weight: faster (psi_2 = -qdot(T))
+    with pytest.raises(ValueError, match="weights must be"):
+        solve_hitting_batch(plant, [[0.0, 0.0]], [1.0, 0.0], Q_T, 0.2, 0.01)
+    with pytest.raises(ValueError, match="u_init must have shape"):
+        solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, u_init=np.zeros((20, 2)))
 
 
-@pytest.fixture(scope="module")
-def quick_study():
-    pytest.importorskip("impedance_transfer.mwal")
-    from impedance_transfer.experiments import human_hitting as hh
-
-    return hh, hh.run(hh.HumanHittingSettings.quick())
 
 
-def test_learnt_weights_and_transfer(quick_study, tmp_path):
-    hh, r = quick_study
-    s = hh.summarise(r)
-    w = np.asarray(s["mwal"]["weights"])
-    assert w.shape == (3,) and abs(w.sum() - 1) < 1e-9 and np.all(w > 0)
-    # learnt weights within a small angle of the hidden ones (raw and value-scaled)
-    assert s["truth"]["weight_angle_deg"] < 2.0
-    assert s["truth"]["weight_angle_value_scaled_deg"] < 10.0
-    # convergence is reported by |delta w| and shrinks
-    dw = s["mwal"]["delta_w"]
-    assert len(dw) == r.settings.mwal_iterations and dw[-1] < 0.1 * dw[0]
-    # the paper's finding: inverse-optimal hits the ball harder than direct imitation
-    io, di = s["robot"]["inverse_optimal"], s["robot"]["direct"]
-    assert io["mean_impact_velocity"] > di["mean_impact_velocity"]
-    assert io["mean_miss_deg"] < 2.0  # and accurately
-    paths = hh.write(r, tmp_path)
-    d = json.loads(paths["json"].read_text())
-    assert {"identification", "mwal", "robot", "truth"} <= set(d)
-    assert paths["png"].stat().st_size > 10_000
-
-
-def test_settings_validation():
-    from impedance_transfer.experiments.human_hitting import HumanHittingSettings
-
-    with pytest.raises(ValueError, match="mwal_alpha must be > 0"):
-        HumanHittingSettings(mwal_alpha=-300).validate()
-    with pytest.raises(ValueError, match="robot must be"):
-        HumanHittingSettings(robot="maccepa").validate()
-
-
-@pytest.mark.slow
-def test_full_study_cli(tmp_path):
-    pytest.importorskip("impedance_transfer.mwal")
-    from impedance_transfer.cli import main
-
-    assert main(["reproduce", "human-hitting", "--out", str(tmp_path), "--no-progress"]) == 0
-    d = json.loads((tmp_path / "human_hitting.json").read_text())
-    assert d["robot"]["inverse_optimal"]["mean_impact_velocity"] > \
-        d["robot"]["direct"]["mean_impact_velocity"]

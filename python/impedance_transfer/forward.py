@@ -1,41 +1,33 @@
-"""Forward optimal control of the hitting task (eq. 33) for a batch of start states.
+"""Forward optimal control of the hitting task (eq. 33) for a batch of start states, by ILQG.
 
-One entry point, :func:`solve_hitting_batch`, over two solvers: ILQG (``impedance_transfer.
-ilqg``, the paper's choice, used when available) and the independent single-shooting solver
-(:mod:`impedance_transfer.shooting`). Both optimise the same discrete problem (RK4, zero-order
-hold, running cost dt * sum tau^2), so their solutions certify each other. Optional servo lag
-(the robot's motors, MODELS.md) augments the state with the motor positions and velocities.
+:func:`solve_hitting_batch` solves eq. 33 from every start state with the library's ILQG
+(:func:`impedance_transfer.ilqg.solve_batch`: C++ threads, GIL released, optional per-start
+warm starts and signal-dependent noise), on the same discrete problem the expert values use
+(RK4, zero-order hold, running cost dt * sum tau^2). Rows that share a weight vector are
+solved in one batch call; MWAL's pooled mode (one w for all demonstrations) is one call per
+iteration. Optional servo lag (the robot's motors, MODELS.md) augments the state with the
+motor positions and velocities. The independent certificate (single shooting with an
+adjoint gradient and L-BFGS-B) lives in the tests, not here: one solver in the library.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .hitting import hitting_psi
+from . import ilqg
 
-__all__ = ["ForwardBatch", "available_solver", "ilqg_hitting", "solve_hitting_batch"]
-
-
-def available_solver(name: str = "auto") -> str:
-    """'ilqg' when requested or (for 'auto') importable, else 'shooting'."""
-    if name not in ("auto", "ilqg", "shooting"):
-        raise ValueError(f"solver must be 'auto', 'ilqg' or 'shooting', got {name!r}")
-    if name != "auto":
-        return name
-    try:
-        from . import ilqg  # noqa: F401
-    except ImportError:
-        return "shooting"
-    return "ilqg"
+__all__ = ["ForwardBatch", "solve_hitting_batch"]
 
 
 @dataclass
 class ForwardBatch:
     """Solutions from each start: states (J, N+1, NX), controls (J, N, S), psi (J, 3) of eq.
-    33, cost (J,), ok (J,) converged, status (J,) names, solver used."""
+    33 (ILQG's per-basis values), cost (J,) = psi . w, ok (J,) converged, status (J,) names,
+    iterations (J,), solve_time_s: wall time of the batch [s]."""
 
     states: np.ndarray
     controls: np.ndarray
@@ -43,22 +35,8 @@ class ForwardBatch:
     cost: np.ndarray
     ok: np.ndarray
     status: list[str]
-    solver: str
-
-
-def ilqg_hitting(
-    plant: Any, x0: Any, weights: Any, q_target: float, horizon: float, dt: float,
-    *, servo: bool = False, u_init: np.ndarray | None = None,
-) -> Any:
-    """One ILQG solve of eq. 33 (the ILQG module's ``solve`` with its ``hitting_cost``)."""
-    from . import ilqg
-
-    cost = ilqg.hitting_cost(weights=tuple(float(v) for v in np.asarray(weights).reshape(3)),
-                             q_target=q_target)
-    kw: dict[str, Any] = {"horizon": horizon, "dt": dt, "u_init": u_init}
-    if servo:
-        kw["servo"] = True
-    return ilqg.solve(plant, np.asarray(x0, dtype=float), cost, **kw)
+    iterations: np.ndarray
+    solve_time_s: float
 
 
 def solve_hitting_batch(
@@ -70,40 +48,53 @@ def solve_hitting_batch(
     dt: float,
     *,
     servo: bool = False,
-    u_init: np.ndarray | None = None,
-    solver: str = "auto",
-    shooting_settings: Any = None,
+    servo_alpha: float = 25.0,
+    u_init: Any = None,
+    noise: ilqg.Noise | None = None,
+    settings: ilqg.Settings | None = None,
+    threads: int = 0,
 ) -> ForwardBatch:
-    """Optimal commands for eq. 33 from each start state X0 (J, NX), weights (3,) or (J, 3)."""
-    name = available_solver(solver)
-    X0 = np.atleast_2d(np.asarray(X0, dtype=float))
+    """Optimal commands for eq. 33 from each start state X0 (J, NX), weights (3,) or (J, 3).
+
+    u_init: None, or one warm start per start state (J, N, S) (e.g. the previous MWAL
+    iteration's controls); noise: control-multiplicative noise the planner accounts for.
+    """
+    X0 = np.asarray(X0, dtype=float)
+    X0 = X0.reshape(1, -1) if X0.ndim == 1 else X0
+    if X0.ndim != 2 or X0.shape[0] == 0:
+        raise ValueError(f"X0 must have shape (J, NX) with J >= 1, got {np.shape(X0)}")
     J = X0.shape[0]
     W = np.asarray(weights, dtype=float)
-    W = np.broadcast_to(W, (J, 3)) if W.ndim == 1 else W
-    if W.shape != (J, 3):
-        raise ValueError(f"weights must have shape (3,) or ({J}, 3), got {W.shape}")
-    dyn = plant.dynamics(servo=servo)
-    Xs, Us, ok, status = [], [], [], []
-    for j in range(J):
-        ui = None if u_init is None else np.asarray(u_init)[j]
-        if name == "ilqg":
-            r = ilqg_hitting(plant, X0[j], W[j], q_target, horizon, dt, servo=servo, u_init=ui)
-            st = getattr(r.status, "name", str(r.status))
-            Xs.append(np.asarray(r.states))
-            Us.append(np.asarray(r.controls))
-            ok.append(st == "converged")
-            status.append(st)
-        else:
-            from .shooting import solve_hitting
-
-            r = solve_hitting(plant, X0[j], W[j], q_target, horizon, dt, servo=servo,
-                              u_init=ui, settings=shooting_settings)
-            Xs.append(r.states)
-            Us.append(r.controls)
-            ok.append(r.success)
-            status.append("converged" if r.success else r.message)
-    psi = np.stack([hitting_psi(plant, X, U, dt, q_target, dyn) for X, U in zip(Xs, Us)])
+    if W.shape == (3,):
+        W = np.broadcast_to(W, (J, 3))
+    if W.shape != (J, 3) or not np.all(np.isfinite(W)):
+        raise ValueError(f"weights must be finite with shape (3,) or ({J}, 3), got {W.shape}")
+    U0 = None if u_init is None else np.asarray(u_init, dtype=float)
+    if U0 is not None and (U0.ndim != 3 or U0.shape[0] != J):
+        raise ValueError(f"u_init must have shape ({J}, N, S), got {U0.shape}")
+    results: list[Any] = [None] * J
+    t0 = time.perf_counter()
+    # one batch call per distinct weight vector (pooled MWAL: a single call)
+    _, first, inverse = np.unique(W, axis=0, return_index=True, return_inverse=True)
+    for g, row in enumerate(first):
+        idx = np.flatnonzero(inverse.reshape(-1) == g)
+        cost = ilqg.hitting_cost(weights=W[row], q_target=float(q_target))
+        out = ilqg.solve_batch(
+            plant, X0[idx], cost, horizon=horizon, dt=dt,
+            u_init=None if U0 is None else U0[idx], settings=settings, servo=servo,
+            servo_alpha=servo_alpha, noise=noise, threads=threads,
+        )
+        for i, r in zip(idx, out):
+            results[i] = r
+    elapsed = time.perf_counter() - t0
+    psi = np.stack([r.psi for r in results])
     return ForwardBatch(
-        states=np.stack(Xs), controls=np.stack(Us), psi=psi,
-        cost=np.einsum("ji,ji->j", psi, W), ok=np.array(ok), status=status, solver=name,
+        states=np.stack([r.states for r in results]),
+        controls=np.stack([r.controls for r in results]),
+        psi=psi,
+        cost=np.einsum("ji,ji->j", psi, W),
+        ok=np.array([r.converged for r in results]),
+        status=[getattr(r.status, "name", str(r.status)) for r in results],
+        iterations=np.array([r.iterations for r in results]),
+        solve_time_s=elapsed,
     )

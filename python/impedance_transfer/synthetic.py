@@ -6,8 +6,12 @@ hits a ball at q* = 34 deg as hard as possible, optimally for chosen hidden weig
 from 5 start positions {10, 0, -10, -20, -30} deg, 3 trials each, 0.2 s movements, sampled at
 500 Hz. What makes it a recording rather than a simulation:
 
+- a noise-aware controller: the subject plans with ILQG (:mod:`impedance_transfer.ilqg`)
+  under signal-dependent motor noise (``ilqg.Noise``, control-multiplicative, Todorov's model)
+  and executes the closed-loop ILQG policy u = u*_t + L_t (x - x*_t) at the control rate, so
+  the start scatter and the noise are partly corrected on the way, as a human would;
 - motor noise: the executed activation of each control step is u (1 + sigma_motor eps),
-  signal-dependent (control-multiplicative, Todorov's model), clipped to [0, 1];
+  signal-dependent, clipped to [0, 1];
 - EMG-like activations: the electrodes record the executed activation with multiplicative
   and additive band-limited noise (envelope noise), never negative;
 - sensor noise: white noise on the measured angle (the magnetic tracker);
@@ -16,9 +20,7 @@ from 5 start positions {10, 0, -10, -20, -30} deg, 3 trials each, 0.2 s movement
 - an impact: when the paddle reaches q* the ball takes part of its momentum (velocity drops
   by a restitution factor) and the rig logs the impact time; the recording runs on after it.
 
-The optimal commands come from a forward solver (``solver``): ILQG (``"ilqg"``, when
-``impedance_transfer.ilqg`` is available) or the independent single-shooting solver
-(``"shooting"``). Everything is seeded.
+Everything is seeded.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ from typing import Any, Callable
 import numpy as np
 from scipy import optimize, signal
 
+from . import ilqg
 from .plants import HumanWrist
 from .recordings import DEFAULT_CHANNELS, Recording, write_recording
 
@@ -77,8 +80,9 @@ class SyntheticSettings:
     sigma_emg_mult, sigma_emg_add: EMG envelope noise (relative and absolute), band-limited
     at emg_noise_hz; sigma_angle_deg: tracker noise; start_jitter_deg: scatter of the start
     angle; rest_range: random rest before onset [s]; post_impact: recording after impact [s];
-    restitution: fraction of the paddle velocity kept at impact; solver: 'ilqg' or
-    'shooting'; seed.
+    restitution: fraction of the paddle velocity kept at impact; plan_with_noise: the ILQG
+    plan accounts for the motor noise (ilqg.Noise(multiplicative=sigma_motor)); feedback:
+    execute the closed-loop ILQG policy (else the open-loop plan); seed.
     """
 
     weights: tuple[float, float, float] = (0.997, 0.0025, 0.0005)
@@ -97,7 +101,8 @@ class SyntheticSettings:
     rest_range: tuple[float, float] = (0.04, 0.10)
     post_impact: float = 0.04
     restitution: float = 0.6
-    solver: str = "auto"
+    plan_with_noise: bool = True
+    feedback: bool = True
     seed: int = 0
 
     def validate(self) -> None:
@@ -126,8 +131,6 @@ class SyntheticSettings:
         lo, hi = self.rest_range
         if not (0 <= lo <= hi):
             raise ValueError(f"rest_range must be 0 <= lo <= hi, got {self.rest_range!r}")
-        if self.solver not in ("auto", "ilqg", "shooting"):
-            raise ValueError(f"solver must be 'auto', 'ilqg' or 'shooting', got {self.solver!r}")
 
 
 @dataclass
@@ -139,7 +142,7 @@ class SyntheticStudy:
     settings: SyntheticSettings
     optimal_controls: dict[float, np.ndarray]  # per start (deg): (N, 2) noiseless optimum
     optimal_states: dict[float, np.ndarray]
-    solver: str
+    gains: dict[float, np.ndarray]  # per start (deg): (N, S, 2) ILQG feedback gains L_t
     info: dict[str, Any] = field(default_factory=dict)
 
     def truth(self) -> dict[str, Any]:
@@ -147,7 +150,7 @@ class SyntheticStudy:
             "subject": asdict(self.subject),
             "weights": list(self.settings.weights),
             "settings": asdict(self.settings),
-            "solver": self.solver,
+            "solver": "ilqg",
         }
 
 
@@ -172,14 +175,12 @@ def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
 
 
 def optimal_commands(
-    plant: Any, x0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
-    solver: str = "auto",
-) -> tuple[np.ndarray, np.ndarray, str]:
-    """Optimal (U (N, S), X (N+1, NX)) of eq. 33 from x0, and the solver used."""
-    from .forward import solve_hitting_batch
-
-    r = solve_hitting_batch(plant, x0, weights, q_target, horizon, dt, solver=solver)
-    return r.controls[0], r.states[0], r.solver
+    plant: Any, X0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
+    noise: ilqg.Noise | None = None,
+) -> list[ilqg.Result]:
+    """ILQG solutions of eq. 33 from each start state X0 (J, 2), in one batch."""
+    cost = ilqg.hitting_cost(weights=weights, q_target=q_target)
+    return ilqg.solve_batch(plant, X0, cost, horizon=horizon, dt=dt, noise=noise)
 
 
 def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:
@@ -212,32 +213,43 @@ def generate_recordings(
     recs: list[Recording] = []
     opt_U: dict[float, np.ndarray] = {}
     opt_X: dict[float, np.ndarray] = {}
-    used = ""
+    opt_L: dict[float, np.ndarray] = {}
     redraws = 0
-    for start in s.start_positions_deg:
-        q_s = math.radians(start)
-        U, X, used = optimal_commands(
-            plant, np.array([q_s, 0.0]), s.weights, q_target, s.horizon, s.control_dt, s.solver
-        )
-        opt_U[start], opt_X[start] = U, X
+    n_ctrl = int(round(s.horizon / s.control_dt))
+    X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])
+    noise = ilqg.Noise(multiplicative=s.sigma_motor) if s.plan_with_noise else None
+    plans = optimal_commands(plant, X0, s.weights, q_target, s.horizon, s.control_dt, noise)
+    for start, plan in zip(s.start_positions_deg, plans):
+        if not plan.converged:
+            raise RuntimeError(
+                f"ILQG did not converge from {start} deg ({plan.status.name}): the hidden weights "
+                f"{s.weights} give no well-posed hitting movement"
+            )
+        U, X = plan.controls, plan.states
+        opt_U[start], opt_X[start], opt_L[start] = U, X, plan.gains
         if progress:
-            progress(f"optimal commands from {start:+.0f} deg ({used}): q(T) = "
-                     f"{math.degrees(X[-1, 0]):.1f} deg, qdot(T) = {X[-1, 1]:.2f} rad/s")
+            progress(f"ILQG plan from {start:+.0f} deg: q(T) = {math.degrees(X[-1, 0]):.1f} deg, "
+                     f"qdot(T) = {X[-1, 1]:.2f} rad/s ({plan.iterations} iterations)")
         for trial in range(s.trials_per_start):
             for _attempt in range(10):
-                q0 = q_s + math.radians(s.start_jitter_deg) * rng.standard_normal()
+                q0 = math.radians(start) + math.radians(s.start_jitter_deg) * rng.standard_normal()
                 u_hold = holding_command(plant, q0)
                 n_rest = int(round(rng.uniform(*s.rest_range) * fs))
                 n_post = int(round(s.post_impact * fs)) + rep * 4  # room for a late impact
                 eps = 1.0 + s.sigma_motor * rng.standard_normal(U.shape)
-                U_exec = np.clip(U * eps, lo, hi)
-                cmd = np.vstack([
-                    np.tile(u_hold, (n_rest, 1)),
-                    np.repeat(U_exec, rep, axis=0),
-                    np.tile(U_exec[-1], (n_post, 1)),
-                ])
-                x_start = np.array([q0, 0.0])
-                Xs = plant.simulate(x_start, cmd, dt)
+                x = plant.simulate(np.array([q0, 0.0]), np.tile(u_hold, (n_rest, 1)), dt)
+                parts, cmds = [x], [np.tile(u_hold, (n_rest, 1))]
+                for k in range(n_ctrl):  # closed-loop (or open-loop) noisy execution
+                    u = plan.policy(k, x[-1], lo, hi) if s.feedback else U[k]
+                    u_k = np.tile(np.clip(u * eps[k], lo, hi), (rep, 1))
+                    x = plant.simulate(x[-1], u_k, dt)
+                    parts.append(x[1:])
+                    cmds.append(u_k)
+                u_last = cmds[-1][-1]
+                x = plant.simulate(x[-1], np.tile(u_last, (n_post, 1)), dt)
+                parts.append(x[1:])
+                cmds.append(np.tile(u_last, (n_post, 1)))
+                Xs, cmd = np.vstack(parts), np.vstack(cmds)
                 t = np.arange(Xs.shape[0]) * dt
                 k_imp = next(
                     (k for k in range(n_rest + 1, Xs.shape[0]) if Xs[k, 0] >= q_target), None
@@ -278,7 +290,7 @@ def generate_recordings(
             )
     return SyntheticStudy(
         recordings=recs, subject=subj, settings=s, optimal_controls=opt_U,
-        optimal_states=opt_X, solver=used, info={"redraws": redraws},
+        optimal_states=opt_X, gains=opt_L, info={"redraws": redraws},
     )
 
 

@@ -1,14 +1,17 @@
 """Sec. IV-C: learning hitting from recorded human demonstrations, transfer to the Edinburgh SEA.
 
-Pipeline (Fig. 2, outer path, on recordings):
+Pipeline (Fig. 2, outer path, on recordings). All optimal control is ILQG (:mod:`..ilqg`,
+batched over the start positions by :func:`..forward.solve_hitting_batch`):
 1. read and validate the recordings (``--recordings DIR``), or generate the synthetic
    experiment (:mod:`impedance_transfer.synthetic`) when none are given;
 2. preprocess: Butterworth smoothing, alignment around impact, J = 5 mean trajectories;
 3. identify the wrist model from the aligned trials (:mod:`impedance_transfer.identification`);
 4. MWAL (Algorithm 1) on the mean trajectories with the fitted model: P = 20 iterations,
    alpha = +300 in the *reward* convention (bases are rewards r = -psi, higher is better, as
-   in Syed and Schapire and Sec. IV-C; equivalent to alpha = -300 on the cost bases psi);
-   effort psi_3 uses the fitted model's torque (eq. 26), as the paper does;
+   in Syed and Schapire and Sec. IV-C; equivalent to alpha = -300 on the cost bases psi),
+   with the library's :func:`..mwal.mwal`; step 6 is one batched ILQG solve per iteration,
+   warm-started per start position from the previous iteration's controls; effort psi_3
+   uses the fitted model's torque (eq. 26), as the paper does;
 5. transfer to the Edinburgh SEA with servo lag, time-scaled to 0.5 s: ILQG with the learnt
    weights (inverse optimal), and direct imitation (mean EMG normalised to the robot's command
    box, each command held 2.5 times as long), from each start position;
@@ -27,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from ..forward import available_solver, solve_hitting_batch
+from ..forward import solve_hitting_batch
 from ..hitting import BASIS_NAMES, hitting_psi, impact_metrics
 from ..identification import Identification, IdentificationSettings, Segment, identify_wrist
 from ..plants import EdinburghSEA
@@ -39,7 +42,6 @@ from ..preprocessing import (
     mean_trajectories,
 )
 from ..recordings import Recording, read_recordings
-from ..shooting import ShootingSettings
 from ..synthetic import SubjectParams, SyntheticSettings, generate_recordings, holding_command
 
 __all__ = [
@@ -61,8 +63,9 @@ class HumanHittingSettings:
     ``subject``); preprocess; identification; initial: the model identification starts from
     (None: the textbook full muscle model); mwal_iterations P; mwal_alpha (reward convention,
     > 0); robot_horizon [s] (time-scaled movement on the robot); servo, servo_alpha: motor lag
-    of the robot; example_start_deg: the start position shown in the figure; solver: forward
-    solver ('auto' = ILQG when available, else shooting); shooting: its settings.
+    of the robot; example_start_deg: the start position shown in the figure; robot:
+    'hardware' (measured geometry) or 'rescaled' Edinburgh SEA; warm_start: MWAL's step 6
+    starts each ILQG solve from the previous iteration's controls for that start.
     """
 
     recordings: Path | None = None
@@ -77,8 +80,7 @@ class HumanHittingSettings:
     servo_alpha: float = 25.0
     example_start_deg: float = 0.0
     robot: str = "hardware"
-    solver: str = "auto"
-    shooting: ShootingSettings = field(default_factory=lambda: ShootingSettings(starts=2))
+    warm_start: bool = True
 
     @classmethod
     def quick(cls, seed: int = 0) -> HumanHittingSettings:
@@ -87,7 +89,6 @@ class HumanHittingSettings:
             synthetic=SyntheticSettings(start_positions_deg=(0.0, -20.0), trials_per_start=3,
                                         seed=seed),
             mwal_iterations=8,
-            shooting=ShootingSettings(starts=1, max_iterations=200),
         )
 
     def validate(self) -> None:
@@ -117,8 +118,8 @@ class HumanHittingResult:
     weights: np.ndarray
     robot: dict[str, dict[str, Any]]  # route -> {"t", "states", "controls", "metrics"}
     truth: dict[str, Any] | None
-    solver: str
     seconds: dict[str, float]
+    forward_stats: dict[str, Any] = field(default_factory=dict)
 
 
 def scaled_angle(w: np.ndarray, w_ref: np.ndarray, scale: np.ndarray) -> float:
@@ -146,12 +147,10 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     s.validate()
     say = progress or (lambda msg: None)
     seconds: dict[str, float] = {}
-    solver = available_solver(s.solver)
     t0 = time.perf_counter()
     truth = None
     if s.recordings is None:
-        syn = replace(s.synthetic, solver=solver)
-        study = generate_recordings(syn, s.subject, progress=say)
+        study = generate_recordings(s.synthetic, s.subject, progress=say)
         recs = study.recordings
         truth = study.truth()
     else:
@@ -187,9 +186,17 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     def rewards(X: np.ndarray, U: np.ndarray) -> np.ndarray:
         return -np.stack([hitting_psi(wrist, x, u, dt, q_t, dyn) for x, u in zip(X, U)])
 
+    stats: dict[str, Any] = {"solves": 0, "iterations": 0, "not_converged": 0, "ilqg_s": 0.0}
+
     def forward(W: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
-        fb = solve_hitting_batch(wrist, x0, W, q_t, T, dt, u_init=warm, solver=solver,
-                                 shooting_settings=s.shooting)
+        # step 6: ILQG under the current weights, all start positions in one batch; the
+        # policy values are rewards -psi like the expert's
+        fb = solve_hitting_batch(wrist, x0, W, q_t, T, dt,
+                                 u_init=warm if s.warm_start else None)
+        stats["solves"] += len(fb.ok)
+        stats["iterations"] += int(fb.iterations.sum())
+        stats["not_converged"] += int(np.sum(~fb.ok))
+        stats["ilqg_s"] += fb.solve_time_s
         return ForwardResult(psi=-fb.psi, warm_start=fb.controls, states=fb.states,
                              controls=fb.controls, ok=fb.ok)
 
@@ -211,7 +218,9 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     rdyn = robot.dynamics(servo=s.servo, servo_alpha=s.servo_alpha)
     t_r = np.arange(N + 1) * dt_r
     inv = solve_hitting_batch(robot, X0, w, q_t, s.robot_horizon, dt_r, servo=s.servo,
-                              solver=solver, shooting_settings=s.shooting)
+                              servo_alpha=s.servo_alpha)
+    stats["robot"] = {"iterations": inv.iterations.tolist(), "status": inv.status,
+                      "ilqg_s": inv.solve_time_s}
     lo, hi = robot.command_bounds
     direct_U = np.stack([lo + np.clip(m.controls, 0.0, 1.0) * (hi - lo) for m in means])
     direct_X = np.stack([rdyn.rollout(x0, u, dt_r) for x0, u in zip(X0, direct_U)])
@@ -230,7 +239,7 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     return HumanHittingResult(
         settings=s, recordings=recs, aligned=aligned, means=means, identification=ident,
         mwal=learnt, expert_psi=expert_psi, weights=w, robot=routes, truth=truth,
-        solver=solver, seconds=seconds,
+        seconds=seconds, forward_stats=stats,
     )
 
 
@@ -241,7 +250,8 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
     out: dict[str, Any] = {
         "study": "human-hitting (Sec. IV-C, Fig. 9)",
         "source": "synthetic" if s.recordings is None else str(s.recordings),
-        "solver": r.solver,
+        "solver": "ilqg (C++ solve_batch)",
+        "forward_stats": r.forward_stats,
         "n_recordings": len(r.recordings),
         "start_positions_deg": starts,
         "trials_per_start": [m.n_trials for m in r.means],

@@ -1,4 +1,5 @@
-"""Single-shooting solver of the hitting problem (eq. 33), independent of ILQG.
+"""Test-side certificate: a single-shooting solver of the hitting problem (eq. 33), independent
+of ILQG (not part of the library: the library has one optimal-control solver, ILQG).
 
 Minimises J(U) = w . psi(X(U), U) over the open-loop command sequence U (N, S) inside the
 command box, with X(U) the C++ RK4 rollout and the exact gradient by the adjoint recursion
@@ -7,8 +8,9 @@ over the C++ step Jacobians (A_t, B_t) and the AD torque derivatives:
     lambda_N = dh/dx_N,   lambda_t = dl_t/dx_t + A_t' lambda_{t+1},
     dJ/du_t  = dl_t/du_t + B_t' lambda_{t+1},
 
-and scipy's L-BFGS-B for the box. Used as the independent optimiser that certifies ILQG's
-solutions, and as the forward solver where ILQG is not wanted (the cost is deterministic).
+and scipy's L-BFGS-B for the box. The tests use it to certify ILQG's solutions of the
+problems the human-hitting study solves (wrist; Edinburgh SEA with servo lag). Its cost,
+torques and gradients are computed here from the plant bindings, not by ILQG or hitting.py.
 Several seeded starting guesses guard against poor local optima; the best is returned.
 """
 
@@ -20,9 +22,40 @@ from typing import Any
 import numpy as np
 from scipy import optimize
 
-from .hitting import hitting_psi, torque_gradients
+from impedance_transfer.plants import integrator
 
-__all__ = ["ShootingResult", "ShootingSettings", "hitting_objective", "solve_hitting"]
+__all__ = ["ShootingResult", "ShootingSettings", "hitting_objective", "hitting_psi",
+           "solve_hitting", "torque_gradients"]
+
+
+def torque_gradients(
+    plant: Any, X: np.ndarray, U: np.ndarray, servo: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(tau (N,), dtau/dx (N, NX), dtau/du (N, S)) along a trajectory, exact (C++ AD).
+
+    Without servo x = (q, qdot) and the motor command is u; with servo lag x = (q, qdot,
+    theta, thetadot) and the springs see the motor positions theta, so dtau/du = 0.
+    """
+    N = U.shape[0]
+    X = np.asarray(X, dtype=float)[:N]
+    if servo:
+        S = U.shape[1]
+        d = plant.torque_derivatives(X[:, :1], X[:, 1:2], X[:, 2 : 2 + S])
+        gx = np.zeros((N, X.shape[1]))
+        gx[:, 0] = d["dtau_dq"].reshape(N)
+        gx[:, 1] = d["dtau_dqdot"].reshape(N)
+        gx[:, 2 : 2 + S] = d["dtau_du"].reshape(N, S)
+        return d["tau"].reshape(N), gx, np.zeros_like(U)
+    d = plant.torque_derivatives(X[:, :1], X[:, 1:2], U)
+    gx = np.column_stack([d["dtau_dq"].reshape(N), d["dtau_dqdot"].reshape(N)])
+    return d["tau"].reshape(N), gx, d["dtau_du"].reshape(N, U.shape[1])
+
+
+def hitting_psi(plant: Any, X: np.ndarray, U: np.ndarray, dt: float, q_target: float,
+                servo: bool) -> np.ndarray:
+    """psi (3,) of eq. 33 from the plant's torque derivatives (its own evaluation)."""
+    tau, _, _ = torque_gradients(plant, X, U, servo)
+    return np.array([(X[-1, 0] - q_target) ** 2, -X[-1, 1], dt * float(np.sum(tau**2))])
 
 
 @dataclass(frozen=True)
@@ -120,8 +153,6 @@ def solve_hitting(
     N = int(round(horizon / dt))
     if N < 1 or abs(N * dt - horizon) > 1e-9 * max(1.0, horizon):
         raise ValueError(f"horizon / dt must be a positive integer, got {horizon!r} / {dt!r}")
-    from .plants import integrator
-
     method = integrator(s.method)
     dyn = plant.dynamics(servo=servo, servo_alpha=servo_alpha)
     x0 = np.asarray(x0, dtype=float).reshape(-1)
@@ -144,7 +175,8 @@ def solve_hitting(
         costs.append(float(r.fun))
         if best is None or r.fun < best.fun:
             best = r
-    assert best is not None
+    if best is None:
+        raise ValueError("no starting guess (settings.starts < 1 and no u_init)")
     U = np.clip(best.x.reshape(N, S), lo, hi)
     X = dyn.rollout(x0, U, dt, method)
     J, g = fun(U.ravel())
@@ -154,7 +186,7 @@ def solve_hitting(
         controls=U,
         states=X,
         cost=J,
-        psi=hitting_psi(plant, X, U, dt, q_target, dyn),
+        psi=hitting_psi(plant, X, U, dt, q_target, servo),
         success=bool(best.success),
         message=str(best.message),
         iterations=int(best.nit),
