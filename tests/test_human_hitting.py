@@ -87,5 +87,79 @@ def test_forward_psi_matches_library_hitting_psi():
         solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, u_init=np.zeros((20, 2)))
 
 
+def test_synthetic_subject_is_an_ilqg_controller():
+    """Noise-free, no jitter: the closed-loop ILQG policy reproduces the open-loop plan (the
+    gains act only on deviations); the noise-aware plan differs from the deterministic one
+    (ilqg.Noise is used) and still hits the ball."""
+    from impedance_transfer.synthetic import SyntheticSettings, generate_recordings
+
+    quiet = dict(start_positions_deg=(0.0,), trials_per_start=1, sigma_motor=0.0,
+                 sigma_emg_mult=0.0, sigma_emg_add=0.0, sigma_angle_deg=0.0,
+                 start_jitter_deg=0.0, plan_with_noise=False)
+    a = generate_recordings(SyntheticSettings(feedback=True, **quiet)).recordings[0]
+    b = generate_recordings(SyntheticSettings(feedback=False, **quiet)).recordings[0]
+    assert np.max(np.abs(a.angle - b.angle)) < 1e-5
+    assert np.max(np.abs(a.emg - b.emg)) < 1e-3
+    det = generate_recordings(SyntheticSettings(start_positions_deg=(0.0,), trials_per_start=1,
+                                                plan_with_noise=False))
+    noisy = generate_recordings(SyntheticSettings(start_positions_deg=(0.0,), trials_per_start=1))
+    dU = np.abs(noisy.optimal_controls[0.0] - det.optimal_controls[0.0]).max()
+    assert dU > 1e-3, dU
+    assert noisy.info["plan_status"][0.0] == "converged"
+    assert abs(math.degrees(noisy.optimal_states[0.0][-1, 0]) - 34.0) < 1.0
+    assert noisy.gains[0.0].shape == (20, 2, 2)
 
 
+@pytest.fixture(scope="module")
+def quick_study():
+    from impedance_transfer.experiments import human_hitting as hh
+
+    return hh, hh.run(hh.HumanHittingSettings.quick())
+
+
+def test_learnt_weights_and_transfer(quick_study, tmp_path):
+    hh, r = quick_study
+    s = hh.summarise(r)
+    w = np.asarray(s["mwal"]["weights"])
+    assert w.shape == (3,) and abs(w.sum() - 1) < 1e-9 and np.all(w > 0)
+    # learnt weights within a small angle of the hidden ones (raw and value-scaled)
+    assert s["truth"]["weight_angle_deg"] < 2.0
+    assert s["truth"]["weight_angle_value_scaled_deg"] < 10.0
+    # convergence is reported by |delta w| and shrinks
+    dw = s["mwal"]["delta_w"]
+    assert len(dw) == r.settings.mwal_iterations and dw[-1] < 0.1 * dw[0]
+    # the paper's finding: inverse-optimal hits the ball harder than direct imitation
+    io, di = s["robot"]["inverse_optimal"], s["robot"]["direct"]
+    assert io["mean_impact_velocity"] > di["mean_impact_velocity"]
+    assert io["mean_miss_deg"] < 2.0  # and accurately
+    # all forward optimal control is ILQG, and every solve converged
+    assert s["solver"].startswith("ilqg")
+    fs = s["forward_stats"]
+    assert fs["solves"] == r.settings.mwal_iterations * len(r.means) and fs["not_converged"] == 0
+    assert fs["robot"]["status"] == ["converged"] * len(r.means)
+    paths = hh.write(r, tmp_path)
+    d = json.loads(paths["json"].read_text())
+    assert {"identification", "mwal", "robot", "truth"} <= set(d)
+    assert paths["png"].stat().st_size > 10_000
+
+
+def test_settings_validation():
+    from impedance_transfer.experiments.human_hitting import HumanHittingSettings
+
+    with pytest.raises(ValueError, match="mwal_alpha must be > 0"):
+        HumanHittingSettings(mwal_alpha=-300).validate()
+    with pytest.raises(ValueError, match="robot must be"):
+        HumanHittingSettings(robot="maccepa").validate()
+
+
+@pytest.mark.slow
+def test_full_study_cli(tmp_path):
+    from impedance_transfer.cli import main
+
+    assert main(["reproduce", "human-hitting", "--out", str(tmp_path), "--no-progress"]) == 0
+    d = json.loads((tmp_path / "human_hitting.json").read_text())
+    assert d["robot"]["inverse_optimal"]["mean_impact_velocity"] > \
+        d["robot"]["direct"]["mean_impact_velocity"]
+    assert d["mwal"]["iterations"] == 20 and "alpha = +300" in d["mwal"]["convention"]
+    assert d["truth"]["weight_angle_value_scaled_deg"] < 5.0
+    assert d["forward_stats"]["not_converged"] == 0

@@ -135,7 +135,9 @@ class SyntheticSettings:
 
 @dataclass
 class SyntheticStudy:
-    """Generated recordings with the ground truth that produced them."""
+    """Generated recordings with the ground truth that produced them; info: redraws (trials
+    drawn again because the paddle missed the ball) and plan_status (ILQG status per start:
+    'converged', or 'max_iterations' / 'stalled' with the best plan found)."""
 
     recordings: list[Recording]
     subject: SubjectParams
@@ -219,11 +221,13 @@ def generate_recordings(
     X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])
     noise = ilqg.Noise(multiplicative=s.sigma_motor) if s.plan_with_noise else None
     plans = optimal_commands(plant, X0, s.weights, q_target, s.horizon, s.control_dt, noise)
+    plan_status = {}
     for start, plan in zip(s.start_positions_deg, plans):
-        if not plan.converged:
+        plan_status[start] = plan.status.name
+        if plan.status == ilqg.Status.diverged or not np.all(np.isfinite(plan.states)):
             raise RuntimeError(
-                f"ILQG did not converge from {start} deg ({plan.status.name}): the hidden weights "
-                f"{s.weights} give no well-posed hitting movement"
+                f"ILQG diverged from {start} deg: the hidden weights {s.weights} give no "
+                f"well-posed hitting movement"
             )
         U, X = plan.controls, plan.states
         opt_U[start], opt_X[start], opt_L[start] = U, X, plan.gains
@@ -290,7 +294,8 @@ def generate_recordings(
             )
     return SyntheticStudy(
         recordings=recs, subject=subj, settings=s, optimal_controls=opt_U,
-        optimal_states=opt_X, gains=opt_L, info={"redraws": redraws},
+        optimal_states=opt_X, gains=opt_L,
+        info={"redraws": redraws, "plan_status": plan_status},
     )
 
 
