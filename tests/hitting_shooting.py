@@ -20,9 +20,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy import optimize
-
 from impedance_transfer.plants import integrator
+from scipy import optimize
 
 __all__ = ["ShootingResult", "ShootingSettings", "hitting_objective", "hitting_psi",
            "solve_hitting", "torque_gradients"]
@@ -150,7 +149,7 @@ def solve_hitting(
         raise ValueError(f"weights must be 3 finite numbers (eq. 33), got {weights!r}")
     if not (np.isfinite(horizon) and horizon > 0 and np.isfinite(dt) and dt > 0):
         raise ValueError(f"horizon and dt must be positive, got {horizon!r}, {dt!r}")
-    N = int(round(horizon / dt))
+    N = round(horizon / dt)
     if N < 1 or abs(N * dt - horizon) > 1e-9 * max(1.0, horizon):
         raise ValueError(f"horizon / dt must be a positive integer, got {horizon!r} / {dt!r}")
     method = integrator(s.method)

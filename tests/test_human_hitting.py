@@ -93,9 +93,9 @@ def test_synthetic_subject_is_an_ilqg_controller():
     (ilqg.Noise is used) and still hits the ball."""
     from impedance_transfer.synthetic import SyntheticSettings, generate_recordings
 
-    quiet = dict(start_positions_deg=(0.0,), trials_per_start=1, sigma_motor=0.0,
-                 sigma_emg_mult=0.0, sigma_emg_add=0.0, sigma_angle_deg=0.0,
-                 start_jitter_deg=0.0, plan_with_noise=False)
+    quiet = {"start_positions_deg": (0.0,), "trials_per_start": 1, "sigma_motor": 0.0,
+             "sigma_emg_mult": 0.0, "sigma_emg_add": 0.0, "sigma_angle_deg": 0.0,
+             "start_jitter_deg": 0.0, "plan_with_noise": False}
     a = generate_recordings(SyntheticSettings(feedback=True, **quiet)).recordings[0]
     b = generate_recordings(SyntheticSettings(feedback=False, **quiet)).recordings[0]
     assert np.max(np.abs(a.angle - b.angle)) < 1e-5

@@ -123,9 +123,9 @@ def plot_fig9(
     ax[0, 0].set_title(f"(a) filtered EMG, start {start_deg:+.0f} deg")
     ax[0, 1].set_title("(b) human wrist angle [deg]")
     ax[0, 2].set_title("(c) wrist velocity [rad/s]")
-    style = {"direct": dict(color="tab:green", lw=3.0), "inverse_optimal": dict(color="k", lw=1.0)}
+    style = {"direct": {"color": "tab:green", "lw": 3.0}, "inverse_optimal": {"color": "k", "lw": 1.0}}
     for name, r in robot.items():
-        st = style.get(name, dict(lw=1.5))
+        st = style.get(name, {"lw": 1.5})
         t = np.asarray(r["t"])
         u = np.asarray(r["u"])
         ax[1, 0].step(t[:-1], u[:, 0], where="post", **st, label=f"{name} $u_1$")

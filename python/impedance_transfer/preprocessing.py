@@ -85,7 +85,7 @@ class PreprocessSettings:
 
     @property
     def steps(self) -> int:
-        return int(round(self.horizon / self.dt))
+        return round(self.horizon / self.dt)
 
 
 @dataclass(frozen=True)
@@ -227,7 +227,7 @@ def align_trial(rec: Recording, settings: PreprocessSettings | None = None) -> A
             f"starts {t_imp - rec.time[0]:.4f} s before impact, need the full horizon "
             f"T = {s.horizon} s",
         )
-    n = int(round(s.horizon * fs)) + 1
+    n = round(s.horizon * fs) + 1
     tau = np.linspace(-s.horizon, 0.0, n)
     t = t_imp + tau
     q = np.interp(t, time, q_s)

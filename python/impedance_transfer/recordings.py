@@ -39,6 +39,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import zipfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -303,12 +304,12 @@ def read_recording(
     path = Path(path)
     if not path.is_file():
         raise RecordingError(path, "no such file")
-    checks = dict(
-        expected_channels=expected_channels,
-        expected_rate=expected_rate,
-        rate_tolerance=rate_tolerance,
-        min_samples=min_samples,
-    )
+    checks = {
+        "expected_channels": expected_channels,
+        "expected_rate": expected_rate,
+        "rate_tolerance": rate_tolerance,
+        "min_samples": min_samples,
+    }
     suffix = path.suffix.lower()
     if suffix == ".csv":
         meta, header, data = _read_csv(path)
@@ -332,7 +333,7 @@ def read_recording(
         try:
             with np.load(path, allow_pickle=False) as z:
                 arrays = {k: z[k] for k in z.files}
-        except Exception as exc:  # zipfile/format errors
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:  # not an NPZ
             raise RecordingError(path, f"cannot be read as NPZ ({type(exc).__name__}: {exc})") from None
         for key in ("time", "angle", "emg", "channels"):
             if key not in arrays:

@@ -210,14 +210,14 @@ def generate_recordings(
     q_target = math.radians(s.q_target_deg)
     fs = s.fs
     dt = 1.0 / fs
-    rep = int(round(s.control_dt * fs))
+    rep = round(s.control_dt * fs)
     lo, hi = plant.command_bounds
     recs: list[Recording] = []
     opt_U: dict[float, np.ndarray] = {}
     opt_X: dict[float, np.ndarray] = {}
     opt_L: dict[float, np.ndarray] = {}
     redraws = 0
-    n_ctrl = int(round(s.horizon / s.control_dt))
+    n_ctrl = round(s.horizon / s.control_dt)
     X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])
     noise = ilqg.Noise(multiplicative=s.sigma_motor) if s.plan_with_noise else None
     plans = optimal_commands(plant, X0, s.weights, q_target, s.horizon, s.control_dt, noise)
@@ -238,8 +238,8 @@ def generate_recordings(
             for _attempt in range(10):
                 q0 = math.radians(start) + math.radians(s.start_jitter_deg) * rng.standard_normal()
                 u_hold = holding_command(plant, q0)
-                n_rest = int(round(rng.uniform(*s.rest_range) * fs))
-                n_post = int(round(s.post_impact * fs)) + rep * 4  # room for a late impact
+                n_rest = round(rng.uniform(*s.rest_range) * fs)
+                n_post = round(s.post_impact * fs) + rep * 4  # room for a late impact
                 eps = 1.0 + s.sigma_motor * rng.standard_normal(U.shape)
                 x = plant.simulate(np.array([q0, 0.0]), np.tile(u_hold, (n_rest, 1)), dt)
                 parts, cmds = [x], [np.tile(u_hold, (n_rest, 1))]
@@ -258,7 +258,7 @@ def generate_recordings(
                 k_imp = next(
                     (k for k in range(n_rest + 1, Xs.shape[0]) if Xs[k, 0] >= q_target), None
                 )
-                if k_imp is not None and k_imp < Xs.shape[0] - int(round(s.post_impact * fs)):
+                if k_imp is not None and k_imp < Xs.shape[0] - round(s.post_impact * fs):
                     break
                 redraws += 1
             else:
@@ -273,7 +273,7 @@ def generate_recordings(
             x_after[1] *= s.restitution
             rest = plant.simulate(x_after, cmd[k_imp:], dt)
             Xs = np.vstack([Xs[: k_imp + 1], rest[1:]])
-            n_keep = k_imp + int(round(s.post_impact * fs)) + 1
+            n_keep = k_imp + round(s.post_impact * fs) + 1
             Xs, t, cmd_k = Xs[:n_keep], t[:n_keep], cmd[:n_keep]
             # cmd row k is held over [t_k, t_k+1); the sample at t_k records it
             noise_m = _band_noise(rng, n_keep, s.emg_noise_hz, fs, 2)

@@ -257,8 +257,8 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
         "trials_per_start": [m.n_trials for m in r.means],
         "identification": r.identification.as_dict(),
         "mwal": {
-            "convention": "reward (bases r = -psi), alpha = +%g; equivalent to alpha = -%g on "
-                          "the cost bases psi" % (s.mwal_alpha, s.mwal_alpha),
+            "convention": f"reward (bases r = -psi), alpha = +{s.mwal_alpha:g}; equivalent to "
+                          f"alpha = -{s.mwal_alpha:g} on the cost bases psi",
             "iterations": int(r.mwal.iterations),
             "beta": float(r.mwal.beta),
             "status": r.mwal.status,
