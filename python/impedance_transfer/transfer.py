@@ -173,13 +173,22 @@ class FeatureTransferSettings:
         full Gauss-Newton correction per period. settle_periods: tracker periods spent from
         the box centre on the first target before the movement starts (the robot is
         pre-positioned at the expert's initial impedance, as it would be in teleoperation).
+    start: where the settling starts: "command_for" (``Tracker.command_for`` of the first
+        target: the right sheet of a folded feature map, e.g. the SEA's) or "centre" (the
+        box centre). start_grid: grid points per command of that search.
     """
 
     substeps: int = 5
     gain: float = 1.0  # a full correction per period: wrist -> wrist reproduces the expert exactly
     settle_periods: int = 200
+    start: str = "command_for"
+    start_grid: int = 21
 
     def __post_init__(self) -> None:
+        if self.start not in ("command_for", "centre"):
+            raise ValueError(f"start must be 'command_for' or 'centre', got {self.start!r}")
+        if int(self.start_grid) != self.start_grid or self.start_grid < 3:
+            raise ValueError(f"start_grid must be an integer >= 3, got {self.start_grid!r}")
         if int(self.substeps) != self.substeps or self.substeps < 1:
             raise ValueError(f"substeps must be a positive integer, got {self.substeps!r}")
         if not (np.isfinite(self.gain) and 0 < self.gain <= 1):
@@ -210,14 +219,14 @@ def feature_transfer(
     period = task.dt / s.substeps
     tracker = Tracker(robot, TrackerSettings(kappa_p=s.gain / period, dt=period))
     lo, hi = robot.command_bounds
-    settle = tracker.track(np.repeat(target[:1], max(s.settle_periods, 1), axis=0),
-                           0.5 * (lo + hi))
+    u_start = (tracker.command_for(target[0], grid=s.start_grid) if s.start == "command_for"
+               else 0.5 * (lo + hi))
+    settle = tracker.track(np.repeat(target[:1], max(s.settle_periods, 1), axis=0), u_start)
     # Block t of `substeps` periods tracks target t; the command at the block's end is held
     # over task step t (piecewise constant, like the expert's and ILQG's commands).
     fine = np.repeat(target, s.substeps, axis=0)
     tr = tracker.track(fine, settle.u_next)
-    after = np.vstack([tr.u[1:], tr.u_next[None]])  # after[i]: command once target i is processed
-    U = after[s.substeps - 1 :: s.substeps]
+    U = tr.u_after[s.substeps - 1 :: s.substeps]  # u_after[i]: command once target i is processed
     U = np.clip(U, lo, hi)
     phi = np.atleast_2d(robot.features(U))
     err = (phi - target) / (robot.ranges().upper - robot.ranges().lower)

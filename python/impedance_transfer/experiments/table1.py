@@ -255,6 +255,9 @@ def summarise(
                             "terminal_error_deg_mean": float(np.rad2deg(err.mean())),
                             "impact_velocity_mean": float(np.mean([t.states[-1, 1] for t in trs])),
                             "solver_ok_fraction": float(np.mean([t.ok for t in trs]))}
+            if route == "feature":  # normalised feature error of the tracked commands
+                block[route]["tracking_error_rms_mean"] = float(
+                    np.mean([t.info["tracking_error_rms"] for t in trs]))
         out[name] = block
         means = {r: block[r]["mean"] for r in block}
         ordering[name] = {
