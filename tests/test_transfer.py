@@ -217,3 +217,25 @@ def test_solve_hitting_bad_input():
     warm = solve_hitting(w, X0, W, TASK, u_init=both["controls"])
     np.testing.assert_allclose(warm["cost"], both["cost"], rtol=1e-9)
     assert np.all(warm["iterations"] <= 2)
+
+
+def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solution):
+    """The SEA's feature map folds: starting at Tracker.command_for(first target) tracks the
+    mapped features more closely than starting from the box centre."""
+    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
+    from impedance_transfer.transfer import FeatureTransferSettings, feature_transfer
+
+    X0, sol = expert_solution
+    sea = calibrated_robots()[0]["edinburgh_sea"]
+    err = {}
+    for start in ("command_for", "centre"):
+        t = feature_transfer(HumanWrist(), sea, sol["controls"][0], X0[0], TASK, "sea",
+                             FeatureTransferSettings(start=start))
+        err[start] = t.info["tracking_error_rms"]
+    assert err["command_for"] < 0.9 * err["centre"]
+    with pytest.raises(ValueError, match="start must be"):
+        FeatureTransferSettings(start="middle")
+    with pytest.raises(ValueError, match="start_grid"):
+        FeatureTransferSettings(start_grid=2)
+    with pytest.raises(ValueError, match="gain"):
+        FeatureTransferSettings(gain=0.0)
