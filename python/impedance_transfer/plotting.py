@@ -64,7 +64,7 @@ def plot_fig5(columns: list[tuple[str, Any]], q_target: float, path: Path) -> Pa
         ax = axes[:, c]
         ax[0].plot(tr.t, np.rad2deg(tr.q), "k", label="q")
         ax[0].step(*_steps(tr.t, np.rad2deg(tr.q0)), "b--", where="post", lw=0.8, label="q0")
-        ax[0].axhline(np.rad2deg(q_target), color="r", lw=0.8, ls=":")
+        ax[0].axhline(np.rad2deg(q_target), color="r", lw=0.8, ls=":", label="q*")
         ax[1].step(*_steps(tr.t, tr.k), "k", where="post")
         ax[2].step(*_steps(tr.t, tr.torque), "k", where="post")
         ax[3].plot(tr.t, tr.qdot, "k")
