@@ -20,3 +20,18 @@ def test_default_job_writes_ranges_and_figure(tmp_path, capsys) -> None:
     png = (tmp_path / "ranges.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
     assert "maccepa" in capsys.readouterr().out
+
+
+def test_no_command_runs_the_table1_study(monkeypatch, tmp_path) -> None:
+    """`impedance-transfer` alone dispatches to the main job, reproduce table1."""
+    import impedance_transfer.cli as cli
+
+    seen = {}
+
+    def fake(args):
+        seen["study"], seen["out"] = args.study, args.out
+        return 0
+
+    monkeypatch.setitem(cli.REPRODUCE_STUDIES, "table1", ("stub for dispatch", fake))
+    assert cli.main([]) == 0
+    assert seen["study"] == "table1"

@@ -25,6 +25,8 @@ never silent. The study (``calibrated_robots``) uses the fit from the shipped ge
 
 from __future__ import annotations
 
+import warnings
+
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -32,7 +34,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize
 
-from .plants import EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
+from .plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
 
 __all__ = [
     "CapabilityTargets",
@@ -175,7 +177,13 @@ def _sea_ranges(params: dict[str, float], grids: tuple[int, ...]) -> np.ndarray 
     try:
         robot = EdinburghSEA(**params)
         rs = [robot.ranges(g) for g in grids]
-        k_edges = robot.impedance(_EDGE_COMMANDS).K.reshape(-1)
+        # Some candidate geometries of the search stall the Newton solve at a few box-edge
+        # commands; those rows then give K at the solver's best iterate, not at an
+        # equilibrium. That only steers the search; the fitted geometry is checked at full
+        # resolution afterwards (fit_edinburgh_sea), so the warning is silenced here.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            k_edges = robot.impedance(_EDGE_COMMANDS).K.reshape(-1)
     except ValueError:
         return None
     v = np.array([min(min(r.k_min[0] for r in rs), k_edges.min()),

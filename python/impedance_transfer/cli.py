@@ -85,6 +85,7 @@ def reproduce_table1(args: argparse.Namespace) -> int:
     res = table1.main(out=args.out, quick=args.quick, seed=args.seed,
                       progress=not args.no_progress)
     sec = ", ".join(f"{k} {v:.2f} s" for k, v in res.seconds.items())
+    print((Path(args.out) / "table1.md").read_text())
     print(f"wrote {args.out}/table1.json, table1.md, fig5.png, fig6.png ({sec})")
     return 0
 
@@ -129,7 +130,7 @@ def add_reproduce(sub: argparse._SubParsersAction) -> None:
 
 # Registered subcommands, in help order.
 SUBCOMMANDS = [add_ranges, add_reproduce, add_teleop]
-DEFAULT_COMMAND = ["ranges"]
+DEFAULT_COMMAND = ["reproduce", "table1"]  # the paper's central study on defaults
 
 
 def build_parser() -> argparse.ArgumentParser:
