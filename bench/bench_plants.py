@@ -23,9 +23,8 @@ import numpy as np
 from scipy.optimize import newton
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from reference_models import TORQUE  # noqa: E402
-
-from impedance_transfer.plants import REGISTRY  # noqa: E402
+from impedance_transfer.plants import REGISTRY
+from reference_models import TORQUE
 
 
 def timeit(f, repeats: int = 15) -> float:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 import numpy as np
-
 from impedance_transfer.cli import main
 from impedance_transfer.plants import REGISTRY
 
@@ -24,7 +23,7 @@ def test_default_job_writes_ranges_and_figure(tmp_path, capsys) -> None:
 
 def test_no_command_runs_the_table1_study(monkeypatch, tmp_path) -> None:
     """`impedance-transfer` alone dispatches to the main job, reproduce table1."""
-    import impedance_transfer.cli as cli
+    from impedance_transfer import cli
 
     seen = {}
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import random_commands, random_points
-
 from impedance_transfer import _core
 from impedance_transfer.plants import ConvergenceWarning, Plant, SolveStatus
 
@@ -174,6 +173,13 @@ def test_dynamics_jacobians_match_finite_differences(plant: Plant) -> None:
             x = np.concatenate([x, u + 0.01 * rng.standard_normal(u.shape), rng.standard_normal(u.shape)], axis=1)
         xd, fx, fu = dyn.f_jacobians(x, u)
         np.testing.assert_allclose(xd, dyn.f(x, u), rtol=1e-12, atol=1e-12)
+        for n in range(10):
+            J = central_diff(
+                lambda z, n=n: dyn.f(z[None, :nx], z[None, nx:])[0],
+                np.concatenate([x[n], u[n]]),
+                1e-6,
+            )
+            assert rel_err(fx[n], J[:, :nx]) < 1e-6 and rel_err(fu[n], J[:, nx:]) < 1e-6
         for method in (_core.Integrator.euler, _core.Integrator.rk4):
             xn, A, B = dyn.step_jacobians(x, u, 0.01, method)
             np.testing.assert_allclose(xn, dyn.step(x, u, 0.01, method), rtol=1e-12, atol=1e-12)

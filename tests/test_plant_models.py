@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import random_commands
-
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
 
 

@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import random_points
-from reference_models import TORQUE
-
 from impedance_transfer.plants import REGISTRY
+from reference_models import TORQUE
 
 
 @pytest.mark.parametrize("name", sorted(TORQUE))

@@ -10,7 +10,6 @@ import tempfile
 from pathlib import Path
 
 import pytest
-
 from impedance_transfer import _core
 
 STUB = Path(_core.__file__).with_name("_core.pyi")
@@ -18,7 +17,7 @@ STUB = Path(_core.__file__).with_name("_core.pyi")
 
 def test_stub_declares_every_public_name() -> None:
     text = STUB.read_text()
-    declared = set(re.findall(r"^class (\w+)", text, flags=re.M))
+    declared = set(re.findall(r"^class (\w+)", text, flags=re.MULTILINE))
     public = {n for n in dir(_core) if not n.startswith("_") and isinstance(getattr(_core, n), type)}
     assert public <= declared, f"missing from _core.pyi: {sorted(public - declared)}"
     for cls in public:

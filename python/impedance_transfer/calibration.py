@@ -26,7 +26,6 @@ never silent. The study (``calibrated_robots``) uses the fit from the shipped ge
 from __future__ import annotations
 
 import warnings
-
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any

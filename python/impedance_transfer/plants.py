@@ -23,19 +23,19 @@ import numpy as np
 from . import _core
 
 __all__ = [
-    "Plant",
-    "IdealVSA",
-    "IdealVSA2",
-    "Maccepa",
-    "EdinburghSEA",
-    "HumanWrist",
     "REGISTRY",
     "ROBOTS",
-    "Impedance",
+    "ConvergenceWarning",
+    "EdinburghSEA",
     "EquilibriumResult",
     "FeatureRanges",
-    "ConvergenceWarning",
+    "HumanWrist",
+    "IdealVSA",
+    "IdealVSA2",
+    "Impedance",
     "Integrator",
+    "Maccepa",
+    "Plant",
     "SolveStatus",
 ]
 
