@@ -1,4 +1,4 @@
-"""Default job: each plant's admissible equilibrium and stiffness ranges (computed over its
+"""`impedance-transfer ranges`: each plant's admissible equilibrium and stiffness ranges (computed over its
 command box) and Fig. 3-style maps of q0(u) and k(u) (evaluated at the equilibrium)."""
 
 from __future__ import annotations
