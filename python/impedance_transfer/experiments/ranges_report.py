@@ -1,5 +1,6 @@
-"""`impedance-transfer ranges`: each plant's admissible equilibrium and stiffness ranges (computed over its
-command box) and Fig. 3-style maps of q0(u) and k(u) (evaluated at the equilibrium)."""
+"""`impedance-transfer ranges`: each plant's admissible equilibrium and stiffness ranges
+(computed over its command box) and Fig. 3-style maps of q0(u) and k(u) (evaluated at the
+equilibrium)."""
 
 from __future__ import annotations
 
