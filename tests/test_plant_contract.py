@@ -259,3 +259,19 @@ def test_newton_reports_non_convergence(plant: Plant) -> None:
     assert all(st != SolveStatus.converged for st in res.status)
     assert np.all(res.iterations == 0)
     assert np.all(res.residual > 0)
+
+
+def test_tau_ext_is_validated_everywhere(plant: Plant) -> None:
+    u = random_commands(plant, 2, seed=16)
+    x = np.zeros((2, 2 * plant.P))
+    bad = np.full(plant.P, np.nan)
+    with pytest.raises(ValueError, match="tau_ext contains a non-finite"):
+        plant.equilibrium(u, tau_ext=bad)
+    with pytest.raises(ValueError, match="tau_ext contains a non-finite"):
+        plant.impedance(u, tau_ext=bad)
+    with pytest.raises(ValueError, match="tau_ext contains a non-finite"):
+        plant.impedance_at_state(x, u, tau_ext=bad)
+    # a load shifts the equilibrium: tau(q0) = -tau_ext
+    q0 = np.asarray(plant.equilibrium(u, tau_ext=np.full(plant.P, 0.05))).reshape(2, plant.P)
+    tau = plant._impl.torque(q0, np.zeros_like(q0), u)
+    np.testing.assert_allclose(tau, -0.05, atol=1e-12)

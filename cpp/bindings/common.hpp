@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 
 #include "impedance_transfer/plant.hpp"
@@ -34,6 +35,21 @@ inline void check_batch(const char* name, const RowMatrixRef& a, Eigen::Index co
         throw InvalidArgument(std::string(name) + " contains a non-finite value " +
                               format_value(a(i, j)) + " at [" + std::to_string(i) + ", " +
                               std::to_string(j) + "]");
+}
+
+// An optional fixed-length vector argument: `fill` when absent; otherwise its
+// length and finiteness are checked, and errors name the argument.
+template <int N>
+Vec<double, N> opt_vec(const std::optional<Eigen::VectorXd>& v, const char* name, double fill) {
+  if (!v) return Vec<double, N>::Constant(fill);
+  if (v->size() != N)
+    throw InvalidArgument(std::string(name) + " must have " + std::to_string(N) +
+                          " elements, got " + std::to_string(v->size()));
+  for (int k = 0; k < N; ++k)
+    if (!std::isfinite((*v)[k]))
+      throw InvalidArgument(std::string(name) + " contains a non-finite value " +
+                            format_value((*v)[k]));
+  return *v;
 }
 
 template <int R>

@@ -9,18 +9,6 @@
 namespace impedance_transfer::bindings {
 
 
-template <int NU>
-inline Vec<double, NU> opt_vec(const std::optional<Eigen::VectorXd>& v, const char* name, double fill) {
-  if (!v) return Vec<double, NU>::Constant(fill);
-  if (v->size() != NU)
-    throw InvalidArgument(std::string(name) + " must have " + std::to_string(NU) +
-                          " elements, got " + std::to_string(v->size()));
-  for (int k = 0; k < NU; ++k)
-    if (!std::isfinite((*v)[k]))
-      throw InvalidArgument(std::string(name) + " contains a non-finite value " + format_value((*v)[k]));
-  return *v;
-}
-
 // Everything a solve needs besides the model and the start state.
 struct SolveArgs {
   std::vector<CostBasis> bases;
@@ -117,6 +105,24 @@ std::vector<Vec<double, NX>> start_states(const RowMatrixRef& X0) {
   return out;
 }
 
+// Solves the problems (one shared warm start) with the GIL released; a list of result dicts.
+template <class Model>
+py::list solve_and_collect(const Model& model,
+                           const std::vector<IlqgProblem<Model::NX, Model::NU>>& problems,
+                           const std::vector<Vec<double, Model::NU>>& u0, const SolveArgs& a,
+                           int threads) {
+  std::vector<IlqgResult<Model::NX, Model::NU>> res;
+  {
+    py::gil_scoped_release nogil;
+    res = solve_batch(model, problems,
+                      std::vector<std::vector<Vec<double, Model::NU>>>(problems.size(), u0),
+                      a.settings, threads);
+  }
+  py::list out;
+  for (const auto& r : res) out.append(result_dict(r));
+  return out;
+}
+
 // Solves for every start state (rows of X0) with `threads` threads.
 template <class Model>
 py::list solve_rows(const Model& model, const RowMatrixRef& X0, const SolveArgs& a, int threads) {
@@ -125,16 +131,7 @@ py::list solve_rows(const Model& model, const RowMatrixRef& X0, const SolveArgs&
   const auto u0 = init_controls<NU>(a);
   std::vector<IlqgProblem<NX, NU>> problems;
   for (const auto& x : x0s) problems.push_back(make_problem(model, x, a, -1));
-  std::vector<IlqgResult<NX, NU>> res;
-  {
-    py::gil_scoped_release nogil;
-    res = solve_batch(model, problems,
-                      std::vector<std::vector<Vec<double, NU>>>(problems.size(), u0), a.settings,
-                      threads);
-  }
-  py::list out;
-  for (const auto& r : res) out.append(result_dict(r));
-  return out;
+  return solve_and_collect(model, problems, u0, a, threads);
 }
 
 // Same with the state augmented by the previous command (command-rate costs).
@@ -152,16 +149,7 @@ py::list solve_rows_rate(const Model& base, const RowMatrixRef& X0, const SolveA
     xa << x, uprev;
     problems.push_back(make_problem(model, xa, a, Aug::kPreviousCommandOffset));
   }
-  std::vector<IlqgResult<NX, NU>> res;
-  {
-    py::gil_scoped_release nogil;
-    res = solve_batch(model, problems,
-                      std::vector<std::vector<Vec<double, NU>>>(problems.size(), u0), a.settings,
-                      threads);
-  }
-  py::list out;
-  for (const auto& r : res) out.append(result_dict(r));
-  return out;
+  return solve_and_collect(model, problems, u0, a, threads);
 }
 
 template <class Model>

@@ -121,14 +121,7 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
         const Eigen::Index N = u.rows();
         if (q_init) check_batch("q_init", *q_init, P, N);
         if (qdot) check_batch("qdot", *qdot, P, N);
-        Vec<double, P> te = Vec<double, P>::Zero();
-        if (tau_ext) {
-          if (tau_ext->size() != P)
-            throw InvalidArgument("tau_ext must have " + std::to_string(P) + " elements, got " +
-                                  std::to_string(tau_ext->size()));
-          te = *tau_ext;
-          if (!te.allFinite()) throw InvalidArgument("tau_ext must be finite");
-        }
+        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
         RowMatrix q0(N, P), res(N, 1);
         Eigen::VectorXi status(N), iters(N);
         {
@@ -167,11 +160,7 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
         check_in_box(p, u);
         const Eigen::Index N = u.rows();
         if (q_init) check_batch("q_init", *q_init, P, N);
-        Vec<double, P> te = Vec<double, P>::Zero();
-        if (tau_ext) {
-          if (tau_ext->size() != P) throw InvalidArgument("tau_ext has the wrong size");
-          te = *tau_ext;
-        }
+        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
         std::vector<ImpedanceOf<Plant>> out(N);
         {
           MaybeRelease nogil(N);
@@ -196,11 +185,7 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
          const NewtonSettings& s) {
         check_batch("x", x, 2 * P);
         check_batch("u", u, S, x.rows());
-        Vec<double, P> te = Vec<double, P>::Zero();
-        if (tau_ext) {
-          if (tau_ext->size() != P) throw InvalidArgument("tau_ext has the wrong size");
-          te = *tau_ext;
-        }
+        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
         const Eigen::Index N = x.rows();
         auto q0 = RowMatrix(N, P);
         auto K = new_array3(N, P, P), Jq = new_array3(N, P, S), Jk = new_array3(N, P * P, S),
