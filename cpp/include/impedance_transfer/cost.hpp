@@ -7,8 +7,8 @@
 // with s = dt when running costs are integrated (eq. 33: int tau^2 dt) and
 // s = 1 for plain per-step sums (the VSA pendulum benchmark). The per-basis
 // values psi are what MWAL needs (eqs. 20-23). Gradients and Hessians are
-// exact: closed forms for the quadratic bases, nested forward-mode AD through
-// the plant's actuator torque for the torque-squared basis.
+// exact: closed forms for the quadratic bases, second-order forward-mode AD (jet2.hpp)
+// through the plant's actuator torque for the torque-squared basis.
 //
 // Bases are data (an enum plus index/target), so costs compose from Python
 // without callbacks in the inner loop.
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "impedance_transfer/jet2.hpp"
 #include "impedance_transfer/plant.hpp"
 
 namespace impedance_transfer {
@@ -236,24 +237,23 @@ void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::N
         break;
       }
       case BasisKind::TorqueSquared: {
-        // tau^2 on nested duals over z = (x, u): value, gradient and Hessian in one pass.
+        // tau^2 on second-order jets over z = (x, u): value, gradient and Hessian in one pass.
         constexpr int NZ = NX + NU;
-        using Di = Dual<double, NZ>;
-        using D = Dual<Di, NZ>;
-        Vec<D, NX> xd;
-        Vec<D, NU> ud;
-        for (int i = 0; i < NX; ++i) xd[i] = D::variable(Di::variable(x[i], i), i);
-        for (int k = 0; k < NU; ++k) ud[k] = D::variable(Di::variable(u[k], NX + k), NX + k);
-        const auto tau = model.template actuator_torque<D>(xd, ud);
-        D e(0.0);
+        using J = Jet2<NZ>;
+        Vec<J, NX> xd;
+        Vec<J, NU> ud;
+        for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
+        for (int k = 0; k < NU; ++k) ud[k] = J::variable(u[k], NX + k);
+        const auto tau = model.template actuator_torque<J>(xd, ud);
+        J e(0.0);
         for (int j = 0; j < tau.size(); ++j)
           if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
-        d->l += w * e.v.v;
+        d->l += w * e.v;
         for (int i = 0; i < NZ; ++i) {
-          const double gi = w * e.d[i].v;
+          const double gi = w * e.g[i];
           if (i < NX) d->lx[i] += gi; else d->lu[i - NX] += gi;
           for (int j = 0; j < NZ; ++j) {
-            const double h = w * e.d[i].d[j];
+            const double h = w * e.hessian(i, j);
             if (i < NX && j < NX) d->lxx(i, j) += h;
             else if (i >= NX && j >= NX) d->luu(i - NX, j - NX) += h;
             else if (i >= NX && j < NX) d->lux(i - NX, j) += h;

@@ -1,0 +1,176 @@
+// C++ unit test of the second-order jets (jet2.hpp): every operation and
+// elementary function against nested duals (autodiff.hpp), which compute the
+// same value, gradient and Hessian independently; then the full-DDP step
+// Hessians F_zz of every ILQG model (pendulum and each plant under RK4)
+// against nested duals and against central differences of the AD Jacobians.
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "impedance_transfer/ilqg.hpp"
+#include "impedance_transfer/impedance.hpp"
+#include "impedance_transfer/plants.hpp"
+
+using namespace impedance_transfer;
+
+static int failures = 0, checks = 0;
+#define CHECK(cond, ...)                                 \
+  do {                                                   \
+    ++checks;                                            \
+    if (!(cond)) {                                       \
+      ++failures;                                        \
+      std::printf("FAIL %s:%d: ", __FILE__, __LINE__);   \
+      std::printf(__VA_ARGS__);                          \
+      std::printf("\n");                                 \
+    }                                                    \
+  } while (0)
+
+constexpr int N = 3;
+using J = Jet2<N>;
+using Di = Dual<double, N>;
+using D = Dual<Di, N>;
+
+// Same expression on both number types.
+template <class T>
+T expression(int which, const T& a, const T& b, const T& c) {
+  using std::atan;
+  using std::atan2;
+  using std::cos;
+  using std::exp;
+  using std::log;
+  using std::pow;
+  using std::sin;
+  using std::sqrt;
+  using std::tan;
+  using std::tanh;
+  switch (which) {
+    case 0: return a * b + c;
+    case 1: return a / b - c * a;
+    case 2: return sin(a * b) + cos(c);
+    case 3: return tan(a) * exp(b * c);
+    case 4: return sqrt(b * b + c) * log(b);
+    case 5: return tanh(a * c) + atan(b - a);
+    case 6: return atan2(a + c, b);
+    case 7: return pow(b, 2.5) * abs(a - 2.0);
+    case 8: return 3.0 / (a * a + b) + 2.0 * c - 1.5 + (4.0 - a) / 2.0;
+    default: {
+      T r = a;
+      r *= b;
+      r += c;
+      r -= a * c;
+      r /= b;
+      return r * 0.5 + 1.0;
+    }
+  }
+}
+
+void check_operations() {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> U(0.2, 1.3);
+  for (int which = 0; which < 10; ++which) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const double v[N] = {U(gen), U(gen), U(gen)};
+      J aj[N];
+      D ad[N];
+      for (int i = 0; i < N; ++i) {
+        aj[i] = J::variable(v[i], i);
+        ad[i] = D::variable(Di::variable(v[i], i), i);
+      }
+      const J rj = expression(which, aj[0], aj[1], aj[2]);
+      const D rd = expression(which, ad[0], ad[1], ad[2]);
+      const double scale = 1 + std::abs(rd.v.v);
+      CHECK(std::abs(rj.v - rd.v.v) <= 1e-14 * scale, "expression %d: value", which);
+      for (int i = 0; i < N; ++i) {
+        CHECK(std::abs(rj.g[i] - rd.d[i].v) <= 1e-13 * (1 + std::abs(rd.d[i].v)),
+              "expression %d: gradient %d", which, i);
+        for (int j = 0; j < N; ++j)
+          CHECK(std::abs(rj.hessian(i, j) - rd.d[i].d[j]) <= 1e-12 * (1 + std::abs(rd.d[i].d[j])),
+                "expression %d: hessian (%d, %d) jet %.17g nested %.17g", which, i, j,
+                rj.hessian(i, j), rd.d[i].d[j]);
+      }
+    }
+  }
+}
+
+// F_zz of a discrete model, nested duals (the independent reference).
+template <class Model>
+void nested_hessians(const Model& m, const Vec<double, Model::NX>& x, const Vec<double, Model::NU>& u,
+                     typename StepDerivatives<Model>::Hessians* H) {
+  constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
+  using Dz = Dual<double, NZ>;
+  using DDz = Dual<Dz, NZ>;
+  Vec<DDz, NX> xd;
+  Vec<DDz, NU> ud;
+  for (int i = 0; i < NX; ++i) xd[i] = DDz::variable(Dz::variable(x[i], i), i);
+  for (int k = 0; k < NU; ++k) ud[k] = DDz::variable(Dz::variable(u[k], NX + k), NX + k);
+  const Vec<DDz, NX> y = m.template step<DDz>(xd, ud);
+  for (int i = 0; i < NX; ++i)
+    for (int a = 0; a < NZ; ++a)
+      for (int b = 0; b < NZ; ++b) (*H)[i](a, b) = y[i].d[a].d[b];
+}
+
+template <class Model>
+void check_model(const char* name, const Model& m, const Vec<double, Model::NX>& x,
+                 const Vec<double, Model::NU>& u) {
+  constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
+  using SD = StepDerivatives<Model>;
+  Mat<double, NX, NX> A, A1, Aj;
+  Mat<double, NX, NU> B, B1, Bj;
+  typename SD::Hessians H, Hn, Hj;
+  SD::second(m, x, u, &A, &B, &H);  // the model's closed form where it has one
+  SD::second_ad(m, x, u, &Aj, &Bj, &Hj);
+  SD::first_ad(m, x, u, &A1, &B1);
+  nested_hessians(m, x, u, &Hn);
+  CHECK((A - A1).norm() <= 1e-14 * (1 + A1.norm()) && (B - B1).norm() <= 1e-14 * (1 + B1.norm()),
+        "%s: first-order part of the second-order pass", name);
+  CHECK((Aj - A1).norm() <= 1e-14 * (1 + A1.norm()) && (Bj - B1).norm() <= 1e-14 * (1 + B1.norm()),
+        "%s: first-order part of the jet pass", name);
+  for (int i = 0; i < NX; ++i)
+    CHECK((Hj[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: jet F_zz[%d] vs nested duals", name, i);
+  // Central differences of the exact Jacobian [A B] along each z direction.
+  const double h = 1e-6;
+  for (int i = 0; i < NX; ++i) {
+    CHECK((H[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: F_zz[%d] vs nested duals", name, i);
+    CHECK((H[i] - H[i].transpose()).norm() == 0.0, "%s: F_zz[%d] symmetric", name, i);
+  }
+  for (int c = 0; c < NZ; ++c) {
+    Vec<double, NX> xp = x, xm = x;
+    Vec<double, NU> up = u, um = u;
+    if (c < NX) xp[c] += h, xm[c] -= h;
+    else up[c - NX] += h, um[c - NX] -= h;
+    Mat<double, NX, NX> Ap, Am;
+    Mat<double, NX, NU> Bp, Bm;
+    SD::first(m, xp, up, &Ap, &Bp);
+    SD::first(m, xm, um, &Am, &Bm);
+    for (int i = 0; i < NX; ++i) {
+      for (int j = 0; j < NZ; ++j) {
+        const double fd = j < NX ? (Ap(i, j) - Am(i, j)) / (2 * h) : (Bp(i, j - NX) - Bm(i, j - NX)) / (2 * h);
+        CHECK(std::abs(fd - H[i](j, c)) <= 1e-5 * (1 + std::abs(fd)), "%s: F_zz[%d](%d, %d) %g vs FD %g",
+              name, i, j, c, H[i](j, c), fd);
+      }
+    }
+  }
+}
+
+int main() {
+  check_operations();
+  static_assert(has_step_derivatives<VsaPendulum>::value, "the pendulum has closed-form derivatives");
+  static_assert(!has_step_derivatives<AutodiffOnly<VsaPendulum>>::value, "AutodiffOnly hides it");
+  static_assert(!has_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value,
+                "plant models use AD");
+  VsaPendulum pend;
+  check_model("VSA pendulum", pend, Vec<double, 2>(0.4, -0.7), Vec<double, 2>(1.1, 2.5));
+  for_each_plant_type([](auto p) {
+    using Plant = decltype(p);
+    const Plant plant;
+    const auto& box = plant.command_box();
+    const Vec<double, Plant::S> u = box.lower + 0.37 * (box.upper - box.lower);
+    Vec<double, 2 * Plant::P> x;
+    x.setConstant(0.2);
+    x[0] = equilibrium(plant, u).q0[0] + 0.1;
+    const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01, Integrator::RK4);
+    check_model(Plant::kName, m, x, u);
+  });
+  std::printf("%d checks, %d failed\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}
