@@ -2,12 +2,16 @@
 // Newton (Bertsekas 1982), as in control-limited DDP (Tassa, Mansard, Todorov,
 // ICRA 2014). Fixed size, no allocation: the free-set Hessian is factored as a
 // masked n x n matrix (H on free rows/columns, identity on clamped ones), so
-// the same factor gives the feedback gains with the clamped rows zero.
+// the same factor gives the feedback gains with the clamped rows zero. Each
+// call first tries the active set of the previous call on the same workspace
+// (the same time step one ILQG iteration earlier), which near convergence is
+// almost always right and costs one factorisation.
 #pragma once
 
-#include <Eigen/Cholesky>
+#include <array>
 
 #include "impedance_transfer/plant.hpp"
+#include "impedance_transfer/small_cholesky.hpp"
 
 namespace impedance_transfer {
 
@@ -20,10 +24,14 @@ struct BoxQpSettings {
 
 template <int n>
 struct BoxQpWorkspace {
-  Eigen::LLT<Mat<double, n, n>> llt;
-  Vec<double, n> free;  // 1 where the variable is free, 0 where clamped
+  SmallCholesky<n> llt;  // factor of H on the free set (masked)
+  Vec<double, n> free = Vec<double, n>::Ones();  // 1 where the variable is free, 0 where clamped
+  // Active set of the last solution: -1 at the lower bound, +1 at the upper,
+  // 0 free. The next call (next ILQG iteration, same time step) tries it first.
+  std::array<int, n> side{};
   bool factored = false;
-  int iterations = 0;
+  int iterations = 0;      // projected-Newton iterations (0: the active-set guess held)
+  void reset() { side.fill(0); }
 };
 
 namespace box_qp_detail {
@@ -51,22 +59,42 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 // Solves in place from the warm start x. Returns false when H restricted to
 // the free set is not positive definite (the caller regularises and retries).
 template <int n>
-bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
+IT_INLINE bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
             const Vec<double, n>& hi, Vec<double, n>* x_io, BoxQpWorkspace<n>* ws,
             const BoxQpSettings& s = BoxQpSettings{}) {
   using box_qp_detail::clamped_set;
   using box_qp_detail::masked;
   Vec<double, n>& x = *x_io;
-  // Fast path: the unconstrained Newton point is strictly inside the box.
-  ws->llt.compute(H);
-  if (ws->llt.info() == Eigen::Success) {
-    const Vec<double, n> xn = -ws->llt.solve(g);
-    if (((xn - lo).array() > 0).all() && ((hi - xn).array() > 0).all()) {
-      x = xn;
-      ws->free.setOnes();
-      ws->factored = true;
-      ws->iterations = 0;
-      return true;
+  // Fast path: guess the active set of the previous solve (all free at first),
+  // solve the equality-constrained QP on it and accept it if it satisfies the
+  // KKT conditions (free variables strictly inside, clamped ones pushed
+  // outward): for a strictly convex QP that is the solution.
+  {
+    Vec<double, n> xg, free;
+    bool all_free = true;
+    for (int k = 0; k < n; ++k) {
+      free[k] = ws->side[k] == 0 ? 1.0 : 0.0;
+      xg[k] = ws->side[k] < 0 ? lo[k] : (ws->side[k] > 0 ? hi[k] : 0.0);
+      all_free = all_free && ws->side[k] == 0;
+    }
+    if (all_free ? ws->llt.compute(H) : ws->llt.compute(masked<n>(H, free))) {
+      // H_ff x_f = -(g + H x_c)_f; the masked factor leaves clamped rows at 0.
+      Vec<double, n> rhs = -(g + H * xg).cwiseProduct(free);
+      ws->llt.template solve_in_place<1>(&rhs);
+      xg += rhs;
+      const Vec<double, n> grad = g + H * xg;
+      bool kkt = true;
+      for (int k = 0; k < n && kkt; ++k) {
+        if (ws->side[k] == 0) kkt = xg[k] > lo[k] && xg[k] < hi[k];
+        else kkt = ws->side[k] < 0 ? grad[k] > 0 : grad[k] < 0;
+      }
+      if (kkt) {
+        x = xg;
+        ws->free = free;
+        ws->factored = true;
+        ws->iterations = 0;
+        return true;
+      }
     }
   }
   x = x.cwiseMax(lo).cwiseMin(hi);
@@ -81,8 +109,7 @@ bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<doubl
     const Vec<double, n> free = clamped_set<n>(x, grad, lo, hi);
     if (free.sum() == 0.0) break;  // every variable at a bound pushing outward
     if (!ws->factored || free != free_prev) {
-      ws->llt.compute(masked<n>(H, free));
-      if (ws->llt.info() != Eigen::Success) return false;
+      if (!ws->llt.compute(masked<n>(H, free))) return false;
       ws->factored = true;
       free_prev = free;
     }
@@ -90,7 +117,7 @@ bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<doubl
     // Newton point on the free subspace with the clamped variables held.
     const Vec<double, n> x_clamped = x.cwiseProduct(Vec<double, n>::Ones() - free);
     const Vec<double, n> g_free = (g + H * x_clamped).cwiseProduct(free);
-    const Vec<double, n> search = (-ws->llt.solve(g_free) - x).cwiseProduct(free);
+    const Vec<double, n> search = (-ws->llt.template solve<1>(g_free) - x).cwiseProduct(free);
     const double sdotg = search.dot(grad);
     if (!(sdotg < 0)) break;  // no descent direction left (round-off level)
     double step = 1.0;
@@ -115,10 +142,11 @@ bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<doubl
   const Vec<double, n> grad = g + H * x;
   ws->free = clamped_set<n>(x, grad, lo, hi);
   if (ws->free.sum() > 0.0 && (!ws->factored || ws->free != free_prev)) {
-    ws->llt.compute(masked<n>(H, ws->free));
-    if (ws->llt.info() != Eigen::Success) return false;
+    if (!ws->llt.compute(masked<n>(H, ws->free))) return false;
     ws->factored = true;
   }
+  for (int k = 0; k < n; ++k)
+    ws->side[k] = ws->free[k] != 0.0 ? 0 : (x[k] <= lo[k] ? -1 : 1);
   return true;
 }
 
