@@ -162,7 +162,9 @@ def _sensitivity(A, B, L, e):
 
 @pytest.mark.parametrize("problem", ["pendulum", "wrist"])
 def test_gains_are_optimal_control_sensitivities(problem, wrist):
-    h = 1e-4  # central differences; smaller h hits the re-solve tolerance
+    # Central differences: the truncation error grows as h^2, the error of the
+    # re-solves (converged to a 1e-12 projected gradient) as 1/h; 3e-4 balances them.
+    h = 3e-4
     if problem == "pendulum":
         model, x0, kw = ilqg.VsaPendulum(), np.array([0.3, 0.0]), {"horizon": 0.5}
         cost = ilqg.pendulum_cost()
@@ -183,6 +185,7 @@ def test_gains_are_optimal_control_sensitivities(problem, wrist):
         e = np.eye(2)[i]
         up = ilqg.solve(model, x0 + h * e, cost, settings=s, u_init=r.controls, method=method, **kw)
         um = ilqg.solve(model, x0 - h * e, cost, settings=s, u_init=r.controls, method=method, **kw)
+        assert up.status == um.status == ilqg.Status.converged, (up.status, um.status)
         fd = (up.controls - um.controls) / (2 * h)
         pred = _sensitivity(A, B, r.gains, e)
         scale = np.max(np.abs(fd)) + 1e-12

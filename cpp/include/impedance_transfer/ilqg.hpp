@@ -23,12 +23,16 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "impedance_transfer/box_qp.hpp"
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/ilqg_models.hpp"
+#include "impedance_transfer/jet2.hpp"
 
 namespace impedance_transfer {
 
@@ -148,8 +152,20 @@ struct IlqgResult {
   IlqgInfo info;
 };
 
-// Exact step derivatives by forward-mode AD: first order (A, B) in one pass,
-// or with the second derivatives F_zz (z = (x, u)) by a nested pass.
+// Whether a model provides closed-form step derivatives (ilqg_models.hpp).
+template <class M, class = void>
+struct has_step_derivatives : std::false_type {};
+template <class M>
+struct has_step_derivatives<
+    M, std::void_t<decltype(std::declval<const M&>().step_derivatives(
+           std::declval<const Vec<double, M::NX>&>(), std::declval<const Vec<double, M::NU>&>(),
+           static_cast<Mat<double, M::NX, M::NX>*>(nullptr), static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
+           static_cast<std::array<Mat<double, M::NX + M::NU, M::NX + M::NU>, M::NX>*>(nullptr)))>>
+    : std::true_type {};
+
+// Exact step derivatives: the model's closed form where it has one, else
+// forward-mode AD (first order (A, B) in one pass, or with the second
+// derivatives F_zz, z = (x, u), in one second-order pass, jet2.hpp).
 template <class Model>
 struct StepDerivatives {
   static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
@@ -157,6 +173,21 @@ struct StepDerivatives {
 
   static void first(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
                     Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
+    if constexpr (has_step_derivatives<Model>::value)
+      m.step_derivatives(x, u, A, B, nullptr);
+    else
+      first_ad(m, x, u, A, B);
+  }
+  static void second(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                     Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
+    if constexpr (has_step_derivatives<Model>::value)
+      m.step_derivatives(x, u, A, B, H);
+    else
+      second_ad(m, x, u, A, B, H);
+  }
+
+  static void first_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                       Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
     using D = Dual<double, NZ>;
     Vec<D, NX> xd;
     Vec<D, NU> ud;
@@ -168,20 +199,20 @@ struct StepDerivatives {
       for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k];
     }
   }
-  static void second(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                     Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
-    using Di = Dual<double, NZ>;
-    using D = Dual<Di, NZ>;
-    Vec<D, NX> xd;
-    Vec<D, NU> ud;
-    for (int i = 0; i < NX; ++i) xd[i] = D::variable(Di::variable(x[i], i), i);
-    for (int k = 0; k < NU; ++k) ud[k] = D::variable(Di::variable(u[k], NX + k), NX + k);
-    const Vec<D, NX> y = m.template step<D>(xd, ud);
+  static void second_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                        Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
+    using J = Jet2<NZ>;
+    Vec<J, NX> xd;
+    Vec<J, NU> ud;
+    for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
+    for (int k = 0; k < NU; ++k) ud[k] = J::variable(u[k], NX + k);
+    const Vec<J, NX> y = m.template step<J>(xd, ud);
     for (int i = 0; i < NX; ++i) {
-      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j].v;
-      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k].v;
+      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].g[j];
+      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].g[NX + k];
+      int p = 0;
       for (int a = 0; a < NZ; ++a)
-        for (int b = 0; b < NZ; ++b) (*H)[i](a, b) = y[i].d[a].d[b];
+        for (int b = a; b < NZ; ++b, ++p) (*H)[i](a, b) = (*H)[i](b, a) = y[i].h[p];
     }
   }
 };
@@ -242,6 +273,7 @@ class IlqgSolver {
       k_[t].setZero();
       K_[t].setZero();
       W_[t].setZero();
+      qp_[t].reset();  // no active-set guess carried over from another problem
     }
     IlqgInfo& info = r.info;
     J_ = rollout_open_loop();
@@ -269,9 +301,10 @@ class IlqgSolver {
         }
         continue;
       }
-      // The (expected) objective of the nominal under the freshly computed noise weights.
-      J_ = nominal_cost();
-      h.gradient = projected_gradient();
+      // The expected objective of the nominal under the freshly computed noise
+      // weights (without noise it is the cost J_ already known).
+      if (p.noise.active()) J_ = nominal_cost();
+      h.gradient = pg_;
       h.expected_reduction = -(dV_[0] + dV_[1]);
       if (h.gradient <= s.gradient_tolerance) {
         h.cost = J_;
@@ -281,13 +314,18 @@ class IlqgSolver {
       }
       bool accepted = false;
       double alpha = 1.0, J_new = J_;
+      // Below this the cost cannot resolve a decrease: a step whose predicted
+      // and actual changes are both at round-off level is taken (the gradient
+      // test then decides convergence) instead of rejected for noise, which
+      // would stall the solver a hair away from the optimum.
+      const double roundoff = 16.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(J_));
       for (int ls = 0; ls < s.line_search_steps; ++ls, alpha *= s.line_search_factor) {
         J_new = forward_pass(alpha);
         if (!std::isfinite(J_new)) continue;
         const double predicted = -(alpha * dV_[0] + alpha * alpha * dV_[1]);
         const double actual = J_ - J_new;
         const double z = predicted > 0 ? actual / predicted : (actual > 0 ? 1.0 : -1.0);
-        if (z > s.armijo) {
+        if (z > s.armijo || (std::abs(predicted) <= roundoff && actual >= -roundoff)) {
           accepted = true;
           break;
         }
@@ -406,10 +444,13 @@ class IlqgSolver {
     }
   }
 
+  // Also computes the projected gradient of the nominal (pg_), whose adjoint
+  // recursion reads the same A, B, l per step.
   bool backward_pass(double mu) {
     StateVec Vx = hx_;
     Mat<double, NX, NX> Vxx = hxx_;
-    dV_ = {0.0, 0.0};
+    StateVec lam = hx_;
+    double pg = 0.0, dV0 = 0.0, dV1 = 0.0;  // accumulated in registers
     BoxQpSettings qs;
     qs.max_iterations = s_->box_qp_iterations;
     const bool noisy = p_->noise.active();
@@ -432,6 +473,7 @@ class IlqgSolver {
         Qux += H.template bottomLeftCorner<NU, NX>();
       }
       if (noisy) add_noise(t, &Qu, &Quu);
+      pg = std::max(pg, adjoint_step(t, &lam));
       Quu = 0.5 * (Quu + Quu.transpose()).eval();
       const Mat<double, NU, NU> Quu_reg = Quu + mu * Mat<double, NU, NU>::Identity();
       ControlVec kt = k_[t];
@@ -444,17 +486,20 @@ class IlqgSolver {
         Mat<double, NU, NX> rhs = Qux;
         for (int k = 0; k < NU; ++k)
           if (ws.free[k] == 0.0) rhs.row(k).setZero();
-        Kt = -ws.llt.solve(rhs);
+        ws.llt.template solve_in_place<NX>(&rhs);
+        Kt = -rhs;
       }
       k_[t] = kt;
       K_[t] = Kt;
-      dV_[0] += kt.dot(Qu);
-      dV_[1] += 0.5 * kt.dot(Quu * kt);
+      dV0 += kt.dot(Qu);
+      dV1 += 0.5 * kt.dot(Quu * kt);
       const Mat<double, NX, NU> KtQuu = Kt.transpose() * Quu;
       Vx = Qx + KtQuu * kt + Kt.transpose() * Qu + Qux.transpose() * kt;
       Vxx = Qxx + KtQuu * Kt + Kt.transpose() * Qux + Qux.transpose() * Kt;
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
     }
+    pg_ = pg;
+    dV_ = {dV0, dV1};
     return true;
   }
 
@@ -472,21 +517,27 @@ class IlqgSolver {
     return J;
   }
 
-  // || u - clamp(u - dJ/du) ||_inf of the single-shooting objective (adjoint).
+  // One step of the adjoint (costate) recursion of the single-shooting
+  // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
+  // the noise term with the weights W_t of this pass). Returns the step's
+  // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
+  double adjoint_step(int t, StateVec* lam) const {
+    ControlVec g = L_[t].lu + B_[t].transpose() * *lam;
+    if (p_->noise.active()) {
+      const ControlVec sc = p_->noise.scale(U_[t]);
+      for (int k = 0; k < NU; ++k) g[k] += 2.0 * W_[t][k] * sc[k] * p_->noise.multiplicative[k];
+    }
+    const ControlVec step = U_[t] - (U_[t] - g).cwiseMax(p_->lower).cwiseMin(p_->upper);
+    *lam = L_[t].lx + A_[t].transpose() * *lam;
+    return step.cwiseAbs().maxCoeff();
+  }
+
+  // || u - clamp(u - dJ/du) ||_inf of the nominal on its own (the backward pass
+  // computes it on the way when it succeeds).
   double projected_gradient() const {
     StateVec lam = hx_;
     double pg = 0;
-    const bool noisy = p_->noise.active();
-    for (int t = N_ - 1; t >= 0; --t) {
-      ControlVec g = L_[t].lu + B_[t].transpose() * lam;
-      if (noisy) {
-        const ControlVec sc = p_->noise.scale(U_[t]);
-        for (int k = 0; k < NU; ++k) g[k] += 2.0 * W_[t][k] * sc[k] * p_->noise.multiplicative[k];
-      }
-      const ControlVec step = U_[t] - (U_[t] - g).cwiseMax(p_->lower).cwiseMin(p_->upper);
-      pg = std::max(pg, step.cwiseAbs().maxCoeff());
-      lam = L_[t].lx + A_[t].transpose() * lam;
-    }
+    for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, &lam));
     return pg;
   }
 
@@ -502,7 +553,7 @@ class IlqgSolver {
       if (!done) {
         for (int t = 0; t < N; ++t) K_[t].setZero();
       }
-      info.projected_gradient = projected_gradient();
+      info.projected_gradient = done ? pg_ : projected_gradient();
     }
     double J = 0, Jn = 0;
     for (int t = 0; t < N; ++t) {
@@ -526,6 +577,7 @@ class IlqgSolver {
   const IlqgSettings* s_ = nullptr;
   int N_ = -1;
   double J_ = 0;
+  double pg_ = 0;  // projected gradient from the last backward pass
   std::array<double, 2> dV_{{0.0, 0.0}};
   std::vector<StateVec> X_, Xn_;
   std::vector<ControlVec> U_, Un_;

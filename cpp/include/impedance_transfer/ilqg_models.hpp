@@ -5,9 +5,19 @@
 //   template <class T> Vec<T, P> actuator_torque(const Vec<T, NX>&, const Vec<T, NU>&) const;
 //   Vec<double, NU> command_lower() const, command_upper() const;
 //
-// step is templated on the scalar so that forward-mode AD (autodiff.hpp)
-// gives the exact Jacobians and, nested, the second-order terms of DDP.
+// step is templated on the scalar so that forward-mode AD (autodiff.hpp,
+// jet2.hpp) gives the exact Jacobians and the second-order terms of DDP. A
+// model with closed-form derivatives may also provide
+//
+//   void step_derivatives(x, u, Mat<NX, NX>* A, Mat<NX, NU>* B,
+//                         std::array<Mat<NZ, NZ>, NX>* F_zz) const;  // F_zz may be null
+//
+// which ILQG then uses instead of AD (StepDerivatives in ilqg.hpp); the unit
+// test cpp/tests/test_jet2.cpp checks it against AD.
 #pragma once
+
+#include <array>
+#include <cmath>
 
 #include "impedance_transfer/dynamics.hpp"
 
@@ -90,6 +100,53 @@ struct VsaPendulum {
   }
   Vec<double, NU> command_lower() const { return lower; }
   Vec<double, NU> command_upper() const { return upper; }
+
+  // Closed-form derivatives of step, z = (q, qdot, u1, u2), c = dt / I:
+  //   A = [1, dt; -c (m g l cos q + k0 + u2), 1 - c b],  B = [0, 0; c (k0 + u2), c (u1 - q)],
+  //   F_zz[0] = 0; F_zz[1]: (q, q) = c m g l sin q, (q, u2) = -c, (u1, u2) = c.
+  void step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                        Mat<double, NX, NU>* B,
+                        std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
+    const double c = dt / inertia, k = base_stiffness + u[1];
+    const double sin_q = std::sin(x[0]), cos_q = std::cos(x[0]);  // one sincos
+    *A << 1.0, dt, -c * (gravity_torque * cos_q + k), 1.0 - c * damping;
+    *B << 0.0, 0.0, c * k, c * (u[0] - x[0]);
+    if (Fzz) {
+      (*Fzz)[0].setZero();
+      auto& H = (*Fzz)[1];
+      H.setZero();
+      H(0, 0) = c * gravity_torque * sin_q;
+      H(0, 3) = H(3, 0) = -c;
+      H(2, 3) = H(3, 2) = c;
+    }
+  }
+};
+
+// The same model with its closed-form derivatives hidden, so that ILQG
+// differentiates its step by AD: for checking a closed form and for
+// benchmarking what AD costs (bench/ilqg.cpp).
+template <class Base>
+class AutodiffOnly {
+ public:
+  static constexpr int NX = Base::NX;
+  static constexpr int NU = Base::NU;
+  static constexpr int P = Base::P;
+
+  explicit AutodiffOnly(const Base& base) : base_(base) {}
+
+  template <class T>
+  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    return base_.template step<T>(x, u);
+  }
+  template <class T>
+  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
+    return base_.template actuator_torque<T>(x, u);
+  }
+  Vec<double, NU> command_lower() const { return base_.command_lower(); }
+  Vec<double, NU> command_upper() const { return base_.command_upper(); }
+
+ private:
+  Base base_;
 };
 
 // A model whose state also carries the previous command, x' = (x, u_{t-1}),
