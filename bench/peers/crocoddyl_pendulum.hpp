@@ -96,6 +96,8 @@ Row run_crocoddyl_pendulum(const impedance_transfer::VsaPendulum& model,
   row.cost = solver->get_cost();
   row.iterations = static_cast<int>(solver->get_iter());
   row.per_iteration = row.time.median / std::max(1, row.iterations);
+  row.full_iterations = row.iterations;  // crocoddyl counts complete iterations only
+  row.per_full_iteration = row.per_iteration;
   row.status = solver->get_iter() < 1000 ? "converged" : "max_iterations";
   return row;
 }
