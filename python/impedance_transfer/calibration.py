@@ -5,12 +5,14 @@ so that the human and robots have similar capabilities in terms of the approxima
 equilibrium position, and stiffness ranges". MODELS.md fixes what that means here:
 
 - MACCEPA: u1 spans the expert's equilibrium range (|u1| <= max q0 of the wrist) and the spring
-  constant kappa makes the stiffness at full pretension, k(u2 = u2_max), equal the expert's
-  maximum stiffness. The stiffness is linear in kappa, so kappa = k_max / k(kappa = 1), with
-  k(kappa = 1) computed on the plant itself (Newton equilibrium, exact K), not from a closed form.
+  constant kappa either makes the stiffness at full pretension, k(u2 = u2_max), equal the
+  expert's maximum stiffness ("stiffness": kappa = k_max / k(kappa = 1), with k(kappa = 1)
+  computed on the plant itself, Newton equilibrium and exact K, not from a closed form), or
+  matches the expert's torques under the feature correspondence in least squares ("torque").
 - Edinburgh SEA: the geometry (L, h, d, a) and spring (kappa, s0) are fitted by Nelder-Mead (in
   log-parameters, from Howard's hardware device) so that the stiffness range over the command box
-  equals the expert's and the equilibrium range is +-q0_target (1 rad by default).
+  equals the expert's and the equilibrium range is +-q0_target (the expert's own, capped at
+  1 rad, by default).
 
 The SEA fit has six parameters for three targets: it is underdetermined, and different starts or
 objective scalings land on different solutions. The shipped EdinburghSEA defaults
@@ -77,14 +79,25 @@ def capability_targets(expert: Plant | None = None) -> CapabilityTargets:
 # -- MACCEPA ----------------------------------------------------------------------------------
 
 
+#: What the MACCEPA's spring constant kappa is chosen to match (``calibrate_maccepa``).
+MACCEPA_CRITERIA = ("stiffness", "torque")
+
+
 @dataclass(frozen=True)
 class MaccepaCalibration:
-    """kappa [N/m] and u1_max [rad] of the calibrated MACCEPA, and its achieved ranges."""
+    """kappa [N/m] and u1_max [rad] of the calibrated MACCEPA, and its achieved ranges.
+
+    criterion: "stiffness" or "torque" (see ``calibrate_maccepa``); torque_rms_error: the
+    relative RMS mismatch of the torque field under the feature correspondence (both criteria
+    report it when an expert is given, NaN otherwise).
+    """
 
     kappa: float
     u1_max: float
     targets: CapabilityTargets
     ranges: FeatureRanges
+    criterion: str = "stiffness"
+    torque_rms_error: float = float("nan")
 
     def params(self) -> dict[str, float]:
         return {"kappa": self.kappa, "u1_max": self.u1_max}
@@ -95,15 +108,59 @@ class MaccepaCalibration:
         return Maccepa(**kw)
 
 
+def _maccepa_torque_field(expert: Plant, unit: Maccepa, q0_max: float,
+                          grid: int) -> tuple[np.ndarray, np.ndarray]:
+    """Expert torques and unit-kappa MACCEPA torques on a grid of expert commands u_e and joint
+    angles q in [-q0_max, q0_max] (qdot = 0). The MACCEPA command realises the expert's
+    normalised features (the feature route's correspondence): u1 = q0, and u2 scales like the
+    normalised stiffness (k is linear in u2, eq. 7), which makes the robot command independent
+    of kappa, so the robot torque is kappa times the unit one."""
+    lo_e, hi_e = expert.command_bounds
+    g = np.linspace(0.0, 1.0, grid)
+    Ue = np.array([lo_e + np.array([a, b]) * (hi_e - lo_e) for a in g for b in g])
+    target = unit.ranges().map_from(expert.ranges(), np.atleast_2d(expert.features(Ue)))
+    lo, hi = unit.command_bounds
+    r = unit.ranges()
+    n_k = (target[:, 1] - r.k_min[0]) / (r.k_max[0] - r.k_min[0])
+    Um = np.stack([target[:, 0], lo[1] + n_k * (hi[1] - lo[1])], axis=1)
+    te, tm = [], []
+    zero = np.zeros((len(Ue), 1))
+    for q in np.linspace(-q0_max, q0_max, grid):
+        Q = np.full((len(Ue), 1), q)
+        te.append(np.asarray(expert.torque(Q, zero, Ue)).ravel())
+        tm.append(np.asarray(unit.torque(Q, zero, Um)).ravel())
+    return np.concatenate(te), np.concatenate(tm)
+
+
 def calibrate_maccepa(
-    targets: CapabilityTargets | None = None, **maccepa_params: Any
+    targets: CapabilityTargets | None = None,
+    expert: Plant | None = None,
+    criterion: str = "stiffness",
+    grid: int = 21,
+    **maccepa_params: Any,
 ) -> MaccepaCalibration:
-    """kappa such that k(u1 = 0, u2 = u2_max) = targets.k_max; u1_max = targets.q0_max.
+    """u1_max = targets.q0_max and the spring constant kappa by ``criterion``:
+
+    - "stiffness": k(u1 = 0, u2 = u2_max) = targets.k_max (the stiffness ranges match);
+    - "torque": kappa minimises the squared mismatch between the expert's torque and the
+      MACCEPA's over a grid of expert commands (grid x grid) and joint angles in the expert's
+      equilibrium range, the MACCEPA commanded to the expert's normalised features. Eq. (7)
+      is linear in kappa, so this is a closed-form least-squares fit. The MACCEPA sets
+      equilibrium and stiffness independently where the antagonistic wrist couples them, so
+      at equal stiffness range it is the stronger actuator (about 2x the wrist's torque at
+      q = 0); this criterion trades stiffness range for similar torques, the paper's
+      "similar capabilities in terms of the approximate torque, equilibrium position, and
+      stiffness ranges".
 
     Other MACCEPA parameters (B, C, r, u2 range, inertia, damping) are taken from
     ``maccepa_params`` or the defaults.
     """
-    t = capability_targets() if targets is None else targets
+    if criterion not in MACCEPA_CRITERIA:
+        raise ValueError(f"criterion must be one of {MACCEPA_CRITERIA}, got {criterion!r}")
+    if int(grid) != grid or grid < 3:
+        raise ValueError(f"grid must be an integer >= 3, got {grid!r}")
+    e = HumanWrist() if expert is None and criterion == "torque" else expert
+    t = capability_targets(e) if targets is None else targets
     if not (np.isfinite(t.k_max) and t.k_max > 0):
         raise ValueError(f"targets.k_max must be positive, got {t.k_max!r}")
     if not (np.isfinite(t.q0_max) and t.q0_max > 0):
@@ -113,10 +170,19 @@ def calibrate_maccepa(
     k_unit = unit.stiffness(u=np.array([0.0, hi[1]]))  # K is linear in kappa (eq. 7)
     if not k_unit > 0:
         raise ValueError(f"MACCEPA stiffness at full pretension is {k_unit!r}; check u2_max")
-    kappa = t.k_max / k_unit
+    field = _maccepa_torque_field(e, unit, t.q0_max, int(grid)) if e is not None else None
+    if criterion == "stiffness":
+        kappa = t.k_max / k_unit
+    else:
+        te, tm = field
+        kappa = float(te @ tm / (tm @ tm))
+    err = float("nan")
+    if field is not None:
+        te, tm = field
+        err = float(np.sqrt(np.mean((kappa * tm - te) ** 2) / np.mean(te**2)))
     robot = Maccepa(**{**maccepa_params, "kappa": kappa, "u1_max": t.q0_max})
     return MaccepaCalibration(kappa=float(kappa), u1_max=t.q0_max, targets=t,
-                              ranges=robot.ranges())
+                              ranges=robot.ranges(), criterion=criterion, torque_rms_error=err)
 
 
 # -- Edinburgh SEA ------------------------------------------------------------------------------
@@ -257,32 +323,49 @@ def shipped_sea_geometry() -> dict[str, float]:
     return {n: float(p[n]) for n in SEA_FIT_PARAMETERS}
 
 
-@lru_cache(maxsize=4)
-def _calibrated_default(q0_target: float) -> tuple[MaccepaCalibration, SEAFit]:
-    t = capability_targets()
-    sea = fit_edinburgh_sea(t, SEAFitSettings(q0_target=q0_target), start=shipped_sea_geometry())
-    return calibrate_maccepa(t), sea
+#: Equilibrium range [rad] the SEA is fitted to when the expert's is wider: the printed wrist's
+#: +-1.857 rad is beyond what the SEA geometry reaches (about +-1.48 rad), and MODELS.md's
+#: documented fit uses +-1 rad.
+SEA_Q0_LIMIT = 1.0
+
+
+@lru_cache(maxsize=8)
+def _sea_fit(targets: CapabilityTargets, q0_target: float) -> SEAFit:
+    return fit_edinburgh_sea(targets, SEAFitSettings(q0_target=q0_target),
+                             start=shipped_sea_geometry())
 
 
 def calibrated_robots(
-    q0_target: float = 1.0,
+    q0_target: float | None = None,
+    expert: Plant | None = None,
+    maccepa_criterion: str = "stiffness",
 ) -> tuple[dict[str, Plant], dict[str, Any]]:
-    """The two robots of the simulation study, calibrated to the default wrist.
+    """The two robots of the simulation study, calibrated to ``expert`` (default: the wrist).
 
-    The MACCEPA's kappa and u1 range are computed from the wrist's ranges. The SEA is the fit
+    The MACCEPA's kappa and u1 range are computed from the expert's ranges. The SEA is the fit
     started from the shipped geometry (MODELS.md's solution; the fit polishes it onto the exact
     targets): from the hardware start Nelder-Mead reaches other exact solutions of the coarse
     objective whose stiffness dips below the target between grid points (see the module
-    docstring), so the study does not take that path.
+    docstring), so the study does not take that path. q0_target: the SEA's equilibrium range
+    [rad]; None = the expert's own, capped at ``SEA_Q0_LIMIT``. maccepa_criterion: what the
+    MACCEPA's kappa matches, "stiffness" or "torque" (``calibrate_maccepa``).
 
     Returns ({"edinburgh_sea": ..., "maccepa": ...}, a JSON-ready record of the calibration).
-    Cached per q0_target (the SEA fit costs about a second).
+    The SEA fit (about a second) is cached per (expert ranges, q0_target).
     """
-    mc, sea = _calibrated_default(float(q0_target))
+    e = HumanWrist() if expert is None else expert
+    t = capability_targets(e)
+    if q0_target is None:
+        q0_target = min(t.q0_max, SEA_Q0_LIMIT)
+    if not (np.isfinite(q0_target) and q0_target > 0):
+        raise ValueError(f"q0_target must be positive [rad], got {q0_target!r}")
+    sea = _sea_fit(t, float(q0_target))
+    mc = calibrate_maccepa(t, expert=e, criterion=maccepa_criterion)
     robots: dict[str, Plant] = {"edinburgh_sea": sea.plant(), "maccepa": mc.plant()}
     record = {
         "targets": mc.targets.as_dict(),
-        "maccepa": {**mc.params(), "ranges": mc.ranges.as_dict()},
+        "maccepa": {**mc.params(), "criterion": mc.criterion,
+                    "torque_rms_error": mc.torque_rms_error, "ranges": mc.ranges.as_dict()},
         "edinburgh_sea": {
             **sea.params,
             "q0_target": sea.q0_target,
