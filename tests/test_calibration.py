@@ -100,3 +100,64 @@ def test_calibrated_robots_record():
     assert set(robots) == {"edinburgh_sea", "maccepa"}
     assert rec["maccepa"]["kappa"] == pytest.approx(robots["maccepa"].params["kappa"])
     assert rec["edinburgh_sea"]["L"] == pytest.approx(robots["edinburgh_sea"].params["L"])
+
+
+def test_maccepa_torque_criterion_is_the_least_squares_kappa():
+    """criterion="torque": kappa minimises the torque mismatch to the expert under the feature
+    correspondence (closed form; perturbing it either way increases the error), and trades
+    stiffness range for it: the MACCEPA ends weaker in stiffness than the wrist."""
+    from impedance_transfer.calibration import _maccepa_torque_field
+
+    wrist = HumanWrist()
+    t = capability_targets(wrist)
+    by_k = calibrate_maccepa(t, expert=wrist, criterion="stiffness")
+    by_tau = calibrate_maccepa(t, expert=wrist, criterion="torque")
+    assert by_tau.criterion == "torque" and by_tau.kappa < by_k.kappa
+    assert by_tau.torque_rms_error < by_k.torque_rms_error
+    unit = Maccepa(kappa=1.0, u1_max=t.q0_max)
+    te, tm = _maccepa_torque_field(wrist, unit, t.q0_max, 21)
+
+    def err(kappa):
+        return np.sqrt(np.mean((kappa * tm - te) ** 2) / np.mean(te**2))
+
+    assert err(by_tau.kappa) == pytest.approx(by_tau.torque_rms_error, rel=1e-12)
+    assert err(by_tau.kappa) < err(1.01 * by_tau.kappa)
+    assert err(by_tau.kappa) < err(0.99 * by_tau.kappa)
+    # The commands of the torque field realise the mapped features on the robot.
+    g = np.linspace(0, 1, 5)
+    Ue = np.array([[a, b] for a in g for b in g])
+    target = unit.ranges().map_from(wrist.ranges(), np.atleast_2d(wrist.features(Ue)))
+    lo, hi = unit.command_bounds
+    r = unit.ranges()
+    Um = np.stack([target[:, 0], lo[1] + (target[:, 1] - r.k_min[0]) / (r.k_max[0] - r.k_min[0])
+                   * (hi[1] - lo[1])], 1)
+    np.testing.assert_allclose(np.atleast_2d(unit.features(Um)), target, atol=1e-9)
+    robot = by_tau.plant()
+    assert robot.ranges().k_max[0] < t.k_max
+    np.testing.assert_allclose(robot.ranges().q0_max[0], t.q0_max, rtol=1e-9)
+
+
+def test_maccepa_calibration_bad_input():
+    with pytest.raises(ValueError, match="criterion"):
+        calibrate_maccepa(criterion="length")
+    with pytest.raises(ValueError, match="grid"):
+        calibrate_maccepa(criterion="torque", grid=2)
+
+
+def test_calibrated_robots_follow_the_expert():
+    """The robots are calibrated to whichever expert is given: its equilibrium range (the SEA
+    capped at SEA_Q0_LIMIT) and stiffness range."""
+    from impedance_transfer.calibration import SEA_Q0_LIMIT
+
+    wrist = HumanWrist(g_r=[0.012, 0.012])
+    t = capability_targets(wrist)
+    robots, rec = calibrated_robots(None, wrist, "torque")
+    assert t.q0_max < SEA_Q0_LIMIT
+    assert rec["edinburgh_sea"]["q0_target"] == pytest.approx(t.q0_max)
+    sea = robots["edinburgh_sea"].ranges()
+    np.testing.assert_allclose([sea.k_min[0], sea.k_max[0], sea.q0_max[0]],
+                               [t.k_min, t.k_max, t.q0_max], rtol=1e-3)
+    assert rec["maccepa"]["criterion"] == "torque"
+    assert robots["maccepa"].ranges().q0_max[0] == pytest.approx(t.q0_max, rel=1e-9)
+    with pytest.raises(ValueError, match="q0_target"):
+        calibrated_robots(-1.0)

@@ -56,17 +56,48 @@ def test_ordering_of_table1_holds(quick):
 @pytest.mark.xfail(strict=True, reason=(
     "feature-based imitation does not reach q* with the printed parameters: SEA q0 range +-1 "
     "rad vs the wrist's +-1.857 rad; MACCEPA torque collapses at the expert's ~180 deg "
-    "deflections (README, Simulation study)"))
+    "deflections (README, Simulation study); it does in the paper-cost regime (below)"))
 def test_feature_route_reaches_the_target(quick):
     _, doc = quick
     for robot in ("edinburgh_sea", "maccepa"):
         assert doc["ordering"][robot]["feature_reaches_target"], doc[robot]["feature"]
 
 
+@pytest.fixture(scope="module")
+def quick_paper_cost(tmp_path_factory):
+    out = tmp_path_factory.mktemp("table1_paper_cost")
+    assert cli_main(["reproduce", "table1", "--quick", "--expert", "paper-cost", "--out",
+                     str(out), "--no-progress"]) == 0
+    return out, json.loads((out / "table1.json").read_text())
+
+
+def test_paper_cost_regime_reproduces_table1(quick_paper_cost):
+    """With g_r fitted to the paper's expert cost (-0.026) the whole qualitative result of
+    Table I holds: inverse optimal beats feature-based and direct on both robots and the expert
+    on the MACCEPA, and every route on every robot reproduces the task (reaches q* within the
+    study's tolerance) on at least one start state."""
+    out, doc = quick_paper_cost
+    ex = doc["settings"]["robots"]["expert"]
+    assert ex["regime"] == "paper_cost" and abs(ex["mean_cost"] - ex["target"]) < 1e-6
+    assert 0.005 < ex["g_r"] < 0.05
+    assert doc["settings"]["mwal"]["alpha"] == -300.0  # the paper's rate works in this regime
+    assert doc["settings"]["maccepa_calibration"] == "torque"
+    assert doc["weights"]["angle_deg"] < 5.0
+    for robot in ("edinburgh_sea", "maccepa"):
+        o = doc["ordering"][robot]
+        assert o["inverse_optimal_beats_feature"], doc[robot]
+        for route, r in doc[robot].items():
+            assert r["reached_fraction"] > 0, (robot, route, r)
+    assert doc["ordering"]["edinburgh_sea"]["inverse_optimal_beats_direct"]
+    assert doc["ordering"]["maccepa"]["inverse_optimal_beats_expert"]
+    assert doc["ordering"]["maccepa"]["feature_reaches_target"]
+    assert "paper_cost" in (out / "table1.md").read_text()
+
+
 def test_mwal_learns_the_expert_weights(quick):
     _, doc = quick
     h = doc["weights"]["angle_deg_history_every_10"]
-    assert h[-1] < 0.25 * h[0]  # 55 deg -> ~8 deg in the quick study's 60 iterations
+    assert h[-1] < 0.25 * h[0]  # 55 deg -> ~5 deg in the quick study
     assert doc["settings"]["mwal"]["alpha"] == -1.0e4
     assert doc["settings"]["mwal"]["alpha_paper"] == -300.0
 
@@ -84,6 +115,14 @@ def test_bad_settings():
         table1.run(table1.Table1Settings(n_demonstrations=0))
     with pytest.raises(ValueError, match="start_deg"):
         table1.run(table1.Table1Settings(start_deg=(0.0, -20.0)))
+    with pytest.raises(ValueError, match="expert"):
+        table1.run(table1.Table1Settings(expert="average"))
+    with pytest.raises(ValueError, match="maccepa_calibration"):
+        table1.run(table1.Table1Settings(maccepa_calibration="length"))
+    with pytest.raises(ValueError, match="alpha"):
+        table1.run(table1.Table1Settings(alpha=300.0))
+    with pytest.raises(ValueError, match="sea_q0_target"):
+        table1.run(table1.Table1Settings(sea_q0_target=float("nan")))
 
 
 @pytest.mark.slow
@@ -98,3 +137,16 @@ def test_full_study(tmp_path):
     assert doc["ordering"]["maccepa"]["inverse_optimal_beats_expert"]
     assert doc["weights"]["angle_deg"] < 6.0
     assert {"demos", "mwal", "transfer", "evaluation"} <= set(res.seconds)
+
+
+@pytest.mark.slow
+def test_full_study_paper_cost(tmp_path):
+    res = table1.main(tmp_path, quick=False, progress=False, expert="paper_cost")
+    doc = res.summary
+    for robot in ("edinburgh_sea", "maccepa"):
+        assert doc["ordering"][robot]["inverse_optimal_beats_feature"]
+        for route, r in doc[robot].items():
+            assert r["reached_fraction"] > 0, (robot, route)
+    assert doc["ordering"]["edinburgh_sea"]["inverse_optimal_beats_direct"]
+    assert doc["ordering"]["maccepa"]["inverse_optimal_beats_expert"]
+    assert doc["weights"]["angle_deg"] < 3.0

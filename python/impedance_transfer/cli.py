@@ -83,7 +83,7 @@ def reproduce_table1(args: argparse.Namespace) -> int:
     from .experiments import table1
 
     res = table1.main(out=args.out, quick=args.quick, seed=args.seed,
-                      progress=not args.no_progress)
+                      progress=not args.no_progress, expert=args.expert.replace("-", "_"))
     sec = ", ".join(f"{k} {v:.2f} s" for k, v in res.seconds.items())
     print((Path(args.out) / "table1.md").read_text())
     print(f"wrote {args.out}/table1.json, table1.md, fig5.png, fig6.png ({sec})")
@@ -125,6 +125,9 @@ def add_reproduce(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--recordings", type=Path, default=None,
                    help="human-hitting: folder of .csv/.npz recordings (default: synthetic)")
+    p.add_argument("--expert", choices=("printed", "paper-cost"), default="printed",
+                   help="table1: the expert wrist, with the paper's printed parameters "
+                   "(default) or with g_r fitted to the paper's expert cost -0.026")
     p.set_defaults(func=lambda a: REPRODUCE_STUDIES[a.study][1](a))
 
 

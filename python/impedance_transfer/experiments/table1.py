@@ -1,18 +1,27 @@
 """The simulation study of Sec. IV-A: Table I and Figs. 5-6.
 
-Expert: the default wrist, cost (33) with the paper's weights, demonstrations by ILQG from
-q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded). Robots: the Edinburgh SEA and the MACCEPA,
-calibrated to the wrist by ``calibration.calibrated_robots`` (computed, not typed in).
+Expert: the wrist, cost (33) with the paper's weights, demonstrations by ILQG from
+q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (``experiments/expert.py``):
+"printed" (MODELS.md's parameters, the default) or "paper_cost" (g_r fitted so that the
+expert's mean cost is the paper's -0.026). Robots: the Edinburgh SEA and the MACCEPA,
+calibrated to that expert by ``calibration.calibrated_robots`` (computed, not typed in).
 MWAL (Algorithm 1, P = 150) learns the weights on the expert's dynamics, pooled over the
-demonstrations and per demonstration. alpha = -1e4, not the paper's -300: with the printed wrist
-the impact velocity (about 46 rad/s) dominates the footnote-11 normalised value vectors, so the
-normalised value differences are ~1e-3 .. 1e-6 and at -300 the weights barely move in 150
-iterations (55 -> 50 deg from the truth, value gap 1e-4); -1e4 is the rate with the smallest
-final value gap |e_hat - p_hat| (a criterion that needs no true weights; 3e-6, 4.7 deg), -2e4
-overshoots onto (1, 0, 0) (see README, "Simulation study"). Evaluation on fresh random start states: the
-expert's optimal trajectory from each is transferred directly (SEA only) and by features; the
+demonstrations and per demonstration. Evaluation on fresh random start states: the expert's
+optimal trajectory from each is transferred directly (SEA only) and by features; the
 inverse-optimal route solves ILQG on each robot with the learnt weights. Every robot trajectory
 is scored with the true expert cost (33) (``transfer.hitting_values``, ILQG's discretisation).
+
+Per-regime defaults (``REGIME_DEFAULTS``; each can be set explicitly):
+- printed: MWAL alpha = -1e4, not the paper's -300: the printed wrist hits at about 46 rad/s,
+  the impact velocity dominates the footnote-11 normalised value vectors, the normalised value
+  differences are ~1e-3 .. 1e-6 and at -300 the weights barely move in 150 iterations
+  (55 -> 50 deg from the truth, value gap 1e-4); -1e4 is the rate with the smallest final value
+  gap |e_hat - p_hat| (a criterion that needs no true weights; 3e-6, 4.4 deg), -2e4 overshoots
+  onto (1, 0, 0). MACCEPA kappa by the stiffness range (MODELS.md).
+- paper_cost: the paper's alpha = -300 (weights about 2 deg from the truth) and the MACCEPA's
+  kappa by the torque criterion (the paper's "similar capabilities in terms of the approximate
+  torque, equilibrium position, and stiffness ranges"; by stiffness the MACCEPA is about twice
+  as strong as the wrist and overshoots q* by about 12 deg on the feature route).
 
 ``run`` computes, ``write`` stores DIR/table1.json, DIR/table1.md, DIR/fig5.png, DIR/fig6.png.
 The JSON is a pure function of the settings (seed included) except its ``seconds`` entry.
@@ -28,10 +37,10 @@ from typing import Any
 
 import numpy as np
 
-from ..calibration import calibrated_robots
+from ..calibration import MACCEPA_CRITERIA, calibrated_robots
 from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
 from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
-from ..plants import HumanWrist, Plant
+from ..plants import Plant
 from ..transfer import (
     FeatureTransferSettings,
     RobotTrajectory,
@@ -40,6 +49,7 @@ from ..transfer import (
     inverse_optimal_transfer,
     trajectory_from_commands,
 )
+from .expert import EXPERT_REGIMES, expert_for
 
 #: Table I of the paper (mean, sd), and the expert's demonstration cost.
 PAPER = {
@@ -53,6 +63,17 @@ ROUTES = {"edinburgh_sea": ("direct", "feature", "inverse_optimal"),
           "maccepa": ("feature", "inverse_optimal")}
 
 
+#: Defaults that depend on the expert regime (see the module docstring).
+REGIME_DEFAULTS: dict[str, dict[str, Any]] = {
+    "printed": {"alpha": -1.0e4, "maccepa_calibration": "stiffness",
+                "alpha_reason": "the paper's -300 leaves the weights about 50 deg from the truth "
+                "after 150 iterations (value gap 1e-4): the impact velocity dominates the "
+                "normalised value vectors; -1e4 gives the smallest final value gap"},
+    "paper_cost": {"alpha": -300.0, "maccepa_calibration": "torque",
+                   "alpha_reason": "the paper's rate"},
+}
+
+
 @dataclass(frozen=True)
 class Table1Settings:
     """Study size and parameters (defaults: the paper's Sec. IV-A)."""
@@ -62,16 +83,29 @@ class Table1Settings:
     n_evaluation: int = 50
     start_deg: tuple[float, float] = (-20.0, 0.0)
     mwal_iterations: int = 150
-    alpha: float = -1.0e4  # the paper's -300 is too slow here; see the module docstring
+    alpha: float | None = None  # MWAL rate; None = the regime's (REGIME_DEFAULTS)
     per_demonstration: bool = True
     task: HittingTask = field(default_factory=HittingTask)
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
-    sea_q0_target: float = 1.0
+    # The expert: "printed" (the paper's parameters) or "paper_cost" (g_r fitted so that the
+    # expert's mean cost is the paper's -0.026; experiments/expert.py).
+    expert: str = "printed"
+    # The SEA's equilibrium range [rad]; None = the expert's own, capped at 1 rad
+    # (calibration.SEA_Q0_LIMIT; the printed wrist's +-1.857 rad is beyond the SEA's reach).
+    sea_q0_target: float | None = None
+    # What the MACCEPA's spring constant matches: "torque" (the expert's torques under the
+    # feature correspondence) or "stiffness" (the expert's stiffness range); calibration.py.
+    maccepa_calibration: str | None = None  # None = the regime's (REGIME_DEFAULTS)
     reach_tolerance_deg: float = 2.0
     # ILQG's projected-gradient tolerance: at 1e-9 (the solver default) about 1 % of the
     # warm-started MWAL solves end 'stalled' at 1e-9..7e-9 after ~50 iterations, at the same
     # optimum as a cold converged solve (cost equal to 1e-15); 1e-8 accepts them at once.
     ilqg_gradient_tolerance: float = 1e-8
+
+    def resolved(self, name: str) -> Any:
+        """The setting ``name`` with None replaced by the expert regime's default."""
+        v = getattr(self, name)
+        return REGIME_DEFAULTS[self.expert][name] if v is None else v
 
     def ilqg_settings(self) -> Any:
         from ..ilqg import Settings
@@ -79,15 +113,30 @@ class Table1Settings:
         return Settings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
     @classmethod
-    def quick(cls, seed: int = 0) -> Table1Settings:
-        """A reduced study for CI: 6 demonstrations, 12 evaluation starts, 60 MWAL iterations."""
-        return cls(seed=seed, n_demonstrations=6, n_evaluation=12, mwal_iterations=60)
+    def quick(cls, seed: int = 0, **overrides: Any) -> Table1Settings:
+        """A reduced study for CI: 6 demonstrations, 12 evaluation starts (MWAL's full P = 150:
+        at the paper's alpha = -300, 60 iterations leave the weights short of converged)."""
+        kw: dict[str, Any] = {"n_demonstrations": 6, "n_evaluation": 12}
+        kw.update(overrides)
+        return cls(seed=seed, **kw)
 
     def validate(self) -> None:
+        if self.expert not in EXPERT_REGIMES:
+            raise ValueError(f"expert must be one of {EXPERT_REGIMES}, got {self.expert!r}")
         for name in ("n_demonstrations", "n_evaluation", "mwal_iterations"):
             v = getattr(self, name)
             if int(v) != v or v < 1:
                 raise ValueError(f"{name} must be a positive integer, got {v!r}")
+        if self.resolved("maccepa_calibration") not in MACCEPA_CRITERIA:
+            raise ValueError(f"maccepa_calibration must be one of {MACCEPA_CRITERIA}, got "
+                             f"{self.maccepa_calibration!r}")
+        a = self.resolved("alpha")
+        if not (np.isfinite(a) and a < 0):
+            raise ValueError(f"alpha must be negative (cost convention), got {a!r}")
+        if self.sea_q0_target is not None and not (np.isfinite(self.sea_q0_target)
+                                                   and self.sea_q0_target > 0):
+            raise ValueError(f"sea_q0_target must be positive [rad] or None, got "
+                             f"{self.sea_q0_target!r}")
         lo, hi = self.start_deg
         if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
             raise ValueError(f"start_deg must be a finite (low, high) pair, got {self.start_deg!r}")
@@ -144,19 +193,22 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
         if bar is not None:
             bar.update(n)
 
-    t0 = time.perf_counter()
-    robots, calibration = calibrated_robots(s.sea_q0_target)
-    expert = HumanWrist()
-    seconds["calibration"] = time.perf_counter() - t0
-    tick()
-
     rng = np.random.default_rng(s.seed)
     X0_demo = start_states(rng, s.n_demonstrations, s.start_deg)
     X0_eval = start_states(rng, s.n_evaluation, s.start_deg)
+    ils = s.ilqg_settings()
+
+    # The expert (in its regime) and the robots calibrated to it.
+    t0 = time.perf_counter()
+    expert, expert_record = expert_for(s.expert, s.start_deg, task, settings=ils)
+    robots, calibration = calibrated_robots(s.sea_q0_target, expert,
+                                            s.resolved("maccepa_calibration"))
+    calibration["expert"] = expert_record
+    seconds["calibration"] = time.perf_counter() - t0
+    tick()
 
     # Demonstrations: ILQG on the expert with the true weights.
     t0 = time.perf_counter()
-    ils = s.ilqg_settings()
     demo = solve_hitting(expert, X0_demo, w_true, task, settings=ils)
     D = Demonstrations(demo["states"], demo["controls"])
     seconds["demos"] = time.perf_counter() - t0
@@ -169,12 +221,13 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
         return hitting_values(expert, X, U, task)
 
     forward = ilqg_forward(expert, task, ils)
-    ms = MWALSettings(alpha=s.alpha, iterations=s.mwal_iterations, convention="cost")
+    alpha = s.resolved("alpha")
+    ms = MWALSettings(alpha=alpha, iterations=s.mwal_iterations, convention="cost")
     pooled = mwal(D, bases, forward, ms, w_true=w_true, callback=lambda p: tick())
     per_demo = None
     if s.per_demonstration:
         per_demo = mwal(D, bases, forward,
-                        MWALSettings(alpha=s.alpha, iterations=s.mwal_iterations,
+                        MWALSettings(alpha=alpha, iterations=s.mwal_iterations,
                                      mode="per_demonstration"),
                         w_true=w_true, callback=lambda p: tick())
     seconds["mwal"] = time.perf_counter() - t0
@@ -292,10 +345,11 @@ def summarise(
     st = asdict(s)
     st["task"]["basis_names"] = list(BASIS_NAMES)
     st["robots"] = calibration
-    st["mwal"] = {"alpha": s.alpha, "alpha_paper": -300.0,
-                  "alpha_reason": "the paper's -300 leaves the weights about 50 deg from the truth "
-                  "after 150 iterations (value gap 1e-4): the impact velocity dominates the "
-                  "normalised value vectors; -1e4 gives the smallest final value gap",
+    st["alpha"] = s.resolved("alpha")
+    st["maccepa_calibration"] = s.resolved("maccepa_calibration")
+    st["mwal"] = {"alpha": s.resolved("alpha"), "alpha_paper": -300.0,
+                  "alpha_reason": REGIME_DEFAULTS[s.expert]["alpha_reason"]
+                  if s.alpha is None else "set explicitly",
                   "iterations": s.mwal_iterations, "beta": pooled.beta,
                   "convention": "cost", "normalise_values": True, "select": "last",
                   "value_gap_final": float(pooled.history.value_gap[-1, 0])}
@@ -310,10 +364,16 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
     def pcell(p: tuple[float, float] | None) -> str:
         return "-" if p is None else f"{p[0]:.3f} ± {p[1]:.3f}"
 
+    st = summary["settings"]
+    ex = st["robots"]["expert"]
+    regime = (f"expert regime: {ex['regime']}" + (f" (g_r = {ex['g_r']:.5f} m fitted to the "
+              f"paper's expert cost {ex['target']})" if ex["regime"] == "paper_cost" else
+              " (the paper's printed wrist parameters)")
+              + f"; MACCEPA calibrated by {st['maccepa_calibration']}")
     lines = [
         "# Table I: average cost (33) of imitated trajectories",
         "",
-        f"{summary['settings']['n_evaluation']} random start states; ours (paper).",
+        f"{st['n_evaluation']} random start states; ours (paper); {regime}.",
         "",
         "| robot | direct | feature | inverse optimal |",
         "|---|---|---|---|",
@@ -378,7 +438,11 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
         (
             "Absolute numbers differ from the paper: with the printed wrist parameters the "
             "expert's converged optimum is about -0.11, not -0.026 (impact velocity about 46 "
-            "rad/s; see README and MODELS.md); the ordering is what is compared."
+            "rad/s; see README and MODELS.md); the ordering is what is compared. "
+            "`--expert paper-cost` runs the study with g_r fitted to the paper's expert cost."
+            if ex["regime"] == "printed" else
+            "The expert's mean cost equals the paper's by construction (g_r fitted); the "
+            "robots' numbers are computed, not fitted."
         ),
         "",
         "Seconds: " + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()),
@@ -416,8 +480,10 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
     return paths
 
 
-def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True) -> Table1Result:
-    s = Table1Settings.quick(seed) if quick else Table1Settings(seed=seed)
+def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True,
+         expert: str = "printed") -> Table1Result:
+    s = Table1Settings.quick(seed, expert=expert) if quick else Table1Settings(seed=seed,
+                                                                              expert=expert)
     res = run(s, progress=progress)
     write(res, out)
     return res

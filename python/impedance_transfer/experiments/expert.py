@@ -1,0 +1,113 @@
+"""The expert (human wrist) of the simulation study, in two regimes.
+
+- ``printed``: the wrist with the parameters printed in the paper (MODELS.md). Its optimal hitting
+  movement for eq. (33) costs about -0.11, not the paper's -0.026: the printed muscles are strong
+  enough to wind up to about -85 deg and hit at about 46 rad/s (the paper's cost implies about 10).
+- ``paper_cost``: the same wrist with the one parameter the paper itself calls free, the muscle
+  extension coefficient g_r (Sec. IV-C: "manually adjusted"), chosen so that the expert's mean
+  optimal cost over a fixed grid of start states spanning the study's start range equals the
+  paper's -0.026 (Brent's method on g_r; the cost rises monotonically as g_r shrinks). The grid,
+  not the seeded demonstrations, so that every seed and the quick study share one expert. That g_r is about 0.012 m instead of 0.05 m; the
+  equilibrium range shrinks to about +-0.45 rad and the movement to a short back-swing and a
+  hit at about 10 rad/s, the regime the paper's Table I describes. Some printed value is off
+  (MODELS.md); g_r is our choice of which, not a claim about the paper.
+
+The regime changes only the expert; the robots are then calibrated to it as in either case
+(``calibration.calibrated_robots``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..hitting import HittingTask, solve_hitting
+from ..plants import HumanWrist
+
+#: The regimes ``expert_for`` knows.
+EXPERT_REGIMES = ("printed", "paper_cost")
+#: The expert's mean demonstration cost reported by the paper (Table I caption).
+PAPER_EXPERT_COST = -0.026
+
+
+@dataclass(frozen=True)
+class ExpertFit:
+    """g_r [m] of the wrist whose mean optimal cost over the starts equals ``target``."""
+
+    g_r: float
+    mean_cost: float
+    target: float
+    evaluations: int
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"g_r": self.g_r, "mean_cost": self.mean_cost, "target": self.target,
+                "evaluations": self.evaluations}
+
+
+def mean_optimal_cost(expert: HumanWrist, X0: np.ndarray, task: HittingTask,
+                      settings: Any = None) -> float:
+    """Mean over the start states of the expert's ILQG-optimal cost (33) with the task weights."""
+    sol = solve_hitting(expert, X0, task.weights, task, settings=settings)
+    if not np.all(sol["ok"]):
+        raise RuntimeError(f"ILQG failed on the expert for {int(np.sum(~sol['ok']))} start(s): "
+                           f"{sorted(set(map(str, sol['status'])))}")
+    return float(np.mean(sol["psi"] @ np.asarray(task.weights, dtype=float)))
+
+
+def fit_wrist_to_cost(
+    target: float,
+    X0: Any,
+    task: HittingTask | None = None,
+    bracket: tuple[float, float] = (0.004, 0.05),
+    settings: Any = None,
+    xtol: float = 1e-7,
+) -> ExpertFit:
+    """g_r (both muscles alike) such that the wrist's mean optimal cost over X0 equals target.
+
+    bracket: g_r interval [m] searched; the cost at its ends must straddle ``target``.
+    """
+    task = HittingTask() if task is None else task
+    X0 = np.atleast_2d(np.asarray(X0, dtype=float))
+    if not np.isfinite(target):
+        raise ValueError(f"target must be finite, got {target!r}")
+    lo, hi = (float(b) for b in bracket)
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
+        raise ValueError(f"bracket must be 0 < low < high [m], got {bracket!r}")
+    calls = 0
+
+    def gap(g: float) -> float:
+        nonlocal calls
+        calls += 1
+        return mean_optimal_cost(HumanWrist(g_r=[g, g]), X0, task, settings) - target
+
+    f_lo, f_hi = gap(lo), gap(hi)
+    if np.sign(f_lo) == np.sign(f_hi):
+        raise ValueError(f"the expert's mean cost does not cross {target} for g_r in {bracket}: "
+                         f"{f_lo + target:.4f} .. {f_hi + target:.4f}")
+    g = float(brentq(gap, lo, hi, xtol=xtol))
+    return ExpertFit(g_r=g, mean_cost=gap(g) + target, target=float(target), evaluations=calls)
+
+
+def start_grid(start_deg: tuple[float, float] = (-20.0, 0.0), n: int = 21) -> np.ndarray:
+    """n start states (q, qdot = 0) evenly spread over start_deg [deg]."""
+    q = np.deg2rad(np.linspace(float(start_deg[0]), float(start_deg[1]), int(n)))
+    return np.stack([q, np.zeros_like(q)], axis=1)
+
+
+def expert_for(regime: str, start_deg: tuple[float, float] = (-20.0, 0.0),
+               task: HittingTask | None = None, settings: Any = None,
+               target: float = PAPER_EXPERT_COST) -> tuple[HumanWrist, dict[str, Any]]:
+    """The study's expert in ``regime`` and a JSON-ready record of how it was made.
+
+    start_deg: the study's start range; "paper_cost" fits g_r on ``start_grid(start_deg)``.
+    """
+    if regime == "printed":
+        wrist = HumanWrist()
+        return wrist, {"regime": regime, "g_r": list(wrist.params["g_r"])}
+    if regime == "paper_cost":
+        fit = fit_wrist_to_cost(target, start_grid(start_deg), task, settings=settings)
+        return HumanWrist(g_r=[fit.g_r, fit.g_r]), {"regime": regime, **fit.as_dict()}
+    raise ValueError(f"expert regime must be one of {EXPERT_REGIMES}, got {regime!r}")
