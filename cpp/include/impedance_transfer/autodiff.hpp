@@ -14,10 +14,15 @@
 
 // Dual arithmetic (and the small kernels of ILQG's backward pass) is tiny and
 // hot: force inlining so that it compiles to straight-line code.
+// IT_FLATTEN inlines everything a hot loop calls (ILQG's backward and forward
+// passes): compiler heuristics otherwise inline differently in different
+// translation units, which moved the benchmark by 15 %.
 #if defined(__GNUC__) || defined(__clang__)
 #define IT_INLINE inline __attribute__((always_inline))
+#define IT_FLATTEN __attribute__((flatten))
 #else
 #define IT_INLINE inline
+#define IT_FLATTEN
 #endif
 
 namespace impedance_transfer {

@@ -446,7 +446,7 @@ class IlqgSolver {
 
   // Also computes the projected gradient of the nominal (pg_), whose adjoint
   // recursion reads the same A, B, l per step.
-  bool backward_pass(double mu) {
+  IT_FLATTEN bool backward_pass(double mu) {
     StateVec Vx = hx_;
     Mat<double, NX, NX> Vxx = hxx_;
     StateVec lam = hx_;
@@ -504,7 +504,7 @@ class IlqgSolver {
   }
 
   // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_.
-  double forward_pass(double alpha) {
+  IT_FLATTEN double forward_pass(double alpha) {
     const auto& c = p_->cost;
     Xn_[0] = p_->x0;
     double J = 0;
@@ -521,7 +521,7 @@ class IlqgSolver {
   // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
   // the noise term with the weights W_t of this pass). Returns the step's
   // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
-  double adjoint_step(int t, StateVec* lam) const {
+  IT_INLINE double adjoint_step(int t, StateVec* lam) const {
     ControlVec g = L_[t].lu + B_[t].transpose() * *lam;
     if (p_->noise.active()) {
       const ControlVec sc = p_->noise.scale(U_[t]);

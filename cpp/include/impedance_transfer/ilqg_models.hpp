@@ -108,7 +108,13 @@ struct VsaPendulum {
                         Mat<double, NX, NU>* B,
                         std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
     const double c = dt / inertia, k = base_stiffness + u[1];
-    const double sin_q = std::sin(x[0]), cos_q = std::cos(x[0]);  // one sincos
+    double sin_q, cos_q;
+#if defined(__GLIBC__)
+    ::sincos(x[0], &sin_q, &cos_q);  // one call for both (GNU libm)
+#else
+    sin_q = std::sin(x[0]);
+    cos_q = std::cos(x[0]);
+#endif
     *A << 1.0, dt, -c * (gravity_torque * cos_q + k), 1.0 - c * damping;
     *B << 0.0, 0.0, c * k, c * (u[0] - x[0]);
     if (Fzz) {
