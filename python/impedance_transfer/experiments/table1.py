@@ -98,8 +98,9 @@ class Table1Settings:
     maccepa_calibration: str | None = None  # None = the regime's (REGIME_DEFAULTS)
     reach_tolerance_deg: float = 2.0
     # ILQG's projected-gradient tolerance: at 1e-9 (the solver default) about 1 % of the
-    # warm-started MWAL solves end 'stalled' at 1e-9..7e-9 after ~50 iterations, at the same
-    # optimum as a cold converged solve (cost equal to 1e-15); 1e-8 accepts them at once.
+    # warm-started MWAL solves used to end 'stalled' at 1e-9..7e-9, at the same optimum as a
+    # cold converged solve; since the line search takes round-off-level steps they converge,
+    # and 1e-8 only saves their last iterations.
     ilqg_gradient_tolerance: float = 1e-8
 
     def resolved(self, name: str) -> Any:
