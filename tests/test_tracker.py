@@ -361,3 +361,6 @@ def test_command_for_finds_the_target_on_a_folded_map():
         u = tr.command_for(target)
         assert np.all(u >= lo) and np.all(u <= hi)
         assert np.max(normalised_error(robot, robot.features(u), target)) < 1e-6
+        # The grid's features are computed once per tracker; a fresh tracker agrees exactly.
+        np.testing.assert_array_equal(u, Tracker(robot).command_for(target))
+    assert len(tr._grid_cache) == 1

@@ -220,19 +220,31 @@ def test_solve_hitting_bad_input():
 
 
 def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solution):
-    """The SEA's feature map folds: starting at Tracker.command_for(first target) tracks the
-    mapped features more closely than starting from the box centre."""
+    """The SEA's feature map folds: with the tracker alone, starting at
+    Tracker.command_for(first target) tracks the mapped features more closely than starting
+    from the box centre; re-seeding where the tracker stalls tracks closer still, from either
+    start."""
     pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
     from impedance_transfer.transfer import FeatureTransferSettings, feature_transfer
 
     X0, sol = expert_solution
     sea = calibrated_robots()[0]["edinburgh_sea"]
-    err = {}
+    err, reseeded = {}, {}
     for start in ("command_for", "centre"):
         t = feature_transfer(HumanWrist(), sea, sol["controls"][0], X0[0], TASK, "sea",
-                             FeatureTransferSettings(start=start))
+                             FeatureTransferSettings(start=start, reseed_error=None))
         err[start] = t.info["tracking_error_rms"]
+        assert t.info["reseeds"] == 0
+        r = feature_transfer(HumanWrist(), sea, sol["controls"][0], X0[0], TASK, "sea",
+                             FeatureTransferSettings(start=start))
+        reseeded[start] = r.info["tracking_error_rms"]
+        assert r.info["reseeds"] > 0
     assert err["command_for"] < 0.9 * err["centre"]
+    assert max(reseeded.values()) < err["command_for"]
+    with pytest.raises(ValueError, match="reseed_error"):
+        FeatureTransferSettings(reseed_error=0.0)
+    with pytest.raises(ValueError, match="reseed_refine"):
+        FeatureTransferSettings(reseed_refine=-1)
     with pytest.raises(ValueError, match="start must be"):
         FeatureTransferSettings(start="middle")
     with pytest.raises(ValueError, match="start_grid"):

@@ -193,6 +193,7 @@ class Tracker:
         self.robot = robot
         self.settings = s
         self.ranges = r
+        self._grid_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.P, self.S = robot.P, robot.S
         self.NF = len(feature_names(self.P))
         cls_name = type(robot.core).__name__ + "Tracker"
@@ -340,6 +341,17 @@ class Tracker:
             servo=bool(servo and simulate),
         )
 
+    def _grid_features(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The n-per-command grid over the box and its features, computed once per tracker
+        (the plant is fixed), so repeated ``command_for`` calls cost a lookup."""
+        cache = self._grid_cache
+        if n not in cache:
+            lo, hi = self.robot.command_bounds
+            axes = [np.linspace(lo[i], hi[i], n) for i in range(self.S)]
+            U = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, self.S)
+            cache[n] = (U, np.atleast_2d(self.robot.features(U)))
+        return cache[n]
+
     def command_for(self, phi_target: Any, grid: int = 0, refine_steps: int = 3000) -> np.ndarray:
         """A command (S,) whose features best match phi_target: a start for ``track``.
 
@@ -352,12 +364,11 @@ class Tracker:
         target = self._target(phi_target)
         lo, hi = self.robot.command_bounds
         n = grid if grid > 0 else max(3, round(4000 ** (1.0 / self.S)))
-        axes = [np.linspace(lo[i], hi[i], n) for i in range(self.S)]
-        U = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, self.S)
+        U, phi = self._grid_features(int(n))
         w = self.ranges.upper - self.ranges.lower
         w = np.where(w > 1e-12, w, 1.0)
         tracked = self.priority > 0
-        err = np.sum((((self.robot.features(U) - target) / w)[:, tracked]) ** 2, axis=1)
+        err = np.sum((((phi - target) / w)[:, tracked]) ** 2, axis=1)
         near = np.flatnonzero(err <= err.min() + 1e-3)
         if near.size > 1:
             imp = self.robot.impedance(U[near])

@@ -5,7 +5,8 @@
   the paper applies it to the Edinburgh SEA only).
 - feature-based: the expert's equilibrium q0(u) and stiffness k(u) (eqs. 31-32), normalised by
   the expert's admissible feature ranges and mapped onto the robot's
-  (``plants.FeatureRanges.map_from``), tracked on the simulated robot by the eq. (18) tracker.
+  (``plants.FeatureRanges.map_from``), tracked on the simulated robot by the eq. (18) tracker,
+  re-seeded from the global best match of a target where it stalls on a folded feature map.
 - inverse optimal: the weights learnt by MWAL on the expert, then ILQG on the robot with the
   corresponding bases ((q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's own torque).
 
@@ -176,6 +177,13 @@ class FeatureTransferSettings:
     start: where the settling starts: "command_for" (``Tracker.command_for`` of the first
         target: the right sheet of a folded feature map, e.g. the SEA's) or "centre" (the
         box centre). start_grid: grid points per command of that search.
+    reseed_error: eq. (18) is local; where a target jumps across a fold of the feature map
+        (the SEA's in the hit) it can stall in a local minimum of the feature error on the
+        box boundary. When the command of a task step misses its target by more than this
+        normalised RMS feature error, it is replaced by the global best match of that target
+        (``Tracker.command_for``, refined for ``reseed_refine`` periods) if that matches
+        better, and tracking continues from there: offline, the route may re-seed its tracker
+        as an operator would. None: the tracker alone.
     """
 
     substeps: int = 5
@@ -183,6 +191,8 @@ class FeatureTransferSettings:
     settle_periods: int = 200
     start: str = "command_for"
     start_grid: int = 21
+    reseed_error: float | None = 0.05
+    reseed_refine: int = 200
 
     def __post_init__(self) -> None:
         if self.start not in ("command_for", "centre"):
@@ -195,6 +205,11 @@ class FeatureTransferSettings:
             raise ValueError(f"gain must be in (0, 1], got {self.gain!r}")
         if int(self.settle_periods) != self.settle_periods or self.settle_periods < 0:
             raise ValueError(f"settle_periods must be >= 0, got {self.settle_periods!r}")
+        if self.reseed_error is not None and not (np.isfinite(self.reseed_error)
+                                                  and self.reseed_error > 0):
+            raise ValueError(f"reseed_error must be positive or None, got {self.reseed_error!r}")
+        if int(self.reseed_refine) != self.reseed_refine or self.reseed_refine < 0:
+            raise ValueError(f"reseed_refine must be an integer >= 0, got {self.reseed_refine!r}")
 
 
 def feature_transfer(
@@ -224,17 +239,39 @@ def feature_transfer(
     settle = tracker.track(np.repeat(target[:1], max(s.settle_periods, 1), axis=0), u_start)
     # Block t of `substeps` periods tracks target t; the command at the block's end is held
     # over task step t (piecewise constant, like the expert's and ILQG's commands).
+    width = robot.ranges().upper - robot.ranges().lower
+
+    def step_errors(U: np.ndarray, tgt: np.ndarray) -> np.ndarray:
+        return np.sqrt(np.mean(((np.atleast_2d(robot.features(U)) - tgt) / width) ** 2, axis=1))
+
     fine = np.repeat(target, s.substeps, axis=0)
     tr = tracker.track(fine, settle.u_next)
-    U = tr.u_after[s.substeps - 1 :: s.substeps]  # u_after[i]: command once target i is processed
-    U = np.clip(U, lo, hi)
-    phi = np.atleast_2d(robot.features(U))
-    err = (phi - target) / (robot.ranges().upper - robot.ranges().lower)
+    U = np.clip(tr.u_after[s.substeps - 1 :: s.substeps], lo, hi)  # u_after[i]: after target i
+    flags = int(np.bitwise_or.reduce(np.asarray(tr.status, dtype=np.int64)))
+    reseeds = 0
+    if s.reseed_error is not None:
+        bad = np.flatnonzero(step_errors(U, target) > s.reseed_error)
+        if bad.size:  # from the first miss on, block by block with re-seeding
+            t0 = int(bad[0])
+            u = U[t0 - 1] if t0 > 0 else settle.u_next
+            for t in range(t0, task.steps):
+                b = tracker.track(np.repeat(target[t : t + 1], s.substeps, axis=0), u)
+                flags |= int(np.bitwise_or.reduce(np.asarray(b.status, dtype=np.int64)))
+                ut = np.clip(b.u_after[-1], lo, hi)
+                e = step_errors(ut[None], target[t : t + 1])[0]
+                if e > s.reseed_error:
+                    ug = np.clip(tracker.command_for(target[t], grid=s.start_grid,
+                                                     refine_steps=s.reseed_refine), lo, hi)
+                    if step_errors(ug[None], target[t : t + 1])[0] < e:
+                        ut, reseeds = ug, reseeds + 1
+                U[t] = u = ut
+    err = step_errors(U, target)
     info = {
         "target_q0": target[:, 0],
         "target_k": target[:, 1],
         "tracking_error_rms": float(np.sqrt(np.mean(err**2))),
-        "tracker_flags": int(np.bitwise_or.reduce(np.asarray(tr.status, dtype=np.int64))),
+        "tracker_flags": flags,
+        "reseeds": reseeds,
     }
     return trajectory_from_commands(robot, x0, U, task, "feature", name, info=info)
 
