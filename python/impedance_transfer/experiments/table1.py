@@ -442,8 +442,8 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
             "rad/s; see README and MODELS.md); the ordering is what is compared. "
             "`--expert paper-cost` runs the study with g_r fitted to the paper's expert cost."
             if ex["regime"] == "printed" else
-            "The expert's mean cost equals the paper's by construction (g_r fitted); the "
-            "robots' numbers are computed, not fitted."
+            "The expert's g_r is fitted so that its mean cost over a grid of starts equals the "
+            "paper's; the robots' numbers are computed, not fitted."
         ),
         "",
         "Seconds: " + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()),
