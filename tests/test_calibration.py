@@ -106,7 +106,7 @@ def test_maccepa_torque_criterion_is_the_least_squares_kappa():
     """criterion="torque": kappa minimises the torque mismatch to the expert under the feature
     correspondence (closed form; perturbing it either way increases the error), and trades
     stiffness range for it: the MACCEPA ends weaker in stiffness than the wrist."""
-    from impedance_transfer.calibration import _maccepa_torque_field
+    from impedance_transfer.calibration import _maccepa_commands, _maccepa_torque_field
 
     wrist = HumanWrist()
     t = capability_targets(wrist)
@@ -127,10 +127,7 @@ def test_maccepa_torque_criterion_is_the_least_squares_kappa():
     g = np.linspace(0, 1, 5)
     Ue = np.array([[a, b] for a in g for b in g])
     target = unit.ranges().map_from(wrist.ranges(), np.atleast_2d(wrist.features(Ue)))
-    lo, hi = unit.command_bounds
-    r = unit.ranges()
-    Um = np.stack([target[:, 0], lo[1] + (target[:, 1] - r.k_min[0]) / (r.k_max[0] - r.k_min[0])
-                   * (hi[1] - lo[1])], 1)
+    Um = _maccepa_commands(unit, target)
     np.testing.assert_allclose(np.atleast_2d(unit.features(Um)), target, atol=1e-9)
     robot = by_tau.plant()
     assert robot.ranges().k_max[0] < t.k_max

@@ -14,20 +14,9 @@
 #include <Eigen/Cholesky>
 
 #include "impedance_transfer/box_qp.hpp"
+#include "check.hpp"
 
 using namespace impedance_transfer;
-
-static int failures = 0, checks = 0;
-#define CHECK(cond, ...)                                 \
-  do {                                                   \
-    ++checks;                                            \
-    if (!(cond)) {                                       \
-      ++failures;                                        \
-      std::printf("FAIL %s:%d: ", __FILE__, __LINE__);   \
-      std::printf(__VA_ARGS__);                          \
-      std::printf("\n");                                 \
-    }                                                    \
-  } while (0)
 
 template <int n>
 Mat<double, n, n> random_spd(std::mt19937& gen, double min_eig) {
@@ -172,6 +161,5 @@ int main() {
   check_box_qp<2>(gen);
   check_box_qp<3>(gen);
   check_box_qp<4>(gen);
-  std::printf("%d checks, %d failed\n", checks, failures);
-  return failures == 0 ? 0 : 1;
+  return impedance_transfer_test::report();
 }

@@ -9,18 +9,9 @@
 #include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/plants.hpp"
 
-using namespace impedance_transfer;
+#include "check.hpp"
 
-static int failures = 0;
-#define CHECK(cond, ...)                    \
-  do {                                      \
-    if (!(cond)) {                          \
-      ++failures;                           \
-      std::printf("FAIL %s:%d: ", __FILE__, __LINE__); \
-      std::printf(__VA_ARGS__);             \
-      std::printf("\n");                    \
-    }                                       \
-  } while (0)
+using namespace impedance_transfer;
 
 template <class Plant>
 void check_plant() {
@@ -100,6 +91,5 @@ int main() {
     threw = true;
   }
   CHECK(threw, "MACCEPA with C <= B must throw");
-  std::printf("%d passed, %d failed\n", failures == 0 ? 1 : 0, failures);
-  return failures == 0 ? 0 : 1;
+  return impedance_transfer_test::report();
 }

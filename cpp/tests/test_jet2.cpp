@@ -10,20 +10,9 @@
 #include "impedance_transfer/ilqg.hpp"
 #include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/plants.hpp"
+#include "check.hpp"
 
 using namespace impedance_transfer;
-
-static int failures = 0, checks = 0;
-#define CHECK(cond, ...)                                 \
-  do {                                                   \
-    ++checks;                                            \
-    if (!(cond)) {                                       \
-      ++failures;                                        \
-      std::printf("FAIL %s:%d: ", __FILE__, __LINE__);   \
-      std::printf(__VA_ARGS__);                          \
-      std::printf("\n");                                 \
-    }                                                    \
-  } while (0)
 
 constexpr int N = 3;
 using J = Jet2<N>;
@@ -171,6 +160,5 @@ int main() {
     const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01, Integrator::RK4);
     check_model(Plant::kName, m, x, u);
   });
-  std::printf("%d checks, %d failed\n", checks, failures);
-  return failures == 0 ? 0 : 1;
+  return impedance_transfer_test::report();
 }

@@ -5,19 +5,9 @@
 
 #include "../../bench/alloc_counter.hpp"
 #include "../../bench/tracker_cases.hpp"
+#include "check.hpp"
 
 using namespace impedance_transfer;
-
-static int failures = 0;
-#define CHECK(cond, ...)                                   \
-  do {                                                     \
-    if (!(cond)) {                                         \
-      std::printf("FAIL %s:%d: ", __FILE__, __LINE__);     \
-      std::printf(__VA_ARGS__);                            \
-      std::printf("\n");                                   \
-      ++failures;                                          \
-    }                                                      \
-  } while (0)
 
 template <class Plant>
 void run_plant(const Plant& plant) {
@@ -78,6 +68,5 @@ int main() {
   run_plant(Maccepa{});
   run_plant(EdinburghSEA{});
   run_plant(HumanWrist{});
-  std::printf(failures ? "FAILED (%d)\n" : "all passed\n", failures);
-  return failures ? 1 : 0;
+  return impedance_transfer_test::report();
 }

@@ -108,21 +108,27 @@ class MaccepaCalibration:
         return Maccepa(**kw)
 
 
+def _maccepa_commands(robot: Maccepa, target: np.ndarray) -> np.ndarray:
+    """The MACCEPA commands (N, 2) realising features target (N, 2) = (q0, k) within its
+    ranges, in closed form: u1 = q0, and u2 scales like the normalised stiffness (k is linear
+    in u2 at equilibrium, eq. 7), independent of kappa."""
+    lo, hi = robot.command_bounds
+    r = robot.ranges()
+    n_k = (target[:, 1] - r.k_min[0]) / (r.k_max[0] - r.k_min[0])
+    return np.stack([target[:, 0], lo[1] + n_k * (hi[1] - lo[1])], axis=1)
+
+
 def _maccepa_torque_field(expert: Plant, unit: Maccepa, q0_max: float,
                           grid: int) -> tuple[np.ndarray, np.ndarray]:
     """Expert torques and unit-kappa MACCEPA torques on a grid of expert commands u_e and joint
-    angles q in [-q0_max, q0_max] (qdot = 0). The MACCEPA command realises the expert's
-    normalised features (the feature route's correspondence): u1 = q0, and u2 scales like the
-    normalised stiffness (k is linear in u2, eq. 7), which makes the robot command independent
-    of kappa, so the robot torque is kappa times the unit one."""
+    angles q in [-q0_max, q0_max] (qdot = 0). The MACCEPA is commanded to the expert's
+    normalised features (the feature route's correspondence); that command does not depend on
+    kappa, so the robot torque is kappa times the unit one."""
     lo_e, hi_e = expert.command_bounds
     g = np.linspace(0.0, 1.0, grid)
     Ue = np.array([lo_e + np.array([a, b]) * (hi_e - lo_e) for a in g for b in g])
     target = unit.ranges().map_from(expert.ranges(), np.atleast_2d(expert.features(Ue)))
-    lo, hi = unit.command_bounds
-    r = unit.ranges()
-    n_k = (target[:, 1] - r.k_min[0]) / (r.k_max[0] - r.k_min[0])
-    Um = np.stack([target[:, 0], lo[1] + n_k * (hi[1] - lo[1])], axis=1)
+    Um = _maccepa_commands(unit, target)
     te, tm = [], []
     zero = np.zeros((len(Ue), 1))
     for q in np.linspace(-q0_max, q0_max, grid):
@@ -170,15 +176,11 @@ def calibrate_maccepa(
     k_unit = unit.stiffness(u=np.array([0.0, hi[1]]))  # K is linear in kappa (eq. 7)
     if not k_unit > 0:
         raise ValueError(f"MACCEPA stiffness at full pretension is {k_unit!r}; check u2_max")
-    field = _maccepa_torque_field(e, unit, t.q0_max, int(grid)) if e is not None else None
-    if criterion == "stiffness":
-        kappa = t.k_max / k_unit
-    else:
-        te, tm = field
-        kappa = float(te @ tm / (tm @ tm))
-    err = float("nan")
-    if field is not None:
-        te, tm = field
+    kappa, err = t.k_max / k_unit, float("nan")
+    if e is not None:
+        te, tm = _maccepa_torque_field(e, unit, t.q0_max, int(grid))
+        if criterion == "torque":
+            kappa = float(te @ tm / (tm @ tm))
         err = float(np.sqrt(np.mean((kappa * tm - te) ** 2) / np.mean(te**2)))
     robot = Maccepa(**{**maccepa_params, "kappa": kappa, "u1_max": t.q0_max})
     return MaccepaCalibration(kappa=float(kappa), u1_max=t.q0_max, targets=t,

@@ -244,10 +244,13 @@ def feature_transfer(
     def step_errors(U: np.ndarray, tgt: np.ndarray) -> np.ndarray:
         return np.sqrt(np.mean(((np.atleast_2d(robot.features(U)) - tgt) / width) ** 2, axis=1))
 
+    def status_flags(result: Any) -> int:  # union of the tracker's per-period status bits
+        return int(np.bitwise_or.reduce(np.asarray(result.status, dtype=np.int64)))
+
     fine = np.repeat(target, s.substeps, axis=0)
     tr = tracker.track(fine, settle.u_next)
     U = np.clip(tr.u_after[s.substeps - 1 :: s.substeps], lo, hi)  # u_after[i]: after target i
-    flags = int(np.bitwise_or.reduce(np.asarray(tr.status, dtype=np.int64)))
+    flags = status_flags(tr)
     reseeds = 0
     if s.reseed_error is not None:
         bad = np.flatnonzero(step_errors(U, target) > s.reseed_error)
@@ -256,7 +259,7 @@ def feature_transfer(
             u = U[t0 - 1] if t0 > 0 else settle.u_next
             for t in range(t0, task.steps):
                 b = tracker.track(np.repeat(target[t : t + 1], s.substeps, axis=0), u)
-                flags |= int(np.bitwise_or.reduce(np.asarray(b.status, dtype=np.int64)))
+                flags |= status_flags(b)
                 ut = np.clip(b.u_after[-1], lo, hi)
                 e = step_errors(ut[None], target[t : t + 1])[0]
                 if e > s.reseed_error:

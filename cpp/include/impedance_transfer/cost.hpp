@@ -242,8 +242,7 @@ void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::N
         using J = Jet2<NZ>;
         Vec<J, NX> xd;
         Vec<J, NU> ud;
-        for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
-        for (int k = 0; k < NU; ++k) ud[k] = J::variable(u[k], NX + k);
+        seed_state_command<J>(x, u, &xd, &ud);
         const auto tau = model.template actuator_torque<J>(xd, ud);
         J e(0.0);
         for (int j = 0; j < tau.size(); ++j)

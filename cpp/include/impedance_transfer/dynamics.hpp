@@ -108,8 +108,7 @@ class JointDynamics {
     using D = Dual<double, NX + NU>;
     Vec<D, NX> xd;
     Vec<D, NU> ud;
-    for (int i = 0; i < NX; ++i) xd[i] = D::variable(x[i], i);
-    for (int k = 0; k < NU; ++k) ud[k] = D::variable(u[k], NX + k);
+    seed_state_command<D>(x, u, &xd, &ud);
     const Vec<D, NX> y = fun(xd, ud);
     for (int i = 0; i < NX; ++i) {
       if (value) (*value)[i] = y[i].v;

@@ -191,8 +191,7 @@ struct StepDerivatives {
     using D = Dual<double, NZ>;
     Vec<D, NX> xd;
     Vec<D, NU> ud;
-    for (int i = 0; i < NX; ++i) xd[i] = D::variable(x[i], i);
-    for (int k = 0; k < NU; ++k) ud[k] = D::variable(u[k], NX + k);
+    seed_state_command<D>(x, u, &xd, &ud);
     const Vec<D, NX> y = m.template step<D>(xd, ud);
     for (int i = 0; i < NX; ++i) {
       for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j];
@@ -204,8 +203,7 @@ struct StepDerivatives {
     using J = Jet2<NZ>;
     Vec<J, NX> xd;
     Vec<J, NU> ud;
-    for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
-    for (int k = 0; k < NU; ++k) ud[k] = J::variable(u[k], NX + k);
+    seed_state_command<J>(x, u, &xd, &ud);
     const Vec<J, NX> y = m.template step<J>(xd, ud);
     for (int i = 0; i < NX; ++i) {
       for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].g[j];

@@ -146,6 +146,15 @@ using TorqueDerivativesOf = TorqueDerivatives<Plant::P, Plant::S>;
 template <class Plant>
 using TorqueJacobiansOf = TorqueJacobians<Plant::P, Plant::S>;
 
+// Seeds a state x and a command u as the AD variables z = (x, u): x_i is
+// direction i, u_k direction NX + k (T: Dual<double, NZ> or Jet2<NZ>, NZ >= NX + NU).
+template <class T, int NX, int NU>
+void seed_state_command(const Vec<double, NX>& x, const Vec<double, NU>& u, Vec<T, NX>* xd,
+                        Vec<T, NU>* ud) {
+  for (int i = 0; i < NX; ++i) (*xd)[i] = T::variable(x[i], i);
+  for (int k = 0; k < NU; ++k) (*ud)[k] = T::variable(u[k], NX + k);
+}
+
 // First derivatives by one forward-mode pass over z = (q, qdot, u).
 template <class Plant>
 TorqueJacobiansOf<Plant> torque_jacobians(const Plant& plant, const Vec<double, Plant::P>& q,
