@@ -30,7 +30,8 @@ struct BoxQpWorkspace {
   // 0 free. The next call (next ILQG iteration, same time step) tries it first.
   std::array<int, n> side{};
   bool factored = false;
-  int iterations = 0;      // projected-Newton iterations (0: the active-set guess held)
+  int attempts = 0;        // active-set attempts of the fast path (1: the guess held)
+  int iterations = 0;      // projected-Newton iterations (0: the fast path solved it)
   void reset() { side.fill(0); }
 };
 
@@ -56,47 +57,79 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 }
 }  // namespace box_qp_detail
 
-// Solves in place from the warm start x. Returns false when H restricted to
-// the free set is not positive definite (the caller regularises and retries).
+// Fast path, a primal-dual active-set method (Hintermueller, Ito & Kunisch
+// 2003): starts from the active set of the previous solve on this workspace
+// (all free at first), solves the equality-constrained QP on it and accepts
+// it if it satisfies the KKT conditions (free variables inside the box,
+// clamped ones pushed outward): for a strictly convex QP that is the
+// solution. Otherwise it clamps the free variables that left the box at the
+// bound they crossed, frees the clamped ones pulled inward, and tries again,
+// at most `attempts` times (it can cycle on general H). False when that runs
+// out or a free-set Hessian is not positive definite (then box_qp_newton
+// decides). Plain arrays so that an inlining caller keeps them in registers.
 template <int n>
-IT_INLINE bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
-            const Vec<double, n>& hi, Vec<double, n>* x_io, BoxQpWorkspace<n>* ws,
-            const BoxQpSettings& s = BoxQpSettings{}) {
+IT_INLINE bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const double (&lo)[n],
+                            const double (&hi)[n], double (&x)[n], BoxQpWorkspace<n>* ws,
+                            int attempts = n + 2) {
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    double xg[n], M[n][n];
+    bool fr[n];
+    for (int k = 0; k < n; ++k) {
+      fr[k] = ws->side[k] == 0;
+      xg[k] = ws->side[k] < 0 ? lo[k] : (ws->side[k] > 0 ? hi[k] : 0.0);
+    }
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) M[i][j] = fr[i] && fr[j] ? H[i][j] : (i == j ? 1.0 : 0.0);
+    if (!ws->llt.compute(M)) return false;
+    // H_ff x_f = -(g + H x_c)_f; the masked factor leaves clamped rows at 0.
+    double r[n];
+    for (int i = 0; i < n; ++i) {
+      double s = g[i];
+      for (int j = 0; j < n; ++j) s += H[i][j] * xg[j];
+      r[i] = fr[i] ? -s : 0.0;
+    }
+    ws->llt.solve_in_place(r);
+    for (int i = 0; i < n; ++i) xg[i] += r[i];
+    bool kkt = true;
+    std::array<int, n> next = ws->side;
+    for (int k = 0; k < n; ++k) {
+      if (fr[k]) {
+        if (!(xg[k] > lo[k])) next[k] = -1;
+        else if (!(xg[k] < hi[k])) next[k] = 1;
+        else continue;
+      } else {
+        double grad = g[k];
+        for (int j = 0; j < n; ++j) grad += H[k][j] * xg[j];
+        if (ws->side[k] < 0 ? grad > 0 : grad < 0) continue;
+        next[k] = 0;
+      }
+      kkt = false;
+    }
+    if (kkt) {
+      for (int k = 0; k < n; ++k) {
+        x[k] = xg[k];
+        ws->free[k] = fr[k] ? 1.0 : 0.0;
+      }
+      ws->factored = true;
+      ws->attempts = attempt + 1;
+      ws->iterations = 0;
+      return true;
+    }
+    ws->side = next;
+  }
+  return false;
+}
+
+// Projected Newton from the warm start x (clamped into the box first); also
+// records the solution's active set for the next box_qp_guess. Returns false
+// when H restricted to the free set is not positive definite.
+template <int n>
+bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
+                   const Vec<double, n>& hi, Vec<double, n>* x_io, BoxQpWorkspace<n>* ws,
+                   const BoxQpSettings& s = BoxQpSettings{}) {
   using box_qp_detail::clamped_set;
   using box_qp_detail::masked;
   Vec<double, n>& x = *x_io;
-  // Fast path: guess the active set of the previous solve (all free at first),
-  // solve the equality-constrained QP on it and accept it if it satisfies the
-  // KKT conditions (free variables strictly inside, clamped ones pushed
-  // outward): for a strictly convex QP that is the solution.
-  {
-    Vec<double, n> xg, free;
-    bool all_free = true;
-    for (int k = 0; k < n; ++k) {
-      free[k] = ws->side[k] == 0 ? 1.0 : 0.0;
-      xg[k] = ws->side[k] < 0 ? lo[k] : (ws->side[k] > 0 ? hi[k] : 0.0);
-      all_free = all_free && ws->side[k] == 0;
-    }
-    if (all_free ? ws->llt.compute(H) : ws->llt.compute(masked<n>(H, free))) {
-      // H_ff x_f = -(g + H x_c)_f; the masked factor leaves clamped rows at 0.
-      Vec<double, n> rhs = -(g + H * xg).cwiseProduct(free);
-      ws->llt.template solve_in_place<1>(&rhs);
-      xg += rhs;
-      const Vec<double, n> grad = g + H * xg;
-      bool kkt = true;
-      for (int k = 0; k < n && kkt; ++k) {
-        if (ws->side[k] == 0) kkt = xg[k] > lo[k] && xg[k] < hi[k];
-        else kkt = ws->side[k] < 0 ? grad[k] > 0 : grad[k] < 0;
-      }
-      if (kkt) {
-        x = xg;
-        ws->free = free;
-        ws->factored = true;
-        ws->iterations = 0;
-        return true;
-      }
-    }
-  }
   x = x.cwiseMax(lo).cwiseMin(hi);
   auto value = [&](const Vec<double, n>& y) { return g.dot(y) + 0.5 * y.dot(H * y); };
   double f = value(x);
@@ -150,4 +183,26 @@ IT_INLINE bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const
   return true;
 }
 
+// Solves in place from the warm start x: the active-set guess, else projected
+// Newton. Returns false when H restricted to the free set is not positive
+// definite (the caller regularises and retries).
+template <int n>
+bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
+            const Vec<double, n>& hi, Vec<double, n>* x_io, BoxQpWorkspace<n>* ws,
+            const BoxQpSettings& s = BoxQpSettings{}) {
+  double Ha[n][n], ga[n], la[n], ha[n], xa[n];
+  for (int i = 0; i < n; ++i) {
+    ga[i] = g[i];
+    la[i] = lo[i];
+    ha[i] = hi[i];
+    for (int j = 0; j < n; ++j) Ha[i][j] = H(i, j);
+  }
+  if (box_qp_guess<n>(Ha, ga, la, ha, xa, ws)) {
+    for (int i = 0; i < n; ++i) (*x_io)[i] = xa[i];
+    return true;
+  }
+  return box_qp_newton<n>(H, g, lo, hi, x_io, ws, s);
+}
+
 }  // namespace impedance_transfer
+

@@ -14,6 +14,7 @@
 // without callbacks in the inner loop.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -108,22 +109,74 @@ struct Cost {
   }
 };
 
-// Second-order expansion of a scalar function of (x, u).
+// Gradient and Hessian of the running cost at one (x_t, u_t).
 template <int NX, int NU>
 struct CostDerivatives {
-  double l = 0;
   Vec<double, NX> lx;
   Vec<double, NU> lu;
   Mat<double, NX, NX> lxx;
   Mat<double, NU, NU> luu;
   Mat<double, NU, NX> lux;
-  void set_zero() {
-    l = 0;
-    lx.setZero();
-    lu.setZero();
-    lxx.setZero();
-    luu.setZero();
-    lux.setZero();
+};
+
+// Every running basis but the torque one is a squared affine function of
+// z = (x, u), so their weighted sum is one quadratic 0.5 z'Hz + g'z + const
+// with H and g fixed for the whole problem: built once per solve, it turns the
+// per-step expansion into l_z = H z + g and a copy of H. Two versions, because
+// the command-rate basis is off at t = 0 unless x_0 carries u_{-1}.
+template <int NX, int NU>
+struct QuadraticRunningCost {
+  static constexpr int NZ = NX + NU;
+  std::array<Mat<double, NZ, NZ>, 2> H;  // [0]: t = 0, [1]: t >= 1
+  std::array<Vec<double, NZ>, 2> g;
+  bool has_torque = false;
+
+  QuadraticRunningCost() = default;
+  explicit QuadraticRunningCost(const Cost<NX, NU>& c) {
+    for (int v = 0; v < 2; ++v) {
+      H[v].setZero();
+      g[v].setZero();
+    }
+    const double s = c.running_scale();
+    for (const auto& b : c.bases) {
+      const double w = s * b.weight;
+      switch (b.kind) {
+        case BasisKind::RunningSquaredError:  // w (x_i - r)^2
+          add_square(b.index, -1, b.target, w, 0);
+          add_square(b.index, -1, b.target, w, 1);
+          break;
+        case BasisKind::CommandSquared:  // w (u_k - r)^2
+          for (int k = 0; k < NU; ++k)
+            if (b.index < 0 || b.index == k) {
+              add_square(NX + k, -1, b.target, w, 0);
+              add_square(NX + k, -1, b.target, w, 1);
+            }
+          break;
+        case BasisKind::CommandRateSquared:  // w ((u_k - x_{o+k}) / dt)^2
+          for (int k = 0; k < NU; ++k)
+            if (b.index < 0 || b.index == k) {
+              const int o = c.previous_command_offset + k;
+              if (c.rate_from_start) add_square(NX + k, o, 0.0, w / (c.dt * c.dt), 0);
+              add_square(NX + k, o, 0.0, w / (c.dt * c.dt), 1);
+            }
+          break;
+        case BasisKind::TorqueSquared: has_torque = true; break;
+        default: break;  // terminal bases
+      }
+    }
+  }
+
+ private:
+  // Adds w (z_i - z_j - r)^2 (j = -1: w (z_i - r)^2) to version v.
+  void add_square(int i, int j, double r, double w, int v) {
+    H[v](i, i) += 2 * w;
+    g[v][i] -= 2 * w * r;
+    if (j >= 0) {
+      H[v](j, j) += 2 * w;
+      H[v](i, j) -= 2 * w;
+      H[v](j, i) -= 2 * w;
+      g[v][j] += 2 * w * r;
+    }
   }
 };
 
@@ -191,76 +244,51 @@ double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
   return s;
 }
 
-// Exact expansion of the weighted running cost (scaled by s) at (x, u, t).
+// Exact expansion of the weighted running cost (scaled by s) at (x, u, t):
+// the quadratic bases from q (built from c), the torque basis by second-order
+// AD through the plant's actuator torque.
 template <class Model>
-void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
-                              const Vec<double, Model::NX>& x, const Vec<double, Model::NU>& u,
-                              int t, CostDerivatives<Model::NX, Model::NU>* d) {
-  constexpr int NX = Model::NX, NU = Model::NU;
-  d->set_zero();
+IT_INLINE void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                                        const QuadraticRunningCost<Model::NX, Model::NU>& q,
+                                        const Vec<double, Model::NX>& x,
+                                        const Vec<double, Model::NU>& u, int t,
+                                        CostDerivatives<Model::NX, Model::NU>* d) {
+  constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
+  const int v = t == 0 ? 0 : 1;
+  const auto& H = q.H[v];
+  const auto& g = q.g[v];
+  for (int i = 0; i < NZ; ++i) {
+    double s = g[i];
+    for (int j = 0; j < NX; ++j) s += H(i, j) * x[j];
+    for (int k = 0; k < NU; ++k) s += H(i, NX + k) * u[k];
+    if (i < NX) d->lx[i] = s; else d->lu[i - NX] = s;
+  }
+  d->lxx = H.template topLeftCorner<NX, NX>();
+  d->luu = H.template bottomRightCorner<NU, NU>();
+  d->lux = H.template bottomLeftCorner<NU, NX>();
+  if (!q.has_torque) return;
   const double s = c.running_scale();
   for (const auto& b : c.bases) {
-    if (is_terminal(b.kind)) continue;
+    if (b.kind != BasisKind::TorqueSquared) continue;
+    // tau^2 on second-order jets over z = (x, u): value, gradient and Hessian in one pass.
     const double w = s * b.weight;
-    switch (b.kind) {
-      case BasisKind::RunningSquaredError: {
-        const double e = x[b.index] - b.target;
-        d->l += w * e * e;
-        d->lx[b.index] += 2 * w * e;
-        d->lxx(b.index, b.index) += 2 * w;
-        break;
+    using J = Jet2<NZ>;
+    Vec<J, NX> xd;
+    Vec<J, NU> ud;
+    seed_state_command<J>(x, u, &xd, &ud);
+    const auto tau = model.template actuator_torque<J>(xd, ud);
+    J e(0.0);
+    for (int j = 0; j < tau.size(); ++j)
+      if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
+    for (int i = 0; i < NZ; ++i) {
+      const double gi = w * e.g[i];
+      if (i < NX) d->lx[i] += gi; else d->lu[i - NX] += gi;
+      for (int j = 0; j < NZ; ++j) {
+        const double h = w * e.hessian(i, j);
+        if (i < NX && j < NX) d->lxx(i, j) += h;
+        else if (i >= NX && j >= NX) d->luu(i - NX, j - NX) += h;
+        else if (i >= NX && j < NX) d->lux(i - NX, j) += h;
       }
-      case BasisKind::CommandSquared: {
-        for (int k = 0; k < NU; ++k) {
-          if (b.index >= 0 && b.index != k) continue;
-          const double e = u[k] - b.target;
-          d->l += w * e * e;
-          d->lu[k] += 2 * w * e;
-          d->luu(k, k) += 2 * w;
-        }
-        break;
-      }
-      case BasisKind::CommandRateSquared: {
-        if (t == 0 && !c.rate_from_start) break;
-        const int o = c.previous_command_offset;
-        const double g = w / (c.dt * c.dt);
-        for (int k = 0; k < NU; ++k) {
-          if (b.index >= 0 && b.index != k) continue;
-          const double e = u[k] - x[o + k];
-          d->l += g * e * e;
-          d->lu[k] += 2 * g * e;
-          d->lx[o + k] -= 2 * g * e;
-          d->luu(k, k) += 2 * g;
-          d->lxx(o + k, o + k) += 2 * g;
-          d->lux(k, o + k) -= 2 * g;
-        }
-        break;
-      }
-      case BasisKind::TorqueSquared: {
-        // tau^2 on second-order jets over z = (x, u): value, gradient and Hessian in one pass.
-        constexpr int NZ = NX + NU;
-        using J = Jet2<NZ>;
-        Vec<J, NX> xd;
-        Vec<J, NU> ud;
-        seed_state_command<J>(x, u, &xd, &ud);
-        const auto tau = model.template actuator_torque<J>(xd, ud);
-        J e(0.0);
-        for (int j = 0; j < tau.size(); ++j)
-          if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
-        d->l += w * e.v;
-        for (int i = 0; i < NZ; ++i) {
-          const double gi = w * e.g[i];
-          if (i < NX) d->lx[i] += gi; else d->lu[i - NX] += gi;
-          for (int j = 0; j < NZ; ++j) {
-            const double h = w * e.hessian(i, j);
-            if (i < NX && j < NX) d->lxx(i, j) += h;
-            else if (i >= NX && j >= NX) d->luu(i - NX, j - NX) += h;
-            else if (i >= NX && j < NX) d->lux(i - NX, j) += h;
-          }
-        }
-        break;
-      }
-      default: break;
     }
   }
 }

@@ -33,6 +33,7 @@
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/ilqg_models.hpp"
 #include "impedance_transfer/jet2.hpp"
+#include "impedance_transfer/riccati.hpp"
 
 namespace impedance_transfer {
 
@@ -264,6 +265,7 @@ class IlqgSolver {
     Result r;
     r.info.history.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
     p_ = &p;
+    quad_ = QuadraticRunningCost<NX, NU>(p.cost);
     s_ = &s;
     const ControlVec mid = 0.5 * (p.lower + p.upper);
     for (int t = 0; t < N; ++t) {
@@ -421,7 +423,7 @@ class IlqgSolver {
         StepDerivatives<Model>::second(model_, X_[t], U_[t], &A_[t], &B_[t], &Fzz_[t]);
       else
         StepDerivatives<Model>::first(model_, X_[t], U_[t], &A_[t], &B_[t]);
-      running_cost_derivatives(model_, p_->cost, X_[t], U_[t], t, &L_[t]);
+      running_cost_derivatives(model_, p_->cost, quad_, X_[t], U_[t], t, &L_[t]);
     }
     double h;
     terminal_cost_derivatives(p_->cost, X_[N_], &h, &hx_, &hxx_);
@@ -432,69 +434,71 @@ class IlqgSolver {
   // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
   // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu]). W is frozen for the line search and its
   // u-dependence through C(u) is added to Q_u, Q_uu (Todorov & Li 2005).
-  void add_noise(int t, ControlVec* Qu, Mat<double, NU, NU>* Quu) {
+  void add_noise(int t, QExpansion<NX, NU>* q) {
     const auto& nz = p_->noise;
-    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * (*Quu)(k, k);
+    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
     const ControlVec g = nz.scale(U_[t]);
     for (int k = 0; k < NU; ++k) {
-      (*Qu)[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
-      (*Quu)(k, k) += 2.0 * W_[t][k] * nz.multiplicative[k] * nz.multiplicative[k];
+      q->Qu[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
+      q->Quu[k][k] += 2.0 * W_[t][k] * nz.multiplicative[k] * nz.multiplicative[k];
     }
   }
 
   // Also computes the projected gradient of the nominal (pg_), whose adjoint
   // recursion reads the same A, B, l per step.
   IT_FLATTEN bool backward_pass(double mu) {
-    StateVec Vx = hx_;
-    Mat<double, NX, NX> Vxx = hxx_;
-    StateVec lam = hx_;
+    ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
+    for (int i = 0; i < NX; ++i) {
+      V.Vx[i] = hx_[i];
+      for (int j = 0; j < NX; ++j) V.Vxx[i][j] = hxx_(i, j);
+    }
+    double lam[NX];  // costate of the single-shooting objective at t + 1
+    for (int i = 0; i < NX; ++i) lam[i] = hx_[i];
     double pg = 0.0, dV0 = 0.0, dV1 = 0.0;  // accumulated in registers
     BoxQpSettings qs;
     qs.max_iterations = s_->box_qp_iterations;
     const bool noisy = p_->noise.active();
+    QExpansion<NX, NU> q;
     for (int t = N_ - 1; t >= 0; --t) {
-      const auto& A = A_[t];
-      const auto& B = B_[t];
-      const auto& l = L_[t];
-      const StateVec Qx = l.lx + A.transpose() * Vx;
-      ControlVec Qu = l.lu + B.transpose() * Vx;
-      const Mat<double, NX, NX> VA = Vxx * A;
-      const Mat<double, NX, NU> VB = Vxx * B;
-      Mat<double, NX, NX> Qxx = l.lxx + A.transpose() * VA;
-      Mat<double, NU, NU> Quu = l.luu + B.transpose() * VB;
-      Mat<double, NU, NX> Qux = l.lux + B.transpose() * VA;
-      if (s_->second_order) {
-        Mat<double, NZ, NZ> H = Mat<double, NZ, NZ>::Zero();
-        for (int i = 0; i < NX; ++i) H.noalias() += Vx[i] * Fzz_[t][i];
-        Qxx += H.template topLeftCorner<NX, NX>();
-        Quu += H.template bottomRightCorner<NU, NU>();
-        Qux += H.template bottomLeftCorner<NU, NX>();
+      q_expansion<NX, NU>(V, A_[t], B_[t], L_[t], s_->second_order ? &Fzz_[t] : nullptr, &q);
+      if (noisy) add_noise(t, &q);
+      pg = std::max(pg, adjoint_step(t, lam));
+      // The step's box QP on k: min 0.5 k'(Q_uu + mu I)k + Q_u'k, lower <= u + k <= upper.
+      double H[NU][NU], lo[NU], hi[NU], k[NU];
+      for (int u = 0; u < NU; ++u) {
+        for (int v = 0; v < NU; ++v) H[u][v] = q.Quu[u][v] + (u == v ? mu : 0.0);
+        lo[u] = p_->lower[u] - U_[t][u];
+        hi[u] = p_->upper[u] - U_[t][u];
       }
-      if (noisy) add_noise(t, &Qu, &Quu);
-      pg = std::max(pg, adjoint_step(t, &lam));
-      Quu = 0.5 * (Quu + Quu.transpose()).eval();
-      const Mat<double, NU, NU> Quu_reg = Quu + mu * Mat<double, NU, NU>::Identity();
-      ControlVec kt = k_[t];
       auto& ws = qp_[t];
-      if (!box_qp<NU>(Quu_reg, Qu, ControlVec(p_->lower - U_[t]), ControlVec(p_->upper - U_[t]), &kt,
-                      &ws, qs))
-        return false;
-      Mat<double, NU, NX> Kt = Mat<double, NU, NX>::Zero();
-      if (ws.free.sum() > 0.0) {
-        Mat<double, NU, NX> rhs = Qux;
-        for (int k = 0; k < NU; ++k)
-          if (ws.free[k] == 0.0) rhs.row(k).setZero();
-        ws.llt.template solve_in_place<NX>(&rhs);
-        Kt = -rhs;
+      if (!box_qp_guess<NU>(H, q.Qu, lo, hi, k, &ws)) {
+        Mat<double, NU, NU> Hm;
+        ControlVec g, lom, him, km = k_[t];  // warm start: last iteration's k
+        for (int u = 0; u < NU; ++u) {
+          g[u] = q.Qu[u];
+          lom[u] = lo[u];
+          him[u] = hi[u];
+          for (int v = 0; v < NU; ++v) Hm(u, v) = H[u][v];
+        }
+        if (!box_qp_newton<NU>(Hm, g, lom, him, &km, &ws, qs)) return false;
+        for (int u = 0; u < NU; ++u) k[u] = km[u];
       }
-      k_[t] = kt;
-      K_[t] = Kt;
-      dV0 += kt.dot(Qu);
-      dV1 += 0.5 * kt.dot(Quu * kt);
-      const Mat<double, NX, NU> KtQuu = Kt.transpose() * Quu;
-      Vx = Qx + KtQuu * kt + Kt.transpose() * Qu + Qux.transpose() * kt;
-      Vxx = Qxx + KtQuu * Kt + Kt.transpose() * Qux + Qux.transpose() * Kt;
-      Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+      // K = -Q_uu,ff^-1 Q_ux,f on the free rows, 0 on the clamped ones (the
+      // masked factor; not factored at all when every command is clamped).
+      double K[NU][NX];
+      bool any_free = false;
+      for (int u = 0; u < NU; ++u) any_free = any_free || ws.free[u] != 0.0;
+      for (int j = 0; j < NX; ++j) {
+        double c[NU];
+        for (int u = 0; u < NU; ++u) c[u] = ws.free[u] != 0.0 ? q.Qux[u][j] : 0.0;
+        if (any_free) ws.llt.solve_in_place(c);
+        for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+      }
+      for (int u = 0; u < NU; ++u) {
+        k_[t][u] = k[u];
+        for (int j = 0; j < NX; ++j) K_[t](u, j) = K[u][j];
+      }
+      value_update<NX, NU>(q, k, K, &V, &dV0, &dV1);
     }
     pg_ = pg;
     dV_ = {dV0, dV1};
@@ -519,23 +523,40 @@ class IlqgSolver {
   // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
   // the noise term with the weights W_t of this pass). Returns the step's
   // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
-  IT_INLINE double adjoint_step(int t, StateVec* lam) const {
-    ControlVec g = L_[t].lu + B_[t].transpose() * *lam;
-    if (p_->noise.active()) {
-      const ControlVec sc = p_->noise.scale(U_[t]);
-      for (int k = 0; k < NU; ++k) g[k] += 2.0 * W_[t][k] * sc[k] * p_->noise.multiplicative[k];
+  IT_INLINE double adjoint_step(int t, double (&lam)[NX]) const {
+    const auto& A = A_[t];
+    const auto& B = B_[t];
+    const auto& l = L_[t];
+    const bool noisy = p_->noise.active();
+    double pg = 0.0;
+    for (int u = 0; u < NU; ++u) {
+      double g = l.lu[u];
+      for (int k = 0; k < NX; ++k) g += B(k, u) * lam[k];
+      if (noisy) {
+        const double sc = p_->noise.additive[u] + p_->noise.multiplicative[u] * U_[t][u];
+        g += 2.0 * W_[t][u] * sc * p_->noise.multiplicative[u];
+      }
+      const double ut = U_[t][u];
+      const double step = ut - std::min(p_->upper[u], std::max(p_->lower[u], ut - g));
+      pg = std::max(pg, std::abs(step));
     }
-    const ControlVec step = U_[t] - (U_[t] - g).cwiseMax(p_->lower).cwiseMin(p_->upper);
-    *lam = L_[t].lx + A_[t].transpose() * *lam;
-    return step.cwiseAbs().maxCoeff();
+    double next[NX];
+    for (int i = 0; i < NX; ++i) {
+      double s = l.lx[i];
+      for (int k = 0; k < NX; ++k) s += A(k, i) * lam[k];
+      next[i] = s;
+    }
+    for (int i = 0; i < NX; ++i) lam[i] = next[i];
+    return pg;
   }
 
   // || u - clamp(u - dJ/du) ||_inf of the nominal on its own (the backward pass
   // computes it on the way when it succeeds).
   double projected_gradient() const {
-    StateVec lam = hx_;
+    double lam[NX];
+    for (int i = 0; i < NX; ++i) lam[i] = hx_[i];
     double pg = 0;
-    for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, &lam));
+    for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, lam));
     return pg;
   }
 
@@ -582,6 +603,7 @@ class IlqgSolver {
   std::vector<Mat<double, NX, NX>> A_;
   std::vector<Mat<double, NX, NU>> B_;
   std::vector<typename StepDerivatives<Model>::Hessians> Fzz_;
+  QuadraticRunningCost<NX, NU> quad_;  // the problem's quadratic running bases
   std::vector<CostDerivatives<NX, NU>> L_;
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
