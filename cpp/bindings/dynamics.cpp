@@ -109,12 +109,17 @@ void bind_dyn(py::module_& m, const std::string& name) {
             require_positive("dt", dt);
             RowMatrix X(U.rows() + 1, NX);
             Vec<double, NX> x = x0;
-            X.row(0) = x.transpose();
+            // Element-wise row copies: Eigen's packet copy of a fixed vector into a
+            // dynamic row trips a GCC 12 -Wstringop-overread false positive.
+            auto put = [&](Eigen::Index t) {
+              for (int i = 0; i < NX; ++i) X(t, i) = x[i];
+            };
+            put(0);
             {
               MaybeRelease nogil(U.rows());
               for (Eigen::Index t = 0; t < U.rows(); ++t) {
                 x = d.template step<double>(x, row<NU>(U, t), dt, method);
-                X.row(t + 1) = x.transpose();
+                put(t + 1);
               }
             }
             return X;

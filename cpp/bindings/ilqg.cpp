@@ -79,10 +79,10 @@ void bind_ilqg(py::module_& m) {
             check_batch("U", U, 2);
             RowMatrix X(U.rows() + 1, 2);
             Vec<double, 2> x = x0;
-            X.row(0) = x.transpose();
+            X(0, 0) = x[0], X(0, 1) = x[1];  // element-wise: see dynamics.cpp's rollout
             for (Eigen::Index t = 0; t < U.rows(); ++t) {
               x = p.step<double>(x, row<2>(U, t));
-              X.row(t + 1) = x.transpose();
+              X(t + 1, 0) = x[0], X(t + 1, 1) = x[1];
             }
             return X;
           },

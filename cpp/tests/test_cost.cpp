@@ -23,6 +23,16 @@ void check_expansion(const char* name, const Model& m, const Cost<Model::NX, Mod
   for (int t : {0, 3}) {
     CostDerivatives<NX, NU> d;
     running_cost_derivatives(m, c, quad, x, u, t, &d);
+    // The gradient-only form ILQG uses: same gradient, and without a torque
+    // basis the constant Hessian of quad is the whole Hessian.
+    CostDerivatives<NX, NU> dg;
+    running_cost_derivatives(m, c, quad, x, u, t, &dg, false);
+    CHECK(dg.lx == d.lx && dg.lu == d.lu, "%s t=%d: gradient-only expansion differs", name, t);
+    if (!quad.has_torque) {
+      const auto& hc = quad.hessian[t == 0 ? 0 : 1];
+      CHECK(hc.lxx == d.lxx && hc.luu == d.luu && hc.lux == d.lux, "%s t=%d: constant Hessian differs",
+            name, t);
+    }
     Vec<double, NZ> grad;
     grad << d.lx, d.lu;
     Mat<double, NZ, NZ> hess;

@@ -106,9 +106,16 @@ void check_model(const char* name, const Model& m, const Vec<double, Model::NX>&
   Mat<double, NX, NX> A, A1, Aj;
   Mat<double, NX, NU> B, B1, Bj;
   typename SD::Hessians H, Hn, Hj;
-  SD::second(m, x, u, &A, &B, &H);  // the model's closed form where it has one
-  SD::second_ad(m, x, u, &Aj, &Bj, &Hj);
-  SD::first_ad(m, x, u, &A1, &B1);
+  // The step's value comes back with its derivatives (the expanding rollout
+  // of ILQG steps with it): it must be step's own value.
+  const Vec<double, NX> y = m.template step<double>(x, u);
+  const Vec<double, NX> y2 = SD::second(m, x, u, &A, &B, &H);  // the model's closed form where it has one
+  const Vec<double, NX> yj = SD::second_ad(m, x, u, &Aj, &Bj, &Hj);
+  const Vec<double, NX> y1 = SD::first_ad(m, x, u, &A1, &B1);
+  const Vec<double, NX> yf = SD::first(m, x, u, &A1, &B1);
+  for (const auto& v : {y2, yj, y1, yf})
+    CHECK((v - y).norm() <= 1e-15 * (1 + y.norm()), "%s: value beside the derivatives %g off step", name,
+          (v - y).norm());
   nested_hessians(m, x, u, &Hn);
   CHECK((A - A1).norm() <= 1e-14 * (1 + A1.norm()) && (B - B1).norm() <= 1e-14 * (1 + B1.norm()),
         "%s: first-order part of the second-order pass", name);

@@ -122,14 +122,18 @@ struct CostDerivatives {
 // Every running basis but the torque one is a squared affine function of
 // z = (x, u), so their weighted sum is one quadratic 0.5 z'Hz + g'z + const
 // with H and g fixed for the whole problem: built once per solve, it turns the
-// per-step expansion into l_z = H z + g and a copy of H. Two versions, because
-// the command-rate basis is off at t = 0 unless x_0 carries u_{-1}.
+// per-step expansion into l_z = H z + g, and without a torque basis the
+// Hessian is that constant H. Two versions, because the command-rate basis is
+// off at t = 0 unless x_0 carries u_{-1}.
 template <int NX, int NU>
 struct QuadraticRunningCost {
   static constexpr int NZ = NX + NU;
   std::array<Mat<double, NZ, NZ>, 2> H;  // [0]: t = 0, [1]: t >= 1
   std::array<Vec<double, NZ>, 2> g;
   bool has_torque = false;
+  // H in the blocks of CostDerivatives (gradient parts zero): the whole
+  // running-cost Hessian where !has_torque.
+  std::array<CostDerivatives<NX, NU>, 2> hessian;
 
   QuadraticRunningCost() = default;
   explicit QuadraticRunningCost(const Cost<NX, NU>& c) {
@@ -163,6 +167,13 @@ struct QuadraticRunningCost {
         case BasisKind::TorqueSquared: has_torque = true; break;
         default: break;  // terminal bases
       }
+    }
+    for (int v = 0; v < 2; ++v) {
+      hessian[v].lx.setZero();
+      hessian[v].lu.setZero();
+      hessian[v].lxx = H[v].template topLeftCorner<NX, NX>();
+      hessian[v].luu = H[v].template bottomRightCorner<NU, NU>();
+      hessian[v].lux = H[v].template bottomLeftCorner<NU, NX>();
     }
   }
 
@@ -246,13 +257,15 @@ double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
 
 // Exact expansion of the weighted running cost (scaled by s) at (x, u, t):
 // the quadratic bases from q (built from c), the torque basis by second-order
-// AD through the plant's actuator torque.
+// AD through the plant's actuator torque. With hessian = false and no torque
+// basis only the gradient is written (the Hessian is q.hessian's).
 template <class Model>
 IT_INLINE void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
                                         const QuadraticRunningCost<Model::NX, Model::NU>& q,
                                         const Vec<double, Model::NX>& x,
                                         const Vec<double, Model::NU>& u, int t,
-                                        CostDerivatives<Model::NX, Model::NU>* d) {
+                                        CostDerivatives<Model::NX, Model::NU>* d,
+                                        bool hessian = true) {
   constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   const int v = t == 0 ? 0 : 1;
   const auto& H = q.H[v];
@@ -263,6 +276,7 @@ IT_INLINE void running_cost_derivatives(const Model& model, const Cost<Model::NX
     for (int k = 0; k < NU; ++k) s += H(i, NX + k) * u[k];
     if (i < NX) d->lx[i] = s; else d->lu[i - NX] = s;
   }
+  if (!q.has_torque && !hessian) return;
   d->lxx = H.template topLeftCorner<NX, NX>();
   d->luu = H.template bottomRightCorner<NU, NU>();
   d->lux = H.template bottomLeftCorner<NU, NX>();

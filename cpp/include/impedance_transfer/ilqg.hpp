@@ -153,66 +153,100 @@ struct IlqgResult {
   IlqgInfo info;
 };
 
-// Whether a model provides closed-form step derivatives (ilqg_models.hpp).
+// Whether a model provides closed-form step derivatives (ilqg_models.hpp):
+// step_derivatives(x, u, A, B, F_zz) returning the next state.
+template <class M>
+using step_derivatives_result = decltype(std::declval<const M&>().step_derivatives(
+    std::declval<const Vec<double, M::NX>&>(), std::declval<const Vec<double, M::NU>&>(),
+    static_cast<Mat<double, M::NX, M::NX>*>(nullptr), static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
+    static_cast<std::array<Mat<double, M::NX + M::NU, M::NX + M::NU>, M::NX>*>(nullptr)));
 template <class M, class = void>
 struct has_step_derivatives : std::false_type {};
 template <class M>
-struct has_step_derivatives<
-    M, std::void_t<decltype(std::declval<const M&>().step_derivatives(
-           std::declval<const Vec<double, M::NX>&>(), std::declval<const Vec<double, M::NU>&>(),
-           static_cast<Mat<double, M::NX, M::NX>*>(nullptr), static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
-           static_cast<std::array<Mat<double, M::NX + M::NU, M::NX + M::NU>, M::NX>*>(nullptr)))>>
-    : std::true_type {};
+struct has_step_derivatives<M, std::void_t<step_derivatives_result<M>>>
+    : std::is_convertible<step_derivatives_result<M>, Vec<double, M::NX>> {};
 
 // Exact step derivatives: the model's closed form where it has one, else
 // forward-mode AD (first order (A, B) in one pass, or with the second
-// derivatives F_zz, z = (x, u), in one second-order pass, jet2.hpp).
+// derivatives F_zz, z = (x, u), in one second-order pass, jet2.hpp). Each
+// returns the step's value F(x, u) too (AD has it on the jets, a closed form
+// returns it), so that a rollout that expands needs no second evaluation.
 template <class Model>
 struct StepDerivatives {
   static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   using Hessians = std::array<Mat<double, NZ, NZ>, NX>;
 
-  static void first(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                    Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
-    if constexpr (has_step_derivatives<Model>::value)
-      m.step_derivatives(x, u, A, B, nullptr);
-    else
-      first_ad(m, x, u, A, B);
+  IT_INLINE static Vec<double, NX> first(const Model& m, const Vec<double, NX>& x,
+                                         const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                         Mat<double, NX, NU>* B) {
+    if constexpr (has_step_derivatives<Model>::value) {
+      return m.step_derivatives(x, u, A, B, nullptr);
+    } else {
+      return first_ad(m, x, u, A, B);
+    }
   }
-  static void second(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                     Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
-    if constexpr (has_step_derivatives<Model>::value)
-      m.step_derivatives(x, u, A, B, H);
-    else
-      second_ad(m, x, u, A, B, H);
+  IT_INLINE static Vec<double, NX> second(const Model& m, const Vec<double, NX>& x,
+                                          const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                          Mat<double, NX, NU>* B, Hessians* H) {
+    if constexpr (has_step_derivatives<Model>::value) {
+      return m.step_derivatives(x, u, A, B, H);
+    } else {
+      return second_ad(m, x, u, A, B, H);
+    }
   }
 
-  static void first_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                       Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
+  static Vec<double, NX> first_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                                  Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
     using D = Dual<double, NZ>;
     Vec<D, NX> xd;
     Vec<D, NU> ud;
     seed_state_command<D>(x, u, &xd, &ud);
     const Vec<D, NX> y = m.template step<D>(xd, ud);
+    Vec<double, NX> value;
     for (int i = 0; i < NX; ++i) {
+      value[i] = y[i].v;
       for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j];
       for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k];
     }
+    return value;
   }
-  static void second_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                        Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
+  static Vec<double, NX> second_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
+                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
     using J = Jet2<NZ>;
     Vec<J, NX> xd;
     Vec<J, NU> ud;
     seed_state_command<J>(x, u, &xd, &ud);
     const Vec<J, NX> y = m.template step<J>(xd, ud);
+    Vec<double, NX> value;
     for (int i = 0; i < NX; ++i) {
+      value[i] = y[i].v;
       for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].g[j];
       for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].g[NX + k];
       int p = 0;
       for (int a = 0; a < NZ; ++a)
         for (int b = a; b < NZ; ++b, ++p) (*H)[i](a, b) = (*H)[i](b, a) = y[i].h[p];
     }
+    return value;
+  }
+};
+
+// The derivatives of the dynamics and the cost along one trajectory, what the
+// backward pass reads.
+template <class Model>
+struct TrajectoryExpansion {
+  static constexpr int NX = Model::NX, NU = Model::NU;
+  std::vector<Mat<double, NX, NX>> A;
+  std::vector<Mat<double, NX, NU>> B;
+  std::vector<typename StepDerivatives<Model>::Hessians> Fzz;  // full DDP only
+  std::vector<CostDerivatives<NX, NU>> L;
+  Vec<double, NX> hx;  // terminal cost gradient and Hessian
+  Mat<double, NX, NX> hxx;
+
+  void resize(int N) {
+    A.resize(N);
+    B.resize(N);
+    Fzz.resize(N);
+    L.resize(N);
   }
 };
 
@@ -223,6 +257,8 @@ class IlqgSolver {
   using StateVec = Vec<double, NX>;
   using ControlVec = Vec<double, NU>;
   using Problem = IlqgProblem<NX, NU>;
+  // Whether the line search's full step expands along its rollout (solve).
+  static constexpr bool kExpandInRollout = has_step_derivatives<Model>::value;
   using Result = IlqgResult<NX, NU>;
 
   explicit IlqgSolver(const Model& model) : model_(model) {}
@@ -282,9 +318,9 @@ class IlqgSolver {
       finish(&r, t_start, false);
       return r;
     }
-    compute_derivatives();
     double mu = s.mu_init, delta = 1.0;
     int stall = 0;
+    bool full_step_taken = true;  // by the last accepted iteration
     info.status = IlqgStatus::MaxIterations;
     for (int iter = 0; iter < s.max_iterations; ++iter) {
       IlqgIteration h;
@@ -319,8 +355,19 @@ class IlqgSolver {
       // test then decides convergence) instead of rejected for noise, which
       // would stall the solver a hair away from the optimum.
       const double roundoff = 16.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(J_));
+      // With closed-form step derivatives, which share their expensive terms
+      // with the step (the pendulum's sin q), and where the last iteration took
+      // the full step, this one's full step also expands the dynamics and cost
+      // along its rollout (into Dn_) for the next backward pass: one model
+      // evaluation instead of two when it is taken again, which near
+      // convergence it always is. Other trials roll out alone and are expanded
+      // once accepted. AD derivatives cost many steps (the hitting task's RK4
+      // jets: 18x its rollout), so there an expansion of a rejected trial
+      // would cost more than all the shared steps save.
+      bool expanded = false;
       for (int ls = 0; ls < s.line_search_steps; ++ls, alpha *= s.line_search_factor) {
-        J_new = forward_pass(alpha);
+        expanded = kExpandInRollout && ls == 0 && full_step_taken;
+        J_new = expanded ? forward_pass<true>(alpha) : forward_pass<false>(alpha);
         if (!std::isfinite(J_new)) continue;
         const double predicted = -(alpha * dV_[0] + alpha * alpha * dV_[1]);
         const double actual = J_ - J_new;
@@ -335,7 +382,11 @@ class IlqgSolver {
         std::swap(X_, Xn_);
         std::swap(U_, Un_);
         J_ = J_new;
-        compute_derivatives();
+        if (expanded)
+          std::swap(D_, Dn_);
+        else
+          compute_derivatives();
+        full_step_taken = alpha == 1.0;
         decrease(&mu, &delta);
         stall = 0;
         h.alpha = alpha;
@@ -372,10 +423,8 @@ class IlqgSolver {
     Xn_ = X_;
     U_.assign(N, ControlVec::Zero());
     Un_ = U_;
-    A_.resize(N);
-    B_.resize(N);
-    Fzz_.resize(N);
-    L_.resize(N);
+    D_.resize(N);
+    Dn_.resize(N);
     k_.resize(N);
     K_.resize(N);
     W_.resize(N);
@@ -397,15 +446,17 @@ class IlqgSolver {
     return W.dot(p_->noise.scale(u).cwiseAbs2());
   }
 
+  // Open-loop rollout of U_ into X_, with the expansion along it into D_.
   double rollout_open_loop() {
     const auto& c = p_->cost;
     X_[0] = p_->x0;
     double J = 0;
     for (int t = 0; t < N_; ++t) {
       J += running_cost(model_, c, X_[t], U_[t], t);
-      X_[t + 1] = model_.template step<double>(X_[t], U_[t]);
+      X_[t + 1] = expand_step(t, X_[t], U_[t], &D_);
     }
     J += terminal_cost(c, X_[N_]);
+    expand_terminal(X_[N_], &D_);
     return J;
   }
 
@@ -417,16 +468,25 @@ class IlqgSolver {
     return J + terminal_cost(c, X_[N_]);
   }
 
-  void compute_derivatives() {
-    for (int t = 0; t < N_; ++t) {
-      if (s_->second_order)
-        StepDerivatives<Model>::second(model_, X_[t], U_[t], &A_[t], &B_[t], &Fzz_[t]);
-      else
-        StepDerivatives<Model>::first(model_, X_[t], U_[t], &A_[t], &B_[t]);
-      running_cost_derivatives(model_, p_->cost, quad_, X_[t], U_[t], t, &L_[t]);
-    }
+  // Expands step t's dynamics and running cost at (x, u) into D; returns
+  // the next state F(x, u).
+  IT_INLINE StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
+                                 TrajectoryExpansion<Model>* D) const {
+    // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
+    running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.has_torque);
+    if (s_->second_order)
+      return StepDerivatives<Model>::second(model_, x, u, &D->A[t], &D->B[t], &D->Fzz[t]);
+    return StepDerivatives<Model>::first(model_, x, u, &D->A[t], &D->B[t]);
+  }
+  void expand_terminal(const StateVec& x, TrajectoryExpansion<Model>* D) const {
     double h;
-    terminal_cost_derivatives(p_->cost, X_[N_], &h, &hx_, &hxx_);
+    terminal_cost_derivatives(p_->cost, x, &h, &D->hx, &D->hxx);
+  }
+
+  // Expansion along the nominal X_, U_ into D_.
+  void compute_derivatives() {
+    for (int t = 0; t < N_; ++t) expand_step(t, X_[t], U_[t], &D_);
+    expand_terminal(X_[N_], &D_);
   }
 
   // Noise term of step t. The applied command u + C(u) eps, C = diag(a + m .* u), enters
@@ -449,18 +509,24 @@ class IlqgSolver {
   IT_FLATTEN bool backward_pass(double mu) {
     ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
     for (int i = 0; i < NX; ++i) {
-      V.Vx[i] = hx_[i];
-      for (int j = 0; j < NX; ++j) V.Vxx[i][j] = hxx_(i, j);
+      V.Vx[i] = D_.hx[i];
+      for (int j = 0; j < NX; ++j) V.Vxx[i][j] = D_.hxx(i, j);
     }
     double lam[NX];  // costate of the single-shooting objective at t + 1
-    for (int i = 0; i < NX; ++i) lam[i] = hx_[i];
+    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
     double pg = 0.0, dV0 = 0.0, dV1 = 0.0;  // accumulated in registers
     BoxQpSettings qs;
     qs.max_iterations = s_->box_qp_iterations;
     const bool noisy = p_->noise.active();
     QExpansion<NX, NU> q;
+    const auto* A = D_.A.data();
+    const auto* B = D_.B.data();
+    const auto* L = D_.L.data();
+    const auto* Fzz = s_->second_order ? D_.Fzz.data() : nullptr;
+    const bool hessian_per_step = quad_.has_torque;  // else constant (expand_step)
     for (int t = N_ - 1; t >= 0; --t) {
-      q_expansion<NX, NU>(V, A_[t], B_[t], L_[t], s_->second_order ? &Fzz_[t] : nullptr, &q);
+      const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
+      q_expansion<NX, NU>(V, A[t], B[t], L[t], lh, Fzz ? Fzz + t : nullptr, &q);
       if (noisy) add_noise(t, &q);
       pg = std::max(pg, adjoint_step(t, lam));
       // The step's box QP on k: min 0.5 k'(Q_uu + mu I)k + Q_u'k, lower <= u + k <= upper.
@@ -505,7 +571,10 @@ class IlqgSolver {
     return true;
   }
 
-  // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_.
+  // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_;
+  // with Expand also the expansion along it into Dn_ (the step's value then
+  // comes from the derivative evaluation: no second model evaluation).
+  template <bool Expand>
   IT_FLATTEN double forward_pass(double alpha) {
     const auto& c = p_->cost;
     Xn_[0] = p_->x0;
@@ -513,9 +582,13 @@ class IlqgSolver {
     for (int t = 0; t < N_; ++t) {
       Un_[t] = (U_[t] + alpha * k_[t] + K_[t] * (Xn_[t] - X_[t])).cwiseMax(p_->lower).cwiseMin(p_->upper);
       J += running_cost(model_, c, Xn_[t], Un_[t], t) + noise_cost(Un_[t], W_[t]);
-      Xn_[t + 1] = model_.template step<double>(Xn_[t], Un_[t]);
+      if constexpr (Expand)
+        Xn_[t + 1] = expand_step(t, Xn_[t], Un_[t], &Dn_);
+      else
+        Xn_[t + 1] = model_.template step<double>(Xn_[t], Un_[t]);
     }
     J += terminal_cost(c, Xn_[N_]);
+    if constexpr (Expand) expand_terminal(Xn_[N_], &Dn_);
     return J;
   }
 
@@ -524,9 +597,9 @@ class IlqgSolver {
   // the noise term with the weights W_t of this pass). Returns the step's
   // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
   IT_INLINE double adjoint_step(int t, double (&lam)[NX]) const {
-    const auto& A = A_[t];
-    const auto& B = B_[t];
-    const auto& l = L_[t];
+    const auto& A = D_.A[t];
+    const auto& B = D_.B[t];
+    const auto& l = D_.L[t];
     const bool noisy = p_->noise.active();
     double pg = 0.0;
     for (int u = 0; u < NU; ++u) {
@@ -554,7 +627,7 @@ class IlqgSolver {
   // computes it on the way when it succeeds).
   double projected_gradient() const {
     double lam[NX];
-    for (int i = 0; i < NX; ++i) lam[i] = hx_[i];
+    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
     double pg = 0;
     for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, lam));
     return pg;
@@ -600,17 +673,13 @@ class IlqgSolver {
   std::array<double, 2> dV_{{0.0, 0.0}};
   std::vector<StateVec> X_, Xn_;
   std::vector<ControlVec> U_, Un_;
-  std::vector<Mat<double, NX, NX>> A_;
-  std::vector<Mat<double, NX, NU>> B_;
-  std::vector<typename StepDerivatives<Model>::Hessians> Fzz_;
   QuadraticRunningCost<NX, NU> quad_;  // the problem's quadratic running bases
-  std::vector<CostDerivatives<NX, NU>> L_;
+  TrajectoryExpansion<Model> D_;   // along the nominal X_, U_
+  TrajectoryExpansion<Model> Dn_;  // along the candidate Xn_, Un_ of a full step
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
   std::vector<ControlVec> W_;  // noise weights 0.5 diag(Q_uu) per step
   std::vector<BoxQpWorkspace<NU>> qp_;
-  StateVec hx_;
-  Mat<double, NX, NX> hxx_;
 };
 
 // Solves many problems (e.g. start states) in parallel threads; each thread

@@ -9,11 +9,12 @@
 // jet2.hpp) gives the exact Jacobians and the second-order terms of DDP. A
 // model with closed-form derivatives may also provide
 //
-//   void step_derivatives(x, u, Mat<NX, NX>* A, Mat<NX, NU>* B,
-//                         std::array<Mat<NZ, NZ>, NX>* F_zz) const;  // F_zz may be null
+//   Vec<double, NX> step_derivatives(x, u, Mat<NX, NX>* A, Mat<NX, NU>* B,
+//                                    std::array<Mat<NZ, NZ>, NX>* F_zz) const;  // F_zz may be null
 //
-// which ILQG then uses instead of AD (StepDerivatives in ilqg.hpp); the unit
-// test cpp/tests/test_jet2.cpp checks it against AD.
+// returning step(x, u) beside its derivatives (they share the expensive
+// terms), which ILQG then uses instead of AD (StepDerivatives in ilqg.hpp);
+// the unit test cpp/tests/test_jet2.cpp checks it against AD.
 #pragma once
 
 #include <array>
@@ -104,9 +105,10 @@ struct VsaPendulum {
   // Closed-form derivatives of step, z = (q, qdot, u1, u2), c = dt / I:
   //   A = [1, dt; -c (m g l cos q + k0 + u2), 1 - c b],  B = [0, 0; c (k0 + u2), c (u1 - q)],
   //   F_zz[0] = 0; F_zz[1]: (q, q) = c m g l sin q, (q, u2) = -c, (u1, u2) = c.
-  void step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                        Mat<double, NX, NU>* B,
-                        std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
+  // Returns step(x, u), evaluated with the same sin q.
+  Vec<double, NX> step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u,
+                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B,
+                                   std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
     const double c = dt / inertia, k = base_stiffness + u[1];
     double sin_q, cos_q;
 #if defined(__GLIBC__)
@@ -125,6 +127,12 @@ struct VsaPendulum {
       H(0, 3) = H(3, 0) = -c;
       H(2, 3) = H(3, 2) = c;
     }
+    // The expression of step<double>, term for term.
+    const double qddot = (-gravity_torque * sin_q - damping * x[1] + k * (u[0] - x[0])) / inertia;
+    Vec<double, NX> xn;
+    xn[0] = x[0] + dt * x[1];
+    xn[1] = x[1] + dt * qddot;
+    return xn;
   }
 };
 

@@ -38,11 +38,13 @@ struct ValueExpansion {
   double Vxx[NX][NX];
 };
 
-// Q expansion of one step. Fzz (NX Hessians of the step over z) may be null:
-// iLQR, the Gauss-Newton approximation.
+// Q expansion of one step: the cost gradient from l, its Hessian from lh (the
+// same step's, or a problem-wide constant one). Fzz (NX Hessians of the step
+// over z) may be null: iLQR, the Gauss-Newton approximation.
 template <int NX, int NU>
 IT_INLINE void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX>& A,
                            const Mat<double, NX, NU>& B, const CostDerivatives<NX, NU>& l,
+                           const CostDerivatives<NX, NU>& lh,
                            const std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz,
                            QExpansion<NX, NU>* q) {
   constexpr int NZ = NX + NU;
@@ -71,14 +73,14 @@ IT_INLINE void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX
     double s = l.lx[i];
     for (int k = 0; k < NX; ++k) s += Fz[k][i] * V.Vx[k];
     q->Qx[i] = s;
-    for (int j = i; j < NX; ++j) q->Qxx[i][j] = q->Qxx[j][i] = l.lxx(i, j) + Qzz[i][j];
+    for (int j = i; j < NX; ++j) q->Qxx[i][j] = q->Qxx[j][i] = lh.lxx(i, j) + Qzz[i][j];
   }
   for (int u = 0; u < NU; ++u) {
     double s = l.lu[u];
     for (int k = 0; k < NX; ++k) s += Fz[k][NX + u] * V.Vx[k];
     q->Qu[u] = s;
-    for (int v = u; v < NU; ++v) q->Quu[u][v] = q->Quu[v][u] = l.luu(u, v) + Qzz[NX + u][NX + v];
-    for (int j = 0; j < NX; ++j) q->Qux[u][j] = l.lux(u, j) + Qzz[j][NX + u];
+    for (int v = u; v < NU; ++v) q->Quu[u][v] = q->Quu[v][u] = lh.luu(u, v) + Qzz[NX + u][NX + v];
+    for (int j = 0; j < NX; ++j) q->Qux[u][j] = lh.lux(u, j) + Qzz[j][NX + u];
   }
 }
 
