@@ -62,10 +62,14 @@ class JointDynamics {
   Vec<T, NX> f(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
     const Vec<T, P> qdot = x.template segment<P>(P);
     const Vec<T, P> tau = actuator_torque<T>(x, u);
-    Vec<T, P> rhs = tau - plant_.joint().damping.template cast<T>() * qdot + tau_ext_.template cast<T>();
+    // Constant matrices times jets as mixed double x T products (the number
+    // types' ScalarBinaryOpTraits): a cast would multiply full jets whose
+    // derivative parts are zero.
+    Vec<T, P> rhs = tau - plant_.joint().damping * qdot;
+    for (int j = 0; j < P; ++j) rhs[j] += tau_ext_[j];
     Vec<T, NX> xdot;
     xdot.template head<P>() = qdot;
-    xdot.template segment<P>(P) = inertia_inv_.template cast<T>() * rhs;
+    xdot.template segment<P>(P) = inertia_inv_ * rhs;
     if constexpr (kServo) {
       const Vec<T, S> theta = x.template segment<S>(2 * P);
       const Vec<T, S> thetadot = x.template segment<S>(2 * P + S);

@@ -73,7 +73,8 @@ class MuscleJoint {
         dl -= p_.A(m, j) * q[j];          // - A q: muscle shortens as q grows
         dldot += p_.A(m, j) * qdot[j];    // A qdot
       }
-      const T tension = (p_.k0 + p_.g_k * u[m]) * dl - (p_.b0 + p_.g_b * u[m]) * dldot;  // eq. (27)
+      T tension = (p_.k0 + p_.g_k * u[m]) * dl;  // eq. (27)
+      if (p_.b0 != 0.0 || p_.g_b != 0.0) tension -= (p_.b0 + p_.g_b * u[m]) * dldot;  // (off by default)
       for (int j = 0; j < P_; ++j) tau[j] += p_.A(m, j) * tension;                      // eq. (26)
     }
     return tau;
