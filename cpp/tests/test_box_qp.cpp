@@ -5,7 +5,8 @@
 //     variable at its lower bound, its upper bound or free; the feasible KKT
 //     point of lowest value), from cold and from warm workspaces whose
 //     active-set guess is right, wrong or stale, and the free-set factor it
-//     leaves for the feedback gains.
+//     leaves for the feedback gains; each path (the first guess, further
+//     primal-dual active-set steps, projected Newton alone) against it.
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -92,6 +93,7 @@ template <int n>
 void check_box_qp(std::mt19937& gen) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   int clamped_seen = 0;
+  int by_guess = 0, by_active_set_steps = 0, by_newton = 0;  // which path solved it
   for (int trial = 0; trial < 300; ++trial) {
     const Mat<double, n, n> H = random_spd<n>(gen, 0.05);
     Vec<double, n> g, lo, hi;
@@ -112,6 +114,16 @@ void check_box_qp(std::mt19937& gen) {
         for (int k = 0; k < n; ++k) gr[k] += (rep == 3 ? 2.0 : 0.05) * U(gen);
       const Vec<double, n> want = rep == 0 ? ref : brute_force<n>(H, gr, lo, hi);
       CHECK(box_qp<n>(H, gr, lo, hi, &x, &ws), "n = %d: box_qp failed on an SPD problem", n);
+      if (ws.attempts == 1) ++by_guess;
+      else if (ws.attempts > 1) ++by_active_set_steps;
+      else ++by_newton;
+      {  // projected Newton alone (box_qp's fallback), cold, on the same problem
+        BoxQpWorkspace<n> wn;
+        Vec<double, n> xn = Vec<double, n>::Zero();
+        CHECK(box_qp_newton<n>(H, gr, lo, hi, &xn, &wn), "n = %d: projected Newton failed", n);
+        CHECK((xn - want).cwiseAbs().maxCoeff() <= 1e-8, "n = %d trial %d rep %d: Newton |x - x_ref| = %g", n,
+              trial, rep, (xn - want).cwiseAbs().maxCoeff());
+      }
       CHECK((x - want).cwiseAbs().maxCoeff() <= 1e-8, "n = %d trial %d rep %d: |x - x_ref| = %g", n, trial,
             rep, (x - want).cwiseAbs().maxCoeff());
       CHECK(((x - lo).array() >= 0).all() && ((hi - x).array() >= 0).all(), "n = %d: box violated", n);
@@ -141,6 +153,12 @@ void check_box_qp(std::mt19937& gen) {
   }
   CHECK(clamped_seen > 100, "n = %d: only %d clamped variables seen; the test does not exercise the box", n,
         clamped_seen);
+  // Both fast paths must have been checked against the enumeration (projected
+  // Newton is checked alone above; inside box_qp it is rarely needed).
+  std::printf("n = %d: solved by the guess %d, by active-set steps %d, by projected Newton %d\n", n, by_guess,
+              by_active_set_steps, by_newton);
+  CHECK(by_guess > 50 && by_active_set_steps > 50, "n = %d: fast paths not exercised (%d, %d)", n, by_guess,
+        by_active_set_steps);
   // Not positive definite on the free set: reported, not looped on.
   BoxQpWorkspace<n> ws;
   Vec<double, n> x = Vec<double, n>::Zero();

@@ -3,9 +3,10 @@
 // ICRA 2014). Fixed size, no allocation: the free-set Hessian is factored as a
 // masked n x n matrix (H on free rows/columns, identity on clamped ones), so
 // the same factor gives the feedback gains with the clamped rows zero. Each
-// call first tries the active set of the previous call on the same workspace
-// (the same time step one ILQG iteration earlier), which near convergence is
-// almost always right and costs one factorisation.
+// call first runs a few primal-dual active-set steps from the active set of
+// the previous call on the same workspace (the same time step one ILQG
+// iteration earlier), which near convergence is almost always right at once
+// and costs one factorisation; projected Newton decides where they do not.
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ struct BoxQpWorkspace {
   // 0 free. The next call (next ILQG iteration, same time step) tries it first.
   std::array<int, n> side{};
   bool factored = false;
-  int attempts = 0;        // active-set attempts of the fast path (1: the guess held)
+  int attempts = 0;        // active-set attempts of the fast path (1: the guess held; 0: Newton solved it)
   int iterations = 0;      // projected-Newton iterations (0: the fast path solved it)
   void reset() { side.fill(0); }
 };
@@ -130,6 +131,7 @@ bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Ve
   using box_qp_detail::clamped_set;
   using box_qp_detail::masked;
   Vec<double, n>& x = *x_io;
+  ws->attempts = 0;
   x = x.cwiseMax(lo).cwiseMin(hi);
   auto value = [&](const Vec<double, n>& y) { return g.dot(y) + 0.5 * y.dot(H * y); };
   double f = value(x);

@@ -15,8 +15,11 @@
 // Time convention: x_{t+1} = F(x_t, u_t), t = 0..N-1, running costs on
 // (x_t, u_t), terminal cost on x_N (cost.hpp).
 //
-// Exact derivatives by forward-mode AD on the model's templated step; all
-// per-step storage is fixed-size Eigen in a workspace sized once per horizon.
+// Exact derivatives: the model's closed form where it has one, else
+// forward-mode AD on its templated step; the quadratic cost bases are folded
+// once per solve (cost.hpp). The backward step is riccati.hpp's, on plain
+// arrays; all per-step storage is fixed-size, in a workspace sized once per
+// horizon.
 #pragma once
 
 #include <algorithm>
