@@ -58,11 +58,11 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 }
 }  // namespace box_qp_detail
 
-// Fast path, a primal-dual active-set method (Hintermueller, Ito & Kunisch
-// 2003): starts from the active set of the previous solve on this workspace
-// (all free at first), solves the equality-constrained QP on it and accepts
-// it if it satisfies the KKT conditions (free variables inside the box,
-// clamped ones pushed outward): for a strictly convex QP that is the
+// Fast path, a primal-dual active-set method (Hintermueller, Ito & Kunisch,
+// SIAM J. Optim. 2002): starts from the active set of the previous solve on
+// this workspace (all free at first), solves the equality-constrained QP on
+// it and accepts it if it satisfies the KKT conditions (free variables inside
+// the box, clamped ones pushed outward): for a strictly convex QP that is the
 // solution. Otherwise it clamps the free variables that left the box at the
 // bound they crossed, frees the clamped ones pulled inward, and tries again,
 // at most `attempts` times (it can cycle on general H). False when that runs
