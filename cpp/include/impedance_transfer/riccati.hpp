@@ -1,14 +1,13 @@
 // One step of the DDP / iLQG backward (Riccati-like) recursion, written as
 // explicit loops over the compile-time sizes NX, NU. For the small systems of
 // this library (NX, NU <= 6) the compiler unrolls them completely into scalar
-// code; Eigen's fixed-size products, built for larger blocks, spend more on
-// packing 2-vectors and on the temporaries of the full symmetric products than
-// on the arithmetic, and the recursion is latency-bound (each step waits for
-// V_xx of the next). Symmetry is used throughout: Q_xx, Q_uu and V_xx are
-// computed on one triangle and mirrored, which also symmetrises them exactly.
-// The operands are plain arrays rather than Eigen objects so that they stay in
-// registers across the unrolled loops (measured: 2x faster backward pass for
-// NX = NU = 2, bench/README.md).
+// code, while Eigen's fixed-size products spend more on packing 2-vectors and
+// on the temporaries of the full symmetric products than on the arithmetic.
+// Symmetry is used throughout: Q_xx, Q_uu and V_xx are computed on one
+// triangle and mirrored, which also symmetrises them exactly. The operands
+// are plain arrays rather than Eigen objects so that they stay in registers
+// across the unrolled loops (the Eigen-typed version of the same loops kept
+// them in memory; bench/README.md has the measurements).
 //
 // With z = (x, u), F_z = [A B] and l the cost expansion of the step (Tassa,
 // Erez, Todorov 2012, eqs. 5, 11):
