@@ -30,7 +30,6 @@ struct BoxQpWorkspace {
   // Active set of the last solution: -1 at the lower bound, +1 at the upper,
   // 0 free. The next call (next ILQG iteration, same time step) tries it first.
   std::array<int, n> side{};
-  bool factored = false;
   int attempts = 0;        // active-set attempts of the fast path (1: the guess held; 0: Newton solved it)
   int iterations = 0;      // projected-Newton iterations (0: the fast path solved it)
   void reset() { side.fill(0); }
@@ -111,7 +110,6 @@ IT_INLINE bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const
         x[k] = xg[k];
         ws->free[k] = fr[k] ? 1.0 : 0.0;
       }
-      ws->factored = true;
       ws->attempts = attempt + 1;
       ws->iterations = 0;
       return true;
@@ -135,7 +133,7 @@ bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Ve
   x = x.cwiseMax(lo).cwiseMin(hi);
   auto value = [&](const Vec<double, n>& y) { return g.dot(y) + 0.5 * y.dot(H * y); };
   double f = value(x);
-  ws->factored = false;
+  bool factored = false;  // ws->llt holds the factor of the free set free_prev
   Vec<double, n> free_prev = Vec<double, n>::Constant(-1.0);
   const double gscale = 1.0 + g.norm();
   int it = 0;
@@ -143,9 +141,9 @@ bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Ve
     const Vec<double, n> grad = g + H * x;
     const Vec<double, n> free = clamped_set<n>(x, grad, lo, hi);
     if (free.sum() == 0.0) break;  // every variable at a bound pushing outward
-    if (!ws->factored || free != free_prev) {
+    if (!factored || free != free_prev) {
       if (!ws->llt.compute(masked<n>(H, free))) return false;
-      ws->factored = true;
+      factored = true;
       free_prev = free;
     }
     if (grad.cwiseProduct(free).norm() <= s.gradient_tolerance * gscale) break;
@@ -176,9 +174,8 @@ bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Ve
   // Factor at the final active set: the gains need exactly this free set.
   const Vec<double, n> grad = g + H * x;
   ws->free = clamped_set<n>(x, grad, lo, hi);
-  if (ws->free.sum() > 0.0 && (!ws->factored || ws->free != free_prev)) {
+  if (ws->free.sum() > 0.0 && (!factored || ws->free != free_prev)) {
     if (!ws->llt.compute(masked<n>(H, ws->free))) return false;
-    ws->factored = true;
   }
   for (int k = 0; k < n; ++k)
     ws->side[k] = ws->free[k] != 0.0 ? 0 : (x[k] <= lo[k] ? -1 : 1);

@@ -92,12 +92,7 @@ struct VsaPendulum {
   template <class T>
   Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
     using std::sin;
-    const T qddot =
-        (-gravity_torque * sin(x[0]) - damping * x[1] + actuator_torque<T>(x, u)[0]) / inertia;
-    Vec<T, NX> xn;
-    xn[0] = x[0] + dt * x[1];
-    xn[1] = x[1] + dt * qddot;
-    return xn;
+    return step_with_sin<T>(x, u, sin(x[0]));
   }
   Vec<double, NU> command_lower() const { return lower; }
   Vec<double, NU> command_upper() const { return upper; }
@@ -127,9 +122,15 @@ struct VsaPendulum {
       H(0, 3) = H(3, 0) = -c;
       H(2, 3) = H(3, 2) = c;
     }
-    // The expression of step<double>, term for term.
-    const double qddot = (-gravity_torque * sin_q - damping * x[1] + k * (u[0] - x[0])) / inertia;
-    Vec<double, NX> xn;
+    return step_with_sin<double>(x, u, sin_q);
+  }
+
+ private:
+  // The Euler step given sin q (step computes it, step_derivatives shares it).
+  template <class T>
+  Vec<T, NX> step_with_sin(const Vec<T, NX>& x, const Vec<T, NU>& u, const T& sin_q) const {
+    const T qddot = (-gravity_torque * sin_q - damping * x[1] + actuator_torque<T>(x, u)[0]) / inertia;
+    Vec<T, NX> xn;
     xn[0] = x[0] + dt * x[1];
     xn[1] = x[1] + dt * qddot;
     return xn;
