@@ -1,6 +1,8 @@
-// Shared helpers of the binding files: numpy <-> Eigen batch conversion and
-// input validation at the Python boundary (shape and NaN errors name the
-// argument). Only the bindings include pybind11.
+// Shared helpers of the binding files: array-like inputs to row batches,
+// outputs that keep the caller's shape (a single point in, a single point
+// out), C++ arrays exposed to NumPy without a copy, and keyword constructors
+// of settings structs whose defaults come from the C++ struct. Only the
+// bindings include pybind11; the checks themselves live in the core.
 #pragma once
 
 #include <pybind11/eigen.h>
@@ -10,71 +12,250 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
-#include "impedance_transfer/plant.hpp"
+#include "impedance_transfer/batch.hpp"
 
 namespace impedance_transfer::bindings {
 
 namespace py = pybind11;
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using RowMatrixRef = Eigen::Ref<const RowMatrix>;
 
-// Check a batch input of shape (N, cols); N must equal `rows` unless rows < 0.
-inline void check_batch(const char* name, const RowMatrixRef& a, Eigen::Index cols,
-                        Eigen::Index rows = -1) {
-  if (a.cols() != cols)
-    throw InvalidArgument(std::string(name) + " must have " + std::to_string(cols) +
-                          " columns (shape (N, " + std::to_string(cols) + ")), got shape (" +
-                          std::to_string(a.rows()) + ", " + std::to_string(a.cols()) + ")");
-  if (rows >= 0 && a.rows() != rows)
-    throw InvalidArgument(std::string(name) + " must have " + std::to_string(rows) +
-                          " rows to match the other inputs, got " + std::to_string(a.rows()));
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j < a.cols(); ++j)
-      if (!std::isfinite(a(i, j)))
-        throw InvalidArgument(std::string(name) + " contains a non-finite value " +
-                              format_value(a(i, j)) + " at [" + std::to_string(i) + ", " +
-                              std::to_string(j) + "]");
-}
-
-// An optional fixed-length vector argument: `fill` when absent; otherwise its
-// length and finiteness are checked, and errors name the argument.
-template <int N>
-Vec<double, N> opt_vec(const std::optional<Eigen::VectorXd>& v, const char* name, double fill) {
-  if (!v) return Vec<double, N>::Constant(fill);
-  if (v->size() != N)
-    throw InvalidArgument(std::string(name) + " must have " + std::to_string(N) +
-                          " elements, got " + std::to_string(v->size()));
-  for (int k = 0; k < N; ++k)
-    if (!std::isfinite((*v)[k]))
-      throw InvalidArgument(std::string(name) + " contains a non-finite value " +
-                            format_value((*v)[k]));
-  return *v;
-}
-
-template <int R>
-Vec<double, R> row(const RowMatrixRef& a, Eigen::Index i) {
-  return a.row(i).transpose();
-}
-
-// A (N, R, C) float64 array; fill with set(n, matrix).
-inline py::array_t<double> new_array3(Eigen::Index n, Eigen::Index r, Eigen::Index c) {
-  return py::array_t<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(r),
-                              static_cast<py::ssize_t>(c)});
-}
-template <class M>
-void set3(py::array_t<double>& arr, Eigen::Index n, const M& m) {
-  auto a = arr.mutable_unchecked<3>();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) a(n, i, j) = m(i, j);
-}
-
-// Release the GIL for batch loops over more than a few rows.
-struct MaybeRelease {
-  explicit MaybeRelease(Eigen::Index n) {
-    if (n > 64) release_.reset(new py::gil_scoped_release());
-  }
-  std::unique_ptr<py::gil_scoped_release> release_;
+// A batch input and whether the caller passed a single point.
+struct Rows {
+  RowMatrix m;
+  bool single = false;
 };
+
+// Converts an array-like of shape (d,), (N, d), or a scalar or (N,) when
+// d = 1, to rows (N, d). Complex and non-numeric input is rejected, naming
+// the argument; finiteness is checked by the core.
+inline py::array_t<double> as_float_array(py::handle obj, const char* name) {
+  py::object np = py::module_::import("numpy");
+  py::array a;
+  try {
+    a = py::array::ensure(np.attr("asarray")(obj));
+  } catch (py::error_already_set&) {
+    a = py::array();
+  }
+  if (!a) throw InvalidArgument(std::string(name) + " must be a float array, got " +
+                                std::string(py::str(py::repr(obj))));
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+    throw InvalidArgument(std::string(name) + " must hold real numbers, got dtype " +
+                          std::string(py::str(a.dtype())));
+  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+}
+
+inline Rows to_rows(py::handle obj, Eigen::Index d, const char* name) {
+  const py::array_t<double> a = as_float_array(obj, name);
+  auto shape = [&] {
+    std::string s = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  };
+  Rows r;
+  const double* p = a.data();
+  if (a.ndim() == 0 && d == 1) {
+    r.m = RowMatrix::Constant(1, 1, p[0]);
+    r.single = true;
+  } else if (a.ndim() == 1 && a.shape(0) == d) {
+    r.m = Eigen::Map<const RowMatrix>(p, 1, d);
+    r.single = true;
+  } else if (a.ndim() == 1 && d == 1) {
+    r.m = Eigen::Map<const RowMatrix>(p, a.shape(0), 1);
+  } else if (a.ndim() == 2 && a.shape(1) == d) {
+    r.m = Eigen::Map<const RowMatrix>(p, a.shape(0), d);
+  } else {
+    throw InvalidArgument(std::string(name) + " must have shape (" + std::to_string(d) +
+                          ",) or (N, " + std::to_string(d) + "), got " + shape());
+  }
+  return r;
+}
+
+// A flat vector of `size` values (a scalar is accepted when size = 1); none -> empty.
+inline Eigen::VectorXd to_vector(py::handle obj, const char* name, Eigen::Index size) {
+  if (obj.is_none()) return {};
+  const Rows r = to_rows(obj, size, name);
+  if (!r.single)
+    throw InvalidArgument(std::string(name) + " must have " + std::to_string(size) +
+                          " elements, got " + std::to_string(r.m.size()));
+  return r.m.row(0).transpose();
+}
+
+// Any 1-D array-like as a vector (its length is checked by the core).
+inline Eigen::VectorXd to_flat(py::handle obj, const char* name) {
+  const py::array_t<double> a = as_float_array(obj, name);
+  if (a.ndim() != 1)
+    throw InvalidArgument(std::string(name) + " must be one-dimensional, got " +
+                          std::to_string(a.ndim()) + " dimensions");
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+}
+
+// NumPy view of a row-major matrix owned by `owner` (no copy); drop_first
+// returns row 0 alone (a single point), column 0 alone with flat.
+inline py::array matrix_view(const RowMatrix& m, py::handle owner, bool drop_first = false,
+                             bool flat = false) {
+  const py::ssize_t r = m.rows(), c = m.cols(), s = sizeof(double);
+  py::array a(py::dtype::of<double>(), {r, c}, {c * s, s}, m.data(), owner);
+  if (flat) a = a[py::make_tuple(py::ellipsis(), 0)];
+  if (drop_first) a = a[py::int_(0)];
+  return a;
+}
+
+inline py::array stack_view(const MatrixStack& m, py::handle owner, bool drop_first = false) {
+  const py::ssize_t s = sizeof(double);
+  py::array a(py::dtype::of<double>(), {m.n, m.rows, m.cols},
+              {m.rows * m.cols * s, m.cols * s, s}, m.data.data(), owner);
+  if (drop_first) a = a[py::int_(0)];
+  return a;
+}
+
+template <class V>
+py::array vector_view(const V& v, py::handle owner, bool drop_first = false) {
+  using T = typename V::Scalar;
+  py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(v.size())},
+              {static_cast<py::ssize_t>(sizeof(T))}, v.data(), owner);
+  if (drop_first) a = a[py::int_(0)];
+  return a;
+}
+
+// Per-joint output rows (N, P): a float for one point of a one-joint plant,
+// (P,) for one point, (N,) for a batch of a one-joint plant, else (N, P).
+inline py::object joint_output(RowMatrix rows, bool single) {
+  if (single && rows.cols() == 1) return py::float_(rows(0, 0));
+  if (single) return py::cast(Eigen::VectorXd(rows.row(0).transpose()));
+  if (rows.cols() == 1) return py::cast(Eigen::VectorXd(rows.col(0)));
+  return py::cast(std::move(rows));
+}
+
+// Releases the GIL for batch loops over more than a few rows (for a single
+// row the release costs more than it frees).
+class ReleaseGil {
+ public:
+  explicit ReleaseGil(Eigen::Index rows) {
+    if (rows > 64) release_.emplace();
+  }
+
+ private:
+  std::optional<py::gil_scoped_release> release_;
+};
+
+// A batch result and whether the inputs were single points (then every
+// per-row field drops its first axis).
+template <class T>
+struct Shaped {
+  T value;
+  bool single = false;
+};
+
+// Binds a per-row field of a Shaped<T> result as a NumPy view.
+template <class T, class Get>
+void def_rows(py::class_<Shaped<T>>& c, const char* name, Get get, const char* doc) {
+  c.def_property_readonly(
+      name,
+      [get](py::object self) -> py::object {
+        const Shaped<T>& s = self.cast<const Shaped<T>&>();
+        const auto& field = get(s.value);
+        using F = std::decay_t<decltype(field)>;
+        if constexpr (std::is_same_v<F, MatrixStack>)
+          return stack_view(field, self, s.single);
+        else if constexpr (std::is_same_v<F, RowMatrix>)
+          return matrix_view(field, self, s.single);
+        else if constexpr (std::is_same_v<F, std::vector<SolveStatus>>)
+          return s.single ? py::cast(field[0]) : py::cast(field);
+        else
+          return vector_view(field, self, s.single);
+      },
+      doc);
+}
+
+// Keyword-only constructor and read-write fields of a settings struct:
+// def_settings(cls, field("max_iterations", &S::max_iterations, "doc"), ...).
+// The keyword defaults are those of a value-initialised S, so each default
+// exists once, in C++. A field may take another Python type A and convert it
+// (e.g. one float for a per-command vector).
+template <class S, class M, class A = M>
+struct Field {
+  const char* name;
+  M S::*member;
+  const char* doc;
+  M (*convert)(const A&) = nullptr;
+
+  M from(const A& a) const {
+    if constexpr (std::is_same_v<A, M>)
+      return a;
+    else
+      return convert(a);
+  }
+};
+template <class S, class M>
+Field<S, M> field(const char* name, M S::*member, const char* doc) {
+  return {name, member, doc};
+}
+template <class S, class M, class A>
+Field<S, M, A> field(const char* name, M S::*member, const char* doc, M (*convert)(const A&)) {
+  return {name, member, doc, convert};
+}
+
+// One float (the same for every entry), None (empty) or a sequence of floats.
+inline std::vector<double> values_or_scalar(const py::object& v) {
+  if (v.is_none()) return {};
+  if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) return {v.cast<double>()};
+  const py::array_t<double> a = as_float_array(v, "value");
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+// None (empty), one name, or a sequence of names.
+inline std::vector<std::string> names_or_none(const py::object& v) {
+  if (v.is_none()) return {};
+  if (py::isinstance<py::str>(v)) return {v.cast<std::string>()};
+  std::vector<std::string> out;
+  for (py::handle item : v) {
+    if (!py::isinstance<py::str>(item))
+      throw InvalidArgument("feature names must be strings, got " +
+                            std::string(py::str(py::repr(item))));
+    out.push_back(item.cast<std::string>());
+  }
+  return out;
+}
+
+template <class S, class... M, class... A>
+void def_settings(py::class_<S>& c, Field<S, M, A>... f) {
+  const S d{};
+  c.def(py::init([f...](const A&... v) {
+          S s;
+          ((s.*(f.member) = f.from(v)), ...);
+          return s;
+        }),
+        py::kw_only(), (py::arg(f.name) = py::cast(d.*(f.member)))...);
+  (c.def_property(
+       f.name, [f](const S& s) { return s.*(f.member); },
+       [f](S& s, const A& v) { s.*(f.member) = f.from(v); }, f.doc),
+   ...);
+  c.def(
+      "as_dict",
+      [f...](const S& s) {
+        py::dict out;
+        ((out[f.name] = py::cast(s.*(f.member))), ...);
+        return out;
+      },
+      "The settings as a dict of plain values");
+  c.def("__repr__", [f...](const S& s) {
+    std::string r = std::string(py::str(py::type::of<S>().attr("__name__"))) + "(";
+    bool first = true;
+    ((r += (first ? "" : ", ") + std::string(f.name) + "=" +
+           std::string(py::str(py::repr(py::cast(s.*(f.member))))),
+      first = false),
+     ...);
+    return r + ")";
+  });
+  c.def(py::pickle([f...](const S& s) { return py::make_tuple(py::cast(s.*(f.member))...); },
+                   [f...](const py::tuple& t) {
+                     S s;
+                     std::size_t i = 0;
+                     ((s.*(f.member) = t[i++].template cast<M>()), ...);
+                     return s;
+                   }));
+}
 
 }  // namespace impedance_transfer::bindings

@@ -1,13 +1,15 @@
-// Bindings of the ILQG solver (ilqg.hpp) and its cost bases (cost.hpp): one
-// overloaded `ilqg_solve` / `ilqg_solve_batch` per discrete model (every
-// plant's JointDynamics, with servo where it exists, and the VSA pendulum).
-// Solves release the GIL; batches loop over std::threads in C++.
+// Bindings of the ILQG solver (ilqg.hpp, ilqg_rows.hpp) and its cost bases
+// (cost.hpp): settings, problem and result structs, and one `ilqg_solve`
+// overload per discrete model (every plant's dynamics here, with servo lag in
+// ilqg_servo.cpp, and the VSA pendulum benchmark).
 #include "bindings.hpp"
 #include "ilqg_binder.hpp"
 
 namespace impedance_transfer::bindings {
 
-void bind_ilqg(py::module_& m) {
+namespace {
+
+void bind_types(py::module_& m) {
   py::enum_<BasisKind>(m, "BasisKind", "Cost basis functions (cost.hpp)")
       .value("terminal_squared_error", BasisKind::TerminalSquaredError)
       .value("terminal_negative", BasisKind::TerminalNegative)
@@ -29,36 +31,98 @@ void bind_ilqg(py::module_& m) {
       .value("max_iterations", IlqgStatus::MaxIterations)
       .value("stalled", IlqgStatus::Stalled)
       .value("diverged", IlqgStatus::Diverged);
-  py::class_<IlqgSettings>(m, "IlqgSettings", "ILQG solver settings (ilqg.hpp)")
+
+  using S = IlqgSettings;
+  py::class_<S> s(m, "IlqgSettings", "ILQG solver settings (ilqg.hpp)");
+  def_settings(
+      s, field("max_iterations", &S::max_iterations, "iteration budget"),
+      field("cost_tolerance", &S::cost_tolerance, "relative cost change after a full step"),
+      field("gradient_tolerance", &S::gradient_tolerance, "projected gradient inf-norm"),
+      field("second_order", &S::second_order, "DDP: second-order dynamics terms"),
+      field("mu_init", &S::mu_init, "initial Levenberg-Marquardt regulariser on Q_uu"),
+      field("mu_min", &S::mu_min, "below this mu is set to 0"),
+      field("mu_max", &S::mu_max, "cap of mu"),
+      field("mu_factor", &S::mu_factor, "schedule factor (Tassa et al. 2012)"),
+      field("line_search_steps", &S::line_search_steps, "step sizes 1, f, f^2, ..."),
+      field("line_search_factor", &S::line_search_factor, "f"),
+      field("armijo", &S::armijo, "accept if actual >= armijo * predicted decrease"),
+      field("max_stall", &S::max_stall, "rejected iterations at mu_max before stalled"),
+      field("box_qp_iterations", &S::box_qp_iterations, "box QP iteration bound"));
+
+  py::class_<IlqgProblemSpec>(m, "IlqgProblemSpec",
+                              "Problem of an ILQG solve besides the model and the start state")
       .def(py::init<>())
-      .def_readwrite("max_iterations", &IlqgSettings::max_iterations)
-      .def_readwrite("cost_tolerance", &IlqgSettings::cost_tolerance)
-      .def_readwrite("gradient_tolerance", &IlqgSettings::gradient_tolerance)
-      .def_readwrite("second_order", &IlqgSettings::second_order)
-      .def_readwrite("mu_init", &IlqgSettings::mu_init)
-      .def_readwrite("mu_min", &IlqgSettings::mu_min)
-      .def_readwrite("mu_max", &IlqgSettings::mu_max)
-      .def_readwrite("mu_factor", &IlqgSettings::mu_factor)
-      .def_readwrite("line_search_steps", &IlqgSettings::line_search_steps)
-      .def_readwrite("line_search_factor", &IlqgSettings::line_search_factor)
-      .def_readwrite("armijo", &IlqgSettings::armijo)
-      .def_readwrite("max_stall", &IlqgSettings::max_stall)
-      .def_readwrite("box_qp_iterations", &IlqgSettings::box_qp_iterations);
-  py::class_<SolveArgs>(m, "IlqgArgs", "Problem description of an ILQG solve (besides model, x0)")
-      .def(py::init<>())
-      .def_readwrite("bases", &SolveArgs::bases)
-      .def_readwrite("horizon", &SolveArgs::horizon, "number of steps N")
-      .def_readwrite("dt", &SolveArgs::dt, "time step [s]")
-      .def_readwrite("integrate_running", &SolveArgs::integrate_running,
+      .def_readwrite("bases", &IlqgProblemSpec::bases)
+      .def_readwrite("horizon", &IlqgProblemSpec::horizon, "number of steps N")
+      .def_readwrite("dt", &IlqgProblemSpec::dt, "time step [s]")
+      .def_readwrite("integrate_running", &IlqgProblemSpec::integrate_running,
                      "running costs times dt (True) or plain per-step sums (False)")
-      .def_readwrite("u_init", &SolveArgs::u_init, "(N, NU) warm start or None (box midpoint)")
-      .def_readwrite("settings", &SolveArgs::settings)
-      .def_readwrite("noise_additive", &SolveArgs::noise_additive)
-      .def_readwrite("noise_multiplicative", &SolveArgs::noise_multiplicative)
-      .def_readwrite("lower", &SolveArgs::lower, "command box lower (NU,) or None: the plant's")
-      .def_readwrite("upper", &SolveArgs::upper)
-      .def_readwrite("u_previous", &SolveArgs::u_previous, "u_{-1} for command-rate costs")
-      .def_readwrite("command_rate", &SolveArgs::command_rate);
+      .def_readwrite("lower", &IlqgProblemSpec::lower, "command box lower (NU,); empty: the plant's")
+      .def_readwrite("upper", &IlqgProblemSpec::upper)
+      .def_readwrite("noise_additive", &IlqgProblemSpec::noise_additive, "(NU,) or one value")
+      .def_readwrite("noise_multiplicative", &IlqgProblemSpec::noise_multiplicative)
+      .def_readwrite("u_previous", &IlqgProblemSpec::u_previous, "u_{-1} for command-rate costs")
+      .def_readwrite("settings", &IlqgProblemSpec::settings);
+
+  py::class_<IlqgHistory>(m, "IlqgHistory", "Per-iteration history of an ILQG solve")
+      .def_readonly("cost", &IlqgHistory::cost, "(expected) cost after each iteration")
+      .def_readonly("mu", &IlqgHistory::mu, "regulariser of the backward pass")
+      .def_readonly("alpha", &IlqgHistory::alpha, "accepted step size, 0 if rejected")
+      .def_readonly("expected_reduction", &IlqgHistory::expected_reduction)
+      .def_readonly("gradient", &IlqgHistory::gradient, "projected gradient at the start")
+      .def_readonly("accepted", &IlqgHistory::accepted);
+
+  using R = IlqgSolution;
+  py::class_<R>(m, "IlqgResult",
+                "ILQG solution: the closed-loop policy u = clamp(controls[t] + gains[t] (x - "
+                "states[t]))")
+      .def_readonly("states", &R::states, "(N+1, NX)")
+      .def_readonly("controls", &R::controls, "(N, NU)")
+      .def_property_readonly(
+          "gains", [](py::object self) { return stack_view(self.cast<const R&>().gains, self); },
+          "(N, NU, NX) feedback gains L_t")
+      .def_readonly("feedforward", &R::feedforward, "(N, NU)")
+      .def_property_readonly(
+          "gains_previous_command",
+          [](py::object self) -> py::object {
+            const R& r = self.cast<const R&>();
+            if (r.gains_previous_command.n == 0) return py::none();
+            return stack_view(r.gains_previous_command, self);
+          },
+          "(N, NU, NU) gains on u_{t-1} with a command-rate cost, else None")
+      .def_readonly("psi", &R::psi, "per-basis values (MWAL, eqs. 20-23)")
+      .def_readonly("lower", &R::lower, "command box of the policy")
+      .def_readonly("upper", &R::upper)
+      .def_readonly("status", &R::status)
+      .def_property_readonly("converged", &R::converged)
+      .def_readonly("iterations", &R::iterations)
+      .def_readonly("cost", &R::cost, "deterministic cost of the nominal trajectory")
+      .def_readonly("expected_cost", &R::expected_cost, "cost + noise term")
+      .def_readonly("mu", &R::mu)
+      .def_readonly("projected_gradient", &R::projected_gradient)
+      .def_readonly("backward_failures", &R::backward_failures)
+      .def_readonly("solve_time_s", &R::solve_time_s)
+      .def_readonly("dt", &R::dt, "time step [s]")
+      .def_readonly("history", &R::history)
+      .def(
+          "policy",
+          [](const R& r, int t, py::handle x) -> py::object {
+            if (t < 0 || t >= r.controls.rows())
+              throw InvalidArgument("t must be in [0, " + std::to_string(r.controls.rows()) +
+                                    "), got " + std::to_string(t));
+            const Rows xr = to_rows(x, r.states.cols(), "x");
+            check_rows("x", xr.m, r.states.cols());
+            const Eigen::Map<const RowMatrix> L = r.gains[t];
+            RowMatrix u(xr.m.rows(), r.controls.cols());
+            for (Eigen::Index n = 0; n < xr.m.rows(); ++n) {
+              const Eigen::VectorXd dx = (xr.m.row(n) - r.states.row(t)).transpose();
+              const Eigen::VectorXd un = r.controls.row(t).transpose() + L * dx;
+              u.row(n) = un.cwiseMax(r.lower).cwiseMin(r.upper).transpose();
+            }
+            if (xr.single) return py::cast(Eigen::VectorXd(u.row(0).transpose()));
+            return py::cast(std::move(u));
+          },
+          py::arg("t"), py::arg("x"), "Closed-loop command at step t for states x (NX,) or (B, NX)");
 
   py::class_<VsaPendulum>(m, "VsaPendulum",
                           "Benchmark VSA pendulum: I qddot = -mgl sin q - b qdot + (k0 + u2)(u1 - q), "
@@ -73,34 +137,40 @@ void bind_ilqg(py::module_& m) {
       .def_readwrite("upper", &VsaPendulum::upper)
       .def(
           "rollout",
-          [](const VsaPendulum& p, const Eigen::VectorXd& x0, RowMatrixRef U) {
+          [](const VsaPendulum& p, py::handle x0, py::handle U) {
             p.validate();
-            if (x0.size() != 2 || !x0.allFinite()) throw InvalidArgument("x0 must be 2 finite values");
-            check_batch("U", U, 2);
-            RowMatrix X(U.rows() + 1, 2);
-            Vec<double, 2> x = x0;
-            X(0, 0) = x[0], X(0, 1) = x[1];  // element-wise: see dynamics.cpp's rollout
-            for (Eigen::Index t = 0; t < U.rows(); ++t) {
-              x = p.step<double>(x, row<2>(U, t));
-              X(t + 1, 0) = x[0], X(t + 1, 1) = x[1];
+            const Eigen::VectorXd x = to_vector(x0, "x0", 2);
+            if (x.size() != 2) throw InvalidArgument("x0 must have 2 elements");
+            for (int i = 0; i < 2; ++i) require_finite("x0", x[i]);
+            const Rows u = to_rows(U, 2, "U");
+            check_rows("U", u.m, 2, /*allow_empty=*/true);
+            RowMatrix X(u.m.rows() + 1, 2);
+            Vec<double, 2> xs = x;
+            X(0, 0) = xs[0], X(0, 1) = xs[1];
+            for (Eigen::Index t = 0; t < u.m.rows(); ++t) {
+              xs = p.step<double>(xs, row_at<2>(u.m, t));
+              X(t + 1, 0) = xs[0], X(t + 1, 1) = xs[1];
             }
             return X;
           },
           py::arg("x0"), py::arg("U"), "states (T+1, 2) under commands U (T, 2)");
+}
+
+}  // namespace
+
+void bind_ilqg(py::module_& m) {
+  bind_types(m);
   m.def(
       "ilqg_solve",
-      [](const VsaPendulum& model, RowMatrixRef X0, SolveArgs a, Integrator, int threads) {
+      [](const VsaPendulum& model, py::handle x0, IlqgProblemSpec spec, const py::list& u_init,
+         Integrator, int threads) {
         model.validate();
-        a.dt = model.dt;
-        return dispatch(model, X0, a, threads);
+        spec.dt = model.dt;  // the pendulum carries its own time step
+        return solve_model(model, x0, spec, u_init, threads);
       },
-      py::arg("dynamics"), py::arg("x0"), py::arg("args"), py::arg("method") = Integrator::Euler,
-      py::arg("threads") = 1, kSolveDoc);
-
-  bind_dyn_solver<JointDynamics<IdealVSA1>>(m);
-  bind_dyn_solver<JointDynamics<IdealVSA2>>(m);
-  bind_dyn_solver<JointDynamics<Maccepa>>(m);
-  bind_dyn_solver<JointDynamics<EdinburghSEA>>(m);
+      py::arg("dynamics"), py::arg("x0"), py::arg("problem"), py::arg("u_init") = py::list(),
+      py::arg("method") = Integrator::Euler, py::arg("threads") = 1, kSolveDoc);
+  bind_registry_solvers<false>(m);
   bind_ilqg_servo(m);
 }
 

@@ -1,40 +1,152 @@
-// Generic binding of one plant of the contract: every plant exposes the same
-// batch methods (rows are independent samples), so the Python layer and the
-// contract tests treat all plants alike.
+// Generic binding of one plant of the registry: its Params class (fields from
+// Plant::params(), presets as static methods), the plant class with the batch
+// methods of batch.hpp, and its PlantInfo entry. Every plant is bound by this
+// one template, so the Python layer and the contract tests treat all alike.
 #pragma once
 
+#include <type_traits>
+
 #include "common.hpp"
-#include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/ranges.hpp"
 
 namespace impedance_transfer::bindings {
 
-template <class Plant>
-py::dict impedance_dict(const std::vector<ImpedanceOf<Plant>>& res);
+// One parameter field as Python sees it.
+struct ParamInfo {
+  std::string name, unit, doc;
+  py::object default_value;
+  std::vector<Eigen::Index> shape;  // () for a float
+};
 
-// Commands must lie in the admissible box (equilibrium and impedance are only
-// meaningful, and only guaranteed to converge, there).
-template <class Plant>
-void check_in_box(const Plant& p, const RowMatrixRef& u, double tol = 1e-9) {
-  const auto& box = p.command_box();
-  for (Eigen::Index n = 0; n < u.rows(); ++n)
-    if (!box.contains(u.row(n).transpose(), tol)) {
-      std::ostringstream os;
-      os << "u[" << n << "] = [" << u.row(n) << "] is outside the admissible command box [["
-         << box.lower.transpose() << "], [" << box.upper.transpose() << "]] of " << Plant::kName;
-      throw InvalidArgument(os.str());
-    }
+// The registry entry of one plant (impedance_transfer._core.PLANTS).
+struct PlantInfo {
+  std::string name, class_name, summary;
+  PlantRole role = PlantRole::Robot;
+  int P = 0, S = 0, NF = 0;
+  bool has_servo = false;
+  std::vector<SignalInfo> commands;
+  std::vector<ParamInfo> params;
+  std::vector<std::string> presets;
+  std::vector<std::string> feature_names;
+};
+
+template <class T>
+struct is_fixed_matrix : std::false_type {};
+template <int R, int C, int O, int MR, int MC>
+struct is_fixed_matrix<Eigen::Matrix<double, R, C, O, MR, MC>> : std::bool_constant<(R > 0 && C > 0)> {};
+
+template <class T>
+struct is_joint_inertia : std::false_type {};
+template <int P>
+struct is_joint_inertia<JointInertia<P>> : std::true_type {};
+
+// A fixed-size matrix or vector property with a shape check that names the field.
+template <class Params, class M, class Get>
+void def_matrix_property(py::class_<Params>& c, const std::string& name, Get get, const char* doc) {
+  c.def_property(
+      name.c_str(),
+      [get](const Params& p) { return Eigen::MatrixXd(get(const_cast<Params&>(p))).eval(); },
+      [get, name](Params& p, py::object v) {
+        M& target = get(p);
+        const Eigen::Index R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;
+        const py::array_t<double> a = as_float_array(v, name.c_str());
+        const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+        const bool scalar_diag = n == 1 && R == C && R > 1;  // c -> c I for a square matrix
+        if (!(n == R * C || scalar_diag))
+          throw InvalidArgument(name + " must have shape (" + std::to_string(R) +
+                                (C == 1 ? ",)" : ", " + std::to_string(C) + ")") + ", got " +
+                                std::to_string(n) + " values");
+        const double* d = a.data();
+        M m;
+        for (Eigen::Index i = 0; i < R; ++i)
+          for (Eigen::Index j = 0; j < C; ++j)
+            m(i, j) = scalar_diag ? (i == j ? d[0] : 0.0) : d[i * C + j];
+        target = m;
+      },
+      doc);
 }
 
-template <class Plant, class Params>
-py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) {
-  static constexpr int P = Plant::P, S = Plant::S;
-  py::class_<Plant> cls(m, name, doc);
+template <class Params, class M>
+void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
+                std::vector<ParamInfo>* info) {
+  const Params defaults{};
+  auto member = f.member;
+  if constexpr (std::is_same_v<M, double>) {
+    c.def_property(
+        f.name, [member](const Params& p) { return p.*member; },
+        [member, name = std::string(f.name)](Params& p, py::object v) {
+          double x;
+          try {
+            x = v.cast<double>();
+          } catch (py::cast_error&) {
+            throw InvalidArgument(name + " must be a float, got " +
+                                  std::string(py::str(py::repr(v))));
+          }
+          p.*member = x;
+        },
+        (std::string(f.doc) + " [" + f.unit + "]").c_str());
+    info->push_back({f.name, f.unit, f.doc, py::float_(defaults.*member), {}});
+  } else if constexpr (is_joint_inertia<M>::value) {
+    constexpr int P = M::kJoints;
+    using PP = Mat<double, P, P>;
+    def_matrix_property<Params, PP>(
+        c, "inertia", [member](Params& p) -> PP& { return (p.*member).inertia; },
+        "link inertia I (P, P) [kg m^2]");
+    def_matrix_property<Params, PP>(
+        c, "damping", [member](Params& p) -> PP& { return (p.*member).damping; },
+        "joint viscous damping b (P, P) [N m s/rad]");
+    info->push_back({"inertia", "kg m^2", "link inertia I (P, P)",
+                     py::cast(Eigen::MatrixXd((defaults.*member).inertia)), {P, P}});
+    info->push_back({"damping", "N m s/rad", "joint viscous damping b (P, P)",
+                     py::cast(Eigen::MatrixXd((defaults.*member).damping)), {P, P}});
+  } else {
+    static_assert(is_fixed_matrix<M>::value, "a parameter is a double, an Eigen array or the joint");
+    def_matrix_property<Params, M>(
+        c, f.name, [member](Params& p) -> M& { return p.*member; },
+        (std::string(f.doc) + " [" + f.unit + "]").c_str());
+    std::vector<Eigen::Index> shape{M::RowsAtCompileTime};
+    if (M::ColsAtCompileTime != 1) shape.push_back(M::ColsAtCompileTime);
+    const Eigen::MatrixXd d = defaults.*member;
+    info->push_back({f.name, f.unit, f.doc,
+                     M::ColsAtCompileTime == 1 ? py::cast(Eigen::VectorXd(d.col(0)))
+                                               : py::cast(d),
+                     shape});
+  }
+}
+
+template <class Plant>
+PlantInfo bind_plant(py::module_& m) {
+  using Params = typename Plant::Params;
+  using B = PlantBatch<Plant>;
+  constexpr int P = Plant::P, S = Plant::S, NF = num_features<P>();
+  const std::string cname = Plant::kClassName;
+
+  PlantInfo info;
+  info.name = Plant::kName;
+  info.class_name = cname;
+  info.summary = Plant::kSummary;
+  info.role = Plant::kRole;
+  info.P = P;
+  info.S = S;
+  info.NF = NF;
+  info.has_servo = Plant::kHasServo;
+  info.commands = Plant::commands();
+  info.feature_names = feature_names<P>();
+
+  py::class_<Params> pc(m, (cname + "Params").c_str(),
+                        ("Parameters of " + cname + ": " + Plant::kSummary).c_str());
+  pc.def(py::init<>());
+  for_each_param<Plant>([&](const auto& f) { bind_param(pc, f, &info.params); });
+  if constexpr (has_presets<Plant>::value)
+    for (const auto& preset : Plant::presets()) {
+      const Params value = preset.params;
+      pc.def_static(preset.name.c_str(), [value] { return value; }, preset.doc.c_str());
+      info.presets.push_back(preset.name);
+    }
+
+  py::class_<Plant> cls(m, cname.c_str(), Plant::kSummary);
   cls.def(py::init<const Params&>(), py::arg("params"))
       .def_property_readonly("params", &Plant::params, "Parameters (a copy)")
-      .def_property_readonly_static("P", [](py::object) { return P; }, "number of joints p")
-      .def_property_readonly_static("S", [](py::object) { return S; }, "number of commands s")
-      .def_property_readonly_static("name", [](py::object) { return std::string(Plant::kName); })
       .def_property_readonly(
           "command_lower", [](const Plant& p) { return Eigen::VectorXd(p.command_box().lower); },
           "lower corner of the admissible command box, shape (S,)")
@@ -50,172 +162,91 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
 
   cls.def(
       "torque",
-      [](const Plant& p, RowMatrixRef q, RowMatrixRef qdot, RowMatrixRef u) {
-        check_batch("q", q, P);
-        check_batch("qdot", qdot, P, q.rows());
-        check_batch("u", u, S, q.rows());
-        RowMatrix out(q.rows(), P);
-        for (Eigen::Index n = 0; n < q.rows(); ++n)
-          out.row(n) = torque(p, row<P>(q, n), row<P>(qdot, n), row<S>(u, n)).transpose();
-        return out;
+      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) {
+        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+        return joint_output(B::torque(p, a.m, b.m, c.m), a.single && b.single && c.single);
       },
       py::arg("q"), py::arg("qdot"), py::arg("u"),
-      "Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)");
+      "Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)\n"
+      "or (N, S); a single row broadcasts. A float for one point of a one-joint plant.");
 
   cls.def(
-      "stiffness",
-      [](const Plant& p, RowMatrixRef q, RowMatrixRef qdot, RowMatrixRef u) {
-        check_batch("q", q, P);
-        check_batch("qdot", qdot, P, q.rows());
-        check_batch("u", u, S, q.rows());
-        auto K = new_array3(q.rows(), P, P);
-        for (Eigen::Index n = 0; n < q.rows(); ++n)
-          set3(K, n, stiffness(p, row<P>(q, n), row<S>(u, n), row<P>(qdot, n)));
-        return K;
+      "stiffness_at",
+      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) -> py::object {
+        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+        const MatrixStack K = B::stiffness(p, a.m, b.m, c.m);
+        py::array out = stack_view(K, py::handle());
+        return (a.single && b.single && c.single) ? py::object(out[py::int_(0)]) : py::object(out);
       },
       py::arg("q"), py::arg("qdot"), py::arg("u"),
-      "Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)");
+      "Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]");
 
   cls.def(
       "torque_derivatives",
-      [](const Plant& p, RowMatrixRef q, RowMatrixRef qdot, RowMatrixRef u) {
-        check_batch("q", q, P);
-        check_batch("qdot", qdot, P, q.rows());
-        check_batch("u", u, S, q.rows());
-        const Eigen::Index N = q.rows();
-        RowMatrix tau(N, P);
-        auto dq = new_array3(N, P, P), dqd = new_array3(N, P, P), du = new_array3(N, P, S);
-        auto dqq = new_array3(N, P * P, P), dqqd = new_array3(N, P * P, P),
-             dqu = new_array3(N, P * P, S);
-        for (Eigen::Index n = 0; n < N; ++n) {
-          const auto d = torque_derivatives(p, row<P>(q, n), row<P>(qdot, n), row<S>(u, n));
-          tau.row(n) = d.tau.transpose();
-          set3(dq, n, d.dtau_dq);
-          set3(dqd, n, d.dtau_dqdot);
-          set3(du, n, d.dtau_du);
-          set3(dqq, n, d.d2tau_dq2);
-          set3(dqqd, n, d.d2tau_dqdqdot);
-          set3(dqu, n, d.d2tau_dqdu);
-        }
-        py::dict r;
-        r["tau"] = tau;
-        r["dtau_dq"] = dq;
-        r["dtau_dqdot"] = dqd;
-        r["dtau_du"] = du;
-        r["d2tau_dq2"] = dqq;
-        r["d2tau_dqdqdot"] = dqqd;
-        r["d2tau_dqdu"] = dqu;
-        return r;
+      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) {
+        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+        return Shaped<TorqueDerivativesBatch>{B::torque_derivatives(p, a.m, b.m, c.m),
+                                              a.single && b.single && c.single};
       },
       py::arg("q"), py::arg("qdot"), py::arg("u"),
-      "Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with\n"
-      "column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).");
+      "Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.");
 
   cls.def(
       "equilibrium",
-      [](const Plant& p, RowMatrixRef u, std::optional<RowMatrix> q_init,
-         std::optional<RowMatrix> qdot, std::optional<Eigen::VectorXd> tau_ext,
+      [](const Plant& p, py::handle u, py::handle q_init, py::handle qdot, py::handle tau_ext,
          const NewtonSettings& s) {
-        check_batch("u", u, S);
-        check_in_box(p, u);
-        const Eigen::Index N = u.rows();
-        if (q_init) check_batch("q_init", *q_init, P, N);
-        if (qdot) check_batch("qdot", *qdot, P, N);
-        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
-        RowMatrix q0(N, P), res(N, 1);
-        Eigen::VectorXi status(N), iters(N);
-        {
-          MaybeRelease nogil(N);
-          for (Eigen::Index n = 0; n < N; ++n) {
-            const Vec<double, S> un = row<S>(u, n);
-            const Vec<double, P> qi = q_init ? Vec<double, P>(q_init->row(n).transpose())
-                                             : p.equilibrium_guess(un);
-            const Vec<double, P> qd =
-                qdot ? Vec<double, P>(qdot->row(n).transpose()) : Vec<double, P>::Zero();
-            const auto r = equilibrium(p, un, qi, qd, te, s);
-            q0.row(n) = r.q0.transpose();
-            res(n, 0) = r.residual;
-            status[n] = static_cast<int>(r.status);
-            iters[n] = r.iterations;
-          }
-        }
-        py::dict d;
-        d["q0"] = q0;
-        d["status"] = status;
-        d["iterations"] = iters;
-        d["residual"] = Eigen::VectorXd(res.col(0));
-        return d;
+        const Rows ur = to_rows(u, S, "u");
+        std::optional<Rows> qi, qd;
+        if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
+        if (!qdot.is_none()) qd = to_rows(qdot, P, "qdot");
+        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+        Shaped<EquilibriumBatch> r;
+        r.single = ur.single && (!qi || qi->single) && (!qd || qd->single);
+        const ReleaseGil nogil(ur.m.rows());
+        r.value = B::equilibrium(p, ur.m, qi ? &qi->m : nullptr, qd ? &qd->m : nullptr, te, s);
+        return r;
       },
       py::arg("u"), py::arg("q_init") = py::none(), py::arg("qdot") = py::none(),
       py::arg("tau_ext") = py::none(), py::arg("settings") = NewtonSettings{},
-      "Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).\n"
-      "u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with\n"
-      "q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].");
+      "Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),\n"
+      "u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).\n"
+      "Returns an EquilibriumResult.");
 
   cls.def(
       "impedance",
-      [](const Plant& p, RowMatrixRef u, std::optional<RowMatrix> q_init,
-         std::optional<Eigen::VectorXd> tau_ext, const NewtonSettings& s) {
-        check_batch("u", u, S);
-        check_in_box(p, u);
-        const Eigen::Index N = u.rows();
-        if (q_init) check_batch("q_init", *q_init, P, N);
-        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
-        std::vector<ImpedanceOf<Plant>> out(N);
-        {
-          MaybeRelease nogil(N);
-          for (Eigen::Index n = 0; n < N; ++n) {
-            const Vec<double, S> un = row<S>(u, n);
-            const Vec<double, P> qi = q_init ? Vec<double, P>(q_init->row(n).transpose())
-                                             : p.equilibrium_guess(un);
-            out[n] = impedance_at_equilibrium(p, un, qi, te, s);
-          }
-        }
-        return impedance_dict<Plant>(out);
+      [](const Plant& p, py::handle u, py::handle q_init, py::handle tau_ext,
+         const NewtonSettings& s) {
+        const Rows ur = to_rows(u, S, "u");
+        std::optional<Rows> qi;
+        if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
+        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+        Shaped<ImpedanceBatch> r;
+        r.single = ur.single && (!qi || qi->single);
+        const ReleaseGil nogil(ur.m.rows());
+        r.value = B::impedance(p, ur.m, qi ? &qi->m : nullptr, te, s);
+        return r;
       },
       py::arg("u"), py::arg("q_init") = py::none(), py::arg("tau_ext") = py::none(),
       py::arg("settings") = NewtonSettings{},
-      "Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),\n"
-      "J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,\n"
-      "residual.");
+      "Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,\n"
+      "J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.");
 
   cls.def(
       "impedance_at_state",
-      [](const Plant& p, RowMatrixRef x, RowMatrixRef u, std::optional<Eigen::VectorXd> tau_ext,
-         const NewtonSettings& s) {
-        check_batch("x", x, 2 * P);
-        check_batch("u", u, S, x.rows());
-        const Vec<double, P> te = opt_vec<P>(tau_ext, "tau_ext", 0.0);
-        const Eigen::Index N = x.rows();
-        auto q0 = RowMatrix(N, P);
-        auto K = new_array3(N, P, P), Jq = new_array3(N, P, S), Jk = new_array3(N, P * P, S),
-             Pq = new_array3(N, P, 2 * P), Pk = new_array3(N, P * P, 2 * P);
-        Eigen::VectorXi status(N);
-        for (Eigen::Index n = 0; n < N; ++n) {
-          const auto r = impedance_at_state(p, row<2 * P>(x, n), row<S>(u, n), te, s);
-          q0.row(n) = r.q0.transpose();
-          set3(K, n, r.K);
-          set3(Jq, n, r.J_q0);
-          set3(Jk, n, r.J_k);
-          set3(Pq, n, r.P_q0);
-          set3(Pk, n, r.P_k);
-          status[n] = static_cast<int>(r.info.status);
-        }
-        py::dict d;
-        d["q0"] = q0;
-        d["K"] = K;
-        d["J_q0"] = Jq;
-        d["J_k"] = Jk;
-        d["P_q0"] = Pq;
-        d["P_k"] = Pk;
-        d["status"] = status;
-        return d;
+      [](const Plant& p, py::handle x, py::handle u, py::handle tau_ext, const NewtonSettings& s) {
+        const Rows xr = to_rows(x, 2 * P, "x"), ur = to_rows(u, S, "u");
+        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+        Shaped<StateImpedanceBatch> r;
+        r.single = xr.single && ur.single;
+        const ReleaseGil nogil(ur.m.rows());
+        r.value = B::impedance_at_state(p, xr.m, ur.m, te, s);
+        return r;
       },
       py::arg("x"), py::arg("u"), py::arg("tau_ext") = py::none(),
       py::arg("settings") = NewtonSettings{},
-      "Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves\n"
-      "tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),\n"
-      "P_k = d vec(K)/dx (N, P*P, 2P).");
+      "Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves\n"
+      "tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,\n"
+      "P_k = d vec(K)/dx. Returns a StateImpedanceResult.");
 
   cls.def(
       "ranges",
@@ -231,37 +262,39 @@ py::class_<Plant> bind_plant(py::module_& m, const char* name, const char* doc) 
         return py::make_tuple(Eigen::VectorXd(r.lower), Eigen::VectorXd(r.upper));
       },
       py::arg("grid_points") = 0, py::arg("refine_iterations") = 60,
-      "Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for\n"
+      "Admissible feature ranges over the command box: (lower, upper), each (NF,) for\n"
       "phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.");
-  return cls;
-}
 
-template <class Plant>
-py::dict impedance_dict(const std::vector<ImpedanceOf<Plant>>& res) {
-  static constexpr int P = Plant::P, S = Plant::S;
-  const Eigen::Index N = static_cast<Eigen::Index>(res.size());
-  RowMatrix q0(N, P);
-  Eigen::VectorXd resid(N);
-  Eigen::VectorXi status(N), iters(N);
-  auto K = new_array3(N, P, P), Jq = new_array3(N, P, S), Jk = new_array3(N, P * P, S);
-  for (Eigen::Index n = 0; n < N; ++n) {
-    q0.row(n) = res[n].q0.transpose();
-    set3(K, n, res[n].K);
-    set3(Jq, n, res[n].J_q0);
-    set3(Jk, n, res[n].J_k);
-    status[n] = static_cast<int>(res[n].info.status);
-    iters[n] = res[n].info.iterations;
-    resid[n] = res[n].info.residual;
+  if constexpr (has_closed_forms<Plant>::value) {
+    cls.def(
+        "closed_form_equilibrium",
+        [](const Plant& p, py::handle u) {
+          const Rows ur = to_rows(u, S, "u");
+          check_rows("u", ur.m, S);
+          RowMatrix out(ur.m.rows(), Eigen::Index{Plant::P});
+          for (Eigen::Index n = 0; n < ur.m.rows(); ++n)
+            out.row(n) = p.closed_form_equilibrium(row_at<S>(ur.m, n)).transpose();
+          return joint_output(std::move(out), ur.single);
+        },
+        py::arg("u"), "Equilibrium q0(u) in closed form (MODELS.md)");
+    cls.def(
+        "closed_form_stiffness",
+        [](const Plant& p, py::handle u) -> py::object {
+          const Rows ur = to_rows(u, S, "u");
+          check_rows("u", ur.m, S);
+          MatrixStack K(ur.m.rows(), P, P);
+          for (Eigen::Index n = 0; n < ur.m.rows(); ++n)
+            K.set(n, p.closed_form_stiffness(row_at<S>(ur.m, n)));
+          if (Plant::P == 1) {
+            RowMatrix k = Eigen::Map<const RowMatrix>(K.data.data(), K.n, 1);
+            return joint_output(std::move(k), ur.single);
+          }
+          py::array out = stack_view(K, py::handle());
+          return ur.single ? py::object(out[py::int_(0)]) : py::object(out);
+        },
+        py::arg("u"), "Equilibrium stiffness K(u) in closed form (MODELS.md)");
   }
-  py::dict d;
-  d["q0"] = q0;
-  d["K"] = K;
-  d["J_q0"] = Jq;
-  d["J_k"] = Jk;
-  d["status"] = status;
-  d["iterations"] = iters;
-  d["residual"] = resid;
-  return d;
+  return info;
 }
 
 }  // namespace impedance_transfer::bindings

@@ -1,5 +1,6 @@
-// Bindings of the plant registry (plants.hpp), their parameter structs, the
-// Newton settings and the solver status enum.
+// Bindings of the plant registry (plants.hpp): every plant, its Params, the
+// shared result types of the batch methods (batch.hpp), the Newton settings
+// and status, and the registry itself as _core.PLANTS.
 #include "bindings.hpp"
 #include "impedance_transfer/plants.hpp"
 #include "plant_binder.hpp"
@@ -8,37 +9,116 @@ namespace impedance_transfer::bindings {
 
 namespace {
 
-template <class Params>
-void bind_joint_fields(py::class_<Params>& c) {
-  c.def_property(
-       "inertia", [](const Params& p) { return Eigen::MatrixXd(p.joint.inertia); },
-       [](Params& p, const Eigen::MatrixXd& v) {
-         if (v.rows() != p.joint.inertia.rows() || v.cols() != p.joint.inertia.cols())
-           throw InvalidArgument("inertia must be a (P, P) matrix");
-         p.joint.inertia = v;
-       },
-       "link inertia I (P, P) [kg m^2]")
-      .def_property(
-          "damping", [](const Params& p) { return Eigen::MatrixXd(p.joint.damping); },
-          [](Params& p, const Eigen::MatrixXd& v) {
-            if (v.rows() != p.joint.damping.rows() || v.cols() != p.joint.damping.cols())
-              throw InvalidArgument("damping must be a (P, P) matrix");
-            p.joint.damping = v;
-          },
-          "joint viscous damping b (P, P) [N m s/rad]");
+void bind_results(py::module_& m) {
+  py::class_<Shaped<EquilibriumBatch>> eq(
+      m, "EquilibriumResult", "Equilibrium solves (eq. 14), one per command row");
+  eq.def_property_readonly(
+      "q0",
+      [](py::object self) {
+        const auto& s = self.cast<const Shaped<EquilibriumBatch>&>();
+        return joint_output(s.value.q0, s.single);
+      },
+      "equilibrium q0: a float for one command of a one-joint plant, else (P,), (N,) or (N, P) "
+      "[rad]");
+  def_rows(eq, "status", [](const auto& r) -> const auto& { return r.status; },
+           "SolveStatus per row");
+  def_rows(eq, "iterations", [](const auto& r) -> const auto& { return r.iterations; },
+           "Newton iterations per row");
+  def_rows(eq, "residual", [](const auto& r) -> const auto& { return r.residual; },
+           "|tau(q0) + tau_ext|_inf per row [N m]");
+  eq.def_property_readonly(
+      "converged",
+      [](const Shaped<EquilibriumBatch>& s) -> py::object {
+        Eigen::Matrix<bool, Eigen::Dynamic, 1> ok(s.value.status.size());
+        for (std::size_t i = 0; i < s.value.status.size(); ++i)
+          ok[i] = s.value.status[i] == SolveStatus::Converged ||
+                  s.value.status[i] == SolveStatus::Singular;
+        return s.single ? py::cast(bool(ok[0])) : py::cast(ok);
+      },
+      "whether each row reached the residual tolerance (a singular stiffness counts)");
+
+  py::class_<Shaped<ImpedanceBatch>> imp(
+      m, "ImpedanceResult",
+      "Equilibrium impedance per command row (eqs. 14-17); vec is column-major");
+  def_rows(imp, "q0", [](const auto& r) -> const auto& { return r.q0; }, "(N, P) [rad]");
+  def_rows(imp, "K", [](const auto& r) -> const auto& { return r.K; }, "(N, P, P) [N m/rad]");
+  def_rows(imp, "J_q0", [](const auto& r) -> const auto& { return r.J_q0; },
+           "(N, P, S) d q0 / du");
+  def_rows(imp, "J_k", [](const auto& r) -> const auto& { return r.J_k; },
+           "(N, P*P, S) d vec(K) / du");
+  def_rows(imp, "status", [](const auto& r) -> const auto& { return r.status; },
+           "SolveStatus per row");
+  def_rows(imp, "iterations", [](const auto& r) -> const auto& { return r.iterations; }, "(N,)");
+  def_rows(imp, "residual", [](const auto& r) -> const auto& { return r.residual; },
+           "(N,) [N m]");
+
+  py::class_<Shaped<StateImpedanceBatch>> st(
+      m, "StateImpedanceResult",
+      "Impedance along states (eqs. 14-17 with the state's velocity); vec is column-major");
+  def_rows(st, "q0", [](const auto& r) -> const auto& { return r.q0; }, "(N, P) [rad]");
+  def_rows(st, "K", [](const auto& r) -> const auto& { return r.K; }, "(N, P, P) at the state");
+  def_rows(st, "J_q0", [](const auto& r) -> const auto& { return r.J_q0; }, "(N, P, S)");
+  def_rows(st, "J_k", [](const auto& r) -> const auto& { return r.J_k; }, "(N, P*P, S)");
+  def_rows(st, "P_q0", [](const auto& r) -> const auto& { return r.P_q0; },
+           "(N, P, 2P) d q0 / dx");
+  def_rows(st, "P_k", [](const auto& r) -> const auto& { return r.P_k; },
+           "(N, P*P, 2P) d vec(K) / dx");
+  def_rows(st, "status", [](const auto& r) -> const auto& { return r.status; },
+           "SolveStatus per row");
+  def_rows(st, "iterations", [](const auto& r) -> const auto& { return r.iterations; }, "(N,)");
+  def_rows(st, "residual", [](const auto& r) -> const auto& { return r.residual; }, "(N,)");
+
+  py::class_<Shaped<TorqueDerivativesBatch>> td(
+      m, "TorqueDerivatives",
+      "Exact torque derivatives (forward-mode AD); second derivatives are vec(d(dtau/dq)/dz)");
+  def_rows(td, "tau", [](const auto& r) -> const auto& { return r.tau; }, "(N, P) [N m]");
+  def_rows(td, "dtau_dq", [](const auto& r) -> const auto& { return r.dtau_dq; }, "(N, P, P)");
+  def_rows(td, "dtau_dqdot", [](const auto& r) -> const auto& { return r.dtau_dqdot; },
+           "(N, P, P)");
+  def_rows(td, "dtau_du", [](const auto& r) -> const auto& { return r.dtau_du; }, "(N, P, S)");
+  def_rows(td, "d2tau_dq2", [](const auto& r) -> const auto& { return r.d2tau_dq2; },
+           "(N, P*P, P)");
+  def_rows(td, "d2tau_dqdqdot", [](const auto& r) -> const auto& { return r.d2tau_dqdqdot; },
+           "(N, P*P, P)");
+  def_rows(td, "d2tau_dqdu", [](const auto& r) -> const auto& { return r.d2tau_dqdu; },
+           "(N, P*P, S)");
 }
 
-template <class Plant>
-void bind_ideal_vsa(py::module_& m, const char* name, const char* pname) {
-  using Params = typename Plant::Params;
-  py::class_<Params> pc(m, pname, "Parameters of the ideal VSA (eq. 6)");
-  pc.def(py::init<>())
-      .def_readwrite("q0_max", &Params::q0_max, "equilibrium command range +-q0_max [rad]")
-      .def_readwrite("k_min", &Params::k_min, "stiffness command lower bound [N m/rad]")
-      .def_readwrite("k_max", &Params::k_max, "stiffness command upper bound [N m/rad]");
-  bind_joint_fields(pc);
-  bind_plant<Plant, Params>(m, name,
-                            "Ideal VSA, eq. (6): tau_i = k_i (q0_i - q_i), u = (q0_1..q0_P, k_1..k_P)");
+void bind_registry_types(py::module_& m) {
+  py::enum_<PlantRole>(m, "PlantRole", "Whether a plant models a human demonstrator or a robot")
+      .value("human", PlantRole::Human)
+      .value("robot", PlantRole::Robot);
+  py::class_<SignalInfo>(m, "SignalInfo", "A named signal: name, unit, meaning")
+      .def_readonly("name", &SignalInfo::name)
+      .def_readonly("unit", &SignalInfo::unit)
+      .def_readonly("doc", &SignalInfo::doc)
+      .def("__repr__", [](const SignalInfo& s) {
+        return "SignalInfo(" + s.name + " [" + s.unit + "]: " + s.doc + ")";
+      });
+  py::class_<ParamInfo>(m, "ParamInfo", "One plant parameter: name, unit, doc, default, shape")
+      .def_readonly("name", &ParamInfo::name)
+      .def_readonly("unit", &ParamInfo::unit)
+      .def_readonly("doc", &ParamInfo::doc)
+      .def_readonly("default", &ParamInfo::default_value)
+      .def_property_readonly("shape", [](const ParamInfo& p) {
+        py::tuple t(p.shape.size());
+        for (std::size_t i = 0; i < p.shape.size(); ++i) t[i] = p.shape[i];
+        return t;
+      });
+  py::class_<PlantInfo>(m, "PlantInfo", "The registry entry of one plant (plants.hpp)")
+      .def_readonly("name", &PlantInfo::name, "unique snake_case name")
+      .def_readonly("class_name", &PlantInfo::class_name, "Python class name")
+      .def_readonly("summary", &PlantInfo::summary)
+      .def_readonly("role", &PlantInfo::role)
+      .def_readonly("P", &PlantInfo::P, "number of joints")
+      .def_readonly("S", &PlantInfo::S, "number of commands")
+      .def_readonly("NF", &PlantInfo::NF, "number of features (q0, vech K)")
+      .def_readonly("has_servo", &PlantInfo::has_servo, "servo-lag dynamics available")
+      .def_readonly("commands", &PlantInfo::commands)
+      .def_readonly("params", &PlantInfo::params)
+      .def_readonly("presets", &PlantInfo::presets, "names of the preset parameter sets")
+      .def_readonly("feature_names", &PlantInfo::feature_names)
+      .def("__repr__", [](const PlantInfo& p) { return "PlantInfo(" + p.name + ")"; });
 }
 
 }  // namespace
@@ -51,76 +131,22 @@ void bind_plants(py::module_& m) {
       .value("singular", SolveStatus::Singular)
       .value("non_finite", SolveStatus::NonFinite);
 
-  py::class_<NewtonSettings>(m, "NewtonSettings", "Settings of the equilibrium Newton solve")
-      .def(py::init<>())
-      .def_readwrite("max_iterations", &NewtonSettings::max_iterations)
-      .def_readwrite("residual_tol", &NewtonSettings::residual_tol)
-      .def_readwrite("step_tol", &NewtonSettings::step_tol)
-      .def_readwrite("max_step", &NewtonSettings::max_step)
-      .def_readwrite("max_backtracks", &NewtonSettings::max_backtracks)
-      .def_readwrite("singular_tol", &NewtonSettings::singular_tol);
+  py::class_<NewtonSettings> ns(m, "NewtonSettings", "Settings of the equilibrium Newton solve");
+  def_settings(ns, field("max_iterations", &NewtonSettings::max_iterations, "iteration bound"),
+               field("residual_tol", &NewtonSettings::residual_tol,
+                     "|tau + tau_ext|_inf [N m] for convergence"),
+               field("step_tol", &NewtonSettings::step_tol, "|dq|_inf [rad] of a stalled step"),
+               field("max_step", &NewtonSettings::max_step, "trust radius on |dq|_inf [rad]"),
+               field("max_backtracks", &NewtonSettings::max_backtracks,
+                     "line-search halvings per iteration"),
+               field("singular_tol", &NewtonSettings::singular_tol,
+                     "smallest stiffness eigenvalue treated as nonsingular"));
 
-  bind_ideal_vsa<IdealVSA1>(m, "IdealVSA", "IdealVSAParams");
-  bind_ideal_vsa<IdealVSA2>(m, "IdealVSA2", "IdealVSA2Params");
-
-  {
-    using Params = Maccepa::Params;
-    py::class_<Params> pc(m, "MaccepaParams", "Parameters of the MACCEPA (eq. 7)");
-    pc.def(py::init<>())
-        .def_readwrite("B", &Params::B, "lever arm on the joint [m]")
-        .def_readwrite("C", &Params::C, "lever length on motor 1 [m]")
-        .def_readwrite("r", &Params::r, "pretension drum radius [m]")
-        .def_readwrite("kappa", &Params::kappa, "spring constant [N/m]")
-        .def_readwrite("u1_max", &Params::u1_max, "equilibrium motor range +-u1_max [rad]")
-        .def_readwrite("u2_min", &Params::u2_min, "pretension motor lower bound [rad]")
-        .def_readwrite("u2_max", &Params::u2_max, "pretension motor upper bound [rad]");
-    bind_joint_fields(pc);
-    bind_plant<Maccepa, Params>(m, "Maccepa", "MACCEPA, eq. (7)")
-        .def("closed_form_stiffness", &Maccepa::closed_form_stiffness, py::arg("u"),
-             "k at equilibrium: kappa B C r u2 / (C - B)");
-  }
-  {
-    using Params = EdinburghSEA::Params;
-    py::class_<Params> pc(m, "EdinburghSEAParams", "Parameters of the Edinburgh SEA (eq. 8)");
-    pc.def(py::init<>())
-        .def_static("hardware", &EdinburghSEA::hardware, "Howard's lab device geometry")
-        .def_readwrite("L", &Params::L, "servo lever length [m]")
-        .def_readwrite("h", &Params::h, "horizontal offset of the lever pivots [m]")
-        .def_readwrite("d", &Params::d, "vertical offset of the lever pivots [m]")
-        .def_readwrite("a", &Params::a, "link attachment radius [m]")
-        .def_readwrite("kappa", &Params::kappa, "spring constant [N/m]")
-        .def_readwrite("s0", &Params::s0, "spring rest length [m]")
-        .def_readwrite("u_min", &Params::u_min, "servo command lower bound [rad]")
-        .def_readwrite("u_max", &Params::u_max, "servo command upper bound [rad]");
-    bind_joint_fields(pc);
-    bind_plant<EdinburghSEA, Params>(m, "EdinburghSEA", "Edinburgh SEA, eq. (8)");
-  }
-  {
-    using Params = HumanWrist::Params;
-    py::class_<Params> pc(m, "HumanWristParams", "Parameters of the two-muscle wrist (eqs. 25-29)");
-    pc.def(py::init<>())
-        .def_property(
-            "A", [](const Params& p) { return Eigen::MatrixXd(p.A); },
-            [](Params& p, const Eigen::MatrixXd& v) {
-              if (v.rows() != p.A.rows() || v.cols() != p.A.cols())
-                throw InvalidArgument("A must be a (M, P) = (2, 1) moment-arm matrix");
-              p.A = v;
-            },
-            "moment arms (M, P) [m], flexor first")
-        .def_readwrite("k0", &Params::k0, "muscle base stiffness [N/m]")
-        .def_readwrite("g_k", &Params::g_k, "muscle stiffness gain [N/m]")
-        .def_readwrite("b0", &Params::b0, "muscle base damping [N s/m]")
-        .def_readwrite("g_b", &Params::g_b, "muscle damping gain [N s/m]")
-        .def_readwrite("g_r", &Params::g_r, "rest-length gain per muscle (M,) [m]")
-        .def_readwrite("pretension", &Params::pretension, "l_(q=0) - l_0 per muscle (M,) [m]")
-        .def_readwrite("u_min", &Params::u_min, "activation lower bound")
-        .def_readwrite("u_max", &Params::u_max, "activation upper bound");
-    bind_joint_fields(pc);
-    bind_plant<HumanWrist, Params>(m, "HumanWrist", "Two-muscle human wrist, eqs. (25)-(29)")
-        .def("closed_form_equilibrium", &HumanWrist::closed_form_equilibrium, py::arg("u"),
-             "eq. (31)")
-        .def("closed_form_stiffness", &HumanWrist::closed_form_stiffness, py::arg("u"), "eq. (32)");
-  }
+  bind_results(m);
+  bind_registry_types(m);
+  py::list registry;
+  for_each_plant_type([&](auto plant) { registry.append(bind_plant<decltype(plant)>(m)); });
+  m.attr("PLANTS") = registry;
 }
 
 }  // namespace impedance_transfer::bindings

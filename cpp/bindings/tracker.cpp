@@ -1,153 +1,74 @@
-// Bindings of the eq. (18) tracker (tracker.hpp): one <Plant>Tracker class
-// per plant of the registry, with a single-step call and a batch call that
-// runs a whole reference trajectory in C++ with the GIL released, optionally
-// co-simulating the joint dynamics (with servo lag).
+// Bindings of the eq. (18) tracker (tracker.hpp) and its tracking loop
+// (track.hpp): the settings, step and trajectory results once, and one
+// tracker class per plant of the registry (also <Plant>.Tracker).
 #include "impedance_transfer/tracker.hpp"
 
 #include "bindings.hpp"
 #include "common.hpp"
-#include "impedance_transfer/dynamics.hpp"
 #include "impedance_transfer/plants.hpp"
+#include "impedance_transfer/track.hpp"
 
 namespace impedance_transfer::bindings {
 
 namespace {
 
-// Plant-independent view of TrackerInfo for Python.
+// The slice ":" of NumPy indexing.
+py::object every_row() { return py::reinterpret_steal<py::object>(PySlice_New(nullptr, nullptr, nullptr)); }
+
+// Plant-independent view of TrackerInfo.
 struct StepInfo {
   unsigned status = 0;
   Eigen::VectorXd phi, error, u_dot;
-  double sigma_min = 0, lambda = 0, residual = 0;
+  double sigma_min = 0, damping = 0, residual = 0;
   int newton_iterations = 0;
 };
 
 template <int P, int S>
 StepInfo to_step_info(const TrackerInfo<P, S>& i) {
-  StepInfo s;
-  s.status = i.status;
-  s.phi = i.phi;
-  s.error = i.error;
-  s.u_dot = i.u_dot;
-  s.sigma_min = i.sigma_min;
-  s.lambda = i.lambda;
-  s.residual = i.residual;
-  s.newton_iterations = i.newton_iterations;
-  return s;
+  return {i.status, i.phi, i.error, i.u_dot, i.sigma_min, i.lambda, i.residual, i.newton_iterations};
 }
 
-template <class V>
-V fixed_vector(const Eigen::VectorXd& v, const char* name) {
-  if (v.size() != V::RowsAtCompileTime)
-    throw InvalidArgument(std::string(name) + " must have " + std::to_string(V::RowsAtCompileTime) +
-                          " elements, got " + std::to_string(v.size()));
-  return v;
-}
-
-template <class Plant, bool kServo>
-py::dict run_track(Tracker<Plant> tracker, const RowMatrixRef& targets, const Vec<double, Plant::S>& u_init,
-                   bool simulate, const std::optional<Eigen::VectorXd>& x0, double servo_alpha,
-                   Integrator method) {
-  constexpr int P = Plant::P, S = Plant::S, NF = num_features<P>();
-  using Dyn = JointDynamics<Plant, kServo>;
-  constexpr int NX = Dyn::NX;
-  const Eigen::Index T = targets.rows();
-  RowMatrix U(T, S), PHI(T, NF), E(T, NF);
-  RowMatrix X(simulate ? T + 1 : 0, NX);
-  Eigen::VectorXi status(T), newton(T);
-  Eigen::VectorXd sigma(T);
-  Vec<double, S> u_final;
-  const Dyn dyn(tracker.plant(), servo_alpha);
-  Vec<double, NX> x;
-  if (simulate) {
-    if (x0) {
-      x = fixed_vector<Vec<double, NX>>(*x0, "x0");
-      if (!x.allFinite()) throw InvalidArgument("x0 must be finite");
-    } else {  // at rest at the equilibrium of u_init, servos settled
-      x.setZero();
-      x.template head<P>() = equilibrium(tracker.plant(), u_init).q0;
-      if constexpr (kServo) x.template segment<S>(2 * P) = u_init;
-    }
-    X.row(0) = x.transpose();
-  }
-  {
-    py::gil_scoped_release nogil;
-    tracker.reset(u_init);
-    Vec<double, S> u = tracker.plant().command_box().clamp(u_init), un;
-    TrackerInfo<P, S> info;
-    const double dt = tracker.settings().dt;
-    for (Eigen::Index t = 0; t < T; ++t) {
-      const Vec<double, NF> target = targets.row(t).transpose();
-      tracker.step(u, target, &un, &info);
-      U.row(t) = u.transpose();
-      PHI.row(t) = info.phi.transpose();
-      E.row(t) = info.error.transpose();
-      status[t] = static_cast<int>(info.status);
-      newton[t] = info.newton_iterations;
-      sigma[t] = info.sigma_min;
-      if (simulate) {
-        x = dyn.template step<double>(x, u, dt, method);
-        X.row(t + 1) = x.transpose();
-      }
-      u = un;
-    }
-    u_final = u;
-  }
-  py::dict d;
-  d["u"] = U;
-  d["phi"] = PHI;
-  d["error"] = E;
-  d["status"] = status;
-  d["newton_iterations"] = newton;
-  d["sigma_min"] = sigma;
-  d["u_next"] = Eigen::VectorXd(u_final);
-  d["x"] = simulate ? py::object(py::cast(X)) : py::object(py::none());
-  return d;
+// A fixed-size vector argument of the real-time step: its length and finiteness
+// are checked here (the step itself never raises: it flags and holds).
+template <int N>
+Vec<double, N> fixed_arg(py::handle v, const char* name) {
+  const Rows r = to_rows(v, N, name);
+  if (!r.single)
+    throw InvalidArgument(std::string(name) + " must have shape (" + std::to_string(N) + ",)");
+  return r.m.row(0).transpose();
 }
 
 template <class Plant>
-void bind_tracker_for(py::module_& m, const std::string& name) {
+void bind_tracker_for(py::module_& m) {
   using T = Tracker<Plant>;
   constexpr int P = Plant::P, S = Plant::S, NF = T::NF;
-  py::class_<T>(m, name.c_str(),
-                "Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).\n"
-                "Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.")
-      .def(py::init([](const Plant& plant, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                       double kappa_p, double dt, const Eigen::VectorXd& rate_limit,
-                       const Eigen::VectorXi& priority, double nullspace_gain,
-                       const Eigen::VectorXd& preferred_command, double dls_epsilon,
-                       double dls_lambda_max, double dls_error_gain, int newton_iterations, int newton_backtracks,
-                       double newton_tol) {
+  const std::string name = std::string(Plant::kClassName) + "Tracker";
+  py::class_<T> cls(m, name.c_str(),
+                    "Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).\n"
+                    "Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.");
+  cls.def(py::init([](const Plant& plant, py::handle lower, py::handle upper,
+                      const TrackerSettings& s) {
              FeatureRanges<P> r;
-             r.lower = fixed_vector<Vec<double, NF>>(lower, "ranges.lower");
-             r.upper = fixed_vector<Vec<double, NF>>(upper, "ranges.upper");
-             typename T::Settings s;
-             s.kappa_p = kappa_p;
-             s.dt = dt;
-             s.rate_limit = fixed_vector<Vec<double, S>>(rate_limit, "rate_limit");
-             if (priority.size() != NF)
-               throw InvalidArgument("priority must have " + std::to_string(NF) + " elements, got " +
-                                     std::to_string(priority.size()));
-             s.priority = priority;
-             s.nullspace_gain = nullspace_gain;
-             s.preferred_command = fixed_vector<Vec<double, S>>(preferred_command, "preferred_command");
-             s.dls_epsilon = dls_epsilon;
-             s.dls_lambda_max = dls_lambda_max;
-             s.dls_error_gain = dls_error_gain;
-             s.newton_iterations = newton_iterations;
-             s.newton_backtracks = newton_backtracks;
-             s.newton_tol = newton_tol;
+             r.lower = fixed_arg<NF>(lower, "ranges.lower");
+             r.upper = fixed_arg<NF>(upper, "ranges.upper");
              return T(plant, r, s);
            }),
-           py::arg("plant"), py::arg("ranges_lower"), py::arg("ranges_upper"), py::arg("kappa_p"),
-           py::arg("dt"), py::arg("rate_limit"), py::arg("priority"), py::arg("nullspace_gain"),
-           py::arg("preferred_command"), py::arg("dls_epsilon"), py::arg("dls_lambda_max"),
-           py::arg("dls_error_gain"), py::arg("newton_iterations"), py::arg("newton_backtracks"), py::arg("newton_tol"))
+           py::arg("plant"), py::arg("ranges_lower"), py::arg("ranges_upper"),
+           py::arg("settings") = TrackerSettings{})
       .def_property_readonly_static("P", [](py::object) { return P; })
       .def_property_readonly_static("S", [](py::object) { return S; })
       .def_property_readonly_static("NF", [](py::object) { return NF; })
-      .def_property_readonly("preferred_command",
-                             [](const T& t) { return Eigen::VectorXd(t.settings().preferred_command); })
-      .def("reset", [](T& t, const Vec<double, S>& u) { t.reset(u); }, py::arg("u"),
+      .def_property_readonly("settings", &T::settings)
+      .def_property_readonly(
+          "priority", [](const T& t) { return Eigen::VectorXi(t.priority()); },
+          "per feature: 0 = not tracked, 1 = primary, 2 = secondary")
+      .def_property_readonly(
+          "rate_limit", [](const T& t) { return Eigen::VectorXd(t.rate_limit()); },
+          "resolved |u_dot| limit per command (inf = unlimited)")
+      .def_property_readonly(
+          "preferred_command", [](const T& t) { return Eigen::VectorXd(t.preferred_command()); },
+          "resolved preferred command of the nullspace objective")
+      .def("reset", [](T& t, py::handle u) { t.reset(fixed_arg<S>(u, "u")); }, py::arg("u"),
            "Full equilibrium solve at u: the warm start of the next step")
       .def("invalidate", &T::invalidate, "Forget the warm start (the next step solves from scratch)")
       .def(
@@ -159,40 +80,24 @@ void bind_tracker_for(py::module_& m, const std::string& name) {
             return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
           },
           py::arg("u"), py::arg("phi_target"),
-          "One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).\n"
-          "Never raises on NaN: the status flags say what happened.")
+          "One control period without argument checks: command u (S,), target phi (NF,) ->\n"
+          "(u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.")
       .def(
           "step_checked",
-          [](T& t, const Eigen::VectorXd& u, const Eigen::VectorXd& phi_target) {
-            if (u.size() != S)
-              throw InvalidArgument("u must have shape (" + std::to_string(S) + ",), got " +
-                                    std::to_string(u.size()) + " elements");
-            if (phi_target.size() != NF)
-              throw InvalidArgument("phi_target must have shape (" + std::to_string(NF) +
-                                    ",), got " + std::to_string(phi_target.size()) + " elements");
-            const CommandBox<S>& box = t.plant().command_box();
-            for (int i = 0; i < S; ++i) {
-              if (!std::isfinite(u[i]))
-                throw InvalidArgument("u contains a non-finite value " + format_value(u[i]) +
-                                      " at [" + std::to_string(i) + "]");
-              if (u[i] < box.lower[i] - 1e-9 || u[i] > box.upper[i] + 1e-9)
-                throw InvalidArgument("u[" + std::to_string(i) + "] = " + format_value(u[i]) +
-                                      " is outside the admissible command box [" +
-                                      format_value(box.lower[i]) + ", " + format_value(box.upper[i]) +
-                                      "] of " + Plant::kName);
-            }
-            for (int f = 0; f < NF; ++f)
-              if (!std::isfinite(phi_target[f]))
-                throw InvalidArgument("phi_target contains a non-finite value " +
-                                      format_value(phi_target[f]) + " at [" + std::to_string(f) + "]");
+          [](T& t, py::handle u, py::handle phi_target) {
+            const Vec<double, S> uc = fixed_arg<S>(u, "u");
+            const Vec<double, NF> target = fixed_arg<NF>(phi_target, "phi_target");
+            for (int i = 0; i < S; ++i) require_finite("u", uc[i]);
+            for (int f = 0; f < NF; ++f) require_finite("phi_target", target[f]);
+            check_in_box(t.plant(), "u", RowMatrix(uc.transpose()));
             Vec<double, S> un;
             TrackerInfo<P, S> info;
-            t.step(Vec<double, S>(u), Vec<double, NF>(phi_target), &un, &info);
+            t.step(uc, target, &un, &info);
             return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
           },
           py::arg("u"), py::arg("phi_target"),
           "As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite\n"
-          "value or a command outside the box (what Tracker.step in Python calls).")
+          "value or a command outside the box.")
       .def(
           "step_status",
           [](T& t, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
@@ -204,37 +109,145 @@ void bind_tracker_for(py::module_& m, const std::string& name) {
           py::arg("u"), py::arg("phi_target"), "As step, returning only (u_next, status) (lower overhead)")
       .def(
           "track",
-          [](const T& t, RowMatrixRef targets, const Eigen::VectorXd& u_init, bool simulate, bool servo,
-             std::optional<Eigen::VectorXd> x0, double servo_alpha, Integrator method) {
-            check_batch("phi_target", targets, NF);
-            const Vec<double, S> u0 = fixed_vector<Vec<double, S>>(u_init, "u_init");
-            if (!u0.allFinite()) throw InvalidArgument("u_init must be finite");
-            if (simulate && servo) require_positive("servo_alpha", servo_alpha);
-            if (servo) return run_track<Plant, true>(t, targets, u0, simulate, x0, servo_alpha, method);
-            return run_track<Plant, false>(t, targets, u0, simulate, x0, servo_alpha, method);
+          [](const T& t, py::handle targets, py::handle u_init, bool simulate, bool servo,
+             py::handle x0, double servo_alpha, Integrator method) {
+            const Rows tg = to_rows(targets, NF, "phi_target");
+            TrackOptions opt;
+            opt.simulate = simulate;
+            opt.servo = servo;
+            opt.servo_alpha = servo_alpha;
+            opt.method = method;
+            if (!x0.is_none()) opt.x0 = to_flat(x0, "x0");
+            const Eigen::VectorXd u0 = to_vector(u_init, "u_init", S);
+            py::gil_scoped_release nogil;
+            return track(t, tg.m, u0, opt);
           },
           py::arg("phi_target"), py::arg("u_init"), py::arg("simulate") = false,
           py::arg("servo") = false, py::arg("x0") = py::none(), py::arg("servo_alpha") = 25.0,
           py::arg("method") = Integrator::RK4,
-          "Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm\n"
-          "start is untouched), GIL released. Returns dict: u (T, S) command of each period,\n"
-          "phi (T, NF) features at that command, error (T, NF) normalised, status (T,),\n"
-          "newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint\n"
-          "dynamics driven by u (with servo lag if servo) when simulate, else None.");
+          "Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm\n"
+          "start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with\n"
+          "servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a\n"
+          "TrackerResult.");
+  m.attr(Plant::kClassName).attr("Tracker") = cls;
 }
 
-}  // namespace
+void bind_types(py::module_& m) {
+  using S = TrackerSettings;
+  py::class_<S> s(m, "TrackerSettings",
+                  "Settings of the eq. (18) tracker (checked against the plant when a tracker is "
+                  "built).\nrate_limit: empty = unlimited, one value or S values [command unit/s]; "
+                  "features / low_priority:\nfeature names (empty = all tracked); "
+                  "preferred_command: empty = box centre.");
+  def_settings(
+      s, field("kappa_p", &S::kappa_p, "feedback gain of r_dot [1/s] (Sec. III-A)"),
+      field("dt", &S::dt, "control period [s]"),
+      field("rate_limit", &S::rate_limit,
+            "max |u_dot| per command [command unit/s]: None/[] unlimited, one value or S values",
+            &values_or_scalar),
+      field("features", &S::features, "tracked feature names: None/[] all", &names_or_none),
+      field("low_priority", &S::low_priority, "features resolved in the nullspace of the others",
+            &names_or_none),
+      field("nullspace_gain", &S::nullspace_gain, "gain toward the preferred command [1/s]"),
+      field("preferred_command", &S::preferred_command,
+            "preferred command of the nullspace objective: None/[] the box centre, or S values",
+            &values_or_scalar),
+      field("dls_epsilon", &S::dls_epsilon, "singular-value threshold of the damping rule"),
+      field("dls_lambda_max", &S::dls_lambda_max, "damping at sigma_min = 0"),
+      field("dls_error_gain", &S::dls_error_gain, "Levenberg-Marquardt error term gain"),
+      field("newton_iterations", &S::newton_iterations, "Newton steps per control period"),
+      field("newton_backtracks", &S::newton_backtracks, "halvings per Newton step"),
+      field("newton_tol", &S::newton_tol, "equilibrium residual accepted [N m]"));
 
-void bind_tracker(py::module_& m) {
   py::class_<StepInfo>(m, "TrackerStepInfo", "Diagnostics of one tracker step")
       .def_readonly("status", &StepInfo::status, "TrackerFlag bit set (0 = tracking normally)")
       .def_readonly("phi", &StepInfo::phi, "features (q0, vech K) at the input command")
       .def_readonly("error", &StepInfo::error, "normalised target - phi (0 for untracked features)")
       .def_readonly("u_dot", &StepInfo::u_dot, "applied command rate [command unit/s]")
       .def_readonly("sigma_min", &StepInfo::sigma_min, "smallest singular value of normalised J")
-      .def_readonly("damping", &StepInfo::lambda, "DLS damping lambda used")
+      .def_readonly("damping", &StepInfo::damping, "DLS damping lambda used")
       .def_readonly("newton_iterations", &StepInfo::newton_iterations)
       .def_readonly("residual", &StepInfo::residual, "equilibrium residual [N m]");
+
+  using R = TrackerResult;
+  py::class_<R>(m, "TrackerResult",
+                "A tracked trajectory: u[t] is the command held over period t, phi[t] its "
+                "features;\nu[0] = u_init, u[t + 1] = step(u[t], phi_target[t]); x[t + 1] is the "
+                "state after period t.")
+      .def_readonly("u", &R::u, "(T, S) commands")
+      .def_readonly("phi", &R::phi, "(T, NF) features (q0, vech K) at u[t], robot units")
+      .def_readonly("error", &R::error, "(T, NF) normalised target - phi")
+      .def_readonly("status", &R::status, "(T,) TrackerFlag bits")
+      .def_readonly("newton_iterations", &R::newton_iterations, "(T,)")
+      .def_readonly("sigma_min", &R::sigma_min, "(T,)")
+      .def_readonly("u_next", &R::u_next, "(S,) command after the last period")
+      .def_property_readonly(
+          "x",
+          [](py::object self) -> py::object {
+            const R& r = self.cast<const R&>();
+            if (r.x.rows() == 0) return py::none();
+            return matrix_view(r.x, self);
+          },
+          "(T+1, NX) simulated states, or None")
+      .def_readonly("dt", &R::dt, "control period [s]")
+      .def_readonly("P", &R::P)
+      .def_readonly("servo", &R::servo, "x includes the servo states")
+      .def_property_readonly(
+          "u_after",
+          [](const R& r) {
+            RowMatrix a(r.u.rows(), r.u.cols());
+            if (r.u.rows() > 0) {
+              a.topRows(r.u.rows() - 1) = r.u.bottomRows(r.u.rows() - 1);
+              a.row(r.u.rows() - 1) = r.u_next.transpose();
+            }
+            return a;
+          },
+          "(T, S) the command once target t is processed: u[1:] then u_next")
+      .def_property_readonly(
+          "t",
+          [](const R& r) {
+            return Eigen::VectorXd(Eigen::VectorXd::LinSpaced(r.u.rows(), 0.0, (r.u.rows() - 1) * r.dt));
+          },
+          "time of each period [s]")
+      .def_property_readonly(
+          "q0",
+          [](py::object self) {
+            const R& r = self.cast<const R&>();
+            py::array a = matrix_view(r.phi, self);
+            return r.P == 1 ? py::object(a[py::make_tuple(every_row(), 0)])
+                            : py::object(a[py::make_tuple(every_row(), py::slice(0, r.P, 1))]);
+          },
+          "equilibrium at each command: (T,) for one joint, else (T, P) [rad]")
+      .def_property_readonly(
+          "k",
+          [](py::object self) {
+            const R& r = self.cast<const R&>();
+            py::array a = matrix_view(r.phi, self);
+            const py::object all = every_row();
+            return r.P == 1 ? py::object(a[py::make_tuple(all, 1)])
+                            : py::object(a[py::make_tuple(all, py::slice(r.P, r.phi.cols(), 1))]);
+          },
+          "stiffness vech(K) at each command: (T,) for one joint, else (T, P(P+1)/2)")
+      .def_property_readonly(
+          "q",
+          [](py::object self) -> py::object {
+            const R& r = self.cast<const R&>();
+            if (r.x.rows() == 0) return py::none();
+            py::array a = matrix_view(r.x, self);
+            const py::object all = every_row();
+            return r.P == 1 ? py::object(a[py::make_tuple(all, 0)])
+                            : py::object(a[py::make_tuple(all, py::slice(0, r.P, 1))]);
+          },
+          "simulated joint position (T+1,) or (T+1, P) [rad], or None")
+      .def(
+          "flagged",
+          [](const R& r, unsigned flag) {
+            Eigen::Matrix<bool, Eigen::Dynamic, 1> out(r.status.size());
+            for (Eigen::Index i = 0; i < r.status.size(); ++i) out[i] = (r.status[i] & flag) != 0;
+            return out;
+          },
+          py::arg("flag"), "(T,) whether each period's status has `flag` set");
+
   m.attr("TRACKER_FLAGS") = py::dict(
       py::arg("box_active") = static_cast<unsigned>(kTrackerBoxActive),
       py::arg("rate_limited") = static_cast<unsigned>(kTrackerRateLimited),
@@ -243,11 +256,13 @@ void bind_tracker(py::module_& m) {
       py::arg("non_finite_target") = static_cast<unsigned>(kTrackerNonFiniteTarget),
       py::arg("non_finite_command") = static_cast<unsigned>(kTrackerNonFiniteCommand),
       py::arg("non_finite_impedance") = static_cast<unsigned>(kTrackerNonFiniteImpedance));
-  bind_tracker_for<IdealVSA1>(m, "IdealVSATracker");
-  bind_tracker_for<IdealVSA2>(m, "IdealVSA2Tracker");
-  bind_tracker_for<Maccepa>(m, "MaccepaTracker");
-  bind_tracker_for<EdinburghSEA>(m, "EdinburghSEATracker");
-  bind_tracker_for<HumanWrist>(m, "HumanWristTracker");
+}
+
+}  // namespace
+
+void bind_tracker(py::module_& m) {
+  bind_types(m);
+  for_each_plant_type([&](auto plant) { bind_tracker_for<decltype(plant)>(m); });
 }
 
 }  // namespace impedance_transfer::bindings

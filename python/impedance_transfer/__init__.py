@@ -6,7 +6,7 @@ Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re
 
 from . import emg, ilqg, online, plants, tracker
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
-from .tracker import Tracker, TrackerSettings, TrackResult
+from .tracker import Tracker, TrackerResult, TrackerSettings
 
 __version__ = "0.1.0"
 
@@ -17,7 +17,7 @@ __all__ = [
     "IdealVSA",
     "IdealVSA2",
     "Maccepa",
-    "TrackResult",
+    "TrackerResult",
     "Tracker",
     "TrackerSettings",
     "__version__",

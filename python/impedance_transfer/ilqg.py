@@ -1,9 +1,10 @@
 """ILQG trajectory optimisation (Li & Todorov), the forward optimal control of Sec. III-B.3.
 
-Thin typed layer over the C++ solver (``cpp/include/impedance_transfer/ilqg.hpp``): box
-limits by a projected-Newton box QP in the backward pass, Levenberg-Marquardt regularisation,
-line search, optional second-order (DDP) dynamics terms, control-multiplicative noise, batch
-solves over threads with the GIL released.
+Thin typed layer over the C++ solver (``cpp/include/impedance_transfer/ilqg.hpp``,
+``ilqg_rows.hpp``): box limits by a box QP in the backward pass, Levenberg-Marquardt
+regularisation, line search, optional second-order (DDP) dynamics terms, control-multiplicative
+noise, batch solves over C++ threads with the GIL released and one warm start per problem.
+Settings and results are the bound C++ structs (every default lives in C++).
 
 A cost is a list of :class:`Basis` (kind, index, target, weight); the per-basis values ``psi``
 of the solution are what MWAL needs (eqs. 20-23). Time convention: N = round(horizon / dt)
@@ -18,10 +19,8 @@ Example (the hitting task of eq. 33 for the wrist)::
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -32,10 +31,11 @@ from .plants import Plant, integrator
 __all__ = [
     "Basis",
     "Cost",
+    "IlqgHistory",
+    "IlqgResult",
+    "IlqgSettings",
+    "IlqgStatus",
     "Noise",
-    "Result",
-    "Settings",
-    "Status",
     "VsaPendulum",
     "command_rate_squared",
     "command_squared",
@@ -50,7 +50,16 @@ __all__ = [
     "torque_squared",
 ]
 
-Status = _core.IlqgStatus
+IlqgStatus = _core.IlqgStatus
+#: Solver settings (keyword constructor; defaults from ilqg.hpp IlqgSettings).
+IlqgSettings = _core.IlqgSettings
+#: An ILQG solution: states (N+1, NX), controls (N, NU), gains L (N, NU, NX) with the
+#: closed-loop policy u = clamp(controls[t] + L[t] (x - states[t])) (``policy(t, x)``),
+#: feedforward, psi per basis, cost, expected_cost, status, converged, iterations, mu,
+#: projected_gradient, backward_failures, solve_time_s, history, dt, and
+#: gains_previous_command (N, NU, NU) with a command-rate cost (else None).
+IlqgResult = _core.IlqgResult
+IlqgHistory = _core.IlqgHistory
 BasisKind = _core.BasisKind
 VsaPendulum = _core.VsaPendulum
 
@@ -157,7 +166,7 @@ def hitting_cost(
 
 
 def pendulum_cost() -> Cost:
-    """The benchmark cost of the VSA pendulum (issue 4): per-step sum of
+    """The benchmark cost of the VSA pendulum (bench/ilqg.cpp): per-step sum of
     (q - 1)^2 + 0.1 qdot^2 + 0.01 |u|^2, terminal 100 (q - 1)^2 + 10 qdot^2."""
     return Cost(
         (
@@ -171,77 +180,12 @@ def pendulum_cost() -> Cost:
     )
 
 
-@dataclass
-class Settings:
-    """Solver settings (see ilqg.hpp IlqgSettings)."""
-
-    max_iterations: int = 200
-    cost_tolerance: float = 1e-12
-    gradient_tolerance: float = 1e-9
-    second_order: bool = True
-    mu_init: float = 1e-6
-    mu_min: float = 1e-10
-    mu_max: float = 1e10
-    mu_factor: float = 1.6
-    line_search_steps: int = 12
-    line_search_factor: float = 0.5
-    armijo: float = 1e-4
-    max_stall: int = 20
-    box_qp_iterations: int = 50
-
-    def core(self) -> Any:
-        s = _core.IlqgSettings()
-        for f in fields(self):
-            setattr(s, f.name, getattr(self, f.name))
-        return s
-
-
 @dataclass(frozen=True)
 class Noise:
     """Control-multiplicative noise: u + diag(additive + multiplicative * u) eps, eps ~ N(0, I)."""
 
     additive: Any = 0.0
     multiplicative: Any = 0.0
-
-    def arrays(self, NU: int) -> tuple[np.ndarray, np.ndarray]:
-        out = []
-        for name in ("additive", "multiplicative"):
-            a = np.broadcast_to(np.asarray(getattr(self, name), dtype=float), (NU,)).copy()
-            if not np.all(np.isfinite(a)):
-                raise ValueError(f"noise {name} must be finite, got {a.tolist()}")
-            out.append(a)
-        return out[0], out[1]
-
-
-@dataclass(frozen=True)
-class Result:
-    """ILQG solution. states (N+1, NX), controls (N, NU), gains L (N, NU, NX) with the
-    closed-loop policy u = clamp(controls[t] + L[t] (x - states[t])); psi per basis."""
-
-    states: np.ndarray
-    controls: np.ndarray
-    gains: np.ndarray
-    feedforward: np.ndarray
-    cost: float
-    expected_cost: float
-    psi: np.ndarray
-    iterations: int
-    status: Status
-    mu: float
-    projected_gradient: float
-    solve_time_s: float
-    history: dict[str, np.ndarray]
-    dt: float
-    gains_previous_command: np.ndarray | None = field(default=None)
-
-    @property
-    def converged(self) -> bool:
-        return self.status == Status.converged
-
-    def policy(self, t: int, x: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
-        """Closed-loop command at step t for states x (..., NX)."""
-        dx = np.asarray(x, dtype=float) - self.states[t]
-        return np.clip(self.controls[t] + dx @ self.gains[t].T, lower, upper)
 
 
 def _steps(horizon: float, dt: float) -> int:
@@ -268,57 +212,24 @@ def _model(plant: Any, servo: bool, servo_alpha: float) -> tuple[Any, int, int, 
     return dyn, int(dyn.NX), int(dyn.NU), plant.P
 
 
-def _args(cost: Cost, n: int, dt: float, NU: int, u_init: Any, settings: Settings | None,
-          noise: Noise | None, u_previous: Any) -> Any:
+def _problem(cost: Cost, n: int, dt: float, settings: Any, noise: Noise | None,
+             u_previous: Any) -> Any:
     if not isinstance(cost, Cost):
         raise TypeError(f"cost must be an ilqg.Cost, got {type(cost)!r}")
-    a = _core.IlqgArgs()
+    if settings is not None and not isinstance(settings, IlqgSettings):
+        raise TypeError(f"settings must be an ilqg.IlqgSettings, got {type(settings).__name__}")
+    a = _core.IlqgProblemSpec()
     a.bases = [b.core() for b in cost.bases]
     a.horizon = n
     a.dt = dt
     a.integrate_running = bool(cost.integrate)
-    a.settings = (settings or Settings()).core()
-    a.command_rate = any(b.kind == "command_rate_squared" for b in cost.bases)
-    if u_init is not None:
-        U = np.asarray(u_init, dtype=float)
-        if U.ndim == 1 and U.shape[0] == NU:
-            U = np.tile(U, (n, 1))
-        if U.shape != (n, NU):
-            raise ValueError(f"u_init must have shape ({n}, {NU}) or ({NU},), got {U.shape}")
-        if not np.all(np.isfinite(U)):
-            raise ValueError("u_init contains a non-finite value")
-        a.u_init = np.ascontiguousarray(U)
+    a.settings = settings if settings is not None else IlqgSettings()
     if noise is not None:
-        add, mul = noise.arrays(NU)
-        a.noise_additive, a.noise_multiplicative = add, mul
+        a.noise_additive = np.atleast_1d(np.asarray(noise.additive, dtype=float))
+        a.noise_multiplicative = np.atleast_1d(np.asarray(noise.multiplicative, dtype=float))
     if u_previous is not None:
-        a.u_previous = np.asarray(u_previous, dtype=float).reshape(-1)
+        a.u_previous = np.atleast_1d(np.asarray(u_previous, dtype=float))
     return a
-
-
-def _result(d: dict[str, Any], NX: int, dt: float) -> Result:
-    X, L = np.asarray(d["states"]), np.asarray(d["gains"])
-    Lp = None
-    if X.shape[1] > NX:  # command-rate augmentation: x' = (x, u_{t-1})
-        Lp = L[:, :, NX:].copy()
-        X, L = X[:, :NX].copy(), L[:, :, :NX].copy()
-    return Result(
-        states=X,
-        controls=np.asarray(d["controls"]),
-        gains=L,
-        feedforward=np.asarray(d["feedforward"]),
-        cost=float(d["cost"]),
-        expected_cost=float(d["expected_cost"]),
-        psi=np.asarray(d["psi"]),
-        iterations=int(d["iterations"]),
-        status=d["status"],
-        mu=float(d["mu"]),
-        projected_gradient=float(d["projected_gradient"]),
-        solve_time_s=float(d["solve_time_s"]),
-        history={k: np.asarray(v) for k, v in d["history"].items()},
-        dt=dt,
-        gains_previous_command=Lp,
-    )
 
 
 def solve_batch(
@@ -329,55 +240,31 @@ def solve_batch(
     dt: float = 0.01,
     method: str = "rk4",
     u_init: Any = None,
-    settings: Settings | None = None,
+    settings: Any = None,
     servo: bool = False,
     servo_alpha: float = 25.0,
     noise: Noise | None = None,
     u_previous: Any = None,
     threads: int = 0,
-) -> list[Result]:
+) -> list[Any]:
     """Solve from every start state (rows of X0, (B, NX)) in parallel C++ threads (0: all
-    cores); identical to serial solves. u_init: None, (NU,), (N, NU) shared, or (B, N, NU)
-    one warm start per start state. Other arguments as :func:`solve`."""
+    cores); identical to serial solves. u_init: None, (NU,) held, (N, NU) shared, or
+    (B, N, NU) one warm start per start state. Other arguments as :func:`solve`."""
     model, NX, NU, _ = _model(plant, servo, servo_alpha)
     if isinstance(model, _core.VsaPendulum):
         dt = model.dt
         method = "euler"
     n = _steps(horizon, dt)
-    X = np.asarray(X0, dtype=float)
-    if X.ndim == 1:
-        X = X.reshape(1, -1)
-    if X.ndim != 2 or X.shape[1] != NX:
-        raise ValueError(f"x0 must have shape ({NX},) or (B, {NX}), got {np.shape(X0)}")
-    if not np.all(np.isfinite(X)):
-        raise ValueError("x0 contains a non-finite value")
-    if not isinstance(threads, (int, np.integer)) or threads < 0:
+    if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 0:
         raise ValueError(f"threads must be an integer >= 0, got {threads!r}")
-    meth = integrator(method)
-    U = None if u_init is None else np.asarray(u_init, dtype=float)
-    if U is not None and U.ndim == 3:
-        # One warm start per start state: one C++ call per row (each releases the GIL),
-        # run on a thread pool; results are identical to serial solves.
-        if U.shape[0] != X.shape[0]:
-            raise ValueError(
-                f"u_init of shape {U.shape} must hold one (N, NU) sequence per start state "
-                f"({X.shape[0]})"
-            )
-        args = [_args(cost, n, dt, NU, U[i], settings, noise, u_previous) for i in range(len(X))]
-
-        def one(i: int) -> Any:
-            return _core.ilqg_solve(model, np.ascontiguousarray(X[i : i + 1]), args[i], meth, 1)[0]
-
-        workers = int(threads) or (os.cpu_count() or 1)
-        if workers == 1 or len(X) == 1:
-            out = [one(i) for i in range(len(X))]
-        else:
-            with ThreadPoolExecutor(max_workers=min(workers, len(X))) as pool:
-                out = list(pool.map(one, range(len(X))))
-        return [_result(d, NX, dt) for d in out]
-    a = _args(cost, n, dt, NU, U, settings, noise, u_previous)
-    out = _core.ilqg_solve(model, np.ascontiguousarray(X), a, meth, int(threads))
-    return [_result(d, NX, dt) for d in out]
+    warm: list[Any] = []
+    if u_init is not None:
+        U = np.asarray(u_init, dtype=float)
+        if U.ndim == 1:
+            U = np.broadcast_to(U, (n, U.shape[0]))
+        warm = list(U) if U.ndim == 3 else [U]
+    spec = _problem(cost, n, dt, settings, noise, u_previous)
+    return _core.ilqg_solve(model, X0, spec, warm, integrator(method), int(threads))
 
 
 def solve(
@@ -388,19 +275,22 @@ def solve(
     dt: float = 0.01,
     method: str = "rk4",
     u_init: Any = None,
-    settings: Settings | None = None,
+    settings: Any = None,
     servo: bool = False,
     servo_alpha: float = 25.0,
     noise: Noise | None = None,
     u_previous: Any = None,
-) -> Result:
+) -> Any:
     """Solve one ILQG problem for ``plant`` (a plants.Plant or ilqg.VsaPendulum) from x0.
 
     horizon [s] and dt [s] give N = horizon / dt steps of the integrator ``method``
     ('rk4' or 'euler'); u_init (N, NU) or (NU,) warm start (default: box midpoint);
     servo: include the servo lag (x then has 2P + 2S entries); noise: control-multiplicative
     noise (ILQG proper); u_previous: u_{-1} for command-rate costs (default: rate from t = 1).
+    Returns an IlqgResult.
     """
-    x = np.asarray(x0, dtype=float).reshape(-1)
-    return solve_batch(plant, x.reshape(1, -1), cost, horizon, dt, method, u_init, settings,
+    x = np.asarray(x0, dtype=float)
+    if x.ndim != 1:
+        raise ValueError(f"x0 must be one state (NX,), got shape {x.shape}; see solve_batch")
+    return solve_batch(plant, x, cost, horizon, dt, method, u_init, settings,
                        servo, servo_alpha, noise, u_previous, threads=1)[0]

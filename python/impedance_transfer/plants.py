@@ -1,18 +1,19 @@
-"""Plants: the ideal VSA, the MACCEPA, the Edinburgh SEA and the two-muscle human wrist.
+"""Plants: every variable impedance actuator and muscle model of the C++ registry.
 
-Thin Python conveniences over the C++ plants in ``impedance_transfer._core``: keyword
-construction with named, documented defaults, scalar-or-array inputs, dataclass results. All
-computation (torque, exact AD derivatives, Newton equilibrium, Jacobians, ranges, integration)
-loops in C++.
+The classes here are generated from the registry (``cpp/include/impedance_transfer/plants.hpp``,
+exposed as ``_core.PLANTS``): one Python class per plant, with keyword parameters named, united
+and defaulted by the plant's C++ header. All computation (torque, exact AD derivatives, Newton
+equilibrium, Jacobians, ranges, integration) and every input check runs in C++.
 
 Shapes: a single point takes ``q`` of shape ``(P,)`` (or a float when P = 1) and ``u`` of shape
-``(S,)``; a batch stacks rows, ``q`` ``(N, P)`` and ``u`` ``(N, S)``. Single inputs broadcast
-against batches. Outputs drop the batch axis for single inputs, and per-joint outputs are
-floats when P = 1.
+``(S,)``; a batch stacks rows, ``q`` ``(N, P)`` and ``u`` ``(N, S)``. A single row broadcasts
+against a batch. Outputs drop the batch axis for single inputs, and per-joint outputs are floats
+for a single point of a one-joint plant.
 """
 
 from __future__ import annotations
 
+import inspect
 import warnings
 from dataclasses import dataclass
 from functools import cached_property
@@ -26,93 +27,32 @@ __all__ = [
     "REGISTRY",
     "ROBOTS",
     "ConvergenceWarning",
-    "EdinburghSEA",
     "EquilibriumResult",
     "FeatureRanges",
-    "HumanWrist",
-    "IdealVSA",
-    "IdealVSA2",
-    "Impedance",
+    "ImpedanceResult",
     "Integrator",
-    "Maccepa",
+    "NewtonSettings",
     "Plant",
+    "PlantRole",
     "SolveStatus",
+    "StateImpedanceResult",
+    "TorqueDerivatives",
+    "vech_indices",
 ]
 
 Integrator = _core.Integrator
 SolveStatus = _core.SolveStatus
-_DEFAULT_NEWTON = _core.NewtonSettings()
+PlantRole = _core.PlantRole
+NewtonSettings = _core.NewtonSettings
+EquilibriumResult = _core.EquilibriumResult
+ImpedanceResult = _core.ImpedanceResult
+StateImpedanceResult = _core.StateImpedanceResult
+TorqueDerivatives = _core.TorqueDerivatives
+_DEFAULT_NEWTON = NewtonSettings()
 
 
 class ConvergenceWarning(RuntimeWarning):
     """An iterative solve stopped before reaching its tolerance (see the result's status)."""
-
-
-def as_batch(a: Any, d: int, name: str) -> tuple[np.ndarray, bool]:
-    """Return (rows of shape (N, d), whether the input was a single point).
-
-    Raises ValueError naming ``name`` on a wrong shape. Non-finite values are rejected, with
-    the argument named, by the C++ side of every call.
-    """
-    arr = np.asarray(a, dtype=float)
-    if arr.ndim == 0:
-        if d != 1:
-            raise ValueError(f"{name} must have {d} elements, got the scalar {arr.item()!r}")
-        out, single = arr.reshape(1, 1), True
-    elif arr.ndim == 1:
-        if arr.shape[0] == d:
-            out, single = arr.reshape(1, d), True
-        elif d == 1:
-            out, single = arr.reshape(-1, 1), False
-        else:
-            raise ValueError(f"{name} must have shape ({d},) or (N, {d}), got {arr.shape}")
-    elif arr.ndim == 2 and arr.shape[1] == d:
-        out, single = arr, False
-    else:
-        raise ValueError(f"{name} must have shape ({d},) or (N, {d}), got {arr.shape}")
-    return np.ascontiguousarray(out), single
-
-
-def broadcast_rows(*arrays: np.ndarray) -> list[np.ndarray]:
-    """Broadcast (1, d) rows against (N, d) batches; all N must agree."""
-    n = max(a.shape[0] for a in arrays)
-    out = []
-    for a in arrays:
-        if a.shape[0] not in (1, n):
-            raise ValueError(f"batch sizes disagree: {[b.shape[0] for b in arrays]}")
-        out.append(np.ascontiguousarray(np.broadcast_to(a, (n, a.shape[1]))))
-    return out
-
-
-@dataclass(frozen=True)
-class EquilibriumResult:
-    """Newton equilibrium solve (eq. 14): q0, per-row status, iterations and residual [N m]."""
-
-    q0: np.ndarray
-    status: list[SolveStatus]
-    iterations: np.ndarray
-    residual: np.ndarray
-
-    @property
-    def converged(self) -> np.ndarray:
-        return np.array([s in (SolveStatus.converged, SolveStatus.singular) for s in self.status])
-
-
-@dataclass(frozen=True)
-class Impedance:
-    """Equilibrium impedance (eqs. 14-17): q0, K, J_q0 = dq0/du, J_k = d vec(K)/du.
-
-    Batch shapes: q0 (N, P), K (N, P, P), J_q0 (N, P, S), J_k (N, P*P, S) (column-major vec);
-    single inputs drop N. ``status`` holds one SolveStatus per row.
-    """
-
-    q0: np.ndarray
-    K: np.ndarray
-    J_q0: np.ndarray
-    J_k: np.ndarray
-    status: list[SolveStatus]
-    iterations: np.ndarray
-    residual: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -179,48 +119,70 @@ def vech_indices(P: int) -> list[int]:
     return [i + P * j for i in range(P) for j in range(i, P)]
 
 
-_OK = (int(SolveStatus.converged), int(SolveStatus.singular))
-
-
-def _warn_unconverged(what: str, status: np.ndarray, residual: np.ndarray) -> None:
-    bad = np.flatnonzero((status != _OK[0]) & (status != _OK[1]))
-    if bad.size:
-        i = int(bad[0])
+def _warn_unconverged(what: str, status: Any, residual: Any) -> None:
+    status = [status] if isinstance(status, SolveStatus) else list(status)
+    residual = np.atleast_1d(residual)
+    bad = [i for i, s in enumerate(status) if s not in (SolveStatus.converged, SolveStatus.singular)]
+    if bad:
+        i = bad[0]
         warnings.warn(
-            f"{what} did not converge for {bad.size} command(s), first row {i}: "
-            f"{SolveStatus(int(status[i])).name}, residual {residual[i]:.3g}",
+            f"{what} did not converge for {len(bad)} command(s), first row {i}: "
+            f"{status[i].name}, residual {residual[i]:.3g}",
             ConvergenceWarning,
             stacklevel=3,
         )
 
 
+def check_dt(dt: float) -> float:
+    """A positive finite time step [s] (the C++ side checks it again at every use)."""
+    dt = float(dt)
+    if not np.isfinite(dt) or dt <= 0:
+        raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
+    return dt
+
+
+def integrator(method: str | Integrator) -> Integrator:
+    """'euler' or 'rk4' (or an Integrator) as an Integrator."""
+    if isinstance(method, Integrator):
+        return method
+    try:
+        return {"euler": Integrator.euler, "rk4": Integrator.rk4}[str(method).lower()]
+    except KeyError:
+        raise ValueError(f"method must be 'euler' or 'rk4', got {method!r}") from None
+
+
 class Plant:
-    """A variable impedance actuator with P joints and S commands (the plant contract)."""
+    """A variable impedance actuator with P joints and S commands (the plant contract).
+
+    Subclasses are generated from the C++ registry; ``info`` is the registry entry (name,
+    role, commands with units, parameter fields with units, docs and defaults).
+    """
 
     name: ClassVar[str]
+    P: ClassVar[int]
+    S: ClassVar[int]
+    info: ClassVar[Any]
+    role: ClassVar[Any]
+    has_servo: ClassVar[bool]
+    command_names: ClassVar[tuple[str, ...]]
+    command_units: ClassVar[tuple[str, ...]]
+    feature_names: ClassVar[tuple[str, ...]]
     _core_cls: ClassVar[type]
     _params_cls: ClassVar[type]
-    _dyn_cls: ClassVar[type | None] = None
-    _servo_dyn_cls: ClassVar[type | None] = None
 
     def __init__(self, *, params: Any = None, **overrides: Any) -> None:
         p = self._params_cls() if params is None else params
-        valid = {n for n in dir(p) if not n.startswith("_") and n != "hardware"}
+        if not isinstance(p, self._params_cls):
+            raise TypeError(
+                f"{type(self).__name__}: params must be a {self._params_cls.__name__}, "
+                f"got {type(p).__name__}"
+            )
+        valid = [f.name for f in self.info.params]
         for key, value in overrides.items():
             if key not in valid:
-                raise TypeError(
-                    f"{type(self).__name__}: unknown parameter {key!r}; valid: {sorted(valid)}"
-                )
-            if key in ("inertia", "damping"):
-                value = np.atleast_2d(np.asarray(value, dtype=float))
-                if value.size == 1 and self.P > 1:
-                    value = value.item() * np.eye(self.P)
-            setattr(p, key, value)
-        self._impl = self._core_cls(p)  # validates; raises ValueError naming the parameter
-
-    # -- description -----------------------------------------------------------------------
-    P: ClassVar[int]
-    S: ClassVar[int]
+                raise TypeError(f"{type(self).__name__}: unknown parameter {key!r}; valid: {valid}")
+            setattr(p, key, value)  # the C++ setter checks the type and shape
+        self._impl = self._core_cls(p)  # validates the values; ValueError names the parameter
 
     @property
     def core(self) -> Any:
@@ -232,13 +194,9 @@ class Plant:
         """All parameters as a dict of plain values."""
         p = self._impl.params
         out = {}
-        for n in dir(p):
-            if n.startswith("_") or n == "hardware":
-                continue
-            v = getattr(p, n)
-            if isinstance(v, np.ndarray):
-                v = v.tolist()
-            out[n] = v
+        for f in self.info.params:
+            v = getattr(p, f.name)
+            out[f.name] = v.tolist() if isinstance(v, np.ndarray) else v
         return out
 
     @property
@@ -257,16 +215,9 @@ class Plant:
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.params})"
 
-    # -- helpers -----------------------------------------------------------------------------
-    def _out_joint(self, rows: np.ndarray, single: bool) -> Any:
-        if single:
-            return float(rows[0, 0]) if self.P == 1 else rows[0].copy()
-        return rows[:, 0].copy() if self.P == 1 else rows
-
-
     def check_commands(self, u: Any, name: str = "u", tol: float = 1e-9) -> None:
         """Raise ValueError naming ``name`` and the row if a command leaves the admissible box."""
-        ur, _ = as_batch(u, self.S, name)
+        ur = np.atleast_2d(np.asarray(u, dtype=float))
         lo, hi = self._impl.command_lower, self._impl.command_upper
         bad = np.flatnonzero(np.any((ur < lo - tol) | (ur > hi + tol) | ~np.isfinite(ur), axis=1))
         if bad.size:
@@ -279,22 +230,11 @@ class Plant:
     # -- torque and derivatives --------------------------------------------------------------
     def torque(self, q: Any, qdot: Any, u: Any) -> Any:
         """Joint torque tau(q, qdot, u) [N m] (positive drives q up)."""
-        qr, s1 = as_batch(q, self.P, "q")
-        qdr, s2 = as_batch(qdot, self.P, "qdot")
-        ur, s3 = as_batch(u, self.S, "u")
-        qr, qdr, ur = broadcast_rows(qr, qdr, ur)
-        return self._out_joint(self._impl.torque(qr, qdr, ur), s1 and s2 and s3)
+        return self._impl.torque(q, qdot, u)
 
-    def torque_derivatives(self, q: Any, qdot: Any, u: Any) -> dict[str, np.ndarray]:
-        """Exact d tau/dq, d tau/dqdot, d tau/du and the second derivatives (see _core docs)."""
-        qr, s1 = as_batch(q, self.P, "q")
-        qdr, s2 = as_batch(qdot, self.P, "qdot")
-        ur, s3 = as_batch(u, self.S, "u")
-        qr, qdr, ur = broadcast_rows(qr, qdr, ur)
-        d = self._impl.torque_derivatives(qr, qdr, ur)
-        if s1 and s2 and s3:
-            d = {k: v[0] for k, v in d.items()}
-        return d
+    def torque_derivatives(self, q: Any, qdot: Any, u: Any) -> Any:
+        """Exact d tau/dq, d tau/dqdot, d tau/du and the mixed second derivatives."""
+        return self._impl.torque_derivatives(q, qdot, u)
 
     # -- impedance (eqs. 14-17) -----------------------------------------------------------------
     def equilibrium(
@@ -308,49 +248,19 @@ class Plant:
     ) -> Any:
         """Equilibrium q0(u): tau(q0, 0, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
 
-        Returns q0 (float for P = 1 and one command), or an EquilibriumResult with
+        Returns q0 (a float for P = 1 and one command), or the EquilibriumResult with
         ``full_output=True``. Rows that did not converge raise a ConvergenceWarning.
         """
-        ur, single = as_batch(u, self.S, "u")
-        qi = None
-        if q_init is not None:
-            qi, _ = as_batch(q_init, self.P, "q_init")
-            qi, ur = broadcast_rows(qi, ur)
-        te = None if tau_ext is None else np.asarray(tau_ext, dtype=float).reshape(self.P)
-        d = self._impl.equilibrium(ur, qi, None, te, settings or _DEFAULT_NEWTON)
-        _warn_unconverged("equilibrium", d["status"], d["residual"])
-        q0 = self._out_joint(d["q0"], single)
-        if not full_output:
-            return q0
-        status = [SolveStatus(int(s)) for s in d["status"]]
-        return EquilibriumResult(
-            q0=q0,
-            status=status[:1] if single else status,
-            iterations=d["iterations"][0] if single else d["iterations"],
-            residual=d["residual"][0] if single else d["residual"],
-        )
+        r = self._impl.equilibrium(u, q_init, None, tau_ext, settings or _DEFAULT_NEWTON)
+        _warn_unconverged("equilibrium", r.status, r.residual)
+        return r if full_output else r.q0
 
-    def impedance(self, u: Any, q_init: Any = None, tau_ext: Any = None) -> Impedance:
-        """q0, K and their command Jacobians at the equilibrium of each command (eqs. 14-17)."""
-        ur, single = as_batch(u, self.S, "u")
-        qi = None
-        if q_init is not None:
-            qi, _ = as_batch(q_init, self.P, "q_init")
-            qi, ur = broadcast_rows(qi, ur)
-        te = None if tau_ext is None else np.asarray(tau_ext, dtype=float).reshape(self.P)
-        d = self._impl.impedance(ur, qi, te, _DEFAULT_NEWTON)
-        _warn_unconverged("impedance", d["status"], d["residual"])
-        status = [SolveStatus(int(s)) for s in d["status"]]
-        pick = (lambda a: a[0]) if single else (lambda a: a)
-        return Impedance(
-            q0=pick(d["q0"]),
-            K=pick(d["K"]),
-            J_q0=pick(d["J_q0"]),
-            J_k=pick(d["J_k"]),
-            status=status[:1] if single else status,
-            iterations=pick(d["iterations"]),
-            residual=pick(d["residual"]),
-        )
+    def impedance(self, u: Any, q_init: Any = None, tau_ext: Any = None) -> Any:
+        """q0, K and their command Jacobians at the equilibrium of each command (eqs. 14-17):
+        an ImpedanceResult."""
+        r = self._impl.impedance(u, q_init, tau_ext, _DEFAULT_NEWTON)
+        _warn_unconverged("impedance", r.status, r.residual)
+        return r
 
     def stiffness(self, q: Any = None, u: Any = None, qdot: Any = None) -> Any:
         """Stiffness K = -d tau/dq (eq. 15) at q, or at the equilibrium q0(u) when q is None.
@@ -360,32 +270,20 @@ class Plant:
         if u is None:
             raise TypeError("stiffness() needs the command u")
         if q is None:
-            K = self.impedance(u).K
+            K = np.asarray(self.impedance(u).K)
         else:
-            qr, s1 = as_batch(q, self.P, "q")
-            qdr, _ = as_batch(np.zeros(self.P) if qdot is None else qdot, self.P, "qdot")
-            ur, s2 = as_batch(u, self.S, "u")
-            qr, qdr, ur = broadcast_rows(qr, qdr, ur)
-            K = self._impl.stiffness(qr, qdr, ur)
-            if s1 and s2:
-                K = K[0]
+            K = np.asarray(self._impl.stiffness_at(q, np.zeros(self.P) if qdot is None else qdot, u))
         if self.P == 1:
             return float(K.reshape(-1)[0]) if K.ndim == 2 else K.reshape(-1)
         return K
 
-    def impedance_at_state(self, x: Any, u: Any, tau_ext: Any = None) -> dict[str, Any]:
-        """q0(x, u), K(x, u), J_q0, J_k, P_q0 = dq0/dx, P_k = d vec(K)/dx (eqs. 14-17)."""
-        xr, s1 = as_batch(x, 2 * self.P, "x")
-        ur, s2 = as_batch(u, self.S, "u")
-        xr, ur = broadcast_rows(xr, ur)
-        te = None if tau_ext is None else np.asarray(tau_ext, dtype=float).reshape(self.P)
-        d = self._impl.impedance_at_state(xr, ur, te, _core.NewtonSettings())
-        if s1 and s2:
-            d = {k: v[0] for k, v in d.items()}
-        return d
+    def impedance_at_state(self, x: Any, u: Any, tau_ext: Any = None) -> Any:
+        """q0(x, u), K(x, u), J_q0, J_k, P_q0 = dq0/dx, P_k = d vec(K)/dx (eqs. 14-17): a
+        StateImpedanceResult."""
+        return self._impl.impedance_at_state(x, u, tau_ext, _DEFAULT_NEWTON)
 
     def features(self, u: Any) -> np.ndarray:
-        """phi = (q0, vech(K)) at the equilibrium of each command: (P + P(P+1)/2,) or (N, .)."""
+        """phi = (q0, vech(K)) at the equilibrium of each command: (NF,) or (N, NF)."""
         imp = self.impedance(u)
         K = np.asarray(imp.K)
         q0 = np.asarray(imp.q0)
@@ -414,12 +312,12 @@ class Plant:
         Without servo x = (q, qdot); with servo x = (q, qdot, theta, thetadot) and
         thetaddot = alpha^2 (u - theta) - 2 alpha thetadot.
         """
-        cls = self._servo_dyn_cls if servo else self._dyn_cls
+        cls = self._core_cls.ServoDynamics if servo else self._core_cls.Dynamics
         if cls is None:
             raise ValueError(f"{type(self).__name__} has no servo-lag model")
         dyn = cls(self._impl, float(servo_alpha))
         if tau_ext is not None:
-            dyn.tau_ext = np.asarray(tau_ext, dtype=float).reshape(self.P)
+            dyn.tau_ext = tau_ext
         return dyn
 
     @cached_property
@@ -428,131 +326,91 @@ class Plant:
 
     def state_derivative(self, x: Any, u: Any) -> np.ndarray:
         """xdot = f(x, u) for x = (q, qdot)."""
-        xr, s1 = as_batch(x, 2 * self.P, "x")
-        ur, s2 = as_batch(u, self.S, "u")
-        xr, ur = broadcast_rows(xr, ur)
-        out = self._plain_dynamics.f(xr, ur)
-        return out[0] if (s1 and s2) else out
+        return self._plain_dynamics.f(x, u)
 
     def step(self, x: Any, u: Any, dt: float, method: str | Integrator = "rk4") -> np.ndarray:
         """One integrator step x_{t+1} of x = (q, qdot) under command u held over dt [s]."""
-        xr, s1 = as_batch(x, 2 * self.P, "x")
-        ur, s2 = as_batch(u, self.S, "u")
-        xr, ur = broadcast_rows(xr, ur)
-        out = self._plain_dynamics.step(xr, ur, check_dt(dt), integrator(method))
-        return out[0] if (s1 and s2) else out
+        return self._plain_dynamics.step(x, u, check_dt(dt), integrator(method))
 
     def simulate(
         self, x0: Any, U: Any, dt: float, method: str | Integrator = "rk4", **dyn_kw: Any
     ) -> np.ndarray:
         """Open-loop rollout: states (T+1, NX) under commands U (T, S)."""
         dyn = self.dynamics(**dyn_kw) if dyn_kw else self._plain_dynamics
-        Ur, _ = as_batch(U, self.S, "U")
-        x0 = np.asarray(x0, dtype=float).reshape(-1)
-        return dyn.rollout(x0, Ur, check_dt(dt), integrator(method))
+        return dyn.rollout(x0, U, check_dt(dt), integrator(method))
 
 
-def check_dt(dt: float) -> float:
-    dt = float(dt)
-    if not np.isfinite(dt) or dt <= 0:
-        raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
-    return dt
+def _plant_class(info: Any) -> type[Plant]:
+    """The Python class of one registry entry: keyword parameters with the C++ defaults in its
+    signature, presets as class methods, closed forms where the plant has them."""
+    core_cls = getattr(_core, info.class_name)
+    params_doc = "\n".join(
+        f"    {f.name} : default {f.default!r}" + (f" [{f.unit}]" if f.unit else "") + f"\n"
+        f"        {f.doc}"
+        for f in info.params
+    )
+    commands = ", ".join(f"{c.name} [{c.unit or '-'}] ({c.doc})" for c in info.commands)
+    ns: dict[str, Any] = {
+        "__doc__": f"{info.summary}.\n\nP = {info.P} joints, S = {info.S} commands: {commands}.\n\n"
+        f"Parameters\n----------\n{params_doc}\n",
+        "__module__": __name__,
+        "__qualname__": info.class_name,
+        "name": info.name,
+        "P": info.P,
+        "S": info.S,
+        "info": info,
+        "role": info.role,
+        "has_servo": info.has_servo,
+        "command_names": tuple(c.name for c in info.commands),
+        "command_units": tuple(c.unit for c in info.commands),
+        "feature_names": tuple(info.feature_names),
+        "_core_cls": core_cls,
+        "_params_cls": getattr(_core, info.class_name + "Params"),
+    }
+
+    def __init__(self: Plant, *, params: Any = None, **overrides: Any) -> None:
+        Plant.__init__(self, params=params, **overrides)
+
+    __init__.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
+        [inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
+        + [inspect.Parameter("params", inspect.Parameter.KEYWORD_ONLY, default=None)]
+        + [
+            inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default)
+            for f in info.params
+        ]
+    )
+    ns["__init__"] = __init__
+
+    for preset in info.presets:
+        factory = getattr(ns["_params_cls"], preset)
+
+        def make(cls: type[Plant], _factory: Any = factory, **overrides: Any) -> Plant:
+            return cls(params=_factory(), **overrides)
+
+        make.__doc__ = f"{factory.__doc__.strip()}; keyword overrides as the constructor's."
+        make.__name__ = preset
+        ns[preset] = classmethod(make)
+
+    if hasattr(core_cls, "closed_form_equilibrium"):
+
+        def closed_form_equilibrium(self: Plant, u: Any) -> Any:
+            """Equilibrium q0(u) in closed form (MODELS.md)."""
+            return self._impl.closed_form_equilibrium(u)
+
+        def closed_form_stiffness(self: Plant, u: Any) -> Any:
+            """Equilibrium stiffness K(u) in closed form (MODELS.md)."""
+            return self._impl.closed_form_stiffness(u)
+
+        ns["closed_form_equilibrium"] = closed_form_equilibrium
+        ns["closed_form_stiffness"] = closed_form_stiffness
+    return type(info.class_name, (Plant,), ns)
 
 
-def integrator(method: str | Integrator) -> Integrator:
-    if isinstance(method, Integrator):
-        return method
-    try:
-        return {"euler": Integrator.euler, "rk4": Integrator.rk4}[str(method).lower()]
-    except KeyError:
-        raise ValueError(f"method must be 'euler' or 'rk4', got {method!r}") from None
-
-
-class IdealVSA(Plant):
-    """Ideal VSA (eq. 6): tau = k (q0 - q), commands u = (q0, k) set both directly."""
-
-    name = "ideal_vsa"
-    P, S = 1, 2
-    _core_cls = _core.IdealVSA
-    _params_cls = _core.IdealVSAParams
-    _dyn_cls = _core.IdealVSADynamics
-    _servo_dyn_cls = _core.IdealVSAServoDynamics
-
-
-class IdealVSA2(Plant):
-    """Two independent ideal VSA joints (P = 2, S = 4): exercises the p-joint code paths."""
-
-    name = "ideal_vsa_2dof"
-    P, S = 2, 4
-    _core_cls = _core.IdealVSA2
-    _params_cls = _core.IdealVSA2Params
-    _dyn_cls = _core.IdealVSA2Dynamics
-
-
-class Maccepa(Plant):
-    """MACCEPA (eq. 7): u1 sets the equilibrium lever, u2 the spring pretension."""
-
-    name = "maccepa"
-    P, S = 1, 2
-    _core_cls = _core.Maccepa
-    _params_cls = _core.MaccepaParams
-    _dyn_cls = _core.MaccepaDynamics
-    _servo_dyn_cls = _core.MaccepaServoDynamics
-
-
-class EdinburghSEA(Plant):
-    """Edinburgh SEA (eq. 8): two antagonistic servo levers with linear springs.
-
-    Defaults are the geometry rescaled toward the wrist's ranges (MODELS.md);
-    ``EdinburghSEA.hardware()`` gives Howard's lab device.
-    """
-
-    name = "edinburgh_sea"
-    P, S = 1, 2
-    _core_cls = _core.EdinburghSEA
-    _params_cls = _core.EdinburghSEAParams
-    _dyn_cls = _core.EdinburghSEADynamics
-    _servo_dyn_cls = _core.EdinburghSEAServoDynamics
-
-    @classmethod
-    def hardware(cls, **overrides: Any) -> EdinburghSEA:
-        return cls(params=_core.EdinburghSEAParams.hardware(), **overrides)
-
-
-class HumanWrist(Plant):
-    """Two-muscle human wrist (eqs. 25-29), command-dependent damping b0, g_b (off by default)."""
-
-    name = "human_wrist"
-    P, S = 1, 2
-    _core_cls = _core.HumanWrist
-    _params_cls = _core.HumanWristParams
-    _dyn_cls = _core.HumanWristDynamics
-
-    @classmethod
-    def full_muscle_model(cls, **overrides: Any) -> HumanWrist:
-        """Sec. IV-C: with command-dependent muscle damping b0 = 54.1, g_b = 108.1 N s/m."""
-        kw: dict[str, Any] = {"b0": 54.1, "g_b": 108.1}
-        kw.update(overrides)
-        return cls(**kw)
-
-    def closed_form_equilibrium(self, u: Any) -> Any:
-        """Eq. (31)."""
-        ur, single = as_batch(u, self.S, "u")
-        rows = np.array([self._impl.closed_form_equilibrium(r) for r in ur])
-        return self._out_joint(rows, single)
-
-    def closed_form_stiffness(self, u: Any) -> Any:
-        """Eq. (32)."""
-        ur, single = as_batch(u, self.S, "u")
-        rows = np.array([self._impl.closed_form_stiffness(r).reshape(-1)[0] for r in ur])
-        return float(rows[0]) if single else rows
-
-
-#: Every plant of the contract; the contract tests run on each entry automatically.
-REGISTRY: dict[str, type[Plant]] = {
-    cls.name: cls for cls in (IdealVSA, IdealVSA2, Maccepa, EdinburghSEA, HumanWrist)
-}
-#: The robot plants (those driven by servo motors).
+#: Every plant of the C++ registry, by name; the contract tests run on each entry.
+REGISTRY: dict[str, type[Plant]] = {info.name: _plant_class(info) for info in _core.PLANTS}
+#: The robot plants (driven by motors), by name.
 ROBOTS: dict[str, type[Plant]] = {
-    n: c for n, c in REGISTRY.items() if n in ("ideal_vsa", "maccepa", "edinburgh_sea")
+    n: c for n, c in REGISTRY.items() if c.role == PlantRole.robot
 }
+globals().update({cls.__name__: cls for cls in REGISTRY.values()})
+__all__ += sorted(cls.__name__ for cls in REGISTRY.values())

@@ -42,6 +42,19 @@ struct NewtonSettings {
   double max_step = 0.5;          // trust radius on |dq|_inf per iteration [rad]
   int max_backtracks = 30;        // line-search halvings per iteration (0: plain Newton)
   double singular_tol = 1e-12;    // smallest stiffness eigenvalue treated as nonsingular
+
+  void validate() const {
+    if (!(max_iterations >= 0 && max_iterations <= 100000))
+      throw InvalidArgument("max_iterations must be in [0, 100000], got " +
+                            std::to_string(max_iterations));
+    if (!(max_backtracks >= 0 && max_backtracks <= 1000))
+      throw InvalidArgument("max_backtracks must be in [0, 1000], got " +
+                            std::to_string(max_backtracks));
+    require_positive("residual_tol", residual_tol);
+    require_nonnegative("step_tol", step_tol);
+    require_positive("max_step", max_step);
+    require_nonnegative("singular_tol", singular_tol);
+  }
 };
 
 template <int P>

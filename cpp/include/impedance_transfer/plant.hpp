@@ -9,6 +9,9 @@
 //   const JointInertia<P>& joint() const;                   // I, b of eq. (25)
 //   Vec<double, P> equilibrium_guess(u) const;              // Newton start
 //
+// and the registry declarations of plant_description.hpp (name, role,
+// commands, parameter fields).
+//
 // The torque is templated on the scalar type so that exact first and second
 // derivatives come from forward-mode automatic differentiation (autodiff.hpp).
 // Sign convention (MODELS.md): tau is the torque the actuator applies to the
@@ -23,8 +26,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "impedance_transfer/autodiff.hpp"
+#include "impedance_transfer/plant_description.hpp"
 
 namespace impedance_transfer {
 
@@ -32,6 +38,17 @@ template <class T, int R>
 using Vec = Eigen::Matrix<T, R, 1>;
 template <class T, int R, int C>
 using Mat = Eigen::Matrix<T, R, C>;
+
+// Plants with closed-form equilibrium and stiffness (for tests and calibration).
+template <class Plant, class = void>
+struct has_closed_forms : std::false_type {};
+template <class Plant>
+struct has_closed_forms<Plant,
+                        std::void_t<decltype(std::declval<const Plant&>().closed_form_equilibrium(
+                                        std::declval<const Vec<double, Plant::S>&>())),
+                                    decltype(std::declval<const Plant&>().closed_form_stiffness(
+                                        std::declval<const Vec<double, Plant::S>&>()))>>
+    : std::true_type {};
 
 // Thrown for invalid user input (bad parameters, shapes, NaN); bound to
 // Python's ValueError.
@@ -96,6 +113,7 @@ struct CommandBox {
 // Rigid link dynamics of eq. (25): I qddot + b qdot = tau + tau_ext.
 template <int P>
 struct JointInertia {
+  static constexpr int kJoints = P;
   Mat<double, P, P> inertia = Mat<double, P, P>::Identity() * 4.5e-3;  // I [kg m^2]
   Mat<double, P, P> damping = Mat<double, P, P>::Identity() * 5e-3;    // b [N m s/rad]
 

@@ -1,6 +1,10 @@
-// Registry of all plants. Adding a plant: one header in plants/ and one entry
-// in PlantList below; bindings, C++ tests and benchmarks iterate this list,
-// and the Python contract tests iterate impedance_transfer.plants.REGISTRY.
+// The plant registry: the one list that every layer iterates. The bindings
+// (plants, dynamics with and without servo lag, ILQG, tracker), the Python
+// classes in impedance_transfer.plants, the C++ unit tests, the benchmarks
+// and the Python contract tests are generated from it.
+//
+// Adding a plant: write its header in plants/ (the contract of plant.hpp and
+// the declarations of plant_description.hpp) and add it to PlantList below.
 #pragma once
 
 #include <tuple>
@@ -17,6 +21,7 @@ using IdealVSA2 = IdealVSA<2>;  // two independent joints: exercises P > 1 every
 
 using PlantList = std::tuple<IdealVSA1, IdealVSA2, Maccepa, EdinburghSEA, HumanWrist>;
 
+// Calls f(Plant{}) for every registered plant, in registry order.
 template <class F>
 void for_each_plant_type(F&& f) {
   std::apply([&](auto... p) { (f(p), ...); }, PlantList{});

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "impedance_transfer/impedance.hpp"
@@ -30,6 +31,17 @@ constexpr int vech_index(int e) {
     for (int j = i; j < P; ++j, ++n)
       if (n == e) return i + P * j;
   return -1;
+}
+
+// Names of phi = (q0, vech K): ("q0", "k") for one joint, else q0_i and K_ij (i <= j).
+template <int P>
+std::vector<std::string> feature_names() {
+  if (P == 1) return {"q0", "k"};
+  std::vector<std::string> n;
+  for (int i = 0; i < P; ++i) n.push_back("q0_" + std::to_string(i));
+  for (int i = 0; i < P; ++i)
+    for (int j = i; j < P; ++j) n.push_back("K_" + std::to_string(i) + std::to_string(j));
+  return n;
 }
 
 // phi = (q0, vech(K)) and its Jacobian d phi / du from an Impedance.

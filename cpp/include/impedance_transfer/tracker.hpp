@@ -53,6 +53,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "impedance_transfer/ranges.hpp"
 
@@ -70,18 +71,24 @@ enum TrackerFlag : unsigned {
   kTrackerNonFiniteImpedance = 1u << 6, // impedance evaluated non-finite: command held
 };
 
-template <int S, int NF>
+// Settings of the tracker, the same struct for every plant: vectors that
+// depend on the plant's size (rate limits, preferred command, feature
+// selection) are resolved and checked against the plant when a Tracker is
+// built. Every default lives here.
 struct TrackerSettings {
   double kappa_p = 50.0;  // feedback gain of r_dot [1/s] (Sec. III-A)
   double dt = 1e-3;       // control period [s]
-  // Maximum |u_dot_i| [command unit/s] (servo speed); +inf = unlimited.
-  Vec<double, S> rate_limit = Vec<double, S>::Constant(std::numeric_limits<double>::infinity());
-  // Per feature: 0 = not tracked, 1 = primary, 2 = secondary (nullspace of primary).
-  Eigen::Matrix<int, NF, 1> priority = Eigen::Matrix<int, NF, 1>::Ones();
+  // Maximum |u_dot_i| [command unit/s] (servo speed): empty = unlimited, one
+  // value = the same for every command, or S values.
+  std::vector<double> rate_limit;
+  // Tracked features by name (feature_names<P>()); empty = all of them.
+  std::vector<std::string> features;
+  // Tracked features resolved only in the nullspace of the others (strict
+  // priority); each must also be tracked.
+  std::vector<std::string> low_priority;
   double nullspace_gain = 0.0;  // gain of u0_dot toward the preferred command [1/s]
-  // Preferred command of the nullspace objective; NaN entries = box centre.
-  Vec<double, S> preferred_command =
-      Vec<double, S>::Constant(std::numeric_limits<double>::quiet_NaN());
+  // Preferred command of the nullspace objective: empty = the box centre, or S values.
+  std::vector<double> preferred_command;
   double dls_epsilon = 1e-2;     // singular-value threshold of the damping rule (normalised)
   double dls_lambda_max = 5e-2;  // damping at sigma_min = 0 (normalised)
   // Error-dependent Levenberg-Marquardt term lambda^2 += dls_error_gain |e|^2
@@ -159,14 +166,14 @@ class Tracker {
   static constexpr int P = Plant::P;
   static constexpr int S = Plant::S;
   static constexpr int NF = num_features<P>();
-  using Settings = TrackerSettings<S, NF>;
+  using Settings = TrackerSettings;
   using Info = TrackerInfo<P, S>;
   using CommandVec = Vec<double, S>;
   using FeatureVec = Vec<double, NF>;
 
   Tracker(const Plant& plant, const FeatureRanges<P>& ranges, const Settings& settings = {})
       : plant_(plant), ranges_(ranges), settings_(settings) {
-    validate();
+    resolve();
     const CommandBox<S>& box = plant_.command_box();
     box_width_ = box.upper - box.lower;
     // A feature that is constant over the box (e.g. the off-diagonal stiffness
@@ -175,18 +182,19 @@ class Tracker {
       const double w = ranges_.upper[f] - ranges_.lower[f];
       range_inv_[f] = w > 1e-12 * (1.0 + std::abs(ranges_.upper[f])) ? 1.0 / w : 1.0;
     }
-    for (int i = 0; i < S; ++i)
-      if (std::isnan(settings_.preferred_command[i]))
-        settings_.preferred_command[i] = 0.5 * (box.lower[i] + box.upper[i]);
-    preferred_hat_ = box.normalise(settings_.preferred_command);
+    preferred_hat_ = box.normalise(preferred_);
     newton_.max_iterations = settings_.newton_iterations;
     newton_.max_backtracks = settings_.newton_backtracks;
     newton_.residual_tol = settings_.newton_tol;
-    last_good_u_ = box.clamp(settings_.preferred_command);
+    last_good_u_ = box.clamp(preferred_);
   }
 
   const Plant& plant() const { return plant_; }
   const Settings& settings() const { return settings_; }
+  // Per-feature priority: 0 = not tracked, 1 = primary, 2 = secondary.
+  const Eigen::Matrix<int, NF, 1>& priority() const { return priority_; }
+  const CommandVec& rate_limit() const { return rate_limit_; }
+  const CommandVec& preferred_command() const { return preferred_; }
   const FeatureRanges<P>& ranges() const { return ranges_; }
 
   // Start from command u: a full (default-budget, still bounded) Newton solve
@@ -253,7 +261,7 @@ class Tracker {
     const Mat<double, NF, S> Jh = range_inv_.asDiagonal() * J * box_width_.asDiagonal();
     FeatureVec e = range_inv_.cwiseProduct(phi_target - phi);
     for (int f = 0; f < NF; ++f)
-      if (settings_.priority[f] == 0) e[f] = 0;
+      if (priority_[f] == 0) e[f] = 0;
     info->error = e;
     const FeatureVec r_dot = settings_.kappa_p * e;
     const CommandVec u_hat = box.normalise(uc);
@@ -267,7 +275,7 @@ class Tracker {
     const double dt = settings_.dt;
     CommandVec free = CommandVec::Ones(), fixed_rate = CommandVec::Zero();
     FeatureVec w_tracked;
-    for (int f = 0; f < NF; ++f) w_tracked[f] = settings_.priority[f] > 0 ? 1.0 : 0.0;
+    for (int f = 0; f < NF; ++f) w_tracked[f] = priority_[f] > 0 ? 1.0 : 0.0;
     {  // start with the commands on a bound that the task gradient pushes outward
       const CommandVec g = Jh.transpose() * w_tracked.cwiseProduct(r_dot);
       for (int i = 0; i < S; ++i) {
@@ -315,7 +323,7 @@ class Tracker {
     double scale = 1.0;
     for (int i = 0; i < S; ++i) {
       const double a = std::abs(u_dot[i]);
-      if (a > settings_.rate_limit[i]) scale = std::min(scale, settings_.rate_limit[i] / a);
+      if (a > rate_limit_[i]) scale = std::min(scale, rate_limit_[i] / a);
     }
     if (scale < 1.0) {
       u_dot *= scale;
@@ -337,7 +345,7 @@ class Tracker {
     FeatureVec r1 = r_dot, r2 = r_dot;
     int m1 = 0, m2 = 0;
     for (int f = 0; f < NF; ++f) {
-      const int pr = settings_.priority[f];
+      const int pr = priority_[f];
       if (pr != 1) J1.row(f).setZero(), r1[f] = 0;
       else ++m1;
       if (pr != 2) J2.row(f).setZero(), r2[f] = 0;
@@ -371,24 +379,42 @@ class Tracker {
     return free.cwiseProduct(ud);
   }
 
-  void validate() const {
+  // Checks the settings against this plant and resolves the per-command and
+  // per-feature vectors; every error names the setting and the value.
+  void resolve() {
     const Settings& s = settings_;
     require_positive("kappa_p", s.kappa_p);
     require_positive("dt", s.dt);
+    if (s.rate_limit.size() != 0 && s.rate_limit.size() != 1 &&
+        s.rate_limit.size() != static_cast<std::size_t>(S))
+      throw InvalidArgument("rate_limit must be empty (unlimited), one value or " +
+                            std::to_string(S) + " values, got " +
+                            std::to_string(s.rate_limit.size()));
     for (int i = 0; i < S; ++i) {
-      const std::string n = "rate_limit[" + std::to_string(i) + "]";
-      if (std::isnan(s.rate_limit[i]) || !(s.rate_limit[i] > 0))
-        throw InvalidArgument(n + " must be > 0 (inf = unlimited), got " +
-                              format_value(s.rate_limit[i]));
+      const double r = s.rate_limit.empty() ? std::numeric_limits<double>::infinity()
+                                            : s.rate_limit[s.rate_limit.size() == 1 ? 0 : i];
+      if (std::isnan(r) || !(r > 0))
+        throw InvalidArgument("rate_limit[" + std::to_string(i) +
+                              "] must be > 0 (inf = unlimited), got " + format_value(r));
+      rate_limit_[i] = r;
     }
-    int tracked = 0;
-    for (int f = 0; f < NF; ++f) {
-      if (s.priority[f] < 0 || s.priority[f] > 2)
-        throw InvalidArgument("priority[" + std::to_string(f) +
-                              "] must be 0 (ignored), 1 or 2, got " + std::to_string(s.priority[f]));
-      tracked += s.priority[f] > 0;
+    const std::vector<std::string> names = feature_names<P>();
+    auto index_of = [&](const std::string& name, const char* setting) {
+      for (int f = 0; f < NF; ++f)
+        if (names[f] == name) return f;
+      std::string valid;
+      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+      throw InvalidArgument(std::string(setting) + ": unknown feature '" + name + "' of " +
+                            Plant::kName + "; valid: " + valid);
+    };
+    priority_.setConstant(s.features.empty() ? 1 : 0);
+    for (const auto& n : s.features) priority_[index_of(n, "features")] = 1;
+    for (const auto& n : s.low_priority) {
+      const int f = index_of(n, "low_priority");
+      if (priority_[f] == 0)
+        throw InvalidArgument("low_priority feature '" + n + "' must also be tracked (in features)");
+      priority_[f] = 2;
     }
-    if (tracked == 0) throw InvalidArgument("priority: at least one feature must be tracked");
     require_nonnegative("nullspace_gain", s.nullspace_gain);
     require_positive("dls_epsilon", s.dls_epsilon);
     require_nonnegative("dls_lambda_max", s.dls_lambda_max);
@@ -401,13 +427,21 @@ class Tracker {
       throw InvalidArgument("newton_backtracks must be in [0, 60], got " +
                             std::to_string(s.newton_backtracks));
     const CommandBox<S>& box = plant_.command_box();
+    if (!s.preferred_command.empty() && s.preferred_command.size() != static_cast<std::size_t>(S))
+      throw InvalidArgument("preferred_command must be empty (the box centre) or " +
+                            std::to_string(S) + " values, got " +
+                            std::to_string(s.preferred_command.size()));
     for (int i = 0; i < S; ++i) {
+      if (s.preferred_command.empty()) {
+        preferred_[i] = 0.5 * (box.lower[i] + box.upper[i]);
+        continue;
+      }
       const double v = s.preferred_command[i];
-      if (std::isnan(v)) continue;
       if (!std::isfinite(v) || v < box.lower[i] || v > box.upper[i])
         throw InvalidArgument("preferred_command[" + std::to_string(i) + "] = " + format_value(v) +
                               " must lie in the command box [" + format_value(box.lower[i]) +
-                              ", " + format_value(box.upper[i]) + "]");
+                              ", " + format_value(box.upper[i]) + "] of " + Plant::kName);
+      preferred_[i] = v;
     }
     for (int f = 0; f < NF; ++f) {
       require_finite("ranges.lower", ranges_.lower[f]);
@@ -422,6 +456,9 @@ class Tracker {
   Plant plant_;
   FeatureRanges<P> ranges_;
   Settings settings_;
+  Eigen::Matrix<int, NF, 1> priority_;
+  CommandVec rate_limit_;
+  CommandVec preferred_;
   NewtonSettings newton_;
   CommandVec box_width_;
   FeatureVec range_inv_;

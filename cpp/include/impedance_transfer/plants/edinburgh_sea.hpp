@@ -15,6 +15,11 @@ class EdinburghSEA {
   static constexpr int P = 1;
   static constexpr int S = 2;
   static constexpr const char* kName = "edinburgh_sea";
+  static constexpr const char* kClassName = "EdinburghSEA";
+  static constexpr const char* kSummary =
+      "Edinburgh SEA, eq. (8): two antagonistic servo levers pulling the link through springs";
+  static constexpr PlantRole kRole = PlantRole::Robot;
+  static constexpr bool kHasServo = true;
 
   // Defaults: the geometry rescaled toward the wrist's ranges (MODELS.md; the
   // fit is reproduced by impedance_transfer.calibration.fit_edinburgh_sea).
@@ -30,6 +35,25 @@ class EdinburghSEA {
     double u_max = 3.141592653589793;
     JointInertia<1> joint;
   };
+
+  static std::vector<SignalInfo> commands() {
+    return {{"u1", "rad", "angle of servo lever 1"}, {"u2", "rad", "angle of servo lever 2"}};
+  }
+  static constexpr auto param_fields() {
+    return std::make_tuple(
+        param("L", &Params::L, "m", "servo lever length"),
+        param("h", &Params::h, "m", "horizontal offset of the lever pivots"),
+        param("d", &Params::d, "m", "vertical offset of the lever pivots"),
+        param("a", &Params::a, "m", "link attachment radius"),
+        param("kappa", &Params::kappa, "N/m", "spring constant"),
+        param("s0", &Params::s0, "m", "spring rest length"),
+        param("u_min", &Params::u_min, "rad", "servo command lower bound"),
+        param("u_max", &Params::u_max, "rad", "servo command upper bound"),
+        param("joint", &Params::joint, "", ""));
+  }
+  static std::vector<Preset<Params>> presets() {
+    return {{"hardware", "Howard's lab device geometry", hardware()}};
+  }
 
   static Params hardware() {
     Params p;

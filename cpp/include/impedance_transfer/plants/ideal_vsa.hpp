@@ -12,7 +12,14 @@ class IdealVSA {
  public:
   static constexpr int P = P_;
   static constexpr int S = 2 * P_;
-  static constexpr const char* kName = "ideal_vsa";
+  static_assert(P_ == 1 || P_ == 2, "registered as ideal_vsa (P = 1) and ideal_vsa_2dof (P = 2)");
+  static constexpr const char* kName = P_ == 1 ? "ideal_vsa" : "ideal_vsa_2dof";
+  static constexpr const char* kClassName = P_ == 1 ? "IdealVSA" : "IdealVSA2";
+  static constexpr const char* kSummary =
+      P_ == 1 ? "Ideal VSA, eq. (6): tau = k (q0 - q), u = (q0, k) set directly"
+              : "Two independent ideal VSA joints, eq. (6): u = (q0_1, q0_2, k_1, k_2)";
+  static constexpr PlantRole kRole = PlantRole::Robot;
+  static constexpr bool kHasServo = P_ == 1;
 
   struct Params {
     // Admissible ranges, chosen to match the default wrist's (MODELS.md):
@@ -22,6 +29,22 @@ class IdealVSA {
     double k_max = 1.976;   // stiffness command upper bound [N m/rad]
     JointInertia<P_> joint;
   };
+
+  static std::vector<SignalInfo> commands() {
+    std::vector<SignalInfo> c;
+    for (int i = 0; i < P; ++i)
+      c.push_back({P == 1 ? "q0" : "q0_" + std::to_string(i), "rad", "equilibrium position"});
+    for (int i = 0; i < P; ++i)
+      c.push_back({P == 1 ? "k" : "k_" + std::to_string(i), "N m/rad", "joint stiffness"});
+    return c;
+  }
+  static constexpr auto param_fields() {
+    return std::make_tuple(
+        param("q0_max", &Params::q0_max, "rad", "equilibrium command range +-q0_max"),
+        param("k_min", &Params::k_min, "N m/rad", "stiffness command lower bound"),
+        param("k_max", &Params::k_max, "N m/rad", "stiffness command upper bound"),
+        param("joint", &Params::joint, "", ""));
+  }
 
   IdealVSA() : IdealVSA(Params{}) {}
   explicit IdealVSA(const Params& p) : p_(p) {

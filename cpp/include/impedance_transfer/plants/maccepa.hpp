@@ -14,6 +14,11 @@ class Maccepa {
   static constexpr int P = 1;
   static constexpr int S = 2;
   static constexpr const char* kName = "maccepa";
+  static constexpr const char* kClassName = "Maccepa";
+  static constexpr const char* kSummary =
+      "MACCEPA, eq. (7): u1 sets the equilibrium lever, u2 the spring pretension";
+  static constexpr PlantRole kRole = PlantRole::Robot;
+  static constexpr bool kHasServo = true;
 
   struct Params {
     double B = 0.03;    // lever arm on the joint [m] (Braun et al. hardware)
@@ -27,6 +32,22 @@ class Maccepa {
     double u2_max = 1.5707963267948966;     // pi/2
     JointInertia<1> joint;
   };
+
+  static std::vector<SignalInfo> commands() {
+    return {{"u1", "rad", "lever angle: the equilibrium position"},
+            {"u2", "rad", "pretension drum angle: the stiffness"}};
+  }
+  static constexpr auto param_fields() {
+    return std::make_tuple(
+        param("B", &Params::B, "m", "lever arm on the joint"),
+        param("C", &Params::C, "m", "lever length on motor 1"),
+        param("r", &Params::r, "m", "pretension drum radius"),
+        param("kappa", &Params::kappa, "N/m", "spring constant"),
+        param("u1_max", &Params::u1_max, "rad", "equilibrium motor range +-u1_max"),
+        param("u2_min", &Params::u2_min, "rad", "pretension motor lower bound"),
+        param("u2_max", &Params::u2_max, "rad", "pretension motor upper bound"),
+        param("joint", &Params::joint, "", ""));
+  }
 
   Maccepa() : Maccepa(Params{}) {}
   explicit Maccepa(const Params& p) : p_(p) {
@@ -65,9 +86,9 @@ class Maccepa {
   const Params& params() const { return p_; }
 
   // Closed forms at equilibrium (MODELS.md), for tests and calibration.
-  double closed_form_equilibrium(const Vec<double, S>& u) const { return u[0]; }
-  double closed_form_stiffness(const Vec<double, S>& u) const {
-    return p_.kappa * p_.B * p_.C * p_.r * u[1] / (p_.C - p_.B);
+  Vec<double, P> closed_form_equilibrium(const Vec<double, S>& u) const { return u.head<1>(); }
+  Mat<double, P, P> closed_form_stiffness(const Vec<double, S>& u) const {
+    return Mat<double, P, P>::Constant(p_.kappa * p_.B * p_.C * p_.r * u[1] / (p_.C - p_.B));
   }
 
  private:

@@ -14,7 +14,13 @@ class MuscleJoint {
  public:
   static constexpr int P = P_;
   static constexpr int S = M_;  // one activation per muscle
+  static_assert(P_ == 1 && M_ == 2, "registered as human_wrist (P = 1, two muscles)");
   static constexpr const char* kName = "human_wrist";
+  static constexpr const char* kClassName = "HumanWrist";
+  static constexpr const char* kSummary =
+      "Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor";
+  static constexpr PlantRole kRole = PlantRole::Human;
+  static constexpr bool kHasServo = false;  // muscles: the activation acts directly
 
   struct Params {
     Mat<double, M_, P_> A = default_moment_arms();         // moment arms [m], flexor first
@@ -28,6 +34,31 @@ class MuscleJoint {
     double u_max = 1.0;
     JointInertia<P_> joint;
   };
+
+  static std::vector<SignalInfo> commands() {
+    return {{"u_flexor", "", "flexor activation"}, {"u_extensor", "", "extensor activation"}};
+  }
+  static constexpr auto param_fields() {
+    return std::make_tuple(
+        param("A", &Params::A, "m", "moment arms (M, P), flexor first"),
+        param("k0", &Params::k0, "N/m", "muscle base stiffness"),
+        param("g_k", &Params::g_k, "N/m", "muscle stiffness gain"),
+        param("b0", &Params::b0, "N s/m", "muscle base damping"),
+        param("g_b", &Params::g_b, "N s/m", "muscle damping gain"),
+        param("g_r", &Params::g_r, "m", "rest-length gain per muscle (M,)"),
+        param("pretension", &Params::pretension, "m", "l_(q=0) - l_0 per muscle (M,)"),
+        param("u_min", &Params::u_min, "", "activation lower bound"),
+        param("u_max", &Params::u_max, "", "activation upper bound"),
+        param("joint", &Params::joint, "", ""));
+  }
+  static std::vector<Preset<Params>> presets() {
+    Params full;
+    full.b0 = 54.1;  // Sec. IV-C: command-dependent muscle damping
+    full.g_b = 108.1;
+    return {{"full_muscle_model", "with command-dependent damping b0 = 54.1, g_b = 108.1 N s/m "
+                                  "(Sec. IV-C)",
+             full}};
+  }
 
   static Mat<double, M_, P_> default_moment_arms() {
     Mat<double, M_, P_> A = Mat<double, M_, P_>::Zero();
