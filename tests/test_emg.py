@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 import scipy.io
 import scipy.signal
-from impedance_transfer import emg, online, plants
+from impedance_transfer import emg, plants
+from impedance_transfer.streaming import online
 
 DATA = Path(
     os.environ.get("IT_SHARED_DATA", Path(__file__).resolve().parents[1].parent / "shared" / "data")

@@ -1,4 +1,4 @@
-"""The study's expert regimes (experiments/expert.py): the printed wrist, and g_r fitted to the
+"""The study's expert regimes (studies/table1/expert.py): the printed wrist, and g_r fitted to the
 paper's expert cost."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
 
-from impedance_transfer.experiments.expert import (
+from impedance_transfer.studies.table1.expert import (
     PAPER_EXPERT_COST,
     expert_for,
     fit_wrist_to_cost,

@@ -91,7 +91,7 @@ def test_synthetic_subject_is_an_ilqg_controller():
     """Noise-free, no jitter: the closed-loop ILQG policy reproduces the open-loop plan (the
     gains act only on deviations); the noise-aware plan differs from the deterministic one
     (ilqg.Noise is used) and still hits the ball."""
-    from impedance_transfer.synthetic import SyntheticSettings, generate_recordings
+    from impedance_transfer.studies.human_hitting.subject import SyntheticSettings, generate_recordings
 
     quiet = {"start_positions_deg": (0.0,), "trials_per_start": 1, "sigma_motor": 0.0,
              "sigma_emg_mult": 0.0, "sigma_emg_add": 0.0, "sigma_angle_deg": 0.0,
@@ -112,7 +112,7 @@ def test_synthetic_subject_is_an_ilqg_controller():
 
 @pytest.fixture(scope="module")
 def quick_study():
-    from impedance_transfer.experiments import human_hitting as hh
+    from impedance_transfer.studies import human_hitting as hh
 
     return hh, hh.run(hh.HumanHittingSettings.quick())
 
@@ -144,7 +144,7 @@ def test_learnt_weights_and_transfer(quick_study, tmp_path):
 
 
 def test_settings_validation():
-    from impedance_transfer.experiments.human_hitting import HumanHittingSettings
+    from impedance_transfer.studies.human_hitting import HumanHittingSettings
 
     with pytest.raises(ValueError, match="mwal_alpha must be > 0"):
         HumanHittingSettings(mwal_alpha=-300).validate()

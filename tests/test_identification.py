@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from impedance_transfer.identification import (
+from impedance_transfer.studies.human_hitting.identification import (
     IdentificationSettings,
     Segment,
     identify_wrist,
 )
-from impedance_transfer.preprocessing import align_trials
-from impedance_transfer.synthetic import SubjectParams, SyntheticSettings, generate_recordings
+from impedance_transfer.studies.human_hitting.preprocessing import align_trials
+from impedance_transfer.studies.human_hitting.subject import SubjectParams, SyntheticSettings, generate_recordings
 
 SUBJECT = SubjectParams()
 TRUE = {"inertia": SUBJECT.inertia, "g_r1": SUBJECT.g_r[0], "g_r2": SUBJECT.g_r[1],

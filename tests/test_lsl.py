@@ -15,7 +15,8 @@ import pytest
 
 pylsl = pytest.importorskip("pylsl")
 
-from impedance_transfer import emg, lsl, online, plants
+from impedance_transfer import emg, plants
+from impedance_transfer.streaming import lsl, online
 
 _SESSION = f"impedance-transfer-test-{os.getpid()}-{uuid.uuid4().hex[:8]}"
 pylsl.set_config_content(

@@ -18,7 +18,7 @@ import pytest
 pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
 
 from impedance_transfer import HumanWrist
-from impedance_transfer.experiments.table1 import ilqg_forward, start_states
+from impedance_transfer.studies.table1 import ilqg_forward, start_states
 from impedance_transfer.hitting import HittingTask, hitting_values, solve_hitting
 from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal, weight_error
 

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from impedance_transfer.preprocessing import (
+from impedance_transfer.studies.human_hitting.preprocessing import (
     PreprocessSettings,
     align_trial,
     butter_smooth,
@@ -14,7 +14,7 @@ from impedance_transfer.preprocessing import (
     interval_average,
     mean_trajectories,
 )
-from impedance_transfer.recordings import (
+from impedance_transfer.emg.io import (
     Recording,
     RecordingError,
     read_recording,

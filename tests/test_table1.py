@@ -11,7 +11,7 @@ pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
 pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
 
 from impedance_transfer.cli import main as cli_main
-from impedance_transfer.experiments import table1
+from impedance_transfer.studies import table1
 
 
 @pytest.fixture(scope="module")

@@ -9,7 +9,7 @@ import pytest
 from conftest import shared_data_dir
 from impedance_transfer import emg, plants
 from impedance_transfer.cli import main as cli_main
-from impedance_transfer.experiments import teleoperation as tele
+from impedance_transfer.studies import teleoperation as tele
 
 DATA = shared_data_dir()
 BIOPATREC = None if DATA is None else DATA / "biopatrec" / "1.mat"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
-from impedance_transfer.calibration import calibrated_robots
+from impedance_transfer.studies.table1.calibration import calibrated_robots
 from impedance_transfer.transfer import (
     HittingTask,
     direct_transfer,

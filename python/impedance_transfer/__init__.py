@@ -1,12 +1,15 @@
 """impedance-transfer: transfer human impedance behaviour to variable impedance actuators.
 
 Reference implementation of Howard et al., "Transferring Human Impedance Behavior to
-Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports.
+Heterogeneous Variable Impedance Actuators", IEEE T-RO 2013. This module only re-exports the
+core wrappers (plants, tracker, ILQG); the EMG stack (:mod:`.emg`), live streaming
+(:mod:`.streaming`) and the studies (:mod:`.studies`) are imported by name, so that importing
+the core does not load scipy.signal or matplotlib.
 """
 
-from . import emg, ilqg, online, plants, tracker
+from . import ilqg, plants, tracker
 from .plants import REGISTRY, EdinburghSEA, HumanWrist, IdealVSA, IdealVSA2, Maccepa
-from .tracker import Tracker, TrackerSettings, TrackResult
+from .tracker import Tracker, TrackerResult, TrackerSettings
 
 __version__ = "0.1.0"
 
@@ -17,13 +20,11 @@ __all__ = [
     "IdealVSA",
     "IdealVSA2",
     "Maccepa",
-    "TrackResult",
     "Tracker",
+    "TrackerResult",
     "TrackerSettings",
     "__version__",
-    "emg",
     "ilqg",
-    "online",
     "plants",
     "tracker",
 ]

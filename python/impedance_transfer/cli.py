@@ -22,9 +22,9 @@ def add_ranges(sub: argparse._SubParsersAction) -> None:
 
 
 def run_ranges(args: argparse.Namespace) -> int:
-    from .experiments import ranges_report
+    from .studies import ranges
 
-    ranges_report.main(out=args.out, grid=args.grid)
+    ranges.main(out=args.out, grid=args.grid)
     return 0
 
 
@@ -57,7 +57,7 @@ def add_teleop(sub: argparse._SubParsersAction) -> None:
 
 
 def run_teleop(args: argparse.Namespace) -> int:
-    from .experiments import teleoperation
+    from .studies import teleoperation
 
     settings = teleoperation.TeleopSettings(
         servo=not args.no_servo,
@@ -74,13 +74,13 @@ def run_teleop(args: argparse.Namespace) -> int:
 
 
 def reproduce_teleop(args: argparse.Namespace) -> int:
-    from .experiments import teleoperation
+    from .studies import teleoperation
 
     teleoperation.main(out=args.out, seed=args.seed, duration=5.0 if args.quick else None)
     return 0
 
 def reproduce_table1(args: argparse.Namespace) -> int:
-    from .experiments import table1
+    from .studies import table1
 
     res = table1.main(out=args.out, quick=args.quick, seed=args.seed,
                       progress=not args.no_progress, expert=args.expert.replace("-", "_"))
@@ -91,7 +91,7 @@ def reproduce_table1(args: argparse.Namespace) -> int:
 
 
 def reproduce_human_hitting(args: argparse.Namespace) -> int:
-    from .experiments import human_hitting
+    from .studies import human_hitting
 
     r = human_hitting.main(out=args.out, recordings=args.recordings, quick=args.quick,
                            seed=args.seed, progress=not args.no_progress)

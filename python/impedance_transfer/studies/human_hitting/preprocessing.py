@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import signal
 
-from .recordings import DEFAULT_CHANNELS, Recording, RecordingError
+from ...emg.io import DEFAULT_CHANNELS, Recording, RecordingError
 
 __all__ = [
     "AlignedTrial",

@@ -31,7 +31,7 @@ import numpy as np
 import scipy.io
 import scipy.signal
 
-from . import plants
+from .. import plants
 
 __all__ = [
     "BIOPATREC_WRIST_CHANNELS",

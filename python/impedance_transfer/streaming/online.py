@@ -25,8 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from .emg import ActivationToImpedance, EmgFilter, Normaliser, as_signal
-from .tracker import TrackerStatus
+from ..emg.filters import ActivationToImpedance, EmgFilter, Normaliser, as_signal
+from ..tracker import TrackerStatus
 
 __all__ = [
     "ChunkInfo",

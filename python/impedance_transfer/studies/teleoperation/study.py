@@ -34,7 +34,7 @@ import numpy as np
 import scipy.signal
 from tqdm import tqdm
 
-from .. import emg, plants
+from ... import emg, plants
 
 __all__ = [
     "EmgInput",
@@ -334,7 +334,7 @@ class RobotTracking:
 
     def status_fractions(self) -> dict[str, float]:
         """Fraction of control periods with each TrackerStatus bit set (only bits seen)."""
-        from ..tracker import TrackerStatus
+        from ...tracker import TrackerStatus
 
         st = np.asarray(self.status)
         out = {}
@@ -413,7 +413,7 @@ def track_robot(
     phases: dict[str, tuple[float, float]],
     settings: TeleopSettings,
 ) -> RobotTracking:
-    from ..tracker import Tracker, TrackerSettings
+    from ...tracker import Tracker, TrackerSettings
 
     if name not in plants.ROBOTS:
         raise ValueError(f"robot {name!r} is not one of {sorted(plants.ROBOTS)}")
@@ -523,7 +523,7 @@ def main(
     duration: float | None = None,
 ) -> TeleopResult:
     """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
-    from .. import plotting
+    from ... import plotting
 
     settings = TeleopSettings() if settings is None else settings
     inp = (

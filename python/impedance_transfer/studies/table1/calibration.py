@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize
 
-from .plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
+from ...plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
 
 __all__ = [
     "CapabilityTargets",

@@ -1,7 +1,7 @@
 """The simulation study of Sec. IV-A: Table I and Figs. 5-6.
 
 Expert: the wrist, cost (33) with the paper's weights, demonstrations by ILQG from
-q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (``experiments/expert.py``):
+q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (:mod:`.expert`):
 "printed" (MODELS.md's parameters, the default) or "paper_cost" (g_r fitted so that the
 expert's mean cost is the paper's -0.026). Robots: the Edinburgh SEA and the MACCEPA,
 calibrated to that expert by ``calibration.calibrated_robots`` (computed, not typed in).
@@ -37,11 +37,11 @@ from typing import Any
 
 import numpy as np
 
-from ..calibration import MACCEPA_CRITERIA, calibrated_robots
-from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
-from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
-from ..plants import Plant
-from ..transfer import (
+from .calibration import MACCEPA_CRITERIA, calibrated_robots
+from ...hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
+from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
+from ...plants import Plant
+from ...transfer import (
     FeatureTransferSettings,
     RobotTrajectory,
     direct_transfer,
@@ -88,7 +88,7 @@ class Table1Settings:
     task: HittingTask = field(default_factory=HittingTask)
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
     # The expert: "printed" (the paper's parameters) or "paper_cost" (g_r fitted so that the
-    # expert's mean cost is the paper's -0.026; experiments/expert.py).
+    # expert's mean cost is the paper's -0.026; expert.py).
     expert: str = "printed"
     # The SEA's equilibrium range [rad]; None = the expert's own, capped at 1 rad
     # (calibration.SEA_Q0_LIMIT; the printed wrist's +-1.857 rad is beyond the SEA's reach).
@@ -109,7 +109,7 @@ class Table1Settings:
         return REGIME_DEFAULTS[self.expert][name] if v is None else v
 
     def ilqg_settings(self) -> Any:
-        from ..ilqg import Settings
+        from ...ilqg import Settings
 
         return Settings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
@@ -453,7 +453,7 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
 
 
 def write(result: Table1Result, out: Path) -> dict[str, Path]:
-    from ..plotting import plot_fig5, plot_fig6
+    from ...plotting import plot_fig5, plot_fig6
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

@@ -30,19 +30,19 @@ from typing import Any
 
 import numpy as np
 
-from ..forward import solve_hitting_batch
-from ..hitting import BASIS_NAMES, hitting_psi, impact_metrics
-from ..identification import Identification, IdentificationSettings, Segment, identify_wrist
-from ..plants import EdinburghSEA
-from ..preprocessing import (
+from ...forward import solve_hitting_batch
+from ...hitting import BASIS_NAMES, hitting_psi, impact_metrics
+from .identification import Identification, IdentificationSettings, Segment, identify_wrist
+from ...plants import EdinburghSEA
+from .preprocessing import (
     AlignedTrial,
     MeanTrajectory,
     PreprocessSettings,
     align_trials,
     mean_trajectories,
 )
-from ..recordings import Recording, read_recordings
-from ..synthetic import SubjectParams, SyntheticSettings, generate_recordings, holding_command
+from ...emg.io import Recording, read_recordings
+from .subject import SubjectParams, SyntheticSettings, generate_recordings, holding_command
 
 __all__ = [
     "HumanHittingResult",
@@ -141,7 +141,7 @@ def _robot_start(robot: EdinburghSEA, q: float, servo: bool) -> np.ndarray:
 
 def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> HumanHittingResult:
     """Run the study; ``progress`` is an optional callable taking a status line."""
-    from ..mwal import Demonstrations, ForwardResult, MWALSettings, mwal
+    from ...mwal import Demonstrations, ForwardResult, MWALSettings, mwal
 
     s = settings or HumanHittingSettings()
     s.validate()
@@ -307,7 +307,7 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
 
 
 def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
-    from ..plotting import plot_fig9
+    from ...plotting import plot_fig9
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

@@ -34,9 +34,9 @@ from typing import Any, Callable
 import numpy as np
 from scipy import optimize, signal
 
-from . import ilqg
-from .plants import HumanWrist
-from .recordings import DEFAULT_CHANNELS, Recording, write_recording
+from ... import ilqg
+from ...plants import HumanWrist
+from ...emg.io import DEFAULT_CHANNELS, Recording, write_recording
 
 __all__ = [
     "SubjectParams",

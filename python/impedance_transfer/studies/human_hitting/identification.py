@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 from scipy import optimize
 
-from .plants import HumanWrist, SolveStatus  # noqa: F401  (SolveStatus: documented type)
+from ...plants import HumanWrist, SolveStatus  # noqa: F401  (SolveStatus: documented type)
 
 __all__ = [
     "DEFAULT_BOUNDS",

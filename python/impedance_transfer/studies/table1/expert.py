@@ -24,8 +24,8 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
-from ..hitting import HittingTask, solve_hitting
-from ..plants import HumanWrist
+from ...hitting import HittingTask, solve_hitting
+from ...plants import HumanWrist
 
 #: The regimes ``expert_for`` knows.
 EXPERT_REGIMES = ("printed", "paper_cost")
