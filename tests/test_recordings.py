@@ -6,6 +6,13 @@ import math
 
 import numpy as np
 import pytest
+from impedance_transfer.emg.io import (
+    RecordingError,
+    TrialRecording,
+    read_trial,
+    read_trials,
+    write_trial,
+)
 from impedance_transfer.studies.human_hitting.preprocessing import (
     PreprocessSettings,
     align_trial,
@@ -14,29 +21,22 @@ from impedance_transfer.studies.human_hitting.preprocessing import (
     interval_average,
     mean_trajectories,
 )
-from impedance_transfer.emg.io import (
-    Recording,
-    RecordingError,
-    read_recording,
-    read_recordings,
-    write_recording,
-)
 
 
-def make_recording(n: int = 200, fs: float = 500.0, seed: int = 0) -> Recording:
+def make_recording(n: int = 200, fs: float = 500.0, seed: int = 0) -> TrialRecording:
     rng = np.random.default_rng(seed)
     t = np.arange(n) / fs
     q = np.deg2rad(-10 + 50 * (t / t[-1]) ** 2)  # reaches 40 deg, crosses 34 deg
     emg = np.clip(rng.uniform(0, 1, (n, 2)), 0, 1)
-    return Recording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
+    return TrialRecording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
                      impact_time=None, source="mem")
 
 
 @pytest.mark.parametrize("suffix", [".csv", ".npz"])
 def test_roundtrip(tmp_path, suffix):
     rec = make_recording()
-    p = write_recording(rec, tmp_path / f"trial{suffix}")
-    back = read_recording(p)
+    p = write_trial(rec, tmp_path / f"trial{suffix}")
+    back = read_trial(p)
     np.testing.assert_allclose(back.time, rec.time, rtol=1e-8, atol=1e-12)
     np.testing.assert_allclose(back.angle, rec.angle, rtol=1e-8, atol=1e-12)
     np.testing.assert_allclose(back.emg, rec.emg, rtol=1e-8, atol=1e-12)
@@ -50,7 +50,7 @@ def test_csv_degrees_and_metadata(tmp_path):
     rows = "\n".join(f"{k / 500:.6f},{k * 0.1:.6f},0.1,0.2" for k in range(20))
     p.write_text("# angle_unit: deg\n# impact_time: 0.01\n# operator: x\n"
                  "time,angle,emg_flexor,emg_extensor\n" + rows + "\n")
-    r = read_recording(p)
+    r = read_trial(p)
     assert math.isclose(r.angle[10], math.radians(1.0), rel_tol=1e-9)
     assert r.impact_time == 0.01 and r.metadata == {"operator": "x"}
 
@@ -90,7 +90,7 @@ GOOD_ROWS = [f"{k / 500:.6f},0.0,0.1,0.2" for k in range(20)]
 def test_malformed_csv_names_file_and_problem(tmp_path, header, rows, meta, problem):
     p = _write_csv(tmp_path / "bad.csv", header, rows, meta)
     with pytest.raises(RecordingError) as e:
-        read_recording(p)
+        read_trial(p)
     assert str(p) in str(e.value) and problem in str(e.value), str(e.value)
     assert isinstance(e.value, ValueError)
 
@@ -100,23 +100,23 @@ def test_malformed_npz(tmp_path):
     p = tmp_path / "short.npz"
     np.savez(p, time=rec.time, angle=rec.angle[:-3], emg=rec.emg, channels=np.array(rec.channels))
     with pytest.raises(RecordingError, match=r"short\.npz: lengths differ: time has 200"):
-        read_recording(p)
+        read_trial(p)
     p2 = tmp_path / "noemg.npz"
     np.savez(p2, time=rec.time, angle=rec.angle, channels=np.array(rec.channels))
     with pytest.raises(RecordingError, match=r"noemg\.npz: missing array 'emg'"):
-        read_recording(p2)
+        read_trial(p2)
     p3 = tmp_path / "junk.npz"
     p3.write_bytes(b"not a zip")
     with pytest.raises(RecordingError, match=r"junk\.npz: cannot be read as NPZ"):
-        read_recording(p3)
+        read_trial(p3)
 
 
 def test_directory_errors(tmp_path):
     with pytest.raises(RecordingError, match="holds no .csv or .npz"):
-        read_recordings(tmp_path)
+        read_trials(tmp_path)
     with pytest.raises(RecordingError, match="unknown recording format"):
         (tmp_path / "x.txt").write_text("1")
-        read_recording(tmp_path / "x.txt")
+        read_trial(tmp_path / "x.txt")
 
 
 def test_butterworth_is_zero_phase_and_smooths():
@@ -151,7 +151,7 @@ def test_alignment_and_means():
         tt = np.clip(t - 0.1 - shift, 0, None)
         q = np.deg2rad(-10 + 1000 * tt**2)  # crosses 34 deg at tt = sqrt(0.044)
         emg = np.column_stack([np.where(tt > 0, 1.0, 0.0), np.zeros_like(t)])
-        recs.append(Recording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
+        recs.append(TrialRecording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
                               source=f"r{k}"))
     s = PreprocessSettings(horizon=0.2, dt=0.01, angle_cutoff_hz=60, emg_cutoff_hz=60)
     al = [align_trial(r, s) for r in recs]
@@ -167,6 +167,6 @@ def test_alignment_and_means():
 
 def test_no_impact_is_an_error_naming_the_file():
     t = np.arange(200) / 500.0
-    rec = Recording(time=t, angle=np.zeros_like(t), emg=np.zeros((200, 2)), source="flat.csv")
+    rec = TrialRecording(time=t, angle=np.zeros_like(t), emg=np.zeros((200, 2)), source="flat.csv")
     with pytest.raises(RecordingError, match=r"flat\.csv: no impact"):
         align_trial(rec)

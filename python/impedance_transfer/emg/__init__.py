@@ -1,37 +1,61 @@
-"""EMG to muscle activation: filters, readers, synthetic EMG, activations -> impedance.
+"""EMG to muscle activation (Sec. IV-B): filters and normalisation (:mod:`.filters`), recordings
+and their readers (:mod:`.io`), synthetic EMG (:mod:`.synthetic`), activations -> impedance
+(:mod:`.mapping`). This module only re-exports."""
 
-Re-exports :mod:`.filters` and :mod:`.io`.
-"""
-
-from .filters import (
+from .filters import EmgFilter, FilterSettings, Normaliser, StreamingEmgFilter, as_signal
+from .io import (
     BIOPATREC_WRIST_CHANNELS,
+    TRIAL_FORMAT,
     WRIST_CHANNELS,
-    ActivationToImpedance,
     BioPatRecSession,
-    EmgFilter,
     EmgRecording,
-    FilterSettings,
-    Normaliser,
-    StreamingEmgFilter,
-    SyntheticEmg,
-    TeleopProtocol,
-    as_signal,
+    RecordingError,
+    TrialRecording,
     read_biopatrec,
     read_csv,
     read_emg,
     read_npz,
+    read_trial,
+    read_trials,
+    write_csv,
+    write_npz,
+    write_trial,
+)
+from .mapping import ActivationToImpedance
+from .synthetic import (
+    SyntheticEmg,
+    TeleopProtocol,
     synthesise_emg,
     synthetic_teleop_emg,
     teleop_activations,
-    write_csv,
-    write_npz,
 )
-from .io import (
-    DEFAULT_CHANNELS,
-    FORMAT_TAG,
-    Recording,
-    RecordingError,
-    read_recording,
-    read_recordings,
-    write_recording,
-)
+
+__all__ = [
+    "BIOPATREC_WRIST_CHANNELS",
+    "TRIAL_FORMAT",
+    "WRIST_CHANNELS",
+    "ActivationToImpedance",
+    "BioPatRecSession",
+    "EmgFilter",
+    "EmgRecording",
+    "FilterSettings",
+    "Normaliser",
+    "RecordingError",
+    "StreamingEmgFilter",
+    "SyntheticEmg",
+    "TeleopProtocol",
+    "TrialRecording",
+    "as_signal",
+    "read_biopatrec",
+    "read_csv",
+    "read_emg",
+    "read_npz",
+    "read_trial",
+    "read_trials",
+    "synthesise_emg",
+    "synthetic_teleop_emg",
+    "teleop_activations",
+    "write_csv",
+    "write_npz",
+    "write_trial",
+]

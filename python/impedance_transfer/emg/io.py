@@ -1,11 +1,20 @@
-"""Recordings of human hitting trials (Sec. IV-C): format, validating reader, writer.
+"""Recordings and their files: raw EMG (:class:`EmgRecording`) and hitting trials
+(:class:`TrialRecording`).
 
-A trial holds what the rig of Fig. 8 measures at 500 Hz: the hinge (wrist) angle from the
-magnetic motion sensor and the normalised EMG of the forearm muscles (0 at rest, 1 at maximum
-voluntary contraction, as in Sec. IV-B), plus optional metadata: the start-position label and
-the impact time with the ball.
+Raw EMG: data (N, C) at a sampling rate fs, named channels, optional labelled segments; read
+from CSV (:func:`read_csv`), NPZ (:func:`read_npz`) or a BioPatRec ``recSession`` .mat file
+(:func:`read_biopatrec`, a :class:`BioPatRecSession` of several movements); :func:`read_emg`
+dispatches on the suffix.
 
-Two file formats carry the same fields.
+Channel convention: activations are ordered (flexor, extensor), the wrist model's u = (u1, u2)
+(MODELS.md: A = (0.025, -0.025), flexor first; raising u1 raises q0): :data:`WRIST_CHANNELS`.
+
+Hitting trials (Sec. IV-C). A trial holds what the rig of Fig. 8 measures at 500 Hz: the
+hinge (wrist) angle from the magnetic motion sensor and the normalised EMG of the forearm
+muscles (0 at rest, 1 at maximum voluntary contraction, as in Sec. IV-B), plus optional
+metadata: the start-position label and the impact time with the ball.
+
+Two file formats carry the same fields (:func:`read_trial`, :func:`write_trial`).
 
 CSV (``.csv``): optional metadata lines ``# key: value`` first, then one header line, then
 one row per sample::
@@ -21,7 +30,7 @@ one row per sample::
 
 Columns: ``time`` [s], ``angle`` [rad, or deg with ``angle_unit: deg``], and one column per
 EMG channel named ``emg_<channel>``. Any further ``# key: value`` lines are kept in
-``Recording.metadata``.
+``TrialRecording.metadata``.
 
 NPZ (``.npz``): arrays ``time`` (N,), ``angle`` (N,), ``emg`` (N, C), ``channels`` (C,) of
 strings, and optional scalars ``start_position_deg``, ``impact_time``, ``sample_rate``,
@@ -40,26 +49,373 @@ import csv
 import io
 import math
 import zipfile
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import scipy.io
+
+from .filters import _positive, as_signal
 
 __all__ = [
-    "DEFAULT_CHANNELS",
-    "FORMAT_TAG",
-    "Recording",
+    "BIOPATREC_WRIST_CHANNELS",
+    "TRIAL_FORMAT",
+    "WRIST_CHANNELS",
+    "BioPatRecSession",
+    "EmgRecording",
     "RecordingError",
-    "read_recording",
-    "read_recordings",
-    "write_recording",
+    "TrialRecording",
+    "read_biopatrec",
+    "read_csv",
+    "read_emg",
+    "read_npz",
+    "read_trial",
+    "read_trials",
+    "write_csv",
+    "write_npz",
+    "write_trial",
 ]
 
-FORMAT_TAG = "impedance-transfer-recording/1"
-#: EMG channels of the wrist rig, flexor first (the wrist model's muscle order, MODELS.md).
-DEFAULT_CHANNELS: tuple[str, ...] = ("flexor", "extensor")
+#: Activation order used everywhere: the wrist model's u = (u1 flexor, u2 extensor).
+WRIST_CHANNELS: tuple[str, ...] = ("flexor", "extensor")
+#: BioPatRec 10mov4chForearmUntargeted: channel 3 is over the flexors, channel 1 over the
+#: extensors (shared/data/biopatrec/README.md); 0-based indices in WRIST_CHANNELS order.
+BIOPATREC_WRIST_CHANNELS = (2, 0)
+
+
+# ---------------------------------------------------------------------------------------------
+# Raw EMG
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class EmgRecording:
+    """Raw EMG: data (N, C) sampled at fs [Hz], named channels, optional labelled segments.
+
+    ``segments`` maps a label (e.g. a movement name, 'rest') to a list of (start, stop)
+    sample ranges.
+    """
+
+    data: np.ndarray
+    fs: float
+    channels: tuple[str, ...]
+    source: str = ""
+    segments: dict[str, list[tuple[int, int]]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        data = as_signal(self.data, "data")
+        _positive("fs", self.fs)
+        chans = tuple(str(c) for c in self.channels)
+        if len(chans) != data.shape[1]:
+            raise ValueError(
+                f"{len(chans)} channel names {chans} for data with {data.shape[1]} columns"
+            )
+        if len(set(chans)) != len(chans):
+            raise ValueError(f"channel names must be unique, got {chans}")
+        object.__setattr__(self, "data", data)
+        object.__setattr__(self, "fs", float(self.fs))
+        object.__setattr__(self, "channels", chans)
+
+    @property
+    def n_samples(self) -> int:
+        return self.data.shape[0]
+
+    @property
+    def duration(self) -> float:
+        return self.n_samples / self.fs
+
+    @property
+    def time(self) -> np.ndarray:
+        return np.arange(self.n_samples) / self.fs
+
+    def index(self, name: str) -> int:
+        try:
+            return self.channels.index(name)
+        except ValueError:
+            raise ValueError(
+                f"channel {name!r} not in recording {self.source or '<memory>'}: "
+                f"{list(self.channels)}"
+            ) from None
+
+    def select(
+        self, names: Sequence[str | int], rename: Sequence[str] | None = None
+    ) -> EmgRecording:
+        """Columns by name or 0-based index, in the given order (optionally renamed)."""
+        idx = [n if isinstance(n, (int, np.integer)) else self.index(n) for n in names]
+        for i in idx:
+            if not 0 <= i < self.data.shape[1]:
+                raise ValueError(
+                    f"channel index {i} out of range for {self.data.shape[1]} "
+                    f"channels in {self.source or '<memory>'}"
+                )
+        chans = tuple(rename) if rename is not None else tuple(self.channels[i] for i in idx)
+        return replace(self, data=self.data[:, idx], channels=chans)
+
+    def segment_mask(self, label: str) -> np.ndarray:
+        """Boolean (N,) mask of the samples in the segments labelled ``label``."""
+        if label not in self.segments:
+            raise ValueError(
+                f"no segment {label!r} in {self.source or '<memory>'}; "
+                f"labels: {sorted(self.segments)}"
+            )
+        m = np.zeros(self.n_samples, dtype=bool)
+        for a, b in self.segments[label]:
+            m[a:b] = True
+        return m
+
+
+def _file(path: Any) -> Path:
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"EMG file {str(p)!r} does not exist or is not a file")
+    return p
+
+
+def _uniform_fs(t: np.ndarray, path: Path, rtol: float = 1e-3) -> float:
+    if t.shape[0] < 2:
+        raise ValueError(f"{path}: need at least two samples to infer fs from the time column")
+    dt = np.diff(t)
+    med = float(np.median(dt))
+    if not med > 0:
+        raise ValueError(f"{path}: time column is not increasing (median step {med!r})")
+    bad = np.abs(dt - med) > rtol * med + 1e-12
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ValueError(
+            f"{path}: time column is not uniformly sampled: step {dt[i]!r} s at row {i + 1} "
+            f"vs median {med!r} s (dropped samples?)"
+        )
+    return 1.0 / med
+
+
+def read_csv(path: Any, fs: float | None = None, time_column: str = "time") -> EmgRecording:
+    """CSV with a header row: a time column [s] (named ``time_column``) and named channels.
+
+    Without a time column, pass ``fs``. With both, they must agree to 0.1 %.
+    """
+    p = _file(path)
+    with p.open(newline="") as fh:
+        reader = csv.reader(fh)
+        try:
+            header = [h.strip() for h in next(reader)]
+        except StopIteration:
+            raise ValueError(f"{p}: empty CSV file") from None
+        rows = []
+        for lineno, row in enumerate(reader, start=2):
+            if not row or all(not c.strip() for c in row):
+                continue
+            if len(row) != len(header):
+                raise ValueError(
+                    f"{p}: line {lineno} has {len(row)} fields, the header has {len(header)}"
+                )
+            try:
+                rows.append([float(c) for c in row])
+            except ValueError:
+                raise ValueError(f"{p}: line {lineno} has a non-numeric field: {row}") from None
+    if not rows:
+        raise ValueError(f"{p}: no data rows under the header {header}")
+    arr = np.array(rows)
+    if not np.all(np.isfinite(arr)):
+        i = int(np.argwhere(~np.isfinite(arr))[0, 0])
+        raise ValueError(f"{p}: non-finite value on data row {i + 1}")
+    if time_column in header:
+        j = header.index(time_column)
+        f_t = _uniform_fs(arr[:, j], p)
+        if fs is not None and abs(_positive("fs", fs) - f_t) > 1e-3 * f_t:
+            raise ValueError(f"{p}: fs = {fs} disagrees with the time column ({f_t:.6g} Hz)")
+        fs_out = f_t if fs is None else float(fs)
+        keep = [i for i in range(len(header)) if i != j]
+    else:
+        if fs is None:
+            raise ValueError(f"{p}: no {time_column!r} column in header {header}; pass fs")
+        fs_out = _positive("fs", fs)
+        keep = list(range(len(header)))
+    if not keep:
+        raise ValueError(f"{p}: no channel columns besides {time_column!r}")
+    return EmgRecording(arr[:, keep], fs_out, tuple(header[i] for i in keep), source=str(p))
+
+
+def write_csv(rec: EmgRecording, path: Any, time_column: str = "time") -> Path:
+    """Write ``rec`` as CSV (time column first) readable by :func:`read_csv`."""
+    p = Path(path)
+    with p.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow([time_column, *rec.channels])
+        for t, row in zip(rec.time, rec.data):
+            w.writerow([repr(float(t)), *(repr(float(v)) for v in row)])
+    return p
+
+
+def read_npz(path: Any) -> EmgRecording:
+    """NPZ with ``emg`` (N, C), ``fs`` [Hz] (or ``time`` (N,) [s]) and optional ``channels``."""
+    p = _file(path)
+    try:
+        z = np.load(p, allow_pickle=False)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
+        raise ValueError(f"{p}: not a readable NPZ file ({e})") from None
+    with z:
+        key = next((k for k in ("emg", "data") if k in z.files), None)
+        if key is None:
+            raise ValueError(f"{p}: no 'emg' (or 'data') array; keys: {z.files}")
+        data = np.asarray(z[key], dtype=float)
+        if data.ndim == 1:
+            data = data[:, None]
+        if data.ndim != 2:
+            raise ValueError(f"{p}: '{key}' must be (N, C), got shape {data.shape}")
+        if "fs" in z.files:
+            fs = float(np.asarray(z["fs"]).reshape(-1)[0])
+        elif "time" in z.files:
+            fs = _uniform_fs(np.asarray(z["time"], dtype=float).reshape(-1), p)
+        else:
+            raise ValueError(f"{p}: needs 'fs' or 'time'; keys: {z.files}")
+        if "channels" in z.files:
+            chans = tuple(str(c) for c in np.asarray(z["channels"]).reshape(-1))
+        else:
+            chans = tuple(f"ch{i + 1}" for i in range(data.shape[1]))
+    if not np.all(np.isfinite(data)):
+        i = int(np.argwhere(~np.isfinite(data))[0, 0])
+        raise ValueError(f"{p}: non-finite sample at row {i}")
+    try:
+        return EmgRecording(data, fs, chans, source=str(p))
+    except ValueError as e:
+        raise ValueError(f"{p}: {e}") from None
+
+
+def write_npz(rec: EmgRecording, path: Any) -> Path:
+    """Write ``rec`` as NPZ readable by :func:`read_npz`."""
+    p = Path(path)
+    np.savez(p, emg=rec.data, fs=np.array(rec.fs), channels=np.array(rec.channels))
+    return p
+
+
+@dataclass(frozen=True)
+class BioPatRecSession:
+    """A BioPatRec ``recSession``: tdata (N, C, M) of M movements, each nR repetitions of
+    ``contraction_time`` s contraction followed by ``rest_time`` s rest (contraction first).
+    """
+
+    tdata: np.ndarray
+    fs: float
+    movements: tuple[str, ...]
+    contraction_time: float
+    rest_time: float
+    repetitions: int
+    source: str = ""
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        return tuple(f"ch{i + 1}" for i in range(self.tdata.shape[1]))
+
+    def movement_index(self, name: str) -> int:
+        for i, m in enumerate(self.movements):
+            if m.lower() == name.lower():
+                return i
+        raise ValueError(f"movement {name!r} not in {self.source}: {list(self.movements)}")
+
+    def _segments(self) -> dict[str, list[tuple[int, int]]]:
+        n = self.tdata.shape[0]
+        c = int(round(self.contraction_time * self.fs))
+        r = int(round(self.rest_time * self.fs))
+        con, rest = [], []
+        for k in range(self.repetitions):
+            a = k * (c + r)
+            if a >= n:
+                break
+            con.append((a, min(a + c, n)))
+            if a + c < n:
+                rest.append((a + c, min(a + c + r, n)))
+        return {"contraction": con, "rest": rest}
+
+    def movement(self, name: str) -> EmgRecording:
+        """One movement's recording, with 'contraction' and 'rest' segments."""
+        m = self.movement_index(name)
+        return EmgRecording(
+            self.tdata[:, :, m],
+            self.fs,
+            self.channels,
+            source=f"{self.source} [{self.movements[m]}]",
+            segments=self._segments(),
+        )
+
+    def concatenate(self, names: Sequence[str]) -> EmgRecording:
+        """Movements back to back; segments labelled by movement name plus 'contraction'/'rest'."""
+        if not names:
+            raise ValueError("names must list at least one movement")
+        n = self.tdata.shape[0]
+        base = self._segments()
+        data, segs = [], {"contraction": [], "rest": []}
+        for j, name in enumerate(names):
+            m = self.movement_index(name)
+            data.append(self.tdata[:, :, m])
+            off = j * n
+            segs.setdefault(self.movements[m], []).append((off, off + n))
+            for lab in ("contraction", "rest"):
+                segs[lab] += [(a + off, b + off) for a, b in base[lab]]
+        return EmgRecording(
+            np.concatenate(data),
+            self.fs,
+            self.channels,
+            source=f"{self.source} {list(names)}",
+            segments=segs,
+        )
+
+
+def read_biopatrec(path: Any) -> BioPatRecSession:
+    """A BioPatRec recSession .mat file (MATLAB v5 struct ``recSession``)."""
+    p = _file(path)
+    try:
+        mat = scipy.io.loadmat(p, squeeze_me=True, struct_as_record=False)
+    except (OSError, ValueError, TypeError, IndexError, NotImplementedError) as e:  # not MAT
+        raise ValueError(f"{p}: not a readable MATLAB .mat file ({e})") from None
+    if "recSession" not in mat:
+        keys = [k for k in mat if not k.startswith("__")]
+        raise ValueError(f"{p}: no 'recSession' struct (BioPatRec); variables: {keys}")
+    r = mat["recSession"]
+    fields = set(getattr(r, "_fieldnames", []))
+    missing = {"sF", "tdata", "mov"} - fields
+    if missing:
+        raise ValueError(f"{p}: recSession lacks field(s) {sorted(missing)}; has {sorted(fields)}")
+    tdata = np.asarray(r.tdata, dtype=float)
+    if tdata.ndim == 2:
+        tdata = tdata[:, :, None]
+    if tdata.ndim != 3:
+        raise ValueError(
+            f"{p}: recSession.tdata must be (samples, channels, movements), got shape {tdata.shape}"
+        )
+    movs = tuple(str(m) for m in np.atleast_1d(r.mov))
+    if len(movs) != tdata.shape[2]:
+        raise ValueError(
+            f"{p}: {len(movs)} movement names for tdata with {tdata.shape[2]} movements"
+        )
+    if not np.all(np.isfinite(tdata)):
+        raise ValueError(f"{p}: recSession.tdata contains non-finite samples")
+    fs = float(r.sF)
+    if not fs > 0:
+        raise ValueError(f"{p}: recSession.sF = {r.sF!r} is not a positive sampling rate")
+    ct = float(getattr(r, "cT", tdata.shape[0] / fs))
+    rt = float(getattr(r, "rT", 0.0))
+    nr = int(getattr(r, "nR", 1))
+    return BioPatRecSession(tdata, fs, movs, ct, rt, nr, source=str(p))
+
+
+def read_emg(path: Any, **kw: Any) -> EmgRecording | BioPatRecSession:
+    """Dispatch on the suffix: .csv, .npz, or .mat (BioPatRec session)."""
+    p = Path(path)
+    suffix = p.suffix.lower()
+    if suffix == ".csv":
+        return read_csv(p, **kw)
+    if suffix == ".npz":
+        return read_npz(p)
+    if suffix == ".mat":
+        return read_biopatrec(p)
+    raise ValueError(f"EMG file {str(p)!r}: unknown format {suffix!r} (use .csv, .npz or .mat)")
+
+
+# ---------------------------------------------------------------------------------------------
+# Hitting trials
+# ---------------------------------------------------------------------------------------------
+#: The format tag of a hitting-trial file (``# format:`` line, ``format`` array).
+TRIAL_FORMAT = "impedance-transfer-recording/1"
 _META_FLOAT = ("start_position_deg", "impact_time", "sample_rate")
 
 
@@ -73,7 +429,7 @@ class RecordingError(ValueError):
 
 
 @dataclass(frozen=True)
-class Recording:
+class TrialRecording:
     """One hitting trial.
 
     time (N,) [s], strictly increasing, uniform; angle (N,) [rad]; emg (N, C) normalised
@@ -85,7 +441,7 @@ class Recording:
     time: np.ndarray
     angle: np.ndarray
     emg: np.ndarray
-    channels: tuple[str, ...] = DEFAULT_CHANNELS
+    channels: tuple[str, ...] = WRIST_CHANNELS
     start_position_deg: float | None = None
     impact_time: float | None = None
     source: str = "<memory>"
@@ -109,11 +465,11 @@ class Recording:
             raise ValueError(f"{self.source}: no EMG channel {name!r}; has {list(self.channels)}")
         return self.emg[:, self.channels.index(name)]
 
-    def commands(self, channels: Sequence[str] = DEFAULT_CHANNELS) -> np.ndarray:
+    def commands(self, channels: Sequence[str] = WRIST_CHANNELS) -> np.ndarray:
         """EMG columns in the given channel order, (N, len(channels)): the wrist commands."""
         return np.stack([self.channel(c) for c in channels], axis=1)
 
-    def validated(self, **kw: Any) -> Recording:
+    def validated(self, **kw: Any) -> TrialRecording:
         """Run the reader's checks on an in-memory recording; returns it (arrays as float)."""
         return _validate(
             self.source,
@@ -130,7 +486,7 @@ class Recording:
 
 
 # ---------------------------------------------------------------------------------------------
-# Validation
+# Hitting trials: validation
 # ---------------------------------------------------------------------------------------------
 
 
@@ -145,11 +501,11 @@ def _validate(
     *,
     declared_rate: float | None,
     metadata: dict[str, str],
-    expected_channels: Sequence[str] | None = DEFAULT_CHANNELS,
+    expected_channels: Sequence[str] | None = WRIST_CHANNELS,
     expected_rate: float | None = None,
     rate_tolerance: float = 0.01,
     min_samples: int = 10,
-) -> Recording:
+) -> TrialRecording:
     def fail(problem: str) -> RecordingError:
         return RecordingError(source, problem)
 
@@ -214,7 +570,7 @@ def _validate(
             raise fail(f"impact_time {impact_time!r} lies outside the recording [{t[0]}, {t[-1]}] s")
     if start_position_deg is not None and not math.isfinite(float(start_position_deg)):
         raise fail(f"start_position_deg is not finite: {start_position_deg!r}")
-    return Recording(
+    return TrialRecording(
         time=t,
         angle=q,
         emg=np.ascontiguousarray(e),
@@ -245,11 +601,11 @@ def _angle_scale(source: Path, unit: str | None) -> float:
 
 
 # ---------------------------------------------------------------------------------------------
-# Readers
+# Hitting trials: readers
 # ---------------------------------------------------------------------------------------------
 
 
-def _read_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
+def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
     try:
         text = path.read_text()
     except UnicodeDecodeError:
@@ -286,14 +642,14 @@ def _read_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
     return meta, header, data
 
 
-def read_recording(
+def read_trial(
     path: str | Path,
     *,
-    expected_channels: Sequence[str] | None = DEFAULT_CHANNELS,
+    expected_channels: Sequence[str] | None = WRIST_CHANNELS,
     expected_rate: float | None = None,
     rate_tolerance: float = 0.01,
     min_samples: int = 10,
-) -> Recording:
+) -> TrialRecording:
     """Read and validate one recording (``.csv`` or ``.npz``); angle returned in rad.
 
     expected_channels: EMG channels that must be present (None: any, at least one);
@@ -312,7 +668,7 @@ def read_recording(
     }
     suffix = path.suffix.lower()
     if suffix == ".csv":
-        meta, header, data = _read_csv(path)
+        meta, header, data = _read_trial_csv(path)
         for col in ("time", "angle"):
             if col not in header:
                 raise RecordingError(path, f"missing column {col!r}; header is {header}")
@@ -349,8 +705,8 @@ def read_recording(
         channels = [str(c) for c in np.atleast_1d(arrays["channels"])]
     else:
         raise RecordingError(path, f"unknown recording format {suffix!r} (expected .csv or .npz)")
-    if meta.get("format", FORMAT_TAG) != FORMAT_TAG:
-        raise RecordingError(path, f"format {meta['format']!r} is not {FORMAT_TAG!r}")
+    if meta.get("format", TRIAL_FORMAT) != TRIAL_FORMAT:
+        raise RecordingError(path, f"format {meta['format']!r} is not {TRIAL_FORMAT!r}")
     declared = _meta_float(path, meta, "sample_rate")
     start = _meta_float(path, meta, "start_position_deg")
     impact = _meta_float(path, meta, "impact_time")
@@ -361,9 +717,9 @@ def read_recording(
     )
 
 
-def read_recordings(
+def read_trials(
     directory: str | Path, pattern: str = "*", **kw: Any
-) -> list[Recording]:
+) -> list[TrialRecording]:
     """Read every ``.csv``/``.npz`` recording in a directory (sorted by name).
 
     Raises RecordingError for the first malformed file, and when none is found.
@@ -376,15 +732,15 @@ def read_recordings(
     )
     if not files:
         raise RecordingError(directory, f"holds no .csv or .npz recordings matching {pattern!r}")
-    return [read_recording(p, **kw) for p in files]
+    return [read_trial(p, **kw) for p in files]
 
 
 # ---------------------------------------------------------------------------------------------
-# Writer
+# Hitting trials: writer
 # ---------------------------------------------------------------------------------------------
 
 
-def write_recording(rec: Recording, path: str | Path, *, precision: int = 9) -> Path:
+def write_trial(rec: TrialRecording, path: str | Path, *, precision: int = 9) -> Path:
     """Write a recording as CSV or NPZ (by the suffix); angle stored in rad.
 
     The recording is validated first (without the channel-set check), so a writer never
@@ -396,7 +752,7 @@ def write_recording(rec: Recording, path: str | Path, *, precision: int = 9) -> 
     path.parent.mkdir(parents=True, exist_ok=True)
     if suffix == ".csv":
         out = io.StringIO()
-        out.write(f"# format: {FORMAT_TAG}\n")
+        out.write(f"# format: {TRIAL_FORMAT}\n")
         if rec.start_position_deg is not None:
             out.write(f"# start_position_deg: {rec.start_position_deg:.{precision}g}\n")
         if rec.impact_time is not None:
@@ -410,7 +766,7 @@ def write_recording(rec: Recording, path: str | Path, *, precision: int = 9) -> 
         np.savetxt(out, data, delimiter=",", fmt=f"%.{precision}g")
         path.write_text(out.getvalue())
     elif suffix == ".npz":
-        extra: dict[str, Any] = {"format": FORMAT_TAG, "angle_unit": "rad",
+        extra: dict[str, Any] = {"format": TRIAL_FORMAT, "angle_unit": "rad",
                                  "sample_rate": rec.sample_rate}
         if rec.start_position_deg is not None:
             extra["start_position_deg"] = rec.start_position_deg
@@ -424,6 +780,6 @@ def write_recording(rec: Recording, path: str | Path, *, precision: int = 9) -> 
     return path
 
 
-def with_source(recs: Iterable[Recording], source: str) -> list[Recording]:
+def with_source(recs: Iterable[TrialRecording], source: str) -> list[TrialRecording]:
     """Copies of recordings with a new source label (for in-memory pipelines)."""
     return [replace(r, source=f"{source}[{i}]") for i, r in enumerate(recs)]

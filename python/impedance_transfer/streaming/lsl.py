@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..emg.filters import EmgRecording
+from ..emg.io import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
 
 __all__ = [

@@ -25,7 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from ..emg.filters import ActivationToImpedance, EmgFilter, Normaliser, as_signal
+from ..emg.filters import EmgFilter, Normaliser, as_signal
+from ..emg.mapping import ActivationToImpedance
 from ..tracker import TrackerStatus
 
 __all__ = [

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import signal
 
-from ...emg.io import DEFAULT_CHANNELS, Recording, RecordingError
+from ...emg.io import WRIST_CHANNELS, TrialRecording, RecordingError
 
 __all__ = [
     "AlignedTrial",
@@ -63,7 +63,7 @@ class PreprocessSettings:
     q_target: float = math.radians(34.0)
     horizon: float = 0.2
     dt: float = 0.01
-    channels: tuple[str, ...] = DEFAULT_CHANNELS
+    channels: tuple[str, ...] = WRIST_CHANNELS
     start_positions_deg: tuple[float, ...] = (10.0, 0.0, -10.0, -20.0, -30.0)
     label_tolerance_deg: float = 7.5
     use_recorded_impact: bool = True
@@ -175,7 +175,7 @@ def detect_impact(time: np.ndarray, q: np.ndarray, q_target: float, t_min: float
     return None
 
 
-def _label(rec: Recording, q_start: float, s: PreprocessSettings) -> float:
+def _label(rec: TrialRecording, q_start: float, s: PreprocessSettings) -> float:
     if rec.start_position_deg is not None:
         return float(rec.start_position_deg)
     if not s.start_positions_deg:
@@ -191,7 +191,7 @@ def _label(rec: Recording, q_start: float, s: PreprocessSettings) -> float:
     return float(lab)
 
 
-def align_trial(rec: Recording, settings: PreprocessSettings | None = None) -> AlignedTrial:
+def align_trial(rec: TrialRecording, settings: PreprocessSettings | None = None) -> AlignedTrial:
     """Smooth one recording, find its impact, and cut the T seconds before it.
 
     Raises RecordingError naming the file when there is no impact (no recorded time and the
@@ -246,7 +246,7 @@ def align_trial(rec: Recording, settings: PreprocessSettings | None = None) -> A
     )
 
 
-def align_trials(recs: Sequence[Recording], settings: PreprocessSettings | None = None) -> list[AlignedTrial]:
+def align_trials(recs: Sequence[TrialRecording], settings: PreprocessSettings | None = None) -> list[AlignedTrial]:
     """align_trial on each recording; all must share one sample rate."""
     if not recs:
         raise ValueError("recs is empty: no recordings to preprocess")

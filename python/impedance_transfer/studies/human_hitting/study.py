@@ -41,7 +41,7 @@ from .preprocessing import (
     align_trials,
     mean_trajectories,
 )
-from ...emg.io import Recording, read_recordings
+from ...emg.io import TrialRecording, read_trials
 from .subject import SubjectParams, SyntheticSettings, generate_recordings, holding_command
 
 __all__ = [
@@ -109,7 +109,7 @@ class HumanHittingSettings:
 @dataclass
 class HumanHittingResult:
     settings: HumanHittingSettings
-    recordings: list[Recording]
+    recordings: list[TrialRecording]
     aligned: list[AlignedTrial]
     means: list[MeanTrajectory]
     identification: Identification
@@ -154,7 +154,7 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
         recs = study.recordings
         truth = study.truth()
     else:
-        recs = read_recordings(s.recordings, expected_channels=s.preprocess.channels)
+        recs = read_trials(s.recordings, expected_channels=s.preprocess.channels)
         tf = Path(s.recordings) / "truth.json"
         truth = json.loads(tf.read_text()) if tf.is_file() else None
     seconds["recordings"] = time.perf_counter() - t0

@@ -36,7 +36,7 @@ from scipy import optimize, signal
 
 from ... import ilqg
 from ...plants import HumanWrist
-from ...emg.io import DEFAULT_CHANNELS, Recording, write_recording
+from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 
 __all__ = [
     "SubjectParams",
@@ -139,7 +139,7 @@ class SyntheticStudy:
     drawn again because the paddle missed the ball) and plan_status (ILQG status per start:
     'converged', or 'max_iterations' / 'stalled' with the best plan found)."""
 
-    recordings: list[Recording]
+    recordings: list[TrialRecording]
     subject: SubjectParams
     settings: SyntheticSettings
     optimal_controls: dict[float, np.ndarray]  # per start (deg): (N, 2) noiseless optimum
@@ -212,7 +212,7 @@ def generate_recordings(
     dt = 1.0 / fs
     rep = round(s.control_dt * fs)
     lo, hi = plant.command_bounds
-    recs: list[Recording] = []
+    recs: list[TrialRecording] = []
     opt_U: dict[float, np.ndarray] = {}
     opt_X: dict[float, np.ndarray] = {}
     opt_L: dict[float, np.ndarray] = {}
@@ -281,11 +281,11 @@ def generate_recordings(
             emg = np.maximum(cmd_k * (1 + s.sigma_emg_mult * noise_m) + s.sigma_emg_add * noise_a, 0.0)
             angle = Xs[:, 0] + math.radians(s.sigma_angle_deg) * rng.standard_normal(n_keep)
             recs.append(
-                Recording(
+                TrialRecording(
                     time=t,
                     angle=angle,
                     emg=emg,
-                    channels=DEFAULT_CHANNELS,
+                    channels=WRIST_CHANNELS,
                     start_position_deg=float(start),
                     impact_time=t_imp,
                     source=f"synthetic/start{start:+.0f}_trial{trial + 1}",
@@ -308,6 +308,6 @@ def write_study(study: SyntheticStudy, directory: str | Path, fmt: str = "csv") 
     paths = []
     for r in study.recordings:
         name = r.source.split("/")[-1]
-        paths.append(write_recording(r, d / f"{name}.{fmt}"))
+        paths.append(write_trial(r, d / f"{name}.{fmt}"))
     (d / "truth.json").write_text(json.dumps(study.truth(), indent=2))
     return paths

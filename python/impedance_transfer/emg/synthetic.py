@@ -1,0 +1,190 @@
+"""Synthetic EMG for the 25 s three-phase teleoperation protocol (Sec. IV-B).
+
+:func:`teleop_activations` gives the protocol's true (flexor, extensor) activations,
+:func:`synthesise_emg` raw EMG for any activations (amplitude-modulated band-limited noise plus
+sensor noise), :func:`synthetic_teleop_emg` a whole seeded session with its rest and m.v.c.
+calibration recordings.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.signal
+
+from .filters import _positive, as_signal
+from .io import WRIST_CHANNELS, EmgRecording
+
+__all__ = [
+    "SyntheticEmg",
+    "TeleopProtocol",
+    "synthesise_emg",
+    "synthetic_teleop_emg",
+    "teleop_activations",
+]
+
+
+@dataclass(frozen=True)
+class TeleopProtocol:
+    """Activation profile of the three-phase protocol of Sec. IV-B (values are free choices).
+
+    Phases: [0, t1) relaxed left-right movement (alternating flexor/extensor bursts over a low
+    tone), [t1, t2) co-contraction spikes at q = 0, [t2, duration) tensed left-right movement
+    (alternating bursts over a high co-contraction level). ``period`` [s] is one full
+    left-right cycle; ``ramp`` [s] smooths the change of co-contraction level into phase 3.
+    """
+
+    duration: float = 25.0
+    t1: float = 8.0
+    t2: float = 16.0
+    period: float = 2.0
+    relaxed_tone: float = 0.02
+    movement_amplitude: float = 0.35
+    spikes: int = 3
+    spike_amplitude: float = 0.75
+    spike_width: float = 1.0
+    tensed_level: float = 0.45
+    ramp: float = 0.5
+
+    def __post_init__(self) -> None:
+        _positive("duration", self.duration)
+        if not 0 < self.t1 < self.t2 < self.duration:
+            raise ValueError(
+                f"need 0 < t1 < t2 < duration, got t1={self.t1}, t2={self.t2}, "
+                f"duration={self.duration}"
+            )
+        _positive("period", self.period)
+        _positive("spike_width", self.spike_width)
+        for n in ("relaxed_tone", "movement_amplitude", "spike_amplitude", "tensed_level"):
+            v = getattr(self, n)
+            if not 0 <= v <= 1:
+                raise ValueError(f"{n} must be an activation in [0, 1], got {v!r}")
+        if self.tensed_level + self.movement_amplitude > 1 or (
+            self.relaxed_tone + self.spike_amplitude > 1
+        ):
+            raise ValueError("activation levels add up to more than 1")
+
+    def phase_bounds(self) -> dict[str, tuple[float, float]]:
+        return {
+            "relaxed": (0.0, self.t1),
+            "cocontraction": (self.t1, self.t2),
+            "tensed": (self.t2, self.duration),
+        }
+
+    def spike_times(self) -> np.ndarray:
+        """Centres [s] of the co-contraction spikes, evenly spaced inside phase 2."""
+        w = (self.t2 - self.t1) / self.spikes
+        return self.t1 + w * (np.arange(self.spikes) + 0.5)
+
+
+def _smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
+def teleop_activations(t: Any, protocol: TeleopProtocol | None = None) -> np.ndarray:
+    """True activations (N, 2) = (flexor, extensor) in [0, 1] at times t [s]."""
+    p = TeleopProtocol() if protocol is None else protocol
+    t = np.asarray(t, dtype=float).reshape(-1)
+    s = np.sin(2.0 * np.pi * t / p.period)
+    moving = (t < p.t1) | (t >= p.t2)
+    m = np.where(moving, p.movement_amplitude, 0.0)
+    # co-contraction level: relaxed tone, then smooth ramp up to the tensed level at t2
+    c = p.relaxed_tone + (p.tensed_level - p.relaxed_tone) * _smoothstep((t - p.t2) / p.ramp)
+    # phase 2: raised-cosine spikes on both muscles
+    for tc in p.spike_times():
+        x = (t - tc) / p.spike_width
+        c = c + p.spike_amplitude * np.where(
+            np.abs(x) < 0.5, 0.5 * (1 + np.cos(2 * np.pi * x)), 0.0
+        )
+    flex = c + m * np.maximum(s, 0.0)
+    ext = c + m * np.maximum(-s, 0.0)
+    # left-right bursts rise smoothly from rest at each phase start (sin is 0 there when the
+    # phases hold whole half-periods; the clip guards user protocols that do not)
+    return np.clip(np.stack([flex, ext], axis=1), 0.0, 1.0)
+
+
+def synthesise_emg(
+    activation: Any,
+    fs: float,
+    *,
+    seed: int = 0,
+    carrier_band: tuple[float, float] = (20.0, 150.0),
+    gain: float = 1.0,
+    baseline_noise: float = 0.02,
+    powerline_amplitude: float = 0.0,
+    powerline_hz: float = 50.0,
+    offset: float = 0.0,
+) -> np.ndarray:
+    """Raw EMG (N, C): amplitude-modulated band-limited Gaussian noise plus sensor noise.
+
+    Per channel: ``gain * a(t) * carrier(t) + baseline_noise * w(t) + powerline + offset``, with
+    the carrier white Gaussian noise band-passed to ``carrier_band`` (clipped below Nyquist) and
+    scaled to unit RMS, w white Gaussian, the powerline a sinusoid of random phase. Seeded.
+    """
+    a = as_signal(activation, "activation")
+    if np.any(a < 0) or not np.all(np.isfinite(a)):
+        raise ValueError("activation must be finite and non-negative")
+    fs = _positive("fs", fs)
+    rng = np.random.default_rng(seed)
+    n, c = a.shape
+    lo, hi = carrier_band
+    hi = min(float(hi), 0.45 * fs)
+    if not 0 < lo < hi:
+        raise ValueError(f"carrier_band {carrier_band!r} leaves no band at fs = {fs} Hz")
+    sos = scipy.signal.butter(4, [lo, hi], btype="bandpass", fs=fs, output="sos")
+    warm = int(fs)  # discard the filter's start-up transient
+    carrier = scipy.signal.sosfilt(sos, rng.standard_normal((n + warm, c)), axis=0)[warm:]
+    carrier /= np.sqrt(np.mean(carrier**2, axis=0))
+    x = gain * a * carrier + baseline_noise * rng.standard_normal((n, c)) + offset
+    if powerline_amplitude:
+        t = np.arange(n) / fs
+        phase = rng.uniform(0, 2 * np.pi, size=c)
+        x = x + powerline_amplitude * np.sin(2 * np.pi * powerline_hz * t[:, None] + phase)
+    return x
+
+
+@dataclass(frozen=True)
+class SyntheticEmg:
+    """A synthetic session: the protocol recording, its true activations and calibration."""
+
+    recording: EmgRecording
+    activation: np.ndarray
+    rest: EmgRecording
+    mvc: EmgRecording
+    protocol: TeleopProtocol
+
+
+def synthetic_teleop_emg(
+    fs: float = 500.0,
+    *,
+    seed: int = 0,
+    protocol: TeleopProtocol | None = None,
+    calibration_time: float = 2.0,
+    **emg_kw: Any,
+) -> SyntheticEmg:
+    """The 25 s protocol at fs [Hz] (paper: 500 Hz), channels (flexor, extensor), seeded.
+
+    Also returns a rest and a sustained m.v.c. recording of ``calibration_time`` s each (the
+    calibration a subject performs before the session), from independent noise.
+    """
+    p = TeleopProtocol() if protocol is None else protocol
+    fs = _positive("fs", fs)
+    n = int(round(p.duration * fs))
+    act = teleop_activations(np.arange(n) / fs, p)
+    raw = synthesise_emg(act, fs, seed=seed, **emg_kw)
+    nc = int(round(_positive("calibration_time", calibration_time) * fs))
+    rest = synthesise_emg(np.zeros((nc, 2)), fs, seed=seed + 1, **emg_kw)
+    mvc = synthesise_emg(np.ones((nc, 2)), fs, seed=seed + 2, **emg_kw)
+    segs = {k: [(int(round(a * fs)), int(round(b * fs)))] for k, (a, b) in p.phase_bounds().items()}
+    return SyntheticEmg(
+        recording=EmgRecording(
+            raw, fs, WRIST_CHANNELS, source=f"synthetic(seed={seed})", segments=segs
+        ),
+        activation=act,
+        rest=EmgRecording(rest, fs, WRIST_CHANNELS, source="synthetic rest"),
+        mvc=EmgRecording(mvc, fs, WRIST_CHANNELS, source="synthetic mvc"),
+        protocol=p,
+    )
