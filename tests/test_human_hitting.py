@@ -13,10 +13,10 @@ import math
 
 import numpy as np
 import pytest
-from hitting_shooting import ShootingSettings, hitting_objective, solve_hitting
+from hitting_shooting import ShootingSettings, hitting_objective
 from hitting_shooting import hitting_psi as shooting_psi
-from impedance_transfer.forward import solve_hitting_batch
-from impedance_transfer.hitting import hitting_psi
+from hitting_shooting import solve_hitting as shooting_solve
+from impedance_transfer.hitting import HittingTask, hitting_psi, solve_hitting
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, integrator
 
 Q_T = math.radians(34.0)
@@ -39,7 +39,7 @@ def test_shooting_gradient_matches_finite_differences(servo):
 
 
 def test_shooting_solution_is_a_box_kkt_point():
-    r = solve_hitting(HumanWrist.full_muscle_model(), [0.0, 0.0], W, Q_T, 0.2, 0.01)
+    r = shooting_solve(HumanWrist.full_muscle_model(), [0.0, 0.0], W, Q_T, 0.2, 0.01)
     assert r.projected_gradient < 1e-4
     assert abs(math.degrees(r.states[-1, 0]) - 34.0) < 1.0  # hits the ball
     assert r.states[-1, 1] > 5.0  # fast
@@ -54,10 +54,10 @@ def test_ilqg_agrees_with_shooting(robot):
     else:
         plant, servo, T, dt = HumanWrist.full_muscle_model(), False, 0.2, 0.01
         X0 = np.array([[0.0, 0.0], [np.radians(-20), 0.0]])
-    a = solve_hitting_batch(plant, X0, W, Q_T, T, dt, servo=servo)
+    a = solve_hitting(plant, X0, W, HittingTask(q_target=Q_T, horizon=T, dt=dt), servo=servo)
     assert np.all(a.ok), a.status
     for j, x0 in enumerate(X0):
-        b = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo,
+        b = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo,
                           settings=ShootingSettings(starts=2))
         # ILQG's own psi equals the test-side evaluation of its trajectory
         psi_own = shooting_psi(plant, a.states[j], a.controls[j], dt, Q_T, servo)
@@ -66,25 +66,26 @@ def test_ilqg_agrees_with_shooting(robot):
         # from its own starts (up to 1e-4 relative) ...
         assert a.cost[j] <= b.cost + 1e-4 * abs(b.cost), (j, a.cost[j], b.cost)
         # ... and a local optimum: shooting started at ILQG's commands cannot improve on it
-        c = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
+        c = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
                           settings=ShootingSettings(starts=0))
         assert c.cost >= a.cost[j] - 1e-6 * abs(a.cost[j]), (j, a.cost[j], c.cost)
 
 
-def test_forward_psi_matches_library_hitting_psi():
+def test_ilqg_psi_matches_library_hitting_psi():
     plant = HumanWrist.full_muscle_model()
-    a = solve_hitting_batch(plant, [[0.0, 0.0], [-0.3, 0.0]], W, Q_T, 0.2, 0.01)
+    task = HittingTask(q_target=Q_T, horizon=0.2, dt=0.01)
+    a = solve_hitting(plant, [[0.0, 0.0], [-0.3, 0.0]], W, task)
     for x, u, p in zip(a.states, a.controls, a.psi):
         np.testing.assert_allclose(hitting_psi(plant, x, u, 0.01, Q_T), p, rtol=1e-9, atol=1e-12)
     # per-row weights are solved per distinct weight vector, in input order
     W2 = np.array([W, [0.99, 0.008, 0.002]])
-    b = solve_hitting_batch(plant, [[0.0, 0.0], [0.0, 0.0]], W2, Q_T, 0.2, 0.01)
+    b = solve_hitting(plant, [[0.0, 0.0], [0.0, 0.0]], W2, task)
     np.testing.assert_allclose(b.psi[0], a.psi[0], rtol=1e-9)
     assert b.psi[1, 1] < b.psi[0, 1]  # more speed weight: faster (psi_2 = -qdot(T))
-    with pytest.raises(ValueError, match="weights must be"):
-        solve_hitting_batch(plant, [[0.0, 0.0]], [1.0, 0.0], Q_T, 0.2, 0.01)
+    with pytest.raises(ValueError, match="weights must have shape"):
+        solve_hitting(plant, [[0.0, 0.0]], [1.0, 0.0], task)
     with pytest.raises(ValueError, match="u_init must have shape"):
-        solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, u_init=np.zeros((20, 2)))
+        solve_hitting(plant, [[0.0, 0.0]], W, task, u_init=np.zeros((20, 2)))
 
 
 def test_synthetic_subject_is_an_ilqg_controller():

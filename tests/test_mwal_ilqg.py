@@ -28,8 +28,8 @@ def _run(w_true, alpha, iterations=150, n=8):
     expert = HumanWrist()
     X0 = start_states(np.random.default_rng(1), n, (-20.0, 0.0))
     demo = solve_hitting(expert, X0, w_true, task)
-    assert demo["ok"].sum() >= n - 2  # ILQG from the box midpoint: converged (a few stall)
-    D = Demonstrations(demo["states"], demo["controls"])
+    assert demo.ok.sum() >= n - 2  # ILQG from the box midpoint: converged (a few stall)
+    D = Demonstrations(demo.states, demo.controls)
     return mwal(D, lambda X, U: hitting_values(expert, X, U, task), ilqg_forward(expert, task),
                 MWALSettings(alpha=alpha, iterations=iterations), w_true=w_true)
 

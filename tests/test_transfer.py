@@ -6,11 +6,9 @@ import numpy as np
 import pytest
 from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
 from impedance_transfer.studies.table1.calibration import calibrated_robots
+from impedance_transfer.hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from impedance_transfer.transfer import (
-    HittingTask,
     direct_transfer,
-    hitting_cost,
-    hitting_values,
     map_commands,
     trajectory_from_commands,
 )
@@ -55,7 +53,7 @@ def test_hitting_values_match_an_independent_loop():
     np.testing.assert_allclose(X[-1], x, rtol=1e-10)
     psi = hitting_values(w, X, U, TASK)
     np.testing.assert_allclose(psi, [(x[0] - np.deg2rad(30)) ** 2, -x[1], effort], rtol=1e-10)
-    assert hitting_cost(psi, TASK.weights) == pytest.approx(np.dot(psi, TASK.weights))
+    assert eq33_cost(psi, TASK.weights) == pytest.approx(np.dot(psi, TASK.weights))
     with pytest.raises(ValueError, match="disagree"):
         hitting_values(w, X[:-1], U, TASK)
     with pytest.raises(ValueError, match="steps"):
@@ -93,8 +91,6 @@ def test_direct_route_trajectory_is_consistent():
 @pytest.fixture(scope="module")
 def expert_solution():
     pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module (issue: ILQG)")
-    from impedance_transfer.transfer import solve_hitting
-
     X0 = np.array([[np.deg2rad(-10.0), 0.0], [np.deg2rad(-20.0), 0.0]])
     return X0, solve_hitting(HumanWrist(), X0, TASK.weights, TASK)
 
@@ -105,9 +101,9 @@ def _reached(tr, tol_deg=3.0):
 
 def test_expert_reaches_target(expert_solution):
     _, sol = expert_solution
-    assert sol["ok"].all()
-    assert np.all(np.abs(np.rad2deg(sol["states"][:, -1, 0] - TASK.q_target)) < 1.0)
-    assert np.all(sol["states"][:, -1, 1] > 5.0)  # it hits: positive impact velocity
+    assert sol.ok.all()
+    assert np.all(np.abs(np.rad2deg(sol.states[:, -1, 0] - TASK.q_target)) < 1.0)
+    assert np.all(sol.states[:, -1, 1] > 5.0)  # it hits: positive impact velocity
 
 
 def test_eq33_values_are_ilqgs_own(expert_solution):
@@ -122,7 +118,7 @@ def test_eq33_values_are_ilqgs_own(expert_solution):
                        dt=TASK.dt)
         psi = hitting_values(plant, r.states, r.controls, TASK)
         np.testing.assert_allclose(psi, r.psi, rtol=1e-13, atol=1e-15)
-        assert hitting_cost(psi, TASK.weights) == pytest.approx(r.cost, rel=1e-13)
+        assert eq33_cost(psi, TASK.weights) == pytest.approx(r.cost, rel=1e-13)
 
 
 def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_solution):
@@ -133,10 +129,10 @@ def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_so
     X0, sol = expert_solution
     w = HumanWrist()
     for i in range(len(X0)):
-        for tr in (direct_transfer(w, w, sol["controls"][i], X0[i], TASK, "wrist"),
-                   feature_transfer(w, w, sol["controls"][i], X0[i], TASK, "wrist")):
-            np.testing.assert_allclose(tr.controls, sol["controls"][i], atol=1e-9)
-            np.testing.assert_allclose(tr.states, sol["states"][i], atol=1e-7)
+        for tr in (direct_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist"),
+                   feature_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist")):
+            np.testing.assert_allclose(tr.controls, sol.controls[i], atol=1e-9)
+            np.testing.assert_allclose(tr.states, sol.states[i], atol=1e-7)
             assert _reached(tr, 1.0)
 
 
@@ -147,7 +143,7 @@ def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_so
 def test_direct_route_reaches_target_on_the_sea(expert_solution):
     X0, sol = expert_solution
     sea = calibrated_robots()[0]["edinburgh_sea"]
-    trs = [direct_transfer(HumanWrist(), sea, sol["controls"][i], X0[i], TASK, "sea")
+    trs = [direct_transfer(HumanWrist(), sea, sol.controls[i], X0[i], TASK, "sea")
            for i in range(len(X0))]
     assert any(_reached(t) for t in trs)
 
@@ -164,7 +160,7 @@ def test_feature_route_reaches_target(expert_solution, robot):
 
     X0, sol = expert_solution
     r = calibrated_robots()[0][robot]
-    trs = [feature_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, robot)
+    trs = [feature_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, robot)
            for i in range(len(X0))]
     assert any(_reached(t) for t in trs)
 
@@ -176,7 +172,7 @@ def test_feature_route_tracks_the_mapped_features_on_the_maccepa(expert_solution
     X0, sol = expert_solution
     r = calibrated_robots()[0]["maccepa"]
     for i in range(len(X0)):
-        t = feature_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, "maccepa")
+        t = feature_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, "maccepa")
         assert t.info["tracking_error_rms"] < 0.02  # normalised units
 
 
@@ -192,14 +188,12 @@ def test_inverse_optimal_route_reaches_target_and_beats_expert_commands(expert_s
     # ILQG optimum on the robot is no worse than the direct-mapped expert commands
     if robot == "edinburgh_sea":
         for i, t in enumerate(trs):
-            d = direct_transfer(HumanWrist(), r, sol["controls"][i], X0[i], TASK, robot)
+            d = direct_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, robot)
             assert t.cost <= d.cost + 1e-9
 
 
 def test_solve_hitting_bad_input():
     pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
-    from impedance_transfer.transfer import solve_hitting
-
     w = HumanWrist()
     X0 = np.zeros((2, 2))
     with pytest.raises(ValueError, match="weights must have shape"):
@@ -213,10 +207,10 @@ def test_solve_hitting_bad_input():
     both = solve_hitting(w, X0, W, TASK)
     for i in range(2):
         one = solve_hitting(w, X0[i:i + 1], W[i], TASK)
-        np.testing.assert_array_equal(both["controls"][i], one["controls"][0])
-    warm = solve_hitting(w, X0, W, TASK, u_init=both["controls"])
-    np.testing.assert_allclose(warm["cost"], both["cost"], rtol=1e-9)
-    assert np.all(warm["iterations"] <= 2)
+        np.testing.assert_array_equal(both.controls[i], one.controls[0])
+    warm = solve_hitting(w, X0, W, TASK, u_init=both.controls)
+    np.testing.assert_allclose(warm.cost, both.cost, rtol=1e-9)
+    assert np.all(warm.iterations <= 2)
 
 
 def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solution):
@@ -231,11 +225,11 @@ def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solu
     sea = calibrated_robots()[0]["edinburgh_sea"]
     err, reseeded = {}, {}
     for start in ("command_for", "centre"):
-        t = feature_transfer(HumanWrist(), sea, sol["controls"][0], X0[0], TASK, "sea",
+        t = feature_transfer(HumanWrist(), sea, sol.controls[0], X0[0], TASK, "sea",
                              FeatureTransferSettings(start=start, reseed_error=None))
         err[start] = t.info["tracking_error_rms"]
         assert t.info["reseeds"] == 0
-        r = feature_transfer(HumanWrist(), sea, sol["controls"][0], X0[0], TASK, "sea",
+        r = feature_transfer(HumanWrist(), sea, sol.controls[0], X0[0], TASK, "sea",
                              FeatureTransferSettings(start=start))
         reseeded[start] = r.info["tracking_error_rms"]
         assert r.info["reseeds"] > 0

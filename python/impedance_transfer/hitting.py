@@ -1,13 +1,14 @@
-"""The hitting task of Sec. IV-A: cost (33), its per-basis values psi, the ILQG forward
-solve of the task, and impact metrics of a trajectory. The one owner of the task and of eq. 33
-(transfer.py, table1.py, forward.py and human_hitting.py import it from here).
+"""The hitting task of Sec. IV-A: cost (33), its per-basis values psi, the ILQG solve of the
+task (:func:`solve_hitting`, one :class:`HittingSolution` for a batch of start states), and
+impact metrics of a trajectory. The one owner of the task and of eq. 33: the transfer routes
+and every study import it from here.
 
 J = w1 (q(T) - q*)^2 - w2 qdot(T) + w3 int_0^T tau^2 dt, with psi = ((q(T) - q*)^2,
 -qdot(T), int tau^2 dt) the three cost bases (lower is better). Discretisation (ILQG's own,
 ``ilqg.hitting_cost``): N = T / dt steps, commands held over each step, states integrated by
 RK4 (default), terminal bases at x_N, the running integral as the left Riemann sum
 dt * sum_{t=0}^{N-1} tau(x_t, u_t)^2. So expert values (eqs. 22-23), policy values and the
-scores of Table I are computed the same way, and they equal ILQG's ``Result.psi`` exactly
+scores of Table I are computed the same way, and they equal ILQG's ``IlqgResult.psi`` exactly
 (tests/test_transfer.py). tau is the actuator torque of the plant model (for the human it
 cannot be measured and is estimated by the identified model through eq. 26, Sec. IV-C).
 """
@@ -16,14 +17,18 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from . import ilqg
+
 __all__ = [
     "BASIS_NAMES",
+    "HittingSolution",
     "HittingTask",
     "ImpactMetrics",
     "actuator_torque",
@@ -235,9 +240,31 @@ def impact_metrics(t: np.ndarray, X: np.ndarray, q_target: float) -> ImpactMetri
 
 
 # ---------------------------------------------------------------------------------------------
-# Forward optimal control of the task (ILQG): the expert's demonstrations, MWAL's step 6 and the
-# inverse-optimal route
+# Forward optimal control of the task (ILQG): the expert's demonstrations, MWAL's step 6, the
+# inverse-optimal route and the synthetic subject's plans
 # ---------------------------------------------------------------------------------------------
+
+
+@dataclass
+class HittingSolution:
+    """ILQG optima of eq. 33 from B start states.
+
+    states (B, T+1, NX), controls (B, T, S); psi (B, 3) ILQG's own per-basis values (equal to
+    :func:`hitting_values`); cost (B,) = psi . w under each row's weights; ok (B,) converged;
+    status (B,) the ``ilqg.IlqgStatus`` names; iterations (B,); solve_time_s: wall time of the
+    whole solve [s]; results: the per-start ``ilqg.IlqgResult`` (feedback gains, history, the
+    closed-loop policy).
+    """
+
+    states: np.ndarray
+    controls: np.ndarray
+    psi: np.ndarray
+    cost: np.ndarray
+    ok: np.ndarray
+    status: list[str]
+    iterations: np.ndarray
+    solve_time_s: float
+    results: list[ilqg.IlqgResult]
 
 
 def solve_hitting(
@@ -245,23 +272,25 @@ def solve_hitting(
     X0: Any,
     weights: Any,
     task: HittingTask,
+    *,
     u_init: np.ndarray | None = None,
-    settings: Any = None,
+    settings: ilqg.IlqgSettings | None = None,
+    servo: bool = False,
+    servo_alpha: float = 25.0,
+    noise: ilqg.Noise | None = None,
     threads: int = 0,
-) -> dict[str, np.ndarray]:
+) -> HittingSolution:
     """ILQG (``ilqg.solve_batch``, cost ``ilqg.hitting_cost``) on ``plant`` for cost (33)
-    with per-start weights, from each start state.
+    of ``task`` (target, horizon, dt, integrator) with per-start weights, from each start state.
 
-    X0 (B, NX); weights (3,) shared or (B, 3) per start; u_init (B, T, S) one warm start per
-    start (e.g. the previous MWAL iteration's controls) or None (box midpoint); settings an
-    ``ilqg.Settings`` (None: its defaults, second-order DDP); threads as ``solve_batch``.
-    Rows with equal weights share one batched call. Returns states (B, T+1, NX), controls
-    (B, T, S), psi (B, 3) (ILQG's own per-basis values, equal to :func:`hitting_values`),
-    cost (B,) under the given weights, ok (B,) (status converged), iterations (B,) and
-    status (B,) names.
+    X0 (B, NX) (with ``servo``, x = (q, qdot, theta, thetadot)); weights (3,) shared or (B, 3)
+    per start; u_init (B, T, S) one warm start per start (e.g. the previous MWAL iteration's
+    controls) or None (box midpoint); settings an ``ilqg.IlqgSettings`` (None: its defaults,
+    second-order DDP); servo, servo_alpha: the motors' lag (MODELS.md); noise:
+    control-multiplicative noise the plan accounts for; threads as ``solve_batch``. Rows with
+    equal weights share one batched call; distinct weight vectors (per-demonstration MWAL) are
+    solved in parallel threads. Results equal serial solves.
     """
-    from . import ilqg
-
     X = np.atleast_2d(np.asarray(X0, dtype=float))
     n, T = X.shape[0], task.steps
     W = np.asarray(weights, dtype=float)
@@ -276,6 +305,7 @@ def solve_hitting(
         U0 = np.asarray(u_init, dtype=float)
         if U0.shape != (n, T, plant.S):
             raise ValueError(f"u_init must have shape ({n}, {T}, {plant.S}), got {U0.shape}")
+    t0 = time.perf_counter()
     base = ilqg.hitting_cost(q_target=task.q_target)
     uniq, inverse = np.unique(W, axis=0, return_inverse=True)
     groups = [np.flatnonzero(np.asarray(inverse).reshape(-1) == g) for g in range(len(uniq))]
@@ -285,25 +315,30 @@ def solve_hitting(
         return ilqg.solve_batch(
             plant, X[rows], base.with_weights(uniq[g]), horizon=task.horizon, dt=task.dt,
             method=task.method, u_init=None if U0 is None else U0[rows], settings=settings,
+            servo=servo, servo_alpha=servo_alpha, noise=noise,
             threads=threads if len(groups) == 1 else 1,
         )
 
     if len(groups) == 1 or threads == 1:
         solved = [one(g) for g in range(len(groups))]
-    else:  # one row per weight vector (per-demonstration MWAL): rows in parallel threads
-        with ThreadPoolExecutor(max_workers=min(len(groups), threads or (os.cpu_count() or 1))) as p:
-            solved = list(p.map(one, range(len(groups))))
+    else:
+        workers = min(len(groups), threads or (os.cpu_count() or 1))
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            solved = list(pool.map(one, range(len(groups))))
     res: list[Any] = [None] * n
     for rows, rs in zip(groups, solved):
         for i, r in zip(rows, rs):
             res[i] = r
+    elapsed = time.perf_counter() - t0
     psi = np.stack([r.psi for r in res])
-    return {
-        "states": np.stack([r.states for r in res]),
-        "controls": np.stack([r.controls for r in res]),
-        "psi": psi,
-        "cost": np.einsum("ni,ni->n", psi, W),
-        "ok": np.array([r.status == ilqg.Status.converged for r in res]),
-        "iterations": np.array([r.iterations for r in res], dtype=int),
-        "status": np.array([r.status.name for r in res]),
-    }
+    return HittingSolution(
+        states=np.stack([r.states for r in res]),
+        controls=np.stack([r.controls for r in res]),
+        psi=psi,
+        cost=np.einsum("ni,ni->n", psi, W),
+        ok=np.array([r.converged for r in res]),
+        status=[r.status.name for r in res],
+        iterations=np.array([r.iterations for r in res], dtype=int),
+        solve_time_s=elapsed,
+        results=res,
+    )

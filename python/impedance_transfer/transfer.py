@@ -10,9 +10,9 @@
 - inverse optimal: the weights learnt by MWAL on the expert, then ILQG on the robot with the
   corresponding bases ((q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's own torque).
 
-The task, eq. (33) and its ILQG solve live in :mod:`impedance_transfer.hitting` (re-exported
-here). Every route returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the
-trajectory's per-basis values and true-cost score), so they are scored and plotted alike.
+The task, eq. (33) and its ILQG solve live in :mod:`impedance_transfer.hitting`. Every route
+returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the trajectory's
+per-basis values and true-cost score), so they are scored and plotted alike.
 
 Discretisation (shared with ILQG so scores and MWAL values are comparable): N = T / dt steps,
 commands held over each step, states integrated by ``task.method`` (RK4 by default), terminal
@@ -26,24 +26,16 @@ from typing import Any
 
 import numpy as np
 
-from .hitting import BASIS_NAMES, HittingTask, eq33_cost, hitting_values, solve_hitting
+from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
 
-#: J = w' psi (eq. 33) of per-basis values; the same function as ``hitting.eq33_cost``.
-hitting_cost = eq33_cost
-
 __all__ = [
-    "BASIS_NAMES",
     "FeatureTransferSettings",
-    "HittingTask",
     "RobotTrajectory",
     "direct_transfer",
     "feature_transfer",
-    "hitting_cost",
-    "hitting_values",
     "inverse_optimal_transfer",
     "map_commands",
-    "solve_hitting",
     "trajectory_from_commands",
 ]
 
@@ -299,10 +291,10 @@ def inverse_optimal_transfer(
     for i in range(X0.shape[0]):
         out.append(
             trajectory_from_commands(
-                robot, X0[i], sol["controls"][i], task, "inverse_optimal", name,
-                states=sol["states"][i], ok=bool(sol["ok"][i]),
-                info={"ilqg_status": str(sol["status"][i]),
-                      "ilqg_iterations": int(sol["iterations"][i])},
+                robot, X0[i], sol.controls[i], task, "inverse_optimal", name,
+                states=sol.states[i], ok=bool(sol.ok[i]),
+                info={"ilqg_status": sol.status[i],
+                      "ilqg_iterations": int(sol.iterations[i])},
             )
         )
     return out

@@ -1,17 +1,20 @@
 """Sec. IV-C: learning hitting from recorded human demonstrations, transfer to the Edinburgh SEA.
 
-Pipeline (Fig. 2, outer path, on recordings). All optimal control is ILQG (:mod:`..ilqg`,
-batched over the start positions by :func:`..forward.solve_hitting_batch`):
-1. read and validate the recordings (``--recordings DIR``), or generate the synthetic
-   experiment (:mod:`impedance_transfer.synthetic`) when none are given;
-2. preprocess: Butterworth smoothing, alignment around impact, J = 5 mean trajectories;
-3. identify the wrist model from the aligned trials (:mod:`impedance_transfer.identification`);
+Pipeline (Fig. 2, outer path, on recordings). All optimal control is ILQG
+(:mod:`impedance_transfer.ilqg`, batched over the start positions by
+:func:`impedance_transfer.hitting.solve_hitting`):
+1. read and validate the recordings (``--recordings DIR``,
+   :func:`impedance_transfer.emg.read_trials`), or generate the synthetic experiment
+   (:mod:`.subject`) when none are given;
+2. preprocess (:mod:`.preprocessing`): Butterworth smoothing, alignment around impact, J = 5
+   mean trajectories;
+3. identify the wrist model from the aligned trials (:mod:`.identification`);
 4. MWAL (Algorithm 1) on the mean trajectories with the fitted model: P = 20 iterations,
    alpha = +300 in the *reward* convention (bases are rewards r = -psi, higher is better, as
    in Syed and Schapire and Sec. IV-C; equivalent to alpha = -300 on the cost bases psi),
-   with the library's :func:`..mwal.mwal`; step 6 is one batched ILQG solve per iteration,
-   warm-started per start position from the previous iteration's controls; effort psi_3
-   uses the fitted model's torque (eq. 26), as the paper does;
+   with the library's :func:`impedance_transfer.mwal.mwal`; step 6 is one batched ILQG solve
+   per iteration, warm-started per start position from the previous iteration's controls;
+   effort psi_3 uses the fitted model's torque (eq. 26), as the paper does;
 5. transfer to the Edinburgh SEA with servo lag, time-scaled to 0.5 s: ILQG with the learnt
    weights (inverse optimal), and direct imitation (mean EMG normalised to the robot's command
    box, each command held 2.5 times as long), from each start position;
@@ -30,8 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from ...forward import solve_hitting_batch
-from ...hitting import BASIS_NAMES, hitting_psi, impact_metrics
+from ...hitting import BASIS_NAMES, HittingTask, hitting_psi, impact_metrics, solve_hitting
 from .identification import Identification, IdentificationSettings, Segment, identify_wrist
 from ...plants import EdinburghSEA
 from .preprocessing import (
@@ -177,7 +179,8 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
 
     # MWAL on the mean trajectories with the fitted model (reward convention, alpha > 0)
     t0 = time.perf_counter()
-    dt, T, q_t = pp.dt, pp.horizon, pp.q_target
+    dt, q_t = pp.dt, pp.q_target
+    task = HittingTask(q_target=q_t, horizon=pp.horizon, dt=dt)
     demo = Demonstrations(
         states=np.stack([m.states for m in means]), controls=np.stack([m.controls for m in means])
     )
@@ -191,8 +194,7 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     def forward(W: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
         # step 6: ILQG under the current weights, all start positions in one batch; the
         # policy values are rewards -psi like the expert's
-        fb = solve_hitting_batch(wrist, x0, W, q_t, T, dt,
-                                 u_init=warm if s.warm_start else None)
+        fb = solve_hitting(wrist, x0, W, task, u_init=warm if s.warm_start else None)
         stats["solves"] += len(fb.ok)
         stats["iterations"] += int(fb.iterations.sum())
         stats["not_converged"] += int(np.sum(~fb.ok))
@@ -217,8 +219,8 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     X0 = np.stack([_robot_start(robot, math.radians(d), s.servo) for d in starts])
     rdyn = robot.dynamics(servo=s.servo, servo_alpha=s.servo_alpha)
     t_r = np.arange(N + 1) * dt_r
-    inv = solve_hitting_batch(robot, X0, w, q_t, s.robot_horizon, dt_r, servo=s.servo,
-                              servo_alpha=s.servo_alpha)
+    robot_task = HittingTask(q_target=q_t, horizon=s.robot_horizon, dt=dt_r)
+    inv = solve_hitting(robot, X0, w, robot_task, servo=s.servo, servo_alpha=s.servo_alpha)
     stats["robot"] = {"iterations": inv.iterations.tolist(), "status": inv.status,
                       "ilqg_s": inv.solve_time_s}
     lo, hi = robot.command_bounds

@@ -35,6 +35,7 @@ import numpy as np
 from scipy import optimize, signal
 
 from ... import ilqg
+from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist
 from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 
@@ -44,7 +45,6 @@ __all__ = [
     "SyntheticStudy",
     "generate_recordings",
     "holding_command",
-    "optimal_commands",
     "write_study",
 ]
 
@@ -176,15 +176,6 @@ def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
     return u
 
 
-def optimal_commands(
-    plant: Any, X0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
-    noise: ilqg.Noise | None = None,
-) -> list[ilqg.Result]:
-    """ILQG solutions of eq. 33 from each start state X0 (J, 2), in one batch."""
-    cost = ilqg.hitting_cost(weights=weights, q_target=q_target)
-    return ilqg.solve_batch(plant, X0, cost, horizon=horizon, dt=dt, noise=noise)
-
-
 def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:
     """Unit-variance Gaussian noise low-passed at cutoff [Hz]."""
     x = rng.standard_normal((n + 200, cols))
@@ -220,11 +211,12 @@ def generate_recordings(
     n_ctrl = round(s.horizon / s.control_dt)
     X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])
     noise = ilqg.Noise(multiplicative=s.sigma_motor) if s.plan_with_noise else None
-    plans = optimal_commands(plant, X0, s.weights, q_target, s.horizon, s.control_dt, noise)
+    task = HittingTask(q_target=q_target, horizon=s.horizon, dt=s.control_dt)
+    plans = solve_hitting(plant, X0, s.weights, task, noise=noise).results
     plan_status = {}
     for start, plan in zip(s.start_positions_deg, plans):
         plan_status[start] = plan.status.name
-        if plan.status == ilqg.Status.diverged or not np.all(np.isfinite(plan.states)):
+        if plan.status == ilqg.IlqgStatus.diverged or not np.all(np.isfinite(plan.states)):
             raise RuntimeError(
                 f"ILQG diverged from {start} deg: the hidden weights {s.weights} give no "
                 f"well-posed hitting movement"

@@ -51,10 +51,10 @@ def mean_optimal_cost(expert: HumanWrist, X0: np.ndarray, task: HittingTask,
                       settings: Any = None) -> float:
     """Mean over the start states of the expert's ILQG-optimal cost (33) with the task weights."""
     sol = solve_hitting(expert, X0, task.weights, task, settings=settings)
-    if not np.all(sol["ok"]):
-        raise RuntimeError(f"ILQG failed on the expert for {int(np.sum(~sol['ok']))} start(s): "
-                           f"{sorted(set(map(str, sol['status'])))}")
-    return float(np.mean(sol["psi"] @ np.asarray(task.weights, dtype=float)))
+    if not np.all(sol.ok):
+        raise RuntimeError(f"ILQG failed on the expert for {int(np.sum(~sol.ok))} start(s): "
+                           f"{sorted(set(sol.status))}")
+    return float(np.mean(sol.psi @ np.asarray(task.weights, dtype=float)))
 
 
 def fit_wrist_to_cost(

@@ -9,7 +9,7 @@ MWAL (Algorithm 1, P = 150) learns the weights on the expert's dynamics, pooled 
 demonstrations and per demonstration. Evaluation on fresh random start states: the expert's
 optimal trajectory from each is transferred directly (SEA only) and by features; the
 inverse-optimal route solves ILQG on each robot with the learnt weights. Every robot trajectory
-is scored with the true expert cost (33) (``transfer.hitting_values``, ILQG's discretisation).
+is scored with the true expert cost (33) (``hitting.hitting_values``, ILQG's discretisation).
 
 Per-regime defaults (``REGIME_DEFAULTS``; each can be set explicitly):
 - printed: MWAL alpha = -1e4, not the paper's -300: the printed wrist hits at about 46 rad/s,
@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 
 from .calibration import MACCEPA_CRITERIA, calibrated_robots
-from ...hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
+from ...hitting import BASIS_NAMES, HittingSolution, HittingTask, hitting_values, solve_hitting
 from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
 from ...plants import Plant
 from ...transfer import (
@@ -171,8 +171,8 @@ def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
 
     def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
         sol = solve_hitting(plant, x0, weights, task, u_init=warm, settings=settings)
-        return ForwardResult(psi=sol["psi"], warm_start=sol["controls"], states=sol["states"],
-                             controls=sol["controls"], ok=sol["ok"])
+        return ForwardResult(psi=sol.psi, warm_start=sol.controls, states=sol.states,
+                             controls=sol.controls, ok=sol.ok)
 
     return forward
 
@@ -211,7 +211,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     # Demonstrations: ILQG on the expert with the true weights.
     t0 = time.perf_counter()
     demo = solve_hitting(expert, X0_demo, w_true, task, settings=ils)
-    D = Demonstrations(demo["states"], demo["controls"])
+    D = Demonstrations(demo.states, demo.controls)
     seconds["demos"] = time.perf_counter() - t0
     tick()
 
@@ -246,9 +246,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     for name, robot in robots.items():
         routes: dict[str, list[RobotTrajectory]] = {}
         if "direct" in ROUTES[name]:
-            routes["direct"] = [direct_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+            routes["direct"] = [direct_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
                                                 name) for i in range(s.n_evaluation)]
-        routes["feature"] = [feature_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+        routes["feature"] = [feature_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
                                               name, s.feature) for i in range(s.n_evaluation)]
         routes["inverse_optimal"] = inverse_optimal_transfer(robot, X0_eval, pooled.weights,
                                                              task, name, settings=ils)
@@ -263,9 +263,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     seconds["transfer"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev["controls"][i], task,
-                                            "expert", "human_wrist", states=ev["states"][i],
-                                            ok=bool(ev["ok"][i]))
+    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev.controls[i], task,
+                                            "expert", "human_wrist", states=ev.states[i],
+                                            ok=bool(ev.ok[i]))
                    for i in range(s.n_evaluation)]
     summary = summarise(s, w_true, demo, pooled, per_demo, expert_eval, scored, calibration)
     seconds["evaluation"] += time.perf_counter() - t0
@@ -284,7 +284,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
 def summarise(
     s: Table1Settings,
     w_true: np.ndarray,
-    demo: dict[str, np.ndarray],
+    demo: HittingSolution,
     pooled: MWALResult,
     per_demo: MWALResult | None,
     expert_eval: list[RobotTrajectory],
@@ -294,7 +294,7 @@ def summarise(
     tol = np.deg2rad(s.reach_tolerance_deg)
     angle, norm = weight_error(pooled.weights, w_true)
     out: dict[str, Any] = {
-        "expert": stats(demo["psi"] @ w_true),
+        "expert": stats(demo.psi @ w_true),
         "expert_evaluation_starts": stats([t.cost for t in expert_eval]),
     }
     ordering: dict[str, Any] = {}

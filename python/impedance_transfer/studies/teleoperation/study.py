@@ -1,8 +1,9 @@
 """Teleoperation study (Sec. IV-B, Fig. 7): human EMG -> impedance -> tracked on simulated robots.
 
 Chain: raw EMG (synthetic 25 s three-phase protocol by default, or a recording) -> causal
-envelope filter and rest/m.v.c. normalisation (the online chain, :mod:`impedance_transfer.emg`) -> activations
-resampled to the control period -> the wrist's q0 and k (eqs. 31-32) -> mapped onto each robot's
+envelope filter and rest/m.v.c. normalisation (the online chain,
+:mod:`impedance_transfer.emg`) -> activations resampled to the control period -> the wrist's q0
+and k (eqs. 31-32) -> mapped onto each robot's
 admissible ranges (Fig. 7 caption, ``FeatureRanges.map_from``) -> tracked by the eq. 18 tracker
 (commands rate-limited to the servo speed) on the simulated robot with servo lag
 (``Tracker.track(simulate=True, servo=True)``).
@@ -12,14 +13,15 @@ is: the features at the simulated servo positions theta, which trail the command
 lag (about 2 / alpha = 80 ms); the tracker itself feeds back the model features of its commands,
 as in the paper. Without servo lag the two coincide.
 
-Reported per robot: RMSE of q0 and k between target and realised, both normalised by the
-robot's ranges, after the first ``skip`` s (start-up: the EMG filter settling); the lag of the
-realised q0 and k behind the target (peak of the cross-correlation) and the RMSE with that lag
-taken out; the RMS distance of the targets to the robot's reachable (q0, k) set (the part of the
-error no tracker can remove: the per-feature range mapping of Fig. 7 can ask for (q0, k) pairs
-a robot cannot realise together; :mod:`.metrics`); the correlation of each command with the stiffness target
-(the paper: the MACCEPA realises stiffness mainly with u2); the match between co-contraction
-spikes and stiffness spikes in phase 2; and the fraction of periods with each tracker status.
+Reported per robot (:mod:`.metrics`): RMSE of q0 and k between target and realised, both
+normalised by the robot's ranges, after the first ``skip`` s (start-up: the EMG filter
+settling); the lag of the realised q0 and k behind the target (peak of the cross-correlation)
+and the RMSE with that lag taken out; the RMS distance of the targets to the robot's reachable
+(q0, k) set (the part of the error no tracker can remove: the per-feature range mapping of
+Fig. 7 can ask for (q0, k) pairs a robot cannot realise together); the correlation of each command
+with the stiffness target (the paper: the MACCEPA realises stiffness mainly with u2); the match
+between co-contraction spikes and stiffness spikes in phase 2; and the fraction of periods with
+each tracker status.
 """
 
 from __future__ import annotations
