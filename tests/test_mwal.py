@@ -8,17 +8,15 @@ with ILQG on the wrist lives in tests/test_mwal_ilqg.py (it needs the ILQG modul
 from __future__ import annotations
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 from impedance_transfer.mwal import (
     Demonstrations,
     ForwardResult,
     MWALSettings,
+    MWALStatus,
     mwal,
     mwal_beta,
     weight_error,
@@ -126,7 +124,7 @@ def test_recovers_known_weights_pooled(lq, w_true, alpha, max_angle):
     assert h.norm_error[-1, 0] == pytest.approx(norm)
     # and the policy's normalised values approach the expert's
     assert h.value_gap[-1, 0] < 0.1 * h.value_gap[0, 0]
-    assert r.status == "max_iterations" and r.iterations == 150
+    assert r.status is MWALStatus.max_iterations and not r.converged and r.iterations == 150
 
 
 def test_per_demonstration_chains_are_independent_runs(lq):
@@ -154,7 +152,7 @@ def test_min_gap_selection_and_early_stop(lq):
     assert r.history.value_gap[p, 0] == r.history.value_gap[:, 0].min()
     np.testing.assert_array_equal(r.weights, r.history.weights[p, 0])
     r2 = mwal(D, lq.bases, lq.forward, MWALSettings(alpha=-30.0, iterations=150, tol=1e-3))
-    assert r2.status == "converged" and r2.iterations < 150
+    assert r2.status is MWALStatus.converged and r2.converged and r2.iterations < 150
     assert r2.history.delta_w[-1, 0] < 1e-3 <= r2.history.delta_w[:-1, 0].min()
 
 

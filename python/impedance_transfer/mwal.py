@@ -22,6 +22,7 @@ forward solve per iteration.
 
 from __future__ import annotations
 
+import enum
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -36,6 +37,7 @@ __all__ = [
     "MWALHistory",
     "MWALResult",
     "MWALSettings",
+    "MWALStatus",
     "mwal",
     "mwal_beta",
     "weight_error",
@@ -230,23 +232,35 @@ class MWALHistory:
     norm_error: np.ndarray | None = None
 
 
+class MWALStatus(enum.Enum):
+    """Why MWAL stopped."""
+
+    converged = "converged"  # every chain's |w_{p+1} - w_p| fell below settings.tol
+    max_iterations = "max_iterations"  # all P iterations ran
+
+
 @dataclass
 class MWALResult:
     """MWAL output: weights (I,) pooled or (J, I) per demonstration, history, status.
 
-    ``status`` is ``"converged"`` when the tol criterion stopped it early, ``"max_iterations"``
-    when all P iterations ran. ``beta`` is step 3's value; ``iterations`` the number run.
-    ``final_forward`` is the last forward solve (under the last evaluated weights).
+    ``status``: :class:`MWALStatus` (``converged`` when the tol criterion stopped it early,
+    ``max_iterations`` when all P iterations ran). ``beta`` is step 3's value; ``iterations``
+    the number run. ``final_forward`` is the last forward solve (under the last evaluated
+    weights).
     """
 
     weights: np.ndarray
     history: MWALHistory
-    status: str
+    status: MWALStatus
     beta: float
     iterations: int
     settings: MWALSettings
     selected_iteration: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     final_forward: ForwardResult | None = None
+
+    @property
+    def converged(self) -> bool:
+        return self.status is MWALStatus.converged
 
 
 def mwal_beta(num_bases: int, iterations: int) -> float:
@@ -357,7 +371,7 @@ def mwal(
     x0 = D.x0
     warm = None
     fwd: ForwardResult | None = None
-    status = "max_iterations"
+    status = MWALStatus.max_iterations
     n_run = P
     for p in range(P):
         fwd = forward(W[p][chain], x0, warm)  # step 6
@@ -381,7 +395,7 @@ def mwal(
         if callback is not None:
             callback(p + 1)
         if s.tol > 0 and np.all(np.linalg.norm(W[p + 1] - W[p], axis=1) < s.tol):
-            status, n_run = "converged", p + 1
+            status, n_run = MWALStatus.converged, p + 1
             break
 
     W = W[: n_run + 1]

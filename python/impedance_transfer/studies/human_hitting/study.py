@@ -263,7 +263,7 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
                           f"alpha = -{s.mwal_alpha:g} on the cost bases psi",
             "iterations": int(r.mwal.iterations),
             "beta": float(r.mwal.beta),
-            "status": r.mwal.status,
+            "status": r.mwal.status.name,
             "bases": list(BASIS_NAMES),
             "weights": r.weights.tolist(),
             "delta_w": np.asarray(h.delta_w).reshape(len(h.delta_w), -1)[:, 0].tolist(),

@@ -328,7 +328,7 @@ def summarise(
         "learned": np.asarray(pooled.weights).tolist(),
         "angle_deg": float(angle),
         "norm_error": float(norm),
-        "mwal_status": pooled.status,
+        "mwal_status": pooled.status.name,
         "angle_deg_history_every_10": pooled.history.angle_deg[::10, 0].tolist(),
         "delta_w_last": float(pooled.history.delta_w[-1, 0]),
         "forward_failures": int(pooled.history.forward_failures.sum()),
