@@ -37,7 +37,6 @@ __all__ = [
     "hitting_values",
     "impact_metrics",
     "solve_hitting",
-    "torque_gradients",
 ]
 
 #: The three bases of eq. (33), in order.
@@ -157,29 +156,6 @@ def hitting_psi(
         raise ValueError(f"X must be (N+1, NX) and U (N, S), got {X.shape} and {U.shape}")
     tau = actuator_torque(plant, X, U, dynamics)
     return _psi(X[-1:, :1], X[-1:, 1:2], tau.reshape(1, -1), dt, q_target)[0]
-
-
-def torque_gradients(
-    plant: Any, X: np.ndarray, U: np.ndarray, servo: bool
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(tau (N,), dtau/dx (N, NX), dtau/du (N, S)) along a trajectory, exact (C++ AD).
-
-    Without servo x = (q, qdot) and the motor command is u; with servo lag x = (q, qdot,
-    theta, thetadot) and the springs see the motor positions theta, so dtau/du = 0.
-    """
-    N = U.shape[0]
-    X = np.asarray(X, dtype=float)[:N]
-    if servo:
-        S = U.shape[1]
-        d = plant.torque_derivatives(X[:, :1], X[:, 1:2], X[:, 2 : 2 + S])
-        gx = np.zeros((N, X.shape[1]))
-        gx[:, 0] = d["dtau_dq"].reshape(N)
-        gx[:, 1] = d["dtau_dqdot"].reshape(N)
-        gx[:, 2 : 2 + S] = d["dtau_du"].reshape(N, S)
-        return d["tau"].reshape(N), gx, np.zeros_like(U)
-    d = plant.torque_derivatives(X[:, :1], X[:, 1:2], U)
-    gx = np.column_stack([d["dtau_dq"].reshape(N), d["dtau_dqdot"].reshape(N)])
-    return d["tau"].reshape(N), gx, d["dtau_du"].reshape(N, U.shape[1])
 
 
 @dataclass(frozen=True)

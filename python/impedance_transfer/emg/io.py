@@ -326,17 +326,6 @@ class BioPatRecSession:
                 rest.append((a + c, min(a + c + r, n)))
         return {"contraction": con, "rest": rest}
 
-    def movement(self, name: str) -> EmgRecording:
-        """One movement's recording, with 'contraction' and 'rest' segments."""
-        m = self.movement_index(name)
-        return EmgRecording(
-            self.tdata[:, :, m],
-            self.fs,
-            self.channels,
-            source=f"{self.source} [{self.movements[m]}]",
-            segments=self._segments(),
-        )
-
     def concatenate(self, names: Sequence[str]) -> EmgRecording:
         """Movements back to back; segments labelled by movement name plus 'contraction'/'rest'."""
         if not names:
@@ -778,8 +767,3 @@ def write_trial(rec: TrialRecording, path: str | Path, *, precision: int = 9) ->
     else:
         raise ValueError(f"path must end in .csv or .npz, got {str(path)!r}")
     return path
-
-
-def with_source(recs: Iterable[TrialRecording], source: str) -> list[TrialRecording]:
-    """Copies of recordings with a new source label (for in-memory pipelines)."""
-    return [replace(r, source=f"{source}[{i}]") for i, r in enumerate(recs)]

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 from scipy import optimize
 
-from ...plants import HumanWrist, SolveStatus  # noqa: F401  (SolveStatus: documented type)
+from ...plants import HumanWrist
 
 __all__ = [
     "DEFAULT_BOUNDS",
@@ -278,6 +278,7 @@ def identify_wrist(
     s2 = float(res.fun @ res.fun) / dof
     sv = np.linalg.svd(Jm, compute_uv=False)
     cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else math.inf
+    cov_z = None
     try:
         cov_z = s2 * np.linalg.inv(Jm.T @ Jm)
         std = np.sqrt(np.maximum(np.diag(cov_z), 0.0)) * scale
@@ -299,10 +300,7 @@ def identify_wrist(
         dsum = float(2 * theta[i] + theta[j])
         gvec = np.zeros(n)
         gvec[i], gvec[j] = 2 * scale[i], scale[j]
-        try:
-            dsum_se = float(np.sqrt(max(gvec @ cov_z @ gvec, 0.0)))
-        except NameError:
-            dsum_se = math.inf
+        dsum_se = math.inf if cov_z is None else float(np.sqrt(max(gvec @ cov_z @ gvec, 0.0)))
     at_bound = [nm for nm, v, a, b, t in zip(names, theta, lo, hi, tol) if v - a < t or b - v < t]
     return Identification(
         plant=fitted,

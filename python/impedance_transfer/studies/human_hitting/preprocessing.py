@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import signal
 
-from ...emg.io import WRIST_CHANNELS, TrialRecording, RecordingError
+from ...emg.io import WRIST_CHANNELS, RecordingError, TrialRecording
 
 __all__ = [
     "AlignedTrial",
@@ -40,7 +40,6 @@ __all__ = [
     "interval_average",
     "mean_trajectories",
     "velocity",
-    "zoh_sample",
 ]
 
 
@@ -254,12 +253,6 @@ def align_trials(recs: Sequence[TrialRecording], settings: PreprocessSettings | 
     if len(rates) > 1:
         raise ValueError(f"recordings have different sample rates {sorted(rates)} Hz")
     return [align_trial(r, settings) for r in recs]
-
-
-def zoh_sample(t: np.ndarray, time: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Sample a zero-order-hold signal (y[k] held over [time[k], time[k+1])) at times t."""
-    k = np.clip(np.searchsorted(time, np.asarray(t) + 1e-12, side="right") - 1, 0, len(time) - 1)
-    return np.asarray(y)[k]
 
 
 def interval_average(tau: np.ndarray, y: np.ndarray, edges: np.ndarray) -> np.ndarray:
