@@ -1,4 +1,4 @@
-"""The robots' "similar capabilities" calibration (calibration.py) against the shipped defaults."""
+"""The robots' "similar capabilities" calibration (studies/table1/calibration.py) against the shipped defaults."""
 
 from __future__ import annotations
 
@@ -6,8 +6,11 @@ import numpy as np
 import pytest
 from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
 from impedance_transfer.studies.table1.calibration import (
+    SEA_Q0_LIMIT,
     CapabilityTargets,
     SEAFitSettings,
+    _maccepa_commands,
+    _maccepa_torque_field,
     calibrate_maccepa,
     calibrated_robots,
     capability_targets,
@@ -106,8 +109,6 @@ def test_maccepa_torque_criterion_is_the_least_squares_kappa():
     """criterion="torque": kappa minimises the torque mismatch to the expert under the feature
     correspondence (closed form; perturbing it either way increases the error), and trades
     stiffness range for it: the MACCEPA ends weaker in stiffness than the wrist."""
-    from impedance_transfer.studies.table1.calibration import _maccepa_commands, _maccepa_torque_field
-
     wrist = HumanWrist()
     t = capability_targets(wrist)
     by_k = calibrate_maccepa(t, expert=wrist, criterion="stiffness")
@@ -144,8 +145,6 @@ def test_maccepa_calibration_bad_input():
 def test_calibrated_robots_follow_the_expert():
     """The robots are calibrated to whichever expert is given: its equilibrium range (the SEA
     capped at SEA_Q0_LIMIT) and stiffness range."""
-    from impedance_transfer.studies.table1.calibration import SEA_Q0_LIMIT
-
     wrist = HumanWrist(g_r=[0.012, 0.012])
     t = capability_targets(wrist)
     robots, rec = calibrated_robots(None, wrist, "torque")

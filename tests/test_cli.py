@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+from impedance_transfer import cli
 from impedance_transfer.cli import main
 from impedance_transfer.plants import REGISTRY
 
@@ -23,8 +24,6 @@ def test_default_job_writes_ranges_and_figure(tmp_path, capsys) -> None:
 
 def test_no_command_runs_the_table1_study(monkeypatch, tmp_path) -> None:
     """`impedance-transfer` alone dispatches to the main job, reproduce table1."""
-    from impedance_transfer import cli
-
     seen = {}
 
     def fake(args):

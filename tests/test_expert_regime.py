@@ -5,9 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
-
+from impedance_transfer.hitting import HittingTask
+from impedance_transfer.plants import HumanWrist
 from impedance_transfer.studies.table1.expert import (
     PAPER_EXPERT_COST,
     expert_for,
@@ -15,8 +14,6 @@ from impedance_transfer.studies.table1.expert import (
     mean_optimal_cost,
     start_grid,
 )
-from impedance_transfer.hitting import HittingTask
-from impedance_transfer.plants import HumanWrist
 
 TASK = HittingTask()
 

@@ -10,14 +10,23 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from hitting_shooting import ShootingSettings, hitting_objective
 from hitting_shooting import hitting_psi as shooting_psi
 from hitting_shooting import solve_hitting as shooting_solve
+from impedance_transfer.cli import main
 from impedance_transfer.hitting import HittingTask, hitting_psi, solve_hitting
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, integrator
+from impedance_transfer.studies import human_hitting as hh
+from impedance_transfer.studies.human_hitting import HumanHittingSettings
+from impedance_transfer.studies.human_hitting.subject import (
+    SyntheticSettings,
+    generate_recordings,
+    write_study,
+)
 
 Q_T = math.radians(34.0)
 W = np.array([0.997, 0.0025, 0.0005])
@@ -92,8 +101,6 @@ def test_synthetic_subject_is_an_ilqg_controller():
     """Noise-free, no jitter: the closed-loop ILQG policy reproduces the open-loop plan (the
     gains act only on deviations); the noise-aware plan differs from the deterministic one
     (ilqg.Noise is used) and still hits the ball."""
-    from impedance_transfer.studies.human_hitting.subject import SyntheticSettings, generate_recordings
-
     quiet = {"start_positions_deg": (0.0,), "trials_per_start": 1, "sigma_motor": 0.0,
              "sigma_emg_mult": 0.0, "sigma_emg_add": 0.0, "sigma_angle_deg": 0.0,
              "start_jitter_deg": 0.0, "plan_with_noise": False}
@@ -113,13 +120,11 @@ def test_synthetic_subject_is_an_ilqg_controller():
 
 @pytest.fixture(scope="module")
 def quick_study():
-    from impedance_transfer.studies import human_hitting as hh
-
-    return hh, hh.run(hh.HumanHittingSettings.quick())
+    return hh.run(HumanHittingSettings.quick())
 
 
 def test_learnt_weights_and_transfer(quick_study, tmp_path):
-    hh, r = quick_study
+    r = quick_study
     s = hh.summarise(r)
     w = np.asarray(s["mwal"]["weights"])
     assert w.shape == (3,) and abs(w.sum() - 1) < 1e-9 and np.all(w > 0)
@@ -144,9 +149,21 @@ def test_learnt_weights_and_transfer(quick_study, tmp_path):
     assert paths["png"].stat().st_size > 10_000
 
 
-def test_settings_validation():
-    from impedance_transfer.studies.human_hitting import HumanHittingSettings
+def test_study_reads_a_recordings_folder(quick_study, tmp_path):
+    """write_study -> the study's ``--recordings DIR`` path: the trials and truth.json written
+    for the quick synthetic experiment give back its truth and, to file precision, its
+    learnt weights."""
+    r = quick_study
+    folder = tmp_path / "recordings"
+    paths = write_study(generate_recordings(r.settings.synthetic, r.settings.subject), folder)
+    assert len(paths) == len(r.recordings) and (folder / "truth.json").is_file()
+    again = hh.run(replace(r.settings, recordings=folder))
+    assert [m.n_trials for m in again.means] == [m.n_trials for m in r.means]
+    assert again.truth == json.loads(json.dumps(r.truth))
+    np.testing.assert_allclose(again.weights, r.weights, rtol=1e-5)
 
+
+def test_settings_validation():
     with pytest.raises(ValueError, match="mwal_alpha must be > 0"):
         HumanHittingSettings(mwal_alpha=-300).validate()
     with pytest.raises(ValueError, match="robot must be"):
@@ -155,8 +172,6 @@ def test_settings_validation():
 
 @pytest.mark.slow
 def test_full_study_cli(tmp_path):
-    from impedance_transfer.cli import main
-
     assert main(["reproduce", "human-hitting", "--out", str(tmp_path), "--no-progress"]) == 0
     d = json.loads((tmp_path / "human_hitting.json").read_text())
     assert d["robot"]["inverse_optimal"]["mean_impact_velocity"] > \

@@ -18,7 +18,11 @@ from impedance_transfer.studies.human_hitting.identification import (
     identify_wrist,
 )
 from impedance_transfer.studies.human_hitting.preprocessing import align_trials
-from impedance_transfer.studies.human_hitting.subject import SubjectParams, SyntheticSettings, generate_recordings
+from impedance_transfer.studies.human_hitting.subject import (
+    SubjectParams,
+    SyntheticSettings,
+    generate_recordings,
+)
 
 SUBJECT = SubjectParams()
 TRUE = {"inertia": SUBJECT.inertia, "g_r1": SUBJECT.g_r[0], "g_r2": SUBJECT.g_r[1],

@@ -11,12 +11,11 @@ import os
 import uuid
 
 import numpy as np
+import pylsl
 import pytest
-
-pylsl = pytest.importorskip("pylsl")
-
 from impedance_transfer import emg, plants
 from impedance_transfer.streaming import lsl, online
+from impedance_transfer.tracker import Tracker, TrackerSettings
 
 _SESSION = f"impedance-transfer-test-{os.getpid()}-{uuid.uuid4().hex[:8]}"
 pylsl.set_config_content(
@@ -141,18 +140,7 @@ def test_inlet_not_found_and_bad_arguments():
         lsl.EmgInlet()
 
 
-def _has_tracker() -> bool:
-    try:
-        import impedance_transfer.tracker  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-@pytest.mark.skipif(not _has_tracker(), reason="the eq. 18 tracker API is not on this branch yet")
 def test_live_chain_with_tracker_matches_offline_track(chain):
-    from impedance_transfer.tracker import Tracker, TrackerSettings
-
     rec, f, norm, mapping = chain
     robot = mapping.robot
     lo, hi = robot.command_bounds

@@ -11,7 +11,6 @@ import math
 
 import numpy as np
 import pytest
-
 from impedance_transfer.mwal import (
     Demonstrations,
     ForwardResult,

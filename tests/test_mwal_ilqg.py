@@ -14,13 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
-
 from impedance_transfer import HumanWrist
-from impedance_transfer.studies.table1 import ilqg_forward, start_states
 from impedance_transfer.hitting import HittingTask, hitting_values, solve_hitting
 from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal, weight_error
+from impedance_transfer.studies.table1 import ilqg_forward, start_states
 
 
 def _run(w_true, alpha, iterations=150, n=8):

@@ -6,10 +6,6 @@ import json
 
 import numpy as np
 import pytest
-
-pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
-pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
-
 from impedance_transfer.cli import main as cli_main
 from impedance_transfer.studies import table1
 

@@ -91,26 +91,12 @@ def test_biopatrec_input_phases_and_calibration():
     assert np.all(inp.normaliser.mvc > 3 * inp.normaliser.rest)
 
 
-# -- the study (needs the eq. 18 tracker) ----------------------------------------------------
-def _has_tracker() -> bool:
-    try:
-        import impedance_transfer.tracker  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-pytestmark_tracker = pytest.mark.skipif(
-    not _has_tracker(), reason="the eq. 18 tracker API is not on this branch yet"
-)
-
-
+# -- the study ---------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def short_result():
     return tele.run(tele.synthetic_input(seed=0, protocol=SHORT))
 
 
-@pytestmark_tracker
 def test_short_study_tracks_q0_and_k_with_small_delay(short_result):
     res = short_result
     assert set(res.robots) == {"maccepa", "edinburgh_sea"}
@@ -137,7 +123,6 @@ def test_short_study_tracks_q0_and_k_with_small_delay(short_result):
     assert res.robots["maccepa"].reach_rmse < 0.005
 
 
-@pytestmark_tracker
 def test_servo_lag_is_the_delay(short_result):
     """Without servo lag realised = the commands' features and only the tracker's delay is
     left; the servo adds about 2 / alpha to it."""
@@ -169,7 +154,6 @@ def test_reachable_distance_of_the_sea_and_maccepa():
     assert np.all(d < 0.02)  # the MACCEPA's reachable set is its whole range rectangle
 
 
-@pytestmark_tracker
 def test_maccepa_realises_stiffness_with_u2(short_result):
     r = short_result.robots["maccepa"]
     assert r.k_command_corr[1] > 0.95  # k linear in the pretension u2 at equilibrium
@@ -180,14 +164,12 @@ def test_maccepa_realises_stiffness_with_u2(short_result):
     assert swing[1] > 3 * swing[0]  # co-contraction spikes move u2, barely u1
 
 
-@pytestmark_tracker
 def test_each_cocontraction_spike_gives_a_stiffness_spike(short_result):
     for name, r in short_result.robots.items():
         assert len(r.spikes["drive_peaks"]) == SHORT.spikes, (name, r.spikes)
         assert r.spikes["matched"] == SHORT.spikes, (name, r.spikes)
 
 
-@pytestmark_tracker
 def test_flexor_activation_raises_robot_q0(short_result):
     res = short_result
     d = res.activation[:, 0] - res.activation[:, 1]
@@ -196,7 +178,6 @@ def test_flexor_activation_raises_robot_q0(short_result):
         assert np.corrcoef(d[: d.size - n], r.phi[n:, 0])[0, 1] > 0.9, name
 
 
-@pytestmark_tracker
 def test_cli_writes_json_and_figures(tmp_path):
     argv = ["teleop", "--out", str(tmp_path), "--duration", "2.0", "--robots", "maccepa"]
     assert cli_main(argv) == 0
@@ -209,7 +190,6 @@ def test_cli_writes_json_and_figures(tmp_path):
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
 
 
-@pytestmark_tracker
 @pytest.mark.slow
 def test_full_25s_study():
     res = tele.run()
@@ -228,7 +208,6 @@ def biopatrec_result():
     return inp, tele.run(inp)
 
 
-@pytestmark_tracker
 @has_biopatrec
 def test_biopatrec_study_flexion_moves_q0_up(biopatrec_result):
     inp, res = biopatrec_result
@@ -243,7 +222,6 @@ def test_biopatrec_study_flexion_moves_q0_up(biopatrec_result):
     assert np.all(np.isfinite(r.phi))
 
 
-@pytestmark_tracker
 @has_biopatrec
 def test_biopatrec_sea_q0_error_is_its_reachable_set(biopatrec_result):
     """The Edinburgh SEA's q0 error on the recording stays high with the lag removed because

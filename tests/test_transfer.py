@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa
-from impedance_transfer.studies.table1.calibration import calibrated_robots
+from impedance_transfer import EdinburghSEA, HumanWrist, Maccepa, ilqg
 from impedance_transfer.hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
+from impedance_transfer.studies.table1.calibration import calibrated_robots
 from impedance_transfer.transfer import (
+    FeatureTransferSettings,
     direct_transfer,
+    feature_transfer,
+    inverse_optimal_transfer,
     map_commands,
     trajectory_from_commands,
 )
@@ -90,7 +93,6 @@ def test_direct_route_trajectory_is_consistent():
 
 @pytest.fixture(scope="module")
 def expert_solution():
-    pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module (issue: ILQG)")
     X0 = np.array([[np.deg2rad(-10.0), 0.0], [np.deg2rad(-20.0), 0.0]])
     return X0, solve_hitting(HumanWrist(), X0, TASK.weights, TASK)
 
@@ -109,8 +111,6 @@ def test_expert_reaches_target(expert_solution):
 def test_eq33_values_are_ilqgs_own(expert_solution):
     """hitting_values (the scores of Table I and MWAL's expert values) equal ILQG's psi and
     cost exactly: same discretisation (RK4, held commands, left Riemann sum of tau^2)."""
-    from impedance_transfer import ilqg
-
     X0, _ = expert_solution
     robots = calibrated_robots()[0]
     for plant in (HumanWrist(), robots["edinburgh_sea"], robots["maccepa"]):
@@ -123,9 +123,6 @@ def test_eq33_values_are_ilqgs_own(expert_solution):
 
 def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_solution):
     """Route machinery: wrist -> wrist, both routes give back the expert's trajectory."""
-    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
-    from impedance_transfer.transfer import feature_transfer
-
     X0, sol = expert_solution
     w = HumanWrist()
     for i in range(len(X0)):
@@ -155,9 +152,6 @@ def test_direct_route_reaches_target_on_the_sea(expert_solution):
     "the deflection) and the link swings away (README, Simulation study)"))
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
 def test_feature_route_reaches_target(expert_solution, robot):
-    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
-    from impedance_transfer.transfer import feature_transfer
-
     X0, sol = expert_solution
     r = calibrated_robots()[0][robot]
     trs = [feature_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, robot)
@@ -166,9 +160,6 @@ def test_feature_route_reaches_target(expert_solution, robot):
 
 
 def test_feature_route_tracks_the_mapped_features_on_the_maccepa(expert_solution):
-    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
-    from impedance_transfer.transfer import feature_transfer
-
     X0, sol = expert_solution
     r = calibrated_robots()[0]["maccepa"]
     for i in range(len(X0)):
@@ -178,8 +169,6 @@ def test_feature_route_tracks_the_mapped_features_on_the_maccepa(expert_solution
 
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
 def test_inverse_optimal_route_reaches_target_and_beats_expert_commands(expert_solution, robot):
-    from impedance_transfer.transfer import inverse_optimal_transfer
-
     X0, sol = expert_solution
     r = calibrated_robots()[0][robot]
     trs = inverse_optimal_transfer(r, X0, TASK.weights, TASK, robot)
@@ -193,7 +182,6 @@ def test_inverse_optimal_route_reaches_target_and_beats_expert_commands(expert_s
 
 
 def test_solve_hitting_bad_input():
-    pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
     w = HumanWrist()
     X0 = np.zeros((2, 2))
     with pytest.raises(ValueError, match="weights must have shape"):
@@ -218,9 +206,6 @@ def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solu
     Tracker.command_for(first target) tracks the mapped features more closely than starting
     from the box centre; re-seeding where the tracker stalls tracks closer still, from either
     start."""
-    pytest.importorskip("impedance_transfer.tracker", reason="needs the tracker module")
-    from impedance_transfer.transfer import FeatureTransferSettings, feature_transfer
-
     X0, sol = expert_solution
     sea = calibrated_robots()[0]["edinburgh_sea"]
     err, reseeded = {}, {}

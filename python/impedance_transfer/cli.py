@@ -10,6 +10,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from .studies import human_hitting, ranges, table1, teleoperation
+
 
 def add_ranges(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -22,8 +24,6 @@ def add_ranges(sub: argparse._SubParsersAction) -> None:
 
 
 def run_ranges(args: argparse.Namespace) -> int:
-    from .studies import ranges
-
     ranges.main(out=args.out, grid=args.grid)
     return 0
 
@@ -57,8 +57,6 @@ def add_teleop(sub: argparse._SubParsersAction) -> None:
 
 
 def run_teleop(args: argparse.Namespace) -> int:
-    from .studies import teleoperation
-
     settings = teleoperation.TeleopSettings(
         servo=not args.no_servo,
         servo_alpha=args.servo_alpha,
@@ -74,14 +72,10 @@ def run_teleop(args: argparse.Namespace) -> int:
 
 
 def reproduce_teleop(args: argparse.Namespace) -> int:
-    from .studies import teleoperation
-
     teleoperation.main(out=args.out, seed=args.seed, duration=5.0 if args.quick else None)
     return 0
 
 def reproduce_table1(args: argparse.Namespace) -> int:
-    from .studies import table1
-
     res = table1.main(out=args.out, quick=args.quick, seed=args.seed,
                       progress=not args.no_progress, expert=args.expert.replace("-", "_"))
     sec = ", ".join(f"{k} {v:.2f} s" for k, v in res.seconds.items())
@@ -91,8 +85,6 @@ def reproduce_table1(args: argparse.Namespace) -> int:
 
 
 def reproduce_human_hitting(args: argparse.Namespace) -> int:
-    from .studies import human_hitting
-
     r = human_hitting.main(out=args.out, recordings=args.recordings, quick=args.quick,
                            seed=args.seed, progress=not args.no_progress)
     sec = ", ".join(f"{k} {v:.2f} s" for k, v in r.seconds.items())

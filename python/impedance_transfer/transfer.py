@@ -28,6 +28,7 @@ import numpy as np
 
 from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
+from .tracker import Tracker, TrackerSettings
 
 __all__ = [
     "FeatureTransferSettings",
@@ -76,11 +77,6 @@ class RobotTrajectory:
     def qdot(self) -> np.ndarray:
         return self.states[:, 1]
 
-    @property
-    def terminal_error(self) -> float:
-        """q(T) - q* [rad] (needs the task's q*; stored in info by the routes)."""
-        return float(self.states[-1, 0] - self.info["q_target"])
-
 
 def trajectory_from_commands(
     plant: Plant,
@@ -107,8 +103,6 @@ def trajectory_from_commands(
     qd = X[:-1, plant.P : 2 * plant.P]
     tau = np.asarray(plant.torque(q, qd, U)).reshape(task.steps)
     psi = hitting_values(plant, X, U, task)
-    inf = {"q_target": task.q_target}
-    inf.update(info or {})
     return RobotTrajectory(
         route=route,
         plant=name,
@@ -121,7 +115,7 @@ def trajectory_from_commands(
         psi=psi,
         cost=float(eq33_cost(psi, task.weights)),
         ok=bool(ok),
-        info=inf,
+        info=dict(info or {}),
     )
 
 
@@ -214,8 +208,6 @@ def feature_transfer(
     settings: FeatureTransferSettings | None = None,
 ) -> RobotTrajectory:
     """Feature-based imitation: expert (q0, k)(u) -> normalised -> robot ranges -> tracker."""
-    from .tracker import Tracker, TrackerSettings
-
     s = FeatureTransferSettings() if settings is None else settings
     U_e = np.asarray(expert_controls, dtype=float)
     if U_e.shape != (task.steps, expert.S):

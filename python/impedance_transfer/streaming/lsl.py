@@ -1,4 +1,4 @@
-"""Lab Streaming Layer (pylsl) transport for the online chain of :mod:`impedance_transfer.online`.
+"""Lab Streaming Layer (pylsl) transport for the online chain of :mod:`.online`.
 
 - :class:`EmgInlet` resolves an EMG stream by ``source_id`` (and/or name), reads its rate and
   channel labels, and pulls chunks as (samples (n, C), timestamps (n,)) NumPy arrays.
@@ -10,7 +10,8 @@
 - :class:`ReplayOutlet` plays a recording as an LSL stream (tests, demos); it can drop samples,
   inject NaN and stop early to exercise the fault paths.
 
-pylsl is an optional dependency (``pip install impedance-transfer[lsl]``), imported on use.
+pylsl is an optional dependency (``pip install impedance-transfer[lsl]``): importing this
+module needs it, the rest of the package does not.
 To keep streams on one machine, give liblsl a config with ``[multicast] ResolveScope = machine``
 (``pylsl.set_config_content`` before the first LSL call, or the LSLAPICFG variable).
 """
@@ -25,6 +26,12 @@ from typing import Any
 
 import numpy as np
 
+try:
+    import pylsl
+except ImportError as e:  # pylsl is the optional extra [lsl]; only this module needs it
+    raise ImportError("impedance_transfer.streaming.lsl needs pylsl: "
+                      "pip install 'impedance-transfer[lsl]'") from e
+
 from ..emg.io import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
 
@@ -38,16 +45,7 @@ __all__ = [
 ]
 
 
-def _pylsl() -> Any:
-    try:
-        import pylsl
-    except ImportError as e:  # pragma: no cover - depends on the environment
-        raise ImportError("LSL streaming needs pylsl: pip install 'impedance-transfer[lsl]'") from e
-    return pylsl
-
-
 def _stream_info(name: str, stype: str, labels: Sequence[str], fs: float, source_id: str) -> Any:
-    pylsl = _pylsl()
     info = pylsl.StreamInfo(name, stype, len(labels), float(fs), pylsl.cf_double64, source_id)
     chans = info.desc().append_child("channels")
     for lab in labels:
@@ -74,7 +72,6 @@ class EmgInlet:
         resolve_timeout: float = 5.0,
         max_buflen: int = 60,
     ) -> None:
-        pylsl = _pylsl()
         terms = []
         if source_id is not None:
             terms.append(f"source_id='{source_id}'")
@@ -131,7 +128,6 @@ class ImpedanceOutlet:
         feature_labels: Sequence[str] = ("q0_target", "k_target"),
         command_labels: Sequence[str] = (),
     ) -> None:
-        pylsl = _pylsl()
         self.labels = (*(f"a_{a}" for a in activation_labels), *feature_labels, *command_labels)
         self._outlet = pylsl.StreamOutlet(
             _stream_info(name, "Impedance", self.labels, fs, source_id)
@@ -277,7 +273,6 @@ class ReplayOutlet:
         stop_after: int | None = None,
         wait_for_consumer: float = 5.0,
     ) -> None:
-        pylsl = _pylsl()
         self.rec = rec
         self.speed = float(speed)
         if not self.speed > 0:

@@ -33,9 +33,12 @@ from typing import Any
 
 import numpy as np
 
+from ...emg.io import TrialRecording, read_trials
 from ...hitting import BASIS_NAMES, HittingTask, hitting_psi, impact_metrics, solve_hitting
-from .identification import Identification, IdentificationSettings, Segment, identify_wrist
+from ...mwal import Demonstrations, ForwardResult, MWALSettings, mwal
 from ...plants import EdinburghSEA
+from ...plotting import plot_fig9
+from .identification import Identification, IdentificationSettings, Segment, identify_wrist
 from .preprocessing import (
     AlignedTrial,
     MeanTrajectory,
@@ -43,7 +46,6 @@ from .preprocessing import (
     align_trials,
     mean_trajectories,
 )
-from ...emg.io import TrialRecording, read_trials
 from .subject import SubjectParams, SyntheticSettings, generate_recordings, holding_command
 
 __all__ = [
@@ -143,8 +145,6 @@ def _robot_start(robot: EdinburghSEA, q: float, servo: bool) -> np.ndarray:
 
 def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> HumanHittingResult:
     """Run the study; ``progress`` is an optional callable taking a status line."""
-    from ...mwal import Demonstrations, ForwardResult, MWALSettings, mwal
-
     s = settings or HumanHittingSettings()
     s.validate()
     say = progress or (lambda msg: None)
@@ -309,8 +309,6 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
 
 
 def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
-    from ...plotting import plot_fig9
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(r)

@@ -35,9 +35,9 @@ import numpy as np
 from scipy import optimize, signal
 
 from ... import ilqg
+from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist
-from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 
 __all__ = [
     "SubjectParams",

@@ -36,11 +36,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
-from .calibration import MACCEPA_CRITERIA, calibrated_robots
+from ... import ilqg
 from ...hitting import BASIS_NAMES, HittingSolution, HittingTask, hitting_values, solve_hitting
 from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
 from ...plants import Plant
+from ...plotting import plot_fig5, plot_fig6
 from ...transfer import (
     FeatureTransferSettings,
     RobotTrajectory,
@@ -49,6 +51,7 @@ from ...transfer import (
     inverse_optimal_transfer,
     trajectory_from_commands,
 )
+from .calibration import MACCEPA_CRITERIA, calibrated_robots
 from .expert import EXPERT_REGIMES, expert_for
 
 #: Table I of the paper (mean, sd), and the expert's demonstration cost.
@@ -109,9 +112,7 @@ class Table1Settings:
         return REGIME_DEFAULTS[self.expert][name] if v is None else v
 
     def ilqg_settings(self) -> Any:
-        from ...ilqg import Settings
-
-        return Settings(gradient_tolerance=self.ilqg_gradient_tolerance)
+        return ilqg.IlqgSettings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
     @classmethod
     def quick(cls, seed: int = 0, **overrides: Any) -> Table1Settings:
@@ -186,8 +187,6 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     n_mwal = s.mwal_iterations * (2 if s.per_demonstration else 1)
     bar = None
     if progress:
-        from tqdm import tqdm
-
         bar = tqdm(total=n_mwal + 6, desc="table1", unit="step", leave=False)
 
     def tick(n: int = 1) -> None:
@@ -453,8 +452,6 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
 
 
 def write(result: Table1Result, out: Path) -> dict[str, Path]:
-    from ...plotting import plot_fig5, plot_fig6
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     doc = dict(result.summary)

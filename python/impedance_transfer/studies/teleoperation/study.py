@@ -35,7 +35,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from ... import emg, plants
+from ... import emg, plants, plotting
+from ...tracker import Tracker, TrackerSettings, TrackerStatus
 from .metrics import aligned_rmse, reachable_distance, spike_match, tracking_lag, tracking_rmse
 
 __all__ = [
@@ -219,8 +220,6 @@ class RobotTracking:
 
     def status_fractions(self) -> dict[str, float]:
         """Fraction of control periods with each TrackerStatus bit set (only bits seen)."""
-        from ...tracker import TrackerStatus
-
         st = np.asarray(self.status)
         out = {}
         for f in TrackerStatus:
@@ -298,8 +297,6 @@ def track_robot(
     phases: dict[str, tuple[float, float]],
     settings: TeleopSettings,
 ) -> RobotTracking:
-    from ...tracker import Tracker, TrackerSettings
-
     if name not in plants.ROBOTS:
         raise ValueError(f"robot {name!r} is not one of {sorted(plants.ROBOTS)}")
     robot = plants.ROBOTS[name]()
@@ -408,8 +405,6 @@ def main(
     duration: float | None = None,
 ) -> TeleopResult:
     """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
-    from ... import plotting
-
     settings = TeleopSettings() if settings is None else settings
     inp = (
         synthetic_input(seed=seed, settings=settings.filter)
