@@ -103,9 +103,9 @@ class ChunkOutput:
     activation (n, C); phi_human (n, NF) the wrist's (q0, k); phi_target (n, NF) on the robot's
     ranges (None without a robot); u (n, S) the command sent after each sample's tracker step,
     i.e. the one held over the next control period (None without a tracker). For a stream
-    started at ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after`` (TrackResult.u[t]
-    is the command held over period t, so its row 0 is u_init itself). timestamps (n,) as
-    received (None if not given).
+    started at ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after``
+    (``TrackerResult.u[t]`` is the command held over period t, so its row 0 is u_init itself).
+    timestamps (n,) as received (None if not given).
     """
 
     activation: np.ndarray

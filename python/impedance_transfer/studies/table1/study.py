@@ -167,7 +167,7 @@ def start_states(rng: np.random.Generator, n: int, start_deg: tuple[float, float
 
 
 def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
-    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.Settings`` or None), warm started per
+    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.IlqgSettings`` or None), warm started per
     start state from the previous iteration."""
 
     def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
