@@ -1,4 +1,5 @@
-"""The robots' "similar capabilities" calibration (studies/table1/calibration.py) against the shipped defaults."""
+"""The robots' "similar capabilities" calibration (studies/table1/calibration.py) against the
+shipped defaults."""
 
 from __future__ import annotations
 

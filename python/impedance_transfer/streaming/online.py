@@ -1,4 +1,5 @@
-"""Online EMG-to-impedance chain, one chunk at a time (transport-free; see lsl.py for LSL).
+"""Online EMG-to-impedance chain, one chunk at a time (transport-free; :mod:`.lsl` carries it
+over LSL).
 
 raw EMG chunk -> :class:`~impedance_transfer.emg.StreamingEmgFilter` (causal, state carried)
 -> :class:`~impedance_transfer.emg.Normaliser` -> wrist model q0, k (eqs. 31-32) -> robot

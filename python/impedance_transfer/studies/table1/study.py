@@ -91,19 +91,18 @@ class Table1Settings:
     task: HittingTask = field(default_factory=HittingTask)
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
     # The expert: "printed" (the paper's parameters) or "paper_cost" (g_r fitted so that the
-    # expert's mean cost is the paper's -0.026; expert.py).
+    # expert's mean cost is the paper's -0.026; .expert).
     expert: str = "printed"
     # The SEA's equilibrium range [rad]; None = the expert's own, capped at 1 rad
     # (calibration.SEA_Q0_LIMIT; the printed wrist's +-1.857 rad is beyond the SEA's reach).
     sea_q0_target: float | None = None
     # What the MACCEPA's spring constant matches: "torque" (the expert's torques under the
-    # feature correspondence) or "stiffness" (the expert's stiffness range); calibration.py.
+    # feature correspondence) or "stiffness" (the expert's stiffness range); .calibration.
     maccepa_calibration: str | None = None  # None = the regime's (REGIME_DEFAULTS)
     reach_tolerance_deg: float = 2.0
-    # ILQG's projected-gradient tolerance: at 1e-9 (the solver default) about 1 % of the
-    # warm-started MWAL solves used to end 'stalled' at 1e-9..7e-9, at the same optimum as a
-    # cold converged solve; since the line search takes round-off-level steps they converge,
-    # and 1e-8 only saves their last iterations.
+    # ILQG's projected-gradient tolerance, 1e-8 rather than the solver default 1e-9: the
+    # warm-started MWAL solves reach the same optimum at either (the line search takes
+    # round-off-level steps there); 1e-8 saves their last iterations.
     ilqg_gradient_tolerance: float = 1e-8
 
     def resolved(self, name: str) -> Any:
