@@ -10,14 +10,23 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
-from hitting_shooting import ShootingSettings, hitting_objective, solve_hitting
+from hitting_shooting import ShootingSettings, hitting_objective
 from hitting_shooting import hitting_psi as shooting_psi
-from impedance_transfer.forward import solve_hitting_batch
-from impedance_transfer.hitting import hitting_psi
+from hitting_shooting import solve_hitting as shooting_solve
+from impedance_transfer.cli import main
+from impedance_transfer.hitting import HittingTask, hitting_psi, solve_hitting
 from impedance_transfer.plants import EdinburghSEA, HumanWrist, integrator
+from impedance_transfer.studies import human_hitting as hh
+from impedance_transfer.studies.human_hitting import HumanHittingSettings
+from impedance_transfer.studies.human_hitting.subject import (
+    SyntheticSettings,
+    generate_recordings,
+    write_study,
+)
 
 Q_T = math.radians(34.0)
 W = np.array([0.997, 0.0025, 0.0005])
@@ -39,7 +48,7 @@ def test_shooting_gradient_matches_finite_differences(servo):
 
 
 def test_shooting_solution_is_a_box_kkt_point():
-    r = solve_hitting(HumanWrist.full_muscle_model(), [0.0, 0.0], W, Q_T, 0.2, 0.01)
+    r = shooting_solve(HumanWrist.full_muscle_model(), [0.0, 0.0], W, Q_T, 0.2, 0.01)
     assert r.projected_gradient < 1e-4
     assert abs(math.degrees(r.states[-1, 0]) - 34.0) < 1.0  # hits the ball
     assert r.states[-1, 1] > 5.0  # fast
@@ -54,10 +63,10 @@ def test_ilqg_agrees_with_shooting(robot):
     else:
         plant, servo, T, dt = HumanWrist.full_muscle_model(), False, 0.2, 0.01
         X0 = np.array([[0.0, 0.0], [np.radians(-20), 0.0]])
-    a = solve_hitting_batch(plant, X0, W, Q_T, T, dt, servo=servo)
+    a = solve_hitting(plant, X0, W, HittingTask(q_target=Q_T, horizon=T, dt=dt), servo=servo)
     assert np.all(a.ok), a.status
     for j, x0 in enumerate(X0):
-        b = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo,
+        b = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo,
                           settings=ShootingSettings(starts=2))
         # ILQG's own psi equals the test-side evaluation of its trajectory
         psi_own = shooting_psi(plant, a.states[j], a.controls[j], dt, Q_T, servo)
@@ -66,33 +75,32 @@ def test_ilqg_agrees_with_shooting(robot):
         # from its own starts (up to 1e-4 relative) ...
         assert a.cost[j] <= b.cost + 1e-4 * abs(b.cost), (j, a.cost[j], b.cost)
         # ... and a local optimum: shooting started at ILQG's commands cannot improve on it
-        c = solve_hitting(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
+        c = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
                           settings=ShootingSettings(starts=0))
         assert c.cost >= a.cost[j] - 1e-6 * abs(a.cost[j]), (j, a.cost[j], c.cost)
 
 
-def test_forward_psi_matches_library_hitting_psi():
+def test_ilqg_psi_matches_library_hitting_psi():
     plant = HumanWrist.full_muscle_model()
-    a = solve_hitting_batch(plant, [[0.0, 0.0], [-0.3, 0.0]], W, Q_T, 0.2, 0.01)
+    task = HittingTask(q_target=Q_T, horizon=0.2, dt=0.01)
+    a = solve_hitting(plant, [[0.0, 0.0], [-0.3, 0.0]], W, task)
     for x, u, p in zip(a.states, a.controls, a.psi):
         np.testing.assert_allclose(hitting_psi(plant, x, u, 0.01, Q_T), p, rtol=1e-9, atol=1e-12)
     # per-row weights are solved per distinct weight vector, in input order
     W2 = np.array([W, [0.99, 0.008, 0.002]])
-    b = solve_hitting_batch(plant, [[0.0, 0.0], [0.0, 0.0]], W2, Q_T, 0.2, 0.01)
+    b = solve_hitting(plant, [[0.0, 0.0], [0.0, 0.0]], W2, task)
     np.testing.assert_allclose(b.psi[0], a.psi[0], rtol=1e-9)
     assert b.psi[1, 1] < b.psi[0, 1]  # more speed weight: faster (psi_2 = -qdot(T))
-    with pytest.raises(ValueError, match="weights must be"):
-        solve_hitting_batch(plant, [[0.0, 0.0]], [1.0, 0.0], Q_T, 0.2, 0.01)
+    with pytest.raises(ValueError, match="weights must have shape"):
+        solve_hitting(plant, [[0.0, 0.0]], [1.0, 0.0], task)
     with pytest.raises(ValueError, match="u_init must have shape"):
-        solve_hitting_batch(plant, [[0.0, 0.0]], W, Q_T, 0.2, 0.01, u_init=np.zeros((20, 2)))
+        solve_hitting(plant, [[0.0, 0.0]], W, task, u_init=np.zeros((20, 2)))
 
 
 def test_synthetic_subject_is_an_ilqg_controller():
     """Noise-free, no jitter: the closed-loop ILQG policy reproduces the open-loop plan (the
     gains act only on deviations); the noise-aware plan differs from the deterministic one
     (ilqg.Noise is used) and still hits the ball."""
-    from impedance_transfer.synthetic import SyntheticSettings, generate_recordings
-
     quiet = {"start_positions_deg": (0.0,), "trials_per_start": 1, "sigma_motor": 0.0,
              "sigma_emg_mult": 0.0, "sigma_emg_add": 0.0, "sigma_angle_deg": 0.0,
              "start_jitter_deg": 0.0, "plan_with_noise": False}
@@ -112,13 +120,11 @@ def test_synthetic_subject_is_an_ilqg_controller():
 
 @pytest.fixture(scope="module")
 def quick_study():
-    from impedance_transfer.experiments import human_hitting as hh
-
-    return hh, hh.run(hh.HumanHittingSettings.quick())
+    return hh.run(HumanHittingSettings.quick())
 
 
 def test_learnt_weights_and_transfer(quick_study, tmp_path):
-    hh, r = quick_study
+    r = quick_study
     s = hh.summarise(r)
     w = np.asarray(s["mwal"]["weights"])
     assert w.shape == (3,) and abs(w.sum() - 1) < 1e-9 and np.all(w > 0)
@@ -143,9 +149,21 @@ def test_learnt_weights_and_transfer(quick_study, tmp_path):
     assert paths["png"].stat().st_size > 10_000
 
 
-def test_settings_validation():
-    from impedance_transfer.experiments.human_hitting import HumanHittingSettings
+def test_study_reads_a_recordings_folder(quick_study, tmp_path):
+    """write_study -> the study's ``--recordings DIR`` path: the trials and truth.json written
+    for the quick synthetic experiment give back its truth and, to file precision, its
+    learnt weights."""
+    r = quick_study
+    folder = tmp_path / "recordings"
+    paths = write_study(generate_recordings(r.settings.synthetic, r.settings.subject), folder)
+    assert len(paths) == len(r.recordings) and (folder / "truth.json").is_file()
+    again = hh.run(replace(r.settings, recordings=folder))
+    assert [m.n_trials for m in again.means] == [m.n_trials for m in r.means]
+    assert again.truth == json.loads(json.dumps(r.truth))
+    np.testing.assert_allclose(again.weights, r.weights, rtol=1e-5)
 
+
+def test_settings_validation():
     with pytest.raises(ValueError, match="mwal_alpha must be > 0"):
         HumanHittingSettings(mwal_alpha=-300).validate()
     with pytest.raises(ValueError, match="robot must be"):
@@ -154,8 +172,6 @@ def test_settings_validation():
 
 @pytest.mark.slow
 def test_full_study_cli(tmp_path):
-    from impedance_transfer.cli import main
-
     assert main(["reproduce", "human-hitting", "--out", str(tmp_path), "--no-progress"]) == 0
     d = json.loads((tmp_path / "human_hitting.json").read_text())
     assert d["robot"]["inverse_optimal"]["mean_impact_velocity"] > \

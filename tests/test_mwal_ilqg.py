@@ -14,13 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-pytest.importorskip("impedance_transfer.ilqg", reason="needs the ILQG module")
-
 from impedance_transfer import HumanWrist
-from impedance_transfer.experiments.table1 import ilqg_forward, start_states
 from impedance_transfer.hitting import HittingTask, hitting_values, solve_hitting
 from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal, weight_error
+from impedance_transfer.studies.table1 import ilqg_forward, start_states
 
 
 def _run(w_true, alpha, iterations=150, n=8):
@@ -28,8 +25,8 @@ def _run(w_true, alpha, iterations=150, n=8):
     expert = HumanWrist()
     X0 = start_states(np.random.default_rng(1), n, (-20.0, 0.0))
     demo = solve_hitting(expert, X0, w_true, task)
-    assert demo["ok"].sum() >= n - 2  # ILQG from the box midpoint: converged (a few stall)
-    D = Demonstrations(demo["states"], demo["controls"])
+    assert demo.ok.sum() >= n - 2  # ILQG from the box midpoint: converged (a few stall)
+    D = Demonstrations(demo.states, demo.controls)
     return mwal(D, lambda X, U: hitting_values(expert, X, U, task), ilqg_forward(expert, task),
                 MWALSettings(alpha=alpha, iterations=iterations), w_true=w_true)
 

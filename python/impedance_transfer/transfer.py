@@ -10,9 +10,9 @@
 - inverse optimal: the weights learnt by MWAL on the expert, then ILQG on the robot with the
   corresponding bases ((q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's own torque).
 
-The task, eq. (33) and its ILQG solve live in :mod:`impedance_transfer.hitting` (re-exported
-here). Every route returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the
-trajectory's per-basis values and true-cost score), so they are scored and plotted alike.
+The task, eq. (33) and its ILQG solve live in :mod:`impedance_transfer.hitting`. Every route
+returns a :class:`RobotTrajectory` (states, commands, q0, k, torque, and the trajectory's
+per-basis values and true-cost score), so they are scored and plotted alike.
 
 Discretisation (shared with ILQG so scores and MWAL values are comparable): N = T / dt steps,
 commands held over each step, states integrated by ``task.method`` (RK4 by default), terminal
@@ -26,24 +26,17 @@ from typing import Any
 
 import numpy as np
 
-from .hitting import BASIS_NAMES, HittingTask, eq33_cost, hitting_values, solve_hitting
+from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
-
-#: J = w' psi (eq. 33) of per-basis values; the same function as ``hitting.eq33_cost``.
-hitting_cost = eq33_cost
+from .tracker import Tracker, TrackerSettings
 
 __all__ = [
-    "BASIS_NAMES",
     "FeatureTransferSettings",
-    "HittingTask",
     "RobotTrajectory",
     "direct_transfer",
     "feature_transfer",
-    "hitting_cost",
-    "hitting_values",
     "inverse_optimal_transfer",
     "map_commands",
-    "solve_hitting",
     "trajectory_from_commands",
 ]
 
@@ -84,11 +77,6 @@ class RobotTrajectory:
     def qdot(self) -> np.ndarray:
         return self.states[:, 1]
 
-    @property
-    def terminal_error(self) -> float:
-        """q(T) - q* [rad] (needs the task's q*; stored in info by the routes)."""
-        return float(self.states[-1, 0] - self.info["q_target"])
-
 
 def trajectory_from_commands(
     plant: Plant,
@@ -115,8 +103,6 @@ def trajectory_from_commands(
     qd = X[:-1, plant.P : 2 * plant.P]
     tau = np.asarray(plant.torque(q, qd, U)).reshape(task.steps)
     psi = hitting_values(plant, X, U, task)
-    inf = {"q_target": task.q_target}
-    inf.update(info or {})
     return RobotTrajectory(
         route=route,
         plant=name,
@@ -129,7 +115,7 @@ def trajectory_from_commands(
         psi=psi,
         cost=float(eq33_cost(psi, task.weights)),
         ok=bool(ok),
-        info=inf,
+        info=dict(info or {}),
     )
 
 
@@ -222,8 +208,6 @@ def feature_transfer(
     settings: FeatureTransferSettings | None = None,
 ) -> RobotTrajectory:
     """Feature-based imitation: expert (q0, k)(u) -> normalised -> robot ranges -> tracker."""
-    from .tracker import Tracker, TrackerSettings
-
     s = FeatureTransferSettings() if settings is None else settings
     U_e = np.asarray(expert_controls, dtype=float)
     if U_e.shape != (task.steps, expert.S):
@@ -299,10 +283,10 @@ def inverse_optimal_transfer(
     for i in range(X0.shape[0]):
         out.append(
             trajectory_from_commands(
-                robot, X0[i], sol["controls"][i], task, "inverse_optimal", name,
-                states=sol["states"][i], ok=bool(sol["ok"][i]),
-                info={"ilqg_status": str(sol["status"][i]),
-                      "ilqg_iterations": int(sol["iterations"][i])},
+                robot, X0[i], sol.controls[i], task, "inverse_optimal", name,
+                states=sol.states[i], ok=bool(sol.ok[i]),
+                info={"ilqg_status": sol.status[i],
+                      "ilqg_iterations": int(sol.iterations[i])},
             )
         )
     return out

@@ -1,4 +1,5 @@
-"""Online EMG-to-impedance chain, one chunk at a time (transport-free; see lsl.py for LSL).
+"""Online EMG-to-impedance chain, one chunk at a time (transport-free; :mod:`.lsl` carries it
+over LSL).
 
 raw EMG chunk -> :class:`~impedance_transfer.emg.StreamingEmgFilter` (causal, state carried)
 -> :class:`~impedance_transfer.emg.Normaliser` -> wrist model q0, k (eqs. 31-32) -> robot
@@ -25,8 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from .emg import ActivationToImpedance, EmgFilter, Normaliser, as_signal
-from .tracker import TrackerStatus
+from ..emg.filters import EmgFilter, Normaliser, as_signal
+from ..emg.mapping import ActivationToImpedance
+from ..tracker import TrackerStatus
 
 __all__ = [
     "ChunkInfo",
@@ -102,9 +104,9 @@ class ChunkOutput:
     activation (n, C); phi_human (n, NF) the wrist's (q0, k); phi_target (n, NF) on the robot's
     ranges (None without a robot); u (n, S) the command sent after each sample's tracker step,
     i.e. the one held over the next control period (None without a tracker). For a stream
-    started at ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after`` (TrackResult.u[t]
-    is the command held over period t, so its row 0 is u_init itself). timestamps (n,) as
-    received (None if not given).
+    started at ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after``
+    (``TrackerResult.u[t]`` is the command held over period t, so its row 0 is u_init itself).
+    timestamps (n,) as received (None if not given).
     """
 
     activation: np.ndarray

@@ -34,9 +34,10 @@ from typing import Any, Callable
 import numpy as np
 from scipy import optimize, signal
 
-from . import ilqg
-from .plants import HumanWrist
-from .recordings import DEFAULT_CHANNELS, Recording, write_recording
+from ... import ilqg
+from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
+from ...hitting import HittingTask, solve_hitting
+from ...plants import HumanWrist
 
 __all__ = [
     "SubjectParams",
@@ -44,7 +45,6 @@ __all__ = [
     "SyntheticStudy",
     "generate_recordings",
     "holding_command",
-    "optimal_commands",
     "write_study",
 ]
 
@@ -139,7 +139,7 @@ class SyntheticStudy:
     drawn again because the paddle missed the ball) and plan_status (ILQG status per start:
     'converged', or 'max_iterations' / 'stalled' with the best plan found)."""
 
-    recordings: list[Recording]
+    recordings: list[TrialRecording]
     subject: SubjectParams
     settings: SyntheticSettings
     optimal_controls: dict[float, np.ndarray]  # per start (deg): (N, 2) noiseless optimum
@@ -176,15 +176,6 @@ def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
     return u
 
 
-def optimal_commands(
-    plant: Any, X0: np.ndarray, weights: Any, q_target: float, horizon: float, dt: float,
-    noise: ilqg.Noise | None = None,
-) -> list[ilqg.Result]:
-    """ILQG solutions of eq. 33 from each start state X0 (J, 2), in one batch."""
-    cost = ilqg.hitting_cost(weights=weights, q_target=q_target)
-    return ilqg.solve_batch(plant, X0, cost, horizon=horizon, dt=dt, noise=noise)
-
-
 def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:
     """Unit-variance Gaussian noise low-passed at cutoff [Hz]."""
     x = rng.standard_normal((n + 200, cols))
@@ -212,7 +203,7 @@ def generate_recordings(
     dt = 1.0 / fs
     rep = round(s.control_dt * fs)
     lo, hi = plant.command_bounds
-    recs: list[Recording] = []
+    recs: list[TrialRecording] = []
     opt_U: dict[float, np.ndarray] = {}
     opt_X: dict[float, np.ndarray] = {}
     opt_L: dict[float, np.ndarray] = {}
@@ -220,11 +211,12 @@ def generate_recordings(
     n_ctrl = round(s.horizon / s.control_dt)
     X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])
     noise = ilqg.Noise(multiplicative=s.sigma_motor) if s.plan_with_noise else None
-    plans = optimal_commands(plant, X0, s.weights, q_target, s.horizon, s.control_dt, noise)
+    task = HittingTask(q_target=q_target, horizon=s.horizon, dt=s.control_dt)
+    plans = solve_hitting(plant, X0, s.weights, task, noise=noise).results
     plan_status = {}
     for start, plan in zip(s.start_positions_deg, plans):
         plan_status[start] = plan.status.name
-        if plan.status == ilqg.Status.diverged or not np.all(np.isfinite(plan.states)):
+        if plan.status == ilqg.IlqgStatus.diverged or not np.all(np.isfinite(plan.states)):
             raise RuntimeError(
                 f"ILQG diverged from {start} deg: the hidden weights {s.weights} give no "
                 f"well-posed hitting movement"
@@ -281,11 +273,11 @@ def generate_recordings(
             emg = np.maximum(cmd_k * (1 + s.sigma_emg_mult * noise_m) + s.sigma_emg_add * noise_a, 0.0)
             angle = Xs[:, 0] + math.radians(s.sigma_angle_deg) * rng.standard_normal(n_keep)
             recs.append(
-                Recording(
+                TrialRecording(
                     time=t,
                     angle=angle,
                     emg=emg,
-                    channels=DEFAULT_CHANNELS,
+                    channels=WRIST_CHANNELS,
                     start_position_deg=float(start),
                     impact_time=t_imp,
                     source=f"synthetic/start{start:+.0f}_trial{trial + 1}",
@@ -308,6 +300,6 @@ def write_study(study: SyntheticStudy, directory: str | Path, fmt: str = "csv") 
     paths = []
     for r in study.recordings:
         name = r.source.split("/")[-1]
-        paths.append(write_recording(r, d / f"{name}.{fmt}"))
+        paths.append(write_trial(r, d / f"{name}.{fmt}"))
     (d / "truth.json").write_text(json.dumps(study.truth(), indent=2))
     return paths

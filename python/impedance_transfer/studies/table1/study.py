@@ -1,7 +1,7 @@
 """The simulation study of Sec. IV-A: Table I and Figs. 5-6.
 
 Expert: the wrist, cost (33) with the paper's weights, demonstrations by ILQG from
-q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (``experiments/expert.py``):
+q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (:mod:`.expert`):
 "printed" (MODELS.md's parameters, the default) or "paper_cost" (g_r fitted so that the
 expert's mean cost is the paper's -0.026). Robots: the Edinburgh SEA and the MACCEPA,
 calibrated to that expert by ``calibration.calibrated_robots`` (computed, not typed in).
@@ -9,7 +9,7 @@ MWAL (Algorithm 1, P = 150) learns the weights on the expert's dynamics, pooled 
 demonstrations and per demonstration. Evaluation on fresh random start states: the expert's
 optimal trajectory from each is transferred directly (SEA only) and by features; the
 inverse-optimal route solves ILQG on each robot with the learnt weights. Every robot trajectory
-is scored with the true expert cost (33) (``transfer.hitting_values``, ILQG's discretisation).
+is scored with the true expert cost (33) (``hitting.hitting_values``, ILQG's discretisation).
 
 Per-regime defaults (``REGIME_DEFAULTS``; each can be set explicitly):
 - printed: MWAL alpha = -1e4, not the paper's -300: the printed wrist hits at about 46 rad/s,
@@ -36,12 +36,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
-from ..calibration import MACCEPA_CRITERIA, calibrated_robots
-from ..hitting import BASIS_NAMES, HittingTask, hitting_values, solve_hitting
-from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
-from ..plants import Plant
-from ..transfer import (
+from ... import ilqg
+from ...hitting import BASIS_NAMES, HittingSolution, HittingTask, hitting_values, solve_hitting
+from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
+from ...plants import Plant
+from ...plotting import plot_fig5, plot_fig6
+from ...transfer import (
     FeatureTransferSettings,
     RobotTrajectory,
     direct_transfer,
@@ -49,6 +51,7 @@ from ..transfer import (
     inverse_optimal_transfer,
     trajectory_from_commands,
 )
+from .calibration import MACCEPA_CRITERIA, calibrated_robots
 from .expert import EXPERT_REGIMES, expert_for
 
 #: Table I of the paper (mean, sd), and the expert's demonstration cost.
@@ -88,19 +91,18 @@ class Table1Settings:
     task: HittingTask = field(default_factory=HittingTask)
     feature: FeatureTransferSettings = field(default_factory=FeatureTransferSettings)
     # The expert: "printed" (the paper's parameters) or "paper_cost" (g_r fitted so that the
-    # expert's mean cost is the paper's -0.026; experiments/expert.py).
+    # expert's mean cost is the paper's -0.026; .expert).
     expert: str = "printed"
     # The SEA's equilibrium range [rad]; None = the expert's own, capped at 1 rad
     # (calibration.SEA_Q0_LIMIT; the printed wrist's +-1.857 rad is beyond the SEA's reach).
     sea_q0_target: float | None = None
     # What the MACCEPA's spring constant matches: "torque" (the expert's torques under the
-    # feature correspondence) or "stiffness" (the expert's stiffness range); calibration.py.
+    # feature correspondence) or "stiffness" (the expert's stiffness range); .calibration.
     maccepa_calibration: str | None = None  # None = the regime's (REGIME_DEFAULTS)
     reach_tolerance_deg: float = 2.0
-    # ILQG's projected-gradient tolerance: at 1e-9 (the solver default) about 1 % of the
-    # warm-started MWAL solves used to end 'stalled' at 1e-9..7e-9, at the same optimum as a
-    # cold converged solve; since the line search takes round-off-level steps they converge,
-    # and 1e-8 only saves their last iterations.
+    # ILQG's projected-gradient tolerance, 1e-8 rather than the solver default 1e-9: the
+    # warm-started MWAL solves reach the same optimum at either (the line search takes
+    # round-off-level steps there); 1e-8 saves their last iterations.
     ilqg_gradient_tolerance: float = 1e-8
 
     def resolved(self, name: str) -> Any:
@@ -109,9 +111,7 @@ class Table1Settings:
         return REGIME_DEFAULTS[self.expert][name] if v is None else v
 
     def ilqg_settings(self) -> Any:
-        from ..ilqg import Settings
-
-        return Settings(gradient_tolerance=self.ilqg_gradient_tolerance)
+        return ilqg.IlqgSettings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
     @classmethod
     def quick(cls, seed: int = 0, **overrides: Any) -> Table1Settings:
@@ -166,13 +166,13 @@ def start_states(rng: np.random.Generator, n: int, start_deg: tuple[float, float
 
 
 def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
-    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.Settings`` or None), warm started per
+    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.IlqgSettings`` or None), warm started per
     start state from the previous iteration."""
 
     def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
         sol = solve_hitting(plant, x0, weights, task, u_init=warm, settings=settings)
-        return ForwardResult(psi=sol["psi"], warm_start=sol["controls"], states=sol["states"],
-                             controls=sol["controls"], ok=sol["ok"])
+        return ForwardResult(psi=sol.psi, warm_start=sol.controls, states=sol.states,
+                             controls=sol.controls, ok=sol.ok)
 
     return forward
 
@@ -186,8 +186,6 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     n_mwal = s.mwal_iterations * (2 if s.per_demonstration else 1)
     bar = None
     if progress:
-        from tqdm import tqdm
-
         bar = tqdm(total=n_mwal + 6, desc="table1", unit="step", leave=False)
 
     def tick(n: int = 1) -> None:
@@ -211,7 +209,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     # Demonstrations: ILQG on the expert with the true weights.
     t0 = time.perf_counter()
     demo = solve_hitting(expert, X0_demo, w_true, task, settings=ils)
-    D = Demonstrations(demo["states"], demo["controls"])
+    D = Demonstrations(demo.states, demo.controls)
     seconds["demos"] = time.perf_counter() - t0
     tick()
 
@@ -246,9 +244,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     for name, robot in robots.items():
         routes: dict[str, list[RobotTrajectory]] = {}
         if "direct" in ROUTES[name]:
-            routes["direct"] = [direct_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+            routes["direct"] = [direct_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
                                                 name) for i in range(s.n_evaluation)]
-        routes["feature"] = [feature_transfer(expert, robot, ev["controls"][i], X0_eval[i], task,
+        routes["feature"] = [feature_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
                                               name, s.feature) for i in range(s.n_evaluation)]
         routes["inverse_optimal"] = inverse_optimal_transfer(robot, X0_eval, pooled.weights,
                                                              task, name, settings=ils)
@@ -263,9 +261,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     seconds["transfer"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev["controls"][i], task,
-                                            "expert", "human_wrist", states=ev["states"][i],
-                                            ok=bool(ev["ok"][i]))
+    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev.controls[i], task,
+                                            "expert", "human_wrist", states=ev.states[i],
+                                            ok=bool(ev.ok[i]))
                    for i in range(s.n_evaluation)]
     summary = summarise(s, w_true, demo, pooled, per_demo, expert_eval, scored, calibration)
     seconds["evaluation"] += time.perf_counter() - t0
@@ -284,7 +282,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
 def summarise(
     s: Table1Settings,
     w_true: np.ndarray,
-    demo: dict[str, np.ndarray],
+    demo: HittingSolution,
     pooled: MWALResult,
     per_demo: MWALResult | None,
     expert_eval: list[RobotTrajectory],
@@ -294,7 +292,7 @@ def summarise(
     tol = np.deg2rad(s.reach_tolerance_deg)
     angle, norm = weight_error(pooled.weights, w_true)
     out: dict[str, Any] = {
-        "expert": stats(demo["psi"] @ w_true),
+        "expert": stats(demo.psi @ w_true),
         "expert_evaluation_starts": stats([t.cost for t in expert_eval]),
     }
     ordering: dict[str, Any] = {}
@@ -328,7 +326,7 @@ def summarise(
         "learned": np.asarray(pooled.weights).tolist(),
         "angle_deg": float(angle),
         "norm_error": float(norm),
-        "mwal_status": pooled.status,
+        "mwal_status": pooled.status.name,
         "angle_deg_history_every_10": pooled.history.angle_deg[::10, 0].tolist(),
         "delta_w_last": float(pooled.history.delta_w[-1, 0]),
         "forward_failures": int(pooled.history.forward_failures.sum()),
@@ -453,8 +451,6 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
 
 
 def write(result: Table1Result, out: Path) -> dict[str, Path]:
-    from ..plotting import plot_fig5, plot_fig6
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     doc = dict(result.summary)
