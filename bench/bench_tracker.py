@@ -41,7 +41,7 @@ def numpy_step(robot, lo_r, w_r, lo, hi, u, target, kappa, dt, h=1e-6):
     U = np.vstack([u, u + h * np.eye(S), u - h * np.eye(S)])
     U = np.clip(U, lo, hi)
     imp = robot.core.impedance(U, None, None, plants._core.NewtonSettings())
-    phi = np.concatenate([imp["q0"], imp["K"].reshape(U.shape[0], -1)[:, :1]], axis=1)
+    phi = np.concatenate([imp.q0, imp.K.reshape(U.shape[0], -1)[:, :1]], axis=1)
     phi_n = (phi - lo_r) / w_r
     J = (phi_n[1 : S + 1] - phi_n[S + 1 :]).T / (U[1 : S + 1] - U[S + 1 :]).diagonal()
     e = (target - phi[0]) / w_r

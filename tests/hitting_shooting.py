@@ -41,13 +41,13 @@ def torque_gradients(
         S = U.shape[1]
         d = plant.torque_derivatives(X[:, :1], X[:, 1:2], X[:, 2 : 2 + S])
         gx = np.zeros((N, X.shape[1]))
-        gx[:, 0] = d["dtau_dq"].reshape(N)
-        gx[:, 1] = d["dtau_dqdot"].reshape(N)
-        gx[:, 2 : 2 + S] = d["dtau_du"].reshape(N, S)
-        return d["tau"].reshape(N), gx, np.zeros_like(U)
+        gx[:, 0] = d.dtau_dq.reshape(N)
+        gx[:, 1] = d.dtau_dqdot.reshape(N)
+        gx[:, 2 : 2 + S] = d.dtau_du.reshape(N, S)
+        return d.tau.reshape(N), gx, np.zeros_like(U)
     d = plant.torque_derivatives(X[:, :1], X[:, 1:2], U)
-    gx = np.column_stack([d["dtau_dq"].reshape(N), d["dtau_dqdot"].reshape(N)])
-    return d["tau"].reshape(N), gx, d["dtau_du"].reshape(N, U.shape[1])
+    gx = np.column_stack([d.dtau_dq.reshape(N), d.dtau_dqdot.reshape(N)])
+    return d.tau.reshape(N), gx, d.dtau_du.reshape(N, U.shape[1])
 
 
 def hitting_psi(plant: Any, X: np.ndarray, U: np.ndarray, dt: float, q_target: float,

@@ -110,7 +110,7 @@ def test_pendulum_matches_lbfgsb(second_order):
     N = 40
     model = ilqg.VsaPendulum()
     lo, hi = np.array(model.lower), np.array(model.upper)
-    s = ilqg.Settings(second_order=second_order, max_iterations=500)
+    s = ilqg.IlqgSettings(second_order=second_order, max_iterations=500)
     r = ilqg.solve(model, [0.0, 0.0], ilqg.pendulum_cost(), horizon=N * DT, u_init=np.zeros(2),
                    settings=s)
     assert r.converged
@@ -129,7 +129,7 @@ def test_pendulum_benchmark_optimum_and_ddp_fewer_iterations():
     model = ilqg.VsaPendulum()
     runs = {
         so: ilqg.solve(model, [0, 0], ilqg.pendulum_cost(), horizon=1.0, u_init=np.zeros(2),
-                       settings=ilqg.Settings(second_order=so, max_iterations=500))
+                       settings=ilqg.IlqgSettings(second_order=so, max_iterations=500))
         for so in (True, False)
     }
     assert all(r.converged for r in runs.values())
@@ -142,7 +142,7 @@ def test_pendulum_benchmark_optimum_and_ddp_fewer_iterations():
 def test_box_never_violated(wrist):
     lo, hi = wrist.command_bounds
     X0 = np.c_[np.deg2rad(np.linspace(-20, 0, 6)), np.zeros(6)]
-    for s in (ilqg.Settings(), ilqg.Settings(second_order=False, max_iterations=30)):
+    for s in (ilqg.IlqgSettings(), ilqg.IlqgSettings(second_order=False, max_iterations=30)):
         for r in ilqg.solve_batch(wrist, X0, ilqg.hitting_cost(), settings=s, threads=2):
             assert np.all(r.controls >= lo) and np.all(r.controls <= hi)
     model = ilqg.VsaPendulum()
@@ -173,9 +173,9 @@ def test_gains_are_optimal_control_sensitivities(problem, wrist):
         model, x0, kw = wrist, np.array([Q0, 0.0]), {}
         cost = ilqg.hitting_cost()
         method = "rk4"
-    s = ilqg.Settings(gradient_tolerance=1e-12, cost_tolerance=0.0, max_iterations=400)
+    s = ilqg.IlqgSettings(gradient_tolerance=1e-12, cost_tolerance=0.0, max_iterations=400)
     r = ilqg.solve(model, x0, cost, settings=s, **kw)
-    assert r.status in (ilqg.Status.converged, ilqg.Status.stalled)
+    assert r.status in (ilqg.IlqgStatus.converged, ilqg.IlqgStatus.stalled)
     if problem == "pendulum":
         jac = [_pendulum_jac(x, u) for x, u in zip(r.states[:-1], r.controls)]
         A, B = np.array([j[0] for j in jac]), np.array([j[1] for j in jac])
@@ -185,7 +185,7 @@ def test_gains_are_optimal_control_sensitivities(problem, wrist):
         e = np.eye(2)[i]
         up = ilqg.solve(model, x0 + h * e, cost, settings=s, u_init=r.controls, method=method, **kw)
         um = ilqg.solve(model, x0 - h * e, cost, settings=s, u_init=r.controls, method=method, **kw)
-        assert up.status == um.status == ilqg.Status.converged, (up.status, um.status)
+        assert up.status == um.status == ilqg.IlqgStatus.converged, (up.status, um.status)
         fd = (up.controls - um.controls) / (2 * h)
         pred = _sensitivity(A, B, r.gains, e)
         scale = np.max(np.abs(fd)) + 1e-12
@@ -209,7 +209,8 @@ def _pendulum_mc(r, noise: ilqg.Noise, n: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
     model = ilqg.VsaPendulum()
     lo, hi = np.array(model.lower), np.array(model.upper)
-    add, mul = noise.arrays(2)
+    add = np.broadcast_to(np.asarray(noise.additive, dtype=float), (2,))
+    mul = np.broadcast_to(np.asarray(noise.multiplicative, dtype=float), (2,))
     N = len(r.controls)
     X = np.tile(r.states[0], (n, 1))
     J = np.zeros(n)
@@ -322,7 +323,7 @@ def test_every_plant_solves():
     for cls in REGISTRY.values() if isinstance(REGISTRY, dict) else REGISTRY:
         plant = cls()
         for servo in (False, True):
-            if servo and plant._servo_dyn_cls is None:
+            if servo and not plant.has_servo:
                 continue
             NX = 2 * plant.P + (2 * plant.S if servo else 0)
             cost = ilqg.Cost((ilqg.state_error(0, 0.3, 1.0, terminal=True),
@@ -331,9 +332,9 @@ def test_every_plant_solves():
             lo, hi = plant.command_bounds
             assert r.states.shape == (11, NX) and r.gains.shape == (10, plant.S, NX)
             assert np.all(r.controls >= lo) and np.all(r.controls <= hi)
-            assert r.status in (ilqg.Status.converged, ilqg.Status.max_iterations)
+            assert r.status in (ilqg.IlqgStatus.converged, ilqg.IlqgStatus.max_iterations)
             assert r.cost < ilqg.solve(plant, np.zeros(NX), cost, horizon=0.1, servo=servo,
-                                       settings=ilqg.Settings(max_iterations=0)).cost
+                                       settings=ilqg.IlqgSettings(max_iterations=0)).cost
 
 
 # -- bad inputs ---------------------------------------------------------------------------------
@@ -348,8 +349,8 @@ def test_every_plant_solves():
         ({"cost": ilqg.Cost((ilqg.Basis("no_such_basis"),))}, "basis kind"),
         ({"cost": ilqg.Cost((ilqg.Basis("terminal_squared_error", 7),))}, "index"),
         ({"cost": ilqg.Cost((ilqg.Basis("torque_squared", 0, 0.0, np.inf),))}, "weight"),
-        ({"settings": ilqg.Settings(max_iterations=-1)}, "max_iterations"),
-        ({"settings": ilqg.Settings(mu_factor=0.5)}, "mu_factor"),
+        ({"settings": ilqg.IlqgSettings(max_iterations=-1)}, "max_iterations"),
+        ({"settings": ilqg.IlqgSettings(mu_factor=0.5)}, "mu_factor"),
         ({"noise": ilqg.Noise(additive=np.nan)}, "noise"),
         ({"method": "midpoint"}, "method"),
     ],

@@ -31,38 +31,38 @@ H = np.finfo(float).eps ** (1 / 3)  # optimal central-difference step ~6e-6
 
 def test_first_derivatives_match_finite_differences(plant: Plant) -> None:
     q, qd, u = random_points(plant, N, seed=1)
-    d = plant._impl.torque_derivatives(q, qd, u)
+    d = plant.torque_derivatives(q, qd, u)
     P, S = plant.P, plant.S
     for n in range(0, N, 7):
         z = np.concatenate([q[n], qd[n], u[n]])
 
         def tau(z: np.ndarray) -> np.ndarray:
-            return plant._impl.torque(z[None, :P], z[None, P : 2 * P], z[None, 2 * P :])[0]
+            return np.atleast_1d(plant.torque(z[:P], z[P : 2 * P], z[2 * P :]))
 
         J = central_diff(tau, z, H)
-        assert rel_err(d["dtau_dq"][n], J[:, :P]) < 1e-7
-        assert rel_err(d["dtau_dqdot"][n], J[:, P : 2 * P]) < 1e-7
-        assert rel_err(d["dtau_du"][n], J[:, 2 * P :]) < 1e-7
-        assert d["dtau_du"][n].shape == (P, S)
+        assert rel_err(d.dtau_dq[n], J[:, :P]) < 1e-7
+        assert rel_err(d.dtau_dqdot[n], J[:, P : 2 * P]) < 1e-7
+        assert rel_err(d.dtau_du[n], J[:, 2 * P :]) < 1e-7
+        assert d.dtau_du[n].shape == (P, S)
 
 
 def test_second_derivatives_match_finite_differences(plant: Plant) -> None:
     q, qd, u = random_points(plant, N, seed=2)
-    d = plant._impl.torque_derivatives(q, qd, u)
+    d = plant.torque_derivatives(q, qd, u)
     P = plant.P
     for n in range(0, N, 11):
         z = np.concatenate([q[n], qd[n], u[n]])
 
         def vec_dtau_dq(z: np.ndarray) -> np.ndarray:
-            dd = plant._impl.torque_derivatives(
+            dd = plant.torque_derivatives(
                 z[None, :P], z[None, P : 2 * P], z[None, 2 * P :]
             )
-            return dd["dtau_dq"][0].reshape(-1, order="F")
+            return dd.dtau_dq[0].reshape(-1, order="F")
 
         J = central_diff(vec_dtau_dq, z, H)
-        assert rel_err(d["d2tau_dq2"][n], J[:, :P]) < 1e-6
-        assert rel_err(d["d2tau_dqdqdot"][n], J[:, P : 2 * P]) < 1e-6
-        assert rel_err(d["d2tau_dqdu"][n], J[:, 2 * P :]) < 1e-6
+        assert rel_err(d.d2tau_dq2[n], J[:, :P]) < 1e-6
+        assert rel_err(d.d2tau_dqdqdot[n], J[:, P : 2 * P]) < 1e-6
+        assert rel_err(d.d2tau_dqdu[n], J[:, 2 * P :]) < 1e-6
 
 
 def test_equilibrium_residual_and_status(plant: Plant) -> None:
@@ -70,7 +70,7 @@ def test_equilibrium_residual_and_status(plant: Plant) -> None:
     res = plant.equilibrium(u, full_output=True)
     assert all(s == SolveStatus.converged for s in res.status)
     q0 = np.asarray(res.q0).reshape(N, plant.P)
-    tau = plant._impl.torque(q0, np.zeros_like(q0), u)
+    tau = np.reshape(plant.torque(q0, np.zeros_like(q0), u), (-1, plant.P))
     assert np.max(np.abs(tau)) < 1e-12
     assert np.all(res.iterations <= 50)
 
@@ -131,26 +131,26 @@ def test_state_jacobians_match_finite_differences(plant: Plant) -> None:
     for n in range(20):
 
         def q0_of(xx: np.ndarray) -> np.ndarray:
-            return plant.impedance_at_state(xx, u[n])["q0"]
+            return plant.impedance_at_state(xx, u[n]).q0
 
         def veck_of(xx: np.ndarray) -> np.ndarray:
-            return plant.impedance_at_state(xx, u[n])["K"].reshape(-1, order="F")
+            return plant.impedance_at_state(xx, u[n]).K.reshape(-1, order="F")
 
         def q0_u(v: np.ndarray) -> np.ndarray:
-            return plant.impedance_at_state(x[n], v)["q0"]
+            return plant.impedance_at_state(x[n], v).q0
 
-        assert rel_err(d["P_q0"][n], central_diff(q0_of, x[n], 1e-6)) < 1e-6
-        assert rel_err(d["P_k"][n], central_diff(veck_of, x[n], 1e-6)) < 1e-6
-        assert rel_err(d["J_q0"][n], central_diff(q0_u, u[n], 1e-6)) < 1e-6
+        assert rel_err(d.P_q0[n], central_diff(q0_of, x[n], 1e-6)) < 1e-6
+        assert rel_err(d.P_k[n], central_diff(veck_of, x[n], 1e-6)) < 1e-6
+        assert rel_err(d.J_q0[n], central_diff(q0_u, u[n], 1e-6)) < 1e-6
         # K(x, u) is -dtau/dq at the current state.
-        K_ref = -plant.torque_derivatives(q[n], qd[n], u[n])["dtau_dq"]
-        np.testing.assert_allclose(d["K"][n], K_ref, rtol=1e-14)
-        assert d["P_q0"][n].shape == (P, 2 * P)
+        K_ref = -plant.torque_derivatives(q[n], qd[n], u[n]).dtau_dq
+        np.testing.assert_allclose(d.K[n], K_ref, rtol=1e-14)
+        assert d.P_q0[n].shape == (P, 2 * P)
 
 
 def test_batch_equals_scalar(plant: Plant) -> None:
     q, qd, u = random_points(plant, 12, seed=10)
-    tau_b = plant._impl.torque(q, qd, u)
+    tau_b = np.reshape(plant.torque(q, qd, u), (-1, plant.P))
     q0_b = np.asarray(plant.equilibrium(u)).reshape(12, plant.P)
     K_b = np.asarray(plant.impedance(u).K)
     for n in range(12):
@@ -163,7 +163,7 @@ def test_batch_equals_scalar(plant: Plant) -> None:
 
 def test_dynamics_jacobians_match_finite_differences(plant: Plant) -> None:
     q, qd, u = random_points(plant, 10, seed=11)
-    servo_options = [False, True] if plant._servo_dyn_cls is not None else [False]
+    servo_options = [False, True] if plant.has_servo else [False]
     for servo in servo_options:
         dyn = plant.dynamics(servo=servo)
         nx = dyn.NX
@@ -200,7 +200,7 @@ def test_euler_step_is_eq30(plant: Plant) -> None:
     """x_{t+1} = x_t + dt (qdot, (tau - b qdot) / I) for the plain joint dynamics."""
     q, qd, u = random_points(plant, 5, seed=13)
     x = np.concatenate([q, qd], axis=1)
-    tau = plant._impl.torque(q, qd, u)
+    tau = np.reshape(plant.torque(q, qd, u), (-1, plant.P))
     Iinv = np.linalg.inv(plant.inertia)
     qdd = (tau - qd @ plant.damping.T) @ Iinv.T
     expect = x + 0.01 * np.concatenate([qd, qdd], axis=1)
@@ -273,5 +273,5 @@ def test_tau_ext_is_validated_everywhere(plant: Plant) -> None:
         plant.impedance_at_state(x, u, tau_ext=bad)
     # a load shifts the equilibrium: tau(q0) = -tau_ext
     q0 = np.asarray(plant.equilibrium(u, tau_ext=np.full(plant.P, 0.05))).reshape(2, plant.P)
-    tau = plant._impl.torque(q0, np.zeros_like(q0), u)
+    tau = np.reshape(plant.torque(q0, np.zeros_like(q0), u), (-1, plant.P))
     np.testing.assert_allclose(tau, -0.05, atol=1e-12)

@@ -106,23 +106,28 @@ void bind_types(py::module_& m) {
       .def_readonly("history", &R::history)
       .def(
           "policy",
-          [](const R& r, int t, py::handle x) -> py::object {
+          [](const R& r, int t, py::handle x, py::handle lower, py::handle upper) -> py::object {
             if (t < 0 || t >= r.controls.rows())
               throw InvalidArgument("t must be in [0, " + std::to_string(r.controls.rows()) +
                                     "), got " + std::to_string(t));
             const Rows xr = to_rows(x, r.states.cols(), "x");
             check_rows("x", xr.m, r.states.cols());
+            const Eigen::Index nu = r.controls.cols();
+            const Eigen::VectorXd lo = lower.is_none() ? r.lower : to_vector(lower, "lower", nu);
+            const Eigen::VectorXd hi = upper.is_none() ? r.upper : to_vector(upper, "upper", nu);
             const Eigen::Map<const RowMatrix> L = r.gains[t];
             RowMatrix u(xr.m.rows(), r.controls.cols());
             for (Eigen::Index n = 0; n < xr.m.rows(); ++n) {
               const Eigen::VectorXd dx = (xr.m.row(n) - r.states.row(t)).transpose();
               const Eigen::VectorXd un = r.controls.row(t).transpose() + L * dx;
-              u.row(n) = un.cwiseMax(r.lower).cwiseMin(r.upper).transpose();
+              u.row(n) = un.cwiseMax(lo).cwiseMin(hi).transpose();
             }
             if (xr.single) return py::cast(Eigen::VectorXd(u.row(0).transpose()));
             return py::cast(std::move(u));
           },
-          py::arg("t"), py::arg("x"), "Closed-loop command at step t for states x (NX,) or (B, NX)");
+          py::arg("t"), py::arg("x"), py::arg("lower") = py::none(), py::arg("upper") = py::none(),
+          "Closed-loop command at step t for states x (NX,) or (B, NX), clamped to [lower, upper]\n"
+          "(default: the solve's command box)");
 
   py::class_<VsaPendulum>(m, "VsaPendulum",
                           "Benchmark VSA pendulum: I qddot = -mgl sin q - b qdot + (k0 + u2)(u1 - q), "

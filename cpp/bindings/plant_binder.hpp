@@ -45,7 +45,11 @@ template <class Params, class M, class Get>
 void def_matrix_property(py::class_<Params>& c, const std::string& name, Get get, const char* doc) {
   c.def_property(
       name.c_str(),
-      [get](const Params& p) { return Eigen::MatrixXd(get(const_cast<Params&>(p))).eval(); },
+      [get](const Params& p) -> py::object {
+        const M& v = get(const_cast<Params&>(p));
+        if constexpr (M::ColsAtCompileTime == 1) return py::cast(Eigen::VectorXd(v));
+        return py::cast(Eigen::MatrixXd(v));
+      },
       [get, name](Params& p, py::object v) {
         M& target = get(p);
         const Eigen::Index R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgArgs', 'IlqgSettings', 'IlqgStatus', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'SolveStatus', 'TRACKER_FLAGS', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
 class BasisKind:
     """
     Cost basis functions (cost.hpp)
@@ -93,48 +93,47 @@ class CostBasis:
         ...
 class EdinburghSEA:
     """
-    Edinburgh SEA, eq. (8)
+    Edinburgh SEA, eq. (8): two antagonistic servo levers pulling the link through springs
     """
-    P: typing.ClassVar[int] = 1
-    S: typing.ClassVar[int] = 2
-    name: typing.ClassVar[str] = 'edinburgh_sea'
+    Dynamics = EdinburghSEADynamics
+    ServoDynamics = EdinburghSEAServoDynamics
+    Tracker = EdinburghSEATracker
     def __init__(self, params: EdinburghSEAParams) -> None:
         ...
-    def equilibrium(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, qdot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
-        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
-        u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with
-        q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
         """
-    def impedance(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
         """
-        Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),
-        J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,
-        residual.
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
         """
-    def impedance_at_state(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
         """
-        Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves
-        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),
-        P_k = d vec(K)/dx (N, P*P, 2P).
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
         """
     def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
-        Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
         phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
         """
-    def stiffness(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> numpy.typing.NDArray[numpy.float64]:
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
         """
-    def torque(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
         """
-    def torque_derivatives(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> dict:
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
         """
-        Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with
-        column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
         """
     @property
     def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -163,34 +162,36 @@ class EdinburghSEA:
         """
 class EdinburghSEADynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 2
     has_servo: typing.ClassVar[bool] = False
     def __init__(self, plant: EdinburghSEA, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -199,18 +200,20 @@ class EdinburghSEADynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class EdinburghSEAParams:
     """
-    Parameters of the Edinburgh SEA (eq. 8)
+    Parameters of EdinburghSEA: Edinburgh SEA, eq. (8): two antagonistic servo levers pulling the link through springs
     """
     @staticmethod
     def hardware() -> EdinburghSEAParams:
@@ -225,7 +228,7 @@ class EdinburghSEAParams:
         servo lever length [m]
         """
     @L.setter
-    def L(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def L(self, arg1: typing.Any) -> None:
         ...
     @property
     def a(self) -> float:
@@ -233,7 +236,7 @@ class EdinburghSEAParams:
         link attachment radius [m]
         """
     @a.setter
-    def a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def a(self, arg1: typing.Any) -> None:
         ...
     @property
     def d(self) -> float:
@@ -241,15 +244,15 @@ class EdinburghSEAParams:
         vertical offset of the lever pivots [m]
         """
     @d.setter
-    def d(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def d(self, arg1: typing.Any) -> None:
         ...
     @property
-    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def damping(self) -> typing.Any:
         """
         joint viscous damping b (P, P) [N m s/rad]
         """
     @damping.setter
-    def damping(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def damping(self, arg1: typing.Any) -> None:
         ...
     @property
     def h(self) -> float:
@@ -257,15 +260,15 @@ class EdinburghSEAParams:
         horizontal offset of the lever pivots [m]
         """
     @h.setter
-    def h(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def h(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def inertia(self) -> typing.Any:
         """
         link inertia I (P, P) [kg m^2]
         """
     @inertia.setter
-    def inertia(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
     def kappa(self) -> float:
@@ -273,7 +276,7 @@ class EdinburghSEAParams:
         spring constant [N/m]
         """
     @kappa.setter
-    def kappa(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kappa(self, arg1: typing.Any) -> None:
         ...
     @property
     def s0(self) -> float:
@@ -281,7 +284,7 @@ class EdinburghSEAParams:
         spring rest length [m]
         """
     @s0.setter
-    def s0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def s0(self, arg1: typing.Any) -> None:
         ...
     @property
     def u_max(self) -> float:
@@ -289,7 +292,7 @@ class EdinburghSEAParams:
         servo command upper bound [rad]
         """
     @u_max.setter
-    def u_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def u_min(self) -> float:
@@ -297,38 +300,40 @@ class EdinburghSEAParams:
         servo command lower bound [rad]
         """
     @u_min.setter
-    def u_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u_min(self, arg1: typing.Any) -> None:
         ...
 class EdinburghSEAServoDynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 6
     has_servo: typing.ClassVar[bool] = True
     def __init__(self, plant: EdinburghSEA, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -337,14 +342,16 @@ class EdinburghSEAServoDynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class EdinburghSEATracker:
     """
@@ -354,93 +361,135 @@ class EdinburghSEATracker:
     NF: typing.ClassVar[int] = 2
     P: typing.ClassVar[int] = 1
     S: typing.ClassVar[int] = 2
-    def __init__(self, plant: EdinburghSEA, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, plant: EdinburghSEA, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
         ...
     def invalidate(self) -> None:
         """
         Forget the warm start (the next step solves from scratch)
         """
-    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def reset(self, u: typing.Any) -> None:
         """
         Full equilibrium solve at u: the warm start of the next step
         """
     def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
-        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
-        Never raises on NaN: the status flags say what happened.
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
         """
-    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
         As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
-        value or a command outside the box (what Tracker.step in Python calls).
+        value or a command outside the box.
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
         """
-    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
         """
-        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
-        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
-        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
-        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
-        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
         """
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
+class EquilibriumResult:
+    """
+    Equilibrium solves (eq. 14), one per command row
+    """
+    @property
+    def converged(self) -> typing.Any:
+        """
+        whether each row reached the residual tolerance (a singular stiffness counts)
+        """
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        Newton iterations per row
+        """
+    @property
+    def q0(self) -> typing.Any:
+        """
+        equilibrium q0: a float for one command of a one-joint plant, else (P,), (N,) or (N, P) [rad]
+        """
+    @property
+    def residual(self) -> typing.Any:
+        """
+        |tau(q0) + tau_ext|_inf per row [N m]
+        """
+    @property
+    def status(self) -> typing.Any:
+        """
+        SolveStatus per row
+        """
 class HumanWrist:
     """
-    Two-muscle human wrist, eqs. (25)-(29)
+    Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor
     """
-    P: typing.ClassVar[int] = 1
-    S: typing.ClassVar[int] = 2
-    name: typing.ClassVar[str] = 'human_wrist'
+    ServoDynamics = None
+    Dynamics = HumanWristDynamics
+    Tracker = HumanWristTracker
     def __init__(self, params: HumanWristParams) -> None:
         ...
-    def closed_form_equilibrium(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 1]"]:
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
         """
-        eq. (31)
+        Equilibrium q0(u) in closed form (MODELS.md)
         """
-    def closed_form_stiffness(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 1]"]:
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
         """
-        eq. (32)
+        Equilibrium stiffness K(u) in closed form (MODELS.md)
         """
-    def equilibrium(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, qdot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
-        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
-        u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with
-        q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
         """
-    def impedance(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
         """
-        Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),
-        J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,
-        residual.
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
         """
-    def impedance_at_state(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
         """
-        Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves
-        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),
-        P_k = d vec(K)/dx (N, P*P, 2P).
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
         """
     def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
-        Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
         phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
         """
-    def stiffness(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> numpy.typing.NDArray[numpy.float64]:
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
         """
-    def torque(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
         """
-    def torque_derivatives(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> dict:
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
         """
-        Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with
-        column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
         """
     @property
     def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -469,34 +518,36 @@ class HumanWrist:
         """
 class HumanWristDynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 2
     has_servo: typing.ClassVar[bool] = False
     def __init__(self, plant: HumanWrist, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -505,28 +556,35 @@ class HumanWristDynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class HumanWristParams:
     """
-    Parameters of the two-muscle wrist (eqs. 25-29)
+    Parameters of HumanWrist: Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor
     """
+    @staticmethod
+    def full_muscle_model() -> HumanWristParams:
+        """
+        with command-dependent damping b0 = 54.1, g_b = 108.1 N s/m (Sec. IV-C)
+        """
     def __init__(self) -> None:
         ...
     @property
-    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def A(self) -> typing.Any:
         """
-        moment arms (M, P) [m], flexor first
+        moment arms (M, P), flexor first [m]
         """
     @A.setter
-    def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def A(self, arg1: typing.Any) -> None:
         ...
     @property
     def b0(self) -> float:
@@ -534,15 +592,15 @@ class HumanWristParams:
         muscle base damping [N s/m]
         """
     @b0.setter
-    def b0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def b0(self, arg1: typing.Any) -> None:
         ...
     @property
-    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def damping(self) -> typing.Any:
         """
         joint viscous damping b (P, P) [N m s/rad]
         """
     @damping.setter
-    def damping(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def damping(self, arg1: typing.Any) -> None:
         ...
     @property
     def g_b(self) -> float:
@@ -550,7 +608,7 @@ class HumanWristParams:
         muscle damping gain [N s/m]
         """
     @g_b.setter
-    def g_b(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def g_b(self, arg1: typing.Any) -> None:
         ...
     @property
     def g_k(self) -> float:
@@ -558,23 +616,23 @@ class HumanWristParams:
         muscle stiffness gain [N/m]
         """
     @g_k.setter
-    def g_k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def g_k(self, arg1: typing.Any) -> None:
         ...
     @property
-    def g_r(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def g_r(self) -> typing.Any:
         """
         rest-length gain per muscle (M,) [m]
         """
     @g_r.setter
-    def g_r(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def g_r(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def inertia(self) -> typing.Any:
         """
         link inertia I (P, P) [kg m^2]
         """
     @inertia.setter
-    def inertia(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
     def k0(self) -> float:
@@ -582,31 +640,31 @@ class HumanWristParams:
         muscle base stiffness [N/m]
         """
     @k0.setter
-    def k0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k0(self, arg1: typing.Any) -> None:
         ...
     @property
-    def pretension(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def pretension(self) -> typing.Any:
         """
         l_(q=0) - l_0 per muscle (M,) [m]
         """
     @pretension.setter
-    def pretension(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def pretension(self, arg1: typing.Any) -> None:
         ...
     @property
     def u_max(self) -> float:
         """
-        activation upper bound
+        activation upper bound []
         """
     @u_max.setter
-    def u_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def u_min(self) -> float:
         """
-        activation lower bound
+        activation lower bound []
         """
     @u_min.setter
-    def u_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u_min(self, arg1: typing.Any) -> None:
         ...
 class HumanWristTracker:
     """
@@ -616,85 +674,98 @@ class HumanWristTracker:
     NF: typing.ClassVar[int] = 2
     P: typing.ClassVar[int] = 1
     S: typing.ClassVar[int] = 2
-    def __init__(self, plant: HumanWrist, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, plant: HumanWrist, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
         ...
     def invalidate(self) -> None:
         """
         Forget the warm start (the next step solves from scratch)
         """
-    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def reset(self, u: typing.Any) -> None:
         """
         Full equilibrium solve at u: the warm start of the next step
         """
     def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
-        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
-        Never raises on NaN: the status flags say what happened.
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
         """
-    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
         As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
-        value or a command outside the box (what Tracker.step in Python calls).
+        value or a command outside the box.
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
         """
-    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
         """
-        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
-        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
-        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
-        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
-        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
         """
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
 class IdealVSA:
     """
-    Ideal VSA, eq. (6): tau_i = k_i (q0_i - q_i), u = (q0_1..q0_P, k_1..k_P)
+    Ideal VSA, eq. (6): tau = k (q0 - q), u = (q0, k) set directly
     """
-    P: typing.ClassVar[int] = 1
-    S: typing.ClassVar[int] = 2
-    name: typing.ClassVar[str] = 'ideal_vsa'
+    Dynamics = IdealVSADynamics
+    ServoDynamics = IdealVSAServoDynamics
+    Tracker = IdealVSATracker
     def __init__(self, params: IdealVSAParams) -> None:
         ...
-    def equilibrium(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, qdot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
-        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
-        u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with
-        q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
         """
-    def impedance(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
         """
-        Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),
-        J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,
-        residual.
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
         """
-    def impedance_at_state(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
         """
-        Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves
-        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),
-        P_k = d vec(K)/dx (N, P*P, 2P).
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
         """
     def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
-        Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
         phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
         """
-    def stiffness(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> numpy.typing.NDArray[numpy.float64]:
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
         """
-    def torque(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
         """
-    def torque_derivatives(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> dict:
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
         """
-        Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with
-        column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
         """
     @property
     def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -723,48 +794,47 @@ class IdealVSA:
         """
 class IdealVSA2:
     """
-    Ideal VSA, eq. (6): tau_i = k_i (q0_i - q_i), u = (q0_1..q0_P, k_1..k_P)
+    Two independent ideal VSA joints, eq. (6): u = (q0_1, q0_2, k_1, k_2)
     """
-    P: typing.ClassVar[int] = 2
-    S: typing.ClassVar[int] = 4
-    name: typing.ClassVar[str] = 'ideal_vsa'
+    ServoDynamics = None
+    Dynamics = IdealVSA2Dynamics
+    Tracker = IdealVSA2Tracker
     def __init__(self, params: IdealVSA2Params) -> None:
         ...
-    def equilibrium(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, qdot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
-        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
-        u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with
-        q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
         """
-    def impedance(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
         """
-        Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),
-        J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,
-        residual.
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
         """
-    def impedance_at_state(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
         """
-        Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves
-        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),
-        P_k = d vec(K)/dx (N, P*P, 2P).
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
         """
     def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
-        Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
         phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
         """
-    def stiffness(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> numpy.typing.NDArray[numpy.float64]:
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
         """
-    def torque(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
         """
-    def torque_derivatives(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> dict:
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
         """
-        Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with
-        column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
         """
     @property
     def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -793,34 +863,36 @@ class IdealVSA2:
         """
 class IdealVSA2Dynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 4
     NX: typing.ClassVar[int] = 4
     has_servo: typing.ClassVar[bool] = False
     def __init__(self, plant: IdealVSA2, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -829,36 +901,38 @@ class IdealVSA2Dynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class IdealVSA2Params:
     """
-    Parameters of the ideal VSA (eq. 6)
+    Parameters of IdealVSA2: Two independent ideal VSA joints, eq. (6): u = (q0_1, q0_2, k_1, k_2)
     """
     def __init__(self) -> None:
         ...
     @property
-    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def damping(self) -> typing.Any:
         """
         joint viscous damping b (P, P) [N m s/rad]
         """
     @damping.setter
-    def damping(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def damping(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def inertia(self) -> typing.Any:
         """
         link inertia I (P, P) [kg m^2]
         """
     @inertia.setter
-    def inertia(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
     def k_max(self) -> float:
@@ -866,7 +940,7 @@ class IdealVSA2Params:
         stiffness command upper bound [N m/rad]
         """
     @k_max.setter
-    def k_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def k_min(self) -> float:
@@ -874,7 +948,7 @@ class IdealVSA2Params:
         stiffness command lower bound [N m/rad]
         """
     @k_min.setter
-    def k_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k_min(self, arg1: typing.Any) -> None:
         ...
     @property
     def q0_max(self) -> float:
@@ -882,7 +956,7 @@ class IdealVSA2Params:
         equilibrium command range +-q0_max [rad]
         """
     @q0_max.setter
-    def q0_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def q0_max(self, arg1: typing.Any) -> None:
         ...
 class IdealVSA2Tracker:
     """
@@ -892,71 +966,87 @@ class IdealVSA2Tracker:
     NF: typing.ClassVar[int] = 5
     P: typing.ClassVar[int] = 2
     S: typing.ClassVar[int] = 4
-    def __init__(self, plant: IdealVSA2, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, plant: IdealVSA2, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
         ...
     def invalidate(self) -> None:
         """
         Forget the warm start (the next step solves from scratch)
         """
-    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
+    def reset(self, u: typing.Any) -> None:
         """
         Full equilibrium solve at u: the warm start of the next step
         """
     def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
-        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
-        Never raises on NaN: the status flags say what happened.
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
         """
-    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
         As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
-        value or a command outside the box (what Tracker.step in Python calls).
+        value or a command outside the box.
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
         """
-    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
         """
-        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
-        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
-        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
-        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
-        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
         """
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
 class IdealVSADynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 2
     has_servo: typing.ClassVar[bool] = False
     def __init__(self, plant: IdealVSA, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -965,36 +1055,38 @@ class IdealVSADynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class IdealVSAParams:
     """
-    Parameters of the ideal VSA (eq. 6)
+    Parameters of IdealVSA: Ideal VSA, eq. (6): tau = k (q0 - q), u = (q0, k) set directly
     """
     def __init__(self) -> None:
         ...
     @property
-    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def damping(self) -> typing.Any:
         """
         joint viscous damping b (P, P) [N m s/rad]
         """
     @damping.setter
-    def damping(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def damping(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def inertia(self) -> typing.Any:
         """
         link inertia I (P, P) [kg m^2]
         """
     @inertia.setter
-    def inertia(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
     def k_max(self) -> float:
@@ -1002,7 +1094,7 @@ class IdealVSAParams:
         stiffness command upper bound [N m/rad]
         """
     @k_max.setter
-    def k_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def k_min(self) -> float:
@@ -1010,7 +1102,7 @@ class IdealVSAParams:
         stiffness command lower bound [N m/rad]
         """
     @k_min.setter
-    def k_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k_min(self, arg1: typing.Any) -> None:
         ...
     @property
     def q0_max(self) -> float:
@@ -1018,38 +1110,40 @@ class IdealVSAParams:
         equilibrium command range +-q0_max [rad]
         """
     @q0_max.setter
-    def q0_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def q0_max(self, arg1: typing.Any) -> None:
         ...
 class IdealVSAServoDynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 6
     has_servo: typing.ClassVar[bool] = True
     def __init__(self, plant: IdealVSA, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -1058,14 +1152,16 @@ class IdealVSAServoDynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class IdealVSATracker:
     """
@@ -1075,46 +1171,89 @@ class IdealVSATracker:
     NF: typing.ClassVar[int] = 2
     P: typing.ClassVar[int] = 1
     S: typing.ClassVar[int] = 2
-    def __init__(self, plant: IdealVSA, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, plant: IdealVSA, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
         ...
     def invalidate(self) -> None:
         """
         Forget the warm start (the next step solves from scratch)
         """
-    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def reset(self, u: typing.Any) -> None:
         """
         Full equilibrium solve at u: the warm start of the next step
         """
     def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
-        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
-        Never raises on NaN: the status flags say what happened.
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
         """
-    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
         As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
-        value or a command outside the box (what Tracker.step in Python calls).
+        value or a command outside the box.
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
         """
-    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
         """
-        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
-        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
-        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
-        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
-        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
         """
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
-class IlqgArgs:
+class IlqgHistory:
     """
-    Problem description of an ILQG solve (besides model, x0)
+    Per-iteration history of an ILQG solve
     """
-    command_rate: bool
+    @property
+    def accepted(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        ...
+    @property
+    def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        accepted step size, 0 if rejected
+        """
+    @property
+    def cost(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (expected) cost after each iteration
+        """
+    @property
+    def expected_reduction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def gradient(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        projected gradient at the start
+        """
+    @property
+    def mu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        regulariser of the backward pass
+        """
+class IlqgProblemSpec:
+    """
+    Problem of an ILQG solve besides the model and the start state
+    """
     settings: IlqgSettings
     def __init__(self) -> None:
         ...
@@ -1149,125 +1288,246 @@ class IlqgArgs:
     def integrate_running(self, arg0: bool) -> None:
         ...
     @property
-    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        command box lower (NU,) or None: the plant's
+        command box lower (NU,); empty: the plant's
         """
     @lower.setter
-    def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+    def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def noise_additive(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
-        ...
+    def noise_additive(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (NU,) or one value
+        """
     @noise_additive.setter
-    def noise_additive(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+    def noise_additive(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def noise_multiplicative(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+    def noise_multiplicative(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @noise_multiplicative.setter
-    def noise_multiplicative(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+    def noise_multiplicative(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def u_init(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"] | None:
-        """
-        (N, NU) warm start or None (box midpoint)
-        """
-    @u_init.setter
-    def u_init(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None) -> None:
-        ...
-    @property
-    def u_previous(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+    def u_previous(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         u_{-1} for command-rate costs
         """
     @u_previous.setter
-    def u_previous(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+    def u_previous(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"] | None:
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @upper.setter
-    def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None) -> None:
+    def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class IlqgResult:
+    """
+    ILQG solution: the closed-loop policy u = clamp(controls[t] + gains[t] (x - states[t]))
+    """
+    def policy(self, t: typing.SupportsInt | typing.SupportsIndex, x: typing.Any, lower: typing.Any = None, upper: typing.Any = None) -> typing.Any:
+        """
+        Closed-loop command at step t for states x (NX,) or (B, NX), clamped to [lower, upper]
+        (default: the solve's command box)
+        """
+    @property
+    def backward_failures(self) -> int:
+        ...
+    @property
+    def controls(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N, NU)
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def cost(self) -> float:
+        """
+        deterministic cost of the nominal trajectory
+        """
+    @property
+    def dt(self) -> float:
+        """
+        time step [s]
+        """
+    @property
+    def expected_cost(self) -> float:
+        """
+        cost + noise term
+        """
+    @property
+    def feedforward(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N, NU)
+        """
+    @property
+    def gains(self) -> numpy.ndarray:
+        """
+        (N, NU, NX) feedback gains L_t
+        """
+    @property
+    def gains_previous_command(self) -> typing.Any:
+        """
+        (N, NU, NU) gains on u_{t-1} with a command-rate cost, else None
+        """
+    @property
+    def history(self) -> IlqgHistory:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        command box of the policy
+        """
+    @property
+    def mu(self) -> float:
+        ...
+    @property
+    def projected_gradient(self) -> float:
+        ...
+    @property
+    def psi(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        per-basis values (MWAL, eqs. 20-23)
+        """
+    @property
+    def solve_time_s(self) -> float:
+        ...
+    @property
+    def states(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N+1, NX)
+        """
+    @property
+    def status(self) -> IlqgStatus:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
 class IlqgSettings:
     """
     ILQG solver settings (ilqg.hpp)
     """
-    second_order: bool
-    def __init__(self) -> None:
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool = True, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def as_dict(self) -> dict:
+        """
+        The settings as a dict of plain values
+        """
     @property
     def armijo(self) -> float:
-        ...
+        """
+        accept if actual >= armijo * predicted decrease
+        """
     @armijo.setter
-    def armijo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def armijo(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def box_qp_iterations(self) -> int:
-        ...
+        """
+        box QP iteration bound
+        """
     @box_qp_iterations.setter
-    def box_qp_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def box_qp_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def cost_tolerance(self) -> float:
-        ...
+        """
+        relative cost change after a full step
+        """
     @cost_tolerance.setter
-    def cost_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def cost_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gradient_tolerance(self) -> float:
-        ...
+        """
+        projected gradient inf-norm
+        """
     @gradient_tolerance.setter
-    def gradient_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gradient_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def line_search_factor(self) -> float:
-        ...
+        """
+        f
+        """
     @line_search_factor.setter
-    def line_search_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def line_search_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def line_search_steps(self) -> int:
-        ...
+        """
+        step sizes 1, f, f^2, ...
+        """
     @line_search_steps.setter
-    def line_search_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def line_search_steps(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_iterations(self) -> int:
-        ...
+        """
+        iteration budget
+        """
     @max_iterations.setter
-    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_stall(self) -> int:
-        ...
+        """
+        rejected iterations at mu_max before stalled
+        """
     @max_stall.setter
-    def max_stall(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_stall(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def mu_factor(self) -> float:
-        ...
+        """
+        schedule factor (Tassa et al. 2012)
+        """
     @mu_factor.setter
-    def mu_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mu_init(self) -> float:
-        ...
+        """
+        initial Levenberg-Marquardt regulariser on Q_uu
+        """
     @mu_init.setter
-    def mu_init(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_init(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mu_max(self) -> float:
-        ...
+        """
+        cap of mu
+        """
     @mu_max.setter
-    def mu_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mu_min(self) -> float:
-        ...
+        """
+        below this mu is set to 0
+        """
     @mu_min.setter
-    def mu_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_min(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def second_order(self) -> bool:
+        """
+        DDP: second-order dynamics terms
+        """
+    @second_order.setter
+    def second_order(self, arg1: bool) -> None:
         ...
 class IlqgStatus:
     """
@@ -1322,6 +1582,45 @@ class IlqgStatus:
     @property
     def value(self) -> int:
         ...
+class ImpedanceResult:
+    """
+    Equilibrium impedance per command row (eqs. 14-17); vec is column-major
+    """
+    @property
+    def J_k(self) -> typing.Any:
+        """
+        (N, P*P, S) d vec(K) / du
+        """
+    @property
+    def J_q0(self) -> typing.Any:
+        """
+        (N, P, S) d q0 / du
+        """
+    @property
+    def K(self) -> typing.Any:
+        """
+        (N, P, P) [N m/rad]
+        """
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        (N,)
+        """
+    @property
+    def q0(self) -> typing.Any:
+        """
+        (N, P) [rad]
+        """
+    @property
+    def residual(self) -> typing.Any:
+        """
+        (N,) [N m]
+        """
+    @property
+    def status(self) -> typing.Any:
+        """
+        SolveStatus per row
+        """
 class Integrator:
     """
     Time discretisation of xdot = f(x, u)
@@ -1371,52 +1670,55 @@ class Integrator:
         ...
 class Maccepa:
     """
-    MACCEPA, eq. (7)
+    MACCEPA, eq. (7): u1 sets the equilibrium lever, u2 the spring pretension
     """
-    P: typing.ClassVar[int] = 1
-    S: typing.ClassVar[int] = 2
-    name: typing.ClassVar[str] = 'maccepa'
+    Dynamics = MaccepaDynamics
+    ServoDynamics = MaccepaServoDynamics
+    Tracker = MaccepaTracker
     def __init__(self, params: MaccepaParams) -> None:
         ...
-    def closed_form_stiffness(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
         """
-        k at equilibrium: kappa B C r u2 / (C - B)
+        Equilibrium q0(u) in closed form (MODELS.md)
         """
-    def equilibrium(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, qdot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
-        u (N, S); q_init (N, P) warm start (default: the plant's guess); returns dict with
-        q0 (N, P), status (N,) SolveStatus codes, iterations (N,), residual (N,) [N m].
+        Equilibrium stiffness K(u) in closed form (MODELS.md)
         """
-    def impedance(self, u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], q_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] | None = None, tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
-        Equilibrium impedance per command row: q0 (N, P), K (N, P, P), J_q0 = dq0/du (N, P, S),
-        J_k = d vec(K)/du (N, P*P, S) through q0(u) (implicit function theorem), status, iterations,
-        residual.
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
         """
-    def impedance_at_state(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], tau_ext: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, settings: NewtonSettings = ...) -> dict:
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
         """
-        Impedance along states x = (q, qdot) (N, 2P) as eqs. (14)-(17) define it: q0 solves
-        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx (N, P, 2P),
-        P_k = d vec(K)/dx (N, P*P, 2P).
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
         """
     def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         """
-        Admissible feature ranges over the command box: (lower, upper), each (P + P(P+1)/2,) for
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
         phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
         """
-    def stiffness(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> numpy.typing.NDArray[numpy.float64]:
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Stiffness K = -dtau/dq (eq. 15) at rows q (N, P), qdot (N, P), u (N, S) -> (N, P, P)
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
         """
-    def torque(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
         """
-        Joint torque tau(q, qdot, u) [N m] for rows q (N, P), qdot (N, P), u (N, S) -> (N, P)
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
         """
-    def torque_derivatives(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], qdot: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> dict:
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
         """
-        Exact derivatives (forward-mode AD). Second derivatives are vec(d(dtau/dq)/dz) with
-        column-major vec: d2tau_dq2 (N, P*P, P), d2tau_dqdqdot (N, P*P, P), d2tau_dqdu (N, P*P, S).
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
         """
     @property
     def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1445,34 +1747,36 @@ class Maccepa:
         """
 class MaccepaDynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 2
     has_servo: typing.ClassVar[bool] = False
     def __init__(self, plant: Maccepa, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -1481,18 +1785,20 @@ class MaccepaDynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class MaccepaParams:
     """
-    Parameters of the MACCEPA (eq. 7)
+    Parameters of Maccepa: MACCEPA, eq. (7): u1 sets the equilibrium lever, u2 the spring pretension
     """
     def __init__(self) -> None:
         ...
@@ -1502,7 +1808,7 @@ class MaccepaParams:
         lever arm on the joint [m]
         """
     @B.setter
-    def B(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def B(self, arg1: typing.Any) -> None:
         ...
     @property
     def C(self) -> float:
@@ -1510,23 +1816,23 @@ class MaccepaParams:
         lever length on motor 1 [m]
         """
     @C.setter
-    def C(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def C(self, arg1: typing.Any) -> None:
         ...
     @property
-    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def damping(self) -> typing.Any:
         """
         joint viscous damping b (P, P) [N m s/rad]
         """
     @damping.setter
-    def damping(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def damping(self, arg1: typing.Any) -> None:
         ...
     @property
-    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def inertia(self) -> typing.Any:
         """
         link inertia I (P, P) [kg m^2]
         """
     @inertia.setter
-    def inertia(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+    def inertia(self, arg1: typing.Any) -> None:
         ...
     @property
     def kappa(self) -> float:
@@ -1534,7 +1840,7 @@ class MaccepaParams:
         spring constant [N/m]
         """
     @kappa.setter
-    def kappa(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kappa(self, arg1: typing.Any) -> None:
         ...
     @property
     def r(self) -> float:
@@ -1542,7 +1848,7 @@ class MaccepaParams:
         pretension drum radius [m]
         """
     @r.setter
-    def r(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r(self, arg1: typing.Any) -> None:
         ...
     @property
     def u1_max(self) -> float:
@@ -1550,7 +1856,7 @@ class MaccepaParams:
         equilibrium motor range +-u1_max [rad]
         """
     @u1_max.setter
-    def u1_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u1_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def u2_max(self) -> float:
@@ -1558,7 +1864,7 @@ class MaccepaParams:
         pretension motor upper bound [rad]
         """
     @u2_max.setter
-    def u2_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u2_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def u2_min(self) -> float:
@@ -1566,38 +1872,40 @@ class MaccepaParams:
         pretension motor lower bound [rad]
         """
     @u2_min.setter
-    def u2_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def u2_min(self, arg1: typing.Any) -> None:
         ...
 class MaccepaServoDynamics:
     """
-    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30); with servo lag x also holds the motor positions and velocities
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
     """
     NU: typing.ClassVar[int] = 2
     NX: typing.ClassVar[int] = 6
     has_servo: typing.ClassVar[bool] = True
     def __init__(self, plant: Maccepa, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
-    def actuator_torque(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        actuator torque tau along rows of (x, u) -> (N, P)
+        actuator torque tau along (x, u) -> (N, P) [N m]
         """
-    def f(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
         """
-        xdot = f(x, u) for rows x (N, NX), u (N, NU)
+        xdot = f(x, u)
         """
-    def f_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
         """
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Open-loop simulation: states (T+1, NX) under commands U (T, NU)
         """
-    def step(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
         """
-        x_{t+1} for rows x (N, NX), u (N, NU) with zero-order hold over dt [s]
+        x_{t+1} with zero-order hold on u over dt [s]
         """
-    def step_jacobians(self, x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
         """
         (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
         """
@@ -1606,14 +1914,16 @@ class MaccepaServoDynamics:
         ...
     @property
     def servo_alpha(self) -> float:
-        ...
+        """
+        servo bandwidth alpha [1/s]
+        """
     @property
     def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        constant external joint torque [N m]
+        constant external joint torque (P,) [N m]
         """
     @tau_ext.setter
-    def tau_ext(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def tau_ext(self, arg1: typing.Any) -> None:
         ...
 class MaccepaTracker:
     """
@@ -1623,82 +1933,255 @@ class MaccepaTracker:
     NF: typing.ClassVar[int] = 2
     P: typing.ClassVar[int] = 1
     S: typing.ClassVar[int] = 2
-    def __init__(self, plant: Maccepa, ranges_lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ranges_upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], kappa_p: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rate_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], priority: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 1]"], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex, preferred_command: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex, newton_iterations: typing.SupportsInt | typing.SupportsIndex, newton_backtracks: typing.SupportsInt | typing.SupportsIndex, newton_tol: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, plant: Maccepa, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
         ...
     def invalidate(self) -> None:
         """
         Forget the warm start (the next step solves from scratch)
         """
-    def reset(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def reset(self, u: typing.Any) -> None:
         """
         Full equilibrium solve at u: the warm start of the next step
         """
     def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
-        One control period: command u (S,), target phi (NF,) -> (u_next (S,), StepInfo).
-        Never raises on NaN: the status flags say what happened.
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
         """
-    def step_checked(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
         """
         As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
-        value or a command outside the box (what Tracker.step in Python calls).
+        value or a command outside the box.
         """
     def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
         """
         As step, returning only (u_next, status) (lower overhead)
         """
-    def track(self, phi_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], u_init: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], simulate: bool = False, servo: bool = False, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> dict:
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
         """
-        Run the tracker over targets (T, NF) from u_init (S,), on a copy (this object's warm
-        start is untouched), GIL released. Returns dict: u (T, S) command of each period,
-        phi (T, NF) features at that command, error (T, NF) normalised, status (T,),
-        newton_iterations (T,), sigma_min (T,), u_next (S,), and x (T+1, NX) from the joint
-        dynamics driven by u (with servo lag if servo) when simulate, else None.
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
         """
     @property
     def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
 class NewtonSettings:
     """
     Settings of the equilibrium Newton solve
     """
-    def __init__(self) -> None:
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 50, residual_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-13, step_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-15, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.5, max_backtracks: typing.SupportsInt | typing.SupportsIndex = 30, singular_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def as_dict(self) -> dict:
+        """
+        The settings as a dict of plain values
+        """
     @property
     def max_backtracks(self) -> int:
-        ...
+        """
+        line-search halvings per iteration
+        """
     @max_backtracks.setter
-    def max_backtracks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_backtracks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_iterations(self) -> int:
-        ...
+        """
+        iteration bound
+        """
     @max_iterations.setter
-    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_step(self) -> float:
-        ...
+        """
+        trust radius on |dq|_inf [rad]
+        """
     @max_step.setter
-    def max_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def residual_tol(self) -> float:
-        ...
+        """
+        |tau + tau_ext|_inf [N m] for convergence
+        """
     @residual_tol.setter
-    def residual_tol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def residual_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def singular_tol(self) -> float:
-        ...
+        """
+        smallest stiffness eigenvalue treated as nonsingular
+        """
     @singular_tol.setter
-    def singular_tol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def singular_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def step_tol(self) -> float:
-        ...
+        """
+        |dq|_inf [rad] of a stalled step
+        """
     @step_tol.setter
-    def step_tol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def step_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ParamInfo:
+    """
+    One plant parameter: name, unit, doc, default, shape
+    """
+    @property
+    def default(self) -> typing.Any:
+        ...
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def shape(self) -> tuple:
+        ...
+    @property
+    def unit(self) -> str:
+        ...
+class PlantInfo:
+    """
+    The registry entry of one plant (plants.hpp)
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def NF(self) -> int:
+        """
+        number of features (q0, vech K)
+        """
+    @property
+    def P(self) -> int:
+        """
+        number of joints
+        """
+    @property
+    def S(self) -> int:
+        """
+        number of commands
+        """
+    @property
+    def class_name(self) -> str:
+        """
+        Python class name
+        """
+    @property
+    def commands(self) -> list[SignalInfo]:
+        ...
+    @property
+    def feature_names(self) -> list[str]:
+        ...
+    @property
+    def has_servo(self) -> bool:
+        """
+        servo-lag dynamics available
+        """
+    @property
+    def name(self) -> str:
+        """
+        unique snake_case name
+        """
+    @property
+    def params(self) -> list[ParamInfo]:
+        ...
+    @property
+    def presets(self) -> list[str]:
+        """
+        names of the preset parameter sets
+        """
+    @property
+    def role(self) -> PlantRole:
+        ...
+    @property
+    def summary(self) -> str:
+        ...
+class PlantRole:
+    """
+    Whether a plant models a human demonstrator or a robot
+    
+    Members:
+    
+      human
+    
+      robot
+    """
+    __members__: typing.ClassVar[dict[str, PlantRole]]  # value = {'human': <PlantRole.human: 0>, 'robot': <PlantRole.robot: 1>}
+    human: typing.ClassVar[PlantRole]  # value = <PlantRole.human: 0>
+    robot: typing.ClassVar[PlantRole]  # value = <PlantRole.robot: 1>
+    @typing.overload
+    def __eq__(self, other: PlantRole) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PlantRole) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SignalInfo:
+    """
+    A named signal: name, unit, meaning
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def unit(self) -> str:
         ...
 class SolveStatus:
     """
@@ -1756,6 +2239,303 @@ class SolveStatus:
     @property
     def value(self) -> int:
         ...
+class StateImpedanceResult:
+    """
+    Impedance along states (eqs. 14-17 with the state's velocity); vec is column-major
+    """
+    @property
+    def J_k(self) -> typing.Any:
+        """
+        (N, P*P, S)
+        """
+    @property
+    def J_q0(self) -> typing.Any:
+        """
+        (N, P, S)
+        """
+    @property
+    def K(self) -> typing.Any:
+        """
+        (N, P, P) at the state
+        """
+    @property
+    def P_k(self) -> typing.Any:
+        """
+        (N, P*P, 2P) d vec(K) / dx
+        """
+    @property
+    def P_q0(self) -> typing.Any:
+        """
+        (N, P, 2P) d q0 / dx
+        """
+    @property
+    def iterations(self) -> typing.Any:
+        """
+        (N,)
+        """
+    @property
+    def q0(self) -> typing.Any:
+        """
+        (N, P) [rad]
+        """
+    @property
+    def residual(self) -> typing.Any:
+        """
+        (N,)
+        """
+    @property
+    def status(self) -> typing.Any:
+        """
+        SolveStatus per row
+        """
+class TorqueDerivatives:
+    """
+    Exact torque derivatives (forward-mode AD); second derivatives are vec(d(dtau/dq)/dz)
+    """
+    @property
+    def d2tau_dq2(self) -> typing.Any:
+        """
+        (N, P*P, P)
+        """
+    @property
+    def d2tau_dqdqdot(self) -> typing.Any:
+        """
+        (N, P*P, P)
+        """
+    @property
+    def d2tau_dqdu(self) -> typing.Any:
+        """
+        (N, P*P, S)
+        """
+    @property
+    def dtau_dq(self) -> typing.Any:
+        """
+        (N, P, P)
+        """
+    @property
+    def dtau_dqdot(self) -> typing.Any:
+        """
+        (N, P, P)
+        """
+    @property
+    def dtau_du(self) -> typing.Any:
+        """
+        (N, P, S)
+        """
+    @property
+    def tau(self) -> typing.Any:
+        """
+        (N, P) [N m]
+        """
+class TrackerResult:
+    """
+    A tracked trajectory: u[t] is the command held over period t, phi[t] its features;
+    u[0] = u_init, u[t + 1] = step(u[t], phi_target[t]); x[t + 1] is the state after period t.
+    """
+    def flagged(self, flag: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        """
+        (T,) whether each period's status has `flag` set
+        """
+    @property
+    def P(self) -> int:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        control period [s]
+        """
+    @property
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (T, NF) normalised target - phi
+        """
+    @property
+    def k(self) -> typing.Any:
+        """
+        stiffness vech(K) at each command: (T,) for one joint, else (T, P(P+1)/2)
+        """
+    @property
+    def newton_iterations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        (T,)
+        """
+    @property
+    def phi(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (T, NF) features (q0, vech K) at u[t], robot units
+        """
+    @property
+    def q(self) -> typing.Any:
+        """
+        simulated joint position (T+1,) or (T+1, P) [rad], or None
+        """
+    @property
+    def q0(self) -> typing.Any:
+        """
+        equilibrium at each command: (T,) for one joint, else (T, P) [rad]
+        """
+    @property
+    def servo(self) -> bool:
+        """
+        x includes the servo states
+        """
+    @property
+    def sigma_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (T,)
+        """
+    @property
+    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"]:
+        """
+        (T,) TrackerFlag bits
+        """
+    @property
+    def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        time of each period [s]
+        """
+    @property
+    def u(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (T, S) commands
+        """
+    @property
+    def u_after(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (T, S) the command once target t is processed: u[1:] then u_next
+        """
+    @property
+    def u_next(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (S,) command after the last period
+        """
+    @property
+    def x(self) -> typing.Any:
+        """
+        (T+1, NX) simulated states, or None
+        """
+class TrackerSettings:
+    """
+    Settings of the eq. (18) tracker (checked against the plant when a tracker is built).
+    rate_limit: empty = unlimited, one value or S values [command unit/s]; features / low_priority:
+    feature names (empty = all tracked); preferred_command: empty = box centre.
+    """
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
+        ...
+    def __init__(self, *, kappa_p: typing.SupportsFloat | typing.SupportsIndex = 50.0, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, rate_limit: typing.Any = [], features: typing.Any = [], low_priority: typing.Any = [], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex = 0.0, preferred_command: typing.Any = [], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex = 0.01, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex = 0.05, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, newton_iterations: typing.SupportsInt | typing.SupportsIndex = 3, newton_backtracks: typing.SupportsInt | typing.SupportsIndex = 4, newton_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-13) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def as_dict(self) -> dict:
+        """
+        The settings as a dict of plain values
+        """
+    @property
+    def dls_epsilon(self) -> float:
+        """
+        singular-value threshold of the damping rule
+        """
+    @dls_epsilon.setter
+    def dls_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dls_error_gain(self) -> float:
+        """
+        Levenberg-Marquardt error term gain
+        """
+    @dls_error_gain.setter
+    def dls_error_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dls_lambda_max(self) -> float:
+        """
+        damping at sigma_min = 0
+        """
+    @dls_lambda_max.setter
+    def dls_lambda_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        control period [s]
+        """
+    @dt.setter
+    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def features(self) -> list[str]:
+        """
+        tracked feature names: None/[] all
+        """
+    @features.setter
+    def features(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa_p(self) -> float:
+        """
+        feedback gain of r_dot [1/s] (Sec. III-A)
+        """
+    @kappa_p.setter
+    def kappa_p(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def low_priority(self) -> list[str]:
+        """
+        features resolved in the nullspace of the others
+        """
+    @low_priority.setter
+    def low_priority(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def newton_backtracks(self) -> int:
+        """
+        halvings per Newton step
+        """
+    @newton_backtracks.setter
+    def newton_backtracks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def newton_iterations(self) -> int:
+        """
+        Newton steps per control period
+        """
+    @newton_iterations.setter
+    def newton_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def newton_tol(self) -> float:
+        """
+        equilibrium residual accepted [N m]
+        """
+    @newton_tol.setter
+    def newton_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nullspace_gain(self) -> float:
+        """
+        gain toward the preferred command [1/s]
+        """
+    @nullspace_gain.setter
+    def nullspace_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def preferred_command(self) -> list[float]:
+        """
+        preferred command of the nullspace objective: None/[] the box centre, or S values
+        """
+    @preferred_command.setter
+    def preferred_command(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rate_limit(self) -> list[float]:
+        """
+        max |u_dot| per command [command unit/s]: None/[] unlimited, one value or S values
+        """
+    @rate_limit.setter
+    def rate_limit(self, arg1: typing.Any) -> None:
+        ...
 class TrackerStepInfo:
     """
     Diagnostics of one tracker step
@@ -1804,7 +2584,7 @@ class VsaPendulum:
     """
     def __init__(self) -> None:
         ...
-    def rollout(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], U: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def rollout(self, x0: typing.Any, U: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         states (T+1, 2) under commands U (T, 2)
         """
@@ -1851,84 +2631,67 @@ class VsaPendulum:
     def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 @typing.overload
-def ilqg_solve(dynamics: VsaPendulum, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: VsaPendulum, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: IdealVSADynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: IdealVSADynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: MaccepaDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: MaccepaDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: EdinburghSEADynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: EdinburghSEADynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: MaccepaServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: MaccepaServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: EdinburghSEAServoDynamics, x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], args: IlqgArgs, method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list:
+def ilqg_solve(dynamics: EdinburghSEAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
-    ILQG solve for each start state (rows of x0, shape (B, NX)); returns a list of dicts with
-    states (N+1, NX), controls (N, NU), gains L (N, NU, NX) (u = u_t + L_t (x - x_t)),
-    feedforward (N, NU), cost, expected_cost, psi (per basis), iterations, status, mu,
-    projected_gradient, backward_failures, solve_time_s, history (dict of arrays).
-    With command_rate the state is augmented by the previous command (NX + NU columns).
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
     """
+PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist)]
 TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}
