@@ -200,9 +200,23 @@ int main(int argc, char** argv) {
     sp.sched_priority = o.fifo;
     sched = sched_setscheduler(0, SCHED_FIFO, &sp) == 0 ? "SCHED_FIFO" : "SCHED_OTHER (FIFO denied)";
   }
-  if (o.plant == "maccepa") return dispatch(Maccepa{}, o, sched);
-  if (o.plant == "edinburgh_sea") return dispatch(EdinburghSEA{}, o, sched);
-  if (o.plant == "ideal_vsa") return dispatch(IdealVSA1{}, o, sched);
-  std::fprintf(stderr, "--plant must be maccepa, edinburgh_sea or ideal_vsa, got %s\n", o.plant.c_str());
+  int rc = -1;
+  std::string robots;
+  for_each_plant_type([&](auto plant) {  // the robots of the registry
+    using Plant = decltype(plant);
+    if constexpr (Plant::kRole == PlantRole::Robot) {
+      robots += (robots.empty() ? "" : ", ") + std::string(Plant::kName);
+      if (rc < 0 && o.plant == Plant::kName) {
+        if (o.servo && !Plant::kHasServo) {
+          std::fprintf(stderr, "%s has no servo-lag model (--servo)\n", Plant::kName);
+          rc = 2;
+        } else {
+          rc = dispatch(plant, o, sched);
+        }
+      }
+    }
+  });
+  if (rc >= 0) return rc;
+  std::fprintf(stderr, "--plant must be one of %s, got %s\n", robots.c_str(), o.plant.c_str());
   return 2;
 }

@@ -150,10 +150,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<Row> rows;
-  rows.push_back(bench_plant(Maccepa{}, "maccepa", steps));
-  rows.push_back(bench_plant(EdinburghSEA{}, "edinburgh_sea", steps));
-  rows.push_back(bench_plant(IdealVSA1{}, "ideal_vsa", steps));
-  rows.push_back(bench_plant(IdealVSA2{}, "ideal_vsa_2dof", steps));
+  for_each_plant_type([&](auto plant) {  // every robot of the registry
+    if constexpr (decltype(plant)::kRole == PlantRole::Robot)
+      rows.push_back(bench_plant(plant, decltype(plant)::kName, steps));
+  });
   long total_allocs = 0;
   for (const auto& r : rows) total_allocs += r.allocations;
   if (json) {

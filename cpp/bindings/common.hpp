@@ -30,15 +30,21 @@ struct Rows {
 // d = 1, to rows (N, d). Complex and non-numeric input is rejected, naming
 // the argument; finiteness is checked by the core.
 inline py::array_t<double> as_float_array(py::handle obj, const char* name) {
-  py::object np = py::module_::import("numpy");
+  if (py::isinstance<py::array_t<double>>(obj)) {  // fast path: already float64
+    auto a = py::reinterpret_borrow<py::array_t<double>>(obj);
+    if (a.flags() & py::array::c_style) return a;
+  }
   py::array a;
   try {
-    a = py::array::ensure(np.attr("asarray")(obj));
+    a = py::array::ensure(obj);
   } catch (py::error_already_set&) {
     a = py::array();
   }
-  if (!a) throw InvalidArgument(std::string(name) + " must be a float array, got " +
-                                std::string(py::str(py::repr(obj))));
+  if (!a) {
+    PyErr_Clear();
+    throw InvalidArgument(std::string(name) + " must be a float array, got " +
+                          std::string(py::str(py::repr(obj))));
+  }
   const char kind = a.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
     throw InvalidArgument(std::string(name) + " must hold real numbers, got dtype " +

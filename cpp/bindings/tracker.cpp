@@ -32,10 +32,14 @@ StepInfo to_step_info(const TrackerInfo<P, S>& i) {
 // are checked here (the step itself never raises: it flags and holds).
 template <int N>
 Vec<double, N> fixed_arg(py::handle v, const char* name) {
-  const Rows r = to_rows(v, N, name);
-  if (!r.single)
-    throw InvalidArgument(std::string(name) + " must have shape (" + std::to_string(N) + ",)");
-  return r.m.row(0).transpose();
+  const py::array_t<double> a = as_float_array(v, name);
+  if (!((a.ndim() == 1 && a.shape(0) == N) || (N == 1 && a.ndim() == 0)))
+    throw InvalidArgument(std::string(name) + " must have shape (" + std::to_string(N) +
+                          ",), got " + std::to_string(a.size()) + " values in " +
+                          std::to_string(a.ndim()) + " dimensions");
+  Vec<double, N> out;
+  for (int i = 0; i < N; ++i) out[i] = a.data()[i];
+  return out;
 }
 
 template <class Plant>

@@ -1,6 +1,7 @@
 // C++ tests of the eq. (18) tracker: no heap allocation in step() (global
 // operator new is counted), bounded work, convergence to a reachable target,
-// saturation and NaN handling without exceptions. Exit status 0 = pass.
+// saturation and NaN handling without exceptions, on every plant of the
+// registry. Exit status 0 = pass.
 #include <cstdio>
 
 #include "../../bench/alloc_counter.hpp"
@@ -15,7 +16,7 @@ void run_plant(const Plant& plant) {
   constexpr int S = T::S, NF = T::NF;
   const auto ranges = compute_ranges(plant);
   typename T::Settings s;
-  s.rate_limit.setConstant(20.0);
+  s.rate_limit = {20.0};
   T tracker(plant, ranges, s);
   const CommandBox<S>& box = plant.command_box();
   Vec<double, S> u = 0.5 * (box.lower + box.upper), un;
@@ -63,10 +64,6 @@ void run_plant(const Plant& plant) {
 }
 
 int main() {
-  run_plant(IdealVSA1{});
-  run_plant(IdealVSA2{});
-  run_plant(Maccepa{});
-  run_plant(EdinburghSEA{});
-  run_plant(HumanWrist{});
+  for_each_plant_type([](auto plant) { run_plant(plant); });
   return impedance_transfer_test::report();
 }

@@ -13,12 +13,10 @@ import numpy as np
 from .. import plotting
 from ..plants import REGISTRY, Plant
 
-AXIS_LABELS = {
-    "ideal_vsa": ("$u_1 = q_0$ [rad]", "$u_2 = k$ [N m/rad]"),
-    "maccepa": ("$u_1$ lever [rad]", "$u_2$ pretension [rad]"),
-    "edinburgh_sea": ("$u_1$ servo 1 [rad]", "$u_2$ servo 2 [rad]"),
-    "human_wrist": ("$u_1$ flexor activation", "$u_2$ extensor activation"),
-}
+def axis_label(plant: Plant, k: int) -> str:
+    """Axis label of command k from the registry: "$u_1$ q0 [rad]" (name, unit)."""
+    name, unit = plant.command_names[k], plant.command_units[k]
+    return f"$u_{k + 1}$ {name}" + (f" [{unit}]" if unit else "")
 
 
 def command_map(plant: Plant, grid: int) -> dict[str, Any]:
@@ -34,7 +32,7 @@ def command_map(plant: Plant, grid: int) -> dict[str, Any]:
         "u2": u2,
         "q0": np.asarray(imp.q0)[:, 0].reshape(grid, grid),
         "k": np.asarray(imp.K)[:, 0, 0].reshape(grid, grid),
-        "labels": AXIS_LABELS.get(plant.name, ("$u_1$", "$u_2$")),
+        "labels": (axis_label(plant, 0), axis_label(plant, 1)),
     }
 
 
