@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +21,37 @@ def shared_data_dir() -> Path | None:
         if c.is_dir():
             return c
     return None
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def cpp_binary(name: str) -> str:
+    """Path of a C++ test or benchmark binary (impedance-transfer-cpp-*, impedance-transfer-bench-*).
+
+    Looked up in $IMPEDANCE_TRANSFER_CPP_BUILD (a CMake build folder configured with
+    -DIT_BUILD_TESTS=ON -DIT_BUILD_BENCH=ON), then build/dev and build/* of the checkout, then
+    PATH. The wheel does not contain them: without a build the test is skipped, except under CI
+    (CI set), where a missing binary fails.
+    """
+    folders = [Path(os.environ["IMPEDANCE_TRANSFER_CPP_BUILD"])] if os.environ.get(
+        "IMPEDANCE_TRANSFER_CPP_BUILD"
+    ) else []
+    folders += [ROOT / "build" / "dev", *sorted(ROOT.glob("build/*"))]
+    for folder in folders:
+        exe = folder / name
+        if exe.is_file() and os.access(exe, os.X_OK):
+            return str(exe)
+    found = shutil.which(name)
+    if found:
+        return found
+    reason = (
+        f"C++ binary {name} not built: cmake -S . -B build/dev -DIT_BUILD_TESTS=ON "
+        "-DIT_BUILD_BENCH=ON && cmake --build build/dev (or set IMPEDANCE_TRANSFER_CPP_BUILD)"
+    )
+    if os.environ.get("CI"):
+        pytest.fail(reason)
+    pytest.skip(reason)
 
 
 @pytest.fixture(params=sorted(REGISTRY), ids=sorted(REGISTRY))

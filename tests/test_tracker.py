@@ -1,27 +1,20 @@
 """Tests of the eq. (18) tracker: closed-loop convergence, the nearest reachable point for
 targets outside the admissible set (against an independent optimiser), nullspace and priority
-behaviour, box and rate limits, bad input, step == batch, no heap allocation in the C++ step."""
+behaviour, box and rate limits, bad input, step == batch, the real-time loop binary."""
 
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import cpp_binary
 from impedance_transfer import plants
 from impedance_transfer.tracker import Tracker, TrackerSettings, TrackerStatus, feature_names
 from scipy.optimize import minimize
 
-ROBOTS = {
-    "maccepa": plants.Maccepa,
-    "edinburgh_sea": plants.EdinburghSEA,
-    "ideal_vsa": plants.IdealVSA,
-    "ideal_vsa_2dof": plants.IdealVSA2,
-}
-REPO = Path(__file__).resolve().parents[1]
+ROBOTS = plants.ROBOTS  # every robot of the registry
 
 
 @pytest.fixture(scope="module", params=list(ROBOTS))
@@ -299,36 +292,9 @@ def test_simulated_joint_follows_equilibrium(servo):
     assert abs(q[50] - target[0]) > abs(res.q0[50] - target[0])
 
 
-# -- allocation-free step (C++ binaries) -------------------------------------------------------------
-def _binary(name):
-    found = shutil.which(name)
-    if found:
-        return found
-    hits = sorted(REPO.glob(f"build/*/{name}"))
-    return str(hits[-1]) if hits else None
-
-
-def test_step_does_not_allocate():
-    exe = _binary("impedance-transfer-bench-tracker")
-    if exe is None:
-        pytest.skip("impedance-transfer-bench-tracker not built (pip install . builds it)")
-    out = subprocess.run(
-        [exe, "--check-alloc", "--json", "--steps", "2000"],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        check=False,
-    )
-    assert out.returncode == 0, out.stderr
-    data = json.loads(out.stdout)
-    assert len(data["plants"]) >= 4
-    assert all(p["allocations"] == 0 for p in data["plants"])
-
-
+# -- the real-time loop binary (its step allocates nothing: cpp/tests/test_tracker.cpp) -------------
 def test_rt_loop_binary_runs_at_10khz():
-    exe = _binary("impedance-transfer-bench-rt_loop")
-    if exe is None:
-        pytest.skip("impedance-transfer-bench-rt_loop not built (pip install . builds it)")
+    exe = cpp_binary("impedance-transfer-bench-rt_loop")
     out = subprocess.run(
         [exe, "--rate", "10000", "--duration", "1", "--json"],
         capture_output=True,
