@@ -25,10 +25,12 @@ T expression(int which, const T& a, const T& b, const T& c) {
   using std::atan;
   using std::atan2;
   using std::cos;
+  using std::cosh;
   using std::exp;
   using std::log;
   using std::pow;
   using std::sin;
+  using std::sinh;
   using std::sqrt;
   using std::tan;
   using std::tanh;
@@ -42,6 +44,7 @@ T expression(int which, const T& a, const T& b, const T& c) {
     case 6: return atan2(a + c, b);
     case 7: return pow(b, 2.5) * abs(a - 2.0);
     case 8: return 3.0 / (a * a + b) + 2.0 * c - 1.5 + (4.0 - a) / 2.0;
+    case 9: return sinh(a * b) * cosh(c - a);
     default: {
       T r = a;
       r *= b;
@@ -56,7 +59,7 @@ T expression(int which, const T& a, const T& b, const T& c) {
 void check_operations() {
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> U(0.2, 1.3);
-  for (int which = 0; which < 10; ++which) {
+  for (int which = 0; which < 11; ++which) {
     for (int trial = 0; trial < 20; ++trial) {
       const double v[N] = {U(gen), U(gen), U(gen)};
       J aj[N];

@@ -233,6 +233,18 @@ IT_INLINE Dual<T, N> log(const Dual<T, N>& a) {
   return chain(a, T(log(a.v)), T(1 / a.v));
 }
 template <class T, int N>
+IT_INLINE Dual<T, N> sinh(const Dual<T, N>& a) {
+  using std::cosh;
+  using std::sinh;
+  return chain(a, T(sinh(a.v)), T(cosh(a.v)));
+}
+template <class T, int N>
+IT_INLINE Dual<T, N> cosh(const Dual<T, N>& a) {
+  using std::cosh;
+  using std::sinh;
+  return chain(a, T(cosh(a.v)), T(sinh(a.v)));
+}
+template <class T, int N>
 IT_INLINE Dual<T, N> tanh(const Dual<T, N>& a) {
   using std::tanh;
   const T t = tanh(a.v);

@@ -224,6 +224,16 @@ IT_INLINE Jet2<N> log(const Jet2<N>& a) {
   return chain2(a, std::log(a.v), inv, -inv * inv);
 }
 template <int N>
+IT_INLINE Jet2<N> sinh(const Jet2<N>& a) {
+  const double sh = std::sinh(a.v);
+  return chain2(a, sh, std::cosh(a.v), sh);
+}
+template <int N>
+IT_INLINE Jet2<N> cosh(const Jet2<N>& a) {
+  const double ch = std::cosh(a.v);
+  return chain2(a, ch, std::sinh(a.v), ch);
+}
+template <int N>
 IT_INLINE Jet2<N> tanh(const Jet2<N>& a) {
   const double t = std::tanh(a.v), d = 1 - t * t;
   return chain2(a, t, d, -2 * t * d);
