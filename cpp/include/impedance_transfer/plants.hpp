@@ -13,13 +13,14 @@
 #include "impedance_transfer/plants/ideal_vsa.hpp"
 #include "impedance_transfer/plants/maccepa.hpp"
 #include "impedance_transfer/plants/muscle_wrist.hpp"
+#include "impedance_transfer/plants/qbmove.hpp"
 
 namespace impedance_transfer {
 
 using IdealVSA1 = IdealVSA<1>;
 using IdealVSA2 = IdealVSA<2>;  // two independent joints: exercises P > 1 everywhere
 
-using PlantList = std::tuple<IdealVSA1, IdealVSA2, Maccepa, EdinburghSEA, HumanWrist>;
+using PlantList = std::tuple<IdealVSA1, IdealVSA2, Maccepa, EdinburghSEA, HumanWrist, QbMove>;
 
 // Calls f(Plant{}) for every registered plant, in registry order.
 template <class F>
