@@ -211,8 +211,12 @@ def test_rk4_converges_at_fourth_order(plant: Plant) -> None:
     x0 = np.zeros(2 * plant.P)
     lo, hi = plant.command_bounds
     u = lo + np.linspace(0.8, 0.3, plant.S) * (hi - lo)  # asymmetric: the joint moves
+    # Steps small against the fastest natural period at the start (stiff plants need more).
+    K = np.atleast_2d(plant.stiffness(q=x0[: plant.P], u=u))
+    omega = np.sqrt(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(plant.inertia, K)))))
+    n0 = max(20, int(np.ceil(0.2 * omega / 0.25)))
     finals = []
-    for n in (20, 40, 80):
+    for n in (n0, 2 * n0, 4 * n0):
         finals.append(plant.simulate(x0, np.tile(u, (n, 1)), 0.2 / n)[-1])
     e1 = np.max(np.abs(finals[0] - finals[2]))
     e2 = np.max(np.abs(finals[1] - finals[2]))

@@ -40,15 +40,17 @@ struct is_joint_inertia : std::false_type {};
 template <int P>
 struct is_joint_inertia<JointInertia<P>> : std::true_type {};
 
-// A fixed-size matrix or vector property with a shape check that names the field.
+// A fixed-size vector (as_matrix false: bound as (R,)) or matrix property,
+// with a shape check that names the field.
 template <class Params, class M, class Get>
-void def_matrix_property(py::class_<Params>& c, const std::string& name, Get get, const char* doc) {
+void def_matrix_property(py::class_<Params>& c, const std::string& name, Get get, const char* doc,
+                         bool as_matrix) {
   c.def_property(
       name.c_str(),
-      [get](const Params& p) -> py::object {
+      [get, as_matrix](const Params& p) -> py::object {
         const M& v = get(const_cast<Params&>(p));
-        if constexpr (M::ColsAtCompileTime == 1) return py::cast(Eigen::VectorXd(v));
-        return py::cast(Eigen::MatrixXd(v));
+        if (as_matrix) return py::cast(Eigen::MatrixXd(v));
+        return py::cast(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size())));
       },
       [get, name](Params& p, py::object v) {
         M& target = get(p);
@@ -95,10 +97,10 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
     using PP = Mat<double, P, P>;
     def_matrix_property<Params, PP>(
         c, "inertia", [member](Params& p) -> PP& { return (p.*member).inertia; },
-        "link inertia I (P, P) [kg m^2]");
+        "link inertia I (P, P) [kg m^2]", true);
     def_matrix_property<Params, PP>(
         c, "damping", [member](Params& p) -> PP& { return (p.*member).damping; },
-        "joint viscous damping b (P, P) [N m s/rad]");
+        "joint viscous damping b (P, P) [N m s/rad]", true);
     info->push_back({"inertia", "kg m^2", "link inertia I (P, P)",
                      py::cast(Eigen::MatrixXd((defaults.*member).inertia)), {P, P}});
     info->push_back({"damping", "N m s/rad", "joint viscous damping b (P, P)",
@@ -107,7 +109,7 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
     static_assert(is_fixed_matrix<M>::value, "a parameter is a double, an Eigen array or the joint");
     def_matrix_property<Params, M>(
         c, f.name, [member](Params& p) -> M& { return p.*member; },
-        (std::string(f.doc) + " [" + f.unit + "]").c_str());
+        (std::string(f.doc) + " [" + f.unit + "]").c_str(), M::ColsAtCompileTime != 1);
     std::vector<Eigen::Index> shape{M::RowsAtCompileTime};
     if (M::ColsAtCompileTime != 1) shape.push_back(M::ColsAtCompileTime);
     const Eigen::MatrixXd d = defaults.*member;

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
 class BasisKind:
     """
     Cost basis functions (cost.hpp)
@@ -2168,6 +2168,296 @@ class PlantRole:
     @property
     def value(self) -> int:
         ...
+class QbMove:
+    """
+    qbmove-style antagonistic joint: tau = 2 k cosh(a d) sinh(a (r - q)), u = (r, d)
+    """
+    Dynamics = QbMoveDynamics
+    ServoDynamics = QbMoveServoDynamics
+    Tracker = QbMoveTracker
+    def __init__(self, params: QbMoveParams) -> None:
+        ...
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium q0(u) in closed form (MODELS.md)
+        """
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium stiffness K(u) in closed form (MODELS.md)
+        """
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
+        """
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
+        """
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
+        """
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
+        """
+    def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
+        phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
+        """
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
+        """
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
+        """
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
+        """
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
+        """
+    @property
+    def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower corner of the admissible command box, shape (S,)
+        """
+    @property
+    def command_upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper corner of the admissible command box, shape (S,)
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        joint viscous damping b, shape (P, P) [N m s/rad]
+        """
+    @property
+    def inertia(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        link inertia I, shape (P, P) [kg m^2]
+        """
+    @property
+    def params(self) -> QbMoveParams:
+        """
+        Parameters (a copy)
+        """
+class QbMoveDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 2
+    NX: typing.ClassVar[int] = 2
+    has_servo: typing.ClassVar[bool] = False
+    def __init__(self, plant: QbMove, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def plant(self) -> QbMove:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveParams:
+    """
+    Parameters of QbMove: qbmove-style antagonistic joint: tau = 2 k cosh(a d) sinh(a (r - q)), u = (r, d)
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def a(self) -> float:
+        """
+        exponential stiffness coefficient [1/rad]
+        """
+    @a.setter
+    def a(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d_max(self) -> float:
+        """
+        pretension command upper bound [rad]
+        """
+    @d_max.setter
+    def d_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        joint viscous damping b (P, P) [N m s/rad]
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def inertia(self) -> typing.Any:
+        """
+        link inertia I (P, P) [kg m^2]
+        """
+    @inertia.setter
+    def inertia(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k(self) -> float:
+        """
+        torque coefficient of each elastic element [N m]
+        """
+    @k.setter
+    def k(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r_max(self) -> float:
+        """
+        equilibrium command range +-r_max [rad]
+        """
+    @r_max.setter
+    def r_max(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveServoDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 2
+    NX: typing.ClassVar[int] = 6
+    has_servo: typing.ClassVar[bool] = True
+    def __init__(self, plant: QbMove, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def plant(self) -> QbMove:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 2
+    P: typing.ClassVar[int] = 1
+    S: typing.ClassVar[int] = 2
+    def __init__(self, plant: QbMove, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Any) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
+        ...
 class SignalInfo:
     """
     A named signal: name, unit, meaning
@@ -2673,6 +2963,13 @@ def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Any, problem: IlqgProble
     released. Returns a list of IlqgResult.
     """
 @typing.overload
+def ilqg_solve(dynamics: QbMoveDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
 def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
@@ -2693,5 +2990,12 @@ def ilqg_solve(dynamics: EdinburghSEAServoDynamics, x0: typing.Any, problem: Ilq
     all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
     released. Returns a list of IlqgResult.
     """
-PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist)]
+@typing.overload
+def ilqg_solve(dynamics: QbMoveServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove)]
 TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}
