@@ -17,11 +17,14 @@
 // IT_FLATTEN inlines everything a hot loop calls (ILQG's backward and forward
 // passes): compiler heuristics otherwise inline differently in different
 // translation units, which moved the benchmark by 15 %.
-#if defined(__GNUC__) || defined(__clang__)
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(IT_NO_FORCE_INLINE)
 #define IT_INLINE inline __attribute__((always_inline))
-#define IT_FLATTEN __attribute__((flatten))
 #else
 #define IT_INLINE inline
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(IT_NO_FLATTEN)
+#define IT_FLATTEN __attribute__((flatten))
+#else
 #define IT_FLATTEN
 #endif
 
