@@ -7,6 +7,8 @@ core wrappers (plants, tracker, ILQG); the EMG stack (:mod:`.emg`), live streami
 the core does not load scipy.signal or matplotlib.
 """
 
+from importlib.metadata import PackageNotFoundError, version
+
 from . import ilqg, plants, tracker
 from .plants import REGISTRY
 from .tracker import Tracker, TrackerResult, TrackerSettings
@@ -14,7 +16,10 @@ from .tracker import Tracker, TrackerResult, TrackerSettings
 # every plant class of the registry, as impedance_transfer.<ClassName>
 globals().update({cls.__name__: cls for cls in REGISTRY.values()})
 
-__version__ = "0.1.0"
+try:  # one source: the installed distribution's metadata (pyproject.toml)
+    __version__ = version("impedance-transfer")
+except PackageNotFoundError:  # a source tree on PYTHONPATH, not installed
+    __version__ = "0+unknown"
 
 __all__ = [
     "REGISTRY",
