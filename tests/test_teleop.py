@@ -79,7 +79,7 @@ def test_csv_input_round_trip_and_crop(tmp_path):
     assert inp.recording.channels == emg.WRIST_CHANNELS
     c = inp.cropped(1.5)
     assert c.recording.n_samples == 750
-    with pytest.raises(ValueError, match="channel 'flexor' not in"):
+    with pytest.raises(ValueError, match="no channel 'flexor'"):
         tele.load_emg_input(path)
 
 

@@ -1,10 +1,12 @@
 """EMG to muscle activation (Sec. IV-B): filters and normalisation (:mod:`.filters`), recordings
 and their readers (:mod:`.io`), synthetic EMG (:mod:`.synthetic`), activations -> impedance
-(:mod:`.mapping`). This module only re-exports."""
+(:mod:`.mapping`). Every reader raises :class:`RecordingError` for a file it cannot use.
+This module only re-exports."""
 
 from .filters import EmgFilter, FilterSettings, Normaliser, StreamingEmgFilter, as_signal
 from .io import (
     BIOPATREC_WRIST_CHANNELS,
+    MAX_SAMPLE_RATE,
     TRIAL_FORMAT,
     WRIST_CHANNELS,
     BioPatRecSession,
@@ -17,6 +19,7 @@ from .io import (
     read_npz,
     read_trial,
     read_trials,
+    read_xdf,
     write_csv,
     write_npz,
     write_trial,
@@ -32,6 +35,7 @@ from .synthetic import (
 
 __all__ = [
     "BIOPATREC_WRIST_CHANNELS",
+    "MAX_SAMPLE_RATE",
     "TRIAL_FORMAT",
     "WRIST_CHANNELS",
     "ActivationToImpedance",
@@ -52,6 +56,7 @@ __all__ = [
     "read_npz",
     "read_trial",
     "read_trials",
+    "read_xdf",
     "synthesise_emg",
     "synthetic_teleop_emg",
     "teleop_activations",

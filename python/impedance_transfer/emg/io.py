@@ -2,9 +2,15 @@
 (:class:`TrialRecording`).
 
 Raw EMG: data (N, C) at a sampling rate fs, named channels, optional labelled segments; read
-from CSV (:func:`read_csv`), NPZ (:func:`read_npz`) or a BioPatRec ``recSession`` .mat file
-(:func:`read_biopatrec`, a :class:`BioPatRecSession` of several movements); :func:`read_emg`
-dispatches on the suffix.
+from CSV (:func:`read_csv`), NPZ (:func:`read_npz`), XDF, the format LabRecorder saves LSL
+sessions in (:func:`read_xdf`, needs the optional ``pyxdf``), or a BioPatRec ``recSession``
+.mat file (:func:`read_biopatrec`, a :class:`BioPatRecSession` of several movements);
+:func:`read_emg` dispatches on the suffix.
+
+Errors: every reader raises :class:`RecordingError` (a ValueError) for a file it cannot use,
+whatever the cause (missing, truncated, corrupt, the wrong format, impossible metadata such as
+a sample rate outside (0, :data:`MAX_SAMPLE_RATE`] Hz, a negative repetition count, no
+samples); its message starts with the file name and says what is wrong.
 
 Channel convention: activations are ordered (flexor, extensor), the wrist model's u = (u1, u2)
 (MODELS.md: A = (0.025, -0.025), flexor first; raising u1 raises q0): :data:`WRIST_CHANNELS`.
@@ -47,8 +53,8 @@ from __future__ import annotations
 
 import csv
 import io
+import logging
 import math
-import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -67,12 +73,14 @@ __all__ = [
     "EmgRecording",
     "RecordingError",
     "TrialRecording",
+    "MAX_SAMPLE_RATE",
     "read_biopatrec",
     "read_csv",
     "read_emg",
     "read_npz",
     "read_trial",
     "read_trials",
+    "read_xdf",
     "write_csv",
     "write_npz",
     "write_trial",
@@ -83,6 +91,51 @@ WRIST_CHANNELS: tuple[str, ...] = ("flexor", "extensor")
 #: BioPatRec 10mov4chForearmUntargeted: channel 3 is over the flexors, channel 1 over the
 #: extensors (shared/data/biopatrec/README.md); 0-based indices in WRIST_CHANNELS order.
 BIOPATREC_WRIST_CHANNELS = (2, 0)
+#: Largest sample rate a reader accepts [Hz]: far above any EMG amplifier (a few kHz); a
+#: larger one is a corrupt header or a time column in the wrong unit.
+MAX_SAMPLE_RATE = 1e6
+
+log = logging.getLogger(__name__)
+
+
+class RecordingError(ValueError):
+    """A recording cannot be used; the message names the file (``source``) and the problem.
+
+    Raised by every reader of this module, whatever the cause: a missing, truncated or corrupt
+    file, the wrong format, missing channels or impossible metadata.
+    """
+
+    def __init__(self, source: str | Path, problem: str) -> None:
+        self.source = str(source)
+        self.problem = problem
+        super().__init__(f"{source}: {problem}")
+
+
+def _check_rate(source: Any, fs: Any, what: str = "sample rate") -> float:
+    """fs as a float in (0, MAX_SAMPLE_RATE] Hz, else RecordingError naming ``source``."""
+    try:
+        v = float(np.asarray(fs, dtype=float).reshape(-1)[0])
+    except (TypeError, ValueError, IndexError):
+        raise RecordingError(source, f"{what} {fs!r} is not a number") from None
+    if not (math.isfinite(v) and 0 < v <= MAX_SAMPLE_RATE):
+        raise RecordingError(
+            source, f"{what} {v!r} Hz is not a physical sample rate (0 < fs <= "
+            f"{MAX_SAMPLE_RATE:g} Hz)")
+    return v
+
+
+def _check_samples(source: Any, data: np.ndarray, name: str = "EMG") -> np.ndarray:
+    """data as (N, C) float with N, C >= 1 and finite values, else RecordingError."""
+    if data.ndim == 1:
+        data = data[:, None]
+    if data.ndim != 2:
+        raise RecordingError(source, f"{name} must be (samples, channels), got shape {data.shape}")
+    if data.shape[0] == 0 or data.shape[1] == 0:
+        raise RecordingError(source, f"{name} is empty (shape {data.shape})")
+    if not np.all(np.isfinite(data)):
+        i = int(np.argwhere(~np.isfinite(data))[0, 0])
+        raise RecordingError(source, f"non-finite {name} sample at row {i}")
+    return data
 
 
 # ---------------------------------------------------------------------------------------------
@@ -132,9 +185,8 @@ class EmgRecording:
         try:
             return self.channels.index(name)
         except ValueError:
-            raise ValueError(
-                f"channel {name!r} not in recording {self.source or '<memory>'}: "
-                f"{list(self.channels)}"
+            raise RecordingError(
+                self.source or "<memory>", f"no channel {name!r}; channels: {list(self.channels)}"
             ) from None
 
     def select(
@@ -144,9 +196,9 @@ class EmgRecording:
         idx = [n if isinstance(n, (int, np.integer)) else self.index(n) for n in names]
         for i in idx:
             if not 0 <= i < self.data.shape[1]:
-                raise ValueError(
-                    f"channel index {i} out of range for {self.data.shape[1]} "
-                    f"channels in {self.source or '<memory>'}"
+                raise RecordingError(
+                    self.source or "<memory>",
+                    f"channel index {i} out of range for {self.data.shape[1]} channels",
                 )
         chans = tuple(rename) if rename is not None else tuple(self.channels[i] for i in idx)
         return replace(self, data=self.data[:, idx], channels=chans)
@@ -167,72 +219,105 @@ class EmgRecording:
 def _file(path: Any) -> Path:
     p = Path(path)
     if not p.is_file():
-        raise ValueError(f"EMG file {str(p)!r} does not exist or is not a file")
+        raise RecordingError(p, "does not exist or is not a file")
     return p
 
 
 def _uniform_fs(t: np.ndarray, path: Path, rtol: float = 1e-3) -> float:
     if t.shape[0] < 2:
-        raise ValueError(f"{path}: need at least two samples to infer fs from the time column")
+        raise RecordingError(path, "need at least two samples to infer fs from the time column")
+    if not np.all(np.isfinite(t)):
+        raise RecordingError(path, "time column has non-finite values")
     dt = np.diff(t)
     med = float(np.median(dt))
     if not med > 0:
-        raise ValueError(f"{path}: time column is not increasing (median step {med!r})")
+        raise RecordingError(path, f"time column is not increasing (median step {med!r})")
     bad = np.abs(dt - med) > rtol * med + 1e-12
     if np.any(bad):
         i = int(np.argmax(bad))
-        raise ValueError(
-            f"{path}: time column is not uniformly sampled: step {dt[i]!r} s at row {i + 1} "
+        raise RecordingError(
+            path, f"time column is not uniformly sampled: step {dt[i]!r} s at row {i + 1} "
             f"vs median {med!r} s (dropped samples?)"
         )
-    return 1.0 / med
+    return _check_rate(path, 1.0 / med, "sample rate of the time column")
+
+
+def _recording(p: Path, data: np.ndarray, fs: float, chans: Sequence[str]) -> EmgRecording:
+    try:
+        return EmgRecording(data, fs, tuple(chans), source=str(p))
+    except ValueError as e:
+        raise RecordingError(p, str(e)) from None
 
 
 def read_csv(path: Any, fs: float | None = None, time_column: str = "time") -> EmgRecording:
-    """CSV with a header row: a time column [s] (named ``time_column``) and named channels.
+    """Read raw EMG from a UTF-8 CSV file with a header row.
 
-    Without a time column, pass ``fs``. With both, they must agree to 0.1 %.
+    Parameters
+    ----------
+    path : str or Path
+    fs : float, optional
+        Sample rate [Hz]; needed without a time column, checked against it (0.1 %) with one.
+    time_column : str
+        Name of the time column [s].
+
+    Returns
+    -------
+    EmgRecording
+        The other columns as channels, named by the header.
+
+    Raises
+    ------
+    RecordingError
+        If the file is missing, not UTF-8 text, ragged, non-numeric, non-finite, not
+        uniformly sampled, without samples, or its rate is not physical.
     """
     p = _file(path)
-    with p.open(newline="") as fh:
-        reader = csv.reader(fh)
-        try:
-            header = [h.strip() for h in next(reader)]
-        except StopIteration:
-            raise ValueError(f"{p}: empty CSV file") from None
-        rows = []
-        for lineno, row in enumerate(reader, start=2):
-            if not row or all(not c.strip() for c in row):
-                continue
-            if len(row) != len(header):
-                raise ValueError(
-                    f"{p}: line {lineno} has {len(row)} fields, the header has {len(header)}"
-                )
+    try:
+        with p.open(newline="", encoding="utf-8") as fh:
+            reader = csv.reader(fh)
             try:
-                rows.append([float(c) for c in row])
-            except ValueError:
-                raise ValueError(f"{p}: line {lineno} has a non-numeric field: {row}") from None
+                header = [h.strip() for h in next(reader)]
+            except StopIteration:
+                raise RecordingError(p, "empty CSV file") from None
+            rows = []
+            for lineno, row in enumerate(reader, start=2):
+                if not row or all(not c.strip() for c in row):
+                    continue
+                if len(row) != len(header):
+                    raise RecordingError(
+                        p, f"line {lineno} has {len(row)} fields, the header has {len(header)}"
+                    )
+                try:
+                    rows.append([float(c) for c in row])
+                except ValueError:
+                    raise RecordingError(p, f"line {lineno} has a non-numeric field: {row}") \
+                        from None
+    except UnicodeDecodeError as e:
+        raise RecordingError(p, f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
+                             f"{e.start}): not a CSV file?") from None
+    except csv.Error as e:
+        raise RecordingError(p, f"is not a readable CSV file ({e})") from None
     if not rows:
-        raise ValueError(f"{p}: no data rows under the header {header}")
+        raise RecordingError(p, f"no data rows under the header {header}")
     arr = np.array(rows)
     if not np.all(np.isfinite(arr)):
         i = int(np.argwhere(~np.isfinite(arr))[0, 0])
-        raise ValueError(f"{p}: non-finite value on data row {i + 1}")
+        raise RecordingError(p, f"non-finite value on data row {i + 1}")
     if time_column in header:
         j = header.index(time_column)
         f_t = _uniform_fs(arr[:, j], p)
-        if fs is not None and abs(_positive("fs", fs) - f_t) > 1e-3 * f_t:
-            raise ValueError(f"{p}: fs = {fs} disagrees with the time column ({f_t:.6g} Hz)")
+        if fs is not None and abs(_check_rate(p, fs, "fs") - f_t) > 1e-3 * f_t:
+            raise RecordingError(p, f"fs = {fs} disagrees with the time column ({f_t:.6g} Hz)")
         fs_out = f_t if fs is None else float(fs)
         keep = [i for i in range(len(header)) if i != j]
     else:
         if fs is None:
-            raise ValueError(f"{p}: no {time_column!r} column in header {header}; pass fs")
-        fs_out = _positive("fs", fs)
+            raise RecordingError(p, f"no {time_column!r} column in header {header}; pass fs")
+        fs_out = _check_rate(p, fs, "fs")
         keep = list(range(len(header)))
     if not keep:
-        raise ValueError(f"{p}: no channel columns besides {time_column!r}")
-    return EmgRecording(arr[:, keep], fs_out, tuple(header[i] for i in keep), source=str(p))
+        raise RecordingError(p, f"no channel columns besides {time_column!r}")
+    return _recording(p, arr[:, keep], fs_out, [header[i] for i in keep])
 
 
 def write_csv(rec: EmgRecording, path: Any, time_column: str = "time") -> Path:
@@ -246,39 +331,62 @@ def write_csv(rec: EmgRecording, path: Any, time_column: str = "time") -> Path:
     return p
 
 
-def read_npz(path: Any) -> EmgRecording:
-    """NPZ with ``emg`` (N, C), ``fs`` [Hz] (or ``time`` (N,) [s]) and optional ``channels``."""
-    p = _file(path)
+def _load_npz(p: Path) -> dict[str, np.ndarray]:
+    """Every array of an NPZ archive, read (and CRC-checked) here; RecordingError otherwise."""
     try:
         z = np.load(p, allow_pickle=False)
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
-        raise ValueError(f"{p}: not a readable NPZ file ({e})") from None
-    with z:
-        key = next((k for k in ("emg", "data") if k in z.files), None)
-        if key is None:
-            raise ValueError(f"{p}: no 'emg' (or 'data') array; keys: {z.files}")
-        data = np.asarray(z[key], dtype=float)
-        if data.ndim == 1:
-            data = data[:, None]
-        if data.ndim != 2:
-            raise ValueError(f"{p}: '{key}' must be (N, C), got shape {data.shape}")
-        if "fs" in z.files:
-            fs = float(np.asarray(z["fs"]).reshape(-1)[0])
-        elif "time" in z.files:
-            fs = _uniform_fs(np.asarray(z["time"], dtype=float).reshape(-1), p)
-        else:
-            raise ValueError(f"{p}: needs 'fs' or 'time'; keys: {z.files}")
-        if "channels" in z.files:
-            chans = tuple(str(c) for c in np.asarray(z["channels"]).reshape(-1))
-        else:
-            chans = tuple(f"ch{i + 1}" for i in range(data.shape[1]))
-    if not np.all(np.isfinite(data)):
-        i = int(np.argwhere(~np.isfinite(data))[0, 0])
-        raise ValueError(f"{p}: non-finite sample at row {i}")
+    except Exception as e:  # noqa: BLE001 - any failure of the parser means an unreadable file
+        raise RecordingError(p, f"cannot be read as NPZ ({type(e).__name__}: {e})") from None
+    if not isinstance(z, np.lib.npyio.NpzFile):
+        raise RecordingError(p, f"is a single .npy array (shape {np.shape(z)}), not an .npz "
+                             "archive of named arrays")
     try:
-        return EmgRecording(data, fs, chans, source=str(p))
-    except ValueError as e:
-        raise ValueError(f"{p}: {e}") from None
+        with z:
+            return {k: np.asarray(z[k]) for k in z.files}
+    except Exception as e:  # noqa: BLE001 - a corrupt member only fails when read (CRC, zlib)
+        raise RecordingError(p, f"cannot be read as NPZ ({type(e).__name__}: {e})") from None
+
+
+def read_npz(path: Any) -> EmgRecording:
+    """Read raw EMG from an NPZ archive.
+
+    Parameters
+    ----------
+    path : str or Path
+        Arrays ``emg`` (N, C) (or ``data``), ``fs`` [Hz] (or ``time`` (N,) [s]) and optional
+        ``channels`` (C,) of strings.
+
+    Returns
+    -------
+    EmgRecording
+
+    Raises
+    ------
+    RecordingError
+        If the file is missing or corrupt (also a member that fails its CRC), a lone .npy
+        array, lacks arrays, has no samples, non-finite samples, or an unphysical rate.
+    """
+    p = _file(path)
+    z = _load_npz(p)
+    key = next((k for k in ("emg", "data") if k in z), None)
+    if key is None:
+        raise RecordingError(p, f"no 'emg' (or 'data') array; keys: {sorted(z)}")
+    try:
+        data = np.asarray(z[key], dtype=float)
+    except (TypeError, ValueError):
+        raise RecordingError(p, f"'{key}' is not numeric (dtype {z[key].dtype})") from None
+    data = _check_samples(p, data)
+    if "fs" in z:
+        fs = _check_rate(p, z["fs"], "fs")
+    elif "time" in z:
+        fs = _uniform_fs(np.asarray(z["time"], dtype=float).reshape(-1), p)
+    else:
+        raise RecordingError(p, f"needs 'fs' or 'time'; keys: {sorted(z)}")
+    if "channels" in z:
+        chans = tuple(str(c) for c in np.asarray(z["channels"]).reshape(-1))
+    else:
+        chans = tuple(f"ch{i + 1}" for i in range(data.shape[1]))
+    return _recording(p, data, fs, chans)
 
 
 def write_npz(rec: EmgRecording, path: Any) -> Path:
@@ -350,54 +458,201 @@ class BioPatRecSession:
 
 
 def read_biopatrec(path: Any) -> BioPatRecSession:
-    """A BioPatRec recSession .mat file (MATLAB v5 struct ``recSession``)."""
+    """Read a BioPatRec recSession .mat file (MATLAB v5 struct ``recSession``).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    BioPatRecSession
+
+    Raises
+    ------
+    RecordingError
+        If the file is missing, not a readable MAT file (also truncated or with corrupt
+        compressed data), lacks the recSession fields, or holds impossible values: no samples,
+        non-finite samples, a sample rate outside (0, MAX_SAMPLE_RATE] Hz, a repetition count
+        that is not a positive integer, negative contraction/rest times.
+    """
     p = _file(path)
     try:
         mat = scipy.io.loadmat(p, squeeze_me=True, struct_as_record=False)
-    except (OSError, ValueError, TypeError, IndexError, NotImplementedError) as e:  # not MAT
-        raise ValueError(f"{p}: not a readable MATLAB .mat file ({e})") from None
+    except Exception as e:  # noqa: BLE001 - MatReadError, zlib.error, ...: a corrupt file
+        raise RecordingError(
+            p, f"not a readable MATLAB .mat file ({type(e).__name__}: {e})") from None
     if "recSession" not in mat:
         keys = [k for k in mat if not k.startswith("__")]
-        raise ValueError(f"{p}: no 'recSession' struct (BioPatRec); variables: {keys}")
+        raise RecordingError(p, f"no 'recSession' struct (BioPatRec); variables: {keys}")
     r = mat["recSession"]
     fields = set(getattr(r, "_fieldnames", []))
     missing = {"sF", "tdata", "mov"} - fields
     if missing:
-        raise ValueError(f"{p}: recSession lacks field(s) {sorted(missing)}; has {sorted(fields)}")
-    tdata = np.asarray(r.tdata, dtype=float)
+        raise RecordingError(
+            p, f"recSession lacks field(s) {sorted(missing)}; has {sorted(fields)}")
+    try:
+        tdata = np.asarray(r.tdata, dtype=float)
+    except (TypeError, ValueError):
+        raise RecordingError(p, "recSession.tdata is not a numeric array") from None
+    if tdata.size == 0:
+        raise RecordingError(p, f"recSession.tdata is empty (shape {tdata.shape})")
     if tdata.ndim == 2:
         tdata = tdata[:, :, None]
     if tdata.ndim != 3:
-        raise ValueError(
-            f"{p}: recSession.tdata must be (samples, channels, movements), got shape {tdata.shape}"
-        )
+        raise RecordingError(
+            p, f"recSession.tdata must be (samples, channels, movements), got shape "
+            f"{tdata.shape}")
     movs = tuple(str(m) for m in np.atleast_1d(r.mov))
     if len(movs) != tdata.shape[2]:
-        raise ValueError(
-            f"{p}: {len(movs)} movement names for tdata with {tdata.shape[2]} movements"
-        )
+        raise RecordingError(
+            p, f"{len(movs)} movement names for tdata with {tdata.shape[2]} movements")
     if not np.all(np.isfinite(tdata)):
-        raise ValueError(f"{p}: recSession.tdata contains non-finite samples")
-    fs = float(r.sF)
-    if not fs > 0:
-        raise ValueError(f"{p}: recSession.sF = {r.sF!r} is not a positive sampling rate")
-    ct = float(getattr(r, "cT", tdata.shape[0] / fs))
-    rt = float(getattr(r, "rT", 0.0))
-    nr = int(getattr(r, "nR", 1))
-    return BioPatRecSession(tdata, fs, movs, ct, rt, nr, source=str(p))
+        raise RecordingError(p, "recSession.tdata contains non-finite samples")
+    fs = _check_rate(p, r.sF, "recSession.sF")
+
+    def number(name: str, default: float) -> float:
+        try:
+            return float(np.asarray(getattr(r, name, default), dtype=float).reshape(-1)[0])
+        except (TypeError, ValueError, IndexError):
+            raise RecordingError(p, f"recSession.{name} is not a number") from None
+
+    ct = number("cT", tdata.shape[0] / fs)
+    rt = number("rT", 0.0)
+    nr = number("nR", 1)
+    if not (math.isfinite(ct) and ct > 0):
+        raise RecordingError(p, f"recSession.cT = {ct!r} s is not a positive contraction time")
+    if not (math.isfinite(rt) and rt >= 0):
+        raise RecordingError(p, f"recSession.rT = {rt!r} s is not a rest time >= 0")
+    if not (math.isfinite(nr) and nr == int(nr) and nr >= 1):
+        raise RecordingError(
+            p, f"recSession.nR = {nr!r} is not a positive number of repetitions")
+    return BioPatRecSession(tdata, fs, movs, ct, rt, int(nr), source=str(p))
+
+
+def read_xdf(
+    path: Any, stream: str | None = None, stream_type: str = "EMG"
+) -> EmgRecording:
+    """Read the EMG stream of an XDF file (the format LabRecorder saves LSL sessions in).
+
+    Needs the optional dependency pyxdf (``pip install 'impedance-transfer[xdf]'``).
+
+    Parameters
+    ----------
+    path : str or Path
+    stream : str, optional
+        The stream's name. Without it, the one stream whose type is ``stream_type``.
+    stream_type : str
+        The LSL stream type to look for without a name (case-insensitive).
+
+    Returns
+    -------
+    EmgRecording
+        The stream's samples at its nominal rate, channels named by the stream's channel
+        labels (``desc/channels/channel/label``; ch1, ch2, ... without them). Gaps in the
+        timestamps (dropped samples) are logged as a warning, not filled.
+
+    Raises
+    ------
+    RecordingError
+        If the file is missing or not readable XDF, no stream (or several) matches, the stream
+        has no regular rate (nominal_srate 0), an unphysical rate, string samples, or no
+        samples.
+    ImportError
+        If pyxdf is not installed.
+    """
+    p = _file(path)
+    try:
+        import pyxdf
+    except ImportError as e:  # the optional extra [xdf]
+        raise ImportError("reading XDF needs pyxdf: pip install 'impedance-transfer[xdf]'") from e
+    try:
+        # one stream's samples at its nominal rate: no clock synchronisation or dejittering
+        streams, _ = pyxdf.load_xdf(str(p), synchronize_clocks=False,
+                                    dejitter_timestamps=False, verbose=False)
+    except Exception as e:  # noqa: BLE001 - pyxdf raises many types for a corrupt file
+        raise RecordingError(p, f"not a readable XDF file ({type(e).__name__}: {e})") from None
+
+    def field(info: dict[str, Any], key: str) -> str:
+        v = info.get(key, [""])
+        return str(v[0] if isinstance(v, list) and v else v or "")
+
+    found = [(field(s["info"], "name"), field(s["info"], "type"), s) for s in streams]
+    listing = ", ".join(f"{n!r} (type {t!r})" for n, t, _ in found) or "none"
+    if stream is not None:
+        match = [s for n, _, s in found if n == stream]
+        what = f"name {stream!r}"
+    else:
+        match = [s for _, t, s in found if t.lower() == stream_type.lower()]
+        what = f"type {stream_type!r}"
+    if not match:
+        raise RecordingError(p, f"no stream with {what}; streams: {listing}")
+    if len(match) > 1:
+        raise RecordingError(p, f"{len(match)} streams with {what}; choose one by name: {listing}")
+    s = match[0]
+    info = s["info"]
+    name = field(info, "name")
+    where = f"stream {name!r}"
+    try:
+        nominal = float(field(info, "nominal_srate") or 0.0)
+    except ValueError:
+        raise RecordingError(p, f"{where}: nominal_srate is not a number") from None
+    if nominal == 0:
+        raise RecordingError(p, f"{where} has no regular rate (nominal_srate 0); EMG needs one")
+    fs = _check_rate(p, nominal, f"{where}: nominal_srate")
+    x = s["time_series"]
+    if not isinstance(x, np.ndarray) or x.dtype.kind not in "fiu":
+        raise RecordingError(p, f"{where} has non-numeric samples "
+                             f"(channel_format {field(info, 'channel_format')!r})")
+    data = _check_samples(p, np.asarray(x, dtype=float), f"{where} samples")
+    n_ch = data.shape[1]
+    labels: list[str] = []
+    try:
+        for ch in info["desc"][0]["channels"][0]["channel"]:
+            labels.append(str(ch["label"][0]))
+    except (KeyError, IndexError, TypeError):
+        labels = []
+    if len(labels) != n_ch or len(set(labels)) != n_ch or not all(labels):
+        labels = [f"ch{i + 1}" for i in range(n_ch)]
+    ts = np.asarray(s.get("time_stamps", []), dtype=float).reshape(-1)
+    if ts.shape[0] == data.shape[0] and ts.shape[0] > 1:
+        gaps = int(np.sum(np.diff(ts) > 1.5 / fs))
+        if gaps:
+            log.warning("%s: %s: %d timestamp gap(s) over 1.5 sample periods (dropped "
+                        "samples?); samples are read as recorded", p, where, gaps)
+    return _recording(p, data, fs, labels)
 
 
 def read_emg(path: Any, **kw: Any) -> EmgRecording | BioPatRecSession:
-    """Dispatch on the suffix: .csv, .npz, or .mat (BioPatRec session)."""
+    """Read a raw EMG recording, by the suffix: .csv, .npz, .xdf, or .mat (BioPatRec).
+
+    Parameters
+    ----------
+    path : str or Path
+    **kw
+        Passed to :func:`read_csv` (fs, time_column) or :func:`read_xdf` (stream,
+        stream_type).
+
+    Returns
+    -------
+    EmgRecording or BioPatRecSession
+
+    Raises
+    ------
+    RecordingError
+        If the suffix is unknown or the reader rejects the file.
+    """
     p = Path(path)
     suffix = p.suffix.lower()
     if suffix == ".csv":
         return read_csv(p, **kw)
     if suffix == ".npz":
         return read_npz(p)
+    if suffix == ".xdf":
+        return read_xdf(p, **kw)
     if suffix == ".mat":
         return read_biopatrec(p)
-    raise ValueError(f"EMG file {str(p)!r}: unknown format {suffix!r} (use .csv, .npz or .mat)")
+    raise RecordingError(p, f"unknown format {suffix!r} (use .csv, .npz, .xdf or .mat)")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -406,15 +661,6 @@ def read_emg(path: Any, **kw: Any) -> EmgRecording | BioPatRecSession:
 #: The format tag of a hitting-trial file (``# format:`` line, ``format`` array).
 TRIAL_FORMAT = "impedance-transfer-recording/1"
 _META_FLOAT = ("start_position_deg", "impact_time", "sample_rate")
-
-
-class RecordingError(ValueError):
-    """A recording file is malformed; the message names the file and the problem."""
-
-    def __init__(self, source: str | Path, problem: str) -> None:
-        self.source = str(source)
-        self.problem = problem
-        super().__init__(f"{source}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -498,9 +744,14 @@ def _validate(
     def fail(problem: str) -> RecordingError:
         return RecordingError(source, problem)
 
-    t = np.asarray(time, dtype=float)
-    q = np.asarray(angle, dtype=float)
-    e = np.asarray(emg, dtype=float)
+    try:
+        t = np.asarray(time, dtype=float)
+        q = np.asarray(angle, dtype=float)
+        e = np.asarray(emg, dtype=float)
+    except (TypeError, ValueError):
+        raise fail("time, angle and emg must be numeric arrays") from None
+    if declared_rate is not None:
+        _check_rate(source, declared_rate, "declared sample_rate")
     if t.ndim != 1:
         raise fail(f"time must be one-dimensional, got shape {t.shape}")
     if q.ndim != 1:
@@ -549,7 +800,7 @@ def _validate(
             f"sample rate is not uniform: interval {i} -> {i + 1} is {d[i]:.6g} s, the median "
             f"is {med:.6g} s ({100 * dev[i]:.1f}% off, tolerance {100 * rate_tolerance:.1f}%)"
         )
-    rate = 1.0 / med
+    rate = _check_rate(source, 1.0 / med, "sample rate of the time column")
     for label, r in (("declared sample_rate", declared_rate), ("expected sample rate", expected_rate)):
         if r is not None and abs(rate - r) > rate_tolerance * r:
             raise fail(f"{label} is {r:g} Hz but the time column gives {rate:.6g} Hz")
@@ -596,9 +847,10 @@ def _angle_scale(source: Path, unit: str | None) -> float:
 
 def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
     try:
-        text = path.read_text()
-    except UnicodeDecodeError:
-        raise RecordingError(path, "is not a text (CSV) file") from None
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise RecordingError(path, f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
+                             f"{e.start}): not a CSV file?") from None
     meta: dict[str, str] = {}
     lines = text.splitlines()
     k = 0
@@ -675,11 +927,7 @@ def read_trial(
         emg = data[:, [col[h] for h in emg_cols]]
         channels = [h[4:] for h in emg_cols]
     elif suffix == ".npz":
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                arrays = {k: z[k] for k in z.files}
-        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:  # not an NPZ
-            raise RecordingError(path, f"cannot be read as NPZ ({type(exc).__name__}: {exc})") from None
+        arrays = _load_npz(path)
         for key in ("time", "angle", "emg", "channels"):
             if key not in arrays:
                 raise RecordingError(path, f"missing array {key!r}; has {sorted(arrays)}")
