@@ -5,6 +5,7 @@ equilibrium)."""
 from __future__ import annotations
 
 import json
+import logging
 from pathlib import Path
 from typing import Any
 
@@ -13,10 +14,14 @@ import numpy as np
 from .. import plotting
 from ..plants import REGISTRY, Plant
 
+log = logging.getLogger(__name__)
+
+
 def axis_label(plant: Plant, k: int) -> str:
-    """Axis label of command k from the registry: "$u_1$ q0 [rad]" (name, unit)."""
+    """Axis label of command k from the registry: "$u_1$ q0 [rad]" (name, unit; "[-]" for a
+    dimensionless command such as a muscle activation)."""
     name, unit = plant.command_names[k], plant.command_units[k]
-    return f"$u_{k + 1}$ {name}" + (f" [{unit}]" if unit else "")
+    return f"$u_{k + 1}$ {name} [{unit or '-'}]"
 
 
 def command_map(plant: Plant, grid: int) -> dict[str, Any]:
@@ -36,12 +41,30 @@ def command_map(plant: Plant, grid: int) -> dict[str, Any]:
     }
 
 
-def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+def run(grid: int = 61) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Each plant's command box and feature ranges, and the maps of the 2-command plants.
+
+    Parameters
+    ----------
+    grid : int
+        Points per command axis of the maps (>= 2).
+
+    Returns
+    -------
+    report : dict
+        Plant name -> P, S, command bounds and the ``FeatureRanges`` fields.
+    maps : list of dict
+        :func:`command_map` of each single-joint, two-command plant.
+
+    Raises
+    ------
+    ValueError
+        If ``grid`` is not an integer >= 2.
+    """
+    if isinstance(grid, bool) or int(grid) != grid or grid < 2:
+        raise ValueError(f"grid must be an integer >= 2 (points per command axis), got {grid!r}")
     report: dict[str, Any] = {}
     maps = []
-    print(f"{'plant':<16}{'P':>2}{'S':>3}  {'q0 range [deg]':<36} k range [N m/rad] (vech K)")
     for name, cls in REGISTRY.items():
         plant = cls()
         r = plant.ranges()
@@ -53,14 +76,36 @@ def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
             "command_upper": hi.tolist(),
             **r.as_dict(),
         }
-        q0 = ", ".join(
-            f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]" for a, b in zip(r.q0_min, r.q0_max)
-        )
-        k = ", ".join(f"[{a + 0.0:.3f}, {b + 0.0:.3f}]" for a, b in zip(r.k_min, r.k_max))
-        print(f"{name:<16}{plant.P:>2}{plant.S:>3}  {q0:<36} {k}")
         if plant.P == 1 and plant.S == 2:
-            maps.append(command_map(plant, grid))
-    (out / "ranges.json").write_text(json.dumps(report, indent=2))
-    png = plotting.plot_command_maps(maps, out / "ranges.png")
-    print(f"wrote {out / 'ranges.json'} and {png}")
+            maps.append(command_map(plant, int(grid)))
+    return report, maps
+
+
+def table(report: dict[str, Any]) -> str:
+    """The ranges of :func:`run` as a text table (q0 in deg)."""
+    lines = [f"{'plant':<16}{'P':>2}{'S':>3}  {'q0 range [deg]':<36} k range [N m/rad] (vech K)"]
+    for name, r in report.items():
+        q0 = ", ".join(f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]"
+                       for a, b in zip(r["q0_min"], r["q0_max"]))
+        k = ", ".join(f"[{a + 0.0:.3f}, {b + 0.0:.3f}]" for a, b in zip(r["k_min"], r["k_max"]))
+        lines.append(f"{name:<16}{r['P']:>2}{r['S']:>3}  {q0:<36} {k}")
+    return "\n".join(lines)
+
+
+def write(report: dict[str, Any], maps: list[dict[str, Any]], out: Path) -> dict[str, Path]:
+    """DIR/ranges.json and DIR/ranges.png; returns their paths."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"json": out / "ranges.json", "png": out / "ranges.png"}
+    paths["json"].write_text(json.dumps(report, indent=2))
+    plotting.plot_command_maps(maps, path=paths["png"])
+    return paths
+
+
+def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
+    """Compute the ranges, print their table, write ranges.json and ranges.png into ``out``."""
+    report, maps = run(grid)
+    print(table(report))
+    paths = write(report, maps, out)
+    log.info("wrote %s and %s", paths["json"], paths["png"])
     return report

@@ -9,6 +9,7 @@ from .study import (
     run,
     scaled_angle,
     summarise,
+    table,
     write,
 )
 
@@ -19,5 +20,6 @@ __all__ = [
     "run",
     "scaled_angle",
     "summarise",
+    "table",
     "write",
 ]

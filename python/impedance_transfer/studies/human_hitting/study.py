@@ -25,6 +25,7 @@ Pipeline (Fig. 2, outer path, on recordings). All optimal control is ILQG
 from __future__ import annotations
 
 import json
+import logging
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -32,6 +33,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
 from ...emg.io import TrialRecording, read_trials
 from ...hitting import BASIS_NAMES, HittingTask, hitting_psi, impact_metrics, solve_hitting
@@ -55,8 +57,11 @@ __all__ = [
     "run",
     "scaled_angle",
     "summarise",
+    "table",
     "write",
 ]
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -95,6 +100,15 @@ class HumanHittingSettings:
             mwal_iterations=8,
         )
 
+    @classmethod
+    def default(cls, seed: int = 0) -> HumanHittingSettings:
+        """The full study on the synthetic experiment with ``seed``."""
+        return cls(synthetic=SyntheticSettings(seed=seed))
+
+    def with_recordings(self, recordings: str | Path) -> HumanHittingSettings:
+        """These settings on the recordings in the folder ``recordings``."""
+        return replace(self, recordings=Path(recordings))
+
     def validate(self) -> None:
         if int(self.mwal_iterations) != self.mwal_iterations or self.mwal_iterations < 1:
             raise ValueError(f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}")
@@ -124,6 +138,7 @@ class HumanHittingResult:
     truth: dict[str, Any] | None
     seconds: dict[str, float]
     forward_stats: dict[str, Any] = field(default_factory=dict)
+    robot_plant: EdinburghSEA | None = None  # the robot of the transfer
 
 
 def scaled_angle(w: np.ndarray, w_ref: np.ndarray, scale: np.ndarray) -> float:
@@ -143,16 +158,36 @@ def _robot_start(robot: EdinburghSEA, q: float, servo: bool) -> np.ndarray:
     return np.concatenate([[q, 0.0], u, np.zeros(robot.S)])
 
 
-def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> HumanHittingResult:
-    """Run the study; ``progress`` is an optional callable taking a status line."""
+def run(settings: HumanHittingSettings | None = None, progress: bool = False) -> HumanHittingResult:
+    """Run the study.
+
+    Parameters
+    ----------
+    settings : HumanHittingSettings, optional
+        Default: the full synthetic study.
+    progress : bool
+        A progress bar over the MWAL iterations on stderr. Status lines go to this module's
+        logger (INFO per stage, DEBUG per ILQG plan).
+
+    Returns
+    -------
+    HumanHittingResult
+
+    Raises
+    ------
+    RecordingError
+        If a recording in ``settings.recordings`` is malformed (the message names the file).
+    ValueError
+        If the settings are invalid.
+    """
     s = settings or HumanHittingSettings()
     s.validate()
-    say = progress or (lambda msg: None)
+    say = log.info
     seconds: dict[str, float] = {}
     t0 = time.perf_counter()
     truth = None
     if s.recordings is None:
-        study = generate_recordings(s.synthetic, s.subject, progress=say)
+        study = generate_recordings(s.synthetic, s.subject, progress=log.debug)
         recs = study.recordings
         truth = study.truth()
     else:
@@ -204,8 +239,10 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
 
     w_true = None if truth is None else np.asarray(truth["weights"], dtype=float)
     ms = MWALSettings(alpha=s.mwal_alpha, iterations=s.mwal_iterations, convention="reward")
-    learnt = mwal(demo, rewards, forward, ms, w_true=w_true,
-                  callback=lambda p: say(f"MWAL iteration {p}"))
+    with tqdm(total=s.mwal_iterations, desc="MWAL", unit="it", leave=False,
+              disable=not progress) as bar:
+        learnt = mwal(demo, rewards, forward, ms, w_true=w_true,
+                      callback=lambda p: bar.update(1))
     w = np.asarray(learnt.weights, dtype=float).reshape(-1)
     expert_psi = -rewards(demo.states, demo.controls)
     seconds["mwal"] = time.perf_counter() - t0
@@ -241,7 +278,7 @@ def run(settings: HumanHittingSettings | None = None, progress: Any = None) -> H
     return HumanHittingResult(
         settings=s, recordings=recs, aligned=aligned, means=means, identification=ident,
         mwal=learnt, expert_psi=expert_psi, weights=w, robot=routes, truth=truth,
-        seconds=seconds, forward_stats=stats,
+        seconds=seconds, forward_stats=stats, robot_plant=robot,
     )
 
 
@@ -319,7 +356,8 @@ def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
     j = int(np.argmin([abs(d - ex) for d in starts]))
     lab = starts[j]
     trials = [a for a in r.aligned if a.start_position_deg == lab]
-    paths["png"] = plot_fig9(
+    paths["png"] = out / "fig9_human_hitting.png"
+    plot_fig9(
         human={"trials": [{"tau": a.tau, "q": a.q, "qdot": a.qdot, "u": a.u} for a in trials],
                "mean_t": r.means[j].t - r.means[j].t[-1],
                "mean_q": r.means[j].states[:, 0], "mean_qdot": r.means[j].states[:, 1]},
@@ -331,17 +369,43 @@ def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
         q_target=r.settings.preprocess.q_target if r.truth is None
         else math.radians(r.truth["settings"]["q_target_deg"]),
         start_deg=lab,
-        path=out / "fig9_human_hitting.png",
+        path=paths["png"],
+        command_bounds=r.robot_plant.command_bounds if r.robot_plant is not None else None,
+        q0_range=None if r.robot_plant is None else (
+            float(r.robot_plant.ranges().q0_min[0]), float(r.robot_plant.ranges().q0_max[0])),
     )
     return paths
 
 
+def table(r: HumanHittingResult) -> str:
+    """The transfer's outcome per route (impact velocity, miss, hits) and the learnt weights."""
+    sm = summarise(r)
+    lines = [
+        f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
+        f"{sm['start_positions_deg']} deg",
+        f"learnt weights {np.round(r.weights, 5).tolist()} ({', '.join(BASIS_NAMES)})",
+        f"{'route':<18}{'impact qdot [rad/s]':>20}{'qdot(T) [rad/s]':>17}{'miss [deg]':>12}"
+        f"{'hits':>6}",
+    ]
+    for name in ("inverse_optimal", "direct"):
+        m = sm["robot"][name]
+        lines.append(f"{name:<18}{m['mean_impact_velocity']:>20.3f}{m['mean_qdot_T']:>17.3f}"
+                     f"{m['mean_miss_deg']:>12.2f}{m['hits']:>3}/{len(sm['start_positions_deg'])}")
+    if "truth" in sm:
+        lines.append(f"angle to the hidden weights {sm['truth']['weight_angle_deg']:.2f} deg "
+                     f"(value-scaled {sm['truth']['weight_angle_value_scaled_deg']:.2f} deg)")
+    return "\n".join(lines)
+
+
 def main(out: Path, recordings: Path | None = None, quick: bool = False, seed: int = 0,
          progress: bool = True) -> HumanHittingResult:
-    s = HumanHittingSettings.quick(seed) if quick else HumanHittingSettings(
-        synthetic=SyntheticSettings(seed=seed))
+    """Run the study (synthetic, or on ``recordings``), write its JSON and Fig. 9 into ``out``
+    and print :func:`table`."""
+    s = HumanHittingSettings.quick(seed) if quick else HumanHittingSettings.default(seed)
     if recordings is not None:
-        s = replace(s, recordings=Path(recordings))
-    r = run(s, progress=print if progress else None)
-    write(r, out)
+        s = s.with_recordings(recordings)
+    r = run(s, progress=progress)
+    paths = write(r, out)
+    print(table(r))
+    log.info("wrote %s", ", ".join(str(p) for p in paths.values()))
     return r

@@ -152,6 +152,7 @@ class Table1Result:
     examples: dict[str, RobotTrajectory]
     mwal_pooled: MWALResult
     mwal_per_demonstration: MWALResult | None
+    plants: dict[str, Plant] = field(default_factory=dict)  # "expert" and the robots
 
 
 def stats(values: Any) -> dict[str, float | int]:
@@ -276,7 +277,8 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
         for route, trs in routes.items():
             examples[f"{name}/{route}"] = trs[0]
     return Table1Result(summary=summary, seconds=seconds, examples=examples,
-                        mwal_pooled=pooled, mwal_per_demonstration=per_demo)
+                        mwal_pooled=pooled, mwal_per_demonstration=per_demo,
+                        plants={"expert": expert, **robots})
 
 
 def summarise(
@@ -460,20 +462,34 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
     paths["md"].write_text(markdown(result.summary, result.seconds))
     ex = result.examples
     q_target = result.summary["settings"]["task"]["q_target"]
-    cols5 = [("Expert (wrist)", ex["expert"])]
+    robots = result.summary["settings"]["robots"]
+    q0_max = robots["targets"]["q0_max"]
+    q0_range = {"expert": (-q0_max, q0_max)}  # the expert wrist's range is symmetric
+    for name in ("edinburgh_sea", "maccepa"):
+        r = robots[name]["ranges"]
+        q0_range[name] = (r["q0_min"][0], r["q0_max"][0])
+    cols5 = [("Expert (wrist)", ex["expert"], q0_range["expert"])]
     for key, title in (("edinburgh_sea/direct", "SEA direct"),
                        ("edinburgh_sea/feature", "SEA feature"),
                        ("edinburgh_sea/inverse_optimal", "SEA inv. opt."),
                        ("maccepa/feature", "MACCEPA feature"),
                        ("maccepa/inverse_optimal", "MACCEPA inv. opt.")):
-        cols5.append((title, ex[key]))
-    paths["fig5"] = plot_fig5(cols5, q_target, out / "fig5.png")
-    cols6 = [("Expert (wrist)", ex["expert"], ("u1 (flexor)", "u2 (extensor)")),
-             ("SEA feature", ex["edinburgh_sea/feature"], ("u1 [rad]", "u2 [rad]")),
-             ("MACCEPA feature", ex["maccepa/feature"], ("u1 [rad]", "u2 [rad]")),
-             ("SEA inv. opt.", ex["edinburgh_sea/inverse_optimal"], ("u1 [rad]", "u2 [rad]")),
-             ("MACCEPA inv. opt.", ex["maccepa/inverse_optimal"], ("u1 [rad]", "u2 [rad]"))]
-    paths["fig6"] = plot_fig6(cols6, out / "fig6.png")
+        cols5.append((title, ex[key], q0_range[key.split("/")[0]]))
+    paths["fig5"] = out / "fig5.png"
+    plot_fig5(cols5, q_target, path=paths["fig5"])
+    act = ("$u_1$ flexor activation [-]", "$u_2$ extensor activation [-]")
+    rad = ("$u_1$ [rad]", "$u_2$ [rad]")
+
+    def box(name: str) -> Any:
+        return result.plants[name].command_bounds if name in result.plants else None
+
+    cols6 = [("Expert (wrist)", ex["expert"], act, box("expert")),
+             ("SEA feature", ex["edinburgh_sea/feature"], rad, box("edinburgh_sea")),
+             ("MACCEPA feature", ex["maccepa/feature"], rad, box("maccepa")),
+             ("SEA inv. opt.", ex["edinburgh_sea/inverse_optimal"], rad, box("edinburgh_sea")),
+             ("MACCEPA inv. opt.", ex["maccepa/inverse_optimal"], rad, box("maccepa"))]
+    paths["fig6"] = out / "fig6.png"
+    plot_fig6(cols6, path=paths["fig6"])
     return paths
 
 

@@ -18,6 +18,8 @@ from .study import (
     main,
     run,
     synthetic_input,
+    table,
+    write,
 )
 
 __all__ = [
@@ -33,6 +35,8 @@ __all__ = [
     "run",
     "spike_match",
     "synthetic_input",
+    "table",
     "tracking_lag",
     "tracking_rmse",
+    "write",
 ]

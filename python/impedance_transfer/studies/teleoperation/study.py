@@ -27,6 +27,7 @@ each tracker status.
 from __future__ import annotations
 
 import json
+import logging
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -39,6 +40,8 @@ from ... import emg, plants, plotting
 from ...tracker import Tracker, TrackerSettings, TrackerStatus
 from .metrics import aligned_rmse, reachable_distance, spike_match, tracking_lag, tracking_rmse
 
+log = logging.getLogger(__name__)
+
 __all__ = [
     "EmgInput",
     "RobotTracking",
@@ -48,6 +51,8 @@ __all__ = [
     "main",
     "run",
     "synthetic_input",
+    "table",
+    "write",
 ]
 
 
@@ -152,7 +157,7 @@ def load_emg_input(
     settings: emg.FilterSettings | None = None,
     movements: Sequence[str] = ("Extend Hand", "Flex Hand", "Close Hand"),
 ) -> EmgInput:
-    """A recording as study input.
+    """A recording (a path for :func:`emg.read_emg`, or what it returns) as study input.
 
     BioPatRec .mat: ``movements`` back to back, channels (flexor, extensor) = (ch3, ch1) unless
     given; rest level = median envelope over the rest periods, m.v.c. = 99th percentile over the
@@ -160,7 +165,8 @@ def load_emg_input(
     'extensor') name the columns; with no calibration trials, rest = 5th and m.v.c. = 99th
     percentile of the recording's own envelope.
     """
-    src = emg.read_emg(path)
+    src = path if isinstance(path, (emg.EmgRecording, emg.BioPatRecSession)) else \
+        emg.read_emg(path)
     if isinstance(src, emg.BioPatRecSession):
         rec = src.concatenate(list(movements))
         names = (
@@ -178,7 +184,7 @@ def load_emg_input(
         n = src.tdata.shape[0] / rec.fs
         phases = {m: (j * n, (j + 1) * n) for j, m in enumerate(movements)}
         desc = (
-            f"BioPatRec {Path(path).name} {list(movements)}, channels {names} "
+            f"BioPatRec {Path(src.source).name} {list(movements)}, channels {names} "
             "as (flexor, extensor)"
         )
     else:
@@ -188,7 +194,7 @@ def load_emg_input(
         env = f.offline(rec.data)
         norm = emg.Normaliser.from_calibration(env, env, rest_stat=5.0, mvc_stat=99.0)
         phases = {}
-        desc = f"{Path(path).name}, channels {names} as (flexor, extensor)"
+        desc = f"{Path(src.source).name}, channels {names} as (flexor, extensor)"
     return EmgInput(rec, norm, phases, None, desc)
 
 
@@ -396,6 +402,37 @@ def run(
     )
 
 
+def write(res: TeleopResult, out: Path) -> dict[str, Path]:
+    """DIR/teleop.json and one Fig. 7-style DIR/teleop_ROBOT.png per robot; returns the paths."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"json": out / "teleop.json"}
+    paths["json"].write_text(json.dumps(res.summary(), indent=2))
+    for name in res.robots:
+        paths[name] = out / f"teleop_{name}.png"
+        plotting.plot_teleop(res, name, path=paths[name])
+    return paths
+
+
+def table(res: TeleopResult) -> str:
+    """The per-robot metrics of ``res`` as a text table."""
+    lines = [
+        res.description,
+        f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
+        f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)",
+    ]
+    for name, r in res.robots.items():
+        lines.append(
+            f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
+            f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}{r.reach_rmse:>8.4f}"
+            f"  {np.round(r.k_command_corr, 3).tolist()}"
+        )
+    lines.append("RMSE normalised by each robot's ranges, after the first "
+                 f"{res.settings.skip:g} s; realised = features at the servo positions; reach = "
+                 "RMS distance of the targets to the robot's reachable (q0, k) set")
+    return "\n".join(lines)
+
+
 def main(
     emg_path: Path | None = None,
     out: Path = Path("out"),
@@ -403,32 +440,45 @@ def main(
     settings: TeleopSettings | None = None,
     seed: int = 0,
     duration: float | None = None,
+    progress: bool = True,
 ) -> TeleopResult:
-    """CLI entry: run, write teleop.json and Fig. 7-style PNGs into ``out``, print a summary."""
+    """Run, write teleop.json and Fig. 7-style PNGs into ``out``, print the metrics table.
+
+    Parameters
+    ----------
+    emg_path : path, optional
+        A recording for :func:`load_emg_input`; None: the synthetic 25 s protocol.
+    out : path
+        Output folder.
+    channels : sequence of str, optional
+        (flexor, extensor) channel names in the recording.
+    settings : TeleopSettings, optional
+    seed : int
+        Seed of the synthetic EMG.
+    duration : float, optional
+        Use only the first ``duration`` s [s].
+    progress : bool
+        A progress bar on stderr.
+
+    Returns
+    -------
+    TeleopResult
+
+    Raises
+    ------
+    RecordingError
+        If the recording cannot be read or lacks the channels.
+    ValueError
+        If ``duration`` is not positive.
+    """
     settings = TeleopSettings() if settings is None else settings
     inp = (
         synthetic_input(seed=seed, settings=settings.filter)
         if emg_path is None
         else load_emg_input(emg_path, channels, settings.filter)
     ).cropped(duration)
-    res = run(inp, settings, progress=True)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "teleop.json").write_text(json.dumps(res.summary(), indent=2))
-    for name in res.robots:
-        plotting.plot_teleop(res, name, out / f"teleop_{name}.png")
-    print(res.description)
-    print(
-        f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-        f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)"
-    )
-    for name, r in res.robots.items():
-        print(
-            f"{name:<16}{r.rmse[0]:>9.4f}{r.rmse[1]:>9.4f}{r.lag[0]:>12.3f}{r.lag[1]:>11.3f}"
-            f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}{r.reach_rmse:>8.4f}"
-            f"  {np.round(r.k_command_corr, 3).tolist()}"
-        )
-    print("RMSE normalised by each robot's ranges, after the first "
-          f"{settings.skip:g} s; realised = features at the servo positions; reach = RMS "
-          "distance of the targets to the robot's reachable (q0, k) set")
+    res = run(inp, settings, progress=progress)
+    paths = write(res, out)
+    print(table(res))
+    log.info("wrote %s", ", ".join(str(p) for p in paths.values()))
     return res
