@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import logging
 
 import numpy as np
 import pytest
@@ -10,11 +11,40 @@ from impedance_transfer.cli import main as cli_main
 from impedance_transfer.studies import table1
 
 
+class _Records(logging.Handler):
+    def __init__(self) -> None:
+        super().__init__()
+        self.messages: list[str] = []
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.messages.append(record.getMessage())
+
+
 @pytest.fixture(scope="module")
-def quick(tmp_path_factory):
+def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("table1")
-    assert cli_main(["reproduce", "table1", "--quick", "--out", str(out), "--no-progress"]) == 0
-    return out, json.loads((out / "table1.json").read_text())
+    status = _Records()
+    logger = logging.getLogger("impedance_transfer.cli")
+    logger.addHandler(status)
+    try:
+        assert cli_main(["reproduce", "table1", "--quick", "--out", str(out),
+                         "--no-progress"]) == 0
+    finally:
+        logger.removeHandler(status)
+    return out, json.loads((out / "table1.json").read_text()), status.messages
+
+
+@pytest.fixture(scope="module")
+def quick(quick_run):
+    return quick_run[:2]
+
+
+def test_cli_says_where_it_writes(quick_run):
+    out, _, status = quick_run
+    wrote = [m for m in status if m.startswith("wrote")]
+    assert len(wrote) == 1 and wrote[0].endswith(f"(output folder: {out.resolve()})")
+    for f in ("table1.json", "table1.md", "fig5.png", "fig6.png"):
+        assert str(out / f) in wrote[0]
 
 
 def test_outputs(quick):

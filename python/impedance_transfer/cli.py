@@ -1,153 +1,435 @@
-"""Command line interface: ``impedance-transfer [COMMAND] ...``.
+"""Command line interface: ``impedance-transfer [-v | -q] [--debug] [COMMAND ...]``.
 
-Each subcommand lives in its own ``add_*`` function below and calls into the library; running
-``impedance-transfer`` with no command runs the default job on built-in defaults.
+Commands::
+
+    ranges                      each plant's q0/k ranges, Fig. 3-style command maps
+    reproduce table1            Sec. IV-A simulation study: Table I, Figs. 5-6
+    reproduce human-hitting     Sec. IV-C: learning from human hitting, Fig. 9
+    reproduce teleop            Sec. IV-B teleoperation study: Fig. 7
+    teleop                      the same command (the same parser) as ``reproduce teleop``
+
+Without a command, ``reproduce table1`` runs on its defaults.
+
+Results (the tables the studies print) go to stdout and into the output folder; status and
+progress go to stderr (``logging``, tqdm), more with ``-v``, only warnings with ``-q``.
+An error in the user's input (a missing or corrupt file, a bad channel name, an option out of
+range, an unwritable output folder) prints one line naming the argument or file and exits with
+status 2; ``--debug`` shows the traceback instead.
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
+import math
+import os
 import sys
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any, NamedTuple
 
-from .studies import human_hitting, ranges, table1, teleoperation
+from . import __version__
+
+log = logging.getLogger(__name__)
+
+#: Exit status for errors in the user's input (argparse's own).
+EXIT_USAGE = 2
+DEFAULT_COMMAND = ["reproduce", "table1"]  # the paper's central study on defaults
+QUICK_TELEOP_S = 5.0  # `reproduce teleop --quick`: the first 5 s of the protocol
 
 
-def add_ranges(sub: argparse._SubParsersAction) -> None:
+class InputError(ValueError):
+    """Bad user input found after parsing; the message names the argument or the file."""
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line on stderr (exit status 2), not the usage."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {_one_line(message)}\n")
+
+
+def _one_line(message: Any) -> str:
+    return " ".join(str(message).split())
+
+
+# -- argument types: each raises ArgumentTypeError, which argparse reports as
+# "argument --NAME: <message>" ------------------------------------------------------------------
+
+
+def int_at_least(minimum: int) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {value}")
+        return value
+
+    parse.__name__ = f"integer >= {minimum}"
+    return parse
+
+
+def _float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    """An argparse type: a finite number > 0."""
+    value = _float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
+
+
+def nonnegative_float(text: str) -> float:
+    """An argparse type: a finite number >= 0."""
+    value = _float(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text}")
+    return value
+
+
+def existing_file(text: str) -> Path:
+    """An argparse type: the path of an existing regular file."""
+    p = Path(text)
+    if not p.exists():
+        raise argparse.ArgumentTypeError(f"no such file: {text}")
+    if not p.is_file():
+        raise argparse.ArgumentTypeError(f"not a file: {text}")
+    return p
+
+
+def existing_dir(text: str) -> Path:
+    """An argparse type: the path of an existing folder."""
+    p = Path(text)
+    if not p.exists():
+        raise argparse.ArgumentTypeError(f"no such folder: {text}")
+    if not p.is_dir():
+        raise argparse.ArgumentTypeError(f"not a folder: {text}")
+    return p
+
+
+def output_dir(text: str) -> Path:
+    """An argparse type: a folder that exists and is writable, or can be created."""
+    p = Path(text)
+    if p.exists() and not p.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} exists and is not a folder")
+    parent = p
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise argparse.ArgumentTypeError(f"cannot create {text}: {parent} is not a folder")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise argparse.ArgumentTypeError(f"{parent} is not writable")
+    return p
+
+
+def robot_list(text: str) -> tuple[str, ...]:
+    """An argparse type: comma-separated robot names of ``plants.ROBOTS``."""
+    from .plants import ROBOTS
+
+    names = tuple(n.strip() for n in text.split(",") if n.strip())
+    if not names:
+        raise argparse.ArgumentTypeError("name at least one robot")
+    unknown = [n for n in names if n not in ROBOTS]
+    if unknown:
+        raise argparse.ArgumentTypeError(
+            f"unknown robot(s) {', '.join(unknown)}; choose from {', '.join(sorted(ROBOTS))}"
+        )
+    return names
+
+
+def channel_pair(text: str) -> list[str]:
+    """An argparse type: two distinct comma-separated channel names (flexor, extensor)."""
+    names = [n.strip() for n in text.split(",")]
+    if len(names) != 2 or not all(names) or names[0] == names[1]:
+        raise argparse.ArgumentTypeError(
+            f"expected two distinct names FLEXOR,EXTENSOR, got {text!r}"
+        )
+    return names
+
+
+# -- options shared by every command --------------------------------------------------------
+
+
+def _global_options(with_defaults: bool) -> argparse.ArgumentParser:
+    """-v/-q/--debug, accepted before the command (with defaults) and after it (suppressed
+    defaults, so that a value given before is kept)."""
+    p = argparse.ArgumentParser(add_help=False)
+    d: dict[str, Any] = {} if with_defaults else {"default": argparse.SUPPRESS}
+    g = p.add_argument_group("status output")
+    level = g.add_mutually_exclusive_group()
+    level.add_argument("-v", "--verbose", dest="log_level", action="store_const",
+                       const=logging.DEBUG, help="more status on stderr", **d)
+    level.add_argument("-q", "--quiet", dest="log_level", action="store_const",
+                       const=logging.WARNING, help="only warnings and errors on stderr", **d)
+    g.add_argument("--debug", action="store_true",
+                   help="show the traceback of an error instead of one line", **d)
+    if with_defaults:
+        p.set_defaults(log_level=logging.INFO, debug=False)
+    return p
+
+
+def _study_options(p: argparse.ArgumentParser, *, seed_help: str = "random seed") -> None:
+    p.add_argument("--out", type=output_dir, default=Path("out"),
+                   help="output folder (default: out)")
+    p.add_argument("--quick", action="store_true", help="reduced study (tests, CI)")
+    p.add_argument("--seed", type=int, default=0, help=f"{seed_help} (default: 0)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _progress(args: argparse.Namespace) -> bool:
+    return not args.no_progress and args.log_level <= logging.INFO
+
+
+def _wrote(paths: Sequence[Path], out: Path) -> None:
+    log.info("wrote %s (output folder: %s)", ", ".join(str(p) for p in paths),
+             Path(out).resolve())
+
+
+# -- ranges ---------------------------------------------------------------------------------
+
+
+def add_ranges(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
     p = sub.add_parser(
-        "ranges",
+        "ranges", parents=[common],
         help="print each plant's admissible q0/k ranges and draw q0 and k over the command box",
     )
-    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
-    p.add_argument("--grid", type=int, default=61, help="grid points per command axis in plots")
-    p.set_defaults(func=run_ranges)
+    p.add_argument("--out", type=output_dir, default=Path("out"),
+                   help="output folder (default: out)")
+    p.add_argument("--grid", type=int_at_least(2), default=61,
+                   help="grid points per command axis in the maps (>= 2, default 61)")
+    p.set_defaults(func=run_ranges, parser=p)
 
 
 def run_ranges(args: argparse.Namespace) -> int:
-    ranges.main(out=args.out, grid=args.grid)
+    from .studies import ranges
+
+    report, maps = ranges.run(args.grid)
+    print(ranges.table(report))
+    _wrote(list(ranges.write(report, maps, args.out).values()), args.out)
     return 0
 
 
-def add_teleop(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "teleop",
-        help="teleoperation study (Sec. IV-B, Fig. 7): EMG -> human q0, k -> tracked by the "
-        "simulated MACCEPA and Edinburgh SEA",
-    )
-    p.add_argument("--emg", type=Path, default=None,
-                   help="EMG recording (.csv, .npz, or BioPatRec .mat); default: the built-in "
-                   "synthetic 25 s protocol")
-    p.add_argument("--channels", default=None,
-                   help="comma-separated (flexor, extensor) channel names in the recording "
-                   "(default: flexor,extensor; BioPatRec: ch3,ch1)")
-    p.add_argument("--duration", type=float, default=None,
-                   help="use only the first DURATION seconds of the EMG")
-    p.add_argument("--seed", type=int, default=0, help="seed of the synthetic EMG")
+# -- reproduce STUDY ------------------------------------------------------------------------
+
+
+def add_table1(p: argparse.ArgumentParser) -> None:
+    _study_options(p, seed_help="seed of the start states")
+    p.add_argument("--expert", choices=("printed", "paper-cost"), default="printed",
+                   help="the expert wrist, with the paper's printed parameters (default) or "
+                   "with g_r fitted to the paper's expert cost -0.026")
+
+
+def reproduce_table1(args: argparse.Namespace) -> int:
+    from .studies import table1
+
+    s = table1.Table1Settings.quick(args.seed, expert=args.expert.replace("-", "_")) \
+        if args.quick else table1.Table1Settings(seed=args.seed,
+                                                 expert=args.expert.replace("-", "_"))
+    s.validate()
+    res = table1.run(s, progress=_progress(args))
+    paths = table1.write(res, args.out)
+    print(paths["md"].read_text())
+    log.info("seconds: %s", ", ".join(f"{k} {v:.2f}" for k, v in res.seconds.items()))
+    _wrote(list(paths.values()), args.out)
+    return 0
+
+
+def add_human_hitting(p: argparse.ArgumentParser) -> None:
+    _study_options(p, seed_help="seed of the synthetic experiment")
+    p.add_argument("--recordings", type=existing_dir, default=None,
+                   help="folder of .csv/.npz hitting trials (default: the synthetic experiment)")
+
+
+def reproduce_human_hitting(args: argparse.Namespace) -> int:
+    from .emg.io import RecordingError
+    from .studies import human_hitting
+
+    s = human_hitting.HumanHittingSettings.quick(args.seed) if args.quick else \
+        human_hitting.HumanHittingSettings.default(args.seed)
+    if args.recordings is not None:
+        s = s.with_recordings(args.recordings)
+    try:
+        r = human_hitting.run(s, progress=_progress(args))
+    except RecordingError as e:
+        raise InputError(f"argument --recordings: {e}") from e
+    paths = human_hitting.write(r, args.out)
+    print(human_hitting.table(r))
+    log.info("seconds: %s", ", ".join(f"{k} {v:.2f}" for k, v in r.seconds.items()))
+    _wrote(list(paths.values()), args.out)
+    return 0
+
+
+def add_teleop(p: argparse.ArgumentParser) -> None:
+    _study_options(p, seed_help="seed of the synthetic EMG")
+    p.add_argument("--emg", type=existing_file, default=None,
+                   help="EMG recording (.csv, .npz, .xdf, or BioPatRec .mat); default: the "
+                   "built-in synthetic 25 s protocol")
+    p.add_argument("--channels", type=channel_pair, default=None,
+                   help="FLEXOR,EXTENSOR channel names in the recording (default: "
+                   "flexor,extensor; BioPatRec: ch3,ch1)")
+    p.add_argument("--duration", type=positive_float, default=None,
+                   help=f"use only the first DURATION s of the EMG (--quick: {QUICK_TELEOP_S:g})")
     p.add_argument("--no-servo", action="store_true", help="simulate without servo lag")
-    p.add_argument("--servo-alpha", type=float, default=25.0,
+    p.add_argument("--servo-alpha", type=positive_float, default=25.0,
                    help="servo bandwidth alpha [1/s] (default 25: lag about 2/alpha = 80 ms)")
-    p.add_argument("--rate-limit", type=float, default=2 * 3.141592653589793,
+    p.add_argument("--rate-limit", type=nonnegative_float, default=2 * math.pi,
                    help="largest commanded servo speed [rad/s] (default 2 pi; 0 = unlimited)")
-    p.add_argument("--kappa-p", type=float, default=50.0,
+    p.add_argument("--kappa-p", type=positive_float, default=50.0,
                    help="tracking gain of eq. 18 [1/s] (default 50)")
-    p.add_argument("--robots", default="maccepa,edinburgh_sea",
+    p.add_argument("--robots", type=robot_list, default=("maccepa", "edinburgh_sea"),
                    help="comma-separated robots to track (default: maccepa,edinburgh_sea)")
-    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
-    p.set_defaults(func=run_teleop)
 
 
-def run_teleop(args: argparse.Namespace) -> int:
+def reproduce_teleop(args: argparse.Namespace) -> int:
+    from . import emg
+    from .studies import teleoperation
+
     settings = teleoperation.TeleopSettings(
         servo=not args.no_servo,
         servo_alpha=args.servo_alpha,
         rate_limit=None if args.rate_limit == 0 else args.rate_limit,
         kappa_p=args.kappa_p,
-        robots=tuple(r.strip() for r in args.robots.split(",")),
+        robots=tuple(args.robots),
     )
-    channels = args.channels.split(",") if args.channels else None
-    teleoperation.main(emg_path=args.emg, out=args.out, channels=channels, settings=settings,
-                       seed=args.seed, duration=args.duration)
+    if args.emg is None:
+        inp = teleoperation.synthetic_input(seed=args.seed, settings=settings.filter)
+    else:
+        try:
+            src = emg.read_emg(args.emg)
+        except emg.RecordingError as e:
+            raise InputError(f"argument --emg: {e}") from e
+        if args.channels is not None:
+            missing = [c for c in args.channels if c not in src.channels]
+            if missing:
+                raise InputError(
+                    f"argument --channels: {', '.join(missing)} not in {args.emg}, whose "
+                    f"channels are {', '.join(src.channels)}"
+                )
+        inp = teleoperation.load_emg_input(src, args.channels, settings.filter)
+    duration = args.duration if args.duration is not None else (
+        QUICK_TELEOP_S if args.quick else None)
+    inp = inp.cropped(duration)
+    res = teleoperation.run(inp, settings, progress=_progress(args))
+    paths = teleoperation.write(res, args.out)
+    print(teleoperation.table(res))
+    _wrote(list(paths.values()), args.out)
     return 0
 
 
+class Study(NamedTuple):
+    """One ``reproduce`` study: its help line, its options, its runner (args -> exit code)."""
 
-def reproduce_teleop(args: argparse.Namespace) -> int:
-    teleoperation.main(out=args.out, seed=args.seed, duration=5.0 if args.quick else None)
-    return 0
-
-def reproduce_table1(args: argparse.Namespace) -> int:
-    res = table1.main(out=args.out, quick=args.quick, seed=args.seed,
-                      progress=not args.no_progress, expert=args.expert.replace("-", "_"))
-    sec = ", ".join(f"{k} {v:.2f} s" for k, v in res.seconds.items())
-    print((Path(args.out) / "table1.md").read_text())
-    print(f"wrote {args.out}/table1.json, table1.md, fig5.png, fig6.png ({sec})")
-    return 0
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
 
 
-def reproduce_human_hitting(args: argparse.Namespace) -> int:
-    r = human_hitting.main(out=args.out, recordings=args.recordings, quick=args.quick,
-                           seed=args.seed, progress=not args.no_progress)
-    sec = ", ".join(f"{k} {v:.2f} s" for k, v in r.seconds.items())
-    print(f"wrote {args.out}/human_hitting.json, fig9_human_hitting.png ({sec})")
-    return 0
-
-
-#: Studies of ``impedance-transfer reproduce NAME``: name -> (help, runner(args) -> exit code).
-#: Add a study by adding one entry.
-REPRODUCE_STUDIES: dict = {
-    "table1": ("Sec. IV-A simulation study: Table I, Figs. 5-6", reproduce_table1),
-    "human-hitting": (
+#: Studies of ``impedance-transfer reproduce NAME``. Add a study by adding one entry.
+REPRODUCE_STUDIES: dict[str, Study] = {
+    "table1": Study("Sec. IV-A simulation study: Table I, Figs. 5-6", add_table1,
+                    reproduce_table1),
+    "human-hitting": Study(
         "Sec. IV-C: learning from recorded human hitting, transfer to the Edinburgh SEA, Fig. 9",
-        reproduce_human_hitting,
-    ),
-    "teleop": ("Sec. IV-B teleoperation study: Fig. 7", reproduce_teleop),
+        add_human_hitting, reproduce_human_hitting),
+    "teleop": Study("Sec. IV-B teleoperation study: EMG -> human q0, k -> tracked by the "
+                    "simulated MACCEPA and Edinburgh SEA, Fig. 7", add_teleop, reproduce_teleop),
 }
+#: Top-level commands that are ``reproduce`` studies under another name (same parser).
+ALIASES = {"teleop": "teleop"}
 
 
-def add_reproduce(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "reproduce",
-        help="reproduce a study of the paper: "
-        + "; ".join(f"{k} ({v[0]})" for k, v in REPRODUCE_STUDIES.items()),
-    )
-    p.add_argument("study", choices=sorted(REPRODUCE_STUDIES), help="which study")
-    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
-    p.add_argument("--quick", action="store_true", help="reduced study for CI")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--recordings", type=Path, default=None,
-                   help="human-hitting: folder of .csv/.npz recordings (default: synthetic)")
-    p.add_argument("--expert", choices=("printed", "paper-cost"), default="printed",
-                   help="table1: the expert wrist, with the paper's printed parameters "
-                   "(default) or with g_r fitted to the paper's expert cost -0.026")
-    p.set_defaults(func=lambda a: REPRODUCE_STUDIES[a.study][1](a))
+def _dispatch(args: argparse.Namespace) -> int:
+    return REPRODUCE_STUDIES[args.study].run(args)
+
+
+def add_reproduce(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
+    p = sub.add_parser("reproduce", parents=[common], help="reproduce a study of the paper",
+                       description="Reproduce a study of the paper; each has its own options "
+                       "(impedance-transfer reproduce STUDY --help).")
+    studies = p.add_subparsers(dest="study", metavar="STUDY", required=True)
+    for name, study in REPRODUCE_STUDIES.items():
+        sp = studies.add_parser(name, parents=[common], help=study.help, description=study.help)
+        study.add_arguments(sp)
+        sp.set_defaults(func=_dispatch, study=name, parser=sp)
+    for alias, name in ALIASES.items():
+        sub.add_parser(alias, help=f"the same command as `reproduce {name}`")
+        sub.choices[alias] = studies.choices[name]  # one parser under both names
 
 
 # Registered subcommands, in help order.
-SUBCOMMANDS = [add_ranges, add_reproduce, add_teleop]
-DEFAULT_COMMAND = ["reproduce", "table1"]  # the paper's central study on defaults
+SUBCOMMANDS = [add_ranges, add_reproduce]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The parser of ``impedance-transfer``."""
+    parser = Parser(
         prog="impedance-transfer",
         description="Transfer human impedance behaviour to variable impedance actuators "
-        "(Howard et al., IEEE T-RO 2013). Without a command, runs the default job.",
+        "(Howard et al., IEEE T-RO 2013). Without a command, runs `reproduce table1`.",
+        parents=[_global_options(with_defaults=True)],
     )
-    sub = parser.add_subparsers(dest="command")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    common = _global_options(with_defaults=False)
     for add in SUBCOMMANDS:
-        add(sub)
+        add(sub, common)
     return parser
 
 
-def main(argv: list[str] | None = None) -> int:
+def configure_logging(level: int) -> None:
+    """Status of the package's loggers to stderr at ``level`` (replaces earlier handlers)."""
+    handler = logging.StreamHandler(sys.stderr)
+    fmt = "%(levelname)s %(name)s: %(message)s" if level <= logging.DEBUG else "%(message)s"
+    handler.setFormatter(logging.Formatter(fmt))
+    pkg = logging.getLogger("impedance_transfer")
+    pkg.handlers[:] = [handler]
+    pkg.setLevel(level)
+    pkg.propagate = False
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line ``argv`` (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success, 2 for an error in the user's input (one line on
+        stderr naming the argument or file; with ``--debug`` the exception propagates).
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(argv or DEFAULT_COMMAND)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
-    return int(args.func(args) or 0)
+    args, rest = parser.parse_known_args(argv)
+    if args.command is None:
+        args, rest = parser.parse_known_args(argv + DEFAULT_COMMAND)
+    if rest:  # named by the (sub)command that was given them
+        args.parser.error(f"unrecognized arguments: {' '.join(rest)}")
+    configure_logging(args.log_level)
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only; chosen here, before anything imports pyplot
+    if args.debug:
+        return int(args.func(args) or 0)
+    try:
+        return int(args.func(args) or 0)
+    except (InputError, ValueError, TypeError, OSError) as e:
+        print(f"{args.parser.prog}: error: {_one_line(e)} (--debug shows the traceback)",
+              file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(f"{args.parser.prog}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":
