@@ -12,7 +12,12 @@ Stream faults are reported, never raised, in each chunk's :class:`ChunkInfo`:
 - timestamp steps longer than ``gap_tolerance / fs`` count as dropped samples
   (``dropped_samples``, ``gaps``); the filter runs on the samples received;
 - out-of-order or repeated timestamps are counted in ``disordered`` (the step after one may
-  then also read as a gap: stamps are taken as sent).
+  then also read as a gap: stamps are taken as sent);
+- non-finite timestamps (NaN, inf) are counted in ``bad_timestamps`` and left out of the gap
+  and order checks, which go on from the last finite stamp; the samples are processed.
+
+A malformed call, not bad stream data, raises at once: samples that are not (n, C), timestamps
+that are not one-dimensional or not one per sample.
 
 Fed the same samples in any chunking, the outputs equal one causal pass over the whole signal
 (:func:`causal_reference`), sample for sample.
@@ -47,6 +52,7 @@ class StreamStatus(enum.Enum):
     nan_samples = "nan_samples"  # non-finite raw samples were replaced (see module doc)
     dropped_samples = "dropped_samples"  # timestamp gaps: samples missing upstream
     disordered = "disordered"  # timestamps not increasing
+    bad_timestamps = "bad_timestamps"  # NaN/inf timestamps (left out of the time checks)
     stalled = "stalled"  # no sample arrived within the stall timeout
     completed = "completed"  # the requested number of samples was consumed
     duration = "duration"  # the requested wall-clock duration elapsed
@@ -74,6 +80,7 @@ class ChunkInfo:
     dropped_samples: int = 0
     gaps: list[tuple[int, int]] = field(default_factory=list)  # (sample index, missing count)
     disordered: int = 0
+    bad_timestamps: int = 0
     # (sample index, tracker status) at the first sample and wherever the status changes
     tracker_status: list[tuple[int, Any]] = field(default_factory=list)
 
@@ -86,6 +93,8 @@ class ChunkInfo:
             out.append(StreamStatus.dropped_samples)
         if self.disordered:
             out.append(StreamStatus.disordered)
+        if self.bad_timestamps:
+            out.append(StreamStatus.bad_timestamps)
         return out or [StreamStatus.ok]
 
     def merge(self, other: ChunkInfo) -> None:
@@ -94,6 +103,7 @@ class ChunkInfo:
         self.dropped_samples += other.dropped_samples
         self.gaps += other.gaps
         self.disordered += other.disordered
+        self.bad_timestamps += other.bad_timestamps
         self.tracker_status += other.tracker_status
 
 
@@ -124,7 +134,15 @@ class OnlinePipeline:
     channel, channels in (flexor, extensor) order; mapping: activations to human and robot
     features; tracker: a :class:`~impedance_transfer.tracker.Tracker` (or any object with
     ``step(u, phi_target) -> (u_next, info)``, ``info.status`` a TrackerStatus), stepped once
-    per sample from ``u_init``, so its ``settings.dt`` should be the stream's sample period.
+    per sample from ``u_init``, so its ``settings.dt`` must be the stream's sample period
+    1 / ``filt.fs`` (a tracker with another ``settings.dt`` is rejected; one without
+    ``settings.dt`` is taken to run at the stream's rate).
+
+    Raises
+    ------
+    ValueError
+        If the normaliser's channels are not the wrist model's two, a tracker comes without a
+        robot mapping or a valid ``u_init``, or the tracker's dt is not 1 / ``filt.fs``.
     """
 
     def __init__(
@@ -146,6 +164,16 @@ class OnlinePipeline:
             )
         if tracker is not None and self.mapping.robot is None:
             raise ValueError("a tracker needs mapping with a robot (robot targets)")
+        if tracker is not None:
+            dt = getattr(getattr(tracker, "settings", None), "dt", None)
+            period = 1.0 / float(filt.fs)
+            if dt is not None and abs(float(dt) - period) > 1e-9 * period:
+                raise ValueError(
+                    f"tracker dt = {float(dt):g} s does not match the stream's sample period "
+                    f"1 / {float(filt.fs):g} Hz = {period:g} s: the pipeline steps the "
+                    "tracker once per sample (eq. 18 integrates over dt); build it with "
+                    f"TrackerSettings(dt={period:g})"
+                )
         self.tracker = tracker
         self.settings = OnlineSettings() if settings is None else settings
         self._u_init = None
@@ -165,7 +193,8 @@ class OnlinePipeline:
     def reset(self) -> None:
         self.stream = self.filter.stream(self.channels)
         self._last_finite = np.zeros(self.channels)
-        self._last_t: float | None = None
+        self._last_t: float | None = None  # the last finite timestamp
+        self._unstamped = 0  # samples received after it with non-finite stamps
         self.u = None if self._u_init is None else self._u_init.copy()
         self._last_status: Any = None
         self.samples = 0
@@ -185,31 +214,61 @@ class OnlinePipeline:
         return x
 
     def _check_time(self, ts: np.ndarray, info: ChunkInfo) -> None:
-        if ts.shape[0] == 0:
+        finite = np.isfinite(ts)
+        idx = np.flatnonzero(finite)  # samples with a finite stamp, in arrival order
+        info.bad_timestamps += int(ts.shape[0] - idx.shape[0])
+        if idx.shape[0] == 0:
+            self._unstamped += ts.shape[0]
             return
-        prev = np.concatenate([[ts[0] if self._last_t is None else self._last_t], ts])
-        dt = np.diff(prev)
-        period = 1.0 / self.filter.fs
+        good = ts[idx]
         if self._last_t is None:
-            dt = dt[1:]
-            offset = 1
-        else:
-            offset = 0
+            dt, at, between = np.diff(good), idx[1:], np.diff(idx) - 1
+        else:  # the last finite stamp sits _unstamped samples before this chunk
+            dt = np.diff(np.concatenate([[self._last_t], good]))
+            at = idx
+            between = np.diff(np.concatenate([[-1 - self._unstamped], idx])) - 1
         info.disordered += int(np.sum(dt <= 0))
+        period = 1.0 / self.filter.fs
+        with np.errstate(over="ignore"):
+            steps = np.minimum(np.round(dt / period), 2.0**62)  # a clock jump stays an int
         for j in np.flatnonzero(dt > self.settings.gap_tolerance * period):
-            missing = int(round(dt[j] / period)) - 1
+            # periods spanned, less the received samples whose stamps were not finite
+            missing = int(steps[j]) - 1 - int(between[j])
             if missing > 0:
                 info.dropped_samples += missing
-                info.gaps.append((self.samples + int(j) + offset, missing))
-        self._last_t = float(ts[-1])
+                info.gaps.append((self.samples + int(at[j]), missing))
+        self._last_t = float(good[-1])
+        self._unstamped = int(ts.shape[0] - 1 - idx[-1])
 
     def process(self, samples: Any, timestamps: Any = None) -> ChunkOutput:
-        """Consume the next chunk (n, C) (and its n timestamps [s]); n may be 0."""
+        """Consume the next chunk of the stream.
+
+        Parameters
+        ----------
+        samples : array (n, C)
+            Raw EMG; n may be 0. NaN/inf samples are held (see the module docstring).
+        timestamps : array (n,), optional
+            Their stamps [s]; NaN/inf, repeated, out-of-order stamps and gaps are reported in
+            the output's ``info``, never raised.
+
+        Returns
+        -------
+        ChunkOutput
+
+        Raises
+        ------
+        ValueError
+            If ``samples`` is not (n, C) with the pipeline's C channels, or ``timestamps`` is
+            not one-dimensional with n entries (a malformed call, not stream data).
+        """
         x = as_signal(samples, "samples", self.channels)
         info = ChunkInfo(n_samples=x.shape[0])
         ts = None
         if timestamps is not None:
-            ts = np.asarray(timestamps, dtype=float).reshape(-1)
+            ts = np.asarray(timestamps, dtype=float)
+            if ts.ndim != 1:
+                raise ValueError(
+                    f"timestamps must be one-dimensional, one per sample, got shape {ts.shape}")
             if ts.shape[0] != x.shape[0]:
                 raise ValueError(f"timestamps has {ts.shape[0]} entries for {x.shape[0]} samples")
             self._check_time(ts, info)
