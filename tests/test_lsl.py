@@ -8,6 +8,7 @@ nothing leaves the host and parallel test runs do not see each other's streams.
 from __future__ import annotations
 
 import os
+import time
 import uuid
 
 import numpy as np
@@ -164,3 +165,51 @@ def test_live_chain_with_tracker_matches_offline_track(chain):
     np.testing.assert_allclose(run.u, np.asarray(offline.u_after), rtol=0, atol=1e-10)
     assert np.ptp(run.u[:, 1]) > 0.1 * (hi[1] - lo[1])  # the commands really moved
     assert np.all(run.u >= lo - 1e-12) and np.all(run.u <= hi + 1e-12)
+
+
+def _outlet(rec, sid):
+    return pylsl.StreamOutlet(lsl.emg_stream_info("it-emg-direct", rec.channels, rec.fs, sid),
+                              chunk_size=0)
+
+
+def test_pull_returns_as_soon_as_a_sample_arrives(chain):
+    """The timeout bounds the wait on an idle stream; a sample ends it at once (a single
+    pull_chunk(timeout) would wait the whole timeout to fill its buffer)."""
+    rec = chain[0]
+    sid = f"it-test-pull-{uuid.uuid4().hex}"
+    out = _outlet(rec, sid)
+    inlet = lsl.EmgInlet(source_id=sid, resolve_timeout=5.0)
+    try:
+        assert out.wait_for_consumers(5.0)
+        t0 = time.monotonic()
+        x, ts = inlet.pull(0.05)  # idle: empty after the timeout
+        assert x.shape == (0, 2) and ts.shape == (0,) and time.monotonic() - t0 >= 0.04
+        out.push_chunk(rec.data[:3], [1.0, 1.002, 1.004], pushthrough=True)
+        t0 = time.monotonic()
+        got, got_t = inlet.pull(2.0)
+        while got.shape[0] < 3:  # the three may arrive in two pieces
+            more, more_t = inlet.pull(2.0)
+            got, got_t = np.vstack([got, more]), np.concatenate([got_t, more_t])
+        assert time.monotonic() - t0 < 1.0  # not the 2 s timeout
+        np.testing.assert_array_equal(got, rec.data[:3])
+        np.testing.assert_allclose(got_t, [1.0, 1.002, 1.004])
+    finally:
+        inlet.close()
+
+
+def test_pipeline_at_another_rate_than_the_stream_is_rejected(chain):
+    rec, _, norm, mapping = chain
+    sid = f"it-test-rate-{uuid.uuid4().hex}"
+    out = _outlet(rec, sid)  # a 500 Hz stream
+    inlet = lsl.EmgInlet(source_id=sid, resolve_timeout=5.0)
+    try:
+        f1k = emg.EmgFilter(1000.0)
+        lo, hi = mapping.robot.command_bounds
+        tracker = Tracker(mapping.robot, TrackerSettings(dt=1e-3))
+        pipe = online.OnlinePipeline(f1k, norm, mapping, tracker=tracker, u_init=0.5 * (lo + hi))
+        with pytest.raises(ValueError, match=r"1000 Hz \(its tracker steps dt = 0.001 s\).*"
+                                             r"500 Hz"):
+            lsl.run_online(inlet, pipe, max_samples=10)
+    finally:
+        inlet.close()
+        del out

@@ -36,6 +36,7 @@ from ..emg.io import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
 
 __all__ = [
+    "PULL_TIMEOUT",
     "EmgInlet",
     "ImpedanceOutlet",
     "OnlineRun",
@@ -43,6 +44,12 @@ __all__ = [
     "emg_stream_info",
     "run_online",
 ]
+
+
+#: Default longest wait [s] of a pull for its first sample: it bounds how long the loop of
+#: :func:`run_online` waits on an idle stream before it checks the stall timeout and the
+#: duration again, and adds no latency (a pull returns as soon as a sample arrives).
+PULL_TIMEOUT = 0.02
 
 
 def _stream_info(name: str, stype: str, labels: Sequence[str], fs: float, source_id: str) -> Any:
@@ -103,13 +110,36 @@ class EmgInlet:
         self._inlet.open_stream(timeout=float(resolve_timeout))
         self._buf = np.empty((4096, self.n_channels))
 
-    def pull(self, timeout: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
-        """Samples (n, C) and timestamps (n,) waiting in the inlet (n = 0 after ``timeout``)."""
-        _, ts = self._inlet.pull_chunk(
-            timeout=float(timeout), max_samples=self._buf.shape[0], dest_obj=self._buf
-        )
+    def pull(self, timeout: float = PULL_TIMEOUT) -> tuple[np.ndarray, np.ndarray]:
+        """The samples that have arrived, as soon as there is at least one.
+
+        Waits for the first sample up to ``timeout`` s and returns as soon as it arrives,
+        with every further sample already waiting (at most 4096). The timeout therefore only
+        bounds the wait on an idle stream; it adds no latency. (A single
+        ``pull_chunk(timeout)`` would wait the whole timeout to fill its buffer: 10 ms median
+        latency at a 20 ms timeout, bench/lsl_latency.py.)
+
+        Parameters
+        ----------
+        timeout : float
+            Longest wait for the first sample [s]; 0 returns only what is waiting.
+
+        Returns
+        -------
+        samples : ndarray (n, C)
+        timestamps : ndarray (n,)
+            The sender's stamps [s]; n = 0 when nothing arrived within ``timeout``.
+        """
+        _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=1,
+                                       dest_obj=self._buf)
         n = len(ts)
-        return self._buf[:n].copy(), np.asarray(ts, dtype=float)
+        if n == 0:
+            return self._buf[:0].copy(), np.zeros(0)
+        _, more = self._inlet.pull_chunk(timeout=0.0, max_samples=self._buf.shape[0] - 1,
+                                         dest_obj=self._buf[1:])
+        n += len(more)
+        return self._buf[:n].copy(), np.concatenate([np.asarray(ts, dtype=float),
+                                                     np.asarray(more, dtype=float)])
 
     def close(self) -> None:
         self._inlet.close_stream()
@@ -169,11 +199,37 @@ def run_online(
     max_samples: int | None = None,
     duration: float | None = None,
     stall_timeout: float = 1.0,
-    pull_timeout: float = 0.02,
+    pull_timeout: float = PULL_TIMEOUT,
 ) -> OnlineRun:
-    """Pull EMG chunks through ``pipeline`` (and publish on ``outlet``) until one of:
+    """Pull EMG through ``pipeline`` (and publish on ``outlet``) until one of:
     ``max_samples`` consumed (status completed), ``duration`` s elapsed (duration), or no
     sample for ``stall_timeout`` s (stalled). Never raises on stream faults.
+
+    Each sample is processed as soon as it arrives (:meth:`EmgInlet.pull`).
+
+    Parameters
+    ----------
+    inlet : EmgInlet
+    pipeline : OnlinePipeline
+        Its filter's rate must be the stream's, and so its tracker's dt the stream's period.
+    outlet : ImpedanceOutlet, optional
+    max_samples : int, optional
+    duration : float, optional
+        Wall-clock limit [s].
+    stall_timeout : float
+        A stream silent this long [s] ends the run (status stalled).
+    pull_timeout : float
+        Longest wait of one pull for its first sample [s] (see :data:`PULL_TIMEOUT`).
+
+    Returns
+    -------
+    OnlineRun
+
+    Raises
+    ------
+    ValueError
+        If neither ``max_samples`` nor ``duration`` is given, a timeout is not positive, or
+        the pipeline's channels or rate (filter fs, tracker dt) do not match the stream.
     """
     if max_samples is None and duration is None:
         raise ValueError("give max_samples or duration, or the run could not end but by a stall")
@@ -184,9 +240,15 @@ def run_online(
             f"pipeline expects {pipeline.channels} channels, stream "
             f"{inlet.query!r} has {inlet.n_channels}"
         )
+    if not float(pull_timeout) >= 0:
+        raise ValueError(f"pull_timeout must be >= 0 [s], got {pull_timeout!r}")
     if abs(pipeline.filter.fs - inlet.fs) > 1e-9 * inlet.fs:
+        dt = getattr(getattr(pipeline.tracker, "settings", None), "dt", None)
+        tracker = "" if dt is None else f" (its tracker steps dt = {float(dt):g} s)"
         raise ValueError(
-            f"pipeline filter rate {pipeline.filter.fs} Hz differs from the stream's {inlet.fs} Hz"
+            f"pipeline runs at {pipeline.filter.fs:g} Hz{tracker}, the stream "
+            f"{inlet.query!r} at {inlet.fs:g} Hz: build the filter at the stream's rate and "
+            f"the tracker with dt = 1 / {inlet.fs:g} s; the chain does not resample"
         )
     total = ChunkInfo()
     keep: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "t", "a", "phi", "u")}
