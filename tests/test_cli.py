@@ -78,14 +78,22 @@ def test_no_command_runs_the_table1_study(monkeypatch, tmp_path) -> None:
     assert seen["level"] == logging.DEBUG
 
 
-def test_quiet_silences_status_but_not_results(tmp_path, capsys) -> None:
-    assert main(["-q", "ranges", "--out", str(tmp_path), "--grid", "3"]) == 0
-    out, err = capsys.readouterr()
-    assert "maccepa" in out and err == ""
+def test_verbosity_options_set_the_log_level(capsys) -> None:
     p = cli.build_parser()
+    assert p.parse_args(["ranges"]).log_level == logging.INFO
+    assert p.parse_args(["-q", "ranges"]).log_level == logging.WARNING
     assert p.parse_args(["ranges", "--quiet"]).log_level == logging.WARNING  # after, too
     assert p.parse_args(["-v", "ranges"]).log_level == logging.DEBUG
-    assert p.parse_args(["ranges"]).log_level == logging.INFO
+    args = p.parse_args(["-q", "reproduce", "table1"])
+    assert not cli._progress(args)  # no progress bar either
+    log = logging.getLogger("impedance_transfer.studies.ranges")
+    cli.configure_logging(logging.WARNING)
+    log.info("status")
+    log.warning("a warning")
+    assert capsys.readouterr().err == "a warning\n"
+    cli.configure_logging(logging.INFO)
+    log.info("status")
+    assert capsys.readouterr() == ("", "status\n")  # status on stderr, never stdout
 
 
 def test_version_from_package_metadata() -> None:
@@ -199,10 +207,13 @@ def test_corrupt_recordings_folder_names_the_file(tmp_path, capsys) -> None:
     assert "EMG" in line
 
 
-def test_corrupt_file_is_one_line_and_debug_shows_the_traceback(bad_files) -> None:
-    line = assert_one_line_error(run_cli("teleop", "--emg", str(bad_files["corrupt"])),
-                                 "--emg", "corrupt.npz")
+def test_corrupt_file_is_one_line(bad_files, capsys) -> None:
+    line = assert_one_line_error(main_in_process(["teleop", "--emg", str(bad_files["corrupt"])],
+                                                 capsys), "--emg", "corrupt.npz")
     assert line.startswith("impedance-transfer reproduce teleop: error: argument --emg:")
+
+
+def test_debug_shows_the_traceback(bad_files) -> None:
     proc = run_cli("teleop", "--emg", str(bad_files["corrupt"]), "--debug")
     assert proc.returncode != 0
     assert "Traceback" in proc.stderr and "RecordingError" in proc.stderr

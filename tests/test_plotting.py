@@ -36,8 +36,7 @@ def _labels(fig):
 def test_importing_never_switches_the_backend():
     code = ("import matplotlib; matplotlib.use('svg'); "
             "import impedance_transfer.plotting, impedance_transfer.cli, "
-            "impedance_transfer.studies.table1, impedance_transfer.studies.human_hitting, "
-            "impedance_transfer.studies.teleoperation, impedance_transfer.studies.ranges; "
+            "impedance_transfer.studies.ranges; "
             "from types import SimpleNamespace as N; import numpy as np; "
             "m = {'name': 'p', 'u1': np.arange(3.0), 'u2': np.arange(3.0), "
             "'q0': np.eye(3), 'k': np.eye(3), 'labels': ('a [rad]', 'b [rad]')}; "

@@ -70,3 +70,23 @@ def test_corrupt_xdf_is_a_recording_error(tmp_path):
     cut.write_bytes(raw[: len(raw) // 2])  # the samples chunk cut: no samples survive
     with pytest.raises(RecordingError, match=r"truncated\.xdf"):
         emg.read_xdf(cut)
+
+
+def test_teleop_reads_an_xdf_session(tmp_path, capsys):
+    from impedance_transfer.cli import main
+
+    t = np.arange(1500) / FS
+    burst = (np.sin(2 * np.pi * 0.8 * t) > 0).astype(float)
+    rng = np.random.default_rng(4)
+    data = rng.normal(size=(t.size, 3)) * np.column_stack([0.1 + burst, 1.1 - burst,
+                                                            np.ones_like(t)])
+    s = Stream("Amp", "EMG", ["flexor", "extensor", "trapezius"], FS, data, 50.0 + t)
+    p = write_xdf(tmp_path / "live.xdf", [_markers(), s])
+    out = tmp_path / "out"
+    assert main(["teleop", "--emg", str(p), "--robots", "maccepa", "--no-progress",
+                 "--out", str(out)]) == 0
+    assert "live.xdf" in capsys.readouterr().out
+    assert (out / "teleop_maccepa.png").is_file()
+    assert main(["teleop", "--emg", str(p), "--channels", "flexor,biceps"]) == 2
+    err = capsys.readouterr().err
+    assert "--channels" in err and "biceps" in err and "trapezius" in err

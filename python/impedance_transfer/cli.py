@@ -423,7 +423,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args) or 0)
     try:
         return int(args.func(args) or 0)
-    except (InputError, ValueError, TypeError, OSError) as e:
+    except (InputError, ValueError, TypeError, OSError, ImportError) as e:
+        # bad input (a ValueError such as RecordingError names the file), an unwritable
+        # path, a missing optional dependency (pyxdf for .xdf)
         print(f"{args.parser.prog}: error: {_one_line(e)} (--debug shows the traceback)",
               file=sys.stderr)
         return EXIT_USAGE
