@@ -61,7 +61,6 @@ def _push(session: str, source_id: str, n: int, rate: float, chunk: int) -> None
 
 def measure(mode: str, timeout: float, n: int, rate: float, chunk: int) -> dict:
     import pylsl
-
     from impedance_transfer.streaming.lsl import EmgInlet
 
     sid = f"bench-{uuid.uuid4().hex}"
@@ -113,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     if not a.json:
         print(f"\nloopback latency, {a.samples} samples at {a.rate:g} Hz, {a.chunk} per push "
               f"(load average {doc['load_avg_1min']:.2f}):")
-        print(f"| pull | timeout [ms] | median [ms] | p95 [ms] | p99 [ms] | max [ms] | received |")
+        print("| pull | timeout [ms] | median [ms] | p95 [ms] | p99 [ms] | max [ms] | received |")
         print("|---|---|---|---|---|---|---|")
         for r in rows:
             print(f"| {r['mode']} | {1e3 * r['timeout_s']:g} | {r['median_ms']:.2f} | "

@@ -24,7 +24,7 @@ def run_cli(*argv: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(PYTHON_DIR), env.get("PYTHONPATH", "")])
     return subprocess.run([sys.executable, "-m", "impedance_transfer", *argv], cwd=cwd,
-                          env=env, capture_output=True, text=True, timeout=120)
+                          env=env, capture_output=True, text=True, timeout=120, check=False)
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *names: str) -> str:
@@ -102,11 +102,11 @@ def test_version_from_package_metadata() -> None:
     proc = run_cli("--version")
     assert proc.returncode == 0
     assert proc.stdout.strip() == f"impedance-transfer {impedance_transfer.__version__}"
-    try:
-        from importlib.metadata import version
+    from importlib.metadata import PackageNotFoundError, version
 
+    try:
         expected = version("impedance-transfer")
-    except Exception:  # a source tree on PYTHONPATH, not installed
+    except PackageNotFoundError:  # a source tree on PYTHONPATH, not installed
         expected = "0+unknown"
     assert impedance_transfer.__version__ == expected
 

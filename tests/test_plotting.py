@@ -89,7 +89,7 @@ def test_fig6_spans_the_command_box():
     fig = plotting.plot_fig6([("x", tr, ("$u_1$ [rad]", "$u_2$ [rad]"), ([-2, 0], [2, 1.5]))])
     a0, a1 = fig.axes
     assert a0.get_ylim()[0] < -2 < 2 < a0.get_ylim()[1]
-    assert a1.get_ylim()[0] < 0 < 1.5 < a1.get_ylim()[1]
+    assert a1.get_ylim()[0] < 0 and 1.5 < a1.get_ylim()[1]
     assert all(UNIT.search(a.get_ylabel()) for a in fig.axes)
     plt.close(fig)
 
@@ -135,7 +135,7 @@ def test_fig9_activations_not_negative_and_units():
 def test_command_maps_units(grid):
     from impedance_transfer.studies import ranges
 
-    report, maps = ranges.run(grid)
+    _, maps = ranges.run(grid)
     fig = plotting.plot_command_maps(maps)
     for a in _labels(fig):
         assert UNIT.search(a.get_xlabel()) and UNIT.search(a.get_ylabel())

@@ -4,8 +4,8 @@ writer, read back with pyxdf; the EMG stream chosen by type or name."""
 from __future__ import annotations
 
 import numpy as np
-import pyxdf  # noqa: F401 - the optional extra [xdf]; these tests need it
 import pytest
+import pyxdf  # noqa: F401 - the optional extra [xdf]; these tests need it
 from impedance_transfer import emg
 from impedance_transfer.emg import RecordingError
 from xdf_writer import Stream, write_xdf

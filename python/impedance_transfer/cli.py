@@ -167,13 +167,12 @@ def _global_options(with_defaults: bool) -> argparse.ArgumentParser:
     defaults, so that a value given before is kept)."""
     p = argparse.ArgumentParser(add_help=False)
     d: dict[str, Any] = {} if with_defaults else {"default": argparse.SUPPRESS}
-    g = p.add_argument_group("status output")
-    level = g.add_mutually_exclusive_group()
+    level = p.add_mutually_exclusive_group()
     level.add_argument("-v", "--verbose", dest="log_level", action="store_const",
                        const=logging.DEBUG, help="more status on stderr", **d)
     level.add_argument("-q", "--quiet", dest="log_level", action="store_const",
                        const=logging.WARNING, help="only warnings and errors on stderr", **d)
-    g.add_argument("--debug", action="store_true",
+    p.add_argument("--debug", action="store_true",
                    help="show the traceback of an error instead of one line", **d)
     if with_defaults:
         p.set_defaults(log_level=logging.INFO, debug=False)

@@ -67,13 +67,13 @@ from .filters import _positive, as_signal
 
 __all__ = [
     "BIOPATREC_WRIST_CHANNELS",
+    "MAX_SAMPLE_RATE",
     "TRIAL_FORMAT",
     "WRIST_CHANNELS",
     "BioPatRecSession",
     "EmgRecording",
     "RecordingError",
     "TrialRecording",
-    "MAX_SAMPLE_RATE",
     "read_biopatrec",
     "read_csv",
     "read_emg",

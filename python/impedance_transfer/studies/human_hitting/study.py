@@ -381,11 +381,11 @@ def table(r: HumanHittingResult) -> str:
     """The transfer's outcome per route (impact velocity, miss, hits) and the learnt weights."""
     sm = summarise(r)
     lines = [
-        f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
-        f"{sm['start_positions_deg']} deg",
+        (f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
+         f"{sm['start_positions_deg']} deg"),
         f"learnt weights {np.round(r.weights, 5).tolist()} ({', '.join(BASIS_NAMES)})",
-        f"{'route':<18}{'impact qdot [rad/s]':>20}{'qdot(T) [rad/s]':>17}{'miss [deg]':>12}"
-        f"{'hits':>6}",
+        (f"{'route':<18}{'impact qdot [rad/s]':>20}{'qdot(T) [rad/s]':>17}{'miss [deg]':>12}"
+         f"{'hits':>6}"),
     ]
     for name in ("inverse_optimal", "direct"):
         m = sm["robot"][name]

@@ -418,8 +418,8 @@ def table(res: TeleopResult) -> str:
     """The per-robot metrics of ``res`` as a text table."""
     lines = [
         res.description,
-        f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-        f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)",
+        (f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
+         f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)"),
     ]
     for name, r in res.robots.items():
         lines.append(
