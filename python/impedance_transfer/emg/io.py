@@ -297,6 +297,8 @@ def read_csv(path: Any, fs: float | None = None, time_column: str = "time") -> E
                              f"{e.start}): not a CSV file?") from None
     except csv.Error as e:
         raise RecordingError(p, f"is not a readable CSV file ({e})") from None
+    except OSError as e:
+        raise RecordingError(p, f"cannot be read ({e.strerror or e})") from None
     if not rows:
         raise RecordingError(p, f"no data rows under the header {header}")
     arr = np.array(rows)
@@ -851,6 +853,8 @@ def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
     except UnicodeDecodeError as e:
         raise RecordingError(path, f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
                              f"{e.start}): not a CSV file?") from None
+    except OSError as e:
+        raise RecordingError(path, f"cannot be read ({e.strerror or e})") from None
     meta: dict[str, str] = {}
     lines = text.splitlines()
     k = 0

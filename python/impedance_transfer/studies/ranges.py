@@ -93,7 +93,25 @@ def table(report: dict[str, Any]) -> str:
 
 
 def write(report: dict[str, Any], maps: list[dict[str, Any]], out: Path) -> dict[str, Path]:
-    """DIR/ranges.json and DIR/ranges.png; returns their paths."""
+    """Write DIR/ranges.json and DIR/ranges.png.
+
+    Parameters
+    ----------
+    report, maps
+        What :func:`run` returns.
+    out : Path
+        Output folder (created).
+
+    Returns
+    -------
+    dict
+        "json", "png" -> the paths written.
+
+    Raises
+    ------
+    OSError
+        If the folder or a file cannot be written.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"json": out / "ranges.json", "png": out / "ranges.png"}

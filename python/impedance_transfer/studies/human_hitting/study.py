@@ -346,6 +346,24 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
 
 
 def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
+    """Write DIR/human_hitting.json and the Fig. 9-style DIR/fig9_human_hitting.png.
+
+    Parameters
+    ----------
+    r : HumanHittingResult
+    out : Path
+        Output folder (created).
+
+    Returns
+    -------
+    dict
+        "json", "png" -> the paths written.
+
+    Raises
+    ------
+    OSError
+        If the folder or a file cannot be written.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(r)

@@ -453,6 +453,24 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
 
 
 def write(result: Table1Result, out: Path) -> dict[str, Path]:
+    """Write DIR/table1.json, DIR/table1.md, DIR/fig5.png and DIR/fig6.png.
+
+    Parameters
+    ----------
+    result : Table1Result
+    out : Path
+        Output folder (created).
+
+    Returns
+    -------
+    dict
+        "json", "md", "fig5", "fig6" -> the paths written.
+
+    Raises
+    ------
+    OSError
+        If the folder or a file cannot be written.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     doc = dict(result.summary)

@@ -403,7 +403,24 @@ def run(
 
 
 def write(res: TeleopResult, out: Path) -> dict[str, Path]:
-    """DIR/teleop.json and one Fig. 7-style DIR/teleop_ROBOT.png per robot; returns the paths."""
+    """Write DIR/teleop.json and one Fig. 7-style DIR/teleop_ROBOT.png per robot.
+
+    Parameters
+    ----------
+    res : TeleopResult
+    out : Path
+        Output folder (created).
+
+    Returns
+    -------
+    dict
+        "json" and each robot's name -> the paths written.
+
+    Raises
+    ------
+    OSError
+        If the folder or a file cannot be written.
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"json": out / "teleop.json"}
