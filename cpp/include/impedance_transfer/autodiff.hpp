@@ -12,22 +12,8 @@
 #include <cmath>
 #include <type_traits>
 
-// Dual arithmetic (and the small kernels of ILQG's backward pass) is tiny and
-// hot: force inlining so that it compiles to straight-line code.
-// IT_FLATTEN inlines everything a hot loop calls (ILQG's backward and forward
-// passes): compiler heuristics otherwise inline differently in different
-// translation units, which moved the benchmark by 15 %.
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(IT_NO_FORCE_INLINE)
-#define IT_INLINE inline __attribute__((always_inline))
-#else
-#define IT_INLINE inline
-#endif
-#if (defined(__GNUC__) || defined(__clang__)) && !defined(IT_NO_FLATTEN)
-#define IT_FLATTEN __attribute__((flatten))
-#else
-#define IT_FLATTEN
-#endif
-
+// Inlining is left to the compiler: forcing it (always_inline, flatten) cost
+// compile time and measured within 4 % in the ILQG and tracker benchmarks.
 namespace impedance_transfer {
 
 template <class T, int N>
@@ -51,22 +37,22 @@ struct Dual {
     return r;
   }
 
-  IT_INLINE Dual& operator+=(const Dual& o) {
+  inline Dual& operator+=(const Dual& o) {
     v += o.v;
     for (int i = 0; i < N; ++i) d[i] += o.d[i];
     return *this;
   }
-  IT_INLINE Dual& operator-=(const Dual& o) {
+  inline Dual& operator-=(const Dual& o) {
     v -= o.v;
     for (int i = 0; i < N; ++i) d[i] -= o.d[i];
     return *this;
   }
-  IT_INLINE Dual& operator*=(const Dual& o) {
+  inline Dual& operator*=(const Dual& o) {
     for (int i = 0; i < N; ++i) d[i] = d[i] * o.v + v * o.d[i];
     v *= o.v;
     return *this;
   }
-  IT_INLINE Dual& operator/=(const Dual& o) {
+  inline Dual& operator/=(const Dual& o) {
     const T inv = T(1) / o.v;
     v *= inv;
     for (int i = 0; i < N; ++i) d[i] = (d[i] - v * o.d[i]) * inv;
@@ -77,13 +63,13 @@ struct Dual {
 // Value of a (possibly nested) dual, down to double.
 inline double value_of(double x) { return x; }
 template <class T, int N>
-IT_INLINE double value_of(const Dual<T, N>& x) {
+inline double value_of(const Dual<T, N>& x) {
   return value_of(x.v);
 }
 
 // Chain rule helper: f(a) with f'(a) = df.
 template <class T, int N>
-IT_INLINE Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df) {
+inline Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df) {
   Dual<T, N> r(typename Dual<T, N>::Uninit{});
   r.v = f;
   for (int i = 0; i < N; ++i) r.d[i] = df * a.d[i];
@@ -91,87 +77,87 @@ IT_INLINE Dual<T, N> chain(const Dual<T, N>& a, const T& f, const T& df) {
 }
 
 template <class T, int N>
-IT_INLINE Dual<T, N> operator-(const Dual<T, N>& a) {
+inline Dual<T, N> operator-(const Dual<T, N>& a) {
   Dual<T, N> r(typename Dual<T, N>::Uninit{});
   r.v = -a.v;
   for (int i = 0; i < N; ++i) r.d[i] = -a.d[i];
   return r;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> operator+(Dual<T, N> a, const Dual<T, N>& b) {
+inline Dual<T, N> operator+(Dual<T, N> a, const Dual<T, N>& b) {
   return a += b;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> operator-(Dual<T, N> a, const Dual<T, N>& b) {
+inline Dual<T, N> operator-(Dual<T, N> a, const Dual<T, N>& b) {
   return a -= b;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> operator*(Dual<T, N> a, const Dual<T, N>& b) {
+inline Dual<T, N> operator*(Dual<T, N> a, const Dual<T, N>& b) {
   return a *= b;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) {
+inline Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) {
   return a /= b;
 }
 
 // Mixed operations with plain arithmetic scalars (double, int): no promotion
 // to a Dual, so a constant costs N (not 2N) operations.
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator+(Dual<T, N> a, S b) {
+inline Dual<T, N> operator+(Dual<T, N> a, S b) {
   a.v += static_cast<double>(b);
   return a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator+(S a, Dual<T, N> b) {
+inline Dual<T, N> operator+(S a, Dual<T, N> b) {
   b.v += static_cast<double>(a);
   return b;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator-(Dual<T, N> a, S b) {
+inline Dual<T, N> operator-(Dual<T, N> a, S b) {
   a.v -= static_cast<double>(b);
   return a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator-(S a, const Dual<T, N>& b) {
+inline Dual<T, N> operator-(S a, const Dual<T, N>& b) {
   Dual<T, N> r = -b;
   r.v += static_cast<double>(a);
   return r;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator*(Dual<T, N> a, S b) {
+inline Dual<T, N> operator*(Dual<T, N> a, S b) {
   const double c = static_cast<double>(b);
   a.v *= c;
   for (int i = 0; i < N; ++i) a.d[i] *= c;
   return a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator*(S a, Dual<T, N> b) {
+inline Dual<T, N> operator*(S a, Dual<T, N> b) {
   return b * a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator/(Dual<T, N> a, S b) {
+inline Dual<T, N> operator/(Dual<T, N> a, S b) {
   return a * (1.0 / static_cast<double>(b));
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N> operator/(S a, const Dual<T, N>& b) {
+inline Dual<T, N> operator/(S a, const Dual<T, N>& b) {
   const T inv = T(1) / b.v;
   const T f = static_cast<double>(a) * inv;
   return chain(b, f, T(-(f * inv)));
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N>& operator*=(Dual<T, N>& a, S b) {
+inline Dual<T, N>& operator*=(Dual<T, N>& a, S b) {
   const double c = static_cast<double>(b);
   a.v *= c;
   for (int i = 0; i < N; ++i) a.d[i] *= c;
   return a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N>& operator+=(Dual<T, N>& a, S b) {
+inline Dual<T, N>& operator+=(Dual<T, N>& a, S b) {
   a.v += static_cast<double>(b);
   return a;
 }
 template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Dual<T, N>& operator-=(Dual<T, N>& a, S b) {
+inline Dual<T, N>& operator-=(Dual<T, N>& a, S b) {
   a.v -= static_cast<double>(b);
   return a;
 }
@@ -201,65 +187,65 @@ IT_DUAL_COMPARE(!=)
 
 // Elementary functions; `using std::sin` etc. inside keeps nesting working.
 template <class T, int N>
-IT_INLINE Dual<T, N> sin(const Dual<T, N>& a) {
+inline Dual<T, N> sin(const Dual<T, N>& a) {
   using std::cos;
   using std::sin;
   return chain(a, T(sin(a.v)), T(cos(a.v)));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> cos(const Dual<T, N>& a) {
+inline Dual<T, N> cos(const Dual<T, N>& a) {
   using std::cos;
   using std::sin;
   return chain(a, T(cos(a.v)), T(-sin(a.v)));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> tan(const Dual<T, N>& a) {
+inline Dual<T, N> tan(const Dual<T, N>& a) {
   using std::tan;
   const T t = tan(a.v);
   return chain(a, t, T(1 + t * t));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> sqrt(const Dual<T, N>& a) {
+inline Dual<T, N> sqrt(const Dual<T, N>& a) {
   using std::sqrt;
   const T s = sqrt(a.v);
   return chain(a, s, T(0.5 / s));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> exp(const Dual<T, N>& a) {
+inline Dual<T, N> exp(const Dual<T, N>& a) {
   using std::exp;
   const T e = exp(a.v);
   return chain(a, e, e);
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> log(const Dual<T, N>& a) {
+inline Dual<T, N> log(const Dual<T, N>& a) {
   using std::log;
   return chain(a, T(log(a.v)), T(1 / a.v));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> sinh(const Dual<T, N>& a) {
+inline Dual<T, N> sinh(const Dual<T, N>& a) {
   using std::cosh;
   using std::sinh;
   return chain(a, T(sinh(a.v)), T(cosh(a.v)));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> cosh(const Dual<T, N>& a) {
+inline Dual<T, N> cosh(const Dual<T, N>& a) {
   using std::cosh;
   using std::sinh;
   return chain(a, T(cosh(a.v)), T(sinh(a.v)));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> tanh(const Dual<T, N>& a) {
+inline Dual<T, N> tanh(const Dual<T, N>& a) {
   using std::tanh;
   const T t = tanh(a.v);
   return chain(a, t, T(1 - t * t));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> atan(const Dual<T, N>& a) {
+inline Dual<T, N> atan(const Dual<T, N>& a) {
   using std::atan;
   return chain(a, T(atan(a.v)), T(1 / (1 + a.v * a.v)));
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
+inline Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
   using std::atan2;
   const T r2 = x.v * x.v + y.v * y.v;
   Dual<T, N> r(typename Dual<T, N>::Uninit{});
@@ -268,16 +254,16 @@ IT_INLINE Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
   return r;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> abs(const Dual<T, N>& a) {
+inline Dual<T, N> abs(const Dual<T, N>& a) {
   return a < 0 ? -a : a;
 }
 template <class T, int N>
-IT_INLINE Dual<T, N> pow(const Dual<T, N>& a, double p) {
+inline Dual<T, N> pow(const Dual<T, N>& a, double p) {
   using std::pow;
   return chain(a, T(pow(a.v, p)), T(p * pow(a.v, p - 1)));
 }
 template <class T, int N>
-IT_INLINE bool isfinite(const Dual<T, N>& a) {
+inline bool isfinite(const Dual<T, N>& a) {
   return std::isfinite(value_of(a));
 }
 

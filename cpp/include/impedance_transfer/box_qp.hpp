@@ -68,7 +68,7 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 // out or a free-set Hessian is not positive definite (then box_qp_newton
 // decides). Plain arrays so that an inlining caller keeps them in registers.
 template <int n>
-IT_INLINE bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const double (&lo)[n],
+inline bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const double (&lo)[n],
                             const double (&hi)[n], double (&x)[n], BoxQpWorkspace<n>* ws,
                             int attempts = n + 2) {
   for (int attempt = 0; attempt < attempts; ++attempt) {

@@ -260,7 +260,7 @@ double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
 // AD through the plant's actuator torque. With hessian = false and no torque
 // basis only the gradient is written (the Hessian is q.hessian's).
 template <class Model>
-IT_INLINE void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
+inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
                                         const QuadraticRunningCost<Model::NX, Model::NU>& q,
                                         const Vec<double, Model::NX>& x,
                                         const Vec<double, Model::NU>& u, int t,

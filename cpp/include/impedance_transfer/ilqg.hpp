@@ -179,7 +179,7 @@ struct StepDerivatives {
   static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   using Hessians = std::array<Mat<double, NZ, NZ>, NX>;
 
-  IT_INLINE static Vec<double, NX> first(const Model& m, const Vec<double, NX>& x,
+  inline static Vec<double, NX> first(const Model& m, const Vec<double, NX>& x,
                                          const Vec<double, NU>& u, Mat<double, NX, NX>* A,
                                          Mat<double, NX, NU>* B) {
     if constexpr (has_step_derivatives<Model>::value) {
@@ -188,7 +188,7 @@ struct StepDerivatives {
       return first_ad(m, x, u, A, B);
     }
   }
-  IT_INLINE static Vec<double, NX> second(const Model& m, const Vec<double, NX>& x,
+  inline static Vec<double, NX> second(const Model& m, const Vec<double, NX>& x,
                                           const Vec<double, NU>& u, Mat<double, NX, NX>* A,
                                           Mat<double, NX, NU>* B, Hessians* H) {
     if constexpr (has_step_derivatives<Model>::value) {
@@ -473,7 +473,7 @@ class IlqgSolver {
 
   // Expands step t's dynamics and running cost at (x, u) into D; returns
   // the next state F(x, u).
-  IT_INLINE StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
+  inline StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
                                  TrajectoryExpansion<Model>* D) const {
     // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
     running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.has_torque);
@@ -509,7 +509,7 @@ class IlqgSolver {
 
   // Also computes the projected gradient of the nominal (pg_), whose adjoint
   // recursion reads the same A, B, l per step.
-  IT_FLATTEN bool backward_pass(double mu) {
+  bool backward_pass(double mu) {
     ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
     for (int i = 0; i < NX; ++i) {
       V.Vx[i] = D_.hx[i];
@@ -578,7 +578,7 @@ class IlqgSolver {
   // with Expand also the expansion along it into Dn_ (the step's value then
   // comes from the derivative evaluation: no second model evaluation).
   template <bool Expand>
-  IT_FLATTEN double forward_pass(double alpha) {
+  double forward_pass(double alpha) {
     const auto& c = p_->cost;
     Xn_[0] = p_->x0;
     double J = 0;
@@ -599,7 +599,7 @@ class IlqgSolver {
   // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
   // the noise term with the weights W_t of this pass). Returns the step's
   // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
-  IT_INLINE double adjoint_step(int t, double (&lam)[NX]) const {
+  inline double adjoint_step(int t, double (&lam)[NX]) const {
     const auto& A = D_.A[t];
     const auto& B = D_.B[t];
     const auto& l = D_.L[t];

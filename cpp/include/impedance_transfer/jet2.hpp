@@ -50,19 +50,19 @@ struct alignas(16) Jet2 {
   // Hessian entry (i, j) in either order.
   double hessian(int i, int j) const { return i <= j ? h[index(i, j)] : h[index(j, i)]; }
 
-  IT_INLINE Jet2& operator+=(const Jet2& o) {
+  inline Jet2& operator+=(const Jet2& o) {
     v += o.v;
     for (int i = 0; i < N; ++i) g[i] += o.g[i];
     for (int k = 0; k < kPacked; ++k) h[k] += o.h[k];
     return *this;
   }
-  IT_INLINE Jet2& operator-=(const Jet2& o) {
+  inline Jet2& operator-=(const Jet2& o) {
     v -= o.v;
     for (int i = 0; i < N; ++i) g[i] -= o.g[i];
     for (int k = 0; k < kPacked; ++k) h[k] -= o.h[k];
     return *this;
   }
-  IT_INLINE Jet2& operator*=(const Jet2& o) {
+  inline Jet2& operator*=(const Jet2& o) {
     int k = 0;
     for (int i = 0; i < N; ++i)
       for (int j = i; j < N; ++j, ++k)
@@ -71,31 +71,31 @@ struct alignas(16) Jet2 {
     v *= o.v;
     return *this;
   }
-  IT_INLINE Jet2& operator/=(const Jet2& o);
-  IT_INLINE Jet2& operator*=(double c) {
+  inline Jet2& operator/=(const Jet2& o);
+  inline Jet2& operator*=(double c) {
     v *= c;
     for (int i = 0; i < N; ++i) g[i] *= c;
     for (int k = 0; k < kPacked; ++k) h[k] *= c;
     return *this;
   }
-  IT_INLINE Jet2& operator+=(double c) {
+  inline Jet2& operator+=(double c) {
     v += c;
     return *this;
   }
-  IT_INLINE Jet2& operator-=(double c) {
+  inline Jet2& operator-=(double c) {
     v -= c;
     return *this;
   }
 };
 
 template <int N>
-IT_INLINE double value_of(const Jet2<N>& x) {
+inline double value_of(const Jet2<N>& x) {
   return x.v;
 }
 
 // f(a) from f(a.v), f'(a.v), f''(a.v).
 template <int N>
-IT_INLINE Jet2<N> chain2(const Jet2<N>& a, double f, double df, double ddf) {
+inline Jet2<N> chain2(const Jet2<N>& a, double f, double df, double ddf) {
   Jet2<N> r(typename Jet2<N>::Uninit{});
   r.v = f;
   int k = 0;
@@ -106,13 +106,13 @@ IT_INLINE Jet2<N> chain2(const Jet2<N>& a, double f, double df, double ddf) {
 }
 
 template <int N>
-IT_INLINE Jet2<N>& Jet2<N>::operator/=(const Jet2<N>& o) {
+inline Jet2<N>& Jet2<N>::operator/=(const Jet2<N>& o) {
   const double inv = 1.0 / o.v;  // 1/b: f' = -1/b^2, f'' = 2/b^3
   return *this *= chain2(o, inv, -inv * inv, 2.0 * inv * inv * inv);
 }
 
 template <int N>
-IT_INLINE Jet2<N> operator-(const Jet2<N>& a) {
+inline Jet2<N> operator-(const Jet2<N>& a) {
   Jet2<N> r(typename Jet2<N>::Uninit{});
   r.v = -a.v;
   for (int i = 0; i < N; ++i) r.g[i] = -a.g[i];
@@ -120,54 +120,54 @@ IT_INLINE Jet2<N> operator-(const Jet2<N>& a) {
   return r;
 }
 template <int N>
-IT_INLINE Jet2<N> operator+(Jet2<N> a, const Jet2<N>& b) {
+inline Jet2<N> operator+(Jet2<N> a, const Jet2<N>& b) {
   return a += b;
 }
 template <int N>
-IT_INLINE Jet2<N> operator-(Jet2<N> a, const Jet2<N>& b) {
+inline Jet2<N> operator-(Jet2<N> a, const Jet2<N>& b) {
   return a -= b;
 }
 template <int N>
-IT_INLINE Jet2<N> operator*(Jet2<N> a, const Jet2<N>& b) {
+inline Jet2<N> operator*(Jet2<N> a, const Jet2<N>& b) {
   return a *= b;
 }
 template <int N>
-IT_INLINE Jet2<N> operator/(Jet2<N> a, const Jet2<N>& b) {
+inline Jet2<N> operator/(Jet2<N> a, const Jet2<N>& b) {
   return a /= b;
 }
 
 // Mixed operations with arithmetic scalars, without promotion to a jet.
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator+(Jet2<N> a, S b) {
+inline Jet2<N> operator+(Jet2<N> a, S b) {
   return a += static_cast<double>(b);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator+(S a, Jet2<N> b) {
+inline Jet2<N> operator+(S a, Jet2<N> b) {
   return b += static_cast<double>(a);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator-(Jet2<N> a, S b) {
+inline Jet2<N> operator-(Jet2<N> a, S b) {
   return a -= static_cast<double>(b);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator-(S a, const Jet2<N>& b) {
+inline Jet2<N> operator-(S a, const Jet2<N>& b) {
   Jet2<N> r = -b;
   return r += static_cast<double>(a);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator*(Jet2<N> a, S b) {
+inline Jet2<N> operator*(Jet2<N> a, S b) {
   return a *= static_cast<double>(b);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator*(S a, Jet2<N> b) {
+inline Jet2<N> operator*(S a, Jet2<N> b) {
   return b *= static_cast<double>(a);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator/(Jet2<N> a, S b) {
+inline Jet2<N> operator/(Jet2<N> a, S b) {
   return a *= 1.0 / static_cast<double>(b);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-IT_INLINE Jet2<N> operator/(S a, const Jet2<N>& b) {
+inline Jet2<N> operator/(S a, const Jet2<N>& b) {
   const double inv = 1.0 / b.v, c = static_cast<double>(a);
   return chain2(b, c * inv, -c * inv * inv, 2.0 * c * inv * inv * inv);
 }
@@ -194,68 +194,68 @@ IT_JET2_COMPARE(!=)
 #undef IT_JET2_COMPARE
 
 template <int N>
-IT_INLINE Jet2<N> sin(const Jet2<N>& a) {
+inline Jet2<N> sin(const Jet2<N>& a) {
   const double s = std::sin(a.v);
   return chain2(a, s, std::cos(a.v), -s);
 }
 template <int N>
-IT_INLINE Jet2<N> cos(const Jet2<N>& a) {
+inline Jet2<N> cos(const Jet2<N>& a) {
   const double c = std::cos(a.v);
   return chain2(a, c, -std::sin(a.v), -c);
 }
 template <int N>
-IT_INLINE Jet2<N> tan(const Jet2<N>& a) {
+inline Jet2<N> tan(const Jet2<N>& a) {
   const double t = std::tan(a.v), d = 1 + t * t;
   return chain2(a, t, d, 2 * t * d);
 }
 template <int N>
-IT_INLINE Jet2<N> sqrt(const Jet2<N>& a) {
+inline Jet2<N> sqrt(const Jet2<N>& a) {
   const double s = std::sqrt(a.v), d = 0.5 / s;
   return chain2(a, s, d, -0.5 * d / a.v);
 }
 template <int N>
-IT_INLINE Jet2<N> exp(const Jet2<N>& a) {
+inline Jet2<N> exp(const Jet2<N>& a) {
   const double e = std::exp(a.v);
   return chain2(a, e, e, e);
 }
 template <int N>
-IT_INLINE Jet2<N> log(const Jet2<N>& a) {
+inline Jet2<N> log(const Jet2<N>& a) {
   const double inv = 1.0 / a.v;
   return chain2(a, std::log(a.v), inv, -inv * inv);
 }
 template <int N>
-IT_INLINE Jet2<N> sinh(const Jet2<N>& a) {
+inline Jet2<N> sinh(const Jet2<N>& a) {
   const double sh = std::sinh(a.v);
   return chain2(a, sh, std::cosh(a.v), sh);
 }
 template <int N>
-IT_INLINE Jet2<N> cosh(const Jet2<N>& a) {
+inline Jet2<N> cosh(const Jet2<N>& a) {
   const double ch = std::cosh(a.v);
   return chain2(a, ch, std::sinh(a.v), ch);
 }
 template <int N>
-IT_INLINE Jet2<N> tanh(const Jet2<N>& a) {
+inline Jet2<N> tanh(const Jet2<N>& a) {
   const double t = std::tanh(a.v), d = 1 - t * t;
   return chain2(a, t, d, -2 * t * d);
 }
 template <int N>
-IT_INLINE Jet2<N> atan(const Jet2<N>& a) {
+inline Jet2<N> atan(const Jet2<N>& a) {
   const double d = 1.0 / (1 + a.v * a.v);
   return chain2(a, std::atan(a.v), d, -2 * a.v * d * d);
 }
 template <int N>
-IT_INLINE Jet2<N> pow(const Jet2<N>& a, double p) {
+inline Jet2<N> pow(const Jet2<N>& a, double p) {
   const double f2 = std::pow(a.v, p - 2);
   return chain2(a, f2 * a.v * a.v, p * f2 * a.v, p * (p - 1) * f2);
 }
 template <int N>
-IT_INLINE Jet2<N> abs(const Jet2<N>& a) {
+inline Jet2<N> abs(const Jet2<N>& a) {
   return a.v < 0 ? -a : a;
 }
 // atan2(y, x) with r2 = x^2 + y^2: f_y = x / r2, f_x = -y / r2,
 // f_yy = -2xy / r2^2 = -f_xx, f_xy = (y^2 - x^2) / r2^2.
 template <int N>
-IT_INLINE Jet2<N> atan2(const Jet2<N>& y, const Jet2<N>& x) {
+inline Jet2<N> atan2(const Jet2<N>& y, const Jet2<N>& x) {
   const double r2 = x.v * x.v + y.v * y.v, i2 = 1.0 / (r2 * r2);
   const double fy = x.v / r2, fx = -y.v / r2;
   const double fyy = -2 * x.v * y.v * i2, fxy = (y.v * y.v - x.v * x.v) * i2;
@@ -270,7 +270,7 @@ IT_INLINE Jet2<N> atan2(const Jet2<N>& y, const Jet2<N>& x) {
   return r;
 }
 template <int N>
-IT_INLINE bool isfinite(const Jet2<N>& a) {
+inline bool isfinite(const Jet2<N>& a) {
   return std::isfinite(a.v);
 }
 

@@ -41,7 +41,7 @@ struct ValueExpansion {
 // same step's, or a problem-wide constant one). Fzz (NX Hessians of the step
 // over z) may be null: iLQR, the Gauss-Newton approximation.
 template <int NX, int NU>
-IT_INLINE void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX>& A,
+inline void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX>& A,
                            const Mat<double, NX, NU>& B, const CostDerivatives<NX, NU>& l,
                            const CostDerivatives<NX, NU>& lh,
                            const std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz,
@@ -87,7 +87,7 @@ IT_INLINE void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX
 // (Tassa et al. 2012, eq. 11); adds the step's predicted-decrease terms
 // k' Q_u and 0.5 k' Q_uu k to dV0, dV1.
 template <int NX, int NU>
-IT_INLINE void value_update(const QExpansion<NX, NU>& q, const double (&k)[NU],
+inline void value_update(const QExpansion<NX, NU>& q, const double (&k)[NU],
                             const double (&K)[NU][NX], ValueExpansion<NX>* V, double* dV0,
                             double* dV1) {
   double Quuk[NU], QuuK[NU][NX];

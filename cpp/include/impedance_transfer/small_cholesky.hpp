@@ -23,29 +23,29 @@ struct SmallCholesky {
 
   // Factors A (lower triangle read). False if A is not positive definite
   // (a pivot <= 0 or not finite); the factor is then unusable.
-  IT_INLINE bool compute(const Mat<double, n, n>& A) {
+  inline bool compute(const Mat<double, n, n>& A) {
     return factor([&](int i, int j) { return A(i, j); });
   }
-  IT_INLINE bool compute(const double (&A)[n][n]) {
+  inline bool compute(const double (&A)[n][n]) {
     return factor([&](int i, int j) { return A[i][j]; });
   }
 
   // Solves A x = b in place: L y = b, z = D^-1 y, L' x = z. X is any column
   // accessor x(i) (one right-hand side).
   template <class Col>
-  IT_INLINE void solve_column(Col&& x) const {
+  inline void solve_column(Col&& x) const {
     for (int i = 1; i < n; ++i)
       for (int k = 0; k < i; ++k) x(i) -= L[i][k] * x(k);
     for (int i = 0; i < n; ++i) x(i) *= inv_d[i];
     for (int i = n - 2; i >= 0; --i)
       for (int k = i + 1; k < n; ++k) x(i) -= L[k][i] * x(k);
   }
-  IT_INLINE void solve_in_place(double (&b)[n]) const {
+  inline void solve_in_place(double (&b)[n]) const {
     solve_column([&](int i) -> double& { return b[i]; });
   }
   // Solves A X = B for m right-hand sides in place.
   template <int m>
-  IT_INLINE void solve_in_place(Mat<double, n, m>* B) const {
+  inline void solve_in_place(Mat<double, n, m>* B) const {
     for (int c = 0; c < m; ++c) solve_column([&](int i) -> double& { return (*B)(i, c); });
   }
   template <int m>
@@ -56,7 +56,7 @@ struct SmallCholesky {
 
  private:
   template <class Get>
-  IT_INLINE bool factor(Get&& A) {
+  inline bool factor(Get&& A) {
     if constexpr (n == 2) {
       // d_0 = a00, d_1 = det / a00: the two divisions are independent.
       const double a00 = A(0, 0), a10 = A(1, 0);
