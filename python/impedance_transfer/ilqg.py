@@ -11,10 +11,15 @@ of the solution are what MWAL needs (eqs. 20-23). Time convention: N = round(hor
 steps, x_{t+1} = F(x_t, u_t); running bases are summed over t = 0..N-1 (times dt when
 ``integrate=True``), terminal bases act on x_N.
 
-Example (the hitting task of eq. 33 for the wrist)::
+Examples
+--------
+The hitting task of eq. (33) for the wrist, from q(0) = -10 deg at rest:
 
-    from impedance_transfer import HumanWrist, ilqg
-    res = ilqg.solve(HumanWrist(), x0=[np.deg2rad(-10), 0.0], cost=ilqg.hitting_cost())
+>>> import numpy as np
+>>> from impedance_transfer import HumanWrist, ilqg
+>>> res = ilqg.solve(HumanWrist(), x0=[np.deg2rad(-10), 0.0], cost=ilqg.hitting_cost())
+>>> res.converged, res.controls.shape
+(True, (18, 2))
 """
 
 from __future__ import annotations
@@ -50,6 +55,7 @@ __all__ = [
     "torque_squared",
 ]
 
+#: Why a solve stopped: converged, max_iterations, stalled or diverged.
 IlqgStatus = _core.IlqgStatus
 #: Solver settings (keyword constructor; defaults from ilqg.hpp IlqgSettings).
 IlqgSettings = _core.IlqgSettings
@@ -59,16 +65,35 @@ IlqgSettings = _core.IlqgSettings
 #: projected_gradient, backward_failures, solve_time_s, history, dt, and
 #: gains_previous_command (N, NU, NU) with a command-rate cost (else None).
 IlqgResult = _core.IlqgResult
+#: Per-iteration record of a solve (IlqgResult.history).
 IlqgHistory = _core.IlqgHistory
+#: The cost basis kinds: terminal_squared_error, terminal_negative, running_squared_error,
+#: command_squared, command_rate_squared, torque_squared.
 BasisKind = _core.BasisKind
+#: The benchmark "VSA pendulum" (closed-form step derivatives; see bench/README.md).
 VsaPendulum = _core.VsaPendulum
 
 
 @dataclass(frozen=True)
 class Basis:
-    """One cost basis. ``kind`` is a :class:`BasisKind` name; ``index`` a state, command or
-    joint index (-1: all commands / joints where allowed); ``target`` the reference r of the
-    squared-error bases; ``weight`` w_i."""
+    """One cost basis psi_i with its weight w_i.
+
+    Parameters
+    ----------
+    kind : str
+        A :data:`BasisKind` name, e.g. ``"terminal_squared_error"``.
+    index : int, optional
+        The state, command or joint the basis acts on (-1: all commands or joints, where the
+        kind allows it).
+    target : float, optional
+        The reference r of the squared-error bases.
+    weight : float, optional
+        The weight w_i.
+
+    See Also
+    --------
+    terminal_position_error, negative_terminal_velocity, torque_squared, state_error
+    """
 
     kind: str
     index: int = 0
@@ -76,6 +101,13 @@ class Basis:
     weight: float = 1.0
 
     def core(self) -> Any:
+        """The bound C++ ``CostBasis``.
+
+        Raises
+        ------
+        ValueError
+            If ``kind`` is unknown or ``target`` or ``weight`` is not finite.
+        """
         try:
             kind = getattr(BasisKind, self.kind)
         except AttributeError:
@@ -90,16 +122,42 @@ class Basis:
 
 @dataclass(frozen=True)
 class Cost:
-    """A weighted sum of bases. ``integrate=True``: running bases are integrated (times dt)."""
+    """A cost: the weighted sum of its bases.
+
+    Parameters
+    ----------
+    bases : tuple of Basis
+        The bases with their weights.
+    integrate : bool, optional
+        Multiply the running bases by dt (an integral over time) rather than summing them per
+        step.
+    """
 
     bases: tuple[Basis, ...]
     integrate: bool = True
 
     @property
     def weights(self) -> np.ndarray:
+        """The weights w, shape (I,)."""
         return np.array([b.weight for b in self.bases])
 
     def with_weights(self, weights: Sequence[float]) -> Cost:
+        """The same bases with new weights (what MWAL varies).
+
+        Parameters
+        ----------
+        weights : sequence of float
+            One weight per basis.
+
+        Returns
+        -------
+        Cost
+
+        Raises
+        ------
+        ValueError
+            If the number of weights differs from the number of bases.
+        """
         w = np.asarray(weights, dtype=float).reshape(-1)
         if w.shape[0] != len(self.bases):
             raise ValueError(f"weights must have {len(self.bases)} entries, got {w.shape[0]}")
@@ -110,49 +168,168 @@ class Cost:
 
     @property
     def names(self) -> list[str]:
+        """``kind[index]`` of each basis."""
         return [f"{b.kind}[{b.index}]" for b in self.bases]
 
 
 # -- basis constructors (joint j of a plant with P joints: q_j = x[j], qdot_j = x[P + j]) ------
 def terminal_position_error(target: float, joint: int = 0, weight: float = 1.0) -> Basis:
-    """(q_j(T) - target)^2 (eq. 33, first term); for P > 1 use state_error(..., terminal=True)."""
+    """Terminal position error (q_j(T) - target)^2, the first term of eq. (33).
+
+    Parameters
+    ----------
+    target : float
+        Target position q* [rad].
+    joint : int, optional
+        Joint j (its position is state index j).
+    weight : float, optional
+        Weight w_1.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("terminal_squared_error", joint, target, weight)
 
 
 def negative_terminal_velocity(joint: int = 0, P: int = 1, weight: float = 1.0) -> Basis:
-    """-qdot_j(T) (eq. 33, second term)."""
+    """Negative terminal velocity -qdot_j(T), the second term of eq. (33).
+
+    Parameters
+    ----------
+    joint : int, optional
+        Joint j.
+    P : int, optional
+        Number of joints (qdot_j is state index P + j).
+    weight : float, optional
+        Weight w_2.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("terminal_negative", P + joint, 0.0, weight)
 
 
 def terminal_velocity_squared(joint: int = 0, P: int = 1, weight: float = 1.0) -> Basis:
-    """qdot_j(T)^2 (reaching tasks: arrive at rest)."""
+    """Squared terminal velocity qdot_j(T)^2 (reaching tasks: arrive at rest).
+
+    Parameters
+    ----------
+    joint : int, optional
+        Joint j.
+    P : int, optional
+        Number of joints (qdot_j is state index P + j).
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("terminal_squared_error", P + joint, 0.0, weight)
 
 
 def torque_squared(joint: int = -1, weight: float = 1.0) -> Basis:
-    """int tau_j^2 dt along the trajectory (eq. 33, effort); joint -1: sum over joints."""
+    """Effort, the integral of tau_j^2 along the trajectory: the third term of eq. (33).
+
+    Parameters
+    ----------
+    joint : int, optional
+        Joint j; -1 sums over the joints.
+    weight : float, optional
+        Weight w_3.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("torque_squared", joint, 0.0, weight)
 
 
 def command_squared(command: int = -1, target: float = 0.0, weight: float = 1.0) -> Basis:
-    """int (u_k - target)^2 dt; command -1: sum over commands."""
+    """Command effort, the integral of (u_k - target)^2.
+
+    Parameters
+    ----------
+    command : int, optional
+        Command k; -1 sums over the commands.
+    target : float, optional
+        Reference command.
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("command_squared", command, target, weight)
 
 
 def command_rate_squared(command: int = -1, weight: float = 1.0) -> Basis:
-    """int ((u_k(t) - u_k(t - dt)) / dt)^2 dt (the solver then carries u_{t-1} in the state)."""
+    """Command rate, the integral of ((u_k(t) - u_k(t - dt)) / dt)^2.
+
+    With such a basis the solver carries u_{t-1} in its state; the rate at t = 0 uses
+    ``u_previous`` of :func:`solve` when given.
+
+    Parameters
+    ----------
+    command : int, optional
+        Command k; -1 sums over the commands.
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("command_rate_squared", command, 0.0, weight)
 
 
 def state_error(index: int, target: float = 0.0, weight: float = 1.0, terminal: bool = False) -> Basis:
-    """(x_i - target)^2, running (integrated) or terminal."""
+    """Squared state error (x_i - target)^2, along the trajectory or at its end.
+
+    Parameters
+    ----------
+    index : int
+        State index i.
+    target : float, optional
+        Reference value.
+    weight : float, optional
+        Weight.
+    terminal : bool, optional
+        A terminal basis on x_N instead of a running one.
+
+    Returns
+    -------
+    Basis
+    """
     return Basis("terminal_squared_error" if terminal else "running_squared_error", index, target, weight)
 
 
 def hitting_cost(
     weights: Sequence[float] = (0.9970, 0.0025, 0.0005), q_target: float = float(np.deg2rad(30))
 ) -> Cost:
-    """The hitting task of eq. (33): w1 (q(T) - q*)^2 - w2 qdot(T) + w3 int tau^2 dt."""
+    """The cost of the hitting task, eq. (33).
+
+    J = w1 (q(T) - q*)^2 - w2 qdot(T) + w3 (integral of tau^2 dt), for a one-joint plant.
+
+    Parameters
+    ----------
+    weights : sequence of float, optional
+        (w1, w2, w3); default the paper's (0.9970, 0.0025, 0.0005).
+    q_target : float, optional
+        Target position q* [rad]; default 30 deg.
+
+    Returns
+    -------
+    Cost
+
+    Raises
+    ------
+    ValueError
+        If ``weights`` does not have three entries.
+    """
     w = np.asarray(weights, dtype=float).reshape(-1)
     if w.shape != (3,):
         raise ValueError(f"weights must have 3 entries (w1, w2, w3), got shape {w.shape}")
@@ -166,8 +343,15 @@ def hitting_cost(
 
 
 def pendulum_cost() -> Cost:
-    """The benchmark cost of the VSA pendulum (bench/ilqg.cpp): per-step sum of
-    (q - 1)^2 + 0.1 qdot^2 + 0.01 |u|^2, terminal 100 (q - 1)^2 + 10 qdot^2."""
+    """The benchmark cost of the VSA pendulum (``bench/ilqg.cpp``).
+
+    Per step (not integrated): (q - 1)^2 + 0.1 qdot^2 + 0.01 (u1^2 + u2^2); terminal:
+    100 (q - 1)^2 + 10 qdot^2.
+
+    Returns
+    -------
+    Cost
+    """
     return Cost(
         (
             state_error(0, 1.0, 1.0),
@@ -182,7 +366,17 @@ def pendulum_cost() -> Cost:
 
 @dataclass(frozen=True)
 class Noise:
-    """Control-multiplicative noise: u + diag(additive + multiplicative * u) eps, eps ~ N(0, I)."""
+    """Signal-dependent control noise for ILQG (Li and Todorov).
+
+    The executed command is u + diag(additive + multiplicative * u) eps with eps ~ N(0, I).
+
+    Parameters
+    ----------
+    additive : float or array_like, optional
+        Additive standard deviation, one value or one per command.
+    multiplicative : float or array_like, optional
+        Standard deviation proportional to the command, one value or one per command.
+    """
 
     additive: Any = 0.0
     multiplicative: Any = 0.0
@@ -247,9 +441,39 @@ def solve_batch(
     u_previous: Any = None,
     threads: int = 0,
 ) -> list[Any]:
-    """Solve from every start state (rows of X0, (B, NX)) in parallel C++ threads (0: all
-    cores); identical to serial solves. u_init: None, (NU,) held, (N, NU) shared, or
-    (B, N, NU) one warm start per start state. Other arguments as :func:`solve`."""
+    """Solve one problem per start state, in parallel C++ threads.
+
+    The results are identical to serial :func:`solve` calls.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant or VsaPendulum
+        The model (for the pendulum its own dt and explicit Euler are used).
+    X0 : array_like
+        Start states, shape ``(B, NX)``.
+    cost : Cost
+        The cost.
+    horizon, dt, method, settings, servo, servo_alpha, noise, u_previous
+        As for :func:`solve`.
+    u_init : array_like, optional
+        Warm start: ``(NU,)`` held over the horizon, ``(N, NU)`` shared by all problems, or
+        ``(B, N, NU)`` one per start state; default: the box midpoint.
+    threads : int, optional
+        Number of C++ threads; 0 (default) uses all cores.
+
+    Returns
+    -------
+    list of IlqgResult
+        One result per start state, in order.
+
+    Raises
+    ------
+    TypeError
+        If ``plant``, ``cost`` or ``settings`` has the wrong type.
+    ValueError
+        If the horizon is not a whole number of positive steps, ``threads`` is negative, or an
+        input is misshapen or not finite.
+    """
     model, NX, NU, _ = _model(plant, servo, servo_alpha)
     if isinstance(model, _core.VsaPendulum):
         dt = model.dt
@@ -281,13 +505,53 @@ def solve(
     noise: Noise | None = None,
     u_previous: Any = None,
 ) -> Any:
-    """Solve one ILQG problem for ``plant`` (a plants.Plant or ilqg.VsaPendulum) from x0.
+    """Solve one ILQG problem from a start state.
 
-    horizon [s] and dt [s] give N = horizon / dt steps of the integrator ``method``
-    ('rk4' or 'euler'); u_init (N, NU) or (NU,) warm start (default: box midpoint);
-    servo: include the servo lag (x then has 2P + 2S entries); noise: control-multiplicative
-    noise (ILQG proper); u_previous: u_{-1} for command-rate costs (default: rate from t = 1).
-    Returns an IlqgResult.
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant or VsaPendulum
+        The model.
+    x0 : array_like
+        Start state, shape ``(NX,)``: (q, qdot), or (q, qdot, theta, thetadot) with ``servo``.
+    cost : Cost
+        The cost.
+    horizon : float, optional
+        Duration [s]; default 0.18 s (the hitting task).
+    dt : float, optional
+        Time step [s]; N = horizon / dt must be a whole number of steps.
+    method : {'rk4', 'euler'}, optional
+        Integrator of the discrete dynamics.
+    u_init : array_like, optional
+        Warm start, ``(N, NU)`` or ``(NU,)`` held; default: the box midpoint.
+    settings : IlqgSettings, optional
+        Tolerances, regularisation, line search; default ``IlqgSettings()``.
+    servo : bool, optional
+        Include the servo lag (x then has 2 P + 2 S entries).
+    servo_alpha : float, optional
+        Servo bandwidth alpha [1/s].
+    noise : Noise, optional
+        Control-multiplicative noise (ILQG proper); default: none (iLQG/DDP on the
+        deterministic model).
+    u_previous : array_like, optional
+        u_{-1} for command-rate costs; default: the rate is counted from t = 1.
+
+    Returns
+    -------
+    IlqgResult
+        States (N + 1, NX), controls (N, NU), feedback gains, per-basis values ``psi``,
+        ``cost``, ``status`` and iteration counts.
+
+    Raises
+    ------
+    TypeError
+        If ``plant``, ``cost`` or ``settings`` has the wrong type.
+    ValueError
+        If ``x0`` is not one state, the horizon is not a whole number of positive steps, or an
+        input is misshapen or not finite.
+
+    See Also
+    --------
+    solve_batch : many start states at once.
     """
     x = np.asarray(x0, dtype=float)
     if x.ndim != 1:

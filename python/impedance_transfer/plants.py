@@ -1,14 +1,24 @@
 """Plants: every variable impedance actuator and muscle model of the C++ registry.
 
 The classes here are generated from the registry (``cpp/include/impedance_transfer/plants.hpp``,
-exposed as ``_core.PLANTS``): one Python class per plant, with keyword parameters named, united
-and defaulted by the plant's C++ header. All computation (torque, exact AD derivatives, Newton
-equilibrium, Jacobians, ranges, integration) and every input check runs in C++.
+exposed as ``_core.PLANTS``): one Python class per plant, whose keyword parameters take their
+names, units, docs and defaults from the plant's C++ header. All computation (torque, exact AD
+derivatives, Newton equilibrium, Jacobians, ranges, integration) and every input check runs in
+C++. The models and their sign convention are described in ``docs/models.md``.
 
 Shapes: a single point takes ``q`` of shape ``(P,)`` (or a float when P = 1) and ``u`` of shape
 ``(S,)``; a batch stacks rows, ``q`` ``(N, P)`` and ``u`` ``(N, S)``. A single row broadcasts
 against a batch. Outputs drop the batch axis for single inputs, and per-joint outputs are floats
 for a single point of a one-joint plant.
+
+Examples
+--------
+>>> from impedance_transfer.plants import REGISTRY, HumanWrist
+>>> wrist = HumanWrist()
+>>> round(wrist.equilibrium([1.0, 0.0]), 3)  # flexor alone: eq. (31)
+1.857
+>>> sorted(REGISTRY)[:2]
+['edinburgh_sea', 'human_wrist']
 """
 
 from __future__ import annotations
@@ -52,7 +62,11 @@ _DEFAULT_NEWTON = NewtonSettings()
 
 
 class ConvergenceWarning(RuntimeWarning):
-    """An iterative solve stopped before reaching its tolerance (see the result's status)."""
+    """An iterative solve stopped before reaching its tolerance.
+
+    Raised as a warning (not an exception) by :meth:`Plant.equilibrium` and
+    :meth:`Plant.impedance`; the result's ``status`` says which rows did not converge.
+    """
 
 
 @dataclass(frozen=True)
@@ -61,7 +75,15 @@ class FeatureRanges:
 
     ``normalise`` maps each feature to [0, 1] over its range (0 at the lower bound), as the
     feature-based route of Sec. IV-A and the Fig. 7 caption use; ``map_from`` carries a feature
-    of another plant onto this plant's ranges.
+    of another plant onto this plant's ranges. Obtained from :meth:`Plant.ranges`.
+
+    Parameters
+    ----------
+    lower, upper : numpy.ndarray
+        Lower and upper bound of each feature, shape ``(NF,)`` with NF = P + P (P + 1) / 2:
+        first the P equilibrium positions [rad], then vech(K) [N m/rad].
+    P : int
+        Number of joints.
     """
 
     lower: np.ndarray
@@ -70,35 +92,85 @@ class FeatureRanges:
 
     @property
     def q0_min(self) -> np.ndarray:
+        """Lower bounds of the equilibrium positions q0, shape (P,) [rad]."""
         return self.lower[: self.P]
 
     @property
     def q0_max(self) -> np.ndarray:
+        """Upper bounds of the equilibrium positions q0, shape (P,) [rad]."""
         return self.upper[: self.P]
 
     @property
     def k_min(self) -> np.ndarray:
+        """Lower bounds of vech(K), shape (P (P + 1) / 2,) [N m/rad]."""
         return self.lower[self.P :]
 
     @property
     def k_max(self) -> np.ndarray:
+        """Upper bounds of vech(K), shape (P (P + 1) / 2,) [N m/rad]."""
         return self.upper[self.P :]
 
     @property
     def span(self) -> np.ndarray:
+        """upper - lower, shape (NF,)."""
         return self.upper - self.lower
 
     def normalise(self, phi: np.ndarray) -> np.ndarray:
-        """Map to [0, 1]; a degenerate feature (zero span, e.g. an off-diagonal stiffness that no
-        command can change) maps to 0."""
+        """Map features to [0, 1] over their ranges.
+
+        Parameters
+        ----------
+        phi : array_like
+            Features, shape ``(NF,)`` or ``(N, NF)``, in plant units.
+
+        Returns
+        -------
+        numpy.ndarray
+            The normalised features, same shape; 0 at the lower bound, 1 at the upper. A
+            degenerate feature (zero span, e.g. an off-diagonal stiffness that no command can
+            change) maps to 0.
+        """
         span = self.span
         d = np.asarray(phi, dtype=float) - self.lower
         return np.divide(d, span, out=np.zeros(np.broadcast(d, span).shape), where=span > 0)
 
     def denormalise(self, phi_hat: np.ndarray) -> np.ndarray:
+        """Inverse of :meth:`normalise`: ``lower + phi_hat (upper - lower)``.
+
+        Parameters
+        ----------
+        phi_hat : array_like
+            Normalised features, shape ``(NF,)`` or ``(N, NF)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Features in plant units, same shape.
+        """
         return self.lower + np.asarray(phi_hat, dtype=float) * (self.upper - self.lower)
 
     def map_from(self, other: FeatureRanges, phi: np.ndarray) -> np.ndarray:
+        """Carry features of another plant onto these ranges (the Fig. 7 correspondence).
+
+        Each feature is normalised by ``other``'s range and de-normalised by this one's.
+
+        Parameters
+        ----------
+        other : FeatureRanges
+            The ranges of the plant that produced ``phi`` (e.g. the human wrist's).
+        phi : array_like
+            That plant's features, shape ``(NF,)`` or ``(N, NF)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Target features for this plant, same shape.
+
+        Raises
+        ------
+        ValueError
+            If the two plants have different feature dimensions.
+        """
         if other.lower.shape != self.lower.shape:
             raise ValueError(
                 f"feature dimensions differ: {other.lower.shape} vs {self.lower.shape}"
@@ -106,6 +178,7 @@ class FeatureRanges:
         return self.denormalise(other.normalise(phi))
 
     def as_dict(self) -> dict[str, list[float]]:
+        """The four bounds as lists: ``q0_min``, ``q0_max``, ``k_min``, ``k_max`` (JSON-ready)."""
         return {
             "q0_min": self.q0_min.tolist(),
             "q0_max": self.q0_max.tolist(),
@@ -115,7 +188,18 @@ class FeatureRanges:
 
 
 def vech_indices(P: int) -> list[int]:
-    """Indices into column-major vec(K) of the independent elements (upper triangle, by rows)."""
+    """Indices into column-major vec(K) of the independent elements of K.
+
+    Parameters
+    ----------
+    P : int
+        Number of joints (K is P x P).
+
+    Returns
+    -------
+    list of int
+        The P (P + 1) / 2 indices of the upper triangle, row by row: vech(K) = vec(K)[indices].
+    """
     return [i + P * j for i in range(P) for j in range(i, P)]
 
 
@@ -134,7 +218,23 @@ def _warn_unconverged(what: str, status: Any, residual: Any) -> None:
 
 
 def check_dt(dt: float) -> float:
-    """A positive finite time step [s] (the C++ side checks it again at every use)."""
+    """Check a time step.
+
+    Parameters
+    ----------
+    dt : float
+        Time step [s].
+
+    Returns
+    -------
+    float
+        ``dt`` as a float (the C++ side checks it again at every use).
+
+    Raises
+    ------
+    ValueError
+        If ``dt`` is not positive and finite.
+    """
     dt = float(dt)
     if not np.isfinite(dt) or dt <= 0:
         raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
@@ -142,7 +242,22 @@ def check_dt(dt: float) -> float:
 
 
 def integrator(method: str | Integrator) -> Integrator:
-    """'euler' or 'rk4' (or an Integrator) as an Integrator."""
+    """The integrator named by ``method``.
+
+    Parameters
+    ----------
+    method : {'euler', 'rk4'} or Integrator
+        Explicit Euler or classical fourth-order Runge-Kutta (case-insensitive).
+
+    Returns
+    -------
+    Integrator
+
+    Raises
+    ------
+    ValueError
+        If ``method`` names another integrator.
+    """
     if isinstance(method, Integrator):
         return method
     try:
@@ -154,8 +269,51 @@ def integrator(method: str | Integrator) -> Integrator:
 class Plant:
     """A variable impedance actuator with P joints and S commands (the plant contract).
 
-    Subclasses are generated from the C++ registry; ``info`` is the registry entry (name,
-    role, commands with units, parameter fields with units, docs and defaults).
+    Subclasses are generated from the C++ registry, one per entry of :data:`REGISTRY`
+    (``HumanWrist``, ``Maccepa``, ...); ``info`` is the registry entry (name, role, commands
+    with units, parameter fields with units, docs and defaults). Construct a subclass, not this
+    class.
+
+    Parameters
+    ----------
+    params : <ClassName>Params, optional
+        A complete parameter struct of the plant (``type(plant).info`` lists its fields), e.g.
+        from a preset; default: the C++ defaults.
+    **overrides
+        Individual parameters by name (``Maccepa(kappa=3000.0)``), applied on top of
+        ``params``. Vector and matrix parameters take arrays of their shape.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` has the wrong type or a keyword names no parameter of the plant.
+    ValueError
+        If a value is invalid (non-finite, out of range, an empty command box); the message
+        names the parameter and the value.
+
+    Attributes
+    ----------
+    name : str
+        The registry name (``"maccepa"``).
+    P, S : int
+        Number of joints and of commands.
+    role : PlantRole
+        ``PlantRole.human`` (a demonstrator) or ``PlantRole.robot``.
+    has_servo : bool
+        Whether the servo-lag dynamics apply to the commands (``dynamics(servo=True)``).
+    command_names, command_units : tuple of str
+        Name and unit of each command.
+    feature_names : tuple of str
+        Names of the features phi = (q0, vech K).
+
+    Examples
+    --------
+    >>> from impedance_transfer.plants import Maccepa
+    >>> robot = Maccepa(kappa=3000.0)
+    >>> robot.command_names
+    ('u1', 'u2')
+    >>> round(robot.equilibrium([0.3, 1.0]), 6)  # q0 = u1 (eq. 7)
+    0.3
     """
 
     name: ClassVar[str]
@@ -186,12 +344,12 @@ class Plant:
 
     @property
     def core(self) -> Any:
-        """The C++ plant object (for the tracker, ILQG and other C++ algorithms)."""
+        """The bound C++ plant object (what the tracker, ILQG and other C++ algorithms take)."""
         return self._impl
 
     @property
     def params(self) -> dict[str, Any]:
-        """All parameters as a dict of plain values."""
+        """All parameters as a dict of plain values (arrays as nested lists)."""
         p = self._impl.params
         out = {}
         for f in self.info.params:
@@ -206,17 +364,35 @@ class Plant:
 
     @property
     def inertia(self) -> np.ndarray:
+        """Link inertia I of eq. (25), shape (P, P) [kg m^2]."""
         return self._impl.inertia
 
     @property
     def damping(self) -> np.ndarray:
+        """Joint viscous damping b of eq. (25), shape (P, P) [N m s/rad]."""
         return self._impl.damping
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.params})"
 
     def check_commands(self, u: Any, name: str = "u", tol: float = 1e-9) -> None:
-        """Raise ValueError naming ``name`` and the row if a command leaves the admissible box."""
+        """Check that commands lie in the admissible command box.
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+        name : str, optional
+            The argument's name in the error message.
+        tol : float, optional
+            Tolerance on the box bounds.
+
+        Raises
+        ------
+        ValueError
+            If a command is outside the box or not finite; the message names ``name``, the row
+            and the box.
+        """
         ur = np.atleast_2d(np.asarray(u, dtype=float))
         lo, hi = self._impl.command_lower, self._impl.command_upper
         bad = np.flatnonzero(np.any((ur < lo - tol) | (ur > hi + tol) | ~np.isfinite(ur), axis=1))
@@ -229,11 +405,43 @@ class Plant:
 
     # -- torque and derivatives --------------------------------------------------------------
     def torque(self, q: Any, qdot: Any, u: Any) -> Any:
-        """Joint torque tau(q, qdot, u) [N m] (positive drives q up)."""
+        """Joint torque tau(q, qdot, u), the torque the actuator applies to the joint.
+
+        Parameters
+        ----------
+        q, qdot : array_like
+            Joint positions [rad] and velocities [rad/s], shape ``(P,)`` or ``(N, P)``.
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            tau [N m], shape ``(P,)`` or ``(N, P)`` (a float for one point of a one-joint
+            plant). Positive torque drives q up.
+
+        Raises
+        ------
+        ValueError
+            On a wrong shape or a non-finite input.
+        """
         return self._impl.torque(q, qdot, u)
 
     def torque_derivatives(self, q: Any, qdot: Any, u: Any) -> Any:
-        """Exact d tau/dq, d tau/dqdot, d tau/du and the mixed second derivatives."""
+        """Torque and its exact derivatives by forward-mode automatic differentiation.
+
+        Parameters
+        ----------
+        q, qdot, u : array_like
+            As for :meth:`torque`.
+
+        Returns
+        -------
+        TorqueDerivatives
+            ``tau``, ``dtau_dq``, ``dtau_dqdot``, ``dtau_du`` and the mixed second derivatives
+            ``d2tau_dq2``, ``d2tau_dqdqdot``, ``d2tau_dqdu`` (each column one differentiation
+            variable of vec(d tau / d q), the layout of J_k).
+        """
         return self._impl.torque_derivatives(q, qdot, u)
 
     # -- impedance (eqs. 14-17) -----------------------------------------------------------------
@@ -246,26 +454,99 @@ class Plant:
         settings: Any = None,
         full_output: bool = False,
     ) -> Any:
-        """Equilibrium q0(u): tau(q0, 0, u) + tau_ext = 0 by safeguarded Newton (eq. 14).
+        """Equilibrium position q0(u): tau(q0, 0, u) + tau_ext = 0 (eq. 14).
 
-        Returns q0 (a float for P = 1 and one command), or the EquilibriumResult with
-        ``full_output=True``. Rows that did not converge raise a ConvergenceWarning.
+        Solved by Newton's method with exact slope, a trust region and backtracking.
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+        q_init : array_like, optional
+            Newton start, shape ``(P,)`` or ``(N, P)``; default: the plant's own guess.
+        tau_ext : array_like, optional
+            External torque on the joint [N m], shape ``(P,)`` (footnote 7); default 0.
+        settings : NewtonSettings, optional
+            Tolerances and iteration limits; default ``NewtonSettings()``.
+        full_output : bool, optional
+            Return the whole :class:`EquilibriumResult` instead of q0.
+
+        Returns
+        -------
+        float, numpy.ndarray or EquilibriumResult
+            q0 [rad]: a float for one command of a one-joint plant, else shape ``(P,)`` or
+            ``(N, P)``; with ``full_output`` the result with ``q0``, ``status``, ``residual``,
+            ``iterations`` and ``converged``.
+
+        Raises
+        ------
+        ValueError
+            On a wrong shape, a non-finite input or a command outside the box.
+
+        Warns
+        -----
+        ConvergenceWarning
+            If a row did not converge (its status says why).
         """
         r = self._impl.equilibrium(u, q_init, None, tau_ext, settings or _DEFAULT_NEWTON)
         _warn_unconverged("equilibrium", r.status, r.residual)
         return r if full_output else r.q0
 
     def impedance(self, u: Any, q_init: Any = None, tau_ext: Any = None) -> Any:
-        """q0, K and their command Jacobians at the equilibrium of each command (eqs. 14-17):
-        an ImpedanceResult."""
+        """Equilibrium, stiffness and their command Jacobians (eqs. 14-17).
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+        q_init, tau_ext : array_like, optional
+            As for :meth:`equilibrium`.
+
+        Returns
+        -------
+        ImpedanceResult
+            ``q0`` (P,), ``K`` = -d tau/dq at q0 (P, P), ``J_q0`` = d q0/du (P, S) and
+            ``J_k`` = d vec(K)/du (P P, S), each with a leading batch axis for a batch, plus
+            the Newton ``status``, ``residual`` and ``iterations``.
+
+        Raises
+        ------
+        ValueError
+            On a wrong shape, a non-finite input or a command outside the box.
+
+        Warns
+        -----
+        ConvergenceWarning
+            If an equilibrium solve did not converge.
+        """
         r = self._impl.impedance(u, q_init, tau_ext, _DEFAULT_NEWTON)
         _warn_unconverged("impedance", r.status, r.residual)
         return r
 
     def stiffness(self, q: Any = None, u: Any = None, qdot: Any = None) -> Any:
-        """Stiffness K = -d tau/dq (eq. 15) at q, or at the equilibrium q0(u) when q is None.
+        """Joint stiffness K = -d tau/dq (eq. 15).
 
-        Returns a float for P = 1 and one point, else K of shape (P, P) or (N, P, P).
+        Parameters
+        ----------
+        q : array_like, optional
+            Joint positions, shape ``(P,)`` or ``(N, P)``; default: the equilibrium q0(u).
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)`` (required).
+        qdot : array_like, optional
+            Joint velocities at which K is taken when ``q`` is given; default 0.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            K [N m/rad]: a float for one point of a one-joint plant, shape ``(N,)`` for a
+            batch of a one-joint plant, else ``(P, P)`` or ``(N, P, P)``.
+
+        Raises
+        ------
+        TypeError
+            If ``u`` is missing.
+        ValueError
+            On a wrong shape or a non-finite input.
         """
         if u is None:
             raise TypeError("stiffness() needs the command u")
@@ -278,12 +559,43 @@ class Plant:
         return K
 
     def impedance_at_state(self, x: Any, u: Any, tau_ext: Any = None) -> Any:
-        """q0(x, u), K(x, u), J_q0, J_k, P_q0 = dq0/dx, P_k = d vec(K)/dx (eqs. 14-17): a
-        StateImpedanceResult."""
+        """Impedance along a state x = (q, qdot), as eqs. (14)-(17) define it.
+
+        q0(x, u) solves tau(q0, qdot, u) + tau_ext = 0 at the state's velocity (Newton from the
+        current q); K(x, u) is taken at the current q; P_q0 = d q0/dx and P_k = d vec(K)/dx
+        are the state Jacobians that enter eq. (18).
+
+        Parameters
+        ----------
+        x : array_like
+            State (q, qdot), shape ``(2 P,)`` or ``(N, 2 P)``.
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+        tau_ext : array_like, optional
+            External torque [N m]; default 0.
+
+        Returns
+        -------
+        StateImpedanceResult
+            ``q0`` (P,), ``K`` (P, P), ``J_q0`` (P, S), ``J_k`` (P P, S), ``P_q0`` (P, 2 P) and
+            ``P_k`` (P P, 2 P), with the Newton ``status``, ``residual`` and ``iterations``.
+        """
         return self._impl.impedance_at_state(x, u, tau_ext, _DEFAULT_NEWTON)
 
     def features(self, u: Any) -> np.ndarray:
-        """phi = (q0, vech(K)) at the equilibrium of each command: (NF,) or (N, NF)."""
+        """Impedance features phi = (q0, vech(K)) at the equilibrium of each command.
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            phi, shape ``(NF,)`` or ``(N, NF)`` with NF = P + P (P + 1) / 2; names in
+            ``feature_names``.
+        """
         imp = self.impedance(u)
         K = np.asarray(imp.K)
         q0 = np.asarray(imp.q0)
@@ -294,7 +606,21 @@ class Plant:
         return np.concatenate([q0, kv], axis=1)
 
     def ranges(self, grid_points: int = 0) -> FeatureRanges:
-        """Admissible q0 and stiffness ranges over the command box (computed, cached)."""
+        """Admissible ranges of q0 and of the stiffness over the command box.
+
+        Computed in C++: a grid search over the box (corners included), each extreme refined
+        by projected gradient. The default resolution is computed once per plant object and
+        cached.
+
+        Parameters
+        ----------
+        grid_points : int, optional
+            Grid points per command axis; 0 (default) picks about 20000 samples in all.
+
+        Returns
+        -------
+        FeatureRanges
+        """
         if grid_points == 0:
             return self._default_ranges
         lo, hi = self._impl.ranges(grid_points)
@@ -307,10 +633,28 @@ class Plant:
 
     # -- dynamics --------------------------------------------------------------------------------
     def dynamics(self, servo: bool = False, servo_alpha: float = 25.0, tau_ext: Any = None) -> Any:
-        """C++ state-space dynamics xdot = f(x, u) (eq. 30), optionally with servo lag.
+        """State-space joint dynamics xdot = f(x, u) of eq. (30), optionally with servo lag.
 
-        Without servo x = (q, qdot); with servo x = (q, qdot, theta, thetadot) and
-        thetaddot = alpha^2 (u - theta) - 2 alpha thetadot.
+        Parameters
+        ----------
+        servo : bool, optional
+            Add the second-order critically damped servo model: x = (q, qdot, theta, thetadot)
+            with thetaddot = alpha^2 (u - theta) - 2 alpha thetadot. Without it x = (q, qdot).
+        servo_alpha : float, optional
+            Servo bandwidth alpha [1/s].
+        tau_ext : array_like, optional
+            Constant external torque [N m], shape ``(P,)``.
+
+        Returns
+        -------
+        object
+            The bound C++ dynamics: ``f``, ``f_jacobians``, ``step``, ``step_jacobians``,
+            ``rollout``, ``actuator_torque``, ``NX``, ``NU``.
+
+        Raises
+        ------
+        ValueError
+            If ``servo`` is requested for a plant without a servo-lag model (``has_servo``).
         """
         cls = self._core_cls.ServoDynamics if servo else self._core_cls.Dynamics
         if cls is None:
@@ -325,17 +669,79 @@ class Plant:
         return self.dynamics()
 
     def state_derivative(self, x: Any, u: Any) -> np.ndarray:
-        """xdot = f(x, u) for x = (q, qdot)."""
+        """State derivative xdot = f(x, u) of eq. (30) for x = (q, qdot), without servo lag.
+
+        Parameters
+        ----------
+        x : array_like
+            State, shape ``(2 P,)`` or ``(N, 2 P)``.
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            xdot, the shape of ``x``.
+        """
         return self._plain_dynamics.f(x, u)
 
     def step(self, x: Any, u: Any, dt: float, method: str | Integrator = "rk4") -> np.ndarray:
-        """One integrator step x_{t+1} of x = (q, qdot) under command u held over dt [s]."""
+        """One integrator step of x = (q, qdot) under a command held over the step.
+
+        Parameters
+        ----------
+        x : array_like
+            State, shape ``(2 P,)`` or ``(N, 2 P)``.
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+        dt : float
+            Time step [s].
+        method : {'rk4', 'euler'} or Integrator, optional
+            The integrator.
+
+        Returns
+        -------
+        numpy.ndarray
+            x_{t+1}, the shape of ``x``.
+
+        Raises
+        ------
+        ValueError
+            If ``dt`` is not a positive finite step or ``method`` is unknown.
+        """
         return self._plain_dynamics.step(x, u, check_dt(dt), integrator(method))
 
     def simulate(
         self, x0: Any, U: Any, dt: float, method: str | Integrator = "rk4", **dyn_kw: Any
     ) -> np.ndarray:
-        """Open-loop rollout: states (T+1, NX) under commands U (T, S)."""
+        """Open-loop rollout under a command sequence (each command held for one step).
+
+        Parameters
+        ----------
+        x0 : array_like
+            Initial state, shape ``(NX,)``.
+        U : array_like
+            Commands, shape ``(T, S)``.
+        dt : float
+            Time step [s].
+        method : {'rk4', 'euler'} or Integrator, optional
+            The integrator.
+        **dyn_kw
+            Passed to :meth:`dynamics` (``servo``, ``servo_alpha``, ``tau_ext``).
+
+        Returns
+        -------
+        numpy.ndarray
+            States, shape ``(T + 1, NX)``, starting with ``x0``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from impedance_transfer.plants import Maccepa
+        >>> X = Maccepa().simulate([0.0, 0.0], np.tile([0.5, 1.0], (100, 1)), dt=1e-3)
+        >>> X.shape
+        (101, 2)
+        """
         dyn = self.dynamics(**dyn_kw) if dyn_kw else self._plain_dynamics
         return dyn.rollout(x0, U, check_dt(dt), integrator(method))
 
@@ -394,11 +800,11 @@ def _plant_class(info: Any) -> type[Plant]:
     if hasattr(core_cls, "closed_form_equilibrium"):
 
         def closed_form_equilibrium(self: Plant, u: Any) -> Any:
-            """Equilibrium q0(u) in closed form (MODELS.md)."""
+            """Equilibrium q0(u) in closed form (docs/models.md)."""
             return self._impl.closed_form_equilibrium(u)
 
         def closed_form_stiffness(self: Plant, u: Any) -> Any:
-            """Equilibrium stiffness K(u) in closed form (MODELS.md)."""
+            """Equilibrium stiffness K(u) in closed form (docs/models.md)."""
             return self._impl.closed_form_stiffness(u)
 
         ns["closed_form_equilibrium"] = closed_form_equilibrium

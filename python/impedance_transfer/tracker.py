@@ -11,6 +11,17 @@ rate limits, Euler integration at the control period. All of it runs in C++
 Units: features in robot units (q0 [rad], stiffness [N m/rad]); commands in the robot's command
 units; rates per second. Map human features onto the robot first with
 ``robot.ranges().map_from(expert_ranges, phi_expert)`` (``plants.FeatureRanges.map_from``).
+
+Examples
+--------
+>>> import numpy as np
+>>> from impedance_transfer import HumanWrist, Maccepa, Tracker, TrackerSettings
+>>> robot, human = Maccepa(), HumanWrist()
+>>> phi = human.features(np.c_[np.linspace(0, 1, 200), np.full(200, 0.3)])
+>>> target = robot.ranges().map_from(human.ranges(), phi)
+>>> res = Tracker(robot, TrackerSettings(kappa_p=50.0, dt=1e-3)).track(target, [0.0, 0.5])
+>>> res.u.shape
+(200, 2)
 """
 
 from __future__ import annotations
@@ -32,24 +43,31 @@ __all__ = [
     "feature_names",
 ]
 
-#: Settings of the eq. (18) tracker (every default lives in the C++ struct): kappa_p [1/s],
-#: dt [s], rate_limit (empty = unlimited, one value or S values [command unit/s]), features and
-#: low_priority (feature names, see ``feature_names(P)``; empty = all tracked; low-priority
-#: features are resolved only in the nullspace of the others), nullspace_gain [1/s] toward
-#: preferred_command (empty = box centre), the damped-least-squares rule (dls_epsilon,
-#: dls_lambda_max, dls_error_gain) and the per-period Newton budget.
+#: Settings of the eq. (18) tracker, a bound C++ struct (every default lives in C++), built with
+#: keywords: kappa_p [1/s], the control period dt [s], rate_limit (empty = unlimited, one value
+#: or S values [command unit/s]), features and low_priority (feature names, see
+#: ``feature_names(P)``; empty = all tracked; low-priority features are resolved only in the
+#: nullspace of the others), nullspace_gain [1/s] toward preferred_command (empty = box
+#: centre), the damped-least-squares rule (dls_epsilon, dls_lambda_max, dls_error_gain) and the
+#: per-period Newton budget (newton_iterations, newton_backtracks, newton_tol).
 TrackerSettings = _core.TrackerSettings
-#: A tracked trajectory (Tracker.track): u, phi, error, status, newton_iterations, sigma_min,
-#: u_next, x, dt, and the views u_after, t, q0, k, q, flagged(flag).
+#: A tracked trajectory (returned by Tracker.track): commands u (T, S), features phi (T, NF),
+#: normalised error, status flags, newton_iterations, sigma_min, the next command u_next, the
+#: simulated states x (T + 1, NX) with ``simulate``, dt, and the views u_after, t, q0, k, q and
+#: flagged(flag).
 TrackerResult = _core.TrackerResult
-#: Diagnostics of one Tracker.step.
+#: Diagnostics of one Tracker.step: status, phi, error, u_dot, sigma_min, damping,
+#: newton_iterations, residual.
 TrackerStepInfo = _core.TrackerStepInfo
 
 _FLAGS = dict(_core.TRACKER_FLAGS)
 
 
 class TrackerStatus(enum.IntFlag):
-    """Status bits of a tracker step (0 = tracking normally); values from the C++ TrackerFlag."""
+    """Status bits of a tracker step (0 = tracking normally); values from the C++ TrackerFlag.
+
+    A step may set several bits; ``TrackerResult.flagged(flag)`` selects the periods with one.
+    """
 
     ok = 0
     box_active = _FLAGS["box_active"]  # a command is held on the command box
@@ -62,7 +80,24 @@ class TrackerStatus(enum.IntFlag):
 
 
 def feature_names(P: int) -> tuple[str, ...]:
-    """Names of phi = (q0, vech K): ("q0", "k") for one joint, else q0_i and K_ij (i <= j)."""
+    """Names of the features phi = (q0, vech K) of a plant with P joints.
+
+    Parameters
+    ----------
+    P : int
+        Number of joints.
+
+    Returns
+    -------
+    tuple of str
+        ``("q0", "k")`` for one joint, else ``q0_i`` for each joint followed by ``K_ij``
+        (i <= j) in vech order.
+
+    Examples
+    --------
+    >>> feature_names(2)
+    ('q0_0', 'q0_1', 'K_00', 'K_01', 'K_11')
+    """
     if P == 1:
         return ("q0", "k")
     return tuple(f"q0_{i}" for i in range(P)) + tuple(
@@ -71,11 +106,39 @@ def feature_names(P: int) -> tuple[str, ...]:
 
 
 class Tracker:
-    """Eq. (18) tracker for one robot plant (any plant of the contract).
+    """Eq. (18) tracker for one robot plant (any plant of the registry).
 
     ``step`` runs one control period and keeps the equilibrium warm start between calls;
     ``track`` runs a whole reference in C++ (GIL released) on a fresh copy, optionally
     co-simulating the joint dynamics (with servo lag).
+
+    Parameters
+    ----------
+    robot : impedance_transfer.plants.Plant
+        The plant whose commands are resolved.
+    settings : TrackerSettings, optional
+        Gains, limits and priorities; default ``TrackerSettings()``.
+    ranges : impedance_transfer.plants.FeatureRanges, optional
+        Ranges that normalise the features; default ``robot.ranges()``.
+
+    Raises
+    ------
+    TypeError
+        If an argument has the wrong type.
+    ValueError
+        If a setting does not fit the robot (e.g. an unknown feature name or a rate limit of
+        the wrong length); the message names the setting.
+
+    Attributes
+    ----------
+    robot : impedance_transfer.plants.Plant
+    settings : TrackerSettings
+    ranges : impedance_transfer.plants.FeatureRanges
+    P, S, NF : int
+        Joints, commands and features of the robot.
+    priority : numpy.ndarray
+        Per feature: 0 not tracked, 1 primary, 2 secondary (resolved in the nullspace of the
+        primary features), from ``settings.features`` and ``settings.low_priority``.
     """
 
     def __init__(
@@ -109,23 +172,48 @@ class Tracker:
 
     @property
     def feature_names(self) -> tuple[str, ...]:
+        """The robot's feature names (see :func:`feature_names`)."""
         return self.robot.feature_names
 
     @property
     def preferred_command(self) -> np.ndarray:
+        """The command the nullspace term pulls toward, shape (S,) (default: box centre)."""
         return np.asarray(self._core.preferred_command)
 
     def reset(self, u: Any) -> None:
-        """Solve the equilibrium at u fully; the next ``step`` warm-starts from it."""
+        """Solve the equilibrium at a command fully; the next :meth:`step` warm-starts from it.
+
+        Parameters
+        ----------
+        u : array_like
+            Command, shape ``(S,)``.
+        """
         self._core.reset(u)
 
     def step(self, u: Any, phi_target: Any) -> tuple[np.ndarray, Any]:
-        """One control period: command u (S,), target features (NF,) -> (u_next, info).
+        """One control period of eq. (18).
 
-        ``info`` (TrackerStepInfo) holds status (TrackerStatus bits), phi at u, the normalised
-        error, u_dot, sigma_min, damping, newton_iterations, residual. A NaN or misshapen
-        target or command, or a command outside the box, raises ValueError (the C++ step itself
-        never raises: it holds the command and sets a status bit).
+        Parameters
+        ----------
+        u : array_like
+            Current command, shape ``(S,)``.
+        phi_target : array_like
+            Target features in robot units, shape ``(NF,)``.
+
+        Returns
+        -------
+        u_next : numpy.ndarray
+            The command for the next period, shape ``(S,)``.
+        info : TrackerStepInfo
+            ``status`` (:class:`TrackerStatus` bits), ``phi`` at u, the normalised ``error``,
+            ``u_dot``, ``sigma_min``, ``damping``, ``newton_iterations`` and ``residual``.
+
+        Raises
+        ------
+        ValueError
+            If the target or the command is NaN or misshapen, or the command is outside the
+            box. (The C++ step itself never raises: it holds the command and sets a status
+            bit.)
         """
         return self._core.step_checked(u, phi_target)
 
@@ -139,12 +227,39 @@ class Tracker:
         servo_alpha: float = 25.0,
         method: str = "rk4",
     ) -> Any:
-        """Track a reference (T, NF) from u_init (S,), entirely in C++: a TrackerResult.
+        """Track a reference, one control period per row, entirely in C++.
 
-        With ``simulate`` the joint dynamics (eq. 30; with the second-order servo lag when
-        ``servo``) are driven by the commands and the states x (T+1, NX) returned; x0 defaults
-        to rest at the equilibrium of u_init (servos settled at u_init). The tracker itself
-        uses the model features of its commands (the paper's feedback on q0 and k).
+        The tracker feeds back the model features of its own commands (the paper's feedback on
+        q0 and k); the simulated joint, when requested, is driven by the commands.
+
+        Parameters
+        ----------
+        phi_target : array_like
+            Target features in robot units, shape ``(T, NF)``.
+        u_init : array_like
+            Initial command, shape ``(S,)``; :meth:`command_for` finds a good one.
+        simulate : bool, optional
+            Co-simulate the joint dynamics (eq. 30) under the commands.
+        servo : bool, optional
+            With ``simulate``: include the second-order servo lag.
+        x0 : array_like, optional
+            Initial state of the simulation; default: at rest at the equilibrium of
+            ``u_init``, servos settled at ``u_init``.
+        servo_alpha : float, optional
+            Servo bandwidth alpha [1/s].
+        method : {'rk4', 'euler'}, optional
+            Integrator of the simulation.
+
+        Returns
+        -------
+        TrackerResult
+            Commands, features, errors, status flags per period and, with ``simulate``, the
+            states x of shape ``(T + 1, NX)``.
+
+        Raises
+        ------
+        ValueError
+            On a misshapen or non-finite reference or initial command.
         """
         return self._core.track(
             phi_target, u_init, bool(simulate), bool(servo), x0, float(servo_alpha),
@@ -163,13 +278,32 @@ class Tracker:
         return cache[n]
 
     def command_for(self, phi_target: Any, grid: int = 0, refine_steps: int = 3000) -> np.ndarray:
-        """A command (S,) whose features best match phi_target: a start for ``track``.
+        """A command whose features best match a target: a start for :meth:`track`.
 
         Eq. (18) is local: where the feature map folds (the Edinburgh SEA's det J changes sign
         inside its box, near the box centre) the sheet it starts on decides where it ends. This
-        searches a grid over the box (``grid`` points per command; 0 = about 4000 in all) for
-        the least normalised feature error, preferring well-conditioned commands on ties
-        (within 1e-3), then refines with the tracker on the constant target.
+        searches a grid over the box for the least normalised feature error, preferring
+        well-conditioned commands on ties (within 1e-3), then refines with the tracker on the
+        constant target. The grid's features are computed once per tracker.
+
+        Parameters
+        ----------
+        phi_target : array_like
+            Target features in robot units, shape ``(NF,)``.
+        grid : int, optional
+            Grid points per command; 0 (default) gives about 4000 points in all.
+        refine_steps : int, optional
+            Tracker periods on the constant target after the grid search (0: none).
+
+        Returns
+        -------
+        numpy.ndarray
+            The command, shape ``(S,)``.
+
+        Raises
+        ------
+        ValueError
+            If ``phi_target`` is not NF finite values.
         """
         target = np.asarray(phi_target, dtype=float)
         if target.shape != (self.NF,) or not np.all(np.isfinite(target)):
@@ -201,7 +335,20 @@ class Tracker:
         return np.asarray(u, dtype=float)
 
     def target_from(self, phi_expert: Any, expert_ranges: FeatureRanges) -> np.ndarray:
-        """Map expert features onto this robot's ranges (FeatureRanges.map_from, Fig. 7)."""
+        """Map expert features onto this robot's ranges (Fig. 7 correspondence).
+
+        Parameters
+        ----------
+        phi_expert : array_like
+            The expert's features, shape ``(NF,)`` or ``(T, NF)``.
+        expert_ranges : impedance_transfer.plants.FeatureRanges
+            The expert's admissible ranges.
+
+        Returns
+        -------
+        numpy.ndarray
+            Targets for this robot, same shape (``FeatureRanges.map_from``).
+        """
         return self.ranges.map_from(expert_ranges, phi_expert)
 
     def __repr__(self) -> str:
