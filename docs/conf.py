@@ -51,7 +51,7 @@ myst_heading_anchors = 3
 # autodoc: members in source order; the C++ extension is imported, never mocked.
 autodoc_member_order = "bysource"
 autodoc_typehints = "none"
-autodoc_default_options = {"members": True, "undoc-members": False}
+autodoc_default_options = {"members": True, "undoc-members": False, "no-value": True}
 
 # numpydoc renders the Parameters / Returns / Raises sections. Validation is off: the modules
 # listed in _ext/docstring_compat.py still have free-form docstrings (shown verbatim).

@@ -27,14 +27,15 @@ def _value(v: Any) -> str:
 
 
 def _cell(text: str) -> str:
-    return text.replace("|", "\\|") if text else "-"
+    """A table cell: reST-escaped text, or "(none)" (a bare "-" would start a list)."""
+    return text.replace("|", "\\|") if text else "(none)"
 
 
 def _preset_doc(cls: type, preset: str) -> str:
     """The preset's one-line doc (pybind11 puts the signature on the first line)."""
     doc = (getattr(cls, preset).__doc__ or "").strip().splitlines()
     doc = [line for line in doc if "->" not in line and line.strip()]
-    return " ".join(doc)
+    return " ".join(doc).rstrip(".")
 
 
 def plant_rst(cls: Any) -> list[str]:
