@@ -11,9 +11,7 @@ of the solution are what MWAL needs (eqs. 20-23). Time convention: N = round(hor
 steps, x_{t+1} = F(x_t, u_t); running bases are summed over t = 0..N-1 (times dt when
 ``integrate=True``), terminal bases act on x_N.
 
-Examples
---------
-The hitting task of eq. (33) for the wrist, from q(0) = -10 deg at rest:
+For example, the hitting task of eq. (33) for the wrist, from q(0) = -10 deg at rest:
 
 >>> import numpy as np
 >>> from impedance_transfer import HumanWrist, ilqg

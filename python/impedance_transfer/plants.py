@@ -11,8 +11,8 @@ Shapes: a single point takes ``q`` of shape ``(P,)`` (or a float when P = 1) and
 against a batch. Outputs drop the batch axis for single inputs, and per-joint outputs are floats
 for a single point of a one-joint plant.
 
-Examples
---------
+For example:
+
 >>> from impedance_transfer.plants import REGISTRY, HumanWrist
 >>> wrist = HumanWrist()
 >>> round(wrist.equilibrium([1.0, 0.0]), 3)  # flexor alone: eq. (31)

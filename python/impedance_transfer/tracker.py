@@ -11,9 +11,8 @@ rate limits, Euler integration at the control period. All of it runs in C++
 Units: features in robot units (q0 [rad], stiffness [N m/rad]); commands in the robot's command
 units; rates per second. Map human features onto the robot first with
 ``robot.ranges().map_from(expert_ranges, phi_expert)`` (``plants.FeatureRanges.map_from``).
+For example:
 
-Examples
---------
 >>> import numpy as np
 >>> from impedance_transfer import HumanWrist, Maccepa, Tracker, TrackerSettings
 >>> robot, human = Maccepa(), HumanWrist()
