@@ -52,6 +52,9 @@ myst_heading_anchors = 3
 autodoc_member_order = "bysource"
 autodoc_typehints = "none"
 autodoc_default_options = {"members": True, "undoc-members": False, "no-value": True}
+# pylsl (the optional extra [lsl]) is needed only when a stream is opened: mocked, so that the
+# docs build without liblsl.
+autodoc_mock_imports = ["pylsl"]
 
 # numpydoc renders the Parameters / Returns / Raises sections. Validation is off: the modules
 # listed in _ext/docstring_compat.py still have free-form docstrings (shown verbatim).
