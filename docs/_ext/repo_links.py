@@ -18,7 +18,7 @@ LINK = re.compile(r"(\]\()(?![a-z][a-z0-9+.-]*:|#)([^)\s]+)(\))")
 
 
 def rewrite(app: Any, docname: str, source: list[str]) -> None:
-    if app.env.doc2path(docname).suffix != ".md":
+    if Path(app.env.doc2path(docname)).suffix != ".md":
         return
     docs = Path(app.srcdir)
     root = docs.parent
