@@ -1,4 +1,4 @@
-// Benchmark of the ILQG solver (ilqg.hpp) on the "VSA pendulum" of issue 4 at
+// Benchmark of the ILQG solver (ilqg.hpp) on the "VSA pendulum" (ilqg_models.hpp) at
 // T = 20, 100, 500 steps and on the hitting task of eq. (33) for the wrist.
 //
 // Built twice from this file: `impedance-transfer-bench-ilqg` (ours only; the

@@ -282,7 +282,7 @@ PlantInfo bind_plant(py::module_& m) {
             out.row(n) = p.closed_form_equilibrium(row_at<S>(ur.m, n)).transpose();
           return joint_output(std::move(out), ur.single);
         },
-        py::arg("u"), "Equilibrium q0(u) in closed form (MODELS.md)");
+        py::arg("u"), "Equilibrium q0(u) in closed form (docs/models.md)");
     cls.def(
         "closed_form_stiffness",
         [](const Plant& p, py::handle u) -> py::object {
@@ -298,7 +298,7 @@ PlantInfo bind_plant(py::module_& m) {
           py::array out = stack_view(K, py::handle());
           return ur.single ? py::object(out[py::int_(0)]) : py::object(out);
         },
-        py::arg("u"), "Equilibrium stiffness K(u) in closed form (MODELS.md)");
+        py::arg("u"), "Equilibrium stiffness K(u) in closed form (docs/models.md)");
   }
   return info;
 }

@@ -3,7 +3,7 @@
 //
 //   x = (q, qdot)                      without servo lag,
 //   x = (q, qdot, theta, thetadot)     with the second-order servo model
-//        thetaddot = alpha^2 (u - theta) - 2 alpha thetadot  (MODELS.md),
+//        thetaddot = alpha^2 (u - theta) - 2 alpha thetadot  (docs/models.md),
 //   I qddot + b qdot = tau(q, qdot, theta or u) + tau_ext.
 #pragma once
 

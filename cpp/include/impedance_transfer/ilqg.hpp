@@ -4,7 +4,7 @@
 //     and zeroed clamped rows of the feedback gain (Tassa et al. 2014),
 //   - Levenberg-Marquardt regularisation mu I on Q_uu with the adaptive
 //     schedule of Tassa et al. 2012; the cap mu_max bounds mu, it does not
-//     stop the solver (MODELS.md),
+//     stop the solver (docs/models.md),
 //   - backtracking line search on the actual vs predicted decrease,
 //   - optional second-order dynamics terms V_x . F_zz (full DDP),
 //   - control-multiplicative (signal-dependent) noise

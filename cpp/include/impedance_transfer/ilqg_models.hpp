@@ -57,7 +57,7 @@ class DiscreteJointModel {
   Integrator method_;
 };
 
-// The "VSA pendulum" benchmark problem of issue 4: x = (q, qdot),
+// The "VSA pendulum" benchmark problem (bench/ilqg.cpp): x = (q, qdot),
 // u = (u1 equilibrium, u2 added stiffness),
 //   I qddot = -m g l sin q - b qdot + (1 + u2)(u1 - q),   explicit Euler.
 struct VsaPendulum {

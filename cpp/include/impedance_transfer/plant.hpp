@@ -14,7 +14,7 @@
 //
 // The torque is templated on the scalar type so that exact first and second
 // derivatives come from forward-mode automatic differentiation (autodiff.hpp).
-// Sign convention (MODELS.md): tau is the torque the actuator applies to the
+// Sign convention (docs/models.md): tau is the torque the actuator applies to the
 // joint, stiffness K = -d tau / d q is positive, q0 solves tau(q0, 0, u) = 0.
 #pragma once
 

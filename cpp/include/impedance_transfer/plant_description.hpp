@@ -6,7 +6,7 @@
 //   kClassName  the Python class name ("Maccepa")
 //   kSummary    one line: what it is, with the paper's equation
 //   kRole       PlantRole::Human (a demonstrator) or PlantRole::Robot
-//   kHasServo   whether the servo-lag dynamics (MODELS.md) apply to its commands
+//   kHasServo   whether the servo-lag dynamics (docs/models.md) apply to its commands
 //   commands()  name, unit and meaning of each of the S commands
 //   param_fields()  a tuple of ParamField: name, unit, doc and the member of Params
 //

@@ -1,6 +1,6 @@
 // The tracking loop: the eq. (18) tracker run over a whole reference, and
 // optionally the co-simulation of the robot's joint dynamics (eq. 30, with
-// the servo lag of MODELS.md) driven by its commands. The tracker feeds back
+// the servo lag of docs/models.md) driven by its commands. The tracker feeds back
 // the model features of its own commands, as the paper's controller does;
 // the simulation shows what the joint does under them.
 #pragma once

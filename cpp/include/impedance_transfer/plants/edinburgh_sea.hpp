@@ -1,9 +1,9 @@
-// Edinburgh SEA ("Swinger"), eq. (8) with the consistent sign of MODELS.md.
+// Edinburgh SEA ("Swinger"), eq. (8) with the consistent sign of docs/models.md.
 // Two servo levers of length L (pivots at (-h, -d) and (h, -d)) pull the link
 // attachment a(q) = (a cos q, a sin q) through two linear springs:
 //   s1 = (-h - L sin u1, -d + L cos u1) + a(q),  s2 = (h + L sin u2, -d + L cos u2) - a(q),
 //   F_i = kappa (|s_i| - s0) s_i / |s_i|,        tau = z . (a(q) x (F2 - F1)).
-// The springs are linear in tension and compression (MODELS.md).
+// The springs are linear in tension and compression (docs/models.md).
 #pragma once
 
 #include "impedance_transfer/plant.hpp"
@@ -21,8 +21,8 @@ class EdinburghSEA {
   static constexpr PlantRole kRole = PlantRole::Robot;
   static constexpr bool kHasServo = true;
 
-  // Defaults: the geometry rescaled toward the wrist's ranges (MODELS.md; the
-  // fit is reproduced by impedance_transfer.calibration.fit_edinburgh_sea).
+  // Defaults: the geometry rescaled toward the wrist's ranges (docs/models.md; the
+  // fit is reproduced by impedance_transfer.studies.table1.calibration.fit_edinburgh_sea).
   // hardware() gives Howard's lab device.
   struct Params {
     double L = 0.0515;       // servo lever length [m]

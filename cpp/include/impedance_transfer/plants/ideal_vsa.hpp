@@ -1,4 +1,4 @@
-// Ideal variable stiffness actuator, eq. (6) with the sign of MODELS.md:
+// Ideal variable stiffness actuator, eq. (6) with the sign of docs/models.md:
 // tau_i = k_i (q0_i - q_i), commands u = (q0_1..q0_P, k_1..k_P) set the
 // equilibrium and stiffness of each joint directly and independently.
 #pragma once
@@ -22,7 +22,7 @@ class IdealVSA {
   static constexpr bool kHasServo = P_ == 1;
 
   struct Params {
-    // Admissible ranges, chosen to match the default wrist's (MODELS.md):
+    // Admissible ranges, chosen to match the default wrist's (docs/models.md):
     // q0 in [-1.857, 1.857] rad, k in [0.152, 1.976] N m/rad.
     double q0_max = 1.857;  // |u_i| <= q0_max for the equilibrium commands [rad]
     double k_min = 0.152;   // stiffness command lower bound [N m/rad]

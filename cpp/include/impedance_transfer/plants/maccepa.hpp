@@ -2,7 +2,7 @@
 // spring whose pretension is set by winding a drum of radius r (motor 2).
 //   tau = kappa B C sin(u1 - q) (1 + (r u2 - (C - B)) / A(q, u1)),
 //   A = sqrt(B^2 + C^2 - 2 B C cos(u1 - q)).
-// At equilibrium q0 = u1 and k = kappa B C r u2 / (C - B) (MODELS.md).
+// At equilibrium q0 = u1 and k = kappa B C r u2 / (C - B) (docs/models.md).
 #pragma once
 
 #include "impedance_transfer/plant.hpp"
@@ -85,7 +85,7 @@ class Maccepa {
   const JointInertia<P>& joint() const { return p_.joint; }
   const Params& params() const { return p_; }
 
-  // Closed forms at equilibrium (MODELS.md), for tests and calibration.
+  // Closed forms at equilibrium (docs/models.md), for tests and calibration.
   Vec<double, P> closed_form_equilibrium(const Vec<double, S>& u) const { return u.head<1>(); }
   Mat<double, P, P> closed_form_stiffness(const Vec<double, S>& u) const {
     return Mat<double, P, P>::Constant(p_.kappa * p_.B * p_.C * p_.r * u[1] / (p_.C - p_.B));

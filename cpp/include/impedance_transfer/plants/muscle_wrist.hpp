@@ -1,5 +1,5 @@
 // Antagonistic Kelvin-Voigt muscle model of the human wrist, eqs. (25)-(29),
-// in the consistent form of MODELS.md, written for P joints and M muscles:
+// in the consistent form of docs/models.md, written for P joints and M muscles:
 //   tau = A' [ K_m(u) (l_q0 - l_0 + diag(g_r) u - A q) - B_m(u) A qdot ],
 //   K_m = diag(k0 + g_k u), B_m = diag(b0 + g_b u),
 // with A the M x P moment-arm matrix. Closed forms: eqs. (31)-(32).

@@ -1,7 +1,7 @@
 // qbmove-style antagonistic joint (ARM.md): two motors pull the link through
 // two non-linear elastic elements of exponential stiffness; with r the
 // equilibrium command and d the pretension command the joint torque is, in
-// the sign convention of MODELS.md,
+// the sign convention of docs/models.md,
 //   tau = 2 k cosh(a d) sinh(a (r - q)),
 // so q0 = r and K = -dtau/dq = 2 a k cosh(a d) cosh(a (q - r)): at
 // equilibrium K = 2 a k cosh(a d), set by the pretension alone.
