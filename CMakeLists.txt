@@ -8,6 +8,7 @@ option(IT_BUILD_TESTS "Build the C++ unit tests (ctest)" OFF)
 option(IT_BUILD_BENCH "Build the benchmark binaries" OFF)
 option(IT_DEV_INPLACE "Write the extension into python/impedance_transfer (development)" OFF)
 option(IT_PREFER_SYSTEM_EIGEN "Use a system Eigen 3.4 before the cmeel-eigen wheel" OFF)
+option(IT_OBJECT_CACHE "Reuse the extension's object files across pip's isolated builds (tools/objcache.py)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -90,6 +91,10 @@ if(IT_BUILD_PYTHON)
   target_include_directories(_core SYSTEM PRIVATE ${IT_PYBIND11_STAGED})
   target_link_libraries(_core PRIVATE impedance_transfer_core Threads::Threads)
   set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(IT_OBJECT_CACHE)  # objects keyed by the preprocessed source, kept in the build folder
+    set_target_properties(_core PROPERTIES CXX_COMPILER_LAUNCHER
+      "${Python_EXECUTABLE};${CMAKE_CURRENT_SOURCE_DIR}/tools/objcache.py;${CMAKE_BINARY_DIR}/objcache")
+  endif()
   install(TARGETS _core LIBRARY DESTINATION impedance_transfer)
   if(IT_DEV_INPLACE)  # developer build: put _core next to the Python sources
     set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY
