@@ -31,8 +31,8 @@ def cpp_binary(name: str) -> str:
 
     Looked up in $IMPEDANCE_TRANSFER_CPP_BUILD (a CMake build folder configured with
     -DIT_BUILD_TESTS=ON -DIT_BUILD_BENCH=ON), then build/dev and build/* of the checkout, then
-    PATH. The wheel does not contain them: without a build the test is skipped, except under CI
-    (CI set), where a missing binary fails.
+    PATH. The wheel does not contain them: without a build the test is skipped, except where
+    IMPEDANCE_TRANSFER_REQUIRE_CPP=1 (as .ci/run sets it), where a missing binary fails.
     """
     folders = [Path(os.environ["IMPEDANCE_TRANSFER_CPP_BUILD"])] if os.environ.get(
         "IMPEDANCE_TRANSFER_CPP_BUILD"
@@ -49,7 +49,7 @@ def cpp_binary(name: str) -> str:
         f"C++ binary {name} not built: cmake -S . -B build/dev -DIT_BUILD_TESTS=ON "
         "-DIT_BUILD_BENCH=ON && cmake --build build/dev (or set IMPEDANCE_TRANSFER_CPP_BUILD)"
     )
-    if os.environ.get("CI"):
+    if os.environ.get("IMPEDANCE_TRANSFER_REQUIRE_CPP") == "1":
         pytest.fail(reason)
     pytest.skip(reason)
 

@@ -16,13 +16,12 @@ from impedance_transfer import cli
 from impedance_transfer.cli import main
 from impedance_transfer.plants import REGISTRY
 
-PYTHON_DIR = Path(__file__).resolve().parents[1] / "python"
-
 
 def run_cli(*argv: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     """``python -m impedance_transfer ARGV`` in a subprocess."""
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(PYTHON_DIR), env.get("PYTHONPATH", "")])
+    # the subprocess imports the same impedance_transfer as this process (installed or python/)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
     return subprocess.run([sys.executable, "-m", "impedance_transfer", *argv], cwd=cwd,
                           env=env, capture_output=True, text=True, timeout=120, check=False)
 

@@ -450,11 +450,11 @@ class HumanWrist:
         ...
     def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium q0(u) in closed form (MODELS.md)
+        Equilibrium q0(u) in closed form (docs/models.md)
         """
     def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium stiffness K(u) in closed form (MODELS.md)
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
         """
     def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
@@ -1679,11 +1679,11 @@ class Maccepa:
         ...
     def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium q0(u) in closed form (MODELS.md)
+        Equilibrium q0(u) in closed form (docs/models.md)
         """
     def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium stiffness K(u) in closed form (MODELS.md)
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
         """
     def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
@@ -2179,11 +2179,11 @@ class QbMove:
         ...
     def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium q0(u) in closed form (MODELS.md)
+        Equilibrium q0(u) in closed form (docs/models.md)
         """
     def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
         """
-        Equilibrium stiffness K(u) in closed form (MODELS.md)
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
         """
     def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
         """
