@@ -43,7 +43,7 @@ def plant_rst(cls: Any) -> list[str]:
     info = cls.info
     args = ", ".join(f"{f.name}={_value(f.default)}" for f in info.params)
     role = "human (a demonstrator)" if info.role.name == "human" else "robot"
-    closed = hasattr(cls, "closed_form_equilibrium")
+    closed = bool(cls.has_closed_form)
     title = f"{info.class_name}"
     lines = [
         title,
@@ -96,18 +96,21 @@ def plant_rst(cls: Any) -> list[str]:
             f"   .. py:method:: {preset}(**overrides)",
             "      :classmethod:",
             "",
-            f"      Preset: {_preset_doc(cls, preset)}.",
+            f"      Preset: {_preset_doc(cls, preset)}. The same as "
+            f"``{info.class_name}.preset(\"{preset}\", **overrides)``.",
             "",
         ]
     if closed:
         lines += [
             "   .. py:method:: closed_form_equilibrium(u)",
             "",
-            "      Equilibrium q0(u) in closed form (checked against the Newton solve).",
+            "      Equilibrium q0(u) in closed form (checked against the Newton solve); see "
+            ":meth:`Plant.closed_form_equilibrium`.",
             "",
             "   .. py:method:: closed_form_stiffness(u)",
             "",
-            "      Equilibrium stiffness K(u) in closed form.",
+            "      Equilibrium stiffness K(u) in closed form; see "
+            ":meth:`Plant.closed_form_stiffness`.",
             "",
         ]
     lines += ["   All other methods are those of :class:`Plant`.", ""]

@@ -7,14 +7,15 @@ core wrappers (plants, tracker, ILQG); the EMG stack (:mod:`.emg`), live streami
 the core does not load scipy.signal or matplotlib.
 """
 
+from __future__ import annotations
+
 from importlib.metadata import PackageNotFoundError, version
 
 from . import ilqg, plants, tracker
 from .plants import REGISTRY
 from .tracker import Tracker, TrackerResult, TrackerSettings
 
-# every plant class of the registry, as impedance_transfer.<ClassName>
-globals().update({cls.__name__: cls for cls in REGISTRY.values()})
+_CLASSES: dict[str, type[plants.Plant]] = {cls.__name__: cls for cls in REGISTRY.values()}
 
 try:  # one source: the installed distribution's metadata (pyproject.toml)
     __version__ = version("impedance-transfer")
@@ -31,4 +32,16 @@ __all__ = [
     "plants",
     "tracker",
 ]
-__all__ += sorted(cls.__name__ for cls in REGISTRY.values())
+__all__ += sorted(_CLASSES)
+
+
+def __getattr__(name: str) -> type[plants.Plant]:
+    """Every plant class of the registry as ``impedance_transfer.<ClassName>`` (PEP 562)."""
+    try:
+        return _CLASSES[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_CLASSES})

@@ -27,9 +27,10 @@ import inspect
 import warnings
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal, TypeVar, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 
@@ -59,6 +60,7 @@ ImpedanceResult = _core.ImpedanceResult
 StateImpedanceResult = _core.StateImpedanceResult
 TorqueDerivatives = _core.TorqueDerivatives
 _DEFAULT_NEWTON = NewtonSettings()
+_P = TypeVar("_P", bound="Plant")
 
 
 class ConvergenceWarning(RuntimeWarning):
@@ -86,36 +88,36 @@ class FeatureRanges:
         Number of joints.
     """
 
-    lower: np.ndarray
-    upper: np.ndarray
+    lower: NDArray[np.float64]
+    upper: NDArray[np.float64]
     P: int
 
     @property
-    def q0_min(self) -> np.ndarray:
+    def q0_min(self) -> NDArray[np.float64]:
         """Lower bounds of the equilibrium positions q0, shape (P,) [rad]."""
         return self.lower[: self.P]
 
     @property
-    def q0_max(self) -> np.ndarray:
+    def q0_max(self) -> NDArray[np.float64]:
         """Upper bounds of the equilibrium positions q0, shape (P,) [rad]."""
         return self.upper[: self.P]
 
     @property
-    def k_min(self) -> np.ndarray:
+    def k_min(self) -> NDArray[np.float64]:
         """Lower bounds of vech(K), shape (P (P + 1) / 2,) [N m/rad]."""
         return self.lower[self.P :]
 
     @property
-    def k_max(self) -> np.ndarray:
+    def k_max(self) -> NDArray[np.float64]:
         """Upper bounds of vech(K), shape (P (P + 1) / 2,) [N m/rad]."""
         return self.upper[self.P :]
 
     @property
-    def span(self) -> np.ndarray:
+    def span(self) -> NDArray[np.float64]:
         """upper - lower, shape (NF,)."""
         return self.upper - self.lower
 
-    def normalise(self, phi: np.ndarray) -> np.ndarray:
+    def normalise(self, phi: ArrayLike) -> NDArray[np.float64]:
         """Map features to [0, 1] over their ranges.
 
         Parameters
@@ -134,7 +136,7 @@ class FeatureRanges:
         d = np.asarray(phi, dtype=float) - self.lower
         return np.divide(d, span, out=np.zeros(np.broadcast(d, span).shape), where=span > 0)
 
-    def denormalise(self, phi_hat: np.ndarray) -> np.ndarray:
+    def denormalise(self, phi_hat: ArrayLike) -> NDArray[np.float64]:
         """Inverse of :meth:`normalise`: ``lower + phi_hat (upper - lower)``.
 
         Parameters
@@ -149,7 +151,7 @@ class FeatureRanges:
         """
         return self.lower + np.asarray(phi_hat, dtype=float) * (self.upper - self.lower)
 
-    def map_from(self, other: FeatureRanges, phi: np.ndarray) -> np.ndarray:
+    def map_from(self, other: FeatureRanges, phi: ArrayLike) -> NDArray[np.float64]:
         """Carry features of another plant onto these ranges (the Fig. 7 correspondence).
 
         Each feature is normalised by ``other``'s range and de-normalised by this one's.
@@ -271,8 +273,10 @@ class Plant:
 
     Subclasses are generated from the C++ registry, one per entry of :data:`REGISTRY`
     (``HumanWrist``, ``Maccepa``, ...); ``info`` is the registry entry (name, role, commands
-    with units, parameter fields with units, docs and defaults). Construct a subclass, not this
-    class.
+    with units, parameter fields with units, docs and defaults, presets). Construct a subclass,
+    not this class. A plant's named parameter sets are :meth:`preset` (also one class method
+    per preset, e.g. ``EdinburghSEA.hardware()``); plants with ``has_closed_form`` also give
+    :meth:`closed_form_equilibrium` and :meth:`closed_form_stiffness`.
 
     Parameters
     ----------
@@ -301,6 +305,9 @@ class Plant:
         ``PlantRole.human`` (a demonstrator) or ``PlantRole.robot``.
     has_servo : bool
         Whether the servo-lag dynamics apply to the commands (``dynamics(servo=True)``).
+    has_closed_form : bool
+        Whether the equilibrium and stiffness have closed forms (:meth:`closed_form_equilibrium`,
+        :meth:`closed_form_stiffness`).
     command_names, command_units : tuple of str
         Name and unit of each command.
     feature_names : tuple of str
@@ -322,10 +329,11 @@ class Plant:
     info: ClassVar[Any]
     role: ClassVar[Any]
     has_servo: ClassVar[bool]
+    has_closed_form: ClassVar[bool]
     command_names: ClassVar[tuple[str, ...]]
     command_units: ClassVar[tuple[str, ...]]
     feature_names: ClassVar[tuple[str, ...]]
-    _core_cls: ClassVar[type]
+    _core_cls: ClassVar[Any]
     _params_cls: ClassVar[type]
 
     def __init__(self, *, params: Any = None, **overrides: Any) -> None:
@@ -341,6 +349,48 @@ class Plant:
                 raise TypeError(f"{type(self).__name__}: unknown parameter {key!r}; valid: {valid}")
             setattr(p, key, value)  # the C++ setter checks the type and shape
         self._impl = self._core_cls(p)  # validates the values; ValueError names the parameter
+
+    @classmethod
+    def preset(cls: type[_P], name: str, **overrides: Any) -> _P:
+        """The plant with one of its named parameter sets (``type(plant).info.presets``).
+
+        ``EdinburghSEA.preset("hardware")`` equals ``EdinburghSEA.hardware()``: each preset is
+        also a class method of its plant.
+
+        Parameters
+        ----------
+        name : str
+            The preset's name, e.g. ``"hardware"`` (Edinburgh SEA) or ``"full_muscle_model"``
+            (human wrist).
+        **overrides
+            Individual parameters by name, applied on top of the preset (as for the
+            constructor).
+
+        Returns
+        -------
+        Plant
+            An instance of this plant class.
+
+        Raises
+        ------
+        ValueError
+            If the plant has no preset ``name``, or a value is invalid.
+        TypeError
+            If a keyword names no parameter of the plant, or this is the base class.
+
+        Examples
+        --------
+        >>> from impedance_transfer.plants import EdinburghSEA
+        >>> EdinburghSEA.preset("hardware").params == EdinburghSEA.hardware().params
+        True
+        """
+        info = getattr(cls, "info", None)
+        if info is None:
+            raise TypeError("Plant.preset: call it on a plant class, e.g. EdinburghSEA.preset")
+        presets = list(info.presets)
+        if name not in presets:
+            raise ValueError(f"{cls.__name__} has no preset {name!r}; presets: {presets}")
+        return cls(params=getattr(cls._params_cls, name)(), **overrides)
 
     @property
     def core(self) -> Any:
@@ -358,24 +408,24 @@ class Plant:
         return out
 
     @property
-    def command_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+    def command_bounds(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The admissible command box (lower, upper), each of shape (S,)."""
         return self._impl.command_lower.copy(), self._impl.command_upper.copy()
 
     @property
-    def inertia(self) -> np.ndarray:
+    def inertia(self) -> NDArray[np.float64]:
         """Link inertia I of eq. (25), shape (P, P) [kg m^2]."""
         return self._impl.inertia
 
     @property
-    def damping(self) -> np.ndarray:
+    def damping(self) -> NDArray[np.float64]:
         """Joint viscous damping b of eq. (25), shape (P, P) [N m s/rad]."""
         return self._impl.damping
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.params})"
 
-    def check_commands(self, u: Any, name: str = "u", tol: float = 1e-9) -> None:
+    def check_commands(self, u: ArrayLike, name: str = "u", tol: float = 1e-9) -> None:
         """Check that commands lie in the admissible command box.
 
         Parameters
@@ -404,7 +454,7 @@ class Plant:
             )
 
     # -- torque and derivatives --------------------------------------------------------------
-    def torque(self, q: Any, qdot: Any, u: Any) -> Any:
+    def torque(self, q: ArrayLike, qdot: ArrayLike, u: ArrayLike) -> float | NDArray[np.float64]:
         """Joint torque tau(q, qdot, u), the torque the actuator applies to the joint.
 
         Parameters
@@ -427,7 +477,7 @@ class Plant:
         """
         return self._impl.torque(q, qdot, u)
 
-    def torque_derivatives(self, q: Any, qdot: Any, u: Any) -> Any:
+    def torque_derivatives(self, q: ArrayLike, qdot: ArrayLike, u: ArrayLike) -> TorqueDerivatives:
         """Torque and its exact derivatives by forward-mode automatic differentiation.
 
         Parameters
@@ -445,15 +495,48 @@ class Plant:
         return self._impl.torque_derivatives(q, qdot, u)
 
     # -- impedance (eqs. 14-17) -----------------------------------------------------------------
+    @overload
     def equilibrium(
         self,
-        u: Any,
-        q_init: Any = None,
-        tau_ext: Any = None,
+        u: ArrayLike,
+        q_init: ArrayLike | None = None,
+        tau_ext: ArrayLike | None = None,
         *,
-        settings: Any = None,
+        settings: NewtonSettings | None = None,
+        full_output: Literal[False] = False,
+    ) -> float | NDArray[np.float64]: ...
+
+    @overload
+    def equilibrium(
+        self,
+        u: ArrayLike,
+        q_init: ArrayLike | None = None,
+        tau_ext: ArrayLike | None = None,
+        *,
+        settings: NewtonSettings | None = None,
+        full_output: Literal[True],
+    ) -> EquilibriumResult: ...
+
+    @overload
+    def equilibrium(
+        self,
+        u: ArrayLike,
+        q_init: ArrayLike | None = None,
+        tau_ext: ArrayLike | None = None,
+        *,
+        settings: NewtonSettings | None = None,
+        full_output: bool,
+    ) -> float | NDArray[np.float64] | EquilibriumResult: ...
+
+    def equilibrium(
+        self,
+        u: ArrayLike,
+        q_init: ArrayLike | None = None,
+        tau_ext: ArrayLike | None = None,
+        *,
+        settings: NewtonSettings | None = None,
         full_output: bool = False,
-    ) -> Any:
+    ) -> float | NDArray[np.float64] | EquilibriumResult:
         """Equilibrium position q0(u): tau(q0, 0, u) + tau_ext = 0 (eq. 14).
 
         Solved by Newton's method with exact slope, a trust region and backtracking.
@@ -492,7 +575,9 @@ class Plant:
         _warn_unconverged("equilibrium", r.status, r.residual)
         return r if full_output else r.q0
 
-    def impedance(self, u: Any, q_init: Any = None, tau_ext: Any = None) -> Any:
+    def impedance(
+        self, u: ArrayLike, q_init: ArrayLike | None = None, tau_ext: ArrayLike | None = None
+    ) -> ImpedanceResult:
         """Equilibrium, stiffness and their command Jacobians (eqs. 14-17).
 
         Parameters
@@ -523,7 +608,9 @@ class Plant:
         _warn_unconverged("impedance", r.status, r.residual)
         return r
 
-    def stiffness(self, q: Any = None, u: Any = None, qdot: Any = None) -> Any:
+    def stiffness(
+        self, q: ArrayLike | None = None, u: ArrayLike | None = None, qdot: ArrayLike | None = None
+    ) -> float | NDArray[np.float64]:
         """Joint stiffness K = -d tau/dq (eq. 15).
 
         Parameters
@@ -558,7 +645,9 @@ class Plant:
             return float(K.reshape(-1)[0]) if K.ndim == 2 else K.reshape(-1)
         return K
 
-    def impedance_at_state(self, x: Any, u: Any, tau_ext: Any = None) -> Any:
+    def impedance_at_state(
+        self, x: ArrayLike, u: ArrayLike, tau_ext: ArrayLike | None = None
+    ) -> StateImpedanceResult:
         """Impedance along a state x = (q, qdot), as eqs. (14)-(17) define it.
 
         q0(x, u) solves tau(q0, qdot, u) + tau_ext = 0 at the state's velocity (Newton from the
@@ -582,7 +671,7 @@ class Plant:
         """
         return self._impl.impedance_at_state(x, u, tau_ext, _DEFAULT_NEWTON)
 
-    def features(self, u: Any) -> np.ndarray:
+    def features(self, u: ArrayLike) -> NDArray[np.float64]:
         """Impedance features phi = (q0, vech(K)) at the equilibrium of each command.
 
         Parameters
@@ -632,7 +721,9 @@ class Plant:
         return FeatureRanges(lower=lo, upper=hi, P=self.P)
 
     # -- dynamics --------------------------------------------------------------------------------
-    def dynamics(self, servo: bool = False, servo_alpha: float = 25.0, tau_ext: Any = None) -> Any:
+    def dynamics(
+        self, servo: bool = False, servo_alpha: float = 25.0, tau_ext: ArrayLike | None = None
+    ) -> Any:
         """State-space joint dynamics xdot = f(x, u) of eq. (30), optionally with servo lag.
 
         Parameters
@@ -668,7 +759,7 @@ class Plant:
     def _plain_dynamics(self) -> Any:
         return self.dynamics()
 
-    def state_derivative(self, x: Any, u: Any) -> np.ndarray:
+    def state_derivative(self, x: ArrayLike, u: ArrayLike) -> NDArray[np.float64]:
         """State derivative xdot = f(x, u) of eq. (30) for x = (q, qdot), without servo lag.
 
         Parameters
@@ -685,7 +776,9 @@ class Plant:
         """
         return self._plain_dynamics.f(x, u)
 
-    def step(self, x: Any, u: Any, dt: float, method: str | Integrator = "rk4") -> np.ndarray:
+    def step(
+        self, x: ArrayLike, u: ArrayLike, dt: float, method: str | Integrator = "rk4"
+    ) -> NDArray[np.float64]:
         """One integrator step of x = (q, qdot) under a command held over the step.
 
         Parameters
@@ -712,8 +805,13 @@ class Plant:
         return self._plain_dynamics.step(x, u, check_dt(dt), integrator(method))
 
     def simulate(
-        self, x0: Any, U: Any, dt: float, method: str | Integrator = "rk4", **dyn_kw: Any
-    ) -> np.ndarray:
+        self,
+        x0: ArrayLike,
+        U: ArrayLike,
+        dt: float,
+        method: str | Integrator = "rk4",
+        **dyn_kw: Any,
+    ) -> NDArray[np.float64]:
         """Open-loop rollout under a command sequence (each command held for one step).
 
         Parameters
@@ -745,10 +843,74 @@ class Plant:
         dyn = self.dynamics(**dyn_kw) if dyn_kw else self._plain_dynamics
         return dyn.rollout(x0, U, check_dt(dt), integrator(method))
 
+    # -- closed forms (plants with has_closed_form) -----------------------------------------------
+    def _closed_form(self, what: str) -> Any:
+        if not self.has_closed_form:
+            raise NotImplementedError(
+                f"{type(self).__name__} has no closed-form {what}; {what}() solves for it"
+            )
+        return getattr(self._impl, f"closed_form_{what}")
+
+    def closed_form_equilibrium(self, u: ArrayLike) -> float | NDArray[np.float64]:
+        """Equilibrium q0(u) in closed form (docs/models.md), for plants with ``has_closed_form``.
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            q0 [rad], shaped as :meth:`equilibrium` returns it.
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant has no closed form (``has_closed_form`` is False).
+        ValueError
+            On a wrong shape or a non-finite input.
+        """
+        return self._closed_form("equilibrium")(u)
+
+    def closed_form_stiffness(self, u: ArrayLike) -> float | NDArray[np.float64]:
+        """Equilibrium stiffness K(u) in closed form (docs/models.md), for plants with
+        ``has_closed_form``.
+
+        Parameters
+        ----------
+        u : array_like
+            Commands, shape ``(S,)`` or ``(N, S)``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            K [N m/rad] at the equilibrium of each command.
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant has no closed form (``has_closed_form`` is False).
+        ValueError
+            On a wrong shape or a non-finite input.
+        """
+        return self._closed_form("stiffness")(u)
+
+
+def _preset_method(preset: str, doc: str) -> Any:
+    """The class method ``<Plant>.<preset>(**overrides)``, i.e. ``Plant.preset(preset, ...)``."""
+
+    def make(cls: type[Plant], /, **overrides: Any) -> Plant:
+        return cls.preset(preset, **overrides)
+
+    make.__doc__ = doc
+    make.__name__ = preset
+    return classmethod(make)
+
 
 def _plant_class(info: Any) -> type[Plant]:
     """The Python class of one registry entry: keyword parameters with the C++ defaults in its
-    signature, presets as class methods, closed forms where the plant has them."""
+    signature, presets as class methods."""
     core_cls = getattr(_core, info.class_name)
     params_doc = "\n".join(
         f"    {f.name} : default {f.default!r}" + (f" [{f.unit}]" if f.unit else "") + f"\n"
@@ -767,6 +929,7 @@ def _plant_class(info: Any) -> type[Plant]:
         "info": info,
         "role": info.role,
         "has_servo": info.has_servo,
+        "has_closed_form": hasattr(core_cls, "closed_form_equilibrium"),
         "command_names": tuple(c.name for c in info.commands),
         "command_units": tuple(c.unit for c in info.commands),
         "feature_names": tuple(info.feature_names),
@@ -777,38 +940,21 @@ def _plant_class(info: Any) -> type[Plant]:
     def __init__(self: Plant, *, params: Any = None, **overrides: Any) -> None:
         Plant.__init__(self, params=params, **overrides)
 
-    __init__.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
+    # inspect.signature reads __signature__: the constructor shows the plant's own parameters
+    setattr(__init__, "__signature__", inspect.Signature(
         [inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
         + [inspect.Parameter("params", inspect.Parameter.KEYWORD_ONLY, default=None)]
         + [
             inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default)
             for f in info.params
         ]
-    )
+    ))
     ns["__init__"] = __init__
 
     for preset in info.presets:
         factory = getattr(ns["_params_cls"], preset)
-
-        def make(cls: type[Plant], _factory: Any = factory, **overrides: Any) -> Plant:
-            return cls(params=_factory(), **overrides)
-
-        make.__doc__ = f"{factory.__doc__.strip()}; keyword overrides as the constructor's."
-        make.__name__ = preset
-        ns[preset] = classmethod(make)
-
-    if hasattr(core_cls, "closed_form_equilibrium"):
-
-        def closed_form_equilibrium(self: Plant, u: Any) -> Any:
-            """Equilibrium q0(u) in closed form (docs/models.md)."""
-            return self._impl.closed_form_equilibrium(u)
-
-        def closed_form_stiffness(self: Plant, u: Any) -> Any:
-            """Equilibrium stiffness K(u) in closed form (docs/models.md)."""
-            return self._impl.closed_form_stiffness(u)
-
-        ns["closed_form_equilibrium"] = closed_form_equilibrium
-        ns["closed_form_stiffness"] = closed_form_stiffness
+        doc = f"{factory.__doc__.strip()}; keyword overrides as the constructor's."
+        ns[preset] = _preset_method(preset, doc)
     return type(info.class_name, (Plant,), ns)
 
 
@@ -818,5 +964,21 @@ REGISTRY: dict[str, type[Plant]] = {info.name: _plant_class(info) for info in _c
 ROBOTS: dict[str, type[Plant]] = {
     n: c for n, c in REGISTRY.items() if c.role == PlantRole.robot
 }
-globals().update({cls.__name__: cls for cls in REGISTRY.values()})
-__all__ += sorted(cls.__name__ for cls in REGISTRY.values())
+_CLASSES: dict[str, type[Plant]] = {cls.__name__: cls for cls in REGISTRY.values()}
+__all__ += sorted(_CLASSES)
+
+
+def __getattr__(name: str) -> type[Plant]:
+    """The plant classes of the registry as module attributes, ``plants.<ClassName>`` (PEP 562).
+
+    Type checkers read every such attribute as a ``type[Plant]``: the classes are generated
+    from the C++ registry, so no Python file lists them.
+    """
+    try:
+        return _CLASSES[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_CLASSES})
