@@ -22,11 +22,11 @@ For example, the hitting task of eq. (33) for the wrist, from q(0) = -10 deg at 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from .plants import Plant, integrator
@@ -98,7 +98,7 @@ class Basis:
     target: float = 0.0
     weight: float = 1.0
 
-    def core(self) -> Any:
+    def core(self) -> _core.CostBasis:
         """The bound C++ ``CostBasis``.
 
         Raises
@@ -135,16 +135,16 @@ class Cost:
     integrate: bool = True
 
     @property
-    def weights(self) -> np.ndarray:
+    def weights(self) -> NDArray[np.float64]:
         """The weights w, shape (I,)."""
         return np.array([b.weight for b in self.bases])
 
-    def with_weights(self, weights: Sequence[float]) -> Cost:
+    def with_weights(self, weights: ArrayLike) -> Cost:
         """The same bases with new weights (what MWAL varies).
 
         Parameters
         ----------
-        weights : sequence of float
+        weights : array_like
             One weight per basis.
 
         Returns
@@ -306,7 +306,7 @@ def state_error(index: int, target: float = 0.0, weight: float = 1.0, terminal: 
 
 
 def hitting_cost(
-    weights: Sequence[float] = (0.9970, 0.0025, 0.0005), q_target: float = float(np.deg2rad(30))
+    weights: ArrayLike = (0.9970, 0.0025, 0.0005), q_target: float = float(np.deg2rad(30))
 ) -> Cost:
     """The cost of the hitting task, eq. (33).
 
@@ -314,7 +314,7 @@ def hitting_cost(
 
     Parameters
     ----------
-    weights : sequence of float, optional
+    weights : array_like, optional
         (w1, w2, w3); default the paper's (0.9970, 0.0025, 0.0005).
     q_target : float, optional
         Target position q* [rad]; default 30 deg.
@@ -376,8 +376,8 @@ class Noise:
         Standard deviation proportional to the command, one value or one per command.
     """
 
-    additive: Any = 0.0
-    multiplicative: Any = 0.0
+    additive: ArrayLike = 0.0
+    multiplicative: ArrayLike = 0.0
 
 
 def _steps(horizon: float, dt: float) -> int:
@@ -392,7 +392,9 @@ def _steps(horizon: float, dt: float) -> int:
     return n
 
 
-def _model(plant: Any, servo: bool, servo_alpha: float) -> tuple[Any, int, int, int]:
+def _model(
+    plant: Plant | VsaPendulum, servo: bool, servo_alpha: float
+) -> tuple[Any, int, int, int]:
     """(C++ model, NX, NU, P)."""
     if isinstance(plant, _core.VsaPendulum):
         return plant, 2, 2, 1
@@ -404,8 +406,8 @@ def _model(plant: Any, servo: bool, servo_alpha: float) -> tuple[Any, int, int, 
     return dyn, int(dyn.NX), int(dyn.NU), plant.P
 
 
-def _problem(cost: Cost, n: int, dt: float, settings: Any, noise: Noise | None,
-             u_previous: Any) -> Any:
+def _problem(cost: Cost, n: int, dt: float, settings: IlqgSettings | None, noise: Noise | None,
+             u_previous: ArrayLike | None) -> _core.IlqgProblemSpec:
     if not isinstance(cost, Cost):
         raise TypeError(f"cost must be an ilqg.Cost, got {type(cost)!r}")
     if settings is not None and not isinstance(settings, IlqgSettings):
@@ -425,20 +427,20 @@ def _problem(cost: Cost, n: int, dt: float, settings: Any, noise: Noise | None,
 
 
 def solve_batch(
-    plant: Any,
-    X0: Any,
+    plant: Plant | VsaPendulum,
+    X0: ArrayLike,
     cost: Cost,
     horizon: float = 0.18,
     dt: float = 0.01,
     method: str = "rk4",
-    u_init: Any = None,
-    settings: Any = None,
+    u_init: ArrayLike | None = None,
+    settings: IlqgSettings | None = None,
     servo: bool = False,
     servo_alpha: float = 25.0,
     noise: Noise | None = None,
-    u_previous: Any = None,
+    u_previous: ArrayLike | None = None,
     threads: int = 0,
-) -> list[Any]:
+) -> list[IlqgResult]:
     """Solve one problem per start state, in parallel C++ threads.
 
     The results are identical to serial :func:`solve` calls.
@@ -479,7 +481,7 @@ def solve_batch(
     n = _steps(horizon, dt)
     if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or threads < 0:
         raise ValueError(f"threads must be an integer >= 0, got {threads!r}")
-    warm: list[Any] = []
+    warm: list[NDArray[np.float64]] = []
     if u_init is not None:
         U = np.asarray(u_init, dtype=float)
         if U.ndim == 1:
@@ -490,19 +492,19 @@ def solve_batch(
 
 
 def solve(
-    plant: Any,
-    x0: Any,
+    plant: Plant | VsaPendulum,
+    x0: ArrayLike,
     cost: Cost,
     horizon: float = 0.18,
     dt: float = 0.01,
     method: str = "rk4",
-    u_init: Any = None,
-    settings: Any = None,
+    u_init: ArrayLike | None = None,
+    settings: IlqgSettings | None = None,
     servo: bool = False,
     servo_alpha: float = 25.0,
     noise: Noise | None = None,
-    u_previous: Any = None,
-) -> Any:
+    u_previous: ArrayLike | None = None,
+) -> IlqgResult:
     """Solve one ILQG problem from a start state.
 
     Parameters

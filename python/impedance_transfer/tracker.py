@@ -29,6 +29,7 @@ import enum
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from .plants import FeatureRanges, Plant, integrator
@@ -143,7 +144,7 @@ class Tracker:
     def __init__(
         self,
         robot: Plant,
-        settings: Any = None,
+        settings: TrackerSettings | None = None,
         ranges: FeatureRanges | None = None,
     ) -> None:
         if not isinstance(robot, Plant):
@@ -157,12 +158,12 @@ class Tracker:
         self.robot = robot
         self.settings = s
         self.ranges = r
-        self._grid_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._grid_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self.P, self.S = robot.P, robot.S
         self.NF = len(robot.feature_names)
         # checks the settings against the robot; ValueError names the setting
         self._core = type(robot.core).Tracker(robot.core, r.lower, r.upper, s)
-        self.priority = np.asarray(self._core.priority)
+        self.priority: NDArray[np.int32] = np.asarray(self._core.priority)
 
     @property
     def core(self) -> Any:
@@ -175,11 +176,11 @@ class Tracker:
         return self.robot.feature_names
 
     @property
-    def preferred_command(self) -> np.ndarray:
+    def preferred_command(self) -> NDArray[np.float64]:
         """The command the nullspace term pulls toward, shape (S,) (default: box centre)."""
         return np.asarray(self._core.preferred_command)
 
-    def reset(self, u: Any) -> None:
+    def reset(self, u: ArrayLike) -> None:
         """Solve the equilibrium at a command fully; the next :meth:`step` warm-starts from it.
 
         Parameters
@@ -189,7 +190,9 @@ class Tracker:
         """
         self._core.reset(u)
 
-    def step(self, u: Any, phi_target: Any) -> tuple[np.ndarray, Any]:
+    def step(
+        self, u: ArrayLike, phi_target: ArrayLike
+    ) -> tuple[NDArray[np.float64], TrackerStepInfo]:
         """One control period of eq. (18).
 
         Parameters
@@ -218,14 +221,14 @@ class Tracker:
 
     def track(
         self,
-        phi_target: Any,
-        u_init: Any,
+        phi_target: ArrayLike,
+        u_init: ArrayLike,
         simulate: bool = False,
         servo: bool = False,
-        x0: Any = None,
+        x0: ArrayLike | None = None,
         servo_alpha: float = 25.0,
         method: str = "rk4",
-    ) -> Any:
+    ) -> TrackerResult:
         """Track a reference, one control period per row, entirely in C++.
 
         The tracker feeds back the model features of its own commands (the paper's feedback on
@@ -265,7 +268,7 @@ class Tracker:
             integrator(method),
         )
 
-    def _grid_features(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+    def _grid_features(self, n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The n-per-command grid over the box and its features, computed once per tracker
         (the plant is fixed), so repeated ``command_for`` calls cost a lookup."""
         cache = self._grid_cache
@@ -276,7 +279,9 @@ class Tracker:
             cache[n] = (U, np.atleast_2d(self.robot.features(U)))
         return cache[n]
 
-    def command_for(self, phi_target: Any, grid: int = 0, refine_steps: int = 3000) -> np.ndarray:
+    def command_for(
+        self, phi_target: ArrayLike, grid: int = 0, refine_steps: int = 3000
+    ) -> NDArray[np.float64]:
         """A command whose features best match a target: a start for :meth:`track`.
 
         Eq. (18) is local: where the feature map folds (the Edinburgh SEA's det J changes sign
@@ -333,7 +338,9 @@ class Tracker:
             u = self.track(np.tile(target, (int(refine_steps), 1)), u).u_next
         return np.asarray(u, dtype=float)
 
-    def target_from(self, phi_expert: Any, expert_ranges: FeatureRanges) -> np.ndarray:
+    def target_from(
+        self, phi_expert: ArrayLike, expert_ranges: FeatureRanges
+    ) -> NDArray[np.float64]:
         """Map expert features onto this robot's ranges (Fig. 7 correspondence).
 
         Parameters
