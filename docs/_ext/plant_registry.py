@@ -96,21 +96,21 @@ def plant_rst(cls: Any) -> list[str]:
             f"   .. py:method:: {preset}(**overrides)",
             "      :classmethod:",
             "",
-            f"      Preset: {_preset_doc(cls, preset)}. The same as "
-            f"``{info.class_name}.preset(\"{preset}\", **overrides)``.",
+            (f"      Preset: {_preset_doc(cls, preset)}. The same as "
+             f"``{info.class_name}.preset(\"{preset}\", **overrides)``."),
             "",
         ]
     if closed:
         lines += [
             "   .. py:method:: closed_form_equilibrium(u)",
             "",
-            "      Equilibrium q0(u) in closed form (checked against the Newton solve); see "
-            ":meth:`Plant.closed_form_equilibrium`.",
+            ("      Equilibrium q0(u) in closed form (checked against the Newton solve); see "
+             ":meth:`Plant.closed_form_equilibrium`."),
             "",
             "   .. py:method:: closed_form_stiffness(u)",
             "",
-            "      Equilibrium stiffness K(u) in closed form; see "
-            ":meth:`Plant.closed_form_stiffness`.",
+            ("      Equilibrium stiffness K(u) in closed form; see "
+             ":meth:`Plant.closed_form_stiffness`."),
             "",
         ]
     lines += ["   All other methods are those of :class:`Plant`.", ""]

@@ -27,7 +27,7 @@ import inspect
 import warnings
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, ClassVar, Literal, TypeVar, overload
+from typing import Any, ClassVar, Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -60,7 +60,6 @@ ImpedanceResult = _core.ImpedanceResult
 StateImpedanceResult = _core.StateImpedanceResult
 TorqueDerivatives = _core.TorqueDerivatives
 _DEFAULT_NEWTON = NewtonSettings()
-_P = TypeVar("_P", bound="Plant")
 
 
 class ConvergenceWarning(RuntimeWarning):
@@ -351,7 +350,7 @@ class Plant:
         self._impl = self._core_cls(p)  # validates the values; ValueError names the parameter
 
     @classmethod
-    def preset(cls: type[_P], name: str, **overrides: Any) -> _P:
+    def preset(cls, name: str, **overrides: Any) -> Plant:
         """The plant with one of its named parameter sets (``type(plant).info.presets``).
 
         ``EdinburghSEA.preset("hardware")`` equals ``EdinburghSEA.hardware()``: each preset is
@@ -940,15 +939,15 @@ def _plant_class(info: Any) -> type[Plant]:
     def __init__(self: Plant, *, params: Any = None, **overrides: Any) -> None:
         Plant.__init__(self, params=params, **overrides)
 
-    # inspect.signature reads __signature__: the constructor shows the plant's own parameters
-    setattr(__init__, "__signature__", inspect.Signature(
+    # inspect.signature honours __signature__, which typeshed's FunctionType does not declare
+    __init__.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
         [inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
         + [inspect.Parameter("params", inspect.Parameter.KEYWORD_ONLY, default=None)]
         + [
             inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default)
             for f in info.params
         ]
-    ))
+    )
     ns["__init__"] = __init__
 
     for preset in info.presets:
