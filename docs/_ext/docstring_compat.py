@@ -21,10 +21,6 @@ from numpydoc.numpydoc import DEDUPLICATION_TAG
 
 #: Modules whose docstrings are free text, rendered verbatim.
 PLAIN_TEXT_MODULES = {
-    "impedance_transfer.mwal",
-    "impedance_transfer.hitting",
-    "impedance_transfer.transfer",
-    "impedance_transfer.plotting",
     "impedance_transfer.emg.filters",
     "impedance_transfer.emg.io",
     "impedance_transfer.emg.synthetic",

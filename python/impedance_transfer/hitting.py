@@ -19,12 +19,14 @@ import math
 import os
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import ilqg
+from .plants import Plant
 
 __all__ = [
     "BASIS_NAMES",
@@ -47,9 +49,24 @@ BASIS_NAMES = ("accuracy (q(T)-q*)^2", "speed -qdot(T)", "effort int tau^2 dt")
 class HittingTask:
     """The hitting task of Sec. IV-A: cost (33) with its weights, target and horizon.
 
-    weights: w = (w1, w2, w3) of eq. (33) (the paper: (0.9970, 0.0025, 0.0005)).
-    q_target: q* [rad] (30 deg). horizon: T [s] (0.18). dt: time step [s] (MODELS.md: 0.01,
-    the paper does not give it). method: integrator, "rk4" or "euler".
+    Parameters
+    ----------
+    weights : tuple of float, optional
+        w = (w1, w2, w3) of eq. (33) (the paper: (0.9970, 0.0025, 0.0005)).
+    q_target : float, optional
+        q* [rad] (30 deg).
+    horizon : float, optional
+        T [s] (0.18).
+    dt : float, optional
+        Time step [s] (``docs/models.md``: 0.01; the paper does not give it).
+    method : {'rk4', 'euler'}, optional
+        The integrator.
+
+    Raises
+    ------
+    ValueError
+        If the weights are not 3 finite values, q_target is not finite, dt or the horizon is
+        not positive, the horizon is not a whole number of steps, or the method is unknown.
     """
 
     weights: tuple[float, float, float] = (0.9970, 0.0025, 0.0005)
@@ -79,21 +96,57 @@ class HittingTask:
 
     @property
     def steps(self) -> int:
+        """N = T / dt, the number of steps."""
         return round(self.horizon / self.dt)
 
-    def with_weights(self, weights: Any) -> HittingTask:
+    def with_weights(self, weights: ArrayLike) -> HittingTask:
+        """The same task with other weights.
+
+        Parameters
+        ----------
+        weights : array_like
+            (w1, w2, w3).
+
+        Returns
+        -------
+        HittingTask
+
+        Raises
+        ------
+        ValueError
+            If ``weights`` is not 3 finite values.
+        """
         w = tuple(float(v) for v in np.asarray(weights, dtype=float).reshape(-1))
-        return HittingTask(weights=w, q_target=self.q_target, horizon=self.horizon,  # type: ignore[arg-type]
-                           dt=self.dt, method=self.method)
+        if len(w) != 3:
+            raise ValueError(f"weights must be 3 finite values (eq. 33), got {w!r}")
+        return replace(self, weights=(w[0], w[1], w[2]))
 
 
 def hitting_values(
-    plant: Any, states: np.ndarray, controls: np.ndarray, task: HittingTask
-) -> np.ndarray:
+    plant: Plant, states: ArrayLike, controls: ArrayLike, task: HittingTask
+) -> NDArray[np.float64]:
     """Per-basis values psi = ((q_N - q*)^2, -qdot_N, dt sum_t tau(x_t, u_t)^2) (eq. 33).
 
-    states (N, T+1, NX) or (T+1, NX) with x = (q, qdot, ...); controls (N, T, S) or (T, S).
-    Returns (N, 3) or (3,).
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The plant whose torque enters the effort basis.
+    states : array_like
+        States x = (q, qdot, ...), shape ``(N, T + 1, NX)`` or ``(T + 1, NX)``.
+    controls : array_like
+        Commands, shape ``(N, T, S)`` or ``(T, S)``.
+    task : HittingTask
+        Target, time step and number of steps.
+
+    Returns
+    -------
+    numpy.ndarray
+        psi, shape ``(N, 3)``, or ``(3,)`` for a single trajectory.
+
+    Raises
+    ------
+    ValueError
+        If the shapes disagree with each other, with the task's steps or with the plant.
     """
     X = np.asarray(states, dtype=float)
     U = np.asarray(controls, dtype=float)
@@ -122,24 +175,57 @@ def hitting_values(
     return psi[0] if single else psi
 
 
-def _psi(q_T: np.ndarray, qdot_T: np.ndarray, tau: np.ndarray, dt: float,
-         q_target: float) -> np.ndarray:
+def _psi(q_T: NDArray[np.float64], qdot_T: NDArray[np.float64], tau: NDArray[np.float64],
+         dt: float, q_target: float) -> NDArray[np.float64]:
     """Eq. (33) bases (B, 3) from terminal q, qdot (B, P) and torques tau (B, T * P)."""
     return np.stack([np.sum((q_T - q_target) ** 2, axis=1), -np.sum(qdot_T, axis=1),
                      dt * np.sum(tau**2, axis=1)], axis=1)
 
 
-def eq33_cost(psi: np.ndarray, weights: Any) -> np.ndarray:
-    """J = w' psi (eqs. 21, 33) for values psi (..., 3)."""
+def eq33_cost(psi: ArrayLike, weights: ArrayLike) -> NDArray[np.float64]:
+    """J = w' psi (eqs. 21, 33).
+
+    Parameters
+    ----------
+    psi : array_like
+        Per-basis values, shape ``(..., 3)``.
+    weights : array_like
+        (w1, w2, w3).
+
+    Returns
+    -------
+    numpy.ndarray
+        J, shape ``(...)`` (0-d for a single psi).
+    """
     return np.asarray(psi, dtype=float) @ np.asarray(weights, dtype=float)
 
 
-def _dyn(plant: Any, dynamics: Any) -> Any:
+def _dyn(plant: Plant, dynamics: Any) -> Any:
     return plant.dynamics() if dynamics is None else dynamics
 
 
-def actuator_torque(plant: Any, X: np.ndarray, U: np.ndarray, dynamics: Any = None) -> np.ndarray:
-    """tau(x_t, u_t) for t = 0..N-1 (N,), X (N+1, NX) or (N, NX), U (N, S)."""
+def actuator_torque(
+    plant: Plant, X: ArrayLike, U: ArrayLike, dynamics: Any = None
+) -> NDArray[np.float64]:
+    """The actuator torque tau(x_t, u_t) of joint 0 for t = 0..N-1.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The plant.
+    X : array_like
+        States, shape ``(N + 1, NX)`` or ``(N, NX)``.
+    U : array_like
+        Commands, shape ``(N, S)``.
+    dynamics : object, optional
+        The plant's dynamics (``plant.dynamics(...)``) to evaluate, e.g. with servo lag;
+        default ``plant.dynamics()``.
+
+    Returns
+    -------
+    numpy.ndarray
+        tau [N m], shape ``(N,)``.
+    """
     d = _dyn(plant, dynamics)
     U = np.ascontiguousarray(U, dtype=float)
     X = np.ascontiguousarray(np.asarray(X, dtype=float)[: U.shape[0]])
@@ -147,9 +233,35 @@ def actuator_torque(plant: Any, X: np.ndarray, U: np.ndarray, dynamics: Any = No
 
 
 def hitting_psi(
-    plant: Any, X: np.ndarray, U: np.ndarray, dt: float, q_target: float, dynamics: Any = None
-) -> np.ndarray:
-    """psi (3,) of eq. 33 for states X (N+1, NX) (x = (q, qdot, ...)) and commands U (N, S)."""
+    plant: Plant, X: ArrayLike, U: ArrayLike, dt: float, q_target: float, dynamics: Any = None
+) -> NDArray[np.float64]:
+    """psi of eq. 33 for one trajectory, with the actuator torque of ``dynamics``.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The plant.
+    X : array_like
+        States x = (q, qdot, ...), shape ``(N + 1, NX)``.
+    U : array_like
+        Commands, shape ``(N, S)``.
+    dt : float
+        Time step [s].
+    q_target : float
+        q* [rad].
+    dynamics : object, optional
+        As for :func:`actuator_torque`.
+
+    Returns
+    -------
+    numpy.ndarray
+        psi, shape ``(3,)``.
+
+    Raises
+    ------
+    ValueError
+        If ``X`` is not ``(N + 1, NX)`` for ``U`` of shape ``(N, S)``.
+    """
     X = np.asarray(X, dtype=float)
     U = np.asarray(U, dtype=float)
     if X.ndim != 2 or U.ndim != 2 or X.shape[0] != U.shape[0] + 1:
@@ -160,11 +272,21 @@ def hitting_psi(
 
 @dataclass(frozen=True)
 class ImpactMetrics:
-    """How a hit went: terminal angle and velocity, miss |q(T) - q*| [rad], and the first
-    crossing of q* (time [s] and velocity [rad/s]; None when q never reaches q*).
+    """How a hit went (:func:`impact_metrics`).
 
-    ``impact_velocity``: the paddle meets the ball at the first crossing of q*, or at T when
-    it ends within ``reach_tol`` of q* without crossing; 0 when it never gets there (a miss).
+    Parameters
+    ----------
+    q_T, qdot_T : float
+        Terminal angle [rad] and velocity [rad/s].
+    miss : float
+        The distance of q(T) from q* [rad].
+    crossing_time, crossing_velocity : float or None
+        Time [s] and velocity [rad/s] of the first crossing of q*; None when q never reaches
+        q*.
+    peak_velocity : float
+        The largest velocity [rad/s].
+    reach_tol : float, optional
+        How close to q* [rad] an end without a crossing counts as reaching it.
     """
 
     q_T: float
@@ -177,11 +299,15 @@ class ImpactMetrics:
 
     @property
     def impact_velocity(self) -> float:
+        """The velocity [rad/s] at which the paddle meets the ball: at the first crossing of
+        q*, or at T when it ends within ``reach_tol`` of q* without crossing; 0 when it never
+        gets there (a miss)."""
         if self.crossing_velocity is not None:
             return self.crossing_velocity
         return self.qdot_T if self.miss <= self.reach_tol else 0.0
 
     def as_dict(self) -> dict[str, Any]:
+        """The metrics as a JSON-ready dict (angles in deg)."""
         return {
             "q_T_deg": math.degrees(self.q_T),
             "qdot_T": self.qdot_T,
@@ -193,8 +319,22 @@ class ImpactMetrics:
         }
 
 
-def impact_metrics(t: np.ndarray, X: np.ndarray, q_target: float) -> ImpactMetrics:
-    """Impact metrics of states X (N+1, NX) at times t (N+1,)."""
+def impact_metrics(t: ArrayLike, X: ArrayLike, q_target: float) -> ImpactMetrics:
+    """Impact metrics of a trajectory.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], shape ``(N + 1,)``.
+    X : array_like
+        States (q, qdot, ...), shape ``(N + 1, NX)``.
+    q_target : float
+        q* [rad].
+
+    Returns
+    -------
+    ImpactMetrics
+    """
     t = np.asarray(t, dtype=float)
     X = np.asarray(X, dtype=float)
     q, qd = X[:, 0], X[:, 1]
@@ -223,49 +363,94 @@ def impact_metrics(t: np.ndarray, X: np.ndarray, q_target: float) -> ImpactMetri
 
 @dataclass
 class HittingSolution:
-    """ILQG optima of eq. 33 from B start states.
+    """ILQG optima of eq. 33 from B start states (:func:`solve_hitting`).
 
-    states (B, T+1, NX), controls (B, T, S); psi (B, 3) ILQG's own per-basis values (equal to
-    :func:`hitting_values`); cost (B,) = psi . w under each row's weights; ok (B,) converged;
-    status (B,) the ``ilqg.IlqgStatus`` names; iterations (B,); solve_time_s: wall time of the
-    whole solve [s]; results: the per-start ``ilqg.IlqgResult`` (feedback gains, history, the
-    closed-loop policy).
+    Parameters
+    ----------
+    states : numpy.ndarray
+        Shape ``(B, T + 1, NX)``.
+    controls : numpy.ndarray
+        Shape ``(B, T, S)``.
+    psi : numpy.ndarray
+        ILQG's own per-basis values, shape ``(B, 3)`` (equal to :func:`hitting_values`).
+    cost : numpy.ndarray
+        psi . w under each row's weights, shape ``(B,)``.
+    ok : numpy.ndarray
+        Whether each solve converged, shape ``(B,)``.
+    status : list of str
+        The ``ilqg.IlqgStatus`` name of each solve.
+    iterations : numpy.ndarray
+        ILQG iterations of each solve, shape ``(B,)``.
+    solve_time_s : float
+        Wall time of the whole solve [s].
+    results : list of IlqgResult
+        The per-start results (feedback gains, history, the closed-loop policy).
     """
 
-    states: np.ndarray
-    controls: np.ndarray
-    psi: np.ndarray
-    cost: np.ndarray
-    ok: np.ndarray
+    states: NDArray[np.float64]
+    controls: NDArray[np.float64]
+    psi: NDArray[np.float64]
+    cost: NDArray[np.float64]
+    ok: NDArray[np.bool_]
     status: list[str]
-    iterations: np.ndarray
+    iterations: NDArray[np.int_]
     solve_time_s: float
     results: list[ilqg.IlqgResult]
 
 
 def solve_hitting(
-    plant: Any,
-    X0: Any,
-    weights: Any,
+    plant: Plant,
+    X0: ArrayLike,
+    weights: ArrayLike,
     task: HittingTask,
     *,
-    u_init: np.ndarray | None = None,
+    u_init: ArrayLike | None = None,
     settings: ilqg.IlqgSettings | None = None,
     servo: bool = False,
     servo_alpha: float = 25.0,
     noise: ilqg.Noise | None = None,
     threads: int = 0,
 ) -> HittingSolution:
-    """ILQG (``ilqg.solve_batch``, cost ``ilqg.hitting_cost``) on ``plant`` for cost (33)
-    of ``task`` (target, horizon, dt, integrator) with per-start weights, from each start state.
+    """ILQG on ``plant`` for cost (33) of ``task``, from each start state with its weights.
 
-    X0 (B, NX) (with ``servo``, x = (q, qdot, theta, thetadot)); weights (3,) shared or (B, 3)
-    per start; u_init (B, T, S) one warm start per start (e.g. the previous MWAL iteration's
-    controls) or None (box midpoint); settings an ``ilqg.IlqgSettings`` (None: its defaults,
-    second-order DDP); servo, servo_alpha: the motors' lag (MODELS.md); noise:
-    control-multiplicative noise the plan accounts for; threads as ``solve_batch``. Rows with
-    equal weights share one batched call; distinct weight vectors (per-demonstration MWAL) are
-    solved in parallel threads. Results equal serial solves.
+    The solve is ``ilqg.solve_batch`` with the cost ``ilqg.hitting_cost`` and the task's
+    target, horizon, dt and integrator. Rows with equal weights share one batched call;
+    distinct weight vectors (per-demonstration MWAL) are solved in parallel threads. Results
+    equal serial solves.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The model.
+    X0 : array_like
+        Start states, shape ``(B, NX)`` (with ``servo``, x = (q, qdot, theta, thetadot)).
+    weights : array_like
+        (w1, w2, w3), shape ``(3,)`` shared or ``(B, 3)`` per start.
+    task : HittingTask
+        Target, horizon, time step and integrator.
+    u_init : array_like, optional
+        One warm start per start, shape ``(B, T, S)`` (e.g. the previous MWAL iteration's
+        controls); default: the box midpoint.
+    settings : IlqgSettings, optional
+        Default: its defaults (second-order DDP).
+    servo : bool, optional
+        Include the motors' servo lag (``docs/models.md``).
+    servo_alpha : float, optional
+        Servo bandwidth alpha [1/s].
+    noise : Noise, optional
+        Control-multiplicative noise the plan accounts for.
+    threads : int, optional
+        As for ``ilqg.solve_batch``.
+
+    Returns
+    -------
+    HittingSolution
+
+    Raises
+    ------
+    ValueError
+        If ``weights`` or ``u_init`` has the wrong shape, a weight is not finite, or ILQG
+        rejects an input.
     """
     X = np.atleast_2d(np.asarray(X0, dtype=float))
     n, T = X.shape[0], task.steps
@@ -286,7 +471,7 @@ def solve_hitting(
     uniq, inverse = np.unique(W, axis=0, return_inverse=True)
     groups = [np.flatnonzero(np.asarray(inverse).reshape(-1) == g) for g in range(len(uniq))]
 
-    def one(g: int) -> list[Any]:
+    def one(g: int) -> list[ilqg.IlqgResult]:
         rows = groups[g]
         return ilqg.solve_batch(
             plant, X[rows], base.with_weights(uniq[g]), horizon=task.horizon, dt=task.dt,

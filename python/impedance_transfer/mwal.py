@@ -5,7 +5,7 @@ assumed optimal for it, by alternating a forward optimal-control solve under the
 weights (step 6) with a multiplicative update of each weight (step 8) driven by the
 difference of the expert's and the policy's per-basis values (eqs. 22-23).
 
-Sign convention (MODELS.md, "MWAL sign of alpha"). The update is
+Sign convention (``docs/models.md``, "MWAL's sign of alpha"). The update is
 ``w_i <- w_i beta^(-alpha (e_i - p_i))`` with ``beta = 1 / (1 + sqrt(2 ln I / P)) < 1``.
 With ``convention="cost"`` the bases are costs (lower is better, as eq. 33) and alpha must be
 negative (Sec. IV-A uses -300): a basis on which the expert scores lower than the policy gains
@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "Demonstrations",
@@ -49,7 +50,7 @@ __all__ = [
 # ---------------------------------------------------------------------------------------------
 
 
-def _finite_array(a: Any, name: str, ndim: int) -> np.ndarray:
+def _finite_array(a: ArrayLike, name: str, ndim: int) -> NDArray[np.float64]:
     arr = np.asarray(a, dtype=float)
     if arr.ndim != ndim:
         raise ValueError(f"{name} must be a {ndim}-d array, got shape {arr.shape}")
@@ -63,13 +64,23 @@ def _finite_array(a: Any, name: str, ndim: int) -> np.ndarray:
 class Demonstrations:
     """Demonstration data D (Algorithm 1, step 1): J trajectories of T steps.
 
-    ``states`` (J, T+1, NX) with ``states[j, 0]`` the start state, ``controls`` (J, T, S) the
-    commands held over each step. Validated on construction: consistent J and T, T >= 1 (a
-    zero-length horizon is an error), finite values.
+    Parameters
+    ----------
+    states : array_like
+        States, shape ``(J, T + 1, NX)``; ``states[j, 0]`` is the start state of
+        demonstration j. Stored as a float array.
+    controls : array_like
+        Commands held over each step, shape ``(J, T, S)``. Stored as a float array.
+
+    Raises
+    ------
+    ValueError
+        If the arrays are not 3-d, hold non-finite values, hold no demonstration (J = 0), a
+        zero-length horizon (T = 0), or disagree in J or T.
     """
 
-    states: np.ndarray
-    controls: np.ndarray
+    states: NDArray[np.float64]
+    controls: NDArray[np.float64]
 
     def __post_init__(self) -> None:
         X = _finite_array(self.states, "states", 3)
@@ -95,9 +106,27 @@ class Demonstrations:
 
     @classmethod
     def from_lists(
-        cls, states: Sequence[Any], controls: Sequence[Any]
+        cls, states: Sequence[ArrayLike], controls: Sequence[ArrayLike]
     ) -> Demonstrations:
-        """Stack per-demonstration arrays; raises ValueError on ragged lengths."""
+        """Stack per-demonstration arrays.
+
+        Parameters
+        ----------
+        states : sequence of array_like
+            One ``(T + 1, NX)`` array per demonstration.
+        controls : sequence of array_like
+            One ``(T, S)`` array per demonstration.
+
+        Returns
+        -------
+        Demonstrations
+
+        Raises
+        ------
+        ValueError
+            If the two sequences differ in length, the arrays have ragged shapes, or the
+            stacked arrays fail the checks of :class:`Demonstrations`.
+        """
         if len(states) != len(controls):
             raise ValueError(
                 f"states and controls hold different numbers of demonstrations: "
@@ -113,14 +142,17 @@ class Demonstrations:
 
     @property
     def J(self) -> int:
+        """Number of demonstrations."""
         return int(self.states.shape[0])
 
     @property
     def T(self) -> int:
+        """Number of steps of each demonstration."""
         return int(self.controls.shape[1])
 
     @property
-    def x0(self) -> np.ndarray:
+    def x0(self) -> NDArray[np.float64]:
+        """The start states, shape ``(J, NX)`` (a copy)."""
         return self.states[:, 0, :].copy()
 
 
@@ -128,27 +160,54 @@ class Demonstrations:
 class ForwardResult:
     """What a forward solve (Algorithm 1, step 6) returns for a batch of start states.
 
-    ``psi`` (J, I): each trajectory's per-basis values (eqs. 22-23 before averaging).
-    ``warm_start``: anything the solver wants back on the next call (e.g. the controls, to warm
-    start ILQG from the previous iteration). ``states``/``controls`` optional trajectories,
-    ``ok`` (J,) optional per-start success flags (False rows are counted in the history).
+    Parameters
+    ----------
+    psi : numpy.ndarray
+        Each trajectory's per-basis values, shape ``(J, I)`` (eqs. 22-23 before averaging).
+    warm_start : object, optional
+        Anything the solver wants back on its next call (e.g. the controls, to warm start
+        ILQG from the previous iteration).
+    states, controls : numpy.ndarray, optional
+        The trajectories, shapes ``(J, T + 1, NX)`` and ``(J, T, S)``.
+    ok : numpy.ndarray, optional
+        Per-start success flags, shape ``(J,)``; False rows are counted in
+        ``MWALHistory.forward_failures``.
     """
 
-    psi: np.ndarray
+    psi: NDArray[np.float64]
     warm_start: Any = None
-    states: np.ndarray | None = None
-    controls: np.ndarray | None = None
-    ok: np.ndarray | None = None
+    states: NDArray[np.float64] | None = None
+    controls: NDArray[np.float64] | None = None
+    ok: NDArray[np.bool_] | None = None
 
 
 class ForwardSolver(Protocol):
-    """``solver(weights (J, I), x0 (J, NX), warm_start) -> ForwardResult``.
+    """The forward solver of Algorithm 1, step 6: any callable
+    ``solver(weights, x0, warm_start)`` that returns a :class:`ForwardResult`.
 
-    Row j of ``weights`` is the cost weight vector for start state ``x0[j]``; ``warm_start`` is
-    None on the first call and the previous result's ``warm_start`` afterwards.
+    ``weights`` has shape ``(J, I)``: row j is the cost weight vector for the start state
+    ``x0[j]`` (``x0`` of shape ``(J, NX)``). ``warm_start`` is None on the first call and the
+    previous result's ``warm_start`` afterwards.
     """
 
-    def __call__(self, weights: np.ndarray, x0: np.ndarray, warm_start: Any) -> ForwardResult:
+    def __call__(
+        self, weights: NDArray[np.float64], x0: NDArray[np.float64], warm_start: Any, /
+    ) -> ForwardResult:
+        """Solve the forward problem from each start state under its weights.
+
+        Parameters
+        ----------
+        weights : numpy.ndarray
+            Cost weights, shape ``(J, I)``, one row per start state.
+        x0 : numpy.ndarray
+            Start states, shape ``(J, NX)``.
+        warm_start : object
+            None on the first call, then the previous result's ``warm_start``.
+
+        Returns
+        -------
+        ForwardResult
+        """
         ...
 
 
@@ -161,14 +220,26 @@ class ForwardSolver(Protocol):
 class MWALSettings:
     """Parameters of Algorithm 1.
 
-    alpha: learning rate (footnote 11); negative with ``convention="cost"`` (Sec. IV-A: -300),
+    Parameters
+    ----------
+    alpha : float, optional
+        Learning rate (footnote 11); negative with ``convention="cost"`` (Sec. IV-A: -300),
         positive with ``convention="reward"`` (Sec. IV-C: +300).
-    iterations: P, the number of MWAL iterations (Sec. IV-A: 150); also sets beta (step 3).
-    normalise_values: divide the expert and policy value vectors by their norms (footnote 11).
-    mode: ``"pooled"`` or ``"per_demonstration"``.
-    w_init: initial weights (I,), positive; None gives uniform 1/I.
-    tol: stop early once every chain's |w_{p+1} - w_p| < tol (0 runs all P iterations).
-    select: which weights to return: ``"last"`` (Algorithm 1, step 11) or ``"min_gap"`` (the
+    iterations : int, optional
+        P, the number of MWAL iterations (Sec. IV-A: 150); also sets beta (step 3).
+    convention : {'cost', 'reward'}, optional
+        Whether the bases are costs (lower is better) or rewards (higher is better).
+    normalise_values : bool, optional
+        Divide the expert and policy value vectors by their norms (footnote 11).
+    mode : {'pooled', 'per_demonstration'}, optional
+        One weight vector from all demonstrations, or one MWAL chain per demonstration.
+    w_init : tuple of float, optional
+        Initial weights, shape ``(I,)``, positive; None gives uniform 1/I.
+    tol : float, optional
+        Stop early once every chain's change of weights, the norm of w_{p+1} - w_p, is below
+        ``tol`` (0 runs all P iterations).
+    select : {'last', 'min_gap'}, optional
+        Which weights to return: ``"last"`` (Algorithm 1, step 11) or ``"min_gap"`` (the
         iterate whose policy's normalised values are closest to the expert's; needs no true
         weights).
     """
@@ -183,6 +254,13 @@ class MWALSettings:
     select: Literal["last", "min_gap"] = "last"
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If a setting is out of range or alpha's sign does not fit ``convention``.
+        """
         if self.convention not in ("cost", "reward"):
             raise ValueError(f"convention must be 'cost' or 'reward', got {self.convention!r}")
         a = float(self.alpha)
@@ -211,60 +289,107 @@ class MWALSettings:
 
 @dataclass
 class MWALHistory:
-    """Per-iteration record. C chains (1 pooled, J per demonstration), I bases, P iterations.
+    """Per-iteration record of :func:`mwal`: C chains (1 pooled, J per demonstration), I bases,
+    P iterations.
 
-    weights (P+1, C, I): w_1 .. w_{P+1}; delta_w (P, C): |w_{p+1} - w_p|;
-    expert_values (C, I) raw and expert_values_hat (C, I) normalised (step 4);
-    policy_values (P, C, I) raw and policy_values_hat (P, C, I) normalised (step 7);
-    value_gap (P, C): |e_hat - p_hat|; forward_failures (P,): rows the solver flagged;
-    angle_deg, norm_error (P+1, C): error of each iterate to the true weights, when known.
+    Parameters
+    ----------
+    weights : numpy.ndarray
+        w_1 .. w_{P+1}, shape ``(P + 1, C, I)``.
+    delta_w : numpy.ndarray
+        The norm of w_{p+1} - w_p, shape ``(P, C)``.
+    expert_values, expert_values_hat : numpy.ndarray
+        The expert's value vectors (step 4), raw and normalised, shape ``(C, I)``.
+    policy_values, policy_values_hat : numpy.ndarray
+        The policies' value vectors (step 7), raw and normalised, shape ``(P, C, I)``.
+    value_gap : numpy.ndarray
+        The norm of e_hat - p_hat, shape ``(P, C)``.
+    forward_failures : numpy.ndarray
+        Rows the forward solver flagged (``ForwardResult.ok`` False), shape ``(P,)``.
+    angle_deg, norm_error : numpy.ndarray, optional
+        Angle [deg] and norm of the error of each iterate to the true weights, shape
+        ``(P + 1, C)``, when the true weights are known.
     """
 
-    weights: np.ndarray
-    delta_w: np.ndarray
-    expert_values: np.ndarray
-    expert_values_hat: np.ndarray
-    policy_values: np.ndarray
-    policy_values_hat: np.ndarray
-    value_gap: np.ndarray
-    forward_failures: np.ndarray
-    angle_deg: np.ndarray | None = None
-    norm_error: np.ndarray | None = None
+    weights: NDArray[np.float64]
+    delta_w: NDArray[np.float64]
+    expert_values: NDArray[np.float64]
+    expert_values_hat: NDArray[np.float64]
+    policy_values: NDArray[np.float64]
+    policy_values_hat: NDArray[np.float64]
+    value_gap: NDArray[np.float64]
+    forward_failures: NDArray[np.int_]
+    angle_deg: NDArray[np.float64] | None = None
+    norm_error: NDArray[np.float64] | None = None
 
 
 class MWALStatus(enum.Enum):
     """Why MWAL stopped."""
 
-    converged = "converged"  # every chain's |w_{p+1} - w_p| fell below settings.tol
+    converged = "converged"  # every chain's change of weights fell below settings.tol
     max_iterations = "max_iterations"  # all P iterations ran
 
 
 @dataclass
 class MWALResult:
-    """MWAL output: weights (I,) pooled or (J, I) per demonstration, history, status.
+    """What :func:`mwal` returns.
 
-    ``status``: :class:`MWALStatus` (``converged`` when the tol criterion stopped it early,
-    ``max_iterations`` when all P iterations ran). ``beta`` is step 3's value; ``iterations``
-    the number run. ``final_forward`` is the last forward solve (under the last evaluated
-    weights).
+    Parameters
+    ----------
+    weights : numpy.ndarray
+        The learnt weights, shape ``(I,)`` pooled or ``(J, I)`` per demonstration.
+    history : MWALHistory
+        The per-iteration record.
+    status : MWALStatus
+        ``converged`` when the ``tol`` criterion stopped it early, ``max_iterations`` when all
+        P iterations ran.
+    beta : float
+        Step 3's beta.
+    iterations : int
+        The number of iterations run.
+    settings : MWALSettings
+        The settings used.
+    selected_iteration : numpy.ndarray, optional
+        Per chain, the iterate whose weights are returned (``settings.select``).
+    final_forward : ForwardResult, optional
+        The last forward solve (under the last evaluated weights).
     """
 
-    weights: np.ndarray
+    weights: NDArray[np.float64]
     history: MWALHistory
     status: MWALStatus
     beta: float
     iterations: int
     settings: MWALSettings
-    selected_iteration: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    selected_iteration: NDArray[np.int_] = field(default_factory=lambda: np.zeros(0, dtype=int))
     final_forward: ForwardResult | None = None
 
     @property
     def converged(self) -> bool:
+        """Whether the ``tol`` criterion stopped the iterations."""
         return self.status is MWALStatus.converged
 
 
 def mwal_beta(num_bases: int, iterations: int) -> float:
-    """beta = 1 / (1 + sqrt(2 ln I / P)) (Algorithm 1, step 3)."""
+    """beta = 1 / (1 + sqrt(2 ln I / P)) (Algorithm 1, step 3).
+
+    Parameters
+    ----------
+    num_bases : int
+        I, the number of cost bases.
+    iterations : int
+        P, the number of iterations.
+
+    Returns
+    -------
+    float
+        beta, in (0, 1].
+
+    Raises
+    ------
+    ValueError
+        If I or P is below 1.
+    """
     if num_bases < 1:
         raise ValueError(f"num_bases (I) must be >= 1, got {num_bases!r}")
     if iterations < 1:
@@ -272,8 +397,25 @@ def mwal_beta(num_bases: int, iterations: int) -> float:
     return 1.0 / (1.0 + math.sqrt(2.0 * math.log(num_bases) / iterations))
 
 
-def weight_error(w: np.ndarray, w_true: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Angle [deg] and Euclidean norm of w - w_true, row-wise over the last axis."""
+def weight_error(
+    w: ArrayLike, w_true: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Angle [deg] and Euclidean norm of w - w_true, row-wise over the last axis.
+
+    Parameters
+    ----------
+    w : array_like
+        Weights, shape ``(..., I)``.
+    w_true : array_like
+        The reference weights, broadcast against ``w``.
+
+    Returns
+    -------
+    angle_deg : numpy.ndarray
+        The angle between each row and ``w_true`` [deg], shape ``(...)``.
+    norm_error : numpy.ndarray
+        The norm of each row minus ``w_true``, shape ``(...)``.
+    """
     w = np.asarray(w, dtype=float)
     wt = np.asarray(w_true, dtype=float)
     cos = np.sum(w * wt, axis=-1) / (np.linalg.norm(w, axis=-1) * np.linalg.norm(wt, axis=-1))
@@ -281,14 +423,14 @@ def weight_error(w: np.ndarray, w_true: np.ndarray) -> tuple[np.ndarray, np.ndar
     return angle, np.linalg.norm(w - wt, axis=-1)
 
 
-def _normalise_rows(v: np.ndarray, name: str) -> np.ndarray:
+def _normalise_rows(v: NDArray[np.float64], name: str) -> NDArray[np.float64]:
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     if np.any(n == 0.0):
         raise ValueError(f"{name} has a zero value vector; it cannot be normalised (footnote 11)")
     return v / n
 
 
-def _check_weights(w: Any, I: int, name: str) -> np.ndarray:
+def _check_weights(w: ArrayLike, I: int, name: str) -> NDArray[np.float64]:
     arr = np.asarray(w, dtype=float).reshape(-1)
     if arr.shape[0] != I:
         raise ValueError(f"{name} has {arr.shape[0]} elements but there are {I} cost bases")
@@ -304,21 +446,46 @@ def _check_weights(w: Any, I: int, name: str) -> np.ndarray:
 
 def mwal(
     demonstrations: Demonstrations,
-    bases: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    bases: Callable[[NDArray[np.float64], NDArray[np.float64]], ArrayLike],
     forward: ForwardSolver,
     settings: MWALSettings | None = None,
-    w_true: Any = None,
+    w_true: ArrayLike | None = None,
     callback: Callable[[int], None] | None = None,
 ) -> MWALResult:
     """Run Algorithm 1.
 
-    demonstrations: D (states, controls).
-    bases: ``bases(states (J, T+1, NX), controls (J, T, S)) -> psi (J, I)``, each trajectory's
-        per-basis values; the same discretisation as the forward solver's cost, so the expert's
-        and the policy's values are comparable.
-    forward: the forward solver (step 6), see :class:`ForwardSolver`.
-    w_true: the true weights (I,), when known (simulation), to record the error.
-    callback: called with the iteration number after each iteration (e.g. a progress bar).
+    Parameters
+    ----------
+    demonstrations : Demonstrations
+        D (states, controls).
+    bases : callable
+        ``bases(states, controls) -> psi``: for states ``(J, T + 1, NX)`` and controls
+        ``(J, T, S)``, each trajectory's per-basis values, shape ``(J, I)``; the same
+        discretisation as the forward solver's cost, so the expert's and the policy's values
+        are comparable.
+    forward : ForwardSolver
+        The forward solver (step 6).
+    settings : MWALSettings, optional
+        Default ``MWALSettings()``.
+    w_true : array_like, optional
+        The true weights, shape ``(I,)``, when known (simulation), to record the error of
+        each iterate.
+    callback : callable, optional
+        Called with the iteration number after each iteration (e.g. a progress bar).
+
+    Returns
+    -------
+    MWALResult
+
+    Raises
+    ------
+    TypeError
+        If ``settings`` or ``demonstrations`` has the wrong type, or ``forward`` does not
+        return a :class:`ForwardResult`.
+    ValueError
+        If a setting is invalid, ``bases`` or ``forward`` returns values of the wrong shape or
+        non-finite values, there are fewer than 2 bases, ``w_init`` or ``w_true`` does not fit
+        the bases, or a value vector is zero and cannot be normalised.
     """
     s = MWALSettings() if settings is None else settings
     if not isinstance(s, MWALSettings):
@@ -352,7 +519,7 @@ def mwal(
     C = int(chain.max()) + 1
     counts = np.bincount(chain, minlength=C).astype(float)
 
-    def chain_mean(psi: np.ndarray) -> np.ndarray:
+    def chain_mean(psi: NDArray[np.float64]) -> NDArray[np.float64]:
         out = np.zeros((C, I))
         np.add.at(out, chain, psi)
         return out / counts[:, None]

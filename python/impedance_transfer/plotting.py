@@ -14,10 +14,15 @@ dimensionless ([-], 0 at rest, 1 at m.v.c.).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from matplotlib.ticker import MaxNLocator
+from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 __all__ = [
     "plot_command_maps",
@@ -28,27 +33,30 @@ __all__ = [
     "save",
 ]
 
-_REF = {"color": "tab:red", "lw": 0.9, "ls": ":"}  # the target q* in every figure
-_LIMIT = {"color": "0.45", "lw": 0.8, "ls": "-."}  # an actuator's equilibrium range
-_OUTSIDE_LEGEND = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "fontsize": 8,
-                   "frameon": False}
+_REF: dict[str, Any] = {"color": "tab:red", "lw": 0.9, "ls": ":"}  # the target q*, every figure
+_LIMIT: dict[str, Any] = {"color": "0.45", "lw": 0.8, "ls": "-."}  # an equilibrium range
+_OUTSIDE_LEGEND: dict[str, Any] = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0),
+                                   "fontsize": 8, "frameon": False}
 
 
-def _subplots(*args: Any, **kw: Any) -> tuple[Any, Any]:
+def _subplots(*args: Any, **kw: Any) -> tuple[Figure, Any]:
     import matplotlib.pyplot as plt  # here, not at import: importing this module stays light
 
     return plt.subplots(*args, **kw)
 
 
-def save(fig: Any, path: str | Path, dpi: int = 120) -> Path:
+def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
     """Write ``fig`` to ``path`` (folders created; format from the suffix) and close it in
     pyplot.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
+        The figure.
     path : str or Path
-    dpi : int
+        The file; its suffix (``.png``, ``.pdf``, ...) picks the format.
+    dpi : int, optional
+        Resolution of raster formats.
 
     Returns
     -------
@@ -69,13 +77,13 @@ def save(fig: Any, path: str | Path, dpi: int = 120) -> Path:
     return path
 
 
-def _done(fig: Any, path: str | Path | None) -> Any:
+def _done(fig: Figure, path: str | Path | None) -> Figure:
     if path is not None:
         save(fig, path)
     return fig
 
 
-def _limits_if_left(ax: Any, q: np.ndarray, limits: tuple[float, float] | None,
+def _limits_if_left(ax: Axes, q: ArrayLike, limits: tuple[float, float] | None,
                     label: str = "actuator's $q_0$ range") -> bool:
     """Draw the range [lo, hi] [rad] on ``ax`` when ``q`` leaves it; True if drawn."""
     if limits is None:
@@ -89,7 +97,7 @@ def _limits_if_left(ax: Any, q: np.ndarray, limits: tuple[float, float] | None,
     return True
 
 
-def plot_command_maps(maps: list[dict[str, Any]], path: str | Path | None = None) -> Any:
+def plot_command_maps(maps: list[dict[str, Any]], path: str | Path | None = None) -> Figure:
     """Fig. 3 (right)-style maps: equilibrium q0 [rad] and stiffness k [N m/rad] over each
     plant's command box.
 
@@ -126,13 +134,15 @@ def plot_command_maps(maps: list[dict[str, Any]], path: str | Path | None = None
 # -- Table I study (Sec. IV-A): Figs. 5 and 6 -------------------------------------------------
 
 
-def _steps(t: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _steps(
+    t: NDArray[np.float64], v: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Piecewise-constant samples v (T,) over t (T+1,) for a step plot."""
     return t, np.append(v, v[-1])
 
 
 def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
-              path: str | Path | None = None) -> Any:
+              path: str | Path | None = None) -> Figure:
     """Fig. 5: joint angle, stiffness, torque and velocity of each trajectory, one column per
     trajectory, each row on one y-scale so that the columns compare.
 
@@ -197,7 +207,7 @@ def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
     return _done(fig, path)
 
 
-def plot_fig6(columns: list[tuple[Any, ...]], path: str | Path | None = None) -> Any:
+def plot_fig6(columns: list[tuple[Any, ...]], path: str | Path | None = None) -> Figure:
     """Fig. 6: command profiles u1 (top) and u2 (bottom), one column per trajectory.
 
     Parameters
@@ -251,7 +261,7 @@ def plot_fig9(
     *,
     command_bounds: tuple[Any, Any] | None = None,
     q0_range: tuple[float, float] | None = None,
-) -> Any:
+) -> Figure:
     """Fig. 9-style figure: (a)-(c) human EMG, angle, velocity up to impact (aligned trials,
     mean thick); (d)-(f) robot commands, angle, velocity for direct (thick green) and inverse
     optimal (thin black) imitation.
@@ -352,7 +362,7 @@ def plot_fig9(
     return _done(fig, path)
 
 
-def plot_teleop(result: Any, robot: str, path: str | Path | None = None) -> Any:
+def plot_teleop(result: Any, robot: str, path: str | Path | None = None) -> Figure:
     """Fig. 7: (a) EMG and activations, (b) robot commands (and servo positions), (c) q0 and
     (d) k, desired (red) vs realised (black dashed), protocol phases shaded and labelled.
 

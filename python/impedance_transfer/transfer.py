@@ -25,7 +25,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
+from . import ilqg
 from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
 from .tracker import Tracker, TrackerSettings
@@ -49,47 +51,98 @@ __all__ = [
 class RobotTrajectory:
     """A trajectory of a plant over the task horizon, and its score.
 
-    states (T+1, NX) with x = (q, qdot); controls (T, S) held over each step; q0, k (T,)
-    equilibrium and stiffness of each command (eqs. 14-15); torque (T,) tau(x_t, u_t);
-    psi (3,) the eq. (33) bases; cost the true expert cost w_true' psi; t (T+1,) times [s];
-    route and plant names; ok whether the producing solver/tracker reported success;
-    info: route-specific extras (solver status, iterations, tracker flags, ...).
+    Parameters
+    ----------
+    route : str
+        The route that produced it ("direct", "feature", "inverse_optimal", "expert").
+    plant : str
+        The plant's name.
+    t : numpy.ndarray
+        Times [s], shape ``(T + 1,)``.
+    states : numpy.ndarray
+        x = (q, qdot), shape ``(T + 1, NX)``.
+    controls : numpy.ndarray
+        Commands held over each step, shape ``(T, S)``.
+    q0, k : numpy.ndarray
+        Equilibrium [rad] and stiffness [N m/rad] of each command (eqs. 14-15), shape
+        ``(T,)``.
+    torque : numpy.ndarray
+        tau(x_t, u_t) [N m], shape ``(T,)``.
+    psi : numpy.ndarray
+        The eq. (33) bases, shape ``(3,)``.
+    cost : float
+        The true expert cost w_true' psi.
+    ok : bool, optional
+        Whether the producing solver or tracker reported success.
+    info : dict, optional
+        Route-specific extras (solver status, iterations, tracker flags, ...).
     """
 
     route: str
     plant: str
-    t: np.ndarray
-    states: np.ndarray
-    controls: np.ndarray
-    q0: np.ndarray
-    k: np.ndarray
-    torque: np.ndarray
-    psi: np.ndarray
+    t: NDArray[np.float64]
+    states: NDArray[np.float64]
+    controls: NDArray[np.float64]
+    q0: NDArray[np.float64]
+    k: NDArray[np.float64]
+    torque: NDArray[np.float64]
+    psi: NDArray[np.float64]
     cost: float
     ok: bool = True
     info: dict[str, Any] = field(default_factory=dict)
 
     @property
-    def q(self) -> np.ndarray:
+    def q(self) -> NDArray[np.float64]:
+        """Joint angle [rad], shape ``(T + 1,)``."""
         return self.states[:, 0]
 
     @property
-    def qdot(self) -> np.ndarray:
+    def qdot(self) -> NDArray[np.float64]:
+        """Joint velocity [rad/s], shape ``(T + 1,)``."""
         return self.states[:, 1]
 
 
 def trajectory_from_commands(
     plant: Plant,
-    x0: Any,
-    controls: Any,
+    x0: ArrayLike,
+    controls: ArrayLike,
     task: HittingTask,
     route: str,
     name: str,
-    states: np.ndarray | None = None,
+    states: ArrayLike | None = None,
     ok: bool = True,
     info: dict[str, Any] | None = None,
 ) -> RobotTrajectory:
-    """Simulate (unless ``states`` is given) and score a command sequence on ``plant``."""
+    """Simulate (unless ``states`` is given) and score a command sequence on ``plant``.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The plant that executes the commands.
+    x0 : array_like
+        Start state, shape ``(NX,)``.
+    controls : array_like
+        Commands, shape ``(T, S)`` with T the task's steps.
+    task : HittingTask
+        The task that scores the trajectory.
+    route, name : str
+        Route and plant names recorded in the result.
+    states : array_like, optional
+        The states, shape ``(T + 1, NX)``, when already simulated (e.g. by ILQG).
+    ok : bool, optional
+        Recorded as ``RobotTrajectory.ok``.
+    info : dict, optional
+        Recorded as ``RobotTrajectory.info``.
+
+    Returns
+    -------
+    RobotTrajectory
+
+    Raises
+    ------
+    ValueError
+        If ``controls`` has the wrong shape or leaves the plant's command box.
+    """
     U = np.asarray(controls, dtype=float)
     if U.shape != (task.steps, plant.S):
         raise ValueError(f"controls must have shape {(task.steps, plant.S)}, got {U.shape}")
@@ -106,7 +159,7 @@ def trajectory_from_commands(
     return RobotTrajectory(
         route=route,
         plant=name,
-        t=task.dt * np.arange(task.steps + 1),
+        t=task.dt * np.arange(task.steps + 1, dtype=float),
         states=X,
         controls=U,
         q0=np.asarray(imp.q0).reshape(task.steps),
@@ -124,8 +177,26 @@ def trajectory_from_commands(
 # ---------------------------------------------------------------------------------------------
 
 
-def map_commands(expert: Plant, robot: Plant, u_expert: Any) -> np.ndarray:
-    """e_u_hat == l_u_hat: normalise by the expert's box, de-normalise by the robot's."""
+def map_commands(expert: Plant, robot: Plant, u_expert: ArrayLike) -> NDArray[np.float64]:
+    """e_u_hat == l_u_hat: normalise by the expert's box, de-normalise by the robot's.
+
+    Parameters
+    ----------
+    expert, robot : impedance_transfer.plants.Plant
+        Plants with the same number of commands.
+    u_expert : array_like
+        The expert's commands, shape ``(S,)`` or ``(T, S)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The robot's commands, same shape.
+
+    Raises
+    ------
+    ValueError
+        If the plants have different numbers of commands.
+    """
     if expert.S != robot.S:
         raise ValueError(
             f"direct transfer needs as many commands on both plants: {type(expert).__name__} "
@@ -140,12 +211,36 @@ def map_commands(expert: Plant, robot: Plant, u_expert: Any) -> np.ndarray:
 def direct_transfer(
     expert: Plant,
     robot: Plant,
-    expert_controls: Any,
-    x0: Any,
+    expert_controls: ArrayLike,
+    x0: ArrayLike,
     task: HittingTask,
     name: str,
 ) -> RobotTrajectory:
-    """Direct imitation: the renormalised expert command sequence, open loop on the robot."""
+    """Direct imitation: the renormalised expert command sequence, open loop on the robot.
+
+    Parameters
+    ----------
+    expert, robot : impedance_transfer.plants.Plant
+        Plants with the same number of commands.
+    expert_controls : array_like
+        The expert's commands, shape ``(T, S)``.
+    x0 : array_like
+        The robot's start state, shape ``(NX,)``.
+    task : HittingTask
+        The task that scores the trajectory.
+    name : str
+        The robot's name in the result.
+
+    Returns
+    -------
+    RobotTrajectory
+
+    Raises
+    ------
+    ValueError
+        If the plants have different numbers of commands or the commands have the wrong
+        shape.
+    """
     U = map_commands(expert, robot, expert_controls)
     return trajectory_from_commands(robot, x0, U, task, "direct", name)
 
@@ -154,22 +249,38 @@ def direct_transfer(
 class FeatureTransferSettings:
     """Tracker use in the feature route.
 
-    substeps: tracker periods per task step (the tracker runs at dt / substeps; the robot's
+    Parameters
+    ----------
+    substeps : int, optional
+        Tracker periods per task step: the tracker runs at dt / substeps, and the robot's
         command for step t is the tracker's command at the end of that step's block, which
-        tracks the expert's features of step t). gain: kappa_p * (tracker period), 1 = one
-        full Gauss-Newton correction per period. settle_periods: tracker periods spent from
-        the box centre on the first target before the movement starts (the robot is
+        tracks the expert's features of step t.
+    gain : float, optional
+        kappa_p times the tracker period, in (0, 1]; 1 is one full Gauss-Newton correction
+        per period.
+    settle_periods : int, optional
+        Tracker periods spent on the first target before the movement starts (the robot is
         pre-positioned at the expert's initial impedance, as it would be in teleoperation).
-    start: where the settling starts: "command_for" (``Tracker.command_for`` of the first
-        target: the right sheet of a folded feature map, e.g. the SEA's) or "centre" (the
-        box centre). start_grid: grid points per command of that search.
-    reseed_error: eq. (18) is local; where a target jumps across a fold of the feature map
-        (the SEA's in the hit) it can stall in a local minimum of the feature error on the
-        box boundary. When the command of a task step misses its target by more than this
-        normalised RMS feature error, it is replaced by the global best match of that target
+    start : {'command_for', 'centre'}, optional
+        Where the settling starts: ``Tracker.command_for`` of the first target (the right
+        sheet of a folded feature map, e.g. the SEA's) or the box centre.
+    start_grid : int, optional
+        Grid points per command of that search (>= 3).
+    reseed_error : float or None, optional
+        Eq. (18) is local; where a target jumps across a fold of the feature map (the SEA's in
+        the hit) it can stall in a local minimum of the feature error on the box boundary.
+        When the command of a task step misses its target by more than this normalised RMS
+        feature error, it is replaced by the global best match of that target
         (``Tracker.command_for``, refined for ``reseed_refine`` periods) if that matches
         better, and tracking continues from there: offline, the route may re-seed its tracker
         as an operator would. None: the tracker alone.
+    reseed_refine : int, optional
+        Tracker periods that refine a re-seeded command.
+
+    Raises
+    ------
+    ValueError
+        If a setting is out of range.
     """
 
     substeps: int = 5
@@ -201,13 +312,40 @@ class FeatureTransferSettings:
 def feature_transfer(
     expert: Plant,
     robot: Plant,
-    expert_controls: Any,
-    x0: Any,
+    expert_controls: ArrayLike,
+    x0: ArrayLike,
     task: HittingTask,
     name: str,
     settings: FeatureTransferSettings | None = None,
 ) -> RobotTrajectory:
-    """Feature-based imitation: expert (q0, k)(u) -> normalised -> robot ranges -> tracker."""
+    """Feature-based imitation: expert (q0, k)(u) -> normalised -> robot ranges -> tracker.
+
+    Parameters
+    ----------
+    expert, robot : impedance_transfer.plants.Plant
+        The demonstrator and the robot.
+    expert_controls : array_like
+        The expert's commands, shape ``(T, S_expert)``.
+    x0 : array_like
+        The robot's start state, shape ``(NX,)``.
+    task : HittingTask
+        The task that scores the trajectory.
+    name : str
+        The robot's name in the result.
+    settings : FeatureTransferSettings, optional
+        Default ``FeatureTransferSettings()``.
+
+    Returns
+    -------
+    RobotTrajectory
+        With ``info`` holding the targets (``target_q0``, ``target_k``), the RMS tracking
+        error, the union of the tracker's status flags and the number of re-seeds.
+
+    Raises
+    ------
+    ValueError
+        If ``expert_controls`` has the wrong shape or the plants' feature dimensions differ.
+    """
     s = FeatureTransferSettings() if settings is None else settings
     U_e = np.asarray(expert_controls, dtype=float)
     if U_e.shape != (task.steps, expert.S):
@@ -225,7 +363,7 @@ def feature_transfer(
     # over task step t (piecewise constant, like the expert's and ILQG's commands).
     width = robot.ranges().upper - robot.ranges().lower
 
-    def step_errors(U: np.ndarray, tgt: np.ndarray) -> np.ndarray:
+    def step_errors(U: NDArray[np.float64], tgt: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.sqrt(np.mean(((np.atleast_2d(robot.features(U)) - tgt) / width) ** 2, axis=1))
 
     def status_flags(result: Any) -> int:  # union of the tracker's per-period status bits
@@ -265,17 +403,45 @@ def feature_transfer(
 
 def inverse_optimal_transfer(
     robot: Plant,
-    X0: Any,
-    weights: Any,
+    X0: ArrayLike,
+    weights: ArrayLike,
     task: HittingTask,
     name: str,
-    u_init: np.ndarray | None = None,
-    settings: Any = None,
+    u_init: ArrayLike | None = None,
+    settings: ilqg.IlqgSettings | None = None,
 ) -> list[RobotTrajectory]:
     """Inverse-optimal imitation: ILQG on the robot with the learnt weights, from each start.
 
-    weights (3,) or (N, 3) (per start, e.g. per-demonstration MWAL). The robot's bases are its
-    own: (q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's torque.
+    The robot's bases are its own: (q(T) - q*)^2, -qdot(T), int tau^2 dt of the robot's
+    torque.
+
+    Parameters
+    ----------
+    robot : impedance_transfer.plants.Plant
+        The robot.
+    X0 : array_like
+        Start states, shape ``(N, NX)``.
+    weights : array_like
+        The learnt weights, shape ``(3,)`` or ``(N, 3)`` (per start, e.g. per-demonstration
+        MWAL).
+    task : HittingTask
+        The task (target, horizon, dt) solved and scored.
+    name : str
+        The robot's name in the results.
+    u_init : array_like, optional
+        ILQG warm starts, shape ``(N, T, S)``.
+    settings : IlqgSettings, optional
+        ILQG settings.
+
+    Returns
+    -------
+    list of RobotTrajectory
+        One per start state, with the ILQG status and iterations in ``info``.
+
+    Raises
+    ------
+    ValueError
+        If ``weights`` or ``u_init`` has the wrong shape.
     """
     X0 = np.atleast_2d(np.asarray(X0, dtype=float))
     sol = solve_hitting(robot, X0, weights, task, u_init=u_init, settings=settings)
