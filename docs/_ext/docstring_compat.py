@@ -21,10 +21,6 @@ from numpydoc.numpydoc import DEDUPLICATION_TAG
 
 #: Modules whose docstrings are free text, rendered verbatim.
 PLAIN_TEXT_MODULES = {
-    "impedance_transfer.emg.filters",
-    "impedance_transfer.emg.io",
-    "impedance_transfer.emg.synthetic",
-    "impedance_transfer.emg.mapping",
     "impedance_transfer.streaming.online",
     "impedance_transfer.streaming.lsl",
     "impedance_transfer.studies.ranges",

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 import scipy.signal
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "EmgFilter",
@@ -34,14 +35,25 @@ __all__ = [
 class FilterSettings:
     """Butterworth band-pass + rectification + low-pass envelope (Sec. IV-B, step 1).
 
-    band: pass band [Hz] of the raw-signal filter, or None for no band-pass. The upper edge is
-        clipped to ``nyquist_fraction`` of the Nyquist frequency, so the default 20-450 Hz band
-        (surface-EMG practice) becomes 20-225 Hz at the paper's 500 Hz rate.
-    band_order: Butterworth order of the band-pass prototype (the band-pass has twice the poles).
-    powerline: mains frequency [Hz] to notch out (50 or 60), or None.
-    powerline_q: quality factor of the notch.
-    envelope_cutoff: cut-off [Hz] of the low-pass that smooths the rectified signal.
-    envelope_order: its Butterworth order.
+    Parameters
+    ----------
+    band : tuple of float or None, optional
+        Pass band (low, high) [Hz] of the raw-signal filter, or None for no band-pass. The
+        upper edge is clipped to ``nyquist_fraction`` of the Nyquist frequency, so the default
+        20-450 Hz band (surface-EMG practice) becomes 20-225 Hz at the paper's 500 Hz rate.
+    band_order : int, optional
+        Butterworth order of the band-pass prototype (the band-pass has twice the poles).
+    nyquist_fraction : float, optional
+        The fraction of the Nyquist frequency, in (0, 1), that the band's upper edge is
+        clipped to.
+    powerline : float or None, optional
+        Mains frequency [Hz] to notch out (50 or 60), or None.
+    powerline_q : float, optional
+        Quality factor of the notch.
+    envelope_cutoff : float, optional
+        Cut-off [Hz] of the low-pass that smooths the rectified signal.
+    envelope_order : int, optional
+        Its Butterworth order.
     """
 
     band: tuple[float, float] | None = (20.0, 450.0)
@@ -66,8 +78,29 @@ def _order(name: str, value: Any) -> int:
     return int(value)
 
 
-def as_signal(x: Any, name: str = "x", channels: int | None = None) -> np.ndarray:
-    """A (N, C) float array from (N,) or (N, C); ValueError naming ``name`` otherwise."""
+def as_signal(x: ArrayLike, name: str = "x", channels: int | None = None) -> NDArray[np.float64]:
+    """A time-major signal as a float array of shape ``(N, C)``.
+
+    Parameters
+    ----------
+    x : array_like
+        Samples, shape ``(N,)`` (one channel) or ``(N, C)``.
+    name : str, optional
+        The argument's name in the error message.
+    channels : int, optional
+        The number of channels ``x`` must have; default: any.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``x`` as floats, shape ``(N, C)``.
+
+    Raises
+    ------
+    ValueError
+        If ``x`` is not 1-d or 2-d, or has another number of channels than ``channels``;
+        the message names ``name``.
+    """
     arr = np.asarray(x, dtype=float)
     if arr.ndim == 1:
         arr = arr[:, None]
@@ -81,9 +114,35 @@ def as_signal(x: Any, name: str = "x", channels: int | None = None) -> np.ndarra
 class EmgFilter:
     """EMG envelope filter at sampling rate ``fs`` [Hz]; the SOS coefficients are built once.
 
-    ``pre_sos`` filters the raw signal (band-pass, then the optional notch); ``envelope_sos``
-    low-passes the rectified signal. :meth:`offline` applies both forward-backward (zero phase),
-    :meth:`causal` forward only; :meth:`stream` gives a stateful filter for live chunks.
+    :meth:`offline` applies the filters forward-backward (zero phase), :meth:`causal` forward
+    only; :meth:`stream` gives a stateful filter for live chunks.
+
+    Parameters
+    ----------
+    fs : float
+        Sampling rate [Hz].
+    settings : FilterSettings, optional
+        Default ``FilterSettings()``.
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` or a setting is not positive, or a band edge, the notch or the envelope
+        cut-off is not below the Nyquist frequency (the message names the setting).
+
+    Attributes
+    ----------
+    fs : float
+        Sampling rate [Hz].
+    settings : FilterSettings
+        The settings.
+    band : tuple of float or None
+        The pass band actually used [Hz] (the upper edge clipped), or None.
+    pre_sos : numpy.ndarray or None
+        Second-order sections of the raw-signal filter (band-pass, then the optional notch),
+        or None without either.
+    envelope_sos : numpy.ndarray
+        Second-order sections of the envelope low-pass.
     """
 
     def __init__(self, fs: float, settings: FilterSettings | None = None) -> None:
@@ -121,13 +180,13 @@ class EmgFilter:
                 f0, _positive("settings.powerline_q", s.powerline_q), fs=self.fs
             )
             sections.append(scipy.signal.tf2sos(b, a))
-        self.pre_sos = np.vstack(sections) if sections else None
+        self.pre_sos: NDArray[np.float64] | None = np.vstack(sections) if sections else None
         fc = _positive("settings.envelope_cutoff", s.envelope_cutoff)
         if fc >= nyq:
             raise ValueError(
                 f"settings.envelope_cutoff = {fc} Hz is not below the Nyquist frequency {nyq} Hz"
             )
-        self.envelope_sos = scipy.signal.butter(
+        self.envelope_sos: NDArray[np.float64] = scipy.signal.butter(
             _order("settings.envelope_order", s.envelope_order),
             fc,
             btype="lowpass",
@@ -138,15 +197,32 @@ class EmgFilter:
     def __repr__(self) -> str:
         return f"EmgFilter(fs={self.fs}, band={self.band}, settings={self.settings})"
 
-    def _check(self, x: Any) -> np.ndarray:
+    def _check(self, x: ArrayLike) -> NDArray[np.float64]:
         arr = as_signal(x)
         if not np.all(np.isfinite(arr)):
             i = int(np.argwhere(~np.isfinite(arr))[0, 0])
             raise ValueError(f"x contains a non-finite sample at row {i}: {arr[i].tolist()}")
         return arr
 
-    def offline(self, x: Any) -> np.ndarray:
-        """Zero-phase envelope (N, C) of raw EMG x (N, C) or (N,): for recorded files."""
+    def offline(self, x: ArrayLike) -> NDArray[np.float64]:
+        """Zero-phase envelope of raw EMG, for recorded files.
+
+        Parameters
+        ----------
+        x : array_like
+            Raw EMG, shape ``(N, C)`` or ``(N,)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The envelope, shape ``(N, C)``.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` is misshapen, holds a non-finite sample, or is too short for zero-phase
+            filtering.
+        """
         arr = self._check(x)
         need = 1 + 3 * 2 * max(
             len(self.envelope_sos), 0 if self.pre_sos is None else len(self.pre_sos)
@@ -158,23 +234,71 @@ class EmgFilter:
         y = arr if self.pre_sos is None else scipy.signal.sosfiltfilt(self.pre_sos, arr, axis=0)
         return scipy.signal.sosfiltfilt(self.envelope_sos, np.abs(y), axis=0)
 
-    def causal(self, x: Any) -> np.ndarray:
-        """Causal envelope (N, C) from a zero initial state: what a live stream produces."""
+    def causal(self, x: ArrayLike) -> NDArray[np.float64]:
+        """Causal envelope from a zero initial state: what a live stream produces.
+
+        Parameters
+        ----------
+        x : array_like
+            Raw EMG, shape ``(N, C)`` or ``(N,)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The envelope, shape ``(N, C)``.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` is misshapen or holds a non-finite sample.
+        """
         arr = self._check(x)
         y = arr if self.pre_sos is None else scipy.signal.sosfilt(self.pre_sos, arr, axis=0)
         return scipy.signal.sosfilt(self.envelope_sos, np.abs(y), axis=0)
 
     def stream(self, channels: int) -> StreamingEmgFilter:
-        """A stateful causal filter for ``channels`` channels, equal to :meth:`causal`."""
+        """A stateful causal filter, equal to :meth:`causal` whatever the chunking.
+
+        Parameters
+        ----------
+        channels : int
+            Number of channels C.
+
+        Returns
+        -------
+        StreamingEmgFilter
+
+        Raises
+        ------
+        ValueError
+            If ``channels`` is not a positive integer.
+        """
         return StreamingEmgFilter(self, channels)
 
 
 class StreamingEmgFilter:
     """Causal envelope filter that carries its state across chunks (live streams).
 
-    ``process(chunk)`` for chunks (n, C) in order gives, concatenated, exactly
+    ``process(chunk)`` for chunks ``(n, C)`` in order gives, concatenated, exactly
     ``EmgFilter.causal`` of the whole signal. Non-finite samples are refused (ValueError);
     the LSL pipeline handles them before they get here.
+
+    Parameters
+    ----------
+    filt : EmgFilter
+        The filter whose coefficients are applied.
+    channels : int
+        Number of channels C.
+
+    Raises
+    ------
+    ValueError
+        If ``channels`` is not a positive integer.
+
+    Attributes
+    ----------
+    samples : int
+        Samples processed since the last :meth:`reset`.
     """
 
     def __init__(self, filt: EmgFilter, channels: int) -> None:
@@ -186,12 +310,30 @@ class StreamingEmgFilter:
         """Back to the zero initial state."""
         c = self.channels
         f = self.filter
-        self._zi_pre = None if f.pre_sos is None else np.zeros((len(f.pre_sos), 2, c))
+        self._zi_pre: NDArray[np.float64] | None = (
+            None if f.pre_sos is None else np.zeros((len(f.pre_sos), 2, c))
+        )
         self._zi_env = np.zeros((len(f.envelope_sos), 2, c))
         self.samples = 0
 
-    def process(self, chunk: Any) -> np.ndarray:
-        """Envelope of the next chunk (n, C); n may be 0."""
+    def process(self, chunk: ArrayLike) -> NDArray[np.float64]:
+        """Envelope of the next chunk.
+
+        Parameters
+        ----------
+        chunk : array_like
+            Raw EMG, shape ``(n, C)`` (or ``(n,)`` for one channel); n may be 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            The envelope, shape ``(n, C)``.
+
+        Raises
+        ------
+        ValueError
+            If the chunk has the wrong number of channels or holds a non-finite sample.
+        """
         x = as_signal(chunk, "chunk", self.channels)
         if not np.all(np.isfinite(x)):
             i = int(np.argwhere(~np.isfinite(x))[0, 0])
@@ -209,7 +351,7 @@ class StreamingEmgFilter:
 # ---------------------------------------------------------------------------------------------
 # Normalisation (Sec. IV-B, step 2): rest -> 0, m.v.c. -> 1, per channel
 # ---------------------------------------------------------------------------------------------
-def _statistic(env: np.ndarray, stat: str | float, name: str) -> np.ndarray:
+def _statistic(env: NDArray[np.float64], stat: str | float, name: str) -> NDArray[np.float64]:
     if isinstance(stat, str):
         if stat == "mean":
             return env.mean(axis=0)
@@ -232,12 +374,23 @@ def _statistic(env: np.ndarray, stat: str | float, name: str) -> np.ndarray:
 class Normaliser:
     """Per-channel affine map a = (e - rest) / (mvc - rest) of an envelope e (Sec. IV-B).
 
-    rest, mvc: envelope levels (C,) at rest and at maximum voluntary contraction.
-    clip: clip the activation to [0, 1] (the wrist model's admissible command box).
+    Parameters
+    ----------
+    rest, mvc : array_like
+        Envelope levels at rest and at maximum voluntary contraction, shape ``(C,)`` each;
+        stored as float arrays.
+    clip : bool, optional
+        Clip the activation to [0, 1] (the wrist model's admissible command box).
+
+    Raises
+    ------
+    ValueError
+        If ``rest`` and ``mvc`` are not equal-length vectors of finite values, or a channel's
+        m.v.c. level does not exceed its rest level.
     """
 
-    rest: np.ndarray
-    mvc: np.ndarray
+    rest: NDArray[np.float64]
+    mvc: NDArray[np.float64]
     clip: bool = True
 
     def __post_init__(self) -> None:
@@ -258,23 +411,41 @@ class Normaliser:
 
     @property
     def channels(self) -> int:
+        """Number of channels C."""
         return self.rest.shape[0]
 
     @classmethod
     def from_calibration(
         cls,
-        rest_envelope: Any,
-        mvc_envelope: Any,
+        rest_envelope: ArrayLike,
+        mvc_envelope: ArrayLike,
         *,
         rest_stat: str | float = "mean",
         mvc_stat: str | float = "mean",
         clip: bool = True,
     ) -> Normaliser:
-        """Levels from calibration segments: envelopes (n, C) recorded at rest and at m.v.c.
+        """Levels from calibration segments recorded at rest and at m.v.c.
 
-        ``rest_stat`` / ``mvc_stat``: 'mean', 'median', 'max', 'min' or a percentile in [0, 100]
-        of each segment (a sustained m.v.c. hold suits 'mean'; peaks of repeated contractions a
-        high percentile).
+        Parameters
+        ----------
+        rest_envelope, mvc_envelope : array_like
+            Envelopes of the two segments, shape ``(n, C)`` each (n may differ).
+        rest_stat, mvc_stat : {'mean', 'median', 'max', 'min'} or float, optional
+            The statistic of each segment that gives its level, or a percentile in [0, 100]
+            (a sustained m.v.c. hold suits 'mean'; peaks of repeated contractions a high
+            percentile).
+        clip : bool, optional
+            As for :class:`Normaliser`.
+
+        Returns
+        -------
+        Normaliser
+
+        Raises
+        ------
+        ValueError
+            If a segment is empty or misshapen, a statistic is unknown or a percentile out of
+            range, or the levels fail the checks of :class:`Normaliser`.
         """
         r = as_signal(rest_envelope, "rest_envelope")
         m = as_signal(mvc_envelope, "mvc_envelope", r.shape[1])
@@ -286,11 +457,28 @@ class Normaliser:
             clip=clip,
         )
 
-    def __call__(self, envelope: Any) -> np.ndarray:
-        """Activations (N, C) from an envelope (N, C)."""
+    def __call__(self, envelope: ArrayLike) -> NDArray[np.float64]:
+        """Activations from an envelope.
+
+        Parameters
+        ----------
+        envelope : array_like
+            Shape ``(N, C)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Activations, shape ``(N, C)`` (in [0, 1] with ``clip``).
+
+        Raises
+        ------
+        ValueError
+            If the envelope has another number of channels.
+        """
         e = as_signal(envelope, "envelope", self.channels)
         a = (e - self.rest) / (self.mvc - self.rest)
         return np.clip(a, 0.0, 1.0) if self.clip else a
 
     def as_dict(self) -> dict[str, Any]:
+        """The levels and the clip flag as a JSON-ready dict."""
         return {"rest": self.rest.tolist(), "mvc": self.mvc.tolist(), "clip": self.clip}

@@ -13,7 +13,8 @@ a sample rate outside (0, :data:`MAX_SAMPLE_RATE`] Hz, a negative repetition cou
 samples); its message starts with the file name and says what is wrong.
 
 Channel convention: activations are ordered (flexor, extensor), the wrist model's u = (u1, u2)
-(MODELS.md: A = (0.025, -0.025), flexor first; raising u1 raises q0): :data:`WRIST_CHANNELS`.
+(``docs/models.md``: A = (0.025, -0.025), flexor first; raising u1 raises q0):
+:data:`WRIST_CHANNELS`.
 
 Hitting trials (Sec. IV-C). A trial holds what the rig of Fig. 8 measures at 500 Hz: the
 hinge (wrist) angle from the magnetic motion sensor and the normalised EMG of the forearm
@@ -62,6 +63,7 @@ from typing import Any
 
 import numpy as np
 import scipy.io
+from numpy.typing import ArrayLike, NDArray
 
 from .filters import _positive, as_signal
 
@@ -103,6 +105,20 @@ class RecordingError(ValueError):
 
     Raised by every reader of this module, whatever the cause: a missing, truncated or corrupt
     file, the wrong format, missing channels or impossible metadata.
+
+    Parameters
+    ----------
+    source : str or Path
+        The file (or another description of where the data came from).
+    problem : str
+        What is wrong with it.
+
+    Attributes
+    ----------
+    source : str
+        As given.
+    problem : str
+        As given; the message is ``"<source>: <problem>"``.
     """
 
     def __init__(self, source: str | Path, problem: str) -> None:
@@ -124,7 +140,9 @@ def _check_rate(source: Any, fs: Any, what: str = "sample rate") -> float:
     return v
 
 
-def _check_samples(source: Any, data: np.ndarray, name: str = "EMG") -> np.ndarray:
+def _check_samples(
+    source: Any, data: NDArray[np.float64], name: str = "EMG"
+) -> NDArray[np.float64]:
     """data as (N, C) float with N, C >= 1 and finite values, else RecordingError."""
     if data.ndim == 1:
         data = data[:, None]
@@ -143,13 +161,29 @@ def _check_samples(source: Any, data: np.ndarray, name: str = "EMG") -> np.ndarr
 # ---------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class EmgRecording:
-    """Raw EMG: data (N, C) sampled at fs [Hz], named channels, optional labelled segments.
+    """Raw EMG: samples of C named channels at a sampling rate, with labelled segments.
 
-    ``segments`` maps a label (e.g. a movement name, 'rest') to a list of (start, stop)
-    sample ranges.
+    Parameters
+    ----------
+    data : array_like
+        Samples, shape ``(N, C)`` (or ``(N,)`` for one channel); stored as floats ``(N, C)``.
+    fs : float
+        Sampling rate [Hz].
+    channels : tuple of str
+        The C channel names, unique.
+    source : str, optional
+        Where the data came from (for messages).
+    segments : dict, optional
+        Label (e.g. a movement name, 'rest') -> list of (start, stop) sample ranges.
+
+    Raises
+    ------
+    ValueError
+        If ``data`` is misshapen, ``fs`` is not positive, or the channel names do not fit the
+        columns or repeat.
     """
 
-    data: np.ndarray
+    data: NDArray[np.float64]
     fs: float
     channels: tuple[str, ...]
     source: str = ""
@@ -171,17 +205,37 @@ class EmgRecording:
 
     @property
     def n_samples(self) -> int:
+        """Number of samples N."""
         return self.data.shape[0]
 
     @property
     def duration(self) -> float:
+        """N / fs [s]."""
         return self.n_samples / self.fs
 
     @property
-    def time(self) -> np.ndarray:
+    def time(self) -> NDArray[np.float64]:
+        """Sample times from 0 [s], shape ``(N,)``."""
         return np.arange(self.n_samples) / self.fs
 
     def index(self, name: str) -> int:
+        """The column of a channel.
+
+        Parameters
+        ----------
+        name : str
+            A channel name.
+
+        Returns
+        -------
+        int
+            Its 0-based column.
+
+        Raises
+        ------
+        RecordingError
+            If there is no such channel.
+        """
         try:
             return self.channels.index(name)
         except ValueError:
@@ -192,7 +246,25 @@ class EmgRecording:
     def select(
         self, names: Sequence[str | int], rename: Sequence[str] | None = None
     ) -> EmgRecording:
-        """Columns by name or 0-based index, in the given order (optionally renamed)."""
+        """Columns by name or 0-based index, in the given order (optionally renamed).
+
+        Parameters
+        ----------
+        names : sequence of str or int
+            Channel names or 0-based column indices.
+        rename : sequence of str, optional
+            New names of the selected channels.
+
+        Returns
+        -------
+        EmgRecording
+            The selected columns, with the same rate, source and segments.
+
+        Raises
+        ------
+        RecordingError
+            If a name is unknown or an index out of range.
+        """
         idx = [n if isinstance(n, (int, np.integer)) else self.index(n) for n in names]
         for i in idx:
             if not 0 <= i < self.data.shape[1]:
@@ -203,8 +275,24 @@ class EmgRecording:
         chans = tuple(rename) if rename is not None else tuple(self.channels[i] for i in idx)
         return replace(self, data=self.data[:, idx], channels=chans)
 
-    def segment_mask(self, label: str) -> np.ndarray:
-        """Boolean (N,) mask of the samples in the segments labelled ``label``."""
+    def segment_mask(self, label: str) -> NDArray[np.bool_]:
+        """The samples in the segments labelled ``label``.
+
+        Parameters
+        ----------
+        label : str
+            A key of ``segments``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Boolean mask, shape ``(N,)``.
+
+        Raises
+        ------
+        ValueError
+            If there is no segment with that label.
+        """
         if label not in self.segments:
             raise ValueError(
                 f"no segment {label!r} in {self.source or '<memory>'}; "
@@ -223,7 +311,7 @@ def _file(path: Any) -> Path:
     return p
 
 
-def _uniform_fs(t: np.ndarray, path: Path, rtol: float = 1e-3) -> float:
+def _uniform_fs(t: NDArray[np.float64], path: Path, rtol: float = 1e-3) -> float:
     if t.shape[0] < 2:
         raise RecordingError(path, "need at least two samples to infer fs from the time column")
     if not np.all(np.isfinite(t)):
@@ -242,22 +330,25 @@ def _uniform_fs(t: np.ndarray, path: Path, rtol: float = 1e-3) -> float:
     return _check_rate(path, 1.0 / med, "sample rate of the time column")
 
 
-def _recording(p: Path, data: np.ndarray, fs: float, chans: Sequence[str]) -> EmgRecording:
+def _recording(
+    p: Path, data: NDArray[np.float64], fs: float, chans: Sequence[str]
+) -> EmgRecording:
     try:
         return EmgRecording(data, fs, tuple(chans), source=str(p))
     except ValueError as e:
         raise RecordingError(p, str(e)) from None
 
 
-def read_csv(path: Any, fs: float | None = None, time_column: str = "time") -> EmgRecording:
+def read_csv(path: str | Path, fs: float | None = None, time_column: str = "time") -> EmgRecording:
     """Read raw EMG from a UTF-8 CSV file with a header row.
 
     Parameters
     ----------
     path : str or Path
+        The file.
     fs : float, optional
         Sample rate [Hz]; needed without a time column, checked against it (0.1 %) with one.
-    time_column : str
+    time_column : str, optional
         Name of the time column [s].
 
     Returns
@@ -322,8 +413,28 @@ def read_csv(path: Any, fs: float | None = None, time_column: str = "time") -> E
     return _recording(p, arr[:, keep], fs_out, [header[i] for i in keep])
 
 
-def write_csv(rec: EmgRecording, path: Any, time_column: str = "time") -> Path:
-    """Write ``rec`` as CSV (time column first) readable by :func:`read_csv`."""
+def write_csv(rec: EmgRecording, path: str | Path, time_column: str = "time") -> Path:
+    """Write ``rec`` as CSV (time column first) readable by :func:`read_csv`.
+
+    Parameters
+    ----------
+    rec : EmgRecording
+        The recording.
+    path : str or Path
+        The file.
+    time_column : str, optional
+        Name of the time column [s].
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be written.
+    """
     p = Path(path)
     with p.open("w", newline="") as fh:
         w = csv.writer(fh)
@@ -333,7 +444,7 @@ def write_csv(rec: EmgRecording, path: Any, time_column: str = "time") -> Path:
     return p
 
 
-def _load_npz(p: Path) -> dict[str, np.ndarray]:
+def _load_npz(p: Path) -> dict[str, NDArray[Any]]:
     """Every array of an NPZ archive, read (and CRC-checked) here; RecordingError otherwise."""
     try:
         z = np.load(p, allow_pickle=False)
@@ -349,7 +460,7 @@ def _load_npz(p: Path) -> dict[str, np.ndarray]:
         raise RecordingError(p, f"cannot be read as NPZ ({type(e).__name__}: {e})") from None
 
 
-def read_npz(path: Any) -> EmgRecording:
+def read_npz(path: str | Path) -> EmgRecording:
     """Read raw EMG from an NPZ archive.
 
     Parameters
@@ -391,8 +502,26 @@ def read_npz(path: Any) -> EmgRecording:
     return _recording(p, data, fs, chans)
 
 
-def write_npz(rec: EmgRecording, path: Any) -> Path:
-    """Write ``rec`` as NPZ readable by :func:`read_npz`."""
+def write_npz(rec: EmgRecording, path: str | Path) -> Path:
+    """Write ``rec`` as NPZ readable by :func:`read_npz`.
+
+    Parameters
+    ----------
+    rec : EmgRecording
+        The recording.
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be written.
+    """
     p = Path(path)
     np.savez(p, emg=rec.data, fs=np.array(rec.fs), channels=np.array(rec.channels))
     return p
@@ -400,11 +529,26 @@ def write_npz(rec: EmgRecording, path: Any) -> Path:
 
 @dataclass(frozen=True)
 class BioPatRecSession:
-    """A BioPatRec ``recSession``: tdata (N, C, M) of M movements, each nR repetitions of
-    ``contraction_time`` s contraction followed by ``rest_time`` s rest (contraction first).
+    """A BioPatRec ``recSession``: M movements, each nR repetitions of ``contraction_time`` s
+    contraction followed by ``rest_time`` s rest (contraction first).
+
+    Parameters
+    ----------
+    tdata : numpy.ndarray
+        Samples, shape ``(N, C, M)``.
+    fs : float
+        Sample rate [Hz].
+    movements : tuple of str
+        The M movement names.
+    contraction_time, rest_time : float
+        Length of each contraction and rest [s].
+    repetitions : int
+        Repetitions nR of each movement.
+    source : str, optional
+        The file it was read from.
     """
 
-    tdata: np.ndarray
+    tdata: NDArray[np.float64]
     fs: float
     movements: tuple[str, ...]
     contraction_time: float
@@ -414,9 +558,27 @@ class BioPatRecSession:
 
     @property
     def channels(self) -> tuple[str, ...]:
+        """Channel names ``ch1`` .. ``chC`` (BioPatRec does not name them)."""
         return tuple(f"ch{i + 1}" for i in range(self.tdata.shape[1]))
 
     def movement_index(self, name: str) -> int:
+        """The index of a movement.
+
+        Parameters
+        ----------
+        name : str
+            A movement name (case-insensitive).
+
+        Returns
+        -------
+        int
+            Its index into the last axis of ``tdata``.
+
+        Raises
+        ------
+        ValueError
+            If there is no such movement.
+        """
         for i, m in enumerate(self.movements):
             if m.lower() == name.lower():
                 return i
@@ -426,7 +588,8 @@ class BioPatRecSession:
         n = self.tdata.shape[0]
         c = int(round(self.contraction_time * self.fs))
         r = int(round(self.rest_time * self.fs))
-        con, rest = [], []
+        con: list[tuple[int, int]] = []
+        rest: list[tuple[int, int]] = []
         for k in range(self.repetitions):
             a = k * (c + r)
             if a >= n:
@@ -437,12 +600,30 @@ class BioPatRecSession:
         return {"contraction": con, "rest": rest}
 
     def concatenate(self, names: Sequence[str]) -> EmgRecording:
-        """Movements back to back; segments labelled by movement name plus 'contraction'/'rest'."""
+        """Movements back to back.
+
+        Parameters
+        ----------
+        names : sequence of str
+            The movements, in order.
+
+        Returns
+        -------
+        EmgRecording
+            Their samples one after the other, with segments labelled by movement name and
+            'contraction' / 'rest'.
+
+        Raises
+        ------
+        ValueError
+            If ``names`` is empty or names an unknown movement.
+        """
         if not names:
             raise ValueError("names must list at least one movement")
         n = self.tdata.shape[0]
         base = self._segments()
-        data, segs = [], {"contraction": [], "rest": []}
+        data: list[NDArray[np.float64]] = []
+        segs: dict[str, list[tuple[int, int]]] = {"contraction": [], "rest": []}
         for j, name in enumerate(names):
             m = self.movement_index(name)
             data.append(self.tdata[:, :, m])
@@ -459,12 +640,13 @@ class BioPatRecSession:
         )
 
 
-def read_biopatrec(path: Any) -> BioPatRecSession:
+def read_biopatrec(path: str | Path) -> BioPatRecSession:
     """Read a BioPatRec recSession .mat file (MATLAB v5 struct ``recSession``).
 
     Parameters
     ----------
     path : str or Path
+        The file.
 
     Returns
     -------
@@ -533,7 +715,7 @@ def read_biopatrec(path: Any) -> BioPatRecSession:
 
 
 def read_xdf(
-    path: Any, stream: str | None = None, stream_type: str = "EMG"
+    path: str | Path, stream: str | None = None, stream_type: str = "EMG"
 ) -> EmgRecording:
     """Read the EMG stream of an XDF file (the format LabRecorder saves LSL sessions in).
 
@@ -542,9 +724,10 @@ def read_xdf(
     Parameters
     ----------
     path : str or Path
+        The file.
     stream : str, optional
         The stream's name. Without it, the one stream whose type is ``stream_type``.
-    stream_type : str
+    stream_type : str, optional
         The LSL stream type to look for without a name (case-insensitive).
 
     Returns
@@ -625,12 +808,13 @@ def read_xdf(
     return _recording(p, data, fs, labels)
 
 
-def read_emg(path: Any, **kw: Any) -> EmgRecording | BioPatRecSession:
+def read_emg(path: str | Path, **kw: Any) -> EmgRecording | BioPatRecSession:
     """Read a raw EMG recording, by the suffix: .csv, .npz, .xdf, or .mat (BioPatRec).
 
     Parameters
     ----------
     path : str or Path
+        The file.
     **kw
         Passed to :func:`read_csv` (fs, time_column) or :func:`read_xdf` (stream,
         stream_type).
@@ -669,15 +853,29 @@ _META_FLOAT = ("start_position_deg", "impact_time", "sample_rate")
 class TrialRecording:
     """One hitting trial.
 
-    time (N,) [s], strictly increasing, uniform; angle (N,) [rad]; emg (N, C) normalised
-    activations, column c is channel ``channels[c]``; start_position_deg: the start-position
-    label [deg] or None; impact_time [s] or None; source: where it was read from (for error
-    messages); metadata: any further key/value pairs of the file.
+    Parameters
+    ----------
+    time : numpy.ndarray
+        Sample times [s], shape ``(N,)``, strictly increasing and uniform.
+    angle : numpy.ndarray
+        Wrist angle [rad], shape ``(N,)``.
+    emg : numpy.ndarray
+        Normalised activations, shape ``(N, C)``; column c is channel ``channels[c]``.
+    channels : tuple of str, optional
+        The C channel names.
+    start_position_deg : float, optional
+        The start-position label [deg].
+    impact_time : float, optional
+        Time of the impact with the ball [s].
+    source : str, optional
+        Where it was read from (for error messages).
+    metadata : dict, optional
+        Any further key/value pairs of the file.
     """
 
-    time: np.ndarray
-    angle: np.ndarray
-    emg: np.ndarray
+    time: NDArray[np.float64]
+    angle: NDArray[np.float64]
+    emg: NDArray[np.float64]
     channels: tuple[str, ...] = WRIST_CHANNELS
     start_position_deg: float | None = None
     impact_time: float | None = None
@@ -686,6 +884,7 @@ class TrialRecording:
 
     @property
     def n_samples(self) -> int:
+        """Number of samples N."""
         return int(self.time.shape[0])
 
     @property
@@ -695,19 +894,76 @@ class TrialRecording:
 
     @property
     def sample_rate(self) -> float:
+        """1 / dt [Hz]."""
         return 1.0 / self.dt
 
-    def channel(self, name: str) -> np.ndarray:
+    def channel(self, name: str) -> NDArray[np.float64]:
+        """One EMG channel.
+
+        Parameters
+        ----------
+        name : str
+            The channel's name.
+
+        Returns
+        -------
+        numpy.ndarray
+            Its samples, shape ``(N,)``.
+
+        Raises
+        ------
+        ValueError
+            If there is no such channel.
+        """
         if name not in self.channels:
             raise ValueError(f"{self.source}: no EMG channel {name!r}; has {list(self.channels)}")
         return self.emg[:, self.channels.index(name)]
 
-    def commands(self, channels: Sequence[str] = WRIST_CHANNELS) -> np.ndarray:
-        """EMG columns in the given channel order, (N, len(channels)): the wrist commands."""
+    def commands(self, channels: Sequence[str] = WRIST_CHANNELS) -> NDArray[np.float64]:
+        """EMG columns in the given channel order: the wrist commands.
+
+        Parameters
+        ----------
+        channels : sequence of str, optional
+            Channel names, in command order (flexor first).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(N, len(channels))``.
+
+        Raises
+        ------
+        ValueError
+            If a channel is missing.
+        """
         return np.stack([self.channel(c) for c in channels], axis=1)
 
-    def validated(self, **kw: Any) -> TrialRecording:
-        """Run the reader's checks on an in-memory recording; returns it (arrays as float)."""
+    def validated(
+        self,
+        *,
+        expected_channels: Sequence[str] | None = WRIST_CHANNELS,
+        expected_rate: float | None = None,
+        rate_tolerance: float = 0.01,
+        min_samples: int = 10,
+    ) -> TrialRecording:
+        """Run the reader's checks on an in-memory recording.
+
+        Parameters
+        ----------
+        expected_channels, expected_rate, rate_tolerance, min_samples
+            As for :func:`read_trial`.
+
+        Returns
+        -------
+        TrialRecording
+            The recording with float arrays.
+
+        Raises
+        ------
+        RecordingError
+            If a check fails (the message names ``source`` and the problem).
+        """
         return _validate(
             self.source,
             self.time,
@@ -718,7 +974,10 @@ class TrialRecording:
             self.impact_time,
             declared_rate=None,
             metadata=self.metadata,
-            **kw,
+            expected_channels=expected_channels,
+            expected_rate=expected_rate,
+            rate_tolerance=rate_tolerance,
+            min_samples=min_samples,
         )
 
 
@@ -729,9 +988,9 @@ class TrialRecording:
 
 def _validate(
     source: str | Path,
-    time: Any,
-    angle: Any,
-    emg: Any,
+    time: ArrayLike,
+    angle: ArrayLike,
+    emg: ArrayLike,
     channels: Sequence[str],
     start_position_deg: float | None,
     impact_time: float | None,
@@ -847,7 +1106,7 @@ def _angle_scale(source: Path, unit: str | None) -> float:
 # ---------------------------------------------------------------------------------------------
 
 
-def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], np.ndarray]:
+def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], NDArray[np.float64]]:
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as e:
@@ -897,20 +1156,32 @@ def read_trial(
 ) -> TrialRecording:
     """Read and validate one recording (``.csv`` or ``.npz``); angle returned in rad.
 
-    expected_channels: EMG channels that must be present (None: any, at least one);
-    expected_rate: sample rate [Hz] the file must have (None: any uniform rate);
-    rate_tolerance: relative tolerance on each sample interval and on the rate.
-    Raises RecordingError (a ValueError) naming the file and the problem.
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    expected_channels : sequence of str or None, optional
+        EMG channels that must be present (None: any, at least one).
+    expected_rate : float, optional
+        Sample rate [Hz] the file must have (None: any uniform rate).
+    rate_tolerance : float, optional
+        Relative tolerance on each sample interval and on the rate.
+    min_samples : int, optional
+        The fewest samples a recording may have.
+
+    Returns
+    -------
+    TrialRecording
+
+    Raises
+    ------
+    RecordingError
+        If the file is missing, of an unknown format, or fails a check (a ValueError whose
+        message names the file and the problem).
     """
     path = Path(path)
     if not path.is_file():
         raise RecordingError(path, "no such file")
-    checks = {
-        "expected_channels": expected_channels,
-        "expected_rate": expected_rate,
-        "rate_tolerance": rate_tolerance,
-        "min_samples": min_samples,
-    }
     suffix = path.suffix.lower()
     if suffix == ".csv":
         meta, header, data = _read_trial_csv(path)
@@ -925,10 +1196,10 @@ def read_trial(
             raise RecordingError(path, f"unknown column(s) {unknown}; EMG columns must be named emg_<channel>")
         if not emg_cols:
             raise RecordingError(path, f"no EMG columns (named emg_<channel>) in header {header}")
-        col = {h: i for i, h in enumerate(header)}
-        time = data[:, col["time"]]
-        angle = data[:, col["angle"]] * _angle_scale(path, meta.get("angle_unit"))
-        emg = data[:, [col[h] for h in emg_cols]]
+        column = {h: i for i, h in enumerate(header)}
+        time = data[:, column["time"]]
+        angle = data[:, column["angle"]] * _angle_scale(path, meta.get("angle_unit"))
+        emg = data[:, [column[h] for h in emg_cols]]
         channels = [h[4:] for h in emg_cols]
     elif suffix == ".npz":
         arrays = _load_npz(path)
@@ -954,7 +1225,8 @@ def read_trial(
     extra = {k: v for k, v in meta.items() if k not in _META_FLOAT + ("format", "angle_unit")}
     return _validate(
         path, time, angle, emg, channels, start, impact,
-        declared_rate=declared, metadata=extra, **checks,
+        declared_rate=declared, metadata=extra, expected_channels=expected_channels,
+        expected_rate=expected_rate, rate_tolerance=rate_tolerance, min_samples=min_samples,
     )
 
 
@@ -963,7 +1235,24 @@ def read_trials(
 ) -> list[TrialRecording]:
     """Read every ``.csv``/``.npz`` recording in a directory (sorted by name).
 
-    Raises RecordingError for the first malformed file, and when none is found.
+    Parameters
+    ----------
+    directory : str or Path
+        The folder.
+    pattern : str, optional
+        A glob pattern the file names must match.
+    **kw
+        Passed to :func:`read_trial` (expected_channels, expected_rate, ...).
+
+    Returns
+    -------
+    list of TrialRecording
+
+    Raises
+    ------
+    RecordingError
+        If ``directory`` is not a folder, holds no recording, or a file is malformed (the
+        first one).
     """
     directory = Path(directory)
     if not directory.is_dir():
@@ -986,6 +1275,29 @@ def write_trial(rec: TrialRecording, path: str | Path, *, precision: int = 9) ->
 
     The recording is validated first (without the channel-set check), so a writer never
     produces a file its reader rejects.
+
+    Parameters
+    ----------
+    rec : TrialRecording
+        The recording.
+    path : str or Path
+        The file, ending in ``.csv`` or ``.npz`` (folders created).
+    precision : int, optional
+        Significant digits of the CSV numbers.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    RecordingError
+        If the recording fails a check.
+    ValueError
+        If the suffix is neither ``.csv`` nor ``.npz``.
+    OSError
+        If the file cannot be written.
     """
     path = Path(path)
     rec = rec.validated(expected_channels=None, min_samples=1)

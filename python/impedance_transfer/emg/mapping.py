@@ -6,9 +6,8 @@ the human's q0 and k onto a robot's admissible ranges.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .. import plants
 from .filters import as_signal
@@ -21,10 +20,29 @@ class ActivationToImpedance:
     the wrist model (eqs. 31-32, via ``HumanWrist.features``), and its image on a robot:
     ``robot_ranges.map_from(human_ranges, phi_h)`` so that the human's extreme q0 and k land on
     the robot's (Fig. 7 caption).
+
+    Parameters
+    ----------
+    robot : impedance_transfer.plants.Plant, optional
+        The robot whose ranges the targets are mapped onto; None: human features only.
+    human : impedance_transfer.plants.Plant, optional
+        The wrist model (a ``HumanWrist``); default ``HumanWrist()``.
+
+    Raises
+    ------
+    ValueError
+        If the robot has another number of features than the human model.
+
+    Attributes
+    ----------
+    human, robot : impedance_transfer.plants.Plant
+        The two plants (``robot`` may be None).
+    human_ranges, robot_ranges : impedance_transfer.plants.FeatureRanges
+        Their admissible feature ranges (``robot_ranges`` None without a robot).
     """
 
     def __init__(
-        self, robot: plants.Plant | None = None, human: plants.HumanWrist | None = None
+        self, robot: plants.Plant | None = None, human: plants.Plant | None = None
     ) -> None:
         self.human = plants.HumanWrist() if human is None else human
         self.robot = robot
@@ -38,15 +56,47 @@ class ActivationToImpedance:
                 f"the human model {self.human_ranges.lower.shape[0]}"
             )
 
-    def human_features(self, activation: Any) -> np.ndarray:
-        """phi_h (N, NF) of activations (N, 2); activations must lie in [0, 1]."""
+    def human_features(self, activation: ArrayLike) -> NDArray[np.float64]:
+        """The human's features phi_h of activations.
+
+        Parameters
+        ----------
+        activation : array_like
+            Activations (flexor, extensor), shape ``(N, 2)``, in [0, 1].
+
+        Returns
+        -------
+        numpy.ndarray
+            phi_h, shape ``(N, NF)``.
+
+        Raises
+        ------
+        ValueError
+            If the activations are misshapen or outside the wrist's command box.
+        """
         a = as_signal(activation, "activation", self.human.S)
         if a.shape[0] == 0:
             return np.zeros((0, self.human_ranges.lower.shape[0]))
         return np.atleast_2d(self.human.features(a))
 
-    def robot_targets(self, activation: Any) -> np.ndarray:
-        """phi_h carried onto the robot's admissible ranges (N, NF)."""
+    def robot_targets(self, activation: ArrayLike) -> NDArray[np.float64]:
+        """phi_h carried onto the robot's admissible ranges.
+
+        Parameters
+        ----------
+        activation : array_like
+            As for :meth:`human_features`.
+
+        Returns
+        -------
+        numpy.ndarray
+            The robot's target features, shape ``(N, NF)``.
+
+        Raises
+        ------
+        ValueError
+            Without a robot, or as for :meth:`human_features`.
+        """
         if self.robot_ranges is None:
             raise ValueError("robot_targets needs a robot plant")
         return self.robot_ranges.map_from(self.human_ranges, self.human_features(activation))

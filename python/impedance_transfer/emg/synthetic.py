@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import scipy.signal
+from numpy.typing import ArrayLike, NDArray
 
 from .filters import _positive, as_signal
 from .io import WRIST_CHANNELS, EmgRecording
@@ -32,8 +33,36 @@ class TeleopProtocol:
 
     Phases: [0, t1) relaxed left-right movement (alternating flexor/extensor bursts over a low
     tone), [t1, t2) co-contraction spikes at q = 0, [t2, duration) tensed left-right movement
-    (alternating bursts over a high co-contraction level). ``period`` [s] is one full
-    left-right cycle; ``ramp`` [s] smooths the change of co-contraction level into phase 3.
+    (alternating bursts over a high co-contraction level).
+
+    Parameters
+    ----------
+    duration : float, optional
+        Length of the protocol [s].
+    t1, t2 : float, optional
+        Ends of phases 1 and 2 [s], 0 < t1 < t2 < duration.
+    period : float, optional
+        One full left-right cycle [s].
+    relaxed_tone : float, optional
+        Co-contraction level of the relaxed phases (activation).
+    movement_amplitude : float, optional
+        Amplitude of the alternating bursts (activation).
+    spikes : int, optional
+        Number of co-contraction spikes in phase 2.
+    spike_amplitude : float, optional
+        Their height (activation).
+    spike_width : float, optional
+        Their width [s].
+    tensed_level : float, optional
+        Co-contraction level of phase 3 (activation).
+    ramp : float, optional
+        Time [s] over which the co-contraction level rises into phase 3.
+
+    Raises
+    ------
+    ValueError
+        If the phases are not ordered, a duration is not positive, or an activation level is
+        outside [0, 1] (also as a sum of levels).
     """
 
     duration: float = 25.0
@@ -67,25 +96,39 @@ class TeleopProtocol:
             raise ValueError("activation levels add up to more than 1")
 
     def phase_bounds(self) -> dict[str, tuple[float, float]]:
+        """The three phases by name ("relaxed", "cocontraction", "tensed"): (start, end) [s]."""
         return {
             "relaxed": (0.0, self.t1),
             "cocontraction": (self.t1, self.t2),
             "tensed": (self.t2, self.duration),
         }
 
-    def spike_times(self) -> np.ndarray:
+    def spike_times(self) -> NDArray[np.float64]:
         """Centres [s] of the co-contraction spikes, evenly spaced inside phase 2."""
         w = (self.t2 - self.t1) / self.spikes
-        return self.t1 + w * (np.arange(self.spikes) + 0.5)
+        return self.t1 + w * (np.arange(self.spikes, dtype=float) + 0.5)
 
 
-def _smoothstep(x: np.ndarray) -> np.ndarray:
+def _smoothstep(x: NDArray[np.float64]) -> NDArray[np.float64]:
     x = np.clip(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
 
 
-def teleop_activations(t: Any, protocol: TeleopProtocol | None = None) -> np.ndarray:
-    """True activations (N, 2) = (flexor, extensor) in [0, 1] at times t [s]."""
+def teleop_activations(t: ArrayLike, protocol: TeleopProtocol | None = None) -> NDArray[np.float64]:
+    """The protocol's true activations.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], shape ``(N,)``.
+    protocol : TeleopProtocol, optional
+        Default ``TeleopProtocol()``.
+
+    Returns
+    -------
+    numpy.ndarray
+        (flexor, extensor) activations in [0, 1], shape ``(N, 2)``.
+    """
     p = TeleopProtocol() if protocol is None else protocol
     t = np.asarray(t, dtype=float).reshape(-1)
     s = np.sin(2.0 * np.pi * t / p.period)
@@ -107,7 +150,7 @@ def teleop_activations(t: Any, protocol: TeleopProtocol | None = None) -> np.nda
 
 
 def synthesise_emg(
-    activation: Any,
+    activation: ArrayLike,
     fs: float,
     *,
     seed: int = 0,
@@ -117,12 +160,44 @@ def synthesise_emg(
     powerline_amplitude: float = 0.0,
     powerline_hz: float = 50.0,
     offset: float = 0.0,
-) -> np.ndarray:
-    """Raw EMG (N, C): amplitude-modulated band-limited Gaussian noise plus sensor noise.
+) -> NDArray[np.float64]:
+    """Raw EMG: amplitude-modulated band-limited Gaussian noise plus sensor noise.
 
     Per channel: ``gain * a(t) * carrier(t) + baseline_noise * w(t) + powerline + offset``, with
     the carrier white Gaussian noise band-passed to ``carrier_band`` (clipped below Nyquist) and
     scaled to unit RMS, w white Gaussian, the powerline a sinusoid of random phase. Seeded.
+
+    Parameters
+    ----------
+    activation : array_like
+        Activations a(t), shape ``(N, C)`` or ``(N,)``, non-negative.
+    fs : float
+        Sample rate [Hz].
+    seed : int, optional
+        Seed of the noise.
+    carrier_band : tuple of float, optional
+        Band (low, high) [Hz] of the carrier; the upper edge is clipped to 0.45 fs.
+    gain : float, optional
+        Amplitude of the modulated carrier.
+    baseline_noise : float, optional
+        Standard deviation of the sensor noise w.
+    powerline_amplitude : float, optional
+        Amplitude of the mains interference (0: none).
+    powerline_hz : float, optional
+        Its frequency [Hz].
+    offset : float, optional
+        A constant offset.
+
+    Returns
+    -------
+    numpy.ndarray
+        Raw EMG, shape ``(N, C)``.
+
+    Raises
+    ------
+    ValueError
+        If the activations are negative or not finite, ``fs`` is not positive, or the carrier
+        band is empty at ``fs``.
     """
     a = as_signal(activation, "activation")
     if np.any(a < 0) or not np.all(np.isfinite(a)):
@@ -148,10 +223,22 @@ def synthesise_emg(
 
 @dataclass(frozen=True)
 class SyntheticEmg:
-    """A synthetic session: the protocol recording, its true activations and calibration."""
+    """A synthetic session: the protocol recording, its true activations and calibration.
+
+    Parameters
+    ----------
+    recording : EmgRecording
+        The protocol's raw EMG (flexor, extensor), with the phases as segments.
+    activation : numpy.ndarray
+        The true activations, shape ``(N, 2)``.
+    rest, mvc : EmgRecording
+        The calibration recordings at rest and at a sustained m.v.c.
+    protocol : TeleopProtocol
+        The protocol.
+    """
 
     recording: EmgRecording
-    activation: np.ndarray
+    activation: NDArray[np.float64]
     rest: EmgRecording
     mvc: EmgRecording
     protocol: TeleopProtocol
@@ -169,6 +256,28 @@ def synthetic_teleop_emg(
 
     Also returns a rest and a sustained m.v.c. recording of ``calibration_time`` s each (the
     calibration a subject performs before the session), from independent noise.
+
+    Parameters
+    ----------
+    fs : float, optional
+        Sample rate [Hz].
+    seed : int, optional
+        Seed; the calibration recordings use ``seed + 1`` and ``seed + 2``.
+    protocol : TeleopProtocol, optional
+        Default ``TeleopProtocol()``.
+    calibration_time : float, optional
+        Length of each calibration recording [s].
+    **emg_kw
+        Passed to :func:`synthesise_emg` (gain, noise, powerline, ...).
+
+    Returns
+    -------
+    SyntheticEmg
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` or ``calibration_time`` is not positive, or as for :func:`synthesise_emg`.
     """
     p = TeleopProtocol() if protocol is None else protocol
     fs = _positive("fs", fs)
