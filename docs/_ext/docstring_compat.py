@@ -21,8 +21,6 @@ from numpydoc.numpydoc import DEDUPLICATION_TAG
 
 #: Modules whose docstrings are free text, rendered verbatim.
 PLAIN_TEXT_MODULES = {
-    "impedance_transfer.streaming.online",
-    "impedance_transfer.streaming.lsl",
     "impedance_transfer.studies.ranges",
     "impedance_transfer.studies.table1.study",
     "impedance_transfer.studies.table1.expert",

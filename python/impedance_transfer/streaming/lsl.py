@@ -20,11 +20,12 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 try:
     import pylsl
@@ -61,14 +62,57 @@ def _stream_info(name: str, stype: str, labels: Sequence[str], fs: float, source
 
 
 def emg_stream_info(name: str, channels: Sequence[str], fs: float, source_id: str) -> Any:
-    """StreamInfo for an EMG stream (type 'EMG', double precision, labelled channels)."""
+    """StreamInfo for an EMG stream (type 'EMG', double precision, labelled channels).
+
+    Parameters
+    ----------
+    name : str
+        The stream's name.
+    channels : sequence of str
+        Channel labels (``desc/channels/channel/label``).
+    fs : float
+        Nominal rate [Hz].
+    source_id : str
+        The stream's source id (what :class:`EmgInlet` resolves).
+
+    Returns
+    -------
+    pylsl.StreamInfo
+    """
     return _stream_info(name, "EMG", channels, fs, source_id)
 
 
 class EmgInlet:
     """An inlet on the EMG stream with ``source_id`` (and ``name``, when given).
 
-    Raises LookupError naming the query when no stream is found within ``resolve_timeout`` s.
+    Parameters
+    ----------
+    source_id : str, optional
+        The stream's source id.
+    name : str, optional
+        The stream's name (one of the two is required).
+    resolve_timeout : float, optional
+        Longest wait [s] for the stream to be found and opened.
+    max_buflen : int, optional
+        Inlet buffer [s].
+
+    Raises
+    ------
+    ValueError
+        If neither ``source_id`` nor ``name`` is given, or the stream has no regular rate.
+    LookupError
+        If no stream matches within ``resolve_timeout`` s (the message names the query).
+
+    Attributes
+    ----------
+    query : str
+        The resolve predicate.
+    fs : float
+        The stream's nominal rate [Hz].
+    n_channels : int
+        Its number of channels.
+    channels : tuple of str
+        Its channel labels (ch1, ch2, ... without them).
     """
 
     def __init__(
@@ -99,7 +143,7 @@ class EmgInlet:
                 f"{self.fs}); the EMG filter needs one"
             )
         self.n_channels = int(full.channel_count())
-        labels = []
+        labels: list[str] = []
         ch = full.desc().child("channels").child("channel")
         while not ch.empty() and len(labels) < self.n_channels:
             labels.append(ch.child_value("label"))
@@ -110,7 +154,9 @@ class EmgInlet:
         self._inlet.open_stream(timeout=float(resolve_timeout))
         self._buf = np.empty((4096, self.n_channels))
 
-    def pull(self, timeout: float = PULL_TIMEOUT) -> tuple[np.ndarray, np.ndarray]:
+    def pull(
+        self, timeout: float = PULL_TIMEOUT
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The samples that have arrived, as soon as there is at least one.
 
         Waits for the first sample up to ``timeout`` s and returns as soon as it arrives,
@@ -121,14 +167,16 @@ class EmgInlet:
 
         Parameters
         ----------
-        timeout : float
+        timeout : float, optional
             Longest wait for the first sample [s]; 0 returns only what is waiting.
 
         Returns
         -------
-        samples : ndarray (n, C)
-        timestamps : ndarray (n,)
-            The sender's stamps [s]; n = 0 when nothing arrived within ``timeout``.
+        samples : numpy.ndarray
+            Shape ``(n, C)``.
+        timestamps : numpy.ndarray
+            The sender's stamps [s], shape ``(n,)``; n = 0 when nothing arrived within
+            ``timeout``.
         """
         _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=1,
                                        dest_obj=self._buf)
@@ -142,11 +190,31 @@ class EmgInlet:
                                                      np.asarray(more, dtype=float)])
 
     def close(self) -> None:
+        """Close the stream."""
         self._inlet.close_stream()
 
 
 class ImpedanceOutlet:
-    """Outlet 'impedance' stream: activations, robot targets (q0, k) and commands u per sample."""
+    """Outlet 'impedance' stream: activations, robot targets (q0, k) and commands u per sample.
+
+    Parameters
+    ----------
+    name, source_id : str
+        The stream's name and source id.
+    fs : float
+        Nominal rate [Hz] (the EMG stream's).
+    activation_labels : sequence of str
+        The EMG channels; their columns are labelled ``a_<channel>``.
+    feature_labels : sequence of str, optional
+        Labels of the target feature columns.
+    command_labels : sequence of str, optional
+        Labels of the command columns (empty without a tracker).
+
+    Attributes
+    ----------
+    labels : tuple of str
+        All column labels, in order.
+    """
 
     def __init__(
         self,
@@ -163,7 +231,21 @@ class ImpedanceOutlet:
             _stream_info(name, "Impedance", self.labels, fs, source_id)
         )
 
-    def push(self, rows: np.ndarray, timestamps: np.ndarray) -> None:
+    def push(self, rows: ArrayLike, timestamps: Iterable[float]) -> None:
+        """Publish rows, one per EMG sample, with the EMG samples' stamps.
+
+        Parameters
+        ----------
+        rows : array_like
+            Shape ``(n, len(labels))``.
+        timestamps : iterable of float
+            One stamp [s] per row.
+
+        Raises
+        ------
+        ValueError
+            If ``rows`` has the wrong shape.
+        """
         rows = np.asarray(rows, dtype=float)
         if rows.ndim != 2 or rows.shape[1] != len(self.labels):
             raise ValueError(f"rows must be (n, {len(self.labels)}), got {rows.shape}")
@@ -175,16 +257,37 @@ class ImpedanceOutlet:
 class OnlineRun:
     """Everything :func:`run_online` consumed and produced, in arrival order.
 
-    status: why the run ended (completed, duration, stalled); info: stream faults seen
-    (NaN samples, dropped samples and gaps, disordered timestamps) over the whole run.
+    Parameters
+    ----------
+    status : StreamStatus
+        Why the run ended: completed, duration or stalled.
+    samples : numpy.ndarray
+        The raw EMG consumed, shape ``(N, C)``.
+    timestamps : numpy.ndarray
+        Their stamps [s], shape ``(N,)``.
+    activation : numpy.ndarray
+        Shape ``(N, C)``.
+    phi_target : numpy.ndarray or None
+        Robot targets, shape ``(N, NF)``; None without a robot.
+    u : numpy.ndarray or None
+        Commands, shape ``(N, S)``; None without a tracker.
+    info : ChunkInfo
+        Stream faults seen over the whole run (NaN samples, dropped samples and gaps,
+        disordered timestamps).
+    chunks : int, optional
+        Chunks processed.
+    wall_time : float, optional
+        Duration of the run [s].
+    faults : list of StreamStatus, optional
+        The faults of ``info.status`` (without ok).
     """
 
     status: StreamStatus
-    samples: np.ndarray
-    timestamps: np.ndarray
-    activation: np.ndarray
-    phi_target: np.ndarray | None
-    u: np.ndarray | None
+    samples: NDArray[np.float64]
+    timestamps: NDArray[np.float64]
+    activation: NDArray[np.float64]
+    phi_target: NDArray[np.float64] | None
+    u: NDArray[np.float64] | None
     info: ChunkInfo
     chunks: int = 0
     wall_time: float = 0.0
@@ -210,15 +313,18 @@ def run_online(
     Parameters
     ----------
     inlet : EmgInlet
+        The EMG stream.
     pipeline : OnlinePipeline
         Its filter's rate must be the stream's, and so its tracker's dt the stream's period.
     outlet : ImpedanceOutlet, optional
+        Where the outputs are published.
     max_samples : int, optional
+        Samples to consume.
     duration : float, optional
         Wall-clock limit [s].
-    stall_timeout : float
+    stall_timeout : float, optional
         A stream silent this long [s] ends the run (status stalled).
-    pull_timeout : float
+    pull_timeout : float, optional
         Longest wait of one pull for its first sample [s] (see :data:`PULL_TIMEOUT`).
 
     Returns
@@ -251,7 +357,7 @@ def run_online(
             f"the tracker with dt = 1 / {inlet.fs:g} s; the chain does not resample"
         )
     total = ChunkInfo()
-    keep: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "t", "a", "phi", "u")}
+    keep: dict[str, list[NDArray[np.float64]]] = {k: [] for k in ("x", "t", "a", "phi", "u")}
     t_start = time.monotonic()
     last_data = t_start
     chunks = 0
@@ -294,7 +400,7 @@ def run_online(
             outlet.push(np.hstack(cols), ts)
     C = pipeline.channels
 
-    def cat(k: str, width: int) -> np.ndarray:
+    def cat(k: str, width: int) -> NDArray[np.float64]:
         return np.concatenate(keep[k]) if keep[k] else np.zeros((0, width))
 
     nf = pipeline.mapping.human_ranges.lower.shape[0]
@@ -316,10 +422,39 @@ def run_online(
 class ReplayOutlet:
     """Replay a recording on LSL in a background thread, sample timestamps t0 + i / fs.
 
-    ``speed`` > 1 plays faster than real time (the stamps keep the nominal spacing); ``drop``
-    lists sample indices never sent (a timestamp gap downstream); ``nan_at`` lists indices sent
-    as NaN; ``stop_after`` ends the replay early (a stalled stream). Call :meth:`start` after
-    the inlet is open, :meth:`join` at the end.
+    Call :meth:`start` after the inlet is open, :meth:`join` at the end.
+
+    Parameters
+    ----------
+    rec : impedance_transfer.emg.EmgRecording
+        The recording.
+    name, source_id : str
+        The stream's name and source id.
+    speed : float, optional
+        Playback speed; > 1 plays faster than real time (the stamps keep the nominal
+        spacing).
+    chunk : int, optional
+        Samples per push.
+    drop : sequence of int, optional
+        Sample indices never sent (a timestamp gap downstream).
+    nan_at : sequence of int, optional
+        Sample indices sent as NaN.
+    stop_after : int, optional
+        End the replay after this many samples (a stalled stream); default: all.
+    wait_for_consumer : float, optional
+        Longest wait [s] for an inlet to connect before the replay fails.
+
+    Raises
+    ------
+    ValueError
+        If ``speed`` is not positive.
+
+    Attributes
+    ----------
+    sent : list of int
+        Indices of the samples sent so far.
+    error : BaseException or None
+        What ended the replay thread early, if anything (e.g. no consumer connected).
     """
 
     def __init__(
@@ -355,10 +490,18 @@ class ReplayOutlet:
         self.error: BaseException | None = None
 
     def start(self) -> None:
+        """Start the replay thread."""
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
 
     def join(self, timeout: float = 10.0) -> None:
+        """Wait for the replay thread to end.
+
+        Parameters
+        ----------
+        timeout : float, optional
+            Longest wait [s].
+        """
         if self._thread is not None:
             self._thread.join(timeout)
 

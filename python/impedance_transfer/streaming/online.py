@@ -27,9 +27,10 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..emg.filters import EmgFilter, Normaliser, as_signal
 from ..emg.mapping import ActivationToImpedance
@@ -60,7 +61,18 @@ class StreamStatus(enum.Enum):
 
 @dataclass(frozen=True)
 class OnlineSettings:
-    """gap_tolerance: a timestamp step above gap_tolerance / fs is a gap (dropped samples)."""
+    """Settings of the online chain.
+
+    Parameters
+    ----------
+    gap_tolerance : float, optional
+        A timestamp step above ``gap_tolerance / fs`` is a gap (dropped samples); > 1.
+
+    Raises
+    ------
+    ValueError
+        If ``gap_tolerance`` is not above 1.
+    """
 
     gap_tolerance: float = 1.5
 
@@ -73,7 +85,25 @@ class OnlineSettings:
 
 @dataclass
 class ChunkInfo:
-    """Per-chunk stream report; ``status`` lists every fault seen, or [ok]."""
+    """Per-chunk stream report; ``status`` lists every fault seen, or [ok].
+
+    Parameters
+    ----------
+    n_samples : int, optional
+        Samples in the chunk.
+    nan_samples : int, optional
+        Samples with a non-finite value (replaced by the channel's last finite sample).
+    dropped_samples : int, optional
+        Samples missing upstream, from the timestamp gaps.
+    gaps : list of (int, int), optional
+        (sample index, missing count) of each gap.
+    disordered : int, optional
+        Timestamps not above the previous one.
+    bad_timestamps : int, optional
+        Non-finite timestamps.
+    tracker_status : list of (int, TrackerStatus), optional
+        (sample index, tracker status) at the first sample and wherever the status changes.
+    """
 
     n_samples: int = 0
     nan_samples: int = 0
@@ -86,6 +116,7 @@ class ChunkInfo:
 
     @property
     def status(self) -> list[StreamStatus]:
+        """Every fault seen (:class:`StreamStatus`), or ``[StreamStatus.ok]``."""
         out = []
         if self.nan_samples:
             out.append(StreamStatus.nan_samples)
@@ -98,6 +129,13 @@ class ChunkInfo:
         return out or [StreamStatus.ok]
 
     def merge(self, other: ChunkInfo) -> None:
+        """Add another chunk's counts and lists to this one (in place).
+
+        Parameters
+        ----------
+        other : ChunkInfo
+            The report of a later chunk.
+        """
         self.n_samples += other.n_samples
         self.nan_samples += other.nan_samples
         self.dropped_samples += other.dropped_samples
@@ -111,38 +149,75 @@ class ChunkInfo:
 class ChunkOutput:
     """Outputs for one chunk of n samples.
 
-    activation (n, C); phi_human (n, NF) the wrist's (q0, k); phi_target (n, NF) on the robot's
-    ranges (None without a robot); u (n, S) the command sent after each sample's tracker step,
-    i.e. the one held over the next control period (None without a tracker). For a stream
-    started at ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after``
-    (``TrackerResult.u[t]`` is the command held over period t, so its row 0 is u_init itself).
-    timestamps (n,) as received (None if not given).
+    Parameters
+    ----------
+    activation : numpy.ndarray
+        Activations, shape ``(n, C)``.
+    phi_human : numpy.ndarray
+        The wrist's (q0, k), shape ``(n, NF)``.
+    phi_target : numpy.ndarray or None
+        The targets on the robot's ranges, shape ``(n, NF)``; None without a robot.
+    u : numpy.ndarray or None
+        The command sent after each sample's tracker step, i.e. the one held over the next
+        control period, shape ``(n, S)``; None without a tracker. For a stream started at
+        ``u_init``, u equals ``Tracker.track(phi_target, u_init).u_after``
+        (``TrackerResult.u[t]`` is the command held over period t, so its row 0 is u_init
+        itself).
+    timestamps : numpy.ndarray or None
+        The stamps as received, shape ``(n,)``; None if not given.
+    info : ChunkInfo
+        The chunk's stream report.
     """
 
-    activation: np.ndarray
-    phi_human: np.ndarray
-    phi_target: np.ndarray | None
-    u: np.ndarray | None
-    timestamps: np.ndarray | None
+    activation: NDArray[np.float64]
+    phi_human: NDArray[np.float64]
+    phi_target: NDArray[np.float64] | None
+    u: NDArray[np.float64] | None
+    timestamps: NDArray[np.float64] | None
     info: ChunkInfo
+
+
+class _SteppingTracker(Protocol):
+    """What the pipeline steps: ``step(u, phi_target) -> (u_next, info)``."""
+
+    def step(self, u: NDArray[np.float64], phi_target: NDArray[np.float64], /) -> tuple[Any, Any]:
+        ...
 
 
 class OnlinePipeline:
     """Stateful chunk-wise EMG -> activation -> impedance targets -> tracker commands.
 
-    filt: the envelope filter (its fs is the stream's rate); normaliser: rest/m.v.c. levels per
-    channel, channels in (flexor, extensor) order; mapping: activations to human and robot
-    features; tracker: a :class:`~impedance_transfer.tracker.Tracker` (or any object with
-    ``step(u, phi_target) -> (u_next, info)``, ``info.status`` a TrackerStatus), stepped once
-    per sample from ``u_init``, so its ``settings.dt`` must be the stream's sample period
-    1 / ``filt.fs`` (a tracker with another ``settings.dt`` is rejected; one without
-    ``settings.dt`` is taken to run at the stream's rate).
+    Parameters
+    ----------
+    filt : impedance_transfer.emg.EmgFilter
+        The envelope filter; its fs is the stream's rate.
+    normaliser : impedance_transfer.emg.Normaliser
+        Rest/m.v.c. levels per channel, channels in (flexor, extensor) order.
+    mapping : impedance_transfer.emg.ActivationToImpedance, optional
+        Activations to human and robot features; default: the wrist alone (no robot).
+    tracker : impedance_transfer.tracker.Tracker, optional
+        Stepped once per sample from ``u_init`` (or any object with
+        ``step(u, phi_target) -> (u_next, info)``, ``info.status`` a TrackerStatus), so its
+        ``settings.dt`` must be the stream's sample period 1 / ``filt.fs`` (a tracker with
+        another ``settings.dt`` is rejected; one without ``settings.dt`` is taken to run at
+        the stream's rate).
+    u_init : array_like, optional
+        The robot's initial command, shape ``(S,)``; required with a tracker.
+    settings : OnlineSettings, optional
+        Default ``OnlineSettings()``.
 
     Raises
     ------
     ValueError
         If the normaliser's channels are not the wrist model's two, a tracker comes without a
         robot mapping or a valid ``u_init``, or the tracker's dt is not 1 / ``filt.fs``.
+
+    Attributes
+    ----------
+    u : numpy.ndarray or None
+        The command after the last sample, shape ``(S,)`` (None without a tracker).
+    samples : int
+        Samples consumed since the last :meth:`reset`.
     """
 
     def __init__(
@@ -150,8 +225,8 @@ class OnlinePipeline:
         filt: EmgFilter,
         normaliser: Normaliser,
         mapping: ActivationToImpedance | None = None,
-        tracker: Any = None,
-        u_init: Any = None,
+        tracker: _SteppingTracker | None = None,
+        u_init: ArrayLike | None = None,
         settings: OnlineSettings | None = None,
     ) -> None:
         self.filter = filt
@@ -162,9 +237,13 @@ class OnlinePipeline:
                 f"normaliser has {normaliser.channels} channels, the wrist model needs "
                 f"{self.mapping.human.S} (flexor, extensor)"
             )
-        if tracker is not None and self.mapping.robot is None:
-            raise ValueError("a tracker needs mapping with a robot (robot targets)")
+        self.tracker = tracker
+        self.settings = OnlineSettings() if settings is None else settings
+        self._u_init: NDArray[np.float64] | None = None
         if tracker is not None:
+            robot = self.mapping.robot
+            if robot is None:
+                raise ValueError("a tracker needs mapping with a robot (robot targets)")
             dt = getattr(getattr(tracker, "settings", None), "dt", None)
             period = 1.0 / float(filt.fs)
             if dt is not None and abs(float(dt) - period) > 1e-9 * period:
@@ -174,23 +253,22 @@ class OnlinePipeline:
                     "tracker once per sample (eq. 18 integrates over dt); build it with "
                     f"TrackerSettings(dt={period:g})"
                 )
-        self.tracker = tracker
-        self.settings = OnlineSettings() if settings is None else settings
-        self._u_init = None
-        if tracker is not None:
             if u_init is None:
                 raise ValueError("u_init (the robot's initial command) is required with a tracker")
             self._u_init = np.asarray(u_init, dtype=float).reshape(-1).copy()
-            S = self.mapping.robot.S
+            S = robot.S
             if self._u_init.shape != (S,) or not np.all(np.isfinite(self._u_init)):
                 raise ValueError(f"u_init must be {S} finite commands, got {u_init!r}")
         self.reset()
 
     @property
     def channels(self) -> int:
+        """Number of EMG channels C."""
         return self.normaliser.channels
 
     def reset(self) -> None:
+        """Back to the start of a stream: zero filter state, the command back at ``u_init``,
+        no timestamps seen."""
         self.stream = self.filter.stream(self.channels)
         self._last_finite = np.zeros(self.channels)
         self._last_t: float | None = None  # the last finite timestamp
@@ -199,7 +277,7 @@ class OnlinePipeline:
         self._last_status: Any = None
         self.samples = 0
 
-    def _clean(self, x: np.ndarray, info: ChunkInfo) -> np.ndarray:
+    def _clean(self, x: NDArray[np.float64], info: ChunkInfo) -> NDArray[np.float64]:
         bad = ~np.isfinite(x)
         if not bad.any():
             if x.shape[0]:
@@ -213,7 +291,7 @@ class OnlinePipeline:
             self._last_finite = x[i].copy()
         return x
 
-    def _check_time(self, ts: np.ndarray, info: ChunkInfo) -> None:
+    def _check_time(self, ts: NDArray[np.float64], info: ChunkInfo) -> None:
         finite = np.isfinite(ts)
         idx = np.flatnonzero(finite)  # samples with a finite stamp, in arrival order
         info.bad_timestamps += int(ts.shape[0] - idx.shape[0])
@@ -240,15 +318,16 @@ class OnlinePipeline:
         self._last_t = float(good[-1])
         self._unstamped = int(ts.shape[0] - 1 - idx[-1])
 
-    def process(self, samples: Any, timestamps: Any = None) -> ChunkOutput:
+    def process(self, samples: ArrayLike, timestamps: ArrayLike | None = None) -> ChunkOutput:
         """Consume the next chunk of the stream.
 
         Parameters
         ----------
-        samples : array (n, C)
-            Raw EMG; n may be 0. NaN/inf samples are held (see the module docstring).
-        timestamps : array (n,), optional
-            Their stamps [s]; NaN/inf, repeated, out-of-order stamps and gaps are reported in
+        samples : array_like
+            Raw EMG, shape ``(n, C)``; n may be 0. NaN/inf samples are held (see the module
+            docstring).
+        timestamps : array_like, optional
+            Their stamps [s], shape ``(n,)``; NaN/inf, repeated, out-of-order stamps and gaps are reported in
             the output's ``info``, never raised.
 
         Returns
@@ -279,10 +358,12 @@ class OnlinePipeline:
             act = np.clip(act, 0.0, 1.0)
         phi_h = self.mapping.human_features(act)
         phi_t = None
-        if self.mapping.robot is not None:
+        if self.mapping.robot_ranges is not None:
             phi_t = self.mapping.robot_ranges.map_from(self.mapping.human_ranges, phi_h)
         u_out = None
         if self.tracker is not None:
+            if self.u is None or phi_t is None:  # the constructor rules both out
+                raise RuntimeError("a tracker needs a robot mapping and an initial command u")
             u_out = np.empty((x.shape[0], self.u.shape[0]))
             for i in range(x.shape[0]):
                 u_next, tinfo = self.tracker.step(self.u, phi_t[i])
@@ -299,13 +380,36 @@ class OnlinePipeline:
 
 
 def causal_reference(
-    raw: Any, filt: EmgFilter, normaliser: Normaliser, mapping: ActivationToImpedance
-) -> dict[str, np.ndarray]:
-    """One causal pass over a whole finite recording (N, C): what a stream must reproduce."""
+    raw: ArrayLike, filt: EmgFilter, normaliser: Normaliser, mapping: ActivationToImpedance
+) -> dict[str, NDArray[np.float64]]:
+    """One causal pass over a whole finite recording: what a stream must reproduce.
+
+    Parameters
+    ----------
+    raw : array_like
+        Raw EMG, shape ``(N, C)``.
+    filt : impedance_transfer.emg.EmgFilter
+        The envelope filter.
+    normaliser : impedance_transfer.emg.Normaliser
+        Rest/m.v.c. levels.
+    mapping : impedance_transfer.emg.ActivationToImpedance
+        Activations to features.
+
+    Returns
+    -------
+    dict
+        "activation" ``(N, C)``, "phi_human" ``(N, NF)`` and, with a robot, "phi_target"
+        ``(N, NF)``.
+
+    Raises
+    ------
+    ValueError
+        If ``raw`` is misshapen or holds a non-finite sample.
+    """
     env = filt.causal(raw)
     act = np.clip(normaliser(env), 0.0, 1.0)
     phi_h = mapping.human_features(act)
     out = {"activation": act, "phi_human": phi_h}
-    if mapping.robot is not None:
+    if mapping.robot_ranges is not None:
         out["phi_target"] = mapping.robot_ranges.map_from(mapping.human_ranges, phi_h)
     return out
