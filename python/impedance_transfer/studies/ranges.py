@@ -18,14 +18,42 @@ log = logging.getLogger(__name__)
 
 
 def axis_label(plant: Plant, k: int) -> str:
-    """Axis label of command k from the registry: "$u_1$ q0 [rad]" (name, unit; "[-]" for a
-    dimensionless command such as a muscle activation)."""
+    """Axis label of a command from the registry, e.g. "$u_1$ q0 [rad]".
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The plant.
+    k : int
+        The command's index.
+
+    Returns
+    -------
+    str
+        Math-mode symbol, name and unit ("[-]" for a dimensionless command such as a muscle
+        activation).
+    """
     name, unit = plant.command_names[k], plant.command_units[k]
     return f"$u_{k + 1}$ {name} [{unit or '-'}]"
 
 
 def command_map(plant: Plant, grid: int) -> dict[str, Any]:
-    """q0 and k on a grid x grid lattice of a 2-command plant's box."""
+    """q0 and k on a grid x grid lattice of a one-joint, two-command plant's box.
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        A plant with P = 1 and S = 2.
+    grid : int
+        Points per command axis.
+
+    Returns
+    -------
+    dict
+        "name", the axes "u1" ``(grid,)`` and "u2" ``(grid,)``, "q0" [rad] and "k"
+        [N m/rad] of shape ``(grid, grid)`` (row i at u2[i]), and the axis "labels": what
+        :func:`impedance_transfer.plotting.plot_command_maps` takes.
+    """
     lo, hi = plant.command_bounds
     u1 = np.linspace(lo[0], hi[0], grid)
     u2 = np.linspace(lo[1], hi[1], grid)
@@ -46,7 +74,7 @@ def run(grid: int = 61) -> tuple[dict[str, Any], list[dict[str, Any]]]:
 
     Parameters
     ----------
-    grid : int
+    grid : int, optional
         Points per command axis of the maps (>= 2).
 
     Returns
@@ -82,7 +110,17 @@ def run(grid: int = 61) -> tuple[dict[str, Any], list[dict[str, Any]]]:
 
 
 def table(report: dict[str, Any]) -> str:
-    """The ranges of :func:`run` as a text table (q0 in deg)."""
+    """The ranges of :func:`run` as a text table (q0 in deg).
+
+    Parameters
+    ----------
+    report : dict
+        The report of :func:`run`.
+
+    Returns
+    -------
+    str
+    """
     lines = [f"{'plant':<16}{'P':>2}{'S':>3}  {'q0 range [deg]':<36} k range [N m/rad] (vech K)"]
     for name, r in report.items():
         q0 = ", ".join(f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]"
@@ -97,8 +135,10 @@ def write(report: dict[str, Any], maps: list[dict[str, Any]], out: Path) -> dict
 
     Parameters
     ----------
-    report, maps
-        What :func:`run` returns.
+    report : dict
+        The report of :func:`run`.
+    maps : list of dict
+        The maps of :func:`run`.
     out : Path
         Output folder (created).
 
@@ -121,7 +161,27 @@ def write(report: dict[str, Any], maps: list[dict[str, Any]], out: Path) -> dict
 
 
 def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
-    """Compute the ranges, print their table, write ranges.json and ranges.png into ``out``."""
+    """Compute the ranges, print their table, write ranges.json and ranges.png into ``out``.
+
+    Parameters
+    ----------
+    out : Path, optional
+        Output folder (created).
+    grid : int, optional
+        Points per command axis of the maps.
+
+    Returns
+    -------
+    dict
+        The report of :func:`run`.
+
+    Raises
+    ------
+    ValueError
+        If ``grid`` is not an integer >= 2.
+    OSError
+        If the folder or a file cannot be written.
+    """
     report, maps = run(grid)
     print(table(report))
     paths = write(report, maps, out)

@@ -2,7 +2,7 @@
 
 Fits the free parameters theta of the two-muscle wrist (eqs. 25-29) by minimising the
 normalised error between the recorded trajectories D and those predicted by integrating the
-model under the same (recorded) command sequences D~:
+model under the same (recorded) command sequences D~::
 
     r(theta) = [ (q~_t - q_t) / sigma_q , (qdot~_t - qdot_t) / sigma_qdot ]_{trials, t} / sqrt(M)
 
@@ -31,9 +31,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy import optimize
 
-from ...plants import HumanWrist
+from ...plants import HumanWrist, Plant
 
 __all__ = [
     "DEFAULT_BOUNDS",
@@ -73,12 +74,30 @@ DEFAULT_BOUNDS: dict[str, tuple[float, float]] = {
 
 @dataclass(frozen=True)
 class Segment:
-    """One recorded trial as a rollout problem: start state x0 (2,), commands U (n, S) held
-    over each interval dt [s], recorded states X (n+1, 2) = (q, qdot); source for messages."""
+    """One recorded trial as a rollout problem.
 
-    x0: np.ndarray
-    U: np.ndarray
-    X: np.ndarray
+    Parameters
+    ----------
+    x0 : numpy.ndarray
+        Start state, shape ``(2,)``.
+    U : numpy.ndarray
+        Commands held over each interval, shape ``(n, S)``.
+    X : numpy.ndarray
+        Recorded states (q, qdot), shape ``(n + 1, 2)``.
+    dt : float
+        The interval [s].
+    source : str, optional
+        The file (for messages).
+
+    Raises
+    ------
+    ValueError
+        If the shapes disagree or a value is not finite.
+    """
+
+    x0: NDArray[np.float64]
+    U: NDArray[np.float64]
+    X: NDArray[np.float64]
     dt: float
     source: str = "<memory>"
 
@@ -93,9 +112,27 @@ class Segment:
             raise ValueError(f"{self.source}: segment contains non-finite values")
 
 
-def wrist_from(base: dict[str, Any], values: dict[str, float]) -> HumanWrist:
-    """A HumanWrist with the base keyword parameters updated by ``values`` (g_r1/g_r2 ->
-    g_r)."""
+def wrist_from(base: dict[str, Any], values: dict[str, float]) -> Plant:
+    """A HumanWrist with the base keyword parameters updated by ``values``.
+
+    Parameters
+    ----------
+    base : dict
+        HumanWrist keyword parameters.
+    values : dict
+        Parameters by the names of :data:`PARAMETERS` (``g_r1`` and ``g_r2`` set the two
+        entries of ``g_r``).
+
+    Returns
+    -------
+    impedance_transfer.plants.Plant
+        A ``HumanWrist``.
+
+    Raises
+    ------
+    ValueError
+        If a value is invalid for the wrist.
+    """
     kw = dict(base)
     g_r = np.array(kw.pop("g_r", (0.05, 0.05)), dtype=float).reshape(2)
     for k, v in values.items():
@@ -108,7 +145,7 @@ def wrist_from(base: dict[str, Any], values: dict[str, float]) -> HumanWrist:
     return HumanWrist(g_r=g_r, **kw)
 
 
-def _base_kwargs(plant: HumanWrist) -> dict[str, Any]:
+def _base_kwargs(plant: Plant) -> dict[str, Any]:
     p = plant.params
     return {
         "inertia": float(np.asarray(p["inertia"]).reshape(-1)[0]),
@@ -129,16 +166,43 @@ def _value(base: dict[str, Any], name: str) -> float:
     return float(base[name])
 
 
-def simulate_segments(plant: HumanWrist, segments: Sequence[Segment]) -> list[np.ndarray]:
-    """Model states (n+1, 2) of each segment under its recorded commands (C++ RK4)."""
+def simulate_segments(plant: Plant, segments: Sequence[Segment]) -> list[NDArray[np.float64]]:
+    """Model states of each segment under its recorded commands (C++ RK4).
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The wrist model.
+    segments : sequence of Segment
+        The recorded trials.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        The simulated states of each segment, shape ``(n + 1, 2)``.
+    """
     return [plant.simulate(s.x0, s.U, s.dt) for s in segments]
 
 
 @dataclass(frozen=True)
 class IdentificationSettings:
-    """free: parameters to fit (keys of PARAMETERS); bounds: per-parameter (lower, upper),
-    defaulting to DEFAULT_BOUNDS; weight_qdot: relative weight of the velocity residuals;
-    max_nfev, xtol, ftol, gtol: least_squares limits; jac: its finite-difference scheme."""
+    """Settings of :func:`identify_wrist`.
+
+    Parameters
+    ----------
+    free : tuple of str, optional
+        Parameters to fit (keys of :data:`PARAMETERS`).
+    bounds : dict, optional
+        Per-parameter (lower, upper), defaulting to :data:`DEFAULT_BOUNDS`.
+    weight_qdot : float, optional
+        Relative weight of the velocity residuals.
+    max_nfev : int, optional
+        ``least_squares``' budget of residual evaluations.
+    xtol, ftol, gtol : float, optional
+        ``least_squares``' tolerances.
+    jac : str, optional
+        Its finite-difference scheme.
+    """
 
     free: tuple[str, ...] = DEFAULT_FREE
     bounds: dict[str, tuple[float, float]] = field(default_factory=dict)
@@ -150,6 +214,14 @@ class IdentificationSettings:
     jac: str = "3-point"
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If ``free`` is empty, names an unknown parameter or one twice, a bound is not
+            lower < upper, or ``weight_qdot`` is negative.
+        """
         if not self.free:
             raise ValueError("free is empty: nothing to identify")
         for n in self.free:
@@ -166,21 +238,47 @@ class IdentificationSettings:
 
 @dataclass
 class Identification:
-    """Result of identify_wrist.
+    """Result of :func:`identify_wrist`.
 
-    plant: the fitted HumanWrist; params: fitted values of the free parameters; initial:
-    their starting values; stderr: standard errors; correlation (n, n); condition_number of
-    the scaled Jacobian; nmse_initial / nmse: mean normalised squared error before and after;
-    rms_q_deg, rms_qdot: residual RMS of angle [deg] and velocity [rad/s]; at_bound: free
-    parameters that ended on a bound; status / message / nfev from least_squares;
-    success: its success flag.
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The fitted ``HumanWrist``.
+    params : dict
+        Fitted values of the free parameters.
+    initial : dict
+        Their starting values.
+    stderr : dict
+        Their standard errors.
+    correlation : numpy.ndarray
+        Their correlation matrix, shape ``(n, n)``.
+    condition_number : float
+        Of the scaled residual Jacobian.
+    nmse_initial, nmse : float
+        Mean normalised squared error before and after the fit.
+    rms_q_deg, rms_qdot : float
+        Residual RMS of the angle [deg] and of the velocity [rad/s].
+    at_bound : list of str
+        Free parameters that ended on a bound.
+    status : int
+        ``least_squares``' status.
+    message : str
+        Its message.
+    nfev : int
+        Its residual evaluations.
+    success : bool
+        Its success flag.
+    free : tuple of str
+        The free parameters, in order.
+    damping_sum, damping_sum_stderr : float, optional
+        2 b0 + g_b and its standard error, when both are free.
     """
 
-    plant: HumanWrist
+    plant: Plant
     params: dict[str, float]
     initial: dict[str, float]
     stderr: dict[str, float]
-    correlation: np.ndarray
+    correlation: NDArray[np.float64]
     condition_number: float
     nmse_initial: float
     nmse: float
@@ -196,6 +294,7 @@ class Identification:
     damping_sum_stderr: float | None = None
 
     def as_dict(self) -> dict[str, Any]:
+        """The result as a JSON-ready dict (without the plant)."""
         return {
             "params": self.params,
             "initial": self.initial,
@@ -219,19 +318,37 @@ class Identification:
 
 def identify_wrist(
     segments: Sequence[Segment],
-    initial: HumanWrist | None = None,
+    initial: Plant | None = None,
     settings: IdentificationSettings | None = None,
 ) -> Identification:
     """Fit the wrist's free parameters to the recorded segments (see the module docstring).
 
-    initial: the model to start from (its non-free parameters stay fixed); default the full
-    muscle model of Sec. IV-C with the textbook values of MODELS.md.
+    Parameters
+    ----------
+    segments : sequence of Segment
+        The recorded trials.
+    initial : impedance_transfer.plants.Plant, optional
+        The ``HumanWrist`` to start from (its non-free parameters stay fixed); default the
+        full muscle model of Sec. IV-C with the textbook values of ``docs/models.md``
+        (``HumanWrist.preset("full_muscle_model")``).
+    settings : IdentificationSettings, optional
+        Default ``IdentificationSettings()``.
+
+    Returns
+    -------
+    Identification
+
+    Raises
+    ------
+    ValueError
+        If ``segments`` is empty, the settings are invalid, or an initial value lies outside
+        its bounds.
     """
     s = settings or IdentificationSettings()
     s.validate()
     if not segments:
         raise ValueError("segments is empty: no recorded trials to fit")
-    base = _base_kwargs(initial or HumanWrist.full_muscle_model())
+    base = _base_kwargs(initial or HumanWrist.preset("full_muscle_model"))
     names = s.free
     theta0 = np.array([_value(base, n) for n in names])
     bounds = {**DEFAULT_BOUNDS, **s.bounds}
@@ -253,10 +370,10 @@ def identify_wrist(
     wq = 1.0 / (sig_q * math.sqrt(M))
     wqd = s.weight_qdot / (sig_qd * math.sqrt(M))
 
-    def model(z: np.ndarray) -> HumanWrist:
+    def model(z: NDArray[np.float64]) -> Plant:
         return wrist_from(base, dict(zip(names, z * scale)))
 
-    def residuals(z: np.ndarray) -> np.ndarray:
+    def residuals(z: NDArray[np.float64]) -> NDArray[np.float64]:
         sims = simulate_segments(model(z), segments)
         out = []
         for sg, Xs in zip(segments, sims):
@@ -300,7 +417,8 @@ def identify_wrist(
         dsum = float(2 * theta[i] + theta[j])
         gvec = np.zeros(n)
         gvec[i], gvec[j] = 2 * scale[i], scale[j]
-        dsum_se = math.inf if cov_z is None else float(np.sqrt(max(gvec @ cov_z @ gvec, 0.0)))
+        dsum_se = (math.inf if cov_z is None
+                   else float(np.sqrt(max(float(gvec @ cov_z @ gvec), 0.0))))
     at_bound = [nm for nm, v, a, b, t in zip(names, theta, lo, hi, tol) if v - a < t or b - v < t]
     return Identification(
         plant=fitted,

@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import signal
 
 from ...emg.io import WRIST_CHANNELS, RecordingError, TrialRecording
@@ -47,13 +48,26 @@ __all__ = [
 class PreprocessSettings:
     """Parameters of the preprocessing.
 
-    angle_cutoff_hz, emg_cutoff_hz: Butterworth cut-off frequencies [Hz]; order: filter order
-    (the zero-phase pass doubles it); q_target: ball position q* [rad] (Sec. IV-C: 34 deg)
-    for impact detection; horizon: movement duration T before impact [s] (0.2 s);
-    dt: the model's control step [s] for the mean trajectories; channels: EMG channels in
-    command order (flexor = u1 first); start_positions_deg: labels to snap unlabelled trials
-    to; label_tolerance_deg: how far a trial's initial angle may be from its label;
-    use_recorded_impact: take the file's impact time when it has one (else detect).
+    Parameters
+    ----------
+    angle_cutoff_hz, emg_cutoff_hz : float, optional
+        Butterworth cut-off frequencies [Hz] of the angle and of the EMG.
+    order : int, optional
+        Filter order (the zero-phase pass doubles it).
+    q_target : float, optional
+        Ball position q* [rad] (Sec. IV-C: 34 deg), for impact detection.
+    horizon : float, optional
+        Movement duration T before impact [s] (0.2 s).
+    dt : float, optional
+        The model's control step [s] for the mean trajectories.
+    channels : tuple of str, optional
+        EMG channels in command order (flexor = u1 first).
+    start_positions_deg : tuple of float, optional
+        Labels to snap unlabelled trials to [deg].
+    label_tolerance_deg : float, optional
+        How far a trial's initial angle may be from its label [deg].
+    use_recorded_impact : bool, optional
+        Take the file's impact time when it has one (else detect it).
     """
 
     angle_cutoff_hz: float = 30.0
@@ -68,6 +82,13 @@ class PreprocessSettings:
     use_recorded_impact: bool = True
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If a setting is out of range or the horizon is not a whole number of steps.
+        """
         for name in ("angle_cutoff_hz", "emg_cutoff_hz", "horizon", "dt", "label_tolerance_deg"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
@@ -84,6 +105,7 @@ class PreprocessSettings:
 
     @property
     def steps(self) -> int:
+        """N = horizon / dt."""
         return round(self.horizon / self.dt)
 
 
@@ -91,33 +113,61 @@ class PreprocessSettings:
 class AlignedTrial:
     """One trial after smoothing and alignment, on the native sample grid before impact.
 
-    tau (n,) time relative to impact [s], from -T to 0; q, qdot (n,) [rad, rad/s]; u (n, S)
-    smoothed EMG (commands); impact_time [s] in the file's clock; start_position_deg label;
-    source file. ``smoothed`` keeps the full-length smoothed signals for plotting.
+    Parameters
+    ----------
+    tau : numpy.ndarray
+        Time relative to impact [s], from -T to 0, shape ``(n,)``.
+    q, qdot : numpy.ndarray
+        Angle [rad] and velocity [rad/s], shape ``(n,)``.
+    u : numpy.ndarray
+        Smoothed EMG (the commands), shape ``(n, S)``.
+    impact_time : float
+        The impact [s] in the file's clock.
+    start_position_deg : float
+        The start-position label [deg].
+    source : str
+        The file.
+    smoothed : dict, optional
+        The full-length smoothed signals ("time", "q", "qdot", "u"), for plotting.
     """
 
-    tau: np.ndarray
-    q: np.ndarray
-    qdot: np.ndarray
-    u: np.ndarray
+    tau: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qdot: NDArray[np.float64]
+    u: NDArray[np.float64]
     impact_time: float
     start_position_deg: float
     source: str
-    smoothed: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+    smoothed: dict[str, NDArray[np.float64]] = field(default_factory=dict, repr=False)
 
     @property
     def dt(self) -> float:
+        """The sample interval [s]."""
         return float(self.tau[1] - self.tau[0])
 
     @property
-    def states(self) -> np.ndarray:
+    def states(self) -> NDArray[np.float64]:
+        """(q, qdot), shape ``(n, 2)``."""
         return np.column_stack([self.q, self.qdot])
 
-    def segment(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-        """(x0 (2,), U (n-1, S), X (n, 2), dt): the trial as a rollout problem.
+    def segment(
+        self,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]:
+        """The trial as a rollout problem.
 
         The recording convention is a zero-order hold: the EMG sample at t_k is the
         activation over [t_k, t_k+1), so U holds the first n-1 samples.
+
+        Returns
+        -------
+        x0 : numpy.ndarray
+            The start state, shape ``(2,)``.
+        U : numpy.ndarray
+            Commands, shape ``(n - 1, S)``.
+        X : numpy.ndarray
+            States, shape ``(n, 2)``.
+        dt : float
+            The sample interval [s].
         """
         U = self.u[:-1]
         return self.states[0].copy(), U, self.states, self.dt
@@ -127,26 +177,64 @@ class AlignedTrial:
 class MeanTrajectory:
     """Mean of the aligned trials from one start position, on the model grid.
 
-    t (N+1,) from 0 (= impact - T) to T; states (N+1, 2) mean (q, qdot); controls (N, S)
-    mean commands averaged over each step; q_std (N+1,) spread of q across trials;
-    n_trials; sources.
+    Parameters
+    ----------
+    start_position_deg : float
+        The start-position label [deg].
+    t : numpy.ndarray
+        Times from 0 (= impact - T) to T [s], shape ``(N + 1,)``.
+    states : numpy.ndarray
+        Mean (q, qdot), shape ``(N + 1, 2)``.
+    controls : numpy.ndarray
+        Mean commands averaged over each step, shape ``(N, S)``.
+    q_std : numpy.ndarray
+        Spread of q across the trials [rad], shape ``(N + 1,)``.
+    n_trials : int
+        Trials averaged.
+    sources : tuple of str
+        Their files.
     """
 
     start_position_deg: float
-    t: np.ndarray
-    states: np.ndarray
-    controls: np.ndarray
-    q_std: np.ndarray
+    t: NDArray[np.float64]
+    states: NDArray[np.float64]
+    controls: NDArray[np.float64]
+    q_std: NDArray[np.float64]
     n_trials: int
     sources: tuple[str, ...]
 
     @property
     def dt(self) -> float:
+        """The model's control step [s]."""
         return float(self.t[1] - self.t[0])
 
 
-def butter_smooth(x: np.ndarray, cutoff_hz: float, fs: float, order: int = 4) -> np.ndarray:
-    """Zero-phase Butterworth low-pass along axis 0 (forward-backward, sosfiltfilt)."""
+def butter_smooth(
+    x: ArrayLike, cutoff_hz: float, fs: float, order: int = 4
+) -> NDArray[np.float64]:
+    """Zero-phase Butterworth low-pass along axis 0 (forward-backward, sosfiltfilt).
+
+    Parameters
+    ----------
+    x : array_like
+        Signal, time along axis 0.
+    cutoff_hz : float
+        Cut-off [Hz], in (0, fs / 2).
+    fs : float
+        Sample rate [Hz].
+    order : int, optional
+        Filter order.
+
+    Returns
+    -------
+    numpy.ndarray
+        The smoothed signal, the shape of ``x``.
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` is not positive or the cut-off not in (0, fs / 2).
+    """
     x = np.asarray(x, dtype=float)
     if not (math.isfinite(fs) and fs > 0):
         raise ValueError(f"fs must be a positive sample rate [Hz], got {fs!r}")
@@ -157,13 +245,45 @@ def butter_smooth(x: np.ndarray, cutoff_hz: float, fs: float, order: int = 4) ->
     return signal.sosfiltfilt(sos, x, axis=0, padlen=padlen)
 
 
-def velocity(q: np.ndarray, dt: float) -> np.ndarray:
-    """qdot by second-order central differences (one-sided at the ends)."""
+def velocity(q: ArrayLike, dt: float) -> NDArray[np.float64]:
+    """qdot by second-order central differences (one-sided at the ends).
+
+    Parameters
+    ----------
+    q : array_like
+        Angle [rad], time along axis 0.
+    dt : float
+        Sample interval [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Velocity [rad/s], the shape of ``q``.
+    """
     return np.gradient(np.asarray(q, dtype=float), float(dt), edge_order=2, axis=0)
 
 
-def detect_impact(time: np.ndarray, q: np.ndarray, q_target: float, t_min: float = -np.inf) -> float | None:
-    """Time of the first upward crossing of q_target after t_min (linear interpolation)."""
+def detect_impact(
+    time: ArrayLike, q: ArrayLike, q_target: float, t_min: float = -np.inf
+) -> float | None:
+    """Time of the first upward crossing of q_target after t_min (linear interpolation).
+
+    Parameters
+    ----------
+    time : array_like
+        Sample times [s], shape ``(n,)``.
+    q : array_like
+        Angle [rad], shape ``(n,)``.
+    q_target : float
+        q* [rad].
+    t_min : float, optional
+        Crossings at or before this time [s] are ignored.
+
+    Returns
+    -------
+    float or None
+        The crossing time [s], or None when q never crosses q*.
+    """
     time = np.asarray(time, dtype=float)
     q = np.asarray(q, dtype=float)
     above = q >= q_target
@@ -193,8 +313,25 @@ def _label(rec: TrialRecording, q_start: float, s: PreprocessSettings) -> float:
 def align_trial(rec: TrialRecording, settings: PreprocessSettings | None = None) -> AlignedTrial:
     """Smooth one recording, find its impact, and cut the T seconds before it.
 
-    Raises RecordingError naming the file when there is no impact (no recorded time and the
-    angle never crosses q*) or when the recording starts less than T before impact.
+    Parameters
+    ----------
+    rec : impedance_transfer.emg.TrialRecording
+        The recording.
+    settings : PreprocessSettings, optional
+        Default ``PreprocessSettings()``.
+
+    Returns
+    -------
+    AlignedTrial
+
+    Raises
+    ------
+    RecordingError
+        When there is no impact (no recorded time and the angle never crosses q*), when the
+        recording starts less than T before impact, or when it has no label and its initial
+        angle is far from every start position (the message names the file).
+    ValueError
+        If the settings are invalid.
     """
     s = settings or PreprocessSettings()
     s.validate()
@@ -203,13 +340,14 @@ def align_trial(rec: TrialRecording, settings: PreprocessSettings | None = None)
         t_imp = rec.impact_time
     else:
         q_full = butter_smooth(rec.angle, s.angle_cutoff_hz, fs, s.order)
-        t_imp = detect_impact(rec.time, q_full, s.q_target)
-        if t_imp is None:
+        detected = detect_impact(rec.time, q_full, s.q_target)
+        if detected is None:
             raise RecordingError(
                 rec.source,
                 f"no impact: no impact_time in the file and the smoothed angle never reaches "
                 f"q* = {math.degrees(s.q_target):.1f} deg (max {math.degrees(q_full.max()):.1f} deg)",
             )
+        t_imp = detected
     # Filter only up to the first sample at or after impact: the collision's velocity drop
     # must not leak backwards through the zero-phase filter into the approach.
     k_end = int(np.searchsorted(rec.time, t_imp - 1e-12)) + 1
@@ -245,8 +383,29 @@ def align_trial(rec: TrialRecording, settings: PreprocessSettings | None = None)
     )
 
 
-def align_trials(recs: Sequence[TrialRecording], settings: PreprocessSettings | None = None) -> list[AlignedTrial]:
-    """align_trial on each recording; all must share one sample rate."""
+def align_trials(
+    recs: Sequence[TrialRecording], settings: PreprocessSettings | None = None
+) -> list[AlignedTrial]:
+    """:func:`align_trial` on each recording; all must share one sample rate.
+
+    Parameters
+    ----------
+    recs : sequence of TrialRecording
+        The recordings.
+    settings : PreprocessSettings, optional
+        Default ``PreprocessSettings()``.
+
+    Returns
+    -------
+    list of AlignedTrial
+
+    Raises
+    ------
+    ValueError
+        If ``recs`` is empty or the rates differ.
+    RecordingError
+        As for :func:`align_trial`.
+    """
     if not recs:
         raise ValueError("recs is empty: no recordings to preprocess")
     rates = {round(r.sample_rate, 6) for r in recs}
@@ -255,9 +414,26 @@ def align_trials(recs: Sequence[TrialRecording], settings: PreprocessSettings | 
     return [align_trial(r, settings) for r in recs]
 
 
-def interval_average(tau: np.ndarray, y: np.ndarray, edges: np.ndarray) -> np.ndarray:
+def interval_average(
+    tau: ArrayLike, y: ArrayLike, edges: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """Mean over each interval [edges[k], edges[k+1]] of the zero-order-hold signal y(tau)
-    (y[k] held over [tau[k], tau[k+1]), the last sample held on)."""
+    (y[k] held over [tau[k], tau[k+1]), the last sample held on).
+
+    Parameters
+    ----------
+    tau : array_like
+        Sample times [s], shape ``(n,)``, increasing.
+    y : array_like
+        Samples, shape ``(n, ...)``.
+    edges : numpy.ndarray
+        Interval edges [s], shape ``(m + 1,)``, increasing.
+
+    Returns
+    -------
+    numpy.ndarray
+        The interval means, shape ``(m, ...)``.
+    """
     y = np.asarray(y, dtype=float)
     y2 = y.reshape(y.shape[0], -1)
     tau = np.asarray(tau, dtype=float)
@@ -276,7 +452,23 @@ def mean_trajectories(
 ) -> list[MeanTrajectory]:
     """Average the aligned trials of each start position onto the model grid (J groups).
 
-    Groups are returned in descending start position (10, 0, ..., -30 deg for the rig).
+    Parameters
+    ----------
+    trials : sequence of AlignedTrial
+        The aligned trials.
+    settings : PreprocessSettings, optional
+        Default ``PreprocessSettings()``.
+
+    Returns
+    -------
+    list of MeanTrajectory
+        One per start position, in descending start position (10, 0, ..., -30 deg for the
+        rig).
+
+    Raises
+    ------
+    ValueError
+        If ``trials`` is empty or the settings are invalid.
     """
     s = settings or PreprocessSettings()
     s.validate()

@@ -3,6 +3,7 @@
 Pipeline (Fig. 2, outer path, on recordings). All optimal control is ILQG
 (:mod:`impedance_transfer.ilqg`, batched over the start positions by
 :func:`impedance_transfer.hitting.solve_hitting`):
+
 1. read and validate the recordings (``--recordings DIR``,
    :func:`impedance_transfer.emg.read_trials`), or generate the synthetic experiment
    (:mod:`.subject`) when none are given;
@@ -33,12 +34,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
 from ...emg.io import TrialRecording, read_trials
 from ...hitting import BASIS_NAMES, HittingTask, hitting_psi, impact_metrics, solve_hitting
-from ...mwal import Demonstrations, ForwardResult, MWALSettings, mwal
-from ...plants import EdinburghSEA
+from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal
+from ...plants import EdinburghSEA, Plant
 from ...plotting import plot_fig9
 from .identification import Identification, IdentificationSettings, Segment, identify_wrist
 from .preprocessing import (
@@ -68,13 +70,35 @@ log = logging.getLogger(__name__)
 class HumanHittingSettings:
     """Settings of the study.
 
-    recordings: folder of recordings (None: synthetic experiment with ``synthetic`` and
-    ``subject``); preprocess; identification; initial: the model identification starts from
-    (None: the textbook full muscle model); mwal_iterations P; mwal_alpha (reward convention,
-    > 0); robot_horizon [s] (time-scaled movement on the robot); servo, servo_alpha: motor lag
-    of the robot; example_start_deg: the start position shown in the figure; robot:
-    'hardware' (measured geometry) or 'rescaled' Edinburgh SEA; warm_start: MWAL's step 6
-    starts each ILQG solve from the previous iteration's controls for that start.
+    Parameters
+    ----------
+    recordings : Path, optional
+        Folder of recordings; None: the synthetic experiment of ``synthetic`` and ``subject``.
+    synthetic : SyntheticSettings, optional
+        The synthetic experiment's design.
+    subject : SubjectParams, optional
+        The synthetic subject's hidden wrist.
+    preprocess : PreprocessSettings, optional
+        Smoothing and alignment.
+    identification : IdentificationSettings, optional
+        The wrist identification (it starts from the textbook full muscle model).
+    mwal_iterations : int, optional
+        P.
+    mwal_alpha : float, optional
+        MWAL's rate in the reward convention (> 0).
+    robot_horizon : float, optional
+        Duration of the time-scaled movement on the robot [s].
+    servo : bool, optional
+        Simulate the robot's motor lag.
+    servo_alpha : float, optional
+        Its bandwidth [1/s].
+    example_start_deg : float, optional
+        The start position shown in the figure [deg].
+    robot : {'hardware', 'rescaled'}, optional
+        The Edinburgh SEA's measured geometry, or the rescaled default one.
+    warm_start : bool, optional
+        MWAL's step 6 starts each ILQG solve from the previous iteration's controls for that
+        start.
     """
 
     recordings: Path | None = None
@@ -93,7 +117,17 @@ class HumanHittingSettings:
 
     @classmethod
     def quick(cls, seed: int = 0) -> HumanHittingSettings:
-        """Reduced study for tests and CI: 2 start positions x 3 trials, P = 8."""
+        """Reduced study for tests and CI: 2 start positions x 3 trials, P = 8.
+
+        Parameters
+        ----------
+        seed : int, optional
+            Seed of the synthetic experiment.
+
+        Returns
+        -------
+        HumanHittingSettings
+        """
         return cls(
             synthetic=SyntheticSettings(start_positions_deg=(0.0, -20.0), trials_per_start=3,
                                         seed=seed),
@@ -102,14 +136,41 @@ class HumanHittingSettings:
 
     @classmethod
     def default(cls, seed: int = 0) -> HumanHittingSettings:
-        """The full study on the synthetic experiment with ``seed``."""
+        """The full study on the synthetic experiment with ``seed``.
+
+        Parameters
+        ----------
+        seed : int, optional
+            Seed of the synthetic experiment.
+
+        Returns
+        -------
+        HumanHittingSettings
+        """
         return cls(synthetic=SyntheticSettings(seed=seed))
 
     def with_recordings(self, recordings: str | Path) -> HumanHittingSettings:
-        """These settings on the recordings in the folder ``recordings``."""
+        """These settings on the recordings in the folder ``recordings``.
+
+        Parameters
+        ----------
+        recordings : str or Path
+            The folder.
+
+        Returns
+        -------
+        HumanHittingSettings
+        """
         return replace(self, recordings=Path(recordings))
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If a setting is out of range or unknown.
+        """
         if int(self.mwal_iterations) != self.mwal_iterations or self.mwal_iterations < 1:
             raise ValueError(f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}")
         if not (self.mwal_alpha > 0 and math.isfinite(self.mwal_alpha)):
@@ -126,32 +187,77 @@ class HumanHittingSettings:
 
 @dataclass
 class HumanHittingResult:
+    """Everything the study computed.
+
+    Parameters
+    ----------
+    settings : HumanHittingSettings
+        The settings.
+    recordings : list of TrialRecording
+        The recordings read or generated.
+    aligned : list of AlignedTrial
+        The preprocessed trials.
+    means : list of MeanTrajectory
+        The J mean trajectories (MWAL's demonstrations).
+    identification : Identification
+        The fitted wrist.
+    mwal : MWALResult
+        MWAL on the mean trajectories.
+    expert_psi : numpy.ndarray
+        The demonstrations' per-basis values, shape ``(J, 3)``.
+    weights : numpy.ndarray
+        The learnt weights, shape ``(3,)``.
+    robot : dict
+        Route ("inverse_optimal", "direct") -> "t", "states", "controls", "metrics" (one
+        :class:`impedance_transfer.hitting.ImpactMetrics` per start), "psi" (and "ok").
+    truth : dict or None
+        The synthetic experiment's ground truth, or a recordings folder's truth.json.
+    seconds : dict
+        Wall time of each stage [s].
+    forward_stats : dict, optional
+        ILQG counts of MWAL's forward solves and of the robot's solve.
+    robot_plant : impedance_transfer.plants.Plant, optional
+        The Edinburgh SEA of the transfer.
+    """
+
     settings: HumanHittingSettings
     recordings: list[TrialRecording]
     aligned: list[AlignedTrial]
     means: list[MeanTrajectory]
     identification: Identification
-    mwal: Any
-    expert_psi: np.ndarray
-    weights: np.ndarray
-    robot: dict[str, dict[str, Any]]  # route -> {"t", "states", "controls", "metrics"}
+    mwal: MWALResult
+    expert_psi: NDArray[np.float64]
+    weights: NDArray[np.float64]
+    robot: dict[str, dict[str, Any]]
     truth: dict[str, Any] | None
     seconds: dict[str, float]
     forward_stats: dict[str, Any] = field(default_factory=dict)
-    robot_plant: EdinburghSEA | None = None  # the robot of the transfer
+    robot_plant: Plant | None = None
 
 
-def scaled_angle(w: np.ndarray, w_ref: np.ndarray, scale: np.ndarray) -> float:
-    """Angle [deg] between w * scale and w_ref * scale: weights compared by the share of the
-    cost each basis carries (scale = typical |psi_i|), which raw weights of very different
-    basis magnitudes hide."""
+def scaled_angle(w: ArrayLike, w_ref: ArrayLike, scale: ArrayLike) -> float:
+    """Angle between w * scale and w_ref * scale: weights compared by the share of the cost
+    each basis carries, which raw weights of very different basis magnitudes hide.
+
+    Parameters
+    ----------
+    w, w_ref : array_like
+        The two weight vectors, shape ``(I,)``.
+    scale : array_like
+        A typical magnitude of each basis (the mean absolute psi_i), shape ``(I,)``.
+
+    Returns
+    -------
+    float
+        The angle [deg].
+    """
     a = np.asarray(w, dtype=float) * scale
     b = np.asarray(w_ref, dtype=float) * scale
     c = float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)))
     return math.degrees(math.acos(min(1.0, max(-1.0, c))))
 
 
-def _robot_start(robot: EdinburghSEA, q: float, servo: bool) -> np.ndarray:
+def _robot_start(robot: Plant, q: float, servo: bool) -> NDArray[np.float64]:
     u = holding_command(robot, q)
     if not servo:
         return np.array([q, 0.0])
@@ -165,7 +271,7 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
     ----------
     settings : HumanHittingSettings, optional
         Default: the full synthetic study.
-    progress : bool
+    progress : bool, optional
         A progress bar over the MWAL iterations on stderr. Status lines go to this module's
         logger (INFO per stage, DEBUG per ILQG plan).
 
@@ -221,12 +327,12 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
     )
     dyn = wrist.dynamics()
 
-    def rewards(X: np.ndarray, U: np.ndarray) -> np.ndarray:
+    def rewards(X: NDArray[np.float64], U: NDArray[np.float64]) -> NDArray[np.float64]:
         return -np.stack([hitting_psi(wrist, x, u, dt, q_t, dyn) for x, u in zip(X, U)])
 
     stats: dict[str, Any] = {"solves": 0, "iterations": 0, "not_converged": 0, "ilqg_s": 0.0}
 
-    def forward(W: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
+    def forward(W: NDArray[np.float64], x0: NDArray[np.float64], warm: Any) -> ForwardResult:
         # step 6: ILQG under the current weights, all start positions in one batch; the
         # policy values are rewards -psi like the expert's
         fb = solve_hitting(wrist, x0, W, task, u_init=warm if s.warm_start else None)
@@ -249,7 +355,7 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
 
     # transfer to the Edinburgh SEA, time-scaled to robot_horizon
     t0 = time.perf_counter()
-    robot = EdinburghSEA.hardware() if s.robot == "hardware" else EdinburghSEA()
+    robot = EdinburghSEA.preset("hardware") if s.robot == "hardware" else EdinburghSEA()
     N = pp.steps
     dt_r = s.robot_horizon / N
     starts = [m.start_position_deg for m in means]
@@ -283,6 +389,19 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
 
 
 def summarise(r: HumanHittingResult) -> dict[str, Any]:
+    """The study as a JSON-ready dict (human_hitting.json).
+
+    Parameters
+    ----------
+    r : HumanHittingResult
+        What :func:`run` returns.
+
+    Returns
+    -------
+    dict
+        The identification, MWAL's weights and history, per route the impact metrics per
+        start and their means, and (with a ground truth) the errors to it.
+    """
     s = r.settings
     starts = [m.start_position_deg for m in r.means]
     h = r.mwal.history
@@ -351,6 +470,7 @@ def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
     Parameters
     ----------
     r : HumanHittingResult
+        What :func:`run` returns.
     out : Path
         Output folder (created).
 
@@ -396,7 +516,18 @@ def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
 
 
 def table(r: HumanHittingResult) -> str:
-    """The transfer's outcome per route (impact velocity, miss, hits) and the learnt weights."""
+    """The transfer's outcome per route (impact velocity, miss, hits) and the learnt weights.
+
+    Parameters
+    ----------
+    r : HumanHittingResult
+        What :func:`run` returns.
+
+    Returns
+    -------
+    str
+        A text table.
+    """
     sm = summarise(r)
     lines = [
         (f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
@@ -418,7 +549,32 @@ def table(r: HumanHittingResult) -> str:
 def main(out: Path, recordings: Path | None = None, quick: bool = False, seed: int = 0,
          progress: bool = True) -> HumanHittingResult:
     """Run the study (synthetic, or on ``recordings``), write its JSON and Fig. 9 into ``out``
-    and print :func:`table`."""
+    and print :func:`table`.
+
+    Parameters
+    ----------
+    out : Path
+        Output folder (created).
+    recordings : Path, optional
+        A folder of recordings; None: the synthetic experiment.
+    quick : bool, optional
+        The reduced study (:meth:`HumanHittingSettings.quick`).
+    seed : int, optional
+        Seed of the synthetic experiment.
+    progress : bool, optional
+        A progress bar on stderr.
+
+    Returns
+    -------
+    HumanHittingResult
+
+    Raises
+    ------
+    RecordingError
+        If a recording is malformed.
+    OSError
+        If the folder or a file cannot be written.
+    """
     s = HumanHittingSettings.quick(seed) if quick else HumanHittingSettings.default(seed)
     if recordings is not None:
         s = s.with_recordings(recordings)

@@ -32,12 +32,13 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy import optimize, signal
 
 from ... import ilqg
 from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 from ...hitting import HittingTask, solve_hitting
-from ...plants import HumanWrist
+from ...plants import HumanWrist, Plant
 
 __all__ = [
     "SubjectParams",
@@ -53,17 +54,33 @@ __all__ = [
 class SubjectParams:
     """The hidden wrist of the synthetic subject (full muscle model, Sec. IV-C).
 
-    Deliberately not the textbook values of MODELS.md, so identification has work to do.
+    Deliberately not the textbook values of ``docs/models.md``, so identification has work to
+    do.
+
+    Parameters
+    ----------
+    inertia : float, optional
+        Link inertia [kg m^2].
+    g_r : tuple of float, optional
+        Rest-length gains of the two muscles [m].
+    b0 : float, optional
+        Muscle base damping [N s/m].
+    g_b : float, optional
+        Damping gain [N s/m].
+    damping : float, optional
+        Joint damping b [N m s/rad].
     """
 
-    inertia: float = 5.0e-3  # [kg m^2]
-    g_r: tuple[float, float] = (0.054, 0.047)  # rest-length gains [m]
-    b0: float = 48.0  # muscle base damping [N s/m]
-    g_b: float = 125.0  # damping gain [N s/m]
-    damping: float = 5e-3  # joint damping b [N m s/rad]
+    inertia: float = 5.0e-3
+    g_r: tuple[float, float] = (0.054, 0.047)
+    b0: float = 48.0
+    g_b: float = 125.0
+    damping: float = 5e-3
 
-    def plant(self) -> HumanWrist:
-        return HumanWrist.full_muscle_model(
+    def plant(self) -> Plant:
+        """The subject's wrist, ``HumanWrist.preset("full_muscle_model")`` with these values."""
+        return HumanWrist.preset(
+            "full_muscle_model",
             inertia=self.inertia, g_r=np.array(self.g_r), b0=self.b0, g_b=self.g_b,
             damping=self.damping,
         )
@@ -73,16 +90,44 @@ class SubjectParams:
 class SyntheticSettings:
     """Design of the synthetic experiment.
 
-    weights: hidden weights of eq. 33 (w1 accuracy, w2 speed, w3 effort), sum 1;
-    q_target_deg: ball position q*; start_positions_deg, trials_per_start; horizon T [s];
-    control_dt: step of the optimal command [s]; fs: sample rate [Hz];
-    sigma_motor: signal-dependent motor noise (relative, per control step);
-    sigma_emg_mult, sigma_emg_add: EMG envelope noise (relative and absolute), band-limited
-    at emg_noise_hz; sigma_angle_deg: tracker noise; start_jitter_deg: scatter of the start
-    angle; rest_range: random rest before onset [s]; post_impact: recording after impact [s];
-    restitution: fraction of the paddle velocity kept at impact; plan_with_noise: the ILQG
-    plan accounts for the motor noise (ilqg.Noise(multiplicative=sigma_motor)); feedback:
-    execute the closed-loop ILQG policy (else the open-loop plan); seed.
+    Parameters
+    ----------
+    weights : tuple of float, optional
+        Hidden weights of eq. 33 (w1 accuracy, w2 speed, w3 effort), sum 1.
+    q_target_deg : float, optional
+        Ball position q* [deg].
+    start_positions_deg : tuple of float, optional
+        Start positions [deg].
+    trials_per_start : int, optional
+        Trials from each.
+    horizon : float, optional
+        Movement duration T [s].
+    control_dt : float, optional
+        Step of the optimal command [s].
+    fs : float, optional
+        Sample rate [Hz].
+    sigma_motor : float, optional
+        Signal-dependent motor noise (relative, per control step).
+    sigma_emg_mult, sigma_emg_add : float, optional
+        EMG envelope noise, relative and absolute.
+    emg_noise_hz : float, optional
+        Bandwidth of the EMG envelope noise [Hz].
+    sigma_angle_deg : float, optional
+        Angle sensor noise [deg].
+    start_jitter_deg : float, optional
+        Scatter of the start angle [deg].
+    rest_range : tuple of float, optional
+        Range of the random rest before onset [s].
+    post_impact : float, optional
+        Recording after impact [s].
+    restitution : float, optional
+        Fraction of the paddle velocity kept at impact.
+    plan_with_noise : bool, optional
+        The ILQG plan accounts for the motor noise (``ilqg.Noise(multiplicative=sigma_motor)``).
+    feedback : bool, optional
+        Execute the closed-loop ILQG policy (else the open-loop plan).
+    seed : int, optional
+        Seed of every random draw.
     """
 
     weights: tuple[float, float, float] = (0.997, 0.0025, 0.0005)
@@ -106,6 +151,14 @@ class SyntheticSettings:
     seed: int = 0
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If a setting is out of range, or the control step is not a whole number of
+            samples or the horizon not a whole number of control steps.
+        """
         w = np.asarray(self.weights, dtype=float)
         if w.shape != (3,) or np.any(w <= 0) or not np.all(np.isfinite(w)):
             raise ValueError(f"weights must be 3 positive numbers, got {self.weights!r}")
@@ -135,19 +188,38 @@ class SyntheticSettings:
 
 @dataclass
 class SyntheticStudy:
-    """Generated recordings with the ground truth that produced them; info: redraws (trials
-    drawn again because the paddle missed the ball) and plan_status (ILQG status per start:
-    'converged', or 'max_iterations' / 'stalled' with the best plan found)."""
+    """Generated recordings with the ground truth that produced them.
+
+    Parameters
+    ----------
+    recordings : list of TrialRecording
+        The trials.
+    subject : SubjectParams
+        The hidden wrist.
+    settings : SyntheticSettings
+        The design.
+    optimal_controls : dict
+        Per start [deg]: the noiseless optimum, shape ``(N, 2)``.
+    optimal_states : dict
+        Per start [deg]: its states, shape ``(N + 1, 2)``.
+    gains : dict
+        Per start [deg]: the ILQG feedback gains L_t, shape ``(N, S, 2)``.
+    info : dict, optional
+        "redraws" (trials drawn again because the paddle missed the ball) and "plan_status"
+        (ILQG status per start: 'converged', or 'max_iterations' / 'stalled' with the best
+        plan found).
+    """
 
     recordings: list[TrialRecording]
     subject: SubjectParams
     settings: SyntheticSettings
-    optimal_controls: dict[float, np.ndarray]  # per start (deg): (N, 2) noiseless optimum
-    optimal_states: dict[float, np.ndarray]
-    gains: dict[float, np.ndarray]  # per start (deg): (N, S, 2) ILQG feedback gains L_t
+    optimal_controls: dict[float, NDArray[np.float64]]
+    optimal_states: dict[float, NDArray[np.float64]]
+    gains: dict[float, NDArray[np.float64]]
     info: dict[str, Any] = field(default_factory=dict)
 
     def truth(self) -> dict[str, Any]:
+        """The ground truth as a JSON-ready dict (truth.json): subject, weights, settings."""
         return {
             "subject": asdict(self.subject),
             "weights": list(self.settings.weights),
@@ -156,8 +228,27 @@ class SyntheticStudy:
         }
 
 
-def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
-    """Least-effort activation that holds the wrist at q (one muscle at rest)."""
+def holding_command(plant: Plant, q: float) -> NDArray[np.float64]:
+    """Least-effort command that holds the joint at q (one command at its lower bound).
+
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        A one-joint, two-command plant whose u1 raises and u2 lowers q0 (the wrist, the
+        Edinburgh SEA).
+    q : float
+        The angle [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        The command, shape ``(2,)``.
+
+    Raises
+    ------
+    ValueError
+        If q cannot be held inside the command box.
+    """
     lo, hi = plant.command_bounds
     if abs(q) < 1e-12:
         return lo.copy()
@@ -176,7 +267,9 @@ def holding_command(plant: HumanWrist, q: float) -> np.ndarray:
     return u
 
 
-def _band_noise(rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int) -> np.ndarray:
+def _band_noise(
+    rng: np.random.Generator, n: int, cutoff: float, fs: float, cols: int
+) -> NDArray[np.float64]:
     """Unit-variance Gaussian noise low-passed at cutoff [Hz]."""
     x = rng.standard_normal((n + 200, cols))
     if cutoff < 0.5 * fs:
@@ -192,7 +285,29 @@ def generate_recordings(
     *,
     progress: Callable[[str], None] | None = None,
 ) -> SyntheticStudy:
-    """Generate the synthetic experiment: trials_per_start trials from each start position."""
+    """Generate the synthetic experiment: trials_per_start trials from each start position.
+
+    Parameters
+    ----------
+    settings : SyntheticSettings, optional
+        Default ``SyntheticSettings()``.
+    subject : SubjectParams, optional
+        Default ``SubjectParams()``.
+    progress : callable, optional
+        Called with a status line per ILQG plan.
+
+    Returns
+    -------
+    SyntheticStudy
+
+    Raises
+    ------
+    ValueError
+        If the settings are invalid.
+    RuntimeError
+        If ILQG diverges from a start, or the subject misses the ball ten times in a row
+        (the hidden weights give no hitting movement).
+    """
     s = settings or SyntheticSettings()
     s.validate()
     subj = subject or SubjectParams()
@@ -246,7 +361,7 @@ def generate_recordings(
                 parts.append(x[1:])
                 cmds.append(np.tile(u_last, (n_post, 1)))
                 Xs, cmd = np.vstack(parts), np.vstack(cmds)
-                t = np.arange(Xs.shape[0]) * dt
+                t = np.arange(Xs.shape[0], dtype=float) * dt
                 k_imp = next(
                     (k for k in range(n_rest + 1, Xs.shape[0]) if Xs[k, 0] >= q_target), None
                 )
@@ -292,7 +407,29 @@ def generate_recordings(
 
 
 def write_study(study: SyntheticStudy, directory: str | Path, fmt: str = "csv") -> list[Path]:
-    """Write each recording as ``start<deg>_trial<k>.<fmt>`` and the truth as truth.json."""
+    """Write each recording as ``start<deg>_trial<k>.<fmt>`` and the truth as truth.json.
+
+    Parameters
+    ----------
+    study : SyntheticStudy
+        The generated experiment.
+    directory : str or Path
+        Output folder (created).
+    fmt : {'csv', 'npz'}, optional
+        The recordings' format.
+
+    Returns
+    -------
+    list of Path
+        The recordings written.
+
+    Raises
+    ------
+    ValueError
+        If ``fmt`` is unknown.
+    OSError
+        If a file cannot be written.
+    """
     if fmt not in ("csv", "npz"):
         raise ValueError(f"fmt must be 'csv' or 'npz', got {fmt!r}")
     d = Path(directory)

@@ -1,10 +1,10 @@
-"""Similar capabilities" calibration of the robots to the expert (Sec. IV-A).
+"""The "similar capabilities" calibration of the robots to the expert (Sec. IV-A).
 
 The paper: "the actuator parameters (e.g., spring constants, geometric parameters) are optimized
 so that the human and robots have similar capabilities in terms of the approximate torque,
-equilibrium position, and stiffness ranges". MODELS.md fixes what that means here:
+equilibrium position, and stiffness ranges". ``docs/models.md`` fixes what that means here:
 
-- MACCEPA: u1 spans the expert's equilibrium range (|u1| <= max q0 of the wrist) and the spring
+- MACCEPA: u1 spans the expert's equilibrium range (``|u1| <= max q0`` of the wrist) and the spring
   constant kappa either makes the stiffness at full pretension, k(u2 = u2_max), equal the
   expert's maximum stiffness ("stiffness": kappa = k_max / k(kappa = 1), with k(kappa = 1)
   computed on the plant itself, Newton equilibrium and exact K, not from a closed form), or
@@ -33,6 +33,7 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.optimize import minimize
 
 from ...plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
@@ -53,18 +54,42 @@ SEA_FIT_PARAMETERS = ("L", "h", "d", "a", "kappa", "s0")
 
 @dataclass(frozen=True)
 class CapabilityTargets:
-    """The expert's capability ranges the robots are calibrated to [rad, N m/rad]."""
+    """The expert's capability ranges the robots are calibrated to.
+
+    Parameters
+    ----------
+    q0_max : float
+        The largest equilibrium magnitude [rad].
+    k_min, k_max : float
+        The stiffness range [N m/rad].
+    """
 
     q0_max: float
     k_min: float
     k_max: float
 
     def as_dict(self) -> dict[str, float]:
+        """The three targets as a JSON-ready dict."""
         return {"q0_max": self.q0_max, "k_min": self.k_min, "k_max": self.k_max}
 
 
 def capability_targets(expert: Plant | None = None) -> CapabilityTargets:
-    """Equilibrium and stiffness ranges of the expert (the default wrist) over its box."""
+    """Equilibrium and stiffness ranges of the expert over its command box.
+
+    Parameters
+    ----------
+    expert : impedance_transfer.plants.Plant, optional
+        A one-joint plant; default ``HumanWrist()``.
+
+    Returns
+    -------
+    CapabilityTargets
+
+    Raises
+    ------
+    ValueError
+        If the expert has more than one joint.
+    """
     e = HumanWrist() if expert is None else expert
     if e.P != 1:
         raise ValueError(f"capability calibration is defined for one joint, got P = {e.P}")
@@ -85,11 +110,23 @@ MACCEPA_CRITERIA = ("stiffness", "torque")
 
 @dataclass(frozen=True)
 class MaccepaCalibration:
-    """kappa [N/m] and u1_max [rad] of the calibrated MACCEPA, and its achieved ranges.
+    """kappa and u1_max of the calibrated MACCEPA, and its achieved ranges.
 
-    criterion: "stiffness" or "torque" (see ``calibrate_maccepa``); torque_rms_error: the
-    relative RMS mismatch of the torque field under the feature correspondence (both criteria
-    report it when an expert is given, NaN otherwise).
+    Parameters
+    ----------
+    kappa : float
+        The spring constant [N/m].
+    u1_max : float
+        The equilibrium command range +-u1_max [rad].
+    targets : CapabilityTargets
+        What it was calibrated to.
+    ranges : impedance_transfer.plants.FeatureRanges
+        The calibrated MACCEPA's ranges.
+    criterion : {'stiffness', 'torque'}, optional
+        What kappa matches (:func:`calibrate_maccepa`).
+    torque_rms_error : float, optional
+        The relative RMS mismatch of the torque field under the feature correspondence (both
+        criteria report it when an expert is given, NaN otherwise).
     """
 
     kappa: float
@@ -100,15 +137,28 @@ class MaccepaCalibration:
     torque_rms_error: float = float("nan")
 
     def params(self) -> dict[str, float]:
+        """The calibrated parameters, ``kappa`` and ``u1_max``."""
         return {"kappa": self.kappa, "u1_max": self.u1_max}
 
-    def plant(self, **overrides: Any) -> Maccepa:
+    def plant(self, **overrides: Any) -> Plant:
+        """The calibrated MACCEPA.
+
+        Parameters
+        ----------
+        **overrides
+            Further MACCEPA parameters by name.
+
+        Returns
+        -------
+        impedance_transfer.plants.Plant
+            A ``Maccepa``.
+        """
         kw: dict[str, Any] = dict(self.params())
         kw.update(overrides)
         return Maccepa(**kw)
 
 
-def _maccepa_commands(robot: Maccepa, target: np.ndarray) -> np.ndarray:
+def _maccepa_commands(robot: Plant, target: NDArray[np.float64]) -> NDArray[np.float64]:
     """The MACCEPA commands (N, 2) realising features target (N, 2) = (q0, k) within its
     ranges, in closed form: u1 = q0, and u2 scales like the normalised stiffness (k is linear
     in u2 at equilibrium, eq. 7), independent of kappa."""
@@ -118,8 +168,8 @@ def _maccepa_commands(robot: Maccepa, target: np.ndarray) -> np.ndarray:
     return np.stack([target[:, 0], lo[1] + n_k * (hi[1] - lo[1])], axis=1)
 
 
-def _maccepa_torque_field(expert: Plant, unit: Maccepa, q0_max: float,
-                          grid: int) -> tuple[np.ndarray, np.ndarray]:
+def _maccepa_torque_field(expert: Plant, unit: Plant, q0_max: float,
+                          grid: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Expert torques and unit-kappa MACCEPA torques on a grid of expert commands u_e and joint
     angles q in [-q0_max, q0_max] (qdot = 0). The MACCEPA is commanded to the expert's
     normalised features (the feature route's correspondence); that command does not depend on
@@ -145,7 +195,9 @@ def calibrate_maccepa(
     grid: int = 21,
     **maccepa_params: Any,
 ) -> MaccepaCalibration:
-    """u1_max = targets.q0_max and the spring constant kappa by ``criterion``:
+    """The MACCEPA with u1_max = targets.q0_max and the spring constant kappa by ``criterion``.
+
+    The criteria:
 
     - "stiffness": k(u1 = 0, u2 = u2_max) = targets.k_max (the stiffness ranges match);
     - "torque": kappa minimises the squared mismatch between the expert's torque and the
@@ -158,8 +210,30 @@ def calibrate_maccepa(
       "similar capabilities in terms of the approximate torque, equilibrium position, and
       stiffness ranges".
 
-    Other MACCEPA parameters (B, C, r, u2 range, inertia, damping) are taken from
-    ``maccepa_params`` or the defaults.
+    Parameters
+    ----------
+    targets : CapabilityTargets, optional
+        Default: :func:`capability_targets` of the expert.
+    expert : impedance_transfer.plants.Plant, optional
+        The expert; needed by "torque" (default ``HumanWrist()`` there) and, when given, used
+        to report the torque mismatch.
+    criterion : {'stiffness', 'torque'}, optional
+        What kappa matches.
+    grid : int, optional
+        Grid points per axis of the torque field (>= 3).
+    **maccepa_params
+        Other MACCEPA parameters (B, C, r, u2 range, inertia, damping); default: the
+        defaults.
+
+    Returns
+    -------
+    MaccepaCalibration
+
+    Raises
+    ------
+    ValueError
+        If ``criterion`` is unknown, ``grid`` is below 3, a target is not positive, or the
+        MACCEPA has no stiffness at full pretension.
     """
     if criterion not in MACCEPA_CRITERIA:
         raise ValueError(f"criterion must be one of {MACCEPA_CRITERIA}, got {criterion!r}")
@@ -194,12 +268,19 @@ def calibrate_maccepa(
 class SEAFitSettings:
     """Nelder-Mead fit of the SEA geometry.
 
-    q0_target: the equilibrium range +-q0_target [rad] (MODELS.md: 1 rad).
-    grids: command grids per axis of the range computations inside the fit (each one's
-        extremes are refined by projected gradient in C++; the union of a few interleaved
-        coarse grids is cheap and much harder to fool than one). The result is checked on the
+    Parameters
+    ----------
+    q0_target : float, optional
+        The equilibrium range +-q0_target [rad] (``docs/models.md``: 1 rad).
+    grids : tuple of int, optional
+        Command grids per axis of the range computations inside the fit (each one's extremes
+        are refined by projected gradient in C++; the union of a few interleaved coarse grids
+        is cheap and much harder to fool than one). The result is checked on the
         full-resolution ranges afterwards (``SEAFit.relative_error``).
-    xatol, fatol, max_evaluations: Nelder-Mead stopping rules (log-parameters, objective).
+    xatol, fatol : float, optional
+        Nelder-Mead tolerances on the log-parameters and on the objective.
+    max_evaluations : int, optional
+        Nelder-Mead's budget of objective evaluations (and iterations).
     """
 
     q0_target: float = 1.0
@@ -211,7 +292,27 @@ class SEAFitSettings:
 
 @dataclass(frozen=True)
 class SEAFit:
-    """Fitted SEA parameters, the relative errors of the achieved ranges, and solver info."""
+    """Fitted SEA parameters, the relative errors of the achieved ranges, and solver info.
+
+    Parameters
+    ----------
+    params : dict
+        The fitted L, h, d, a, kappa, s0.
+    targets : CapabilityTargets
+        The stiffness targets.
+    q0_target : float
+        The equilibrium target [rad].
+    ranges : impedance_transfer.plants.FeatureRanges
+        The fitted SEA's full-resolution ranges.
+    relative_error : dict
+        "k_min", "k_max", "q0_max": achieved / target - 1, at full resolution.
+    evaluations : int
+        Objective evaluations.
+    status : str
+        "converged", or why Nelder-Mead stopped.
+    start : dict, optional
+        The parameters the fit started from.
+    """
 
     params: dict[str, float]
     targets: CapabilityTargets
@@ -222,13 +323,25 @@ class SEAFit:
     status: str
     start: dict[str, float] = field(default_factory=dict)
 
-    def plant(self, **overrides: Any) -> EdinburghSEA:
+    def plant(self, **overrides: Any) -> Plant:
+        """The fitted Edinburgh SEA.
+
+        Parameters
+        ----------
+        **overrides
+            Further parameters by name.
+
+        Returns
+        -------
+        impedance_transfer.plants.Plant
+            An ``EdinburghSEA``.
+        """
         kw: dict[str, Any] = dict(self.params)
         kw.update(overrides)
         return EdinburghSEA(**kw)
 
 
-def _edge_commands(n: int = 41, lo: float = 0.0, hi: float = np.pi) -> np.ndarray:
+def _edge_commands(n: int = 41, lo: float = 0.0, hi: float = np.pi) -> NDArray[np.float64]:
     g = np.linspace(lo, hi, n)
     c, z = np.full(n, lo), np.full(n, hi)
     return np.concatenate([np.stack(e, axis=1) for e in ((g, c), (g, z), (c, g), (z, g))])
@@ -237,7 +350,7 @@ def _edge_commands(n: int = 41, lo: float = 0.0, hi: float = np.pi) -> np.ndarra
 _EDGE_COMMANDS = _edge_commands()
 
 
-def _sea_ranges(params: dict[str, float], grids: tuple[int, ...]) -> np.ndarray | None:
+def _sea_ranges(params: dict[str, float], grids: tuple[int, ...]) -> NDArray[np.float64] | None:
     """(k_min, k_max, q0_max) over the union of a few coarse, interleaved command grids (each
     refined by projected gradient in C++): a single coarse grid lets the fit hide a narrow
     stiffness dip between its points."""
@@ -267,7 +380,25 @@ def fit_edinburgh_sea(
     """Fit L, h, d, a, kappa, s0 so that k spans [targets.k_min, targets.k_max] and q0 spans
     +-q0_target over the box (Nelder-Mead on squared relative errors, log-parameters).
 
-    start: initial parameters (default: the hardware device, EdinburghSEA.hardware()).
+    Parameters
+    ----------
+    targets : CapabilityTargets, optional
+        Default: :func:`capability_targets` of the default wrist.
+    settings : SEAFitSettings, optional
+        Default ``SEAFitSettings()``.
+    start : dict, optional
+        Initial values of some or all of the fit parameters; the others (by default all)
+        from the hardware device, ``EdinburghSEA.preset("hardware")``.
+
+    Returns
+    -------
+    SEAFit
+
+    Raises
+    ------
+    ValueError
+        If ``q0_target`` is not positive, a grid is below 3, or ``start`` names another
+        parameter or a value that is not positive and finite.
     """
     t = capability_targets() if targets is None else targets
     s = SEAFitSettings() if settings is None else settings
@@ -275,7 +406,7 @@ def fit_edinburgh_sea(
         raise ValueError(f"q0_target must be positive [rad], got {s.q0_target!r}")
     if not s.grids or min(s.grids) < 3:
         raise ValueError(f"grids must hold grid sizes >= 3, got {s.grids!r}")
-    hw = EdinburghSEA.hardware().params
+    hw = EdinburghSEA.preset("hardware").params
     p0 = {n: float(hw[n]) for n in SEA_FIT_PARAMETERS}
     if start is not None:
         unknown = set(start) - set(SEA_FIT_PARAMETERS)
@@ -288,7 +419,7 @@ def fit_edinburgh_sea(
             raise ValueError(f"start parameters must be positive and finite, got {bad}")
     goal = np.array([t.k_min, t.k_max, s.q0_target])
 
-    def objective(x: np.ndarray) -> float:
+    def objective(x: NDArray[np.float64]) -> float:
         v = _sea_ranges(dict(zip(SEA_FIT_PARAMETERS, np.exp(x))), tuple(s.grids))
         if v is None:
             return 1e3  # invalid geometry: outside the feasible set
@@ -320,14 +451,20 @@ def fit_edinburgh_sea(
 
 
 def shipped_sea_geometry() -> dict[str, float]:
-    """The EdinburghSEA default geometry (MODELS.md), as a start for the fit."""
+    """The EdinburghSEA default geometry (``docs/models.md``), as a start for the fit.
+
+    Returns
+    -------
+    dict
+        L, h, d, a, kappa, s0 of ``EdinburghSEA()``.
+    """
     p = EdinburghSEA().params
     return {n: float(p[n]) for n in SEA_FIT_PARAMETERS}
 
 
 #: Equilibrium range [rad] the SEA is fitted to when the expert's is wider: the printed wrist's
-#: +-1.857 rad is beyond what the SEA geometry reaches (about +-1.48 rad), and MODELS.md's
-#: documented fit uses +-1 rad.
+#: +-1.857 rad is beyond what the SEA geometry reaches (about +-1.48 rad), and the fit of
+#: ``docs/models.md`` uses +-1 rad.
 SEA_Q0_LIMIT = 1.0
 
 
@@ -345,15 +482,33 @@ def calibrated_robots(
     """The two robots of the simulation study, calibrated to ``expert`` (default: the wrist).
 
     The MACCEPA's kappa and u1 range are computed from the expert's ranges. The SEA is the fit
-    started from the shipped geometry (MODELS.md's solution; the fit polishes it onto the exact
-    targets): from the hardware start Nelder-Mead reaches other exact solutions of the coarse
-    objective whose stiffness dips below the target between grid points (see the module
-    docstring), so the study does not take that path. q0_target: the SEA's equilibrium range
-    [rad]; None = the expert's own, capped at ``SEA_Q0_LIMIT``. maccepa_criterion: what the
-    MACCEPA's kappa matches, "stiffness" or "torque" (``calibrate_maccepa``).
+    started from the shipped geometry (the solution of ``docs/models.md``; the fit polishes it
+    onto the exact targets): from the hardware start Nelder-Mead reaches other exact solutions
+    of the coarse objective whose stiffness dips below the target between grid points (see the
+    module docstring), so the study does not take that path. The SEA fit (about a second) is
+    cached per (expert ranges, q0_target).
 
-    Returns ({"edinburgh_sea": ..., "maccepa": ...}, a JSON-ready record of the calibration).
-    The SEA fit (about a second) is cached per (expert ranges, q0_target).
+    Parameters
+    ----------
+    q0_target : float, optional
+        The SEA's equilibrium range [rad]; None: the expert's own, capped at
+        ``SEA_Q0_LIMIT``.
+    expert : impedance_transfer.plants.Plant, optional
+        Default ``HumanWrist()``.
+    maccepa_criterion : {'stiffness', 'torque'}, optional
+        What the MACCEPA's kappa matches (:func:`calibrate_maccepa`).
+
+    Returns
+    -------
+    robots : dict
+        "edinburgh_sea" and "maccepa" -> the calibrated plants.
+    record : dict
+        A JSON-ready record of the calibration.
+
+    Raises
+    ------
+    ValueError
+        If ``q0_target`` is not positive, or as for :func:`calibrate_maccepa`.
     """
     e = HumanWrist() if expert is None else expert
     t = capability_targets(e)

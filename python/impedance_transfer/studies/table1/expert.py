@@ -1,16 +1,18 @@
 """The expert (human wrist) of the simulation study, in two regimes.
 
-- ``printed``: the wrist with the parameters printed in the paper (MODELS.md). Its optimal hitting
-  movement for eq. (33) costs about -0.11, not the paper's -0.026: the printed muscles are strong
-  enough to wind up to about -85 deg and hit at about 46 rad/s (the paper's cost implies about 10).
+- ``printed``: the wrist with the parameters printed in the paper (``docs/models.md``). Its
+  optimal hitting movement for eq. (33) costs about -0.11, not the paper's -0.026: the printed
+  muscles are strong enough to wind up to about -85 deg and hit at about 46 rad/s (the paper's
+  cost implies about 10).
 - ``paper_cost``: the same wrist with the one parameter the paper itself calls free, the muscle
   extension coefficient g_r (Sec. IV-C: "manually adjusted"), chosen so that the expert's mean
   optimal cost over a fixed grid of start states spanning the study's start range equals the
   paper's -0.026 (Brent's method on g_r; the cost rises monotonically as g_r shrinks). The grid,
-  not the seeded demonstrations, so that every seed and the quick study share one expert. That g_r is about 0.012 m instead of 0.05 m; the
-  equilibrium range shrinks to about +-0.45 rad and the movement to a short back-swing and a
-  hit at about 10 rad/s, the regime the paper's Table I describes. Some printed value is off
-  (MODELS.md); g_r is our choice of which, not a claim about the paper.
+  not the seeded demonstrations, so that every seed and the quick study share one expert. That
+  g_r is about 0.012 m instead of 0.05 m; the equilibrium range shrinks to about +-0.45 rad and
+  the movement to a short back-swing and a hit at about 10 rad/s, the regime the paper's
+  Table I describes. Some printed value is off (``docs/models.md``); g_r is our choice of
+  which, not a claim about the paper.
 
 The regime changes only the expert; the robots are then calibrated to it as in either case
 (``calibration.calibrated_robots``).
@@ -22,10 +24,12 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from ... import ilqg
 from ...hitting import HittingTask, solve_hitting
-from ...plants import HumanWrist
+from ...plants import HumanWrist, Plant
 
 #: The regimes ``expert_for`` knows.
 EXPERT_REGIMES = ("printed", "paper_cost")
@@ -35,7 +39,19 @@ PAPER_EXPERT_COST = -0.026
 
 @dataclass(frozen=True)
 class ExpertFit:
-    """g_r [m] of the wrist whose mean optimal cost over the starts equals ``target``."""
+    """g_r [m] of the wrist whose mean optimal cost over the starts equals ``target``.
+
+    Parameters
+    ----------
+    g_r : float
+        The fitted extension coefficient of both muscles [m].
+    mean_cost : float
+        The wrist's mean optimal cost (33) at that g_r.
+    target : float
+        The cost it was fitted to.
+    evaluations : int
+        Mean-cost evaluations (ILQG batches) of the fit.
+    """
 
     g_r: float
     mean_cost: float
@@ -43,13 +59,35 @@ class ExpertFit:
     evaluations: int
 
     def as_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
         return {"g_r": self.g_r, "mean_cost": self.mean_cost, "target": self.target,
                 "evaluations": self.evaluations}
 
 
-def mean_optimal_cost(expert: HumanWrist, X0: np.ndarray, task: HittingTask,
-                      settings: Any = None) -> float:
-    """Mean over the start states of the expert's ILQG-optimal cost (33) with the task weights."""
+def mean_optimal_cost(expert: Plant, X0: ArrayLike, task: HittingTask,
+                      settings: ilqg.IlqgSettings | None = None) -> float:
+    """Mean over the start states of the expert's ILQG-optimal cost (33) with the task weights.
+
+    Parameters
+    ----------
+    expert : impedance_transfer.plants.Plant
+        The wrist.
+    X0 : array_like
+        Start states, shape ``(B, 2)``.
+    task : HittingTask
+        The task, with its weights.
+    settings : IlqgSettings, optional
+        ILQG settings.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    RuntimeError
+        If ILQG fails from a start state.
+    """
     sol = solve_hitting(expert, X0, task.weights, task, settings=settings)
     if not np.all(sol.ok):
         raise RuntimeError(f"ILQG failed on the expert for {int(np.sum(~sol.ok))} start(s): "
@@ -59,15 +97,41 @@ def mean_optimal_cost(expert: HumanWrist, X0: np.ndarray, task: HittingTask,
 
 def fit_wrist_to_cost(
     target: float,
-    X0: Any,
+    X0: ArrayLike,
     task: HittingTask | None = None,
     bracket: tuple[float, float] = (0.004, 0.05),
-    settings: Any = None,
+    settings: ilqg.IlqgSettings | None = None,
     xtol: float = 1e-7,
 ) -> ExpertFit:
     """g_r (both muscles alike) such that the wrist's mean optimal cost over X0 equals target.
 
-    bracket: g_r interval [m] searched; the cost at its ends must straddle ``target``.
+    Parameters
+    ----------
+    target : float
+        The mean cost (33) to reach.
+    X0 : array_like
+        Start states, shape ``(B, 2)``.
+    task : HittingTask, optional
+        Default ``HittingTask()``.
+    bracket : tuple of float, optional
+        The g_r interval [m] searched (Brent's method); the cost at its ends must straddle
+        ``target``.
+    settings : IlqgSettings, optional
+        ILQG settings.
+    xtol : float, optional
+        Tolerance on g_r [m].
+
+    Returns
+    -------
+    ExpertFit
+
+    Raises
+    ------
+    ValueError
+        If ``target`` is not finite, the bracket is not 0 < low < high, or the cost does not
+        cross ``target`` over the bracket.
+    RuntimeError
+        If ILQG fails on the expert.
     """
     task = HittingTask() if task is None else task
     X0 = np.atleast_2d(np.asarray(X0, dtype=float))
@@ -91,18 +155,54 @@ def fit_wrist_to_cost(
     return ExpertFit(g_r=g, mean_cost=gap(g) + target, target=float(target), evaluations=calls)
 
 
-def start_grid(start_deg: tuple[float, float] = (-20.0, 0.0), n: int = 21) -> np.ndarray:
-    """n start states (q, qdot = 0) evenly spread over start_deg [deg]."""
+def start_grid(start_deg: tuple[float, float] = (-20.0, 0.0), n: int = 21) -> NDArray[np.float64]:
+    """Start states at rest evenly spread over a range of angles.
+
+    Parameters
+    ----------
+    start_deg : tuple of float, optional
+        (low, high) [deg].
+    n : int, optional
+        Number of start states.
+
+    Returns
+    -------
+    numpy.ndarray
+        (q [rad], qdot = 0), shape ``(n, 2)``.
+    """
     q = np.deg2rad(np.linspace(float(start_deg[0]), float(start_deg[1]), int(n)))
     return np.stack([q, np.zeros_like(q)], axis=1)
 
 
 def expert_for(regime: str, start_deg: tuple[float, float] = (-20.0, 0.0),
-               task: HittingTask | None = None, settings: Any = None,
-               target: float = PAPER_EXPERT_COST) -> tuple[HumanWrist, dict[str, Any]]:
+               task: HittingTask | None = None, settings: ilqg.IlqgSettings | None = None,
+               target: float = PAPER_EXPERT_COST) -> tuple[Plant, dict[str, Any]]:
     """The study's expert in ``regime`` and a JSON-ready record of how it was made.
 
-    start_deg: the study's start range; "paper_cost" fits g_r on ``start_grid(start_deg)``.
+    Parameters
+    ----------
+    regime : {'printed', 'paper_cost'}
+        See the module docstring.
+    start_deg : tuple of float, optional
+        The study's start range [deg]; "paper_cost" fits g_r on ``start_grid(start_deg)``.
+    task : HittingTask, optional
+        Default ``HittingTask()``.
+    settings : IlqgSettings, optional
+        ILQG settings of the fit.
+    target : float, optional
+        The mean cost "paper_cost" fits g_r to.
+
+    Returns
+    -------
+    expert : impedance_transfer.plants.Plant
+        The wrist (a ``HumanWrist``).
+    record : dict
+        The regime and its g_r (with the fit's details for "paper_cost").
+
+    Raises
+    ------
+    ValueError
+        If ``regime`` is unknown, or as for :func:`fit_wrist_to_cost`.
     """
     if regime == "printed":
         wrist = HumanWrist()

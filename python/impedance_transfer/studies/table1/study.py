@@ -2,8 +2,8 @@
 
 Expert: the wrist, cost (33) with the paper's weights, demonstrations by ILQG from
 q(0) ~ U[-20, 0] deg, qdot(0) = 0 (seeded), in one of two regimes (:mod:`.expert`):
-"printed" (MODELS.md's parameters, the default) or "paper_cost" (g_r fitted so that the
-expert's mean cost is the paper's -0.026). Robots: the Edinburgh SEA and the MACCEPA,
+"printed" (the parameters of ``docs/models.md``, the default) or "paper_cost" (g_r fitted so
+that the expert's mean cost is the paper's -0.026). Robots: the Edinburgh SEA and the MACCEPA,
 calibrated to that expert by ``calibration.calibrated_robots`` (computed, not typed in).
 MWAL (Algorithm 1, P = 150) learns the weights on the expert's dynamics, pooled over the
 demonstrations and per demonstration. Evaluation on fresh random start states: the expert's
@@ -12,12 +12,13 @@ inverse-optimal route solves ILQG on each robot with the learnt weights. Every r
 is scored with the true expert cost (33) (``hitting.hitting_values``, ILQG's discretisation).
 
 Per-regime defaults (``REGIME_DEFAULTS``; each can be set explicitly):
+
 - printed: MWAL alpha = -1e4, not the paper's -300: the printed wrist hits at about 46 rad/s,
   the impact velocity dominates the footnote-11 normalised value vectors, the normalised value
   differences are ~1e-3 .. 1e-6 and at -300 the weights barely move in 150 iterations
   (55 -> 50 deg from the truth, value gap 1e-4); -1e4 is the rate with the smallest final value
-  gap |e_hat - p_hat| (a criterion that needs no true weights; 3e-6, 4.4 deg), -2e4 overshoots
-  onto (1, 0, 0). MACCEPA kappa by the stiffness range (MODELS.md).
+  gap, the norm of e_hat - p_hat (a criterion that needs no true weights; 3e-6, 4.4 deg), -2e4
+  overshoots onto (1, 0, 0). MACCEPA kappa by the stiffness range (``docs/models.md``).
 - paper_cost: the paper's alpha = -300 (weights about 2 deg from the truth) and the MACCEPA's
   kappa by the torque criterion (the paper's "similar capabilities in terms of the approximate
   torque, equilibrium position, and stiffness ranges"; by stiffness the MACCEPA is about twice
@@ -36,11 +37,20 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
 from ... import ilqg
 from ...hitting import BASIS_NAMES, HittingSolution, HittingTask, hitting_values, solve_hitting
-from ...mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
+from ...mwal import (
+    Demonstrations,
+    ForwardResult,
+    ForwardSolver,
+    MWALResult,
+    MWALSettings,
+    mwal,
+    weight_error,
+)
 from ...plants import Plant
 from ...plotting import plot_fig5, plot_fig6
 from ...transfer import (
@@ -55,7 +65,7 @@ from .calibration import MACCEPA_CRITERIA, calibrated_robots
 from .expert import EXPERT_REGIMES, expert_for
 
 #: Table I of the paper (mean, sd), and the expert's demonstration cost.
-PAPER = {
+PAPER: dict[str, Any] = {
     "expert": (-0.026, 0.002),
     "edinburgh_sea": {"direct": (-0.014, 0.005), "feature": (-0.017, 0.007),
                       "inverse_optimal": (-0.027, 0.004)},
@@ -79,7 +89,43 @@ REGIME_DEFAULTS: dict[str, dict[str, Any]] = {
 
 @dataclass(frozen=True)
 class Table1Settings:
-    """Study size and parameters (defaults: the paper's Sec. IV-A)."""
+    """Study size and parameters (defaults: the paper's Sec. IV-A).
+
+    Parameters
+    ----------
+    seed : int, optional
+        Seed of the start states.
+    n_demonstrations : int, optional
+        J, the expert's demonstrations.
+    n_evaluation : int, optional
+        Fresh start states the routes are scored on.
+    start_deg : tuple of float, optional
+        The start angles' range (low, high) [deg].
+    mwal_iterations : int, optional
+        P, MWAL's iterations.
+    alpha : float, optional
+        MWAL's rate (cost convention, negative); None: the regime's (``REGIME_DEFAULTS``).
+    per_demonstration : bool, optional
+        Also run one MWAL chain per demonstration.
+    task : HittingTask, optional
+        The hitting task (eq. 33).
+    feature : FeatureTransferSettings, optional
+        The feature route's tracker use.
+    expert : {'printed', 'paper_cost'}, optional
+        The expert regime (:mod:`.expert`).
+    sea_q0_target : float, optional
+        The SEA's equilibrium range [rad]; None: the expert's own, capped at 1 rad
+        (``calibration.SEA_Q0_LIMIT``; the printed wrist's +-1.857 rad is beyond the SEA's
+        reach).
+    maccepa_calibration : {'torque', 'stiffness'}, optional
+        What the MACCEPA's spring constant matches: the expert's torques under the feature
+        correspondence, or the expert's stiffness range (:mod:`.calibration`); None: the
+        regime's.
+    reach_tolerance_deg : float, optional
+        How close to q* [deg] a terminal angle counts as reaching it.
+    ilqg_gradient_tolerance : float, optional
+        ILQG's projected-gradient tolerance.
+    """
 
     seed: int = 0
     n_demonstrations: int = 20
@@ -106,22 +152,52 @@ class Table1Settings:
     ilqg_gradient_tolerance: float = 1e-8
 
     def resolved(self, name: str) -> Any:
-        """The setting ``name`` with None replaced by the expert regime's default."""
+        """The setting ``name`` with None replaced by the expert regime's default.
+
+        Parameters
+        ----------
+        name : str
+            "alpha" or "maccepa_calibration" (or any other setting, returned as it is).
+
+        Returns
+        -------
+        object
+        """
         v = getattr(self, name)
         return REGIME_DEFAULTS[self.expert][name] if v is None else v
 
-    def ilqg_settings(self) -> Any:
+    def ilqg_settings(self) -> ilqg.IlqgSettings:
+        """The ILQG settings of the study's solves."""
         return ilqg.IlqgSettings(gradient_tolerance=self.ilqg_gradient_tolerance)
 
     @classmethod
     def quick(cls, seed: int = 0, **overrides: Any) -> Table1Settings:
         """A reduced study for CI: 6 demonstrations, 12 evaluation starts (MWAL's full P = 150:
-        at the paper's alpha = -300, 60 iterations leave the weights short of converged)."""
+        at the paper's alpha = -300, 60 iterations leave the weights short of converged).
+
+        Parameters
+        ----------
+        seed : int, optional
+            Seed of the start states.
+        **overrides
+            Other settings by name.
+
+        Returns
+        -------
+        Table1Settings
+        """
         kw: dict[str, Any] = {"n_demonstrations": 6, "n_evaluation": 12}
         kw.update(overrides)
         return cls(seed=seed, **kw)
 
     def validate(self) -> None:
+        """Check the settings.
+
+        Raises
+        ------
+        ValueError
+            If a setting is out of range or unknown.
+        """
         if self.expert not in EXPERT_REGIMES:
             raise ValueError(f"expert must be one of {EXPERT_REGIMES}, got {self.expert!r}")
         for name in ("n_demonstrations", "n_evaluation", "mwal_iterations"):
@@ -145,7 +221,23 @@ class Table1Settings:
 
 @dataclass
 class Table1Result:
-    """Everything the study computed: the JSON summary, trajectories for the figures, MWAL."""
+    """Everything the study computed: the JSON summary, trajectories for the figures, MWAL.
+
+    Parameters
+    ----------
+    summary : dict
+        What :func:`summarise` returns (the content of table1.json).
+    seconds : dict
+        Wall time of each stage [s].
+    examples : dict
+        "expert" and "ROBOT/ROUTE" -> the trajectory from the first evaluation start.
+    mwal_pooled : MWALResult
+        MWAL over all demonstrations.
+    mwal_per_demonstration : MWALResult or None
+        One chain per demonstration (None unless ``per_demonstration``).
+    plants : dict, optional
+        "expert" and the robots' names -> the plants.
+    """
 
     summary: dict[str, Any]
     seconds: dict[str, float]
@@ -155,22 +247,71 @@ class Table1Result:
     plants: dict[str, Plant] = field(default_factory=dict)  # "expert" and the robots
 
 
-def stats(values: Any) -> dict[str, float | int]:
+def stats(values: ArrayLike) -> dict[str, float | int]:
+    """Mean, sample standard deviation (0 for one value) and count.
+
+    Parameters
+    ----------
+    values : array_like
+        The values.
+
+    Returns
+    -------
+    dict
+        "mean", "sd", "n".
+    """
     v = np.asarray(values, dtype=float)
     return {"mean": float(np.mean(v)), "sd": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
             "n": int(v.size)}
 
 
-def start_states(rng: np.random.Generator, n: int, start_deg: tuple[float, float]) -> np.ndarray:
+def start_states(
+    rng: np.random.Generator, n: int, start_deg: tuple[float, float]
+) -> NDArray[np.float64]:
+    """Random start states at rest, q(0) ~ U[start_deg] (Sec. IV-A).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The random generator.
+    n : int
+        Number of start states.
+    start_deg : tuple of float
+        (low, high) [deg].
+
+    Returns
+    -------
+    numpy.ndarray
+        (q [rad], qdot = 0), shape ``(n, 2)``.
+    """
     q = np.deg2rad(rng.uniform(start_deg[0], start_deg[1], n))
     return np.stack([q, np.zeros(n)], axis=1)
 
 
-def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
-    """MWAL's step 6 on ``plant``: batched ILQG (``ilqg.IlqgSettings`` or None), warm started per
-    start state from the previous iteration."""
+def ilqg_forward(
+    plant: Plant, task: HittingTask, settings: ilqg.IlqgSettings | None = None
+) -> ForwardSolver:
+    """MWAL's step 6 on ``plant``: batched ILQG, warm started per start state from the
+    previous iteration.
 
-    def forward(weights: np.ndarray, x0: np.ndarray, warm: Any) -> ForwardResult:
+    Parameters
+    ----------
+    plant : impedance_transfer.plants.Plant
+        The model the policies are optimal for.
+    task : HittingTask
+        Target, horizon and time step (its weights are MWAL's).
+    settings : IlqgSettings, optional
+        ILQG settings.
+
+    Returns
+    -------
+    ForwardSolver
+        The forward solver for :func:`impedance_transfer.mwal.mwal`.
+    """
+
+    def forward(
+        weights: NDArray[np.float64], x0: NDArray[np.float64], warm: Any
+    ) -> ForwardResult:
         sol = solve_hitting(plant, x0, weights, task, u_init=warm, settings=settings)
         return ForwardResult(psi=sol.psi, warm_start=sol.controls, states=sol.states,
                              controls=sol.controls, ok=sol.ok)
@@ -179,6 +320,26 @@ def ilqg_forward(plant: Plant, task: HittingTask, settings: Any = None):
 
 
 def run(settings: Table1Settings | None = None, progress: bool = False) -> Table1Result:
+    """Run the study: calibration, demonstrations, MWAL, the three routes, the scores.
+
+    Parameters
+    ----------
+    settings : Table1Settings, optional
+        Default ``Table1Settings()`` (the paper's sizes).
+    progress : bool, optional
+        A progress bar on stderr.
+
+    Returns
+    -------
+    Table1Result
+
+    Raises
+    ------
+    ValueError
+        If the settings are invalid.
+    RuntimeError
+        If ILQG fails on the expert while fitting the "paper_cost" regime.
+    """
     s = Table1Settings() if settings is None else settings
     s.validate()
     task = s.task
@@ -217,7 +378,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     # MWAL on the expert's dynamics (pooled, and one chain per demonstration).
     t0 = time.perf_counter()
 
-    def bases(X: np.ndarray, U: np.ndarray) -> np.ndarray:
+    def bases(X: NDArray[np.float64], U: NDArray[np.float64]) -> NDArray[np.float64]:
         return hitting_values(expert, X, U, task)
 
     forward = ilqg_forward(expert, task, ils)
@@ -283,7 +444,7 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
 
 def summarise(
     s: Table1Settings,
-    w_true: np.ndarray,
+    w_true: NDArray[np.float64],
     demo: HittingSolution,
     pooled: MWALResult,
     per_demo: MWALResult | None,
@@ -291,6 +452,31 @@ def summarise(
     scored: dict[str, dict[str, list[RobotTrajectory]]],
     calibration: dict[str, Any],
 ) -> dict[str, Any]:
+    """The JSON summary of the study (table1.json without its ``seconds``).
+
+    Parameters
+    ----------
+    s : Table1Settings
+        The settings.
+    w_true : numpy.ndarray
+        The true weights of eq. (33).
+    demo : HittingSolution
+        The expert's demonstrations.
+    pooled, per_demo : MWALResult
+        MWAL pooled and per demonstration (None when not run).
+    expert_eval : list of RobotTrajectory
+        The expert's optimal trajectories from the evaluation starts.
+    scored : dict
+        Robot -> route -> the trajectories from the evaluation starts.
+    calibration : dict
+        The record of the robots' calibration and the expert.
+
+    Returns
+    -------
+    dict
+        Per robot and route the cost statistics and reach, the orderings, the learnt weights,
+        per-demonstration MWAL and the settings.
+    """
     tol = np.deg2rad(s.reach_tolerance_deg)
     angle, norm = weight_error(pooled.weights, w_true)
     out: dict[str, Any] = {
@@ -315,7 +501,7 @@ def summarise(
         out[name] = block
         means = {r: block[r]["mean"] for r in block}
         ordering[name] = {
-            "best_to_worst": sorted(means, key=means.get),
+            "best_to_worst": sorted(means, key=means.__getitem__),
             "inverse_optimal_beats_feature": means["inverse_optimal"] < means["feature"],
             "inverse_optimal_beats_direct": (means["inverse_optimal"] < means["direct"])
             if "direct" in means else None,
@@ -329,7 +515,8 @@ def summarise(
         "angle_deg": float(angle),
         "norm_error": float(norm),
         "mwal_status": pooled.status.name,
-        "angle_deg_history_every_10": pooled.history.angle_deg[::10, 0].tolist(),
+        "angle_deg_history_every_10": (None if pooled.history.angle_deg is None
+                                       else pooled.history.angle_deg[::10, 0].tolist()),
         "delta_w_last": float(pooled.history.delta_w[-1, 0]),
         "forward_failures": int(pooled.history.forward_failures.sum()),
     }
@@ -359,6 +546,20 @@ def summarise(
 
 
 def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
+    """The study as Markdown (table1.md): Table I beside the paper's numbers, and its checks.
+
+    Parameters
+    ----------
+    summary : dict
+        What :func:`summarise` returns.
+    seconds : dict
+        Wall time of each stage [s].
+
+    Returns
+    -------
+    str
+    """
+
     def cell(d: dict[str, Any] | None) -> str:
         return "-" if d is None else f"{d['mean']:.4f} ± {d['sd']:.4f}"
 
@@ -439,7 +640,7 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
         (
             "Absolute numbers differ from the paper: with the printed wrist parameters the "
             "expert's converged optimum is about -0.11, not -0.026 (impact velocity about 46 "
-            "rad/s; see README and MODELS.md); the ordering is what is compared. "
+            "rad/s; see README and docs/models.md); the ordering is what is compared. "
             "`--expert paper-cost` runs the study with g_r fitted to the paper's expert cost."
             if ex["regime"] == "printed" else
             "The expert's g_r is fitted so that its mean cost over a grid of starts equals the "
@@ -458,6 +659,7 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
     Parameters
     ----------
     result : Table1Result
+        What :func:`run` returns.
     out : Path
         Output folder (created).
 
@@ -513,6 +715,32 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
 
 def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True,
          expert: str = "printed") -> Table1Result:
+    """Run the study and write its files into ``out`` (:func:`write`).
+
+    Parameters
+    ----------
+    out : Path
+        Output folder (created).
+    quick : bool, optional
+        The reduced study (:meth:`Table1Settings.quick`).
+    seed : int, optional
+        Seed of the start states.
+    progress : bool, optional
+        A progress bar on stderr.
+    expert : {'printed', 'paper_cost'}, optional
+        The expert regime.
+
+    Returns
+    -------
+    Table1Result
+
+    Raises
+    ------
+    ValueError
+        If the settings are invalid.
+    OSError
+        If the folder or a file cannot be written.
+    """
     s = Table1Settings.quick(seed, expert=expert) if quick else Table1Settings(seed=seed,
                                                                               expert=expert)
     res = run(s, progress=progress)

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 import scipy.signal
+from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
 
 from ... import plants
@@ -23,14 +24,36 @@ __all__ = [
 
 
 def tracking_rmse(
-    t: np.ndarray,
-    target: np.ndarray,
-    realised: np.ndarray,
+    t: NDArray[np.float64],
+    target: NDArray[np.float64],
+    realised: NDArray[np.float64],
     ranges: plants.FeatureRanges,
     skip: float,
-) -> np.ndarray:
+) -> NDArray[np.float64]:
     """RMSE per feature of (realised - target), both normalised to [0, 1] by ``ranges``, over
-    t >= t[0] + skip."""
+    t >= t[0] + skip.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times [s], shape ``(T,)``.
+    target, realised : numpy.ndarray
+        Features in robot units, shape ``(T, NF)``.
+    ranges : impedance_transfer.plants.FeatureRanges
+        The robot's ranges.
+    skip : float
+        Start-up left out [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The normalised RMSE, shape ``(NF,)``.
+
+    Raises
+    ------
+    ValueError
+        If ``skip`` leaves no sample.
+    """
     keep = t >= t[0] + skip
     if not keep.any():
         raise ValueError(f"skip = {skip} s leaves no samples of a {t[-1] - t[0]:.3g} s run")
@@ -39,11 +62,31 @@ def tracking_rmse(
 
 
 def tracking_lag(
-    t: np.ndarray, target: np.ndarray, realised: np.ndarray, skip: float, max_lag: float
-) -> np.ndarray:
-    """Delay [s] of ``realised`` behind ``target`` per column: the argmax of their normalised
-    cross-correlation (means removed) over lags in [-max_lag, max_lag], after ``skip`` s.
-    NaN for a column without variation."""
+    t: NDArray[np.float64],
+    target: NDArray[np.float64],
+    realised: NDArray[np.float64],
+    skip: float,
+    max_lag: float,
+) -> NDArray[np.float64]:
+    """Delay of ``realised`` behind ``target`` per column: the argmax of their cross-correlation
+    (means removed) over lags in [-max_lag, max_lag], after ``skip`` s.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times [s], shape ``(T,)``, uniform.
+    target, realised : numpy.ndarray
+        Shape ``(T, NF)``.
+    skip : float
+        Start-up left out [s].
+    max_lag : float
+        Largest lag searched [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The lag of each column [s], shape ``(NF,)``; NaN for a column without variation.
+    """
     keep = t >= t[0] + skip
     dt = float(np.median(np.diff(t)))
     L = int(round(max_lag / dt))
@@ -62,15 +105,33 @@ def tracking_lag(
 
 
 def aligned_rmse(
-    t: np.ndarray,
-    target: np.ndarray,
-    realised: np.ndarray,
+    t: NDArray[np.float64],
+    target: NDArray[np.float64],
+    realised: NDArray[np.float64],
     ranges: plants.FeatureRanges,
     skip: float,
-    lag: np.ndarray,
-) -> np.ndarray:
-    """:func:`tracking_rmse` after shifting each realised column back by its lag [s] (the error
-    that remains once the delay is taken out); NaN lags count as zero."""
+    lag: NDArray[np.float64],
+) -> NDArray[np.float64]:
+    """:func:`tracking_rmse` after shifting each realised column back by its lag (the error
+    that remains once the delay is taken out); NaN lags count as zero.
+
+    Parameters
+    ----------
+    t, target, realised, ranges, skip
+        As for :func:`tracking_rmse`.
+    lag : numpy.ndarray
+        The lag of each column [s], shape ``(NF,)`` (:func:`tracking_lag`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The normalised RMSE, shape ``(NF,)``.
+
+    Raises
+    ------
+    ValueError
+        If ``skip`` leaves no sample.
+    """
     dt = float(np.median(np.diff(t)))
     out = []
     for j in range(target.shape[1]):
@@ -80,19 +141,60 @@ def aligned_rmse(
     return np.array(out)
 
 
-def command_grid(lower: np.ndarray, upper: np.ndarray, points: int) -> np.ndarray:
-    """All (points^S, S) commands of a regular grid over the box [lower, upper]."""
-    axes = [np.linspace(a, b, int(points)) for a, b in zip(lower, upper, strict=True)]
+def command_grid(lower: ArrayLike, upper: ArrayLike, points: int) -> NDArray[np.float64]:
+    """All commands of a regular grid over the box [lower, upper].
+
+    Parameters
+    ----------
+    lower, upper : array_like
+        The box corners, shape ``(S,)`` each.
+    points : int
+        Points per command.
+
+    Returns
+    -------
+    numpy.ndarray
+        The commands, shape ``(points ** S, S)``.
+
+    Raises
+    ------
+    ValueError
+        If ``lower`` and ``upper`` have different lengths.
+    """
+    lo, hi = np.atleast_1d(lower), np.atleast_1d(upper)
+    if lo.shape != hi.shape:
+        raise ValueError(f"lower and upper must have equal lengths, got {lo.shape} and {hi.shape}")
+    axes = [np.linspace(a, b, int(points)) for a, b in zip(lo, hi)]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
 
 
 def reachable_distance(
-    robot: plants.Plant, ranges: plants.FeatureRanges, target: np.ndarray, points: int
-) -> tuple[np.ndarray, np.ndarray]:
-    """Normalised distance (T,) of each target (T, NF) to the robot's reachable feature set,
-    and the nearest reachable features (T, NF) in robot units; the set is sampled at the
-    features of a ``points``-per-command grid over the command box (the grid spacing bounds
-    the resolution: distances below about 1 / points are sampling noise)."""
+    robot: plants.Plant, ranges: plants.FeatureRanges, target: ArrayLike, points: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Normalised distance of each target to the robot's reachable feature set.
+
+    The set is sampled at the features of a ``points``-per-command grid over the command box
+    (the grid spacing bounds the resolution: distances below about 1 / points are sampling
+    noise).
+
+    Parameters
+    ----------
+    robot : impedance_transfer.plants.Plant
+        The robot.
+    ranges : impedance_transfer.plants.FeatureRanges
+        Its ranges, which normalise the features.
+    target : array_like
+        Targets in robot units, shape ``(T, NF)``.
+    points : int
+        Grid points per command.
+
+    Returns
+    -------
+    distance : numpy.ndarray
+        Shape ``(T,)``.
+    nearest : numpy.ndarray
+        The nearest reachable features in robot units, shape ``(T, NF)``.
+    """
     lo, hi = robot.command_bounds
     phi = robot.features(command_grid(lo, hi, points))
     d, i = cKDTree(ranges.normalise(phi)).query(ranges.normalise(target))
@@ -100,21 +202,41 @@ def reachable_distance(
 
 
 def spike_match(
-    t: np.ndarray,
-    drive: np.ndarray,
-    response: np.ndarray,
+    t: NDArray[np.float64],
+    drive: NDArray[np.float64],
+    response: NDArray[np.float64],
     window: tuple[float, float],
     height: float,
     tolerance: float = 0.3,
 ) -> dict[str, Any]:
     """Peaks of ``drive`` (above ``height`` of its range) and of ``response`` inside ``window``;
-    each drive peak is matched when a response peak lies within ``tolerance`` s."""
+    each drive peak is matched when a response peak lies within ``tolerance`` s.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times [s], shape ``(T,)``.
+    drive, response : numpy.ndarray
+        The two signals, shape ``(T,)`` (e.g. co-contraction and stiffness).
+    window : tuple of float
+        (start, end) [s] searched.
+    height : float
+        Peak threshold as a fraction of the signal's range in the window.
+    tolerance : float, optional
+        Largest distance [s] of a matching response peak.
+
+    Returns
+    -------
+    dict
+        "drive_peaks" and "response_peaks" (times [s]) and "matched" (the number of drive
+        peaks with a response peak).
+    """
     m = (t >= window[0]) & (t < window[1])
     if m.sum() < 3:
         return {"drive_peaks": [], "response_peaks": [], "matched": 0}
     dt = float(np.median(np.diff(t)))
 
-    def peaks(x: np.ndarray) -> np.ndarray:
+    def peaks(x: NDArray[np.float64]) -> NDArray[np.float64]:
         x = x[m]
         lo, hi = float(x.min()), float(x.max())
         if hi - lo < 1e-12:

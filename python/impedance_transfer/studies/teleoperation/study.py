@@ -34,9 +34,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from tqdm import tqdm
 
 from ... import emg, plants, plotting
+from ...emg import Normaliser
 from ...tracker import Tracker, TrackerSettings, TrackerStatus
 from .metrics import aligned_rmse, reachable_distance, spike_match, tracking_lag, tracking_rmse
 
@@ -60,14 +62,37 @@ __all__ = [
 class TeleopSettings:
     """Study settings; defaults follow Sec. IV-B where the paper gives values.
 
-    control_dt: tracker / simulation period [s]; kappa_p: tracking gain of eq. 18 [1/s] (time
-    constant 1 / kappa_p = 20 ms, well inside the servo lag); servo: simulate servo lag;
-    servo_alpha: its bandwidth (MODELS.md: about 25 1/s, fitted on one MACCEPA); rate_limit:
-    largest commanded servo speed [rad/s] (None = unlimited; default 2 pi rad/s, i.e. 60 deg
-    in 0.17 s, a typical hobby-servo figure and a free choice); skip: start-up excluded from
-    the RMSE [s]; max_lag: largest lag searched by the cross-correlation [s]; causal: the online
-    (causal) envelope filter, else zero-phase; robots: REGISTRY names tracked; reach_grid:
-    points per command of the grid that samples the reachable (q0, k) set.
+    Parameters
+    ----------
+    control_dt : float, optional
+        Tracker and simulation period [s].
+    kappa_p : float, optional
+        Tracking gain of eq. 18 [1/s] (time constant 1 / kappa_p = 20 ms, well inside the
+        servo lag).
+    servo : bool, optional
+        Simulate servo lag.
+    servo_alpha : float, optional
+        Its bandwidth [1/s] (``docs/models.md``: about 25 1/s, fitted on one MACCEPA).
+    rate_limit : float or None, optional
+        Largest commanded servo speed [rad/s] (None: unlimited; default 2 pi rad/s, i.e.
+        60 deg in 0.17 s, a typical hobby-servo figure and a free choice).
+    reach_grid : int, optional
+        Points per command of the grid that samples the reachable (q0, k) set.
+    skip : float, optional
+        Start-up excluded from the RMSE [s].
+    max_lag : float, optional
+        Largest lag searched by the cross-correlation [s].
+    causal : bool, optional
+        The online (causal) envelope filter, else zero-phase.
+    robots : tuple of str, optional
+        ``plants.ROBOTS`` names tracked.
+    filter : impedance_transfer.emg.FilterSettings, optional
+        The envelope filter.
+
+    Raises
+    ------
+    ValueError
+        If a setting is out of range or a robot unknown.
     """
 
     control_dt: float = 1e-3
@@ -102,16 +127,45 @@ class TeleopSettings:
 
 @dataclass(frozen=True)
 class EmgInput:
-    """Raw EMG (flexor, extensor) with the levels that normalise it, and protocol phases [s]."""
+    """Raw EMG (flexor, extensor) with the levels that normalise it, and protocol phases.
+
+    Parameters
+    ----------
+    recording : impedance_transfer.emg.EmgRecording
+        The raw EMG, channels (flexor, extensor).
+    normaliser : impedance_transfer.emg.Normaliser
+        Its rest and m.v.c. levels.
+    phases : dict
+        Phase name -> (start, end) [s].
+    true_activation : numpy.ndarray, optional
+        The true activations, shape ``(N, 2)``, for synthetic input.
+    description : str, optional
+        Where the input came from.
+    """
 
     recording: emg.EmgRecording
-    normaliser: emg.Normaliser
+    normaliser: Normaliser
     phases: dict[str, tuple[float, float]]
-    true_activation: np.ndarray | None = None
+    true_activation: NDArray[np.float64] | None = None
     description: str = ""
 
     def cropped(self, duration: float | None) -> EmgInput:
-        """The first ``duration`` s (all of it when None or longer)."""
+        """The first ``duration`` s (all of it when None or longer).
+
+        Parameters
+        ----------
+        duration : float or None
+            [s].
+
+        Returns
+        -------
+        EmgInput
+
+        Raises
+        ------
+        ValueError
+            If ``duration`` is not positive.
+        """
         if duration is None:
             return self
         d = float(duration)
@@ -138,7 +192,25 @@ def synthetic_input(
     settings: emg.FilterSettings | None = None,
     **emg_kw: Any,
 ) -> EmgInput:
-    """The built-in 25 s protocol, calibrated on its own rest and m.v.c. recordings."""
+    """The built-in 25 s protocol, calibrated on its own rest and m.v.c. recordings.
+
+    Parameters
+    ----------
+    fs : float, optional
+        Sample rate [Hz].
+    seed : int, optional
+        Seed of the synthetic EMG.
+    protocol : impedance_transfer.emg.TeleopProtocol, optional
+        Default ``TeleopProtocol()``.
+    settings : impedance_transfer.emg.FilterSettings, optional
+        The envelope filter of the calibration.
+    **emg_kw
+        Passed to :func:`impedance_transfer.emg.synthesise_emg`.
+
+    Returns
+    -------
+    EmgInput
+    """
     s = emg.synthetic_teleop_emg(fs, seed=seed, protocol=protocol, **emg_kw)
     f = emg.EmgFilter(fs, settings)
     norm = emg.Normaliser.from_calibration(f.offline(s.rest.data), f.offline(s.mvc.data))
@@ -152,7 +224,7 @@ def synthetic_input(
 
 
 def load_emg_input(
-    path: Any,
+    path: str | Path | emg.EmgRecording | emg.BioPatRecSession,
     channels: Sequence[str] | None = None,
     settings: emg.FilterSettings | None = None,
     movements: Sequence[str] = ("Extend Hand", "Flex Hand", "Close Hand"),
@@ -164,6 +236,28 @@ def load_emg_input(
     contractions (no separate m.v.c. trial exists). CSV/NPZ: ``channels`` (default 'flexor',
     'extensor') name the columns; with no calibration trials, rest = 5th and m.v.c. = 99th
     percentile of the recording's own envelope.
+
+    Parameters
+    ----------
+    path : str, Path, EmgRecording or BioPatRecSession
+        The recording, or its file.
+    channels : sequence of str, optional
+        The (flexor, extensor) channels.
+    settings : impedance_transfer.emg.FilterSettings, optional
+        The envelope filter of the calibration.
+    movements : sequence of str, optional
+        The BioPatRec movements used.
+
+    Returns
+    -------
+    EmgInput
+
+    Raises
+    ------
+    RecordingError
+        If the file cannot be read or lacks a channel.
+    ValueError
+        If a movement is unknown or the calibration levels are degenerate.
     """
     src = path if isinstance(path, (emg.EmgRecording, emg.BioPatRecSession)) else \
         emg.read_emg(path)
@@ -201,39 +295,88 @@ def load_emg_input(
 # -- study ------------------------------------------------------------------------------------
 @dataclass
 class RobotTracking:
-    """One robot's run: targets, realised features, commands, metrics."""
+    """One robot's run: targets, realised features, commands, metrics.
+
+    Parameters
+    ----------
+    name : str
+        The robot's registry name.
+    phi_target : numpy.ndarray
+        Targets on the robot's ranges, shape ``(T, NF)``.
+    phi : numpy.ndarray
+        Realised (q0, k), the features at the servo positions, shape ``(T, NF)``.
+    phi_command : numpy.ndarray
+        Model features of the commands (the tracker's feedback), shape ``(T, NF)``.
+    u : numpy.ndarray
+        Commands, shape ``(T, S)``.
+    theta : numpy.ndarray
+        Servo positions (u without servo lag), shape ``(T, S)``.
+    x : numpy.ndarray or None
+        Simulated states, shape ``(T + 1, NX)``.
+    ranges : impedance_transfer.plants.FeatureRanges
+        The robot's ranges.
+    command_lower, command_upper : numpy.ndarray
+        Its command box, shape ``(S,)`` each.
+    status : numpy.ndarray
+        TrackerStatus bits per period, shape ``(T,)``.
+    rmse : numpy.ndarray
+        Normalised RMSE of (q0, k).
+    lag : numpy.ndarray
+        Lag of the realised (q0, k) behind the targets [s].
+    rmse_aligned : numpy.ndarray
+        Normalised RMSE of (q0, k) with the lag taken out.
+    rmse_command : numpy.ndarray
+        Normalised RMSE of the command features (the tracker alone).
+    reach_distance : numpy.ndarray
+        Normalised distance of each target to the reachable set, shape ``(T,)``.
+    phi_reachable : numpy.ndarray
+        The nearest reachable features to each target, shape ``(T, NF)``.
+    k_command_corr : numpy.ndarray
+        Correlation of each command with the stiffness target, shape ``(S,)``.
+    spikes : dict
+        Co-contraction vs stiffness spikes in phase 2 (:func:`.metrics.spike_match`).
+    reach_rmse : float, optional
+        RMS of ``reach_distance`` after the start-up: the error floor.
+    """
 
     name: str
-    phi_target: np.ndarray  # (T, NF) on the robot's ranges
-    phi: np.ndarray  # (T, NF) realised (q0, k): features at the servo positions
-    phi_command: np.ndarray  # (T, NF) model features of the commands (the tracker's feedback)
-    u: np.ndarray  # (T, S) commands
-    theta: np.ndarray  # (T, S) servo positions (= u without servo lag)
-    x: np.ndarray | None  # (T+1, NX) simulated state
+    phi_target: NDArray[np.float64]
+    phi: NDArray[np.float64]
+    phi_command: NDArray[np.float64]
+    u: NDArray[np.float64]
+    theta: NDArray[np.float64]
+    x: NDArray[np.float64] | None
     ranges: plants.FeatureRanges
-    command_lower: np.ndarray
-    command_upper: np.ndarray
-    status: np.ndarray  # (T,) TrackerStatus bits
-    rmse: np.ndarray  # normalised (q0, k)
-    lag: np.ndarray  # [s] (q0, k)
-    rmse_aligned: np.ndarray  # normalised (q0, k) with the lag taken out
-    rmse_command: np.ndarray  # normalised (q0, k) of the command features (tracker alone)
-    reach_distance: np.ndarray  # (T,) normalised distance of the target to the reachable set
-    phi_reachable: np.ndarray  # (T, NF) nearest reachable features to the target
-    k_command_corr: np.ndarray  # corr(u_i, k target) per command
+    command_lower: NDArray[np.float64]
+    command_upper: NDArray[np.float64]
+    status: NDArray[np.int_]
+    rmse: NDArray[np.float64]
+    lag: NDArray[np.float64]
+    rmse_aligned: NDArray[np.float64]
+    rmse_command: NDArray[np.float64]
+    reach_distance: NDArray[np.float64]
+    phi_reachable: NDArray[np.float64]
+    k_command_corr: NDArray[np.float64]
     spikes: dict[str, Any]
-    reach_rmse: float = float("nan")  # RMS reach_distance after skip: the error floor
+    reach_rmse: float = float("nan")
 
     def status_fractions(self) -> dict[str, float]:
-        """Fraction of control periods with each TrackerStatus bit set (only bits seen)."""
+        """Fraction of control periods with each TrackerStatus bit set (only bits seen).
+
+        Returns
+        -------
+        dict
+            Bit name -> fraction of the periods.
+        """
         st = np.asarray(self.status)
-        out = {}
+        out: dict[str, float] = {}
         for f in TrackerStatus:
-            if int(f) and np.any(st & int(f)):
+            if f.name is not None and int(f) and np.any(st & int(f)):
                 out[f.name] = float(np.mean((st & int(f)) != 0))
         return out
 
     def summary(self) -> dict[str, Any]:
+        """The metrics as a JSON-ready dict."""
         return {
             "rmse_q0": float(self.rmse[0]),
             "rmse_k": float(self.rmse[1]),
@@ -253,22 +396,51 @@ class RobotTracking:
 
 @dataclass
 class TeleopResult:
-    """The whole study: EMG, activations, human features, and each robot's tracking."""
+    """The whole study: EMG, activations, human features, and each robot's tracking.
+
+    Parameters
+    ----------
+    description : str
+        Where the input came from.
+    settings : TeleopSettings
+        The settings.
+    t_emg : numpy.ndarray
+        EMG sample times [s], shape ``(N,)``.
+    emg : numpy.ndarray
+        Raw EMG (flexor, extensor), shape ``(N, 2)``.
+    activation_emg : numpy.ndarray
+        Activations at the EMG rate, shape ``(N, 2)``.
+    t : numpy.ndarray
+        Control times [s], shape ``(T,)``.
+    activation : numpy.ndarray
+        Activations on the control grid, shape ``(T, 2)``.
+    phi_human : numpy.ndarray
+        The wrist's (q0, k), shape ``(T, 2)``.
+    phases : dict
+        Phase name -> (start, end) [s].
+    normaliser : impedance_transfer.emg.Normaliser
+        The rest and m.v.c. levels.
+    robots : dict
+        Robot name -> :class:`RobotTracking`.
+    activation_error : float, optional
+        Mean absolute error of the activations, for synthetic input.
+    """
 
     description: str
     settings: TeleopSettings
-    t_emg: np.ndarray
-    emg: np.ndarray  # (N, 2) raw (flexor, extensor)
-    activation_emg: np.ndarray  # (N, 2)
-    t: np.ndarray  # (T,) control times
-    activation: np.ndarray  # (T, 2)
-    phi_human: np.ndarray  # (T, 2) wrist (q0, k)
+    t_emg: NDArray[np.float64]
+    emg: NDArray[np.float64]
+    activation_emg: NDArray[np.float64]
+    t: NDArray[np.float64]
+    activation: NDArray[np.float64]
+    phi_human: NDArray[np.float64]
     phases: dict[str, tuple[float, float]]
-    normaliser: emg.Normaliser
+    normaliser: Normaliser
     robots: dict[str, RobotTracking]
-    activation_error: float | None = None  # mean |a - a_true| for synthetic input
+    activation_error: float | None = None
 
     def summary(self) -> dict[str, Any]:
+        """The study as a JSON-ready dict (teleop.json)."""
         s = asdict(self.settings)
         return {
             "description": self.description,
@@ -281,28 +453,77 @@ class TeleopResult:
         }
 
 
-def activations_on_grid(inp: EmgInput, settings: TeleopSettings) -> tuple[np.ndarray, ...]:
-    """Envelope -> activations at the EMG rate, then linearly resampled to the control grid."""
+def activations_on_grid(
+    inp: EmgInput, settings: TeleopSettings
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Envelope -> activations at the EMG rate, then linearly resampled to the control grid.
+
+    Parameters
+    ----------
+    inp : EmgInput
+        The EMG.
+    settings : TeleopSettings
+        The filter, its causality and the control period.
+
+    Returns
+    -------
+    t_emg : numpy.ndarray
+        EMG sample times [s], shape ``(N,)``.
+    a_emg : numpy.ndarray
+        Activations at the EMG rate, shape ``(N, 2)``.
+    t : numpy.ndarray
+        Control times [s], shape ``(T,)``.
+    a : numpy.ndarray
+        Activations on the control grid, shape ``(T, 2)``.
+    """
     f = emg.EmgFilter(inp.recording.fs, settings.filter)
     raw = inp.recording.data
     env = f.causal(raw) if settings.causal else f.offline(raw)
     a_emg = np.clip(inp.normaliser(env), 0.0, 1.0)
     t_emg = inp.recording.time
     dt = plants.check_dt(settings.control_dt)
-    t = np.arange(int(np.floor(t_emg[-1] / dt)) + 1) * dt
+    t = np.arange(int(np.floor(t_emg[-1] / dt)) + 1, dtype=float) * dt
     a = np.column_stack([np.interp(t, t_emg, a_emg[:, j]) for j in range(a_emg.shape[1])])
     return t_emg, a_emg, t, a
 
 
 def track_robot(
     name: str,
-    phi_target_human: np.ndarray,
+    phi_target_human: NDArray[np.float64],
     human_ranges: plants.FeatureRanges,
-    t: np.ndarray,
-    activation: np.ndarray,
+    t: NDArray[np.float64],
+    activation: NDArray[np.float64],
     phases: dict[str, tuple[float, float]],
     settings: TeleopSettings,
 ) -> RobotTracking:
+    """Map the human's features onto one robot, track them on the simulated robot and measure.
+
+    Parameters
+    ----------
+    name : str
+        The robot's ``plants.ROBOTS`` name.
+    phi_target_human : numpy.ndarray
+        The wrist's features, shape ``(T, NF)``.
+    human_ranges : impedance_transfer.plants.FeatureRanges
+        The wrist's ranges.
+    t : numpy.ndarray
+        Control times [s], shape ``(T,)``.
+    activation : numpy.ndarray
+        Activations, shape ``(T, 2)`` (for the spike match).
+    phases : dict
+        Phase name -> (start, end) [s].
+    settings : TeleopSettings
+        The study's settings.
+
+    Returns
+    -------
+    RobotTracking
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a robot.
+    """
     if name not in plants.ROBOTS:
         raise ValueError(f"robot {name!r} is not one of {sorted(plants.ROBOTS)}")
     robot = plants.ROBOTS[name]()
@@ -343,7 +564,7 @@ def track_robot(
             for i in range(u.shape[1])
         ]
     )
-    window = phases.get("cocontraction", (t[0], t[-1] + 1))
+    window = phases.get("cocontraction", (float(t[0]), float(t[-1]) + 1))
     spikes = spike_match(
         t, np.minimum(activation[:, 0], activation[:, 1]), phi[:, 1], window, height=0.4
     )
@@ -374,7 +595,21 @@ def track_robot(
 def run(
     inp: EmgInput | None = None, settings: TeleopSettings | None = None, progress: bool = False
 ) -> TeleopResult:
-    """Run the study on ``inp`` (default: the synthetic 25 s protocol)."""
+    """Run the study on ``inp`` (default: the synthetic 25 s protocol).
+
+    Parameters
+    ----------
+    inp : EmgInput, optional
+        The EMG; default: :func:`synthetic_input` with the settings' filter.
+    settings : TeleopSettings, optional
+        Default ``TeleopSettings()``.
+    progress : bool, optional
+        A progress bar over the robots on stderr.
+
+    Returns
+    -------
+    TeleopResult
+    """
     settings = TeleopSettings() if settings is None else settings
     inp = synthetic_input(settings=settings.filter) if inp is None else inp
     t_emg, a_emg, t, a = activations_on_grid(inp, settings)
@@ -408,6 +643,7 @@ def write(res: TeleopResult, out: Path) -> dict[str, Path]:
     Parameters
     ----------
     res : TeleopResult
+        What :func:`run` returns.
     out : Path
         Output folder (created).
 
@@ -432,7 +668,17 @@ def write(res: TeleopResult, out: Path) -> dict[str, Path]:
 
 
 def table(res: TeleopResult) -> str:
-    """The per-robot metrics of ``res`` as a text table."""
+    """The per-robot metrics of ``res`` as a text table.
+
+    Parameters
+    ----------
+    res : TeleopResult
+        What :func:`run` returns.
+
+    Returns
+    -------
+    str
+    """
     lines = [
         res.description,
         (f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
@@ -463,18 +709,19 @@ def main(
 
     Parameters
     ----------
-    emg_path : path, optional
+    emg_path : Path, optional
         A recording for :func:`load_emg_input`; None: the synthetic 25 s protocol.
-    out : path
+    out : Path, optional
         Output folder.
     channels : sequence of str, optional
         (flexor, extensor) channel names in the recording.
     settings : TeleopSettings, optional
-    seed : int
+        Default ``TeleopSettings()``.
+    seed : int, optional
         Seed of the synthetic EMG.
     duration : float, optional
         Use only the first ``duration`` s [s].
-    progress : bool
+    progress : bool, optional
         A progress bar on stderr.
 
     Returns
