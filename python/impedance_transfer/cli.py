@@ -199,7 +199,9 @@ def _wrote(paths: Sequence[Path], out: Path) -> None:
 # -- ranges ---------------------------------------------------------------------------------
 
 
-def add_ranges(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
+def add_ranges(
+    sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser
+) -> None:
     p = sub.add_parser(
         "ranges", parents=[common],
         help="print each plant's admissible q0/k ranges and draw q0 and k over the command box",
@@ -353,7 +355,9 @@ def _dispatch(args: argparse.Namespace) -> int:
     return REPRODUCE_STUDIES[args.study].run(args)
 
 
-def add_reproduce(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
+def add_reproduce(
+    sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser
+) -> None:
     p = sub.add_parser("reproduce", parents=[common], help="reproduce a study of the paper",
                        description="Reproduce a study of the paper; each has its own options "
                        "(impedance-transfer reproduce STUDY --help).")
