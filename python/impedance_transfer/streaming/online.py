@@ -327,8 +327,8 @@ class OnlinePipeline:
             Raw EMG, shape ``(n, C)``; n may be 0. NaN/inf samples are held (see the module
             docstring).
         timestamps : array_like, optional
-            Their stamps [s], shape ``(n,)``; NaN/inf, repeated, out-of-order stamps and gaps are reported in
-            the output's ``info``, never raised.
+            Their stamps [s], shape ``(n,)``; NaN/inf, repeated, out-of-order stamps and gaps
+            are reported in the output's ``info``, never raised.
 
         Returns
         -------
