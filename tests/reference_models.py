@@ -1,7 +1,7 @@
 """Independent plain-NumPy torque formulas of the paper's plants (vectorised over rows).
 
-Written from the equations (MODELS.md consistent signs), not from the C++: the tests check the
-C++ models against them, and bench/bench_plants.py uses them as the NumPy baseline.
+Written from the equations (the consistent signs of docs/models.md), not from the C++: the tests
+check the C++ models against them, and bench/bench_plants.py uses them as the NumPy baseline.
 """
 
 from __future__ import annotations

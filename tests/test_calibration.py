@@ -22,7 +22,7 @@ from impedance_transfer.studies.table1.calibration import (
 
 def test_targets_are_the_wrist_ranges():
     t = capability_targets()
-    a = 0.025  # closed forms of MODELS.md: k = a^2 (2 k0 + g_k (u1 + u2)), q0 up to g_r/a k/(k0+k)
+    a = 0.025  # closed forms of docs/models.md: k = a^2 (2 k0 + g_k (u1 + u2)), q0 up to g_r/a k/(k0+k)
     assert t.k_min == pytest.approx(a**2 * 2 * 121.62, rel=1e-9)
     assert t.k_max == pytest.approx(a**2 * (2 * 121.62 + 2 * 1459.44), rel=1e-9)
     assert t.q0_max == pytest.approx(HumanWrist().closed_form_equilibrium([1.0, 0.0]), rel=1e-9)

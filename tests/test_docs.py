@@ -51,3 +51,11 @@ def test_relative_links_resolve(page: Path) -> None:
 def test_no_reference_to_the_old_design_note() -> None:
     for page in [*PAGES, ROOT / "README.md", ROOT / "bench" / "README.md"]:
         assert "MODELS.md" not in page.read_text(), f"{page.relative_to(ROOT)} cites MODELS.md"
+
+
+def test_python_files_cite_the_models_page() -> None:
+    """The package and the tests cite docs/models.md, not the old design note."""
+    files = [*(ROOT / "python").rglob("*.py"), *(ROOT / "tests").glob("*.py")]
+    citing = [p.relative_to(ROOT).as_posix() for p in files
+              if p != Path(__file__).resolve() and "MODELS.md" in p.read_text()]
+    assert citing == []

@@ -1,4 +1,4 @@
-"""Plant-specific closed forms and construction errors (MODELS.md)."""
+"""Plant-specific closed forms and construction errors (docs/models.md)."""
 
 from __future__ import annotations
 
@@ -69,10 +69,10 @@ def test_edinburgh_sea_symmetry_and_ranges() -> None:
     np.testing.assert_allclose(e.equilibrium(u), -e.equilibrium(u[:, ::-1]), atol=1e-12)
     np.testing.assert_allclose(e.stiffness(u=u), e.stiffness(u=u[:, ::-1]), rtol=1e-12)
     r = e.ranges()
-    assert r.q0_max[0] == pytest.approx(1.0, abs=0.02)  # the MODELS.md fit targets q0 = +-1 rad
+    assert r.q0_max[0] == pytest.approx(1.0, abs=0.02)  # the docs/models.md fit targets q0 = +-1 rad
     hw = EdinburghSEA.hardware()
     rh = hw.ranges()
-    # MODELS.md hardware: q0 about +-47.5 deg; k within about [0.58, 0.97] N m/rad
+    # docs/models.md hardware: q0 about +-47.5 deg; k within about [0.58, 0.97] N m/rad
     assert np.rad2deg(rh.q0_max[0]) == pytest.approx(47.5, abs=5.0)
     assert 0.4 < rh.k_min[0] < rh.k_max[0] < 1.2
 

@@ -60,7 +60,9 @@ def test_outputs(quick):
             assert r["n"] == n and np.isfinite(r["mean"]) and r["sd"] >= 0
     assert set(doc["weights"]) >= {"true", "learned", "angle_deg"}
     assert {"demos", "mwal", "transfer", "evaluation"} <= set(doc["seconds"])
-    assert "-0.027" in (out / "table1.md").read_text()  # the paper's numbers beside ours
+    md = (out / "table1.md").read_text()
+    assert "-0.027" in md  # the paper's numbers beside ours
+    assert "docs/models.md" in md and "MODELS" not in md  # the models page, not the old note
 
 
 def test_ordering_of_table1_holds(quick):
