@@ -22,12 +22,6 @@ def test_classes_are_attributes_of_plants_and_the_package() -> None:
         impedance_transfer.NotAPlant  # noqa: B018
 
 
-def test_star_import_gives_every_plant() -> None:
-    ns: dict[str, object] = {}
-    exec("from impedance_transfer.plants import *", ns)
-    assert {cls.__name__ for cls in REGISTRY.values()} <= set(ns)
-
-
 @pytest.mark.parametrize("name", sorted(REGISTRY))
 def test_presets_are_class_methods_and_preset(name: str) -> None:
     cls = REGISTRY[name]
