@@ -534,7 +534,7 @@ def mwal(
     log_w = np.log(np.broadcast_to(w0, (C, I))).copy()
     p_v = np.empty((P, C, I))
     p_hat = np.empty((P, C, I))
-    failures = np.zeros(P, dtype=int)
+    failures: NDArray[np.int_] = np.zeros(P, dtype=int)
     x0 = D.x0
     warm = None
     fwd: ForwardResult | None = None

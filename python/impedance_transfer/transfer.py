@@ -30,7 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import ilqg
 from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
-from .tracker import Tracker, TrackerSettings
+from .tracker import Tracker, TrackerResult, TrackerSettings
 
 __all__ = [
     "FeatureTransferSettings",
@@ -366,7 +366,7 @@ def feature_transfer(
     def step_errors(U: NDArray[np.float64], tgt: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.sqrt(np.mean(((np.atleast_2d(robot.features(U)) - tgt) / width) ** 2, axis=1))
 
-    def status_flags(result: Any) -> int:  # union of the tracker's per-period status bits
+    def status_flags(result: TrackerResult) -> int:  # union of the tracker's per-period status bits
         return int(np.bitwise_or.reduce(np.asarray(result.status, dtype=np.int64)))
 
     fine = np.repeat(target, s.substeps, axis=0)

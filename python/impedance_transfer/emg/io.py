@@ -298,7 +298,7 @@ class EmgRecording:
                 f"no segment {label!r} in {self.source or '<memory>'}; "
                 f"labels: {sorted(self.segments)}"
             )
-        m = np.zeros(self.n_samples, dtype=bool)
+        m: NDArray[np.bool_] = np.zeros(self.n_samples, dtype=bool)
         for a, b in self.segments[label]:
             m[a:b] = True
         return m

@@ -319,9 +319,9 @@ def generate_recordings(
     rep = round(s.control_dt * fs)
     lo, hi = plant.command_bounds
     recs: list[TrialRecording] = []
-    opt_U: dict[float, np.ndarray] = {}
-    opt_X: dict[float, np.ndarray] = {}
-    opt_L: dict[float, np.ndarray] = {}
+    opt_U: dict[float, NDArray[np.float64]] = {}
+    opt_X: dict[float, NDArray[np.float64]] = {}
+    opt_L: dict[float, NDArray[np.float64]] = {}
     redraws = 0
     n_ctrl = round(s.horizon / s.control_dt)
     X0 = np.array([[math.radians(d), 0.0] for d in s.start_positions_deg])

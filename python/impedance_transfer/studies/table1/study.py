@@ -700,7 +700,7 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
     act = ("$u_1$ flexor activation [-]", "$u_2$ extensor activation [-]")
     rad = ("$u_1$ [rad]", "$u_2$ [rad]")
 
-    def box(name: str) -> Any:
+    def box(name: str) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
         return result.plants[name].command_bounds if name in result.plants else None
 
     cols6 = [("Expert (wrist)", ex["expert"], act, box("expert")),
