@@ -44,7 +44,8 @@ inline bool has_flag(int argc, char** argv, const char* flag) {
 
 inline std::string stats_json(const Stats& s) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "{\"median_ns\": %.2f, \"p10_ns\": %.2f, \"p90_ns\": %.2f, \"min_ns\": %.2f}",
+  std::snprintf(buf, sizeof buf,
+                "{\"median_ns\": %.2f, \"p10_ns\": %.2f, \"p90_ns\": %.2f, \"min_ns\": %.2f}",
                 s.median_ns, s.p10_ns, s.p90_ns, s.min_ns);
   return buf;
 }

@@ -66,27 +66,55 @@ def bench(name: str, n: int) -> list[dict]:
     qc, qdc = q[:, None].copy(), qd[:, None].copy()
     ours = timeit(lambda: plant.core.torque_derivatives(qc, qdc, u))
     base = timeit(fd_derivs)
-    rows.append(dict(plant=name, what="torque + derivatives", ours_us=ours / n * 1e6,
-                     baseline="NumPy central differences", base_us=base / n * 1e6))
+    rows.append(
+        {
+            "plant": name,
+            "what": "torque + derivatives",
+            "ours_us": ours / n * 1e6,
+            "baseline": "NumPy central differences",
+            "base_us": base / n * 1e6,
+        }
+    )
 
     def scipy_eq() -> np.ndarray:
         return newton(lambda x: ref(x, qd, u, p), np.zeros(n), tol=1e-13, maxiter=50)
 
     ours = timeit(lambda: plant.core.equilibrium(u))
     base = timeit(scipy_eq)
-    rows.append(dict(plant=name, what="equilibrium (Newton)", ours_us=ours / n * 1e6,
-                     baseline="scipy.optimize.newton", base_us=base / n * 1e6))
+    rows.append(
+        {
+            "plant": name,
+            "what": "equilibrium (Newton)",
+            "ours_us": ours / n * 1e6,
+            "baseline": "scipy.optimize.newton",
+            "base_us": base / n * 1e6,
+        }
+    )
 
     ours = timeit(lambda: plant.stiffness(q, u))
     base = timeit(lambda: -(ref(q + h, qd, u, p) - ref(q - h, qd, u, p)) / (2 * h))
-    rows.append(dict(plant=name, what="stiffness K at q", ours_us=ours / n * 1e6,
-                     baseline="NumPy central difference", base_us=base / n * 1e6))
+    rows.append(
+        {
+            "plant": name,
+            "what": "stiffness K at q",
+            "ours_us": ours / n * 1e6,
+            "baseline": "NumPy central difference",
+            "base_us": base / n * 1e6,
+        }
+    )
 
     u1 = u[0].copy()
     single = timeit(lambda: plant.equilibrium(u1), repeats=2000 // 10)
     raw = timeit(lambda: plant.core.equilibrium(u1[None]), repeats=200)
-    rows.append(dict(plant=name, what="single-point call overhead", ours_us=raw * 1e6,
-                     baseline="Python wrapper plants.equilibrium", base_us=single * 1e6))
+    rows.append(
+        {
+            "plant": name,
+            "what": "single-point call overhead",
+            "ours_us": raw * 1e6,
+            "baseline": "Python wrapper plants.equilibrium",
+            "base_us": single * 1e6,
+        }
+    )
     return rows
 
 
@@ -103,10 +131,14 @@ def main() -> None:
     if args.json:
         print(json.dumps({"benchmark": "plants-python", "n": args.n, "results": rows}, indent=1))
         return
-    print(f"{'plant':<15}{'computation':<28}{'ours [us]':>11}{'base [us]':>11}  {'baseline':<34}{'ratio':>8}")
+    print(
+        f"{'plant':<15}{'computation':<28}{'ours [us]':>11}{'base [us]':>11}  {'baseline':<34}{'ratio':>8}"
+    )
     for r in rows:
-        print(f"{r['plant']:<15}{r['what']:<28}{r['ours_us']:>11.3f}{r['base_us']:>11.3f}  "
-              f"{r['baseline']:<34}{r['speedup']:>7.1f}x")
+        print(
+            f"{r['plant']:<15}{r['what']:<28}{r['ours_us']:>11.3f}{r['base_us']:>11.3f}  "
+            f"{r['baseline']:<34}{r['speedup']:>7.1f}x"
+        )
 
 
 if __name__ == "__main__":

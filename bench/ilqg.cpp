@@ -49,9 +49,9 @@ struct Row {
   Timing time;
   double per_iteration = 0;
   double per_full_iteration = 0;
-  double ratio = 0;         // time relative to the row's baseline (smaller is faster)
-  std::string baseline;     // which solver the ratio refers to
-  double cost_gap = 0;      // (cost - best cost) / |best cost|
+  double ratio = 0;      // time relative to the row's baseline (smaller is faster)
+  std::string baseline;  // which solver the ratio refers to
+  double cost_gap = 0;   // (cost - best cost) / |best cost|
   std::string status;
 };
 
@@ -78,7 +78,8 @@ IlqgSettings bench_settings(bool ddp) {
 }
 
 template <class Model>
-Row run_ours(const std::string& problem, const Model& model, const IlqgProblem<Model::NX, Model::NU>& p,
+Row run_ours(const std::string& problem, const Model& model,
+             const IlqgProblem<Model::NX, Model::NU>& p,
              const std::vector<Vec<double, Model::NU>>& u0, bool ddp, int repeats,
              const std::string& suffix = "") {
   IlqgSolver<Model> solver(model);
@@ -124,8 +125,10 @@ int main(int argc, char** argv) {
   bool json = false;
   int repeats = 0;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json")) json = true;
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--json"))
+      json = true;
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--json] [--repeats R]\n", argv[0]);
       return 2;
@@ -142,13 +145,15 @@ int main(int argc, char** argv) {
     VsaPendulum model;
     IlqgSolver<VsaPendulum> solver(model);
     auto p = solver.make_problem(Vec<double, 2>::Zero(), T, pendulum_cost());
-    const std::vector<Vec<double, 2>> u0(T, Vec<double, 2>::Zero());  // zero warm start (peers alike)
+    const std::vector<Vec<double, 2>> u0(T,
+                                         Vec<double, 2>::Zero());  // zero warm start (peers alike)
     const std::size_t first = rows.size();
     rows.push_back(run_ours("vsa_pendulum", model, p, u0, false, R));
     rows.push_back(run_ours("vsa_pendulum", model, p, u0, true, R));
     // The same with the step differentiated by AD (jets) instead of the
     // pendulum's closed form (crocoddyl's action model has a closed form too).
-    rows.push_back(run_ours("vsa_pendulum", AutodiffOnly<VsaPendulum>(model), p, u0, true, R, " (AD)"));
+    rows.push_back(
+        run_ours("vsa_pendulum", AutodiffOnly<VsaPendulum>(model), p, u0, true, R, " (AD)"));
 #ifdef IT_WITH_CROCODDYL
     rows.push_back(run_crocoddyl_pendulum(model, p, u0, false, R, time_it));
     rows.push_back(run_crocoddyl_pendulum(model, p, u0, true, R, time_it));
@@ -183,28 +188,32 @@ int main(int argc, char** argv) {
       std::printf(
           "  {\"problem\": \"%s\", \"solver\": \"%s\", \"horizon\": %d, \"cost\": %.12g, "
           "\"cost_gap\": %.3g, \"iterations\": %d, \"full_iterations\": %d, \"status\": \"%s\", "
-          "\"time_s\": {\"median\": %.6g, \"q25\": %.6g, \"q75\": %.6g}, \"time_per_iteration_s\": %.6g, "
-          "\"time_per_full_iteration_s\": %.6g, \"baseline\": \"%s\", \"time_ratio_to_baseline\": %.4g}%s\n",
+          "\"time_s\": {\"median\": %.6g, \"q25\": %.6g, \"q75\": %.6g}, \"time_per_iteration_s\": "
+          "%.6g, "
+          "\"time_per_full_iteration_s\": %.6g, \"baseline\": \"%s\", \"time_ratio_to_baseline\": "
+          "%.4g}%s\n",
           r.problem.c_str(), r.solver.c_str(), r.horizon, r.cost, r.cost_gap, r.iterations,
-          r.full_iterations, r.status.c_str(), r.time.median, r.time.q25, r.time.q75, r.per_iteration,
-          r.per_full_iteration, r.baseline.c_str(), r.ratio, i + 1 < rows.size() ? "," : "");
+          r.full_iterations, r.status.c_str(), r.time.median, r.time.q25, r.time.q75,
+          r.per_iteration, r.per_full_iteration, r.baseline.c_str(), r.ratio,
+          i + 1 < rows.size() ? "," : "");
     }
     std::printf("]}\n");
   } else {
-    std::printf("%-14s %-20s %5s %16s %9s %6s %5s %-14s %10s %9s %8s %8s %8s\n", "problem", "solver", "T",
-                "cost", "gap", "iters", "full", "status", "time [ms]", "IQR [ms]", "us/iter", "us/full",
-                "ratio");
+    std::printf("%-14s %-20s %5s %16s %9s %6s %5s %-14s %10s %9s %8s %8s %8s\n", "problem",
+                "solver", "T", "cost", "gap", "iters", "full", "status", "time [ms]", "IQR [ms]",
+                "us/iter", "us/full", "ratio");
     for (const Row& r : rows)
       std::printf("%-14s %-20s %5d %16.9f %9.1e %6d %5d %-14s %10.4f %9.4f %8.2f %8.2f %8.3f\n",
                   r.problem.c_str(), r.solver.c_str(), r.horizon, r.cost, r.cost_gap, r.iterations,
                   r.full_iterations, r.status.c_str(), 1e3 * r.time.median,
-                  1e3 * (r.time.q75 - r.time.q25), 1e6 * r.per_iteration, 1e6 * r.per_full_iteration,
-                  r.ratio);
-    std::printf("ratio = median time / median time of the group's baseline (%s; hitting: ours iLQR),\n"
-                "measured in this process. gap = relative cost above the group's best. full = iterations\n"
-                "with a complete backward pass (ours also counts the cheap attempts retried with a larger\n"
-                "regulariser; crocoddyl does not), us/full = time per complete iteration.\n",
-                baseline.c_str());
+                  1e3 * (r.time.q75 - r.time.q25), 1e6 * r.per_iteration,
+                  1e6 * r.per_full_iteration, r.ratio);
+    std::printf(
+        "ratio = median time / median time of the group's baseline (%s; hitting: ours iLQR),\n"
+        "measured in this process. gap = relative cost above the group's best. full = iterations\n"
+        "with a complete backward pass (ours also counts the cheap attempts retried with a larger\n"
+        "regulariser; crocoddyl does not), us/full = time per complete iteration.\n",
+        baseline.c_str());
   }
   return 0;
 }

@@ -130,22 +130,26 @@ int run(const Plant& plant, const Options& o, const char* sched) {
         " \"step_latency_ns\": {\"median\": %.0f, \"p99\": %.0f, \"p99.9\": %.0f, \"max\": %.0f},\n"
         " \"wake_jitter_ns\": {\"median\": %.0f, \"p99\": %.0f, \"p99.9\": %.0f, \"max\": %.0f},\n"
         " \"cycle_work_ns\": {\"median\": %.0f, \"p99\": %.0f, \"p99.9\": %.0f, \"max\": %.0f},\n"
-        " \"step_latency_fraction_of_period\": {\"median\": %.2e, \"p99.9\": %.2e, \"max\": %.2e},\n"
+        " \"step_latency_fraction_of_period\": {\"median\": %.2e, \"p99.9\": %.2e, \"max\": "
+        "%.2e},\n"
         " \"deadline_misses\": %ld, \"skipped_periods\": %ld,\n"
         " \"tracking_rmse_normalised\": {\"q0\": %.3e, \"k\": %.3e, \"joint_vs_q0\": %.3e}}\n",
-        o.plant.c_str(), kServo ? "true" : "false", o.rate, period, n, sched, L.median, L.p99, L.p999,
-        L.max, Jt.median, Jt.p99, Jt.p999, Jt.max, W.median, W.p99, W.p999, W.max, L.median / pns,
-        L.p999 / pns, L.max / pns, misses, skipped, rmse_q0, rmse_k, rmse_lag);
+        o.plant.c_str(), kServo ? "true" : "false", o.rate, period, n, sched, L.median, L.p99,
+        L.p999, L.max, Jt.median, Jt.p99, Jt.p999, Jt.max, W.median, W.p99, W.p999, W.max,
+        L.median / pns, L.p999 / pns, L.max / pns, misses, skipped, rmse_q0, rmse_k, rmse_lag);
   } else {
     std::printf("rt_loop: %s%s at %.0f Hz (period %lld ns), %ld cycles, scheduler %s\n",
                 o.plant.c_str(), kServo ? " + servo lag" : "", o.rate, period, n, sched);
     std::printf("%-22s %10s %10s %10s %10s\n", "[ns]", "median", "p99", "p99.9", "max");
-    std::printf("%-22s %10.0f %10.0f %10.0f %10.0f\n", "tracker step", L.median, L.p99, L.p999, L.max);
+    std::printf("%-22s %10.0f %10.0f %10.0f %10.0f\n", "tracker step", L.median, L.p99, L.p999,
+                L.max);
     std::printf("%-22s %10.0f %10.0f %10.0f %10.0f\n", "wake-up jitter", Jt.median, Jt.p99, Jt.p999,
                 Jt.max);
-    std::printf("%-22s %10.0f %10.0f %10.0f %10.0f\n", "cycle work", W.median, W.p99, W.p999, W.max);
-    std::printf("step / period: median %.2e, p99.9 %.2e; deadline misses %ld (%ld periods skipped)\n",
-                L.median / pns, L.p999 / pns, misses, skipped);
+    std::printf("%-22s %10.0f %10.0f %10.0f %10.0f\n", "cycle work", W.median, W.p99, W.p999,
+                W.max);
+    std::printf(
+        "step / period: median %.2e, p99.9 %.2e; deadline misses %ld (%ld periods skipped)\n",
+        L.median / pns, L.p999 / pns, misses, skipped);
     std::printf("normalised RMSE after 0.5 s: q0 %.3e, k %.3e, joint vs q0 %.3e\n", rmse_q0, rmse_k,
                 rmse_lag);
   }
@@ -170,16 +174,23 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--rate") o.rate = std::atof(next());
-    else if (a == "--duration") o.duration = std::atof(next());
-    else if (a == "--plant") o.plant = next();
-    else if (a == "--no-servo") o.servo = false;
-    else if (a == "--fifo") o.fifo = std::atoi(next());
-    else if (a == "--json") o.json = true;
+    if (a == "--rate")
+      o.rate = std::atof(next());
+    else if (a == "--duration")
+      o.duration = std::atof(next());
+    else if (a == "--plant")
+      o.plant = next();
+    else if (a == "--no-servo")
+      o.servo = false;
+    else if (a == "--fifo")
+      o.fifo = std::atoi(next());
+    else if (a == "--json")
+      o.json = true;
     else {
       std::fprintf(stderr,
                    "usage: %s [--rate HZ] [--duration S] [--plant maccepa|edinburgh_sea|ideal_vsa]"
-                   " [--no-servo] [--fifo PRIO] [--json]\n", argv[0]);
+                   " [--no-servo] [--fifo PRIO] [--json]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -198,7 +209,8 @@ int main(int argc, char** argv) {
   if (o.fifo > 0) {
     sched_param sp{};
     sp.sched_priority = o.fifo;
-    sched = sched_setscheduler(0, SCHED_FIFO, &sp) == 0 ? "SCHED_FIFO" : "SCHED_OTHER (FIFO denied)";
+    sched =
+        sched_setscheduler(0, SCHED_FIFO, &sp) == 0 ? "SCHED_FIFO" : "SCHED_OTHER (FIFO denied)";
   }
   int rc = -1;
   std::string robots;

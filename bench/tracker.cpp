@@ -47,7 +47,8 @@ Vec<double, Plant::S> naive_step(const Plant& plant, const FeatureRanges<Plant::
   const Eigen::VectorXd w = (ranges.upper - ranges.lower).cwiseMax(1e-12);
   const Eigen::MatrixXd J = w.cwiseInverse().asDiagonal() * feature_jacobian(imp);
   const Eigen::VectorXd e = (target - features(imp)).cwiseQuotient(w);
-  const Eigen::MatrixXd Jp = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse();
+  const Eigen::MatrixXd Jp =
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse();
   Eigen::VectorXd ud = kappa * Jp * e;
   (void)NF;
   return plant.command_box().clamp(u + dt * Vec<double, Plant::S>(ud));
@@ -73,7 +74,8 @@ Row bench_plant(const Plant& plant, const char* name, int steps) {
   Vec<double, S> u = 0.5 * (box.lower + box.upper), un;
   typename T::Info info;
   tracker.reset(u);
-  for (int t = 0; t < std::min(steps, 1000); ++t) tracker.step(u, targets[t], &u, &info);  // warm up
+  for (int t = 0; t < std::min(steps, 1000); ++t)
+    tracker.step(u, targets[t], &u, &info);  // warm up
 
   Row row;
   row.plant = name;
@@ -137,9 +139,12 @@ int main(int argc, char** argv) {
   bool json = false, check_alloc = false;
   int steps = 100000;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json")) json = true;
-    else if (!std::strcmp(argv[i], "--check-alloc")) check_alloc = true;
-    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--json"))
+      json = true;
+    else if (!std::strcmp(argv[i], "--check-alloc"))
+      check_alloc = true;
+    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
+      steps = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--json] [--steps N >= 1000] [--check-alloc]\n", argv[0]);
       return 2;
@@ -157,7 +162,8 @@ int main(int argc, char** argv) {
   long total_allocs = 0;
   for (const auto& r : rows) total_allocs += r.allocations;
   if (json) {
-    std::printf("{\"bench\": \"tracker\", \"steps\": %d, \"unit\": \"ns per step\", \"plants\": [", steps);
+    std::printf("{\"bench\": \"tracker\", \"steps\": %d, \"unit\": \"ns per step\", \"plants\": [",
+                steps);
     for (size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       std::printf(
@@ -171,10 +177,12 @@ int main(int argc, char** argv) {
     }
     std::printf("\n]}\n");
   } else {
-    std::printf("tracker step, eq. (18), %d steps per plant [ns]; baseline = naive eq. 18 (full Newton,\n"
-                "dynamic pseudoinverse) in the same process\n", steps);
-    std::printf("%-14s %8s %8s %8s %8s %9s %9s %9s %8s %6s %7s\n", "plant", "block", "median", "p99",
-                "p99.9", "max", "baseline", "speedup", "clock", "alloc", "newton");
+    std::printf(
+        "tracker step, eq. (18), %d steps per plant [ns]; baseline = naive eq. 18 (full Newton,\n"
+        "dynamic pseudoinverse) in the same process\n",
+        steps);
+    std::printf("%-14s %8s %8s %8s %8s %9s %9s %9s %8s %6s %7s\n", "plant", "block", "median",
+                "p99", "p99.9", "max", "baseline", "speedup", "clock", "alloc", "newton");
     for (const auto& r : rows)
       std::printf("%-14s %8.1f %8.1f %8.1f %8.1f %9.1f %9.1f %8.2fx %8.1f %6ld %7.2f\n",
                   r.plant.c_str(), r.block_median, r.step.median, r.step.p99, r.step.p999,

@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "docs" / "_ext"))
 sys.path.insert(0, str(ROOT / "python"))
 
-import impedance_transfer
+import impedance_transfer  # noqa: E402  (after the sys.path set-up above)
 
 project = "impedance-transfer"
 author = "The impedance-transfer developers"
@@ -56,8 +56,7 @@ autodoc_default_options = {"members": True, "undoc-members": False, "no-value": 
 # docs build without liblsl.
 autodoc_mock_imports = ["pylsl"]
 
-# numpydoc renders the Parameters / Returns / Raises sections. Validation is off: the modules
-# listed in _ext/docstring_compat.py still have free-form docstrings (shown verbatim).
+# numpydoc renders the Parameters / Returns / Raises sections (validation off).
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_validation_checks: set[str] = set()

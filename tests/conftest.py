@@ -34,9 +34,11 @@ def cpp_binary(name: str) -> str:
     PATH. The wheel does not contain them: without a build the test is skipped, except where
     IMPEDANCE_TRANSFER_REQUIRE_CPP=1 (as .ci/run sets it), where a missing binary fails.
     """
-    folders = [Path(os.environ["IMPEDANCE_TRANSFER_CPP_BUILD"])] if os.environ.get(
-        "IMPEDANCE_TRANSFER_CPP_BUILD"
-    ) else []
+    folders = (
+        [Path(os.environ["IMPEDANCE_TRANSFER_CPP_BUILD"])]
+        if os.environ.get("IMPEDANCE_TRANSFER_CPP_BUILD")
+        else []
+    )
     folders += [ROOT / "build" / "dev", *sorted(ROOT.glob("build/*"))]
     for folder in folders:
         exe = folder / name

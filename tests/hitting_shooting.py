@@ -23,8 +23,14 @@ import numpy as np
 from impedance_transfer.plants import integrator
 from scipy import optimize
 
-__all__ = ["ShootingResult", "ShootingSettings", "hitting_objective", "hitting_psi",
-           "solve_hitting", "torque_gradients"]
+__all__ = [
+    "ShootingResult",
+    "ShootingSettings",
+    "hitting_objective",
+    "hitting_psi",
+    "solve_hitting",
+    "torque_gradients",
+]
 
 
 def torque_gradients(
@@ -50,8 +56,9 @@ def torque_gradients(
     return d.tau.reshape(N), gx, d.dtau_du.reshape(N, U.shape[1])
 
 
-def hitting_psi(plant: Any, X: np.ndarray, U: np.ndarray, dt: float, q_target: float,
-                servo: bool) -> np.ndarray:
+def hitting_psi(
+    plant: Any, X: np.ndarray, U: np.ndarray, dt: float, q_target: float, servo: bool
+) -> np.ndarray:
     """psi (3,) of eq. 33 from the plant's torque derivatives (its own evaluation)."""
     tau, _, _ = torque_gradients(plant, X, U, servo)
     return np.array([(X[-1, 0] - q_target) ** 2, -X[-1, 1], dt * float(np.sum(tau**2))])
@@ -88,8 +95,15 @@ class ShootingResult:
 
 
 def hitting_objective(
-    plant: Any, dyn: Any, x0: np.ndarray, weights: np.ndarray, q_target: float, dt: float,
-    N: int, servo: bool, method: Any,
+    plant: Any,
+    dyn: Any,
+    x0: np.ndarray,
+    weights: np.ndarray,
+    q_target: float,
+    dt: float,
+    N: int,
+    servo: bool,
+    method: Any,
 ):
     """Returns fun(z) -> (J, dJ/dz) for z = U.ravel(), with the adjoint gradient."""
     w = np.asarray(weights, dtype=float)
@@ -168,7 +182,11 @@ def solve_hitting(
     costs = []
     for g in guesses:
         r = optimize.minimize(
-            fun, g.ravel(), jac=True, method="L-BFGS-B", bounds=bounds,
+            fun,
+            g.ravel(),
+            jac=True,
+            method="L-BFGS-B",
+            bounds=bounds,
             options={"maxiter": s.max_iterations, "gtol": s.gtol, "ftol": s.ftol},
         )
         costs.append(float(r.fun))

@@ -16,9 +16,15 @@ from impedance_transfer.mwal import ForwardResult
 
 
 class LQHitting:
-    def __init__(self, T: int = 18, dt: float = 0.01, inertia: float = 1.0,
-                 damping: float = 0.5, q_target: float = np.deg2rad(30.0),
-                 v_target: float = 2.0):
+    def __init__(
+        self,
+        T: int = 18,
+        dt: float = 0.01,
+        inertia: float = 1.0,
+        damping: float = 0.5,
+        q_target: float = np.deg2rad(30.0),
+        v_target: float = 2.0,
+    ):
         Ac = np.array([[0.0, 1.0], [0.0, -damping / inertia]])
         Bc = np.array([[0.0], [1.0 / inertia]])
         M = scipy.linalg.expm(np.block([[Ac, Bc], [np.zeros((1, 3))]]) * dt)
@@ -38,7 +44,11 @@ class LQHitting:
     def bases(self, states: np.ndarray, controls: np.ndarray) -> np.ndarray:
         qN, qdN = states[:, -1, 0], states[:, -1, 1]
         return np.stack(
-            [(qN - self.q_target) ** 2, (qdN - self.v_target) ** 2, self.dt * np.sum(controls[..., 0] ** 2, axis=1)],
+            [
+                (qN - self.q_target) ** 2,
+                (qdN - self.v_target) ** 2,
+                self.dt * np.sum(controls[..., 0] ** 2, axis=1),
+            ],
             axis=1,
         )
 
@@ -46,7 +56,9 @@ class LQHitting:
         """Exact minimiser U (T, 1) of w' psi from x0 (w3 > 0 makes it strictly convex)."""
         g1, g2 = self.G[0], self.G[1]
         c = self.AT @ x0
-        H = 2.0 * (w[0] * np.outer(g1, g1) + w[1] * np.outer(g2, g2) + w[2] * self.dt * np.eye(self.T))
+        H = 2.0 * (
+            w[0] * np.outer(g1, g1) + w[1] * np.outer(g2, g2) + w[2] * self.dt * np.eye(self.T)
+        )
         rhs = -2.0 * (w[0] * (c[0] - self.q_target) * g1 + w[1] * (c[1] - self.v_target) * g2)
         return scipy.linalg.solve(H, rhs, assume_a="pos").reshape(self.T, 1)
 

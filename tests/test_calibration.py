@@ -87,7 +87,8 @@ def test_sea_fit_from_hardware_reaches_the_coarse_targets_and_reports_full_resol
     assert abs(fit.relative_error["k_max"]) < 1e-4
     assert abs(fit.relative_error["q0_max"]) < 1e-4
     assert fit.relative_error["k_min"] == pytest.approx(
-        fit.ranges.k_min[0] / fit.targets.k_min - 1.0, rel=1e-12)
+        fit.ranges.k_min[0] / fit.targets.k_min - 1.0, rel=1e-12
+    )
 
 
 def test_sea_fit_bad_input():
@@ -152,8 +153,9 @@ def test_calibrated_robots_follow_the_expert():
     assert t.q0_max < SEA_Q0_LIMIT
     assert rec["edinburgh_sea"]["q0_target"] == pytest.approx(t.q0_max)
     sea = robots["edinburgh_sea"].ranges()
-    np.testing.assert_allclose([sea.k_min[0], sea.k_max[0], sea.q0_max[0]],
-                               [t.k_min, t.k_max, t.q0_max], rtol=1e-3)
+    np.testing.assert_allclose(
+        [sea.k_min[0], sea.k_max[0], sea.q0_max[0]], [t.k_min, t.k_max, t.q0_max], rtol=1e-3
+    )
     assert rec["maccepa"]["criterion"] == "torque"
     assert robots["maccepa"].ranges().q0_max[0] == pytest.approx(t.q0_max, rel=1e-9)
     with pytest.raises(ValueError, match="q0_target"):

@@ -22,8 +22,15 @@ def run_cli(*argv: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     env = dict(os.environ)
     # the subprocess imports the same impedance_transfer as this process (installed or python/)
     env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
-    return subprocess.run([sys.executable, "-m", "impedance_transfer", *argv], cwd=cwd,
-                          env=env, capture_output=True, text=True, timeout=120, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "impedance_transfer", *argv],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
 
 
 def assert_one_line_error(proc: subprocess.CompletedProcess, *names: str) -> str:
@@ -69,8 +76,9 @@ def test_no_command_runs_the_table1_study(monkeypatch, tmp_path) -> None:
         seen["study"], seen["out"], seen["level"] = args.study, args.out, args.log_level
         return 0
 
-    monkeypatch.setitem(cli.REPRODUCE_STUDIES, "table1",
-                        cli.Study("stub for dispatch", cli.add_table1, fake))
+    monkeypatch.setitem(
+        cli.REPRODUCE_STUDIES, "table1", cli.Study("stub for dispatch", cli.add_table1, fake)
+    )
     assert cli.main([]) == 0
     assert seen == {"study": "table1", "out": Path("out"), "level": logging.INFO}
     assert cli.main(["-v"]) == 0  # global options alone still run the default job
@@ -127,8 +135,11 @@ def test_studies_have_their_own_options() -> None:
 
 
 def test_table1_rejects_recordings_naming_the_option() -> None:
-    line = assert_one_line_error(run_cli("reproduce", "table1", "--recordings", "somewhere"),
-                                 "reproduce table1", "--recordings")
+    line = assert_one_line_error(
+        run_cli("reproduce", "table1", "--recordings", "somewhere"),
+        "reproduce table1",
+        "--recordings",
+    )
     assert "unrecognized" in line
 
 
@@ -138,10 +149,10 @@ def test_teleop_is_reproduce_teleop() -> None:
     reproduce = top["reproduce"]._subparsers._group_actions[0].choices
     assert top["teleop"] is reproduce["teleop"]  # one parser under both names
     a = p.parse_args(["teleop", "--duration", "2", "--robots", "maccepa", "--quick"])
-    b = p.parse_args(["reproduce", "teleop", "--duration", "2", "--robots", "maccepa",
-                      "--quick"])
-    assert {k: v for k, v in vars(a).items() if k != "command"} == \
-        {k: v for k, v in vars(b).items() if k != "command"}
+    b = p.parse_args(["reproduce", "teleop", "--duration", "2", "--robots", "maccepa", "--quick"])
+    assert {k: v for k, v in vars(a).items() if k != "command"} == {
+        k: v for k, v in vars(b).items() if k != "command"
+    }
 
 
 # -- errors in the user's input: one line, exit status 2 -------------------------------------
@@ -159,31 +170,33 @@ def bad_files(tmp_path):
     latin1.write_bytes("time,fléxor\n0,1\n".encode("latin-1"))
     a_file = tmp_path / "a_file"
     a_file.write_text("x")
-    return {"good": good, "corrupt": corrupt, "latin1": latin1, "file": a_file,
-            "dir": tmp_path}
+    return {"good": good, "corrupt": corrupt, "latin1": latin1, "file": a_file, "dir": tmp_path}
 
 
-@pytest.mark.parametrize("argv, names", [
-    (["ranges", "--grid", "0"], ["ranges", "--grid"]),
-    (["ranges", "--grid", "many"], ["--grid"]),
-    (["teleop", "--duration", "-1"], ["--duration"]),
-    (["teleop", "--duration", "inf"], ["--duration"]),
-    (["teleop", "--servo-alpha", "0"], ["--servo-alpha"]),
-    (["teleop", "--rate-limit", "-2"], ["--rate-limit"]),
-    (["teleop", "--robots", "maccepa,r2d2"], ["--robots", "r2d2"]),
-    (["teleop", "--channels", "flexor"], ["--channels"]),
-    (["teleop", "--emg", "{dir}/missing.csv"], ["--emg", "missing.csv"]),
-    (["teleop", "--emg", "{corrupt}"], ["--emg", "corrupt.npz"]),
-    (["teleop", "--emg", "{latin1}"], ["--emg", "latin1.csv", "UTF-8"]),
-    (["teleop", "--emg", "{good}", "--channels", "flexor,biceps"], ["--channels", "biceps"]),
-    (["teleop", "--out", "{file}/out"], ["--out", "a_file"]),
-    (["reproduce", "table1", "--out", "{file}"], ["--out", "a_file"]),
-    (["reproduce", "table1", "--expert", "novice"], ["--expert", "novice"]),
-    (["reproduce", "human-hitting", "--recordings", "{dir}/none"], ["--recordings", "none"]),
-    (["reproduce", "human-hitting", "--recordings", "{file}"], ["--recordings", "a_file"]),
-    (["reproduce", "nonsense"], ["nonsense"]),
-    (["reproduce"], ["STUDY"]),
-])
+@pytest.mark.parametrize(
+    "argv, names",
+    [
+        (["ranges", "--grid", "0"], ["ranges", "--grid"]),
+        (["ranges", "--grid", "many"], ["--grid"]),
+        (["teleop", "--duration", "-1"], ["--duration"]),
+        (["teleop", "--duration", "inf"], ["--duration"]),
+        (["teleop", "--servo-alpha", "0"], ["--servo-alpha"]),
+        (["teleop", "--rate-limit", "-2"], ["--rate-limit"]),
+        (["teleop", "--robots", "maccepa,r2d2"], ["--robots", "r2d2"]),
+        (["teleop", "--channels", "flexor"], ["--channels"]),
+        (["teleop", "--emg", "{dir}/missing.csv"], ["--emg", "missing.csv"]),
+        (["teleop", "--emg", "{corrupt}"], ["--emg", "corrupt.npz"]),
+        (["teleop", "--emg", "{latin1}"], ["--emg", "latin1.csv", "UTF-8"]),
+        (["teleop", "--emg", "{good}", "--channels", "flexor,biceps"], ["--channels", "biceps"]),
+        (["teleop", "--out", "{file}/out"], ["--out", "a_file"]),
+        (["reproduce", "table1", "--out", "{file}"], ["--out", "a_file"]),
+        (["reproduce", "table1", "--expert", "novice"], ["--expert", "novice"]),
+        (["reproduce", "human-hitting", "--recordings", "{dir}/none"], ["--recordings", "none"]),
+        (["reproduce", "human-hitting", "--recordings", "{file}"], ["--recordings", "a_file"]),
+        (["reproduce", "nonsense"], ["nonsense"]),
+        (["reproduce"], ["STUDY"]),
+    ],
+)
 def test_input_errors_are_one_line(bad_files, argv, names, capsys) -> None:
     argv = [a.format(**bad_files) for a in argv]
     assert_one_line_error(main_in_process(argv, capsys), *names)
@@ -191,8 +204,7 @@ def test_input_errors_are_one_line(bad_files, argv, names, capsys) -> None:
 
 def test_grid_zero_fails_before_writing(tmp_path) -> None:
     """In a subprocess: the real exit status and stderr of the installed entry point."""
-    assert_one_line_error(run_cli("ranges", "--grid", "0", "--out", str(tmp_path / "o")),
-                          "--grid")
+    assert_one_line_error(run_cli("ranges", "--grid", "0", "--out", str(tmp_path / "o")), "--grid")
     assert not (tmp_path / "o").exists()
 
 
@@ -200,15 +212,31 @@ def test_corrupt_recordings_folder_names_the_file(tmp_path, capsys) -> None:
     rec = tmp_path / "rec"
     rec.mkdir()
     (rec / "trial1.csv").write_text("time,angle\n0,0\n")  # no EMG columns
-    line = assert_one_line_error(main_in_process(
-        ["reproduce", "human-hitting", "--quick", "--recordings", str(rec), "--out",
-         str(tmp_path / "o")], capsys), "--recordings", "trial1.csv")
+    line = assert_one_line_error(
+        main_in_process(
+            [
+                "reproduce",
+                "human-hitting",
+                "--quick",
+                "--recordings",
+                str(rec),
+                "--out",
+                str(tmp_path / "o"),
+            ],
+            capsys,
+        ),
+        "--recordings",
+        "trial1.csv",
+    )
     assert "EMG" in line
 
 
 def test_corrupt_file_is_one_line(bad_files, capsys) -> None:
-    line = assert_one_line_error(main_in_process(["teleop", "--emg", str(bad_files["corrupt"])],
-                                                 capsys), "--emg", "corrupt.npz")
+    line = assert_one_line_error(
+        main_in_process(["teleop", "--emg", str(bad_files["corrupt"])], capsys),
+        "--emg",
+        "corrupt.npz",
+    )
     assert line.startswith("impedance-transfer reproduce teleop: error: argument --emg:")
 
 
@@ -225,8 +253,21 @@ def test_debug_before_the_command(bad_files, capsys) -> None:
 
 def test_teleop_on_a_recording_writes_its_outputs(bad_files, tmp_path, capsys) -> None:
     out = tmp_path / "tele"
-    assert main(["teleop", "--emg", str(bad_files["good"]), "--robots", "maccepa",
-                 "--no-progress", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "teleop",
+                "--emg",
+                str(bad_files["good"]),
+                "--robots",
+                "maccepa",
+                "--no-progress",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     stdout, stderr = capsys.readouterr()
     assert "maccepa" in stdout and "emg.csv" in stdout
     assert "output folder" in stderr

@@ -35,10 +35,14 @@ def test_readme_starts_with_the_two_commands() -> None:
 def test_docs_has_pages() -> None:
     names = {p.relative_to(DOCS).as_posix() for p in PAGES}
     assert {"index.md", "models.md", "architecture.md", "adding-a-plant.md"} <= names
-    assert {f"studies/{s}.md" for s in ("table1", "teleoperation", "human_hitting", "ranges")} <= names
+    assert {
+        f"studies/{s}.md" for s in ("table1", "teleoperation", "human_hitting", "ranges")
+    } <= names
 
 
-@pytest.mark.parametrize("page", [*PAGES, ROOT / "README.md"], ids=lambda p: p.relative_to(ROOT).as_posix())
+@pytest.mark.parametrize(
+    "page", [*PAGES, ROOT / "README.md"], ids=lambda p: p.relative_to(ROOT).as_posix()
+)
 def test_relative_links_resolve(page: Path) -> None:
     missing = []
     for target in relative_links(page):
@@ -56,6 +60,9 @@ def test_no_reference_to_the_old_design_note() -> None:
 def test_python_files_cite_the_models_page() -> None:
     """The package and the tests cite docs/models.md, not the old design note."""
     files = [*(ROOT / "python").rglob("*.py"), *(ROOT / "tests").glob("*.py")]
-    citing = [p.relative_to(ROOT).as_posix() for p in files
-              if p != Path(__file__).resolve() and "MODELS.md" in p.read_text()]
+    citing = [
+        p.relative_to(ROOT).as_posix()
+        for p in files
+        if p != Path(__file__).resolve() and "MODELS.md" in p.read_text()
+    ]
     assert citing == []

@@ -30,9 +30,14 @@ def trial():
 
 def _biopatrec(path, *, compress=True, **override):
     rng = np.random.default_rng(1)
-    fields = {"sF": 2000.0, "tdata": rng.normal(size=(4000, 4, 2)),
-              "mov": np.array(["Flex Hand", "Extend Hand"], dtype=object),
-              "cT": 1.0, "rT": 1.0, "nR": 1.0}
+    fields = {
+        "sF": 2000.0,
+        "tdata": rng.normal(size=(4000, 4, 2)),
+        "mov": np.array(["Flex Hand", "Extend Hand"], dtype=object),
+        "cT": 1.0,
+        "rT": 1.0,
+        "nR": 1.0,
+    }
     fields.update(override)
     scipy.io.savemat(path, {"recSession": fields}, do_compression=compress)
     return path
@@ -48,7 +53,7 @@ def _flip(path, offset, mask=0xFF):
 def _npy_payload(raw: bytes) -> int:
     """Offset of the first data byte of the first array in an uncompressed NPZ."""
     head = raw.index(b"\x93NUMPY")
-    header_len = int.from_bytes(raw[head + 8:head + 10], "little")
+    header_len = int.from_bytes(raw[head + 8 : head + 10], "little")
     return head + 10 + header_len
 
 
@@ -82,17 +87,20 @@ def test_byte_flipped_compressed_mat(tmp_path):
         emg.read_biopatrec(p)
 
 
-@pytest.mark.parametrize("override, problem", [
-    ({"sF": 0.0}, "not a physical sample rate"),
-    ({"sF": -2000.0}, "not a physical sample rate"),
-    ({"sF": np.inf}, "not a physical sample rate"),
-    ({"sF": 2e7}, "not a physical sample rate"),
-    ({"nR": -3.0}, "not a positive number of repetitions"),
-    ({"nR": 1.5}, "not a positive number of repetitions"),
-    ({"cT": -1.0}, "not a positive contraction time"),
-    ({"rT": -1.0}, "not a rest time"),
-    ({"tdata": np.zeros((0, 4, 2))}, "empty"),
-])
+@pytest.mark.parametrize(
+    "override, problem",
+    [
+        ({"sF": 0.0}, "not a physical sample rate"),
+        ({"sF": -2000.0}, "not a physical sample rate"),
+        ({"sF": np.inf}, "not a physical sample rate"),
+        ({"sF": 2e7}, "not a physical sample rate"),
+        ({"nR": -3.0}, "not a positive number of repetitions"),
+        ({"nR": 1.5}, "not a positive number of repetitions"),
+        ({"cT": -1.0}, "not a positive contraction time"),
+        ({"rT": -1.0}, "not a rest time"),
+        ({"tdata": np.zeros((0, 4, 2))}, "empty"),
+    ],
+)
 def test_impossible_biopatrec_metadata(tmp_path, override, problem):
     p = _biopatrec(tmp_path / "meta.mat", **override)
     with pytest.raises(RecordingError, match=rf"meta\.mat: .*{problem}"):
@@ -198,8 +206,7 @@ def test_trial_declared_rate_impossible(tmp_path, trial, rate):
 
 def test_errors_from_every_reader_are_recording_errors(tmp_path):
     missing = tmp_path / "missing.npz"
-    for reader in (emg.read_csv, emg.read_npz, emg.read_biopatrec, emg.read_emg,
-                   emg.read_trial):
+    for reader in (emg.read_csv, emg.read_npz, emg.read_biopatrec, emg.read_emg, emg.read_trial):
         with pytest.raises(RecordingError, match="missing.npz"):
             reader(missing)
     with pytest.raises(RecordingError, match=r"x\.wav: unknown format"):

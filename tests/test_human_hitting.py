@@ -66,8 +66,9 @@ def test_ilqg_agrees_with_shooting(robot):
     a = solve_hitting(plant, X0, W, HittingTask(q_target=Q_T, horizon=T, dt=dt), servo=servo)
     assert np.all(a.ok), a.status
     for j, x0 in enumerate(X0):
-        b = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo,
-                          settings=ShootingSettings(starts=2))
+        b = shooting_solve(
+            plant, x0, W, Q_T, T, dt, servo=servo, settings=ShootingSettings(starts=2)
+        )
         # ILQG's own psi equals the test-side evaluation of its trajectory
         psi_own = shooting_psi(plant, a.states[j], a.controls[j], dt, Q_T, servo)
         np.testing.assert_allclose(a.psi[j], psi_own, rtol=1e-9, atol=1e-12)
@@ -75,8 +76,17 @@ def test_ilqg_agrees_with_shooting(robot):
         # from its own starts (up to 1e-4 relative) ...
         assert a.cost[j] <= b.cost + 1e-4 * abs(b.cost), (j, a.cost[j], b.cost)
         # ... and a local optimum: shooting started at ILQG's commands cannot improve on it
-        c = shooting_solve(plant, x0, W, Q_T, T, dt, servo=servo, u_init=a.controls[j],
-                          settings=ShootingSettings(starts=0))
+        c = shooting_solve(
+            plant,
+            x0,
+            W,
+            Q_T,
+            T,
+            dt,
+            servo=servo,
+            u_init=a.controls[j],
+            settings=ShootingSettings(starts=0),
+        )
         assert c.cost >= a.cost[j] - 1e-6 * abs(a.cost[j]), (j, a.cost[j], c.cost)
 
 
@@ -101,15 +111,23 @@ def test_synthetic_subject_is_an_ilqg_controller():
     """Noise-free, no jitter: the closed-loop ILQG policy reproduces the open-loop plan (the
     gains act only on deviations); the noise-aware plan differs from the deterministic one
     (ilqg.Noise is used) and still hits the ball."""
-    quiet = {"start_positions_deg": (0.0,), "trials_per_start": 1, "sigma_motor": 0.0,
-             "sigma_emg_mult": 0.0, "sigma_emg_add": 0.0, "sigma_angle_deg": 0.0,
-             "start_jitter_deg": 0.0, "plan_with_noise": False}
+    quiet = {
+        "start_positions_deg": (0.0,),
+        "trials_per_start": 1,
+        "sigma_motor": 0.0,
+        "sigma_emg_mult": 0.0,
+        "sigma_emg_add": 0.0,
+        "sigma_angle_deg": 0.0,
+        "start_jitter_deg": 0.0,
+        "plan_with_noise": False,
+    }
     a = generate_recordings(SyntheticSettings(feedback=True, **quiet)).recordings[0]
     b = generate_recordings(SyntheticSettings(feedback=False, **quiet)).recordings[0]
     assert np.max(np.abs(a.angle - b.angle)) < 1e-5
     assert np.max(np.abs(a.emg - b.emg)) < 1e-3
-    det = generate_recordings(SyntheticSettings(start_positions_deg=(0.0,), trials_per_start=1,
-                                                plan_with_noise=False))
+    det = generate_recordings(
+        SyntheticSettings(start_positions_deg=(0.0,), trials_per_start=1, plan_with_noise=False)
+    )
     noisy = generate_recordings(SyntheticSettings(start_positions_deg=(0.0,), trials_per_start=1))
     dU = np.abs(noisy.optimal_controls[0.0] - det.optimal_controls[0.0]).max()
     assert dU > 1e-3, dU
@@ -174,8 +192,10 @@ def test_settings_validation():
 def test_full_study_cli(tmp_path):
     assert main(["reproduce", "human-hitting", "--out", str(tmp_path), "--no-progress"]) == 0
     d = json.loads((tmp_path / "human_hitting.json").read_text())
-    assert d["robot"]["inverse_optimal"]["mean_impact_velocity"] > \
-        d["robot"]["direct"]["mean_impact_velocity"]
+    assert (
+        d["robot"]["inverse_optimal"]["mean_impact_velocity"]
+        > d["robot"]["direct"]["mean_impact_velocity"]
+    )
     assert d["mwal"]["iterations"] == 20 and "alpha = +300" in d["mwal"]["convention"]
     assert d["truth"]["weight_angle_value_scaled_deg"] < 5.0
     assert d["forward_stats"]["not_converged"] == 0

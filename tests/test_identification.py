@@ -25,8 +25,13 @@ from impedance_transfer.studies.human_hitting.subject import (
 )
 
 SUBJECT = SubjectParams()
-TRUE = {"inertia": SUBJECT.inertia, "g_r1": SUBJECT.g_r[0], "g_r2": SUBJECT.g_r[1],
-        "b0": SUBJECT.b0, "g_b": SUBJECT.g_b}
+TRUE = {
+    "inertia": SUBJECT.inertia,
+    "g_r1": SUBJECT.g_r[0],
+    "g_r2": SUBJECT.g_r[1],
+    "b0": SUBJECT.b0,
+    "g_b": SUBJECT.g_b,
+}
 STARTS = (0.0, -20.0)
 
 
@@ -39,9 +44,18 @@ def noisy():
 
 @pytest.fixture(scope="module")
 def clean():
-    return generate_recordings(SyntheticSettings(
-        start_positions_deg=STARTS, sigma_motor=0.0, sigma_emg_mult=0.0, sigma_emg_add=0.0,
-        sigma_angle_deg=0.0, start_jitter_deg=0.0, trials_per_start=1, seed=0))
+    return generate_recordings(
+        SyntheticSettings(
+            start_positions_deg=STARTS,
+            sigma_motor=0.0,
+            sigma_emg_mult=0.0,
+            sigma_emg_add=0.0,
+            sigma_angle_deg=0.0,
+            start_jitter_deg=0.0,
+            trials_per_start=1,
+            seed=0,
+        )
+    )
 
 
 def test_noise_free_recovers_all_parameters(clean):

@@ -69,8 +69,14 @@ def lbfgsb(costs, N: int, lo: np.ndarray, hi: np.ndarray, u0: np.ndarray, h: flo
         return scale * f, scale * g
 
     bounds = list(zip(np.tile(lo, N), np.tile(hi, N)))
-    r = minimize(scaled, u0.reshape(-1), jac=True, method="L-BFGS-B", bounds=bounds,
-                 options={"maxiter": 5000, "maxfun": 20000, "ftol": 1e-15, "gtol": 1e-11})
+    r = minimize(
+        scaled,
+        u0.reshape(-1),
+        jac=True,
+        method="L-BFGS-B",
+        bounds=bounds,
+        options={"maxiter": 5000, "maxfun": 20000, "ftol": 1e-15, "gtol": 1e-11},
+    )
     return r.fun / scale, r.x.reshape(N, 2), fun
 
 
@@ -94,7 +100,9 @@ def hitting(wrist):
 def test_hitting_matches_lbfgsb(wrist, hitting):
     lo, hi = wrist.command_bounds
     x0 = np.array([Q0, 0.0])
-    J_ref, _U_ref, fun = lbfgsb(lambda U: wrist_costs(wrist, U, x0), 18, lo, hi, np.full((18, 2), 0.5))
+    J_ref, _U_ref, fun = lbfgsb(
+        lambda U: wrist_costs(wrist, U, x0), 18, lo, hi, np.full((18, 2), 0.5)
+    )
     assert hitting.converged
     # Our cost, re-evaluated independently, equals the solver's report and the reference.
     J_ours = wrist_costs(wrist, hitting.controls[None], x0)[0]
@@ -111,8 +119,9 @@ def test_pendulum_matches_lbfgsb(second_order):
     model = ilqg.VsaPendulum()
     lo, hi = np.array(model.lower), np.array(model.upper)
     s = ilqg.IlqgSettings(second_order=second_order, max_iterations=500)
-    r = ilqg.solve(model, [0.0, 0.0], ilqg.pendulum_cost(), horizon=N * DT, u_init=np.zeros(2),
-                   settings=s)
+    r = ilqg.solve(
+        model, [0.0, 0.0], ilqg.pendulum_cost(), horizon=N * DT, u_init=np.zeros(2), settings=s
+    )
     assert r.converged
     J_ref, _, fun = lbfgsb(pendulum_costs, N, lo, hi, np.zeros((N, 2)))
     J_ours = pendulum_costs(r.controls[None])[0]
@@ -128,8 +137,14 @@ def test_pendulum_matches_lbfgsb(second_order):
 def test_pendulum_benchmark_optimum_and_ddp_fewer_iterations():
     model = ilqg.VsaPendulum()
     runs = {
-        so: ilqg.solve(model, [0, 0], ilqg.pendulum_cost(), horizon=1.0, u_init=np.zeros(2),
-                       settings=ilqg.IlqgSettings(second_order=so, max_iterations=500))
+        so: ilqg.solve(
+            model,
+            [0, 0],
+            ilqg.pendulum_cost(),
+            horizon=1.0,
+            u_init=np.zeros(2),
+            settings=ilqg.IlqgSettings(second_order=so, max_iterations=500),
+        )
         for so in (True, False)
     }
     assert all(r.converged for r in runs.values())
@@ -189,9 +204,17 @@ def test_gains_are_optimal_control_sensitivities(problem, wrist):
         fd = (up.controls - um.controls) / (2 * h)
         pred = _sensitivity(A, B, r.gains, e)
         scale = np.max(np.abs(fd)) + 1e-12
-        assert np.max(np.abs(fd - pred)) < 1e-4 * scale + 1e-6, (i, np.max(np.abs(fd - pred)), scale)
+        assert np.max(np.abs(fd - pred)) < 1e-4 * scale + 1e-6, (
+            i,
+            np.max(np.abs(fd - pred)),
+            scale,
+        )
     # Clamped rows carry no feedback.
-    lo, hi = (np.array(model.lower), np.array(model.upper)) if problem == "pendulum" else wrist.command_bounds
+    lo, hi = (
+        (np.array(model.lower), np.array(model.upper))
+        if problem == "pendulum"
+        else wrist.command_bounds
+    )
     at_bound = np.isclose(r.controls, lo, atol=1e-12) | np.isclose(r.controls, hi, atol=1e-12)
     assert np.all(r.gains[at_bound] == 0.0) or not at_bound.any()
 
@@ -326,15 +349,25 @@ def test_every_plant_solves():
             if servo and not plant.has_servo:
                 continue
             NX = 2 * plant.P + (2 * plant.S if servo else 0)
-            cost = ilqg.Cost((ilqg.state_error(0, 0.3, 1.0, terminal=True),
-                              ilqg.command_squared(weight=1e-4)))
+            cost = ilqg.Cost(
+                (ilqg.state_error(0, 0.3, 1.0, terminal=True), ilqg.command_squared(weight=1e-4))
+            )
             r = ilqg.solve(plant, np.zeros(NX), cost, horizon=0.1, servo=servo)
             lo, hi = plant.command_bounds
             assert r.states.shape == (11, NX) and r.gains.shape == (10, plant.S, NX)
             assert np.all(r.controls >= lo) and np.all(r.controls <= hi)
             assert r.status in (ilqg.IlqgStatus.converged, ilqg.IlqgStatus.max_iterations)
-            assert r.cost < ilqg.solve(plant, np.zeros(NX), cost, horizon=0.1, servo=servo,
-                                       settings=ilqg.IlqgSettings(max_iterations=0)).cost
+            assert (
+                r.cost
+                < ilqg.solve(
+                    plant,
+                    np.zeros(NX),
+                    cost,
+                    horizon=0.1,
+                    servo=servo,
+                    settings=ilqg.IlqgSettings(max_iterations=0),
+                ).cost
+            )
 
 
 # -- bad inputs ---------------------------------------------------------------------------------

@@ -16,11 +16,17 @@ def _modules_after(statement: str) -> set[str]:
 
 
 def test_core_wrappers_import_light():
-    mods = _modules_after("import impedance_transfer.plants, impedance_transfer.tracker, "
-                          "impedance_transfer.ilqg")
-    heavy = sorted(m for m in mods if m.split(".")[0] in ("scipy", "matplotlib", "tqdm", "pylsl")
-                   or m.startswith(("impedance_transfer.emg", "impedance_transfer.streaming",
-                                    "impedance_transfer.studies")))
+    mods = _modules_after(
+        "import impedance_transfer.plants, impedance_transfer.tracker, impedance_transfer.ilqg"
+    )
+    heavy = sorted(
+        m
+        for m in mods
+        if m.split(".")[0] in ("scipy", "matplotlib", "tqdm", "pylsl")
+        or m.startswith(
+            ("impedance_transfer.emg", "impedance_transfer.streaming", "impedance_transfer.studies")
+        )
+    )
     assert heavy == []
 
 

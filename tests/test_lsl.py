@@ -168,8 +168,9 @@ def test_live_chain_with_tracker_matches_offline_track(chain):
 
 
 def _outlet(rec, sid):
-    return pylsl.StreamOutlet(lsl.emg_stream_info("it-emg-direct", rec.channels, rec.fs, sid),
-                              chunk_size=0)
+    return pylsl.StreamOutlet(
+        lsl.emg_stream_info("it-emg-direct", rec.channels, rec.fs, sid), chunk_size=0
+    )
 
 
 def test_pull_returns_as_soon_as_a_sample_arrives(chain):
@@ -207,8 +208,11 @@ def test_pipeline_at_another_rate_than_the_stream_is_rejected(chain):
         lo, hi = mapping.robot.command_bounds
         tracker = Tracker(mapping.robot, TrackerSettings(dt=1e-3))
         pipe = online.OnlinePipeline(f1k, norm, mapping, tracker=tracker, u_init=0.5 * (lo + hi))
-        with pytest.raises(ValueError, match=r"1000 Hz \(its tracker steps dt = 0.001 s\).*"
-                                             r"500 Hz"):
+        with pytest.raises(
+            ValueError,
+            match=r"1000 Hz \(its tracker steps dt = 0.001 s\).*"
+            r"500 Hz",
+        ):
             lsl.run_online(inlet, pipe, max_samples=10)
     finally:
         inlet.close()

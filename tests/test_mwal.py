@@ -65,8 +65,9 @@ def test_one_step_matches_algorithm_1(lq):
         w_next = w * beta ** (-s.alpha * (e_hat - p_hat))
         np.testing.assert_allclose(h.weights[p + 1, 0], w_next / w_next.sum(), rtol=1e-9)
         assert h.weights[p + 1, 0].sum() == pytest.approx(1.0)
-    np.testing.assert_allclose(h.delta_w[:, 0], np.linalg.norm(np.diff(h.weights[:, 0], axis=0),
-                                                                 axis=1))
+    np.testing.assert_allclose(
+        h.delta_w[:, 0], np.linalg.norm(np.diff(h.weights[:, 0], axis=0), axis=1)
+    )
 
 
 def test_cost_basis_where_expert_is_lower_gains_weight(lq):
@@ -93,8 +94,9 @@ def test_reward_convention_is_the_mirror_image(lq):
         return ForwardResult(psi=-f.psi, warm_start=f.warm_start)
 
     a = mwal(D, lq.bases, lq.forward, MWALSettings(alpha=-20.0, iterations=15))
-    b = mwal(D, neg_bases, neg_forward, MWALSettings(alpha=20.0, iterations=15,
-                                                      convention="reward"))
+    b = mwal(
+        D, neg_bases, neg_forward, MWALSettings(alpha=20.0, iterations=15, convention="reward")
+    )
     np.testing.assert_allclose(a.history.weights, b.history.weights, rtol=1e-10)
 
 
@@ -145,8 +147,7 @@ def test_per_demonstration_chains_are_independent_runs(lq):
 def test_min_gap_selection_and_early_stop(lq):
     w_true = np.array([0.3, 0.2, 0.5])
     D = demos(lq, w_true)
-    r = mwal(D, lq.bases, lq.forward, MWALSettings(alpha=-30.0, iterations=150,
-                                                     select="min_gap"))
+    r = mwal(D, lq.bases, lq.forward, MWALSettings(alpha=-30.0, iterations=150, select="min_gap"))
     p = int(r.selected_iteration[0])
     assert r.history.value_gap[p, 0] == r.history.value_gap[:, 0].min()
     np.testing.assert_array_equal(r.weights, r.history.weights[p, 0])

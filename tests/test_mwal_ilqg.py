@@ -27,8 +27,13 @@ def _run(w_true, alpha, iterations=150, n=8):
     demo = solve_hitting(expert, X0, w_true, task)
     assert demo.ok.sum() >= n - 2  # ILQG from the box midpoint: converged (a few stall)
     D = Demonstrations(demo.states, demo.controls)
-    return mwal(D, lambda X, U: hitting_values(expert, X, U, task), ilqg_forward(expert, task),
-                MWALSettings(alpha=alpha, iterations=iterations), w_true=w_true)
+    return mwal(
+        D,
+        lambda X, U: hitting_values(expert, X, U, task),
+        ilqg_forward(expert, task),
+        MWALSettings(alpha=alpha, iterations=iterations),
+        w_true=w_true,
+    )
 
 
 @pytest.mark.parametrize("w_true", [(0.6, 0.1, 0.3), (0.7, 0.1, 0.2)])

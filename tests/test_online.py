@@ -94,13 +94,14 @@ def test_outputs_do_not_depend_on_bad_stamps(parts):
     ts = np.arange(x.shape[0]) * P
     bad = ts.copy()
     bad[rng.choice(x.shape[0], 60, replace=False)] = rng.choice(
-        [np.nan, np.inf, -np.inf, -5.0, 0.0, 1e12], 60)
+        [np.nan, np.inf, -np.inf, -5.0, 0.0, 1e12], 60
+    )
     pipe = online.OnlinePipeline(f, norm, mapping)
     cuts = np.sort(rng.choice(np.arange(1, x.shape[0]), 40, replace=False))
-    outs = [pipe.process(x[a:b], bad[a:b])
-            for a, b in zip(np.r_[0, cuts], np.r_[cuts, x.shape[0]])]
-    np.testing.assert_allclose(np.concatenate([o.activation for o in outs]), ref["activation"],
-                               atol=1e-12)
+    outs = [pipe.process(x[a:b], bad[a:b]) for a, b in zip(np.r_[0, cuts], np.r_[cuts, x.shape[0]])]
+    np.testing.assert_allclose(
+        np.concatenate([o.activation for o in outs]), ref["activation"], atol=1e-12
+    )
     total = online.ChunkInfo()
     for o in outs:
         total.merge(o.info)
@@ -125,14 +126,19 @@ def test_tracker_at_another_rate_is_rejected(parts):
     robot = mapping.robot
     lo, hi = robot.command_bounds
     with pytest.raises(ValueError, match=r"tracker dt = 0.001 s .* 1 / 500 Hz = 0.002 s"):
-        online.OnlinePipeline(f, norm, mapping, tracker=Tracker(robot, TrackerSettings(dt=1e-3)),
-                              u_init=0.5 * (lo + hi))
-    ok = online.OnlinePipeline(f, norm, mapping, tracker=Tracker(robot, TrackerSettings(dt=P)),
-                               u_init=0.5 * (lo + hi))
+        online.OnlinePipeline(
+            f,
+            norm,
+            mapping,
+            tracker=Tracker(robot, TrackerSettings(dt=1e-3)),
+            u_init=0.5 * (lo + hi),
+        )
+    ok = online.OnlinePipeline(
+        f, norm, mapping, tracker=Tracker(robot, TrackerSettings(dt=P)), u_init=0.5 * (lo + hi)
+    )
     x = parts[0][:30].copy()
     x[10] = np.nan
     ts = np.arange(30) * P
     ts[12] = np.inf
     out = ok.process(x, ts)
-    assert np.all(np.isfinite(out.u)) and set(out.info.status) == {S.nan_samples,
-                                                                     S.bad_timestamps}
+    assert np.all(np.isfinite(out.u)) and set(out.info.status) == {S.nan_samples, S.bad_timestamps}

@@ -48,10 +48,16 @@ def test_closed_forms_where_the_plant_has_them(name: str) -> None:
     assert plant.has_closed_form == hasattr(core, "closed_form_equilibrium")
     u = random_commands(plant, 20, seed=40)
     if plant.has_closed_form:
-        np.testing.assert_allclose(np.asarray(plant.closed_form_equilibrium(u)).reshape(20, -1),
-                                   np.asarray(plant.equilibrium(u)).reshape(20, -1), atol=1e-10)
-        np.testing.assert_allclose(np.asarray(plant.closed_form_stiffness(u)).reshape(-1),
-                                   np.asarray(plant.stiffness(u=u)).reshape(-1), rtol=1e-10)
+        np.testing.assert_allclose(
+            np.asarray(plant.closed_form_equilibrium(u)).reshape(20, -1),
+            np.asarray(plant.equilibrium(u)).reshape(20, -1),
+            atol=1e-10,
+        )
+        np.testing.assert_allclose(
+            np.asarray(plant.closed_form_stiffness(u)).reshape(-1),
+            np.asarray(plant.stiffness(u=u)).reshape(-1),
+            rtol=1e-10,
+        )
     else:
         with pytest.raises(NotImplementedError, match="no closed-form equilibrium"):
             plant.closed_form_equilibrium(u)

@@ -54,9 +54,7 @@ def test_second_derivatives_match_finite_differences(plant: Plant) -> None:
         z = np.concatenate([q[n], qd[n], u[n]])
 
         def vec_dtau_dq(z: np.ndarray) -> np.ndarray:
-            dd = plant.torque_derivatives(
-                z[None, :P], z[None, P : 2 * P], z[None, 2 * P :]
-            )
+            dd = plant.torque_derivatives(z[None, :P], z[None, P : 2 * P], z[None, 2 * P :])
             return dd.dtau_dq[0].reshape(-1, order="F")
 
         J = central_diff(vec_dtau_dq, z, H)
@@ -170,7 +168,9 @@ def test_dynamics_jacobians_match_finite_differences(plant: Plant) -> None:
         rng = np.random.default_rng(12)
         x = np.concatenate([q, qd], axis=1)
         if servo:
-            x = np.concatenate([x, u + 0.01 * rng.standard_normal(u.shape), rng.standard_normal(u.shape)], axis=1)
+            x = np.concatenate(
+                [x, u + 0.01 * rng.standard_normal(u.shape), rng.standard_normal(u.shape)], axis=1
+            )
         xd, fx, fu = dyn.f_jacobians(x, u)
         np.testing.assert_allclose(xd, dyn.f(x, u), rtol=1e-12, atol=1e-12)
         for n in range(10):

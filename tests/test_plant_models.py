@@ -23,7 +23,9 @@ def test_wrist_closed_forms_models_md() -> None:
     u = random_commands(w, 50, seed=21, margin=0.0)
     K1, K2 = k0 + gk * u[:, 0], k0 + gk * u[:, 1]
     np.testing.assert_allclose(w.stiffness(u=u), a**2 * (2 * k0 + gk * u.sum(1)), rtol=1e-13)
-    np.testing.assert_allclose(w.equilibrium(u), gr * (K1 * u[:, 0] - K2 * u[:, 1]) / (a * (K1 + K2)), atol=1e-12)
+    np.testing.assert_allclose(
+        w.equilibrium(u), gr * (K1 * u[:, 0] - K2 * u[:, 1]) / (a * (K1 + K2)), atol=1e-12
+    )
     r = w.ranges()
     np.testing.assert_allclose([r.k_min[0], r.k_max[0]], [0.152025, 1.976325], rtol=1e-9)
     np.testing.assert_allclose([r.q0_min[0], r.q0_max[0]], [-1.857142857, 1.857142857], rtol=1e-9)
@@ -69,7 +71,9 @@ def test_edinburgh_sea_symmetry_and_ranges() -> None:
     np.testing.assert_allclose(e.equilibrium(u), -e.equilibrium(u[:, ::-1]), atol=1e-12)
     np.testing.assert_allclose(e.stiffness(u=u), e.stiffness(u=u[:, ::-1]), rtol=1e-12)
     r = e.ranges()
-    assert r.q0_max[0] == pytest.approx(1.0, abs=0.02)  # the docs/models.md fit targets q0 = +-1 rad
+    assert r.q0_max[0] == pytest.approx(
+        1.0, abs=0.02
+    )  # the docs/models.md fit targets q0 = +-1 rad
     hw = EdinburghSEA.hardware()
     rh = hw.ranges()
     # docs/models.md hardware: q0 about +-47.5 deg; k within about [0.58, 0.97] N m/rad

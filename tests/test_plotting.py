@@ -21,9 +21,16 @@ UNIT = re.compile(r"\[[^\]]+\]")  # "[rad]", "[N m/rad]", "[-]"
 def _trajectory(scale=1.0, n=18, dt=0.01):
     t = np.arange(n + 1) * dt
     q = scale * np.sin(6 * t) - 0.2
-    return SimpleNamespace(t=t, q=q, qdot=np.gradient(q, t), q0=np.linspace(-1, 1, n),
-                           k=np.linspace(0.5, 1.5, n), torque=np.linspace(-2, 2, n),
-                           controls=np.column_stack([np.linspace(0, 1, n)] * 2), cost=-0.1)
+    return SimpleNamespace(
+        t=t,
+        q=q,
+        qdot=np.gradient(q, t),
+        q0=np.linspace(-1, 1, n),
+        k=np.linspace(0.5, 1.5, n),
+        torque=np.linspace(-2, 2, n),
+        controls=np.column_stack([np.linspace(0, 1, n)] * 2),
+        cost=-0.1,
+    )
 
 
 def _labels(fig):
@@ -34,16 +41,17 @@ def _labels(fig):
 
 
 def test_importing_never_switches_the_backend():
-    code = ("import matplotlib; matplotlib.use('svg'); "
-            "import impedance_transfer.plotting, impedance_transfer.cli, "
-            "impedance_transfer.studies.ranges; "
-            "from types import SimpleNamespace as N; import numpy as np; "
-            "m = {'name': 'p', 'u1': np.arange(3.0), 'u2': np.arange(3.0), "
-            "'q0': np.eye(3), 'k': np.eye(3), 'labels': ('a [rad]', 'b [rad]')}; "
-            "impedance_transfer.plotting.plot_command_maps([m]); "
-            "print(matplotlib.get_backend())")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True)
+    code = (
+        "import matplotlib; matplotlib.use('svg'); "
+        "import impedance_transfer.plotting, impedance_transfer.cli, "
+        "impedance_transfer.studies.ranges; "
+        "from types import SimpleNamespace as N; import numpy as np; "
+        "m = {'name': 'p', 'u1': np.arange(3.0), 'u2': np.arange(3.0), "
+        "'q0': np.eye(3), 'k': np.eye(3), 'labels': ('a [rad]', 'b [rad]')}; "
+        "impedance_transfer.plotting.plot_command_maps([m]); "
+        "print(matplotlib.get_backend())"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "svg"
 
 
@@ -63,8 +71,11 @@ def test_returns_the_figure_and_saves_only_when_asked(tmp_path, monkeypatch):
 
 
 def test_fig5_units_shared_rows_limits_and_legend():
-    cols = [("expert", _trajectory(), (-1.8, 1.8)), ("robot", _trajectory(3.0), (-1.0, 1.0)),
-            ("far", _trajectory(40.0), (-1.0, 1.0))]
+    cols = [
+        ("expert", _trajectory(), (-1.8, 1.8)),
+        ("robot", _trajectory(3.0), (-1.0, 1.0)),
+        ("far", _trajectory(40.0), (-1.0, 1.0)),
+    ]
     fig = plotting.plot_fig5(cols, 0.5)
     axes = np.array(fig.axes).reshape(4, 3)
     for r in range(4):
@@ -96,19 +107,38 @@ def test_fig6_spans_the_command_box():
 
 def _fig9(tmp_path=None):
     tau = np.linspace(-0.2, 0.0, 101)
-    ring = np.column_stack([np.where(tau < -0.1, 1.0, -0.05 * np.cos(80 * tau)),
-                            np.where(tau < -0.1, -0.04, 1.0)])  # ringing below 0
+    ring = np.column_stack(
+        [np.where(tau < -0.1, 1.0, -0.05 * np.cos(80 * tau)), np.where(tau < -0.1, -0.04, 1.0)]
+    )  # ringing below 0
     q = np.linspace(-0.5, 0.6, tau.size)
-    human = {"trials": [{"tau": tau, "q": q, "qdot": np.gradient(q, tau), "u": ring}],
-             "mean_t": tau, "mean_q": q, "mean_qdot": np.gradient(q, tau)}
+    human = {
+        "trials": [{"tau": tau, "q": q, "qdot": np.gradient(q, tau), "u": ring}],
+        "mean_t": tau,
+        "mean_q": q,
+        "mean_qdot": np.gradient(q, tau),
+    }
     t = np.linspace(0, 0.5, 21)
-    robot = {"direct": {"t": t, "q": np.linspace(0, 2.0, 21), "qdot": np.full(21, 4.0),
-                        "u": np.ones((20, 2)), "crossing_time": 0.2, "crossing_velocity": 4.0},
-             "inverse_optimal": {"t": t, "q": np.linspace(0, 0.6, 21), "qdot": np.ones(21),
-                                 "u": np.zeros((20, 2)), "crossing_time": None,
-                                 "crossing_velocity": None}}
-    return plotting.plot_fig9(human, robot, 0.6, 0.0, command_bounds=([0, 0], [3.1, 3.1]),
-                              q0_range=(-1.0, 1.0))
+    robot = {
+        "direct": {
+            "t": t,
+            "q": np.linspace(0, 2.0, 21),
+            "qdot": np.full(21, 4.0),
+            "u": np.ones((20, 2)),
+            "crossing_time": 0.2,
+            "crossing_velocity": 4.0,
+        },
+        "inverse_optimal": {
+            "t": t,
+            "q": np.linspace(0, 0.6, 21),
+            "qdot": np.ones(21),
+            "u": np.zeros((20, 2)),
+            "crossing_time": None,
+            "crossing_velocity": None,
+        },
+    }
+    return plotting.plot_fig9(
+        human, robot, 0.6, 0.0, command_bounds=([0, 0], [3.1, 3.1]), q0_range=(-1.0, 1.0)
+    )
 
 
 def test_fig9_activations_not_negative_and_units():

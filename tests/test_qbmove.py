@@ -72,8 +72,9 @@ def test_stiffness_range_is_set_by_the_pretension(qbmove: Plant) -> None:
     lo, hi = qbmove.command_bounds
     np.testing.assert_allclose([lo[1], hi[1]], [0.0, d_max])
     r = qbmove.ranges()
-    np.testing.assert_allclose([r.k_min[0], r.k_max[0]], [2 * a * k, 2 * a * k * np.cosh(a * d_max)],
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        [r.k_min[0], r.k_max[0]], [2 * a * k, 2 * a * k * np.cosh(a * d_max)], rtol=1e-9
+    )
     np.testing.assert_allclose([r.q0_min[0], r.q0_max[0]], [-r_max, r_max], rtol=1e-9)
     K = np.asarray(qbmove.closed_form_stiffness(random_commands(qbmove, N, seed=34, margin=0.0)))
     assert np.all(K >= r.k_min[0] * (1 - 1e-12)) and np.all(K <= r.k_max[0] * (1 + 1e-12))

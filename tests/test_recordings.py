@@ -28,8 +28,9 @@ def make_recording(n: int = 200, fs: float = 500.0, seed: int = 0) -> TrialRecor
     t = np.arange(n) / fs
     q = np.deg2rad(-10 + 50 * (t / t[-1]) ** 2)  # reaches 40 deg, crosses 34 deg
     emg = np.clip(rng.uniform(0, 1, (n, 2)), 0, 1)
-    return TrialRecording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
-                     impact_time=None, source="mem")
+    return TrialRecording(
+        time=t, angle=q, emg=emg, start_position_deg=-10.0, impact_time=None, source="mem"
+    )
 
 
 @pytest.mark.parametrize("suffix", [".csv", ".npz"])
@@ -48,8 +49,10 @@ def test_roundtrip(tmp_path, suffix):
 def test_csv_degrees_and_metadata(tmp_path):
     p = tmp_path / "deg.csv"
     rows = "\n".join(f"{k / 500:.6f},{k * 0.1:.6f},0.1,0.2" for k in range(20))
-    p.write_text("# angle_unit: deg\n# impact_time: 0.01\n# operator: x\n"
-                 "time,angle,emg_flexor,emg_extensor\n" + rows + "\n")
+    p.write_text(
+        "# angle_unit: deg\n# impact_time: 0.01\n# operator: x\n"
+        "time,angle,emg_flexor,emg_extensor\n" + rows + "\n"
+    )
     r = read_trial(p)
     assert math.isclose(r.angle[10], math.radians(1.0), rel_tol=1e-9)
     assert r.impact_time == 0.01 and r.metadata == {"operator": "x"}
@@ -66,24 +69,60 @@ GOOD_ROWS = [f"{k / 500:.6f},0.0,0.1,0.2" for k in range(20)]
 @pytest.mark.parametrize(
     "header,rows,meta,problem",
     [
-        ("time,angle,emg_flexor", GOOD_ROWS and [r.rsplit(",", 1)[0] for r in GOOD_ROWS], "",
-         "missing EMG channel(s) ['extensor']"),
-        ("time,emg_flexor,emg_extensor", [r.split(",", 1)[0] + ",0.1,0.2" for r in GOOD_ROWS],
-         "", "missing column 'angle'"),
-        ("time,angle,emg_flexor,emg_extensor",
-         GOOD_ROWS[:5] + ["0.010000,nan,0.1,0.2"] + GOOD_ROWS[6:], "", "non-finite"),
-        ("time,angle,emg_flexor,emg_extensor",
-         GOOD_ROWS[:5] + [GOOD_ROWS[3]] + GOOD_ROWS[6:], "", "not strictly increasing"),
-        ("time,angle,emg_flexor,emg_extensor",
-         GOOD_ROWS[:5] + ["0.0105,0.0,0.1,0.2"] + GOOD_ROWS[6:], "", "not uniform"),
-        ("time,angle,emg_flexor,emg_extensor", GOOD_ROWS, "# sample_rate: 1000\n",
-         "declared sample_rate is 1000 Hz"),
-        ("time,angle,emg_flexor,emg_extensor", GOOD_ROWS[:5] + ["0.01,0.0,0.1"] + GOOD_ROWS[6:],
-         "", "3 fields, the header has 4"),
-        ("time,angle,emg_flexor,emg_extensor", GOOD_ROWS[:5] + ["0.01,abc,0.1,0.2"], "",
-         "not a number"),
-        ("time,angle,emg_flexor,emg_extensor", GOOD_ROWS, "# impact_time: 5\n",
-         "impact_time 5.0 lies outside"),
+        (
+            "time,angle,emg_flexor",
+            GOOD_ROWS and [r.rsplit(",", 1)[0] for r in GOOD_ROWS],
+            "",
+            "missing EMG channel(s) ['extensor']",
+        ),
+        (
+            "time,emg_flexor,emg_extensor",
+            [r.split(",", 1)[0] + ",0.1,0.2" for r in GOOD_ROWS],
+            "",
+            "missing column 'angle'",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS[:5] + ["0.010000,nan,0.1,0.2"] + GOOD_ROWS[6:],
+            "",
+            "non-finite",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS[:5] + [GOOD_ROWS[3]] + GOOD_ROWS[6:],
+            "",
+            "not strictly increasing",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS[:5] + ["0.0105,0.0,0.1,0.2"] + GOOD_ROWS[6:],
+            "",
+            "not uniform",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS,
+            "# sample_rate: 1000\n",
+            "declared sample_rate is 1000 Hz",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS[:5] + ["0.01,0.0,0.1"] + GOOD_ROWS[6:],
+            "",
+            "3 fields, the header has 4",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS[:5] + ["0.01,abc,0.1,0.2"],
+            "",
+            "not a number",
+        ),
+        (
+            "time,angle,emg_flexor,emg_extensor",
+            GOOD_ROWS,
+            "# impact_time: 5\n",
+            "impact_time 5.0 lies outside",
+        ),
         ("time,angle,emg_flexor,emg_extensor", GOOD_ROWS[:4], "", "only 4 samples"),
     ],
 )
@@ -151,8 +190,9 @@ def test_alignment_and_means():
         tt = np.clip(t - 0.1 - shift, 0, None)
         q = np.deg2rad(-10 + 1000 * tt**2)  # crosses 34 deg at tt = sqrt(0.044)
         emg = np.column_stack([np.where(tt > 0, 1.0, 0.0), np.zeros_like(t)])
-        recs.append(TrialRecording(time=t, angle=q, emg=emg, start_position_deg=-10.0,
-                              source=f"r{k}"))
+        recs.append(
+            TrialRecording(time=t, angle=q, emg=emg, start_position_deg=-10.0, source=f"r{k}")
+        )
     s = PreprocessSettings(horizon=0.2, dt=0.01, angle_cutoff_hz=60, emg_cutoff_hz=60)
     al = [align_trial(r, s) for r in recs]
     imp = np.array([a.impact_time for a in al])

@@ -18,7 +18,9 @@ STUB = Path(_core.__file__).with_name("_core.pyi")
 def test_stub_declares_every_public_name() -> None:
     text = STUB.read_text()
     declared = set(re.findall(r"^class (\w+)", text, flags=re.MULTILINE))
-    public = {n for n in dir(_core) if not n.startswith("_") and isinstance(getattr(_core, n), type)}
+    public = {
+        n for n in dir(_core) if not n.startswith("_") and isinstance(getattr(_core, n), type)
+    }
     assert public <= declared, f"missing from _core.pyi: {sorted(public - declared)}"
     for cls in public:
         for meth in (m for m in vars(getattr(_core, cls)) if not m.startswith("_")):

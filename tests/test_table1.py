@@ -27,8 +27,7 @@ def quick_run(tmp_path_factory):
     logger = logging.getLogger("impedance_transfer.cli")
     logger.addHandler(status)
     try:
-        assert cli_main(["reproduce", "table1", "--quick", "--out", str(out),
-                         "--no-progress"]) == 0
+        assert cli_main(["reproduce", "table1", "--quick", "--out", str(out), "--no-progress"]) == 0
     finally:
         logger.removeHandler(status)
     return out, json.loads((out / "table1.json").read_text()), status.messages
@@ -81,10 +80,14 @@ def test_ordering_of_table1_holds(quick):
     assert doc["maccepa"]["inverse_optimal"]["terminal_error_deg_mean"] < 5.0
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "feature-based imitation does not reach q* with the printed parameters: SEA q0 range +-1 "
-    "rad vs the wrist's +-1.857 rad; MACCEPA torque collapses at the expert's ~180 deg "
-    "deflections (README, Simulation study); it does in the paper-cost regime (below)"))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "feature-based imitation does not reach q* with the printed parameters: SEA q0 range +-1 "
+        "rad vs the wrist's +-1.857 rad; MACCEPA torque collapses at the expert's ~180 deg "
+        "deflections (README, Simulation study); it does in the paper-cost regime (below)"
+    ),
+)
 def test_feature_route_reaches_the_target(quick):
     _, doc = quick
     for robot in ("edinburgh_sea", "maccepa"):
@@ -94,8 +97,21 @@ def test_feature_route_reaches_the_target(quick):
 @pytest.fixture(scope="module")
 def quick_paper_cost(tmp_path_factory):
     out = tmp_path_factory.mktemp("table1_paper_cost")
-    assert cli_main(["reproduce", "table1", "--quick", "--expert", "paper-cost", "--out",
-                     str(out), "--no-progress"]) == 0
+    assert (
+        cli_main(
+            [
+                "reproduce",
+                "table1",
+                "--quick",
+                "--expert",
+                "paper-cost",
+                "--out",
+                str(out),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     return out, json.loads((out / "table1.json").read_text())
 
 

@@ -45,8 +45,10 @@ def test_hitting_values_match_an_independent_loop():
     I, b = 4.5e-3, 5e-3
     effort = 0.0
     for t in range(TASK.steps):
+
         def f(s, u=U[t]):
             return np.array([s[1], (w.torque(s[0], s[1], u) - b * s[1]) / I])
+
         effort += TASK.dt * w.torque(x[0], x[1], U[t]) ** 2
         k1 = f(x)
         k2 = f(x + 0.5 * TASK.dt * k1)
@@ -65,8 +67,10 @@ def test_hitting_values_match_an_independent_loop():
 
 def test_map_commands_box_to_box():
     w, sea = HumanWrist(), EdinburghSEA()
-    np.testing.assert_allclose(map_commands(w, sea, [[0, 0], [1, 1], [0.25, 0.5]]),
-                               [[0, 0], [np.pi, np.pi], [np.pi / 4, np.pi / 2]])
+    np.testing.assert_allclose(
+        map_commands(w, sea, [[0, 0], [1, 1], [0.25, 0.5]]),
+        [[0, 0], [np.pi, np.pi], [np.pi / 4, np.pi / 2]],
+    )
 
 
 def test_direct_route_trajectory_is_consistent():
@@ -114,8 +118,9 @@ def test_eq33_values_are_ilqgs_own(expert_solution):
     X0, _ = expert_solution
     robots = calibrated_robots()[0]
     for plant in (HumanWrist(), robots["edinburgh_sea"], robots["maccepa"]):
-        r = ilqg.solve(plant, X0[0], ilqg.hitting_cost(TASK.weights), horizon=TASK.horizon,
-                       dt=TASK.dt)
+        r = ilqg.solve(
+            plant, X0[0], ilqg.hitting_cost(TASK.weights), horizon=TASK.horizon, dt=TASK.dt
+        )
         psi = hitting_values(plant, r.states, r.controls, TASK)
         np.testing.assert_allclose(psi, r.psi, rtol=1e-13, atol=1e-15)
         assert eq33_cost(psi, TASK.weights) == pytest.approx(r.cost, rel=1e-13)
@@ -126,36 +131,50 @@ def test_direct_and_feature_routes_onto_the_expert_itself_reproduce_it(expert_so
     X0, sol = expert_solution
     w = HumanWrist()
     for i in range(len(X0)):
-        for tr in (direct_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist"),
-                   feature_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist")):
+        for tr in (
+            direct_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist"),
+            feature_transfer(w, w, sol.controls[i], X0[i], TASK, "wrist"),
+        ):
             np.testing.assert_allclose(tr.controls, sol.controls[i], atol=1e-9)
             np.testing.assert_allclose(tr.states, sol.states[i], atol=1e-7)
             assert _reached(tr, 1.0)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "with the printed parameters the expert winds up to about -85 deg and hits at ~46 rad/s; "
-    "open loop on the SEA (q0 range +-1 rad, stiffer) the same normalised commands end near "
-    "-15 deg (README, Simulation study)"))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "with the printed parameters the expert winds up to about -85 deg and hits at ~46 rad/s; "
+        "open loop on the SEA (q0 range +-1 rad, stiffer) the same normalised commands end near "
+        "-15 deg (README, Simulation study)"
+    ),
+)
 def test_direct_route_reaches_target_on_the_sea(expert_solution):
     X0, sol = expert_solution
     sea = calibrated_robots()[0]["edinburgh_sea"]
-    trs = [direct_transfer(HumanWrist(), sea, sol.controls[i], X0[i], TASK, "sea")
-           for i in range(len(X0))]
+    trs = [
+        direct_transfer(HumanWrist(), sea, sol.controls[i], X0[i], TASK, "sea")
+        for i in range(len(X0))
+    ]
     assert any(_reached(t) for t in trs)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "SEA: its q0 range is +-1 rad against the wrist's +-1.857, so the normalised features put the "
-    "final equilibrium near 16 deg, not 30; MACCEPA: the mapped features are tracked closely but "
-    "at the expert's ~180 deg deflections the MACCEPA's torque collapses (eq. 7 is not linear in "
-    "the deflection) and the link swings away (README, Simulation study)"))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "SEA: its q0 range is +-1 rad against the wrist's +-1.857, so the normalised features put the "
+        "final equilibrium near 16 deg, not 30; MACCEPA: the mapped features are tracked closely but "
+        "at the expert's ~180 deg deflections the MACCEPA's torque collapses (eq. 7 is not linear in "
+        "the deflection) and the link swings away (README, Simulation study)"
+    ),
+)
 @pytest.mark.parametrize("robot", ["edinburgh_sea", "maccepa"])
 def test_feature_route_reaches_target(expert_solution, robot):
     X0, sol = expert_solution
     r = calibrated_robots()[0][robot]
-    trs = [feature_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, robot)
-           for i in range(len(X0))]
+    trs = [
+        feature_transfer(HumanWrist(), r, sol.controls[i], X0[i], TASK, robot)
+        for i in range(len(X0))
+    ]
     assert any(_reached(t) for t in trs)
 
 
@@ -194,7 +213,7 @@ def test_solve_hitting_bad_input():
     W = np.array([TASK.weights, (0.6, 0.1, 0.3)])
     both = solve_hitting(w, X0, W, TASK)
     for i in range(2):
-        one = solve_hitting(w, X0[i:i + 1], W[i], TASK)
+        one = solve_hitting(w, X0[i : i + 1], W[i], TASK)
         np.testing.assert_array_equal(both.controls[i], one.controls[0])
     warm = solve_hitting(w, X0, W, TASK, u_init=both.controls)
     np.testing.assert_allclose(warm.cost, both.cost, rtol=1e-9)
@@ -210,12 +229,26 @@ def test_feature_route_start_on_the_best_sheet_tracks_the_sea_better(expert_solu
     sea = calibrated_robots()[0]["edinburgh_sea"]
     err, reseeded = {}, {}
     for start in ("command_for", "centre"):
-        t = feature_transfer(HumanWrist(), sea, sol.controls[0], X0[0], TASK, "sea",
-                             FeatureTransferSettings(start=start, reseed_error=None))
+        t = feature_transfer(
+            HumanWrist(),
+            sea,
+            sol.controls[0],
+            X0[0],
+            TASK,
+            "sea",
+            FeatureTransferSettings(start=start, reseed_error=None),
+        )
         err[start] = t.info["tracking_error_rms"]
         assert t.info["reseeds"] == 0
-        r = feature_transfer(HumanWrist(), sea, sol.controls[0], X0[0], TASK, "sea",
-                             FeatureTransferSettings(start=start))
+        r = feature_transfer(
+            HumanWrist(),
+            sea,
+            sol.controls[0],
+            X0[0],
+            TASK,
+            "sea",
+            FeatureTransferSettings(start=start),
+        )
         reseeded[start] = r.info["tracking_error_rms"]
         assert r.info["reseeds"] > 0
     assert err["command_for"] < 0.9 * err["centre"]

@@ -15,13 +15,15 @@ FS = 500.0
 
 def _emg_stream(name="Delsys", n=300, labels=("flexor", "extensor"), fs=FS, t0=1234.5):
     rng = np.random.default_rng(3)
-    return Stream(name, "EMG", labels, fs, rng.normal(size=(n, len(labels))),
-                  t0 + np.arange(n) / fs)
+    return Stream(
+        name, "EMG", labels, fs, rng.normal(size=(n, len(labels))), t0 + np.arange(n) / fs
+    )
 
 
 def _markers():
-    return Stream("Markers", "Markers", ["event"], 0, np.arange(5.0)[:, None],
-                  1234.5 + np.arange(5) * 0.3)
+    return Stream(
+        "Markers", "Markers", ["event"], 0, np.arange(5.0)[:, None], 1234.5 + np.arange(5) * 0.3
+    )
 
 
 def test_xdf_round_trip_by_type_and_by_name(tmp_path):
@@ -78,13 +80,16 @@ def test_teleop_reads_an_xdf_session(tmp_path, capsys):
     t = np.arange(1500) / FS
     burst = (np.sin(2 * np.pi * 0.8 * t) > 0).astype(float)
     rng = np.random.default_rng(4)
-    data = rng.normal(size=(t.size, 3)) * np.column_stack([0.1 + burst, 1.1 - burst,
-                                                            np.ones_like(t)])
+    data = rng.normal(size=(t.size, 3)) * np.column_stack(
+        [0.1 + burst, 1.1 - burst, np.ones_like(t)]
+    )
     s = Stream("Amp", "EMG", ["flexor", "extensor", "trapezius"], FS, data, 50.0 + t)
     p = write_xdf(tmp_path / "live.xdf", [_markers(), s])
     out = tmp_path / "out"
-    assert main(["teleop", "--emg", str(p), "--robots", "maccepa", "--no-progress",
-                 "--out", str(out)]) == 0
+    assert (
+        main(["teleop", "--emg", str(p), "--robots", "maccepa", "--no-progress", "--out", str(out)])
+        == 0
+    )
     assert "live.xdf" in capsys.readouterr().out
     assert (out / "teleop_maccepa.png").is_file()
     assert main(["teleop", "--emg", str(p), "--channels", "flexor,biceps"]) == 2

@@ -30,15 +30,19 @@ def chunk(tag: int, content: bytes) -> bytes:
 
 
 def stream_header_xml(s: Stream) -> str:
-    chans = "".join(f"<channel><label>{lab}</label><unit>microvolts</unit><type>EMG</type>"
-                    "</channel>" for lab in s.labels)
-    return (f'<?xml version="1.0"?><info><name>{s.name}</name><type>{s.type}</type>'
-            f"<channel_count>{len(s.labels)}</channel_count>"
-            f"<nominal_srate>{s.nominal_srate}</nominal_srate>"
-            f"<channel_format>double64</channel_format><source_id>{s.name}-sid</source_id>"
-            "<version>1.1000000000000001</version><created_at>0</created_at>"
-            f"<uid>{s.name}-uid</uid><session_id>default</session_id><hostname>test</hostname>"
-            f"<desc><channels>{chans}</channels></desc></info>")
+    chans = "".join(
+        f"<channel><label>{lab}</label><unit>microvolts</unit><type>EMG</type></channel>"
+        for lab in s.labels
+    )
+    return (
+        f'<?xml version="1.0"?><info><name>{s.name}</name><type>{s.type}</type>'
+        f"<channel_count>{len(s.labels)}</channel_count>"
+        f"<nominal_srate>{s.nominal_srate}</nominal_srate>"
+        f"<channel_format>double64</channel_format><source_id>{s.name}-sid</source_id>"
+        "<version>1.1000000000000001</version><created_at>0</created_at>"
+        f"<uid>{s.name}-uid</uid><session_id>default</session_id><hostname>test</hostname>"
+        f"<desc><channels>{chans}</channels></desc></info>"
+    )
 
 
 def write_xdf(path: str | Path, streams: Sequence[Stream]) -> Path:
@@ -54,9 +58,11 @@ def write_xdf(path: str | Path, streams: Sequence[Stream]) -> Path:
         out += chunk(SAMPLES, bytes(body))
     for sid, s in enumerate(streams, start=1):
         ts = s.timestamps
-        xml = (f'<?xml version="1.0"?><info><first_timestamp>{ts[0]}</first_timestamp>'
-               f"<last_timestamp>{ts[-1]}</last_timestamp><sample_count>{len(ts)}"
-               "</sample_count><clock_offsets></clock_offsets></info>")
+        xml = (
+            f'<?xml version="1.0"?><info><first_timestamp>{ts[0]}</first_timestamp>'
+            f"<last_timestamp>{ts[-1]}</last_timestamp><sample_count>{len(ts)}"
+            "</sample_count><clock_offsets></clock_offsets></info>"
+        )
         out += chunk(STREAM_FOOTER, struct.pack("<I", sid) + xml.encode())
     p = Path(path)
     p.write_bytes(bytes(out))

@@ -64,7 +64,7 @@ def preprocess_command(compiler: str, args: list[str]) -> list[str]:
     still written, as the build tool expects)."""
     out: list[str] = []
     skip = False
-    for i, a in enumerate(args):
+    for _i, a in enumerate(args):
         if skip:
             skip = False
             continue

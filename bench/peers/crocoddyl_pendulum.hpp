@@ -15,15 +15,18 @@ class VsaPendulumAction : public crocoddyl::ActionModelAbstract {
  public:
   VsaPendulumAction(const impedance_transfer::VsaPendulum& m, bool terminal)
       : crocoddyl::ActionModelAbstract(std::make_shared<crocoddyl::StateVector>(2), 2, 0),
-        m_(m), terminal_(terminal) {
+        m_(m),
+        terminal_(terminal) {
     set_u_lb(m.lower);
     set_u_ub(m.upper);
   }
-  void calc(const std::shared_ptr<crocoddyl::ActionDataAbstract>& d, const Eigen::Ref<const Eigen::VectorXd>& x,
+  void calc(const std::shared_ptr<crocoddyl::ActionDataAbstract>& d,
+            const Eigen::Ref<const Eigen::VectorXd>& x,
             const Eigen::Ref<const Eigen::VectorXd>& u) override {
     const double q = x[0], v = x[1];
     const double a = (-m_.gravity_torque * std::sin(q) - m_.damping * v +
-                      (m_.base_stiffness + u[1]) * (u[0] - q)) / m_.inertia;
+                      (m_.base_stiffness + u[1]) * (u[0] - q)) /
+                     m_.inertia;
     d->xnext << q + m_.dt * v, v + m_.dt * a;
     d->cost = (q - 1) * (q - 1) + 0.1 * v * v + 0.01 * u.squaredNorm();
   }
@@ -32,7 +35,8 @@ class VsaPendulumAction : public crocoddyl::ActionModelAbstract {
     d->xnext = x;
     d->cost = 100 * (x[0] - 1) * (x[0] - 1) + 10 * x[1] * x[1];
   }
-  void calcDiff(const std::shared_ptr<crocoddyl::ActionDataAbstract>& d, const Eigen::Ref<const Eigen::VectorXd>& x,
+  void calcDiff(const std::shared_ptr<crocoddyl::ActionDataAbstract>& d,
+                const Eigen::Ref<const Eigen::VectorXd>& x,
                 const Eigen::Ref<const Eigen::VectorXd>& u) override {
     const double q = x[0], dt = m_.dt, I = m_.inertia, k = m_.base_stiffness + u[1];
     d->Fx << 1, dt, dt * (-m_.gravity_torque * std::cos(q) - k) / I, 1 - dt * m_.damping / I;
@@ -76,7 +80,8 @@ Row run_crocoddyl_pendulum(const impedance_transfer::VsaPendulum& model,
   auto running = std::make_shared<VsaPendulumAction>(model, false);
   auto terminal = std::make_shared<VsaPendulumAction>(model, true);
   std::vector<std::shared_ptr<crocoddyl::ActionModelAbstract>> models(T, running);
-  auto problem = std::make_shared<crocoddyl::ShootingProblem>(Eigen::VectorXd(p.x0), models, terminal);
+  auto problem =
+      std::make_shared<crocoddyl::ShootingProblem>(Eigen::VectorXd(p.x0), models, terminal);
   problem->set_nthreads(1);  // single-threaded like ours (OpenMP spin-waits distort timings)
   std::vector<Eigen::VectorXd> us(T), xs(T + 1);
   xs[0] = p.x0;
@@ -85,8 +90,10 @@ Row run_crocoddyl_pendulum(const impedance_transfer::VsaPendulum& model,
     xs[t + 1] = model.step<double>(impedance_transfer::Vec<double, 2>(xs[t]), u0[t]);
   }
   std::unique_ptr<crocoddyl::SolverAbstract> solver;
-  if (box_ddp) solver.reset(new crocoddyl::SolverBoxDDP(problem));
-  else solver.reset(new crocoddyl::SolverBoxFDDP(problem));
+  if (box_ddp)
+    solver.reset(new crocoddyl::SolverBoxDDP(problem));
+  else
+    solver.reset(new crocoddyl::SolverBoxFDDP(problem));
   solver->set_th_stop(1e-9);  // the threshold of the reference run
   Row row;
   row.time = time_it([&] { solver->solve(xs, us, 1000, false); }, repeats);

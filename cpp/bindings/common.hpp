@@ -110,8 +110,8 @@ inline py::array matrix_view(const RowMatrix& m, py::handle owner, bool drop_fir
 
 inline py::array stack_view(const MatrixStack& m, py::handle owner, bool drop_first = false) {
   const py::ssize_t s = sizeof(double);
-  py::array a(py::dtype::of<double>(), {m.n, m.rows, m.cols},
-              {m.rows * m.cols * s, m.cols * s, s}, m.data.data(), owner);
+  py::array a(py::dtype::of<double>(), {m.n, m.rows, m.cols}, {m.rows * m.cols * s, m.cols * s, s},
+              m.data.data(), owner);
   if (drop_first) a = a[py::int_(0)];
   return a;
 }
@@ -183,7 +183,7 @@ void def_rows(py::class_<Shaped<T>>& c, const char* name, Get get, const char* d
 template <class S, class M, class A = M>
 struct Field {
   const char* name;
-  M S::*member;
+  M S::* member;
   const char* doc;
   M (*convert)(const A&) = nullptr;
 
@@ -195,11 +195,11 @@ struct Field {
   }
 };
 template <class S, class M>
-Field<S, M> field(const char* name, M S::*member, const char* doc) {
+Field<S, M> field(const char* name, M S::* member, const char* doc) {
   return {name, member, doc};
 }
 template <class S, class M, class A>
-Field<S, M, A> field(const char* name, M S::*member, const char* doc, M (*convert)(const A&)) {
+Field<S, M, A> field(const char* name, M S::* member, const char* doc, M (*convert)(const A&)) {
   return {name, member, doc, convert};
 }
 

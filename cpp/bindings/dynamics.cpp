@@ -34,8 +34,10 @@ py::object bind_dyn(py::module_& m, const std::string& name) {
       "with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),\n"
       "u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.");
   cls.def(py::init<const Plant&, double>(), py::arg("plant"), py::arg("servo_alpha") = 25.0)
-      .def_property_readonly_static("NX", [](py::object) { return NX; }, "state dimension")
-      .def_property_readonly_static("NU", [](py::object) { return NU; }, "command dimension")
+      .def_property_readonly_static(
+          "NX", [](py::object) { return NX; }, "state dimension")
+      .def_property_readonly_static(
+          "NU", [](py::object) { return NU; }, "command dimension")
       .def_property_readonly_static("has_servo", [](py::object) { return Dyn::kHasServo; })
       .def_property_readonly("plant", &Dyn::plant)
       .def_property_readonly("servo_alpha", &Dyn::servo_alpha, "servo bandwidth alpha [1/s]")
@@ -85,7 +87,8 @@ py::object bind_dyn(py::module_& m, const std::string& name) {
           "rollout",
           [](const Dyn& d, py::handle x0, py::handle U, double dt, Integrator method) {
             const Eigen::VectorXd x = to_vector(x0, "x0", NX);
-            if (x.size() == 0) throw InvalidArgument("x0 must have " + std::to_string(NX) + " elements");
+            if (x.size() == 0)
+              throw InvalidArgument("x0 must have " + std::to_string(NX) + " elements");
             const Rows u = to_rows(U, NU, "U");
             const ReleaseGil nogil(u.m.rows());
             return B::rollout(d, x, u.m, dt, method);

@@ -57,7 +57,8 @@ void bind_types(py::module_& m) {
       .def_readwrite("dt", &IlqgProblemSpec::dt, "time step [s]")
       .def_readwrite("integrate_running", &IlqgProblemSpec::integrate_running,
                      "running costs times dt (True) or plain per-step sums (False)")
-      .def_readwrite("lower", &IlqgProblemSpec::lower, "command box lower (NU,); empty: the plant's")
+      .def_readwrite("lower", &IlqgProblemSpec::lower,
+                     "command box lower (NU,); empty: the plant's")
       .def_readwrite("upper", &IlqgProblemSpec::upper)
       .def_readwrite("noise_additive", &IlqgProblemSpec::noise_additive, "(NU,) or one value")
       .def_readwrite("noise_multiplicative", &IlqgProblemSpec::noise_multiplicative)
@@ -129,9 +130,10 @@ void bind_types(py::module_& m) {
           "Closed-loop command at step t for states x (NX,) or (B, NX), clamped to [lower, upper]\n"
           "(default: the solve's command box)");
 
-  py::class_<VsaPendulum>(m, "VsaPendulum",
-                          "Benchmark VSA pendulum: I qddot = -mgl sin q - b qdot + (k0 + u2)(u1 - q), "
-                          "explicit Euler")
+  py::class_<VsaPendulum>(
+      m, "VsaPendulum",
+      "Benchmark VSA pendulum: I qddot = -mgl sin q - b qdot + (k0 + u2)(u1 - q), "
+      "explicit Euler")
       .def(py::init<>())
       .def_readwrite("gravity_torque", &VsaPendulum::gravity_torque)
       .def_readwrite("damping", &VsaPendulum::damping)

@@ -25,8 +25,9 @@ inline std::vector<RowMatrix> warm_start_list(const py::list& u_init, Eigen::Ind
 }
 
 template <class Model>
-std::vector<IlqgSolution> solve_model(const Model& model, py::handle x0, const IlqgProblemSpec& spec,
-                                      const py::list& u_init, int threads) {
+std::vector<IlqgSolution> solve_model(const Model& model, py::handle x0,
+                                      const IlqgProblemSpec& spec, const py::list& u_init,
+                                      int threads) {
   const Rows X0 = to_rows(x0, Model::NX, "x0");
   const std::vector<RowMatrix> U0 = warm_start_list(u_init, Model::NU);
   py::gil_scoped_release nogil;

@@ -33,7 +33,8 @@ struct PlantInfo {
 template <class T>
 struct is_fixed_matrix : std::false_type {};
 template <int R, int C, int O, int MR, int MC>
-struct is_fixed_matrix<Eigen::Matrix<double, R, C, O, MR, MC>> : std::bool_constant<(R > 0 && C > 0)> {};
+struct is_fixed_matrix<Eigen::Matrix<double, R, C, O, MR, MC>>
+    : std::bool_constant<(R > 0 && C > 0)> {};
 
 template <class T>
 struct is_joint_inertia : std::false_type {};
@@ -101,12 +102,19 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
     def_matrix_property<Params, PP>(
         c, "damping", [member](Params& p) -> PP& { return (p.*member).damping; },
         "joint viscous damping b (P, P) [N m s/rad]", true);
-    info->push_back({"inertia", "kg m^2", "link inertia I (P, P)",
-                     py::cast(Eigen::MatrixXd((defaults.*member).inertia)), {P, P}});
-    info->push_back({"damping", "N m s/rad", "joint viscous damping b (P, P)",
-                     py::cast(Eigen::MatrixXd((defaults.*member).damping)), {P, P}});
+    info->push_back({"inertia",
+                     "kg m^2",
+                     "link inertia I (P, P)",
+                     py::cast(Eigen::MatrixXd((defaults.*member).inertia)),
+                     {P, P}});
+    info->push_back({"damping",
+                     "N m s/rad",
+                     "joint viscous damping b (P, P)",
+                     py::cast(Eigen::MatrixXd((defaults.*member).damping)),
+                     {P, P}});
   } else {
-    static_assert(is_fixed_matrix<M>::value, "a parameter is a double, an Eigen array or the joint");
+    static_assert(is_fixed_matrix<M>::value,
+                  "a parameter is a double, an Eigen array or the joint");
     def_matrix_property<Params, M>(
         c, f.name, [member](Params& p) -> M& { return p.*member; },
         (std::string(f.doc) + " [" + f.unit + "]").c_str(), M::ColsAtCompileTime != 1);
@@ -114,8 +122,7 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
     if (M::ColsAtCompileTime != 1) shape.push_back(M::ColsAtCompileTime);
     const Eigen::MatrixXd d = defaults.*member;
     info->push_back({f.name, f.unit, f.doc,
-                     M::ColsAtCompileTime == 1 ? py::cast(Eigen::VectorXd(d.col(0)))
-                                               : py::cast(d),
+                     M::ColsAtCompileTime == 1 ? py::cast(Eigen::VectorXd(d.col(0))) : py::cast(d),
                      shape});
   }
 }
@@ -235,7 +242,8 @@ PlantInfo bind_plant(py::module_& m) {
       py::arg("u"), py::arg("q_init") = py::none(), py::arg("tau_ext") = py::none(),
       py::arg("settings") = NewtonSettings{},
       "Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,\n"
-      "J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.");
+      "J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, "
+      "residual.");
 
   cls.def(
       "impedance_at_state",

@@ -1,8 +1,8 @@
 // Bindings of the plant registry (plants.hpp): every plant, its Params, the
 // shared result types of the batch methods (batch.hpp), the Newton settings
 // and status, and the registry itself as _core.PLANTS.
-#include "bindings.hpp"
 #include "impedance_transfer/plants.hpp"
+#include "bindings.hpp"
 #include "plant_binder.hpp"
 
 namespace impedance_transfer::bindings {
@@ -10,8 +10,8 @@ namespace impedance_transfer::bindings {
 namespace {
 
 void bind_results(py::module_& m) {
-  py::class_<Shaped<EquilibriumBatch>> eq(
-      m, "EquilibriumResult", "Equilibrium solves (eq. 14), one per command row");
+  py::class_<Shaped<EquilibriumBatch>> eq(m, "EquilibriumResult",
+                                          "Equilibrium solves (eq. 14), one per command row");
   eq.def_property_readonly(
       "q0",
       [](py::object self) {
@@ -20,12 +20,14 @@ void bind_results(py::module_& m) {
       },
       "equilibrium q0: a float for one command of a one-joint plant, else (P,), (N,) or (N, P) "
       "[rad]");
-  def_rows(eq, "status", [](const auto& r) -> const auto& { return r.status; },
-           "SolveStatus per row");
-  def_rows(eq, "iterations", [](const auto& r) -> const auto& { return r.iterations; },
-           "Newton iterations per row");
-  def_rows(eq, "residual", [](const auto& r) -> const auto& { return r.residual; },
-           "|tau(q0) + tau_ext|_inf per row [N m]");
+  def_rows(
+      eq, "status", [](const auto& r) -> const auto& { return r.status; }, "SolveStatus per row");
+  def_rows(
+      eq, "iterations", [](const auto& r) -> const auto& { return r.iterations; },
+      "Newton iterations per row");
+  def_rows(
+      eq, "residual", [](const auto& r) -> const auto& { return r.residual; },
+      "|tau(q0) + tau_ext|_inf per row [N m]");
   eq.def_property_readonly(
       "converged",
       [](const Shaped<EquilibriumBatch>& s) -> py::object {
@@ -42,15 +44,13 @@ void bind_results(py::module_& m) {
       "Equilibrium impedance per command row (eqs. 14-17); vec is column-major");
   def_rows(imp, "q0", [](const auto& r) -> const auto& { return r.q0; }, "(N, P) [rad]");
   def_rows(imp, "K", [](const auto& r) -> const auto& { return r.K; }, "(N, P, P) [N m/rad]");
-  def_rows(imp, "J_q0", [](const auto& r) -> const auto& { return r.J_q0; },
-           "(N, P, S) d q0 / du");
-  def_rows(imp, "J_k", [](const auto& r) -> const auto& { return r.J_k; },
-           "(N, P*P, S) d vec(K) / du");
-  def_rows(imp, "status", [](const auto& r) -> const auto& { return r.status; },
-           "SolveStatus per row");
+  def_rows(imp, "J_q0", [](const auto& r) -> const auto& { return r.J_q0; }, "(N, P, S) d q0 / du");
+  def_rows(
+      imp, "J_k", [](const auto& r) -> const auto& { return r.J_k; }, "(N, P*P, S) d vec(K) / du");
+  def_rows(
+      imp, "status", [](const auto& r) -> const auto& { return r.status; }, "SolveStatus per row");
   def_rows(imp, "iterations", [](const auto& r) -> const auto& { return r.iterations; }, "(N,)");
-  def_rows(imp, "residual", [](const auto& r) -> const auto& { return r.residual; },
-           "(N,) [N m]");
+  def_rows(imp, "residual", [](const auto& r) -> const auto& { return r.residual; }, "(N,) [N m]");
 
   py::class_<Shaped<StateImpedanceBatch>> st(
       m, "StateImpedanceResult",
@@ -59,12 +59,11 @@ void bind_results(py::module_& m) {
   def_rows(st, "K", [](const auto& r) -> const auto& { return r.K; }, "(N, P, P) at the state");
   def_rows(st, "J_q0", [](const auto& r) -> const auto& { return r.J_q0; }, "(N, P, S)");
   def_rows(st, "J_k", [](const auto& r) -> const auto& { return r.J_k; }, "(N, P*P, S)");
-  def_rows(st, "P_q0", [](const auto& r) -> const auto& { return r.P_q0; },
-           "(N, P, 2P) d q0 / dx");
-  def_rows(st, "P_k", [](const auto& r) -> const auto& { return r.P_k; },
-           "(N, P*P, 2P) d vec(K) / dx");
-  def_rows(st, "status", [](const auto& r) -> const auto& { return r.status; },
-           "SolveStatus per row");
+  def_rows(st, "P_q0", [](const auto& r) -> const auto& { return r.P_q0; }, "(N, P, 2P) d q0 / dx");
+  def_rows(
+      st, "P_k", [](const auto& r) -> const auto& { return r.P_k; }, "(N, P*P, 2P) d vec(K) / dx");
+  def_rows(
+      st, "status", [](const auto& r) -> const auto& { return r.status; }, "SolveStatus per row");
   def_rows(st, "iterations", [](const auto& r) -> const auto& { return r.iterations; }, "(N,)");
   def_rows(st, "residual", [](const auto& r) -> const auto& { return r.residual; }, "(N,)");
 
@@ -73,15 +72,16 @@ void bind_results(py::module_& m) {
       "Exact torque derivatives (forward-mode AD); second derivatives are vec(d(dtau/dq)/dz)");
   def_rows(td, "tau", [](const auto& r) -> const auto& { return r.tau; }, "(N, P) [N m]");
   def_rows(td, "dtau_dq", [](const auto& r) -> const auto& { return r.dtau_dq; }, "(N, P, P)");
-  def_rows(td, "dtau_dqdot", [](const auto& r) -> const auto& { return r.dtau_dqdot; },
-           "(N, P, P)");
+  def_rows(
+      td, "dtau_dqdot", [](const auto& r) -> const auto& { return r.dtau_dqdot; }, "(N, P, P)");
   def_rows(td, "dtau_du", [](const auto& r) -> const auto& { return r.dtau_du; }, "(N, P, S)");
-  def_rows(td, "d2tau_dq2", [](const auto& r) -> const auto& { return r.d2tau_dq2; },
-           "(N, P*P, P)");
-  def_rows(td, "d2tau_dqdqdot", [](const auto& r) -> const auto& { return r.d2tau_dqdqdot; },
-           "(N, P*P, P)");
-  def_rows(td, "d2tau_dqdu", [](const auto& r) -> const auto& { return r.d2tau_dqdu; },
-           "(N, P*P, S)");
+  def_rows(
+      td, "d2tau_dq2", [](const auto& r) -> const auto& { return r.d2tau_dq2; }, "(N, P*P, P)");
+  def_rows(
+      td, "d2tau_dqdqdot", [](const auto& r) -> const auto& { return r.d2tau_dqdqdot; },
+      "(N, P*P, P)");
+  def_rows(
+      td, "d2tau_dqdu", [](const auto& r) -> const auto& { return r.d2tau_dqdu; }, "(N, P*P, S)");
 }
 
 void bind_registry_types(py::module_& m) {

@@ -13,7 +13,9 @@ namespace impedance_transfer::bindings {
 namespace {
 
 // The slice ":" of NumPy indexing.
-py::object every_row() { return py::reinterpret_steal<py::object>(PySlice_New(nullptr, nullptr, nullptr)); }
+py::object every_row() {
+  return py::reinterpret_steal<py::object>(PySlice_New(nullptr, nullptr, nullptr));
+}
 
 // Plant-independent view of TrackerInfo.
 struct StepInfo {
@@ -25,7 +27,8 @@ struct StepInfo {
 
 template <int P, int S>
 StepInfo to_step_info(const TrackerInfo<P, S>& i) {
-  return {i.status, i.phi, i.error, i.u_dot, i.sigma_min, i.lambda, i.residual, i.newton_iterations};
+  return {i.status,    i.phi,    i.error,    i.u_dot,
+          i.sigma_min, i.lambda, i.residual, i.newton_iterations};
 }
 
 // A fixed-size vector argument of the real-time step: its length and finiteness
@@ -47,18 +50,19 @@ void bind_tracker_for(py::module_& m) {
   using T = Tracker<Plant>;
   constexpr int P = Plant::P, S = Plant::S, NF = T::NF;
   const std::string name = std::string(Plant::kClassName) + "Tracker";
-  py::class_<T> cls(m, name.c_str(),
-                    "Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).\n"
-                    "Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.");
-  cls.def(py::init([](const Plant& plant, py::handle lower, py::handle upper,
-                      const TrackerSettings& s) {
-             FeatureRanges<P> r;
-             r.lower = fixed_arg<NF>(lower, "ranges.lower");
-             r.upper = fixed_arg<NF>(upper, "ranges.upper");
-             return T(plant, r, s);
-           }),
-           py::arg("plant"), py::arg("ranges_lower"), py::arg("ranges_upper"),
-           py::arg("settings") = TrackerSettings{})
+  py::class_<T> cls(
+      m, name.c_str(),
+      "Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).\n"
+      "Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.");
+  cls.def(py::init(
+              [](const Plant& plant, py::handle lower, py::handle upper, const TrackerSettings& s) {
+                FeatureRanges<P> r;
+                r.lower = fixed_arg<NF>(lower, "ranges.lower");
+                r.upper = fixed_arg<NF>(upper, "ranges.upper");
+                return T(plant, r, s);
+              }),
+          py::arg("plant"), py::arg("ranges_lower"), py::arg("ranges_upper"),
+          py::arg("settings") = TrackerSettings{})
       .def_property_readonly_static("P", [](py::object) { return P; })
       .def_property_readonly_static("S", [](py::object) { return S; })
       .def_property_readonly_static("NF", [](py::object) { return NF; })
@@ -72,9 +76,11 @@ void bind_tracker_for(py::module_& m) {
       .def_property_readonly(
           "preferred_command", [](const T& t) { return Eigen::VectorXd(t.preferred_command()); },
           "resolved preferred command of the nullspace objective")
-      .def("reset", [](T& t, py::handle u) { t.reset(fixed_arg<S>(u, "u")); }, py::arg("u"),
-           "Full equilibrium solve at u: the warm start of the next step")
-      .def("invalidate", &T::invalidate, "Forget the warm start (the next step solves from scratch)")
+      .def(
+          "reset", [](T& t, py::handle u) { t.reset(fixed_arg<S>(u, "u")); }, py::arg("u"),
+          "Full equilibrium solve at u: the warm start of the next step")
+      .def("invalidate", &T::invalidate,
+           "Forget the warm start (the next step solves from scratch)")
       .def(
           "step",
           [](T& t, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
@@ -85,7 +91,8 @@ void bind_tracker_for(py::module_& m) {
           },
           py::arg("u"), py::arg("phi_target"),
           "One control period without argument checks: command u (S,), target phi (NF,) ->\n"
-          "(u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.")
+          "(u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what "
+          "happened.")
       .def(
           "step_checked",
           [](T& t, py::handle u, py::handle phi_target) {
@@ -110,7 +117,8 @@ void bind_tracker_for(py::module_& m) {
             const unsigned st = t.step(u, phi_target, &un, &info);
             return py::make_tuple(Eigen::VectorXd(un), st);
           },
-          py::arg("u"), py::arg("phi_target"), "As step, returning only (u_next, status) (lower overhead)")
+          py::arg("u"), py::arg("phi_target"),
+          "As step, returning only (u_next, status) (lower overhead)")
       .def(
           "track",
           [](const T& t, py::handle targets, py::handle u_init, bool simulate, bool servo,
@@ -210,7 +218,8 @@ void bind_types(py::module_& m) {
       .def_property_readonly(
           "t",
           [](const R& r) {
-            return Eigen::VectorXd(Eigen::VectorXd::LinSpaced(r.u.rows(), 0.0, (r.u.rows() - 1) * r.dt));
+            return Eigen::VectorXd(
+                Eigen::VectorXd::LinSpaced(r.u.rows(), 0.0, (r.u.rows() - 1) * r.dt));
           },
           "time of each period [s]")
       .def_property_readonly(
@@ -252,14 +261,14 @@ void bind_types(py::module_& m) {
           },
           py::arg("flag"), "(T,) whether each period's status has `flag` set");
 
-  m.attr("TRACKER_FLAGS") = py::dict(
-      py::arg("box_active") = static_cast<unsigned>(kTrackerBoxActive),
-      py::arg("rate_limited") = static_cast<unsigned>(kTrackerRateLimited),
-      py::arg("damped") = static_cast<unsigned>(kTrackerDamped),
-      py::arg("not_converged") = static_cast<unsigned>(kTrackerNotConverged),
-      py::arg("non_finite_target") = static_cast<unsigned>(kTrackerNonFiniteTarget),
-      py::arg("non_finite_command") = static_cast<unsigned>(kTrackerNonFiniteCommand),
-      py::arg("non_finite_impedance") = static_cast<unsigned>(kTrackerNonFiniteImpedance));
+  m.attr("TRACKER_FLAGS") =
+      py::dict(py::arg("box_active") = static_cast<unsigned>(kTrackerBoxActive),
+               py::arg("rate_limited") = static_cast<unsigned>(kTrackerRateLimited),
+               py::arg("damped") = static_cast<unsigned>(kTrackerDamped),
+               py::arg("not_converged") = static_cast<unsigned>(kTrackerNotConverged),
+               py::arg("non_finite_target") = static_cast<unsigned>(kTrackerNonFiniteTarget),
+               py::arg("non_finite_command") = static_cast<unsigned>(kTrackerNonFiniteCommand),
+               py::arg("non_finite_impedance") = static_cast<unsigned>(kTrackerNonFiniteImpedance));
 }
 
 }  // namespace

@@ -14,13 +14,13 @@ inline int report() {
 }
 }  // namespace impedance_transfer_test
 
-#define CHECK(cond, ...)                                             \
-  do {                                                               \
-    ++impedance_transfer_test::checks;                               \
-    if (!(cond)) {                                                   \
-      ++impedance_transfer_test::failures;                           \
-      std::printf("FAIL %s:%d: ", __FILE__, __LINE__);               \
-      std::printf(__VA_ARGS__);                                      \
-      std::printf("\n");                                             \
-    }                                                                \
+#define CHECK(cond, ...)                               \
+  do {                                                 \
+    ++impedance_transfer_test::checks;                 \
+    if (!(cond)) {                                     \
+      ++impedance_transfer_test::failures;             \
+      std::printf("FAIL %s:%d: ", __FILE__, __LINE__); \
+      std::printf(__VA_ARGS__);                        \
+      std::printf("\n");                               \
+    }                                                  \
   } while (0)

@@ -14,8 +14,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "impedance_transfer/box_qp.hpp"
 #include "check.hpp"
+#include "impedance_transfer/box_qp.hpp"
 
 using namespace impedance_transfer;
 
@@ -30,8 +30,8 @@ Mat<double, n, n> random_spd(std::mt19937& gen, double min_eig) {
 
 // Minimum of 0.5 x'Hx + g'x on the box by enumerating active sets.
 template <int n>
-Vec<double, n> brute_force(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<double, n>& lo,
-                           const Vec<double, n>& hi) {
+Vec<double, n> brute_force(const Mat<double, n, n>& H, const Vec<double, n>& g,
+                           const Vec<double, n>& lo, const Vec<double, n>& hi) {
   int combos = 1;
   for (int k = 0; k < n; ++k) combos *= 3;
   double best = std::numeric_limits<double>::infinity();
@@ -41,9 +41,12 @@ Vec<double, n> brute_force(const Mat<double, n, n>& H, const Vec<double, n>& g, 
     Vec<double, n> x = Vec<double, n>::Zero();
     std::array<int, n> freeidx{};
     for (int k = 0; k < n; ++k, code /= 3) {
-      if (code % 3 == 0) x[k] = lo[k];
-      else if (code % 3 == 1) x[k] = hi[k];
-      else freeidx[nf++] = k;
+      if (code % 3 == 0)
+        x[k] = lo[k];
+      else if (code % 3 == 1)
+        x[k] = hi[k];
+      else
+        freeidx[nf++] = k;
     }
     if (nf > 0) {
       Eigen::MatrixXd Hf(nf, nf);
@@ -72,8 +75,8 @@ void check_cholesky(std::mt19937& gen) {
     CHECK(f.compute(A), "n = %d: SPD matrix refused", n);
     const Mat<double, n, 3> X = f.template solve<3>(B);
     const Mat<double, n, 3> Xe = A.llt().solve(B);
-    CHECK((X - Xe).norm() <= 1e-9 * (1 + Xe.norm()), "n = %d: solve differs from Eigen LLT by %g", n,
-          (X - Xe).norm());
+    CHECK((X - Xe).norm() <= 1e-9 * (1 + Xe.norm()), "n = %d: solve differs from Eigen LLT by %g",
+          n, (X - Xe).norm());
     CHECK((A * X - B).norm() <= 1e-9 * (1 + B.norm()), "n = %d: residual", n);
     Mat<double, n, n> indefinite = A;
     indefinite(n - 1, n - 1) -= A.eigenvalues().real().maxCoeff() * 2.0;  // one negative pivot
@@ -114,19 +117,24 @@ void check_box_qp(std::mt19937& gen) {
         for (int k = 0; k < n; ++k) gr[k] += (rep == 3 ? 2.0 : 0.05) * U(gen);
       const Vec<double, n> want = rep == 0 ? ref : brute_force<n>(H, gr, lo, hi);
       CHECK(box_qp<n>(H, gr, lo, hi, &x, &ws), "n = %d: box_qp failed on an SPD problem", n);
-      if (ws.attempts == 1) ++by_guess;
-      else if (ws.attempts > 1) ++by_active_set_steps;
-      else ++by_newton;
+      if (ws.attempts == 1)
+        ++by_guess;
+      else if (ws.attempts > 1)
+        ++by_active_set_steps;
+      else
+        ++by_newton;
       {  // projected Newton alone (box_qp's fallback), cold, on the same problem
         BoxQpWorkspace<n> wn;
         Vec<double, n> xn = Vec<double, n>::Zero();
         CHECK(box_qp_newton<n>(H, gr, lo, hi, &xn, &wn), "n = %d: projected Newton failed", n);
-        CHECK((xn - want).cwiseAbs().maxCoeff() <= 1e-8, "n = %d trial %d rep %d: Newton |x - x_ref| = %g", n,
-              trial, rep, (xn - want).cwiseAbs().maxCoeff());
+        CHECK((xn - want).cwiseAbs().maxCoeff() <= 1e-8,
+              "n = %d trial %d rep %d: Newton |x - x_ref| = %g", n, trial, rep,
+              (xn - want).cwiseAbs().maxCoeff());
       }
-      CHECK((x - want).cwiseAbs().maxCoeff() <= 1e-8, "n = %d trial %d rep %d: |x - x_ref| = %g", n, trial,
-            rep, (x - want).cwiseAbs().maxCoeff());
-      CHECK(((x - lo).array() >= 0).all() && ((hi - x).array() >= 0).all(), "n = %d: box violated", n);
+      CHECK((x - want).cwiseAbs().maxCoeff() <= 1e-8, "n = %d trial %d rep %d: |x - x_ref| = %g", n,
+            trial, rep, (x - want).cwiseAbs().maxCoeff());
+      CHECK(((x - lo).array() >= 0).all() && ((hi - x).array() >= 0).all(), "n = %d: box violated",
+            n);
       // The free set and its factor: H_ff^-1 applied to a masked right-hand side.
       const Vec<double, n> grad = gr + H * x;
       for (int k = 0; k < n; ++k) {
@@ -137,7 +145,8 @@ void check_box_qp(std::mt19937& gen) {
           CHECK((x[k] <= lo[k] && grad[k] > 0) || (x[k] >= hi[k] && grad[k] < 0),
                 "n = %d: clamped variable %d not pushed outward", n, k);
         } else {
-          CHECK(std::abs(grad[k]) <= 1e-9 * (1 + gr.norm()), "n = %d: free gradient %g", n, grad[k]);
+          CHECK(std::abs(grad[k]) <= 1e-9 * (1 + gr.norm()), "n = %d: free gradient %g", n,
+                grad[k]);
         }
       }
       if (ws.free.sum() > 0) {
@@ -146,19 +155,21 @@ void check_box_qp(std::mt19937& gen) {
         Vec<double, n> Hy = Vec<double, n>::Zero();
         for (int i = 0; i < n; ++i)
           for (int j = 0; j < n; ++j) Hy[i] += ws.free[i] * H(i, j) * ws.free[j] * y[j];
-        CHECK((Hy - r).norm() <= 1e-9 * (1 + r.norm()) && (y.cwiseProduct(Vec<double, n>::Ones() - ws.free)).norm() == 0,
+        CHECK((Hy - r).norm() <= 1e-9 * (1 + r.norm()) &&
+                  (y.cwiseProduct(Vec<double, n>::Ones() - ws.free)).norm() == 0,
               "n = %d: free-set factor", n);
       }
     }
   }
-  CHECK(clamped_seen > 100, "n = %d: only %d clamped variables seen; the test does not exercise the box", n,
+  CHECK(clamped_seen > 100,
+        "n = %d: only %d clamped variables seen; the test does not exercise the box", n,
         clamped_seen);
   // Both fast paths must have been checked against the enumeration (projected
   // Newton is checked alone above; inside box_qp it is rarely needed).
-  std::printf("n = %d: solved by the guess %d, by active-set steps %d, by projected Newton %d\n", n, by_guess,
-              by_active_set_steps, by_newton);
-  CHECK(by_guess > 50 && by_active_set_steps > 50, "n = %d: fast paths not exercised (%d, %d)", n, by_guess,
-        by_active_set_steps);
+  std::printf("n = %d: solved by the guess %d, by active-set steps %d, by projected Newton %d\n", n,
+              by_guess, by_active_set_steps, by_newton);
+  CHECK(by_guess > 50 && by_active_set_steps > 50, "n = %d: fast paths not exercised (%d, %d)", n,
+        by_guess, by_active_set_steps);
   // Not positive definite on the free set: reported, not looped on.
   BoxQpWorkspace<n> ws;
   Vec<double, n> x = Vec<double, n>::Zero();

@@ -25,8 +25,10 @@ void check_plant() {
     Vec<double, S> u;
     for (int k = 0; k < S; ++k) u[k] = box.lower[k] + U(gen) * (box.upper[k] - box.lower[k]);
     const auto eq = equilibrium(plant, u);
-    CHECK(eq.status == SolveStatus::Converged, "%s: equilibrium status %s", Plant::kName, to_string(eq.status));
-    CHECK(torque(plant, eq.q0, zero, u).cwiseAbs().maxCoeff() < 1e-12, "%s: residual", Plant::kName);
+    CHECK(eq.status == SolveStatus::Converged, "%s: equilibrium status %s", Plant::kName,
+          to_string(eq.status));
+    CHECK(torque(plant, eq.q0, zero, u).cwiseAbs().maxCoeff() < 1e-12, "%s: residual",
+          Plant::kName);
     const auto imp = impedance_at_equilibrium(plant, u);
     CHECK(imp.K.determinant() > 0 && imp.K(0, 0) > 0, "%s: K > 0", Plant::kName);
 
@@ -66,7 +68,8 @@ void check_plant() {
       a[j] += h;
       b[j] -= h;
       const Vec<double, 2 * P> fd = (dyn.template step<double>(a, u, 0.01, Integrator::RK4) -
-                                     dyn.template step<double>(b, u, 0.01, Integrator::RK4)) / (2 * h);
+                                     dyn.template step<double>(b, u, 0.01, Integrator::RK4)) /
+                                    (2 * h);
       CHECK((fd - A.col(j)).norm() < 1e-6 * (1 + fd.norm()), "%s: RK4 dx'/dx", Plant::kName);
     }
   }
@@ -78,7 +81,8 @@ int main() {
   for (double u1 = 0; u1 <= 1.0; u1 += 0.125)
     for (double u2 = 0; u2 <= 1.0; u2 += 0.125) {
       const Vec<double, 2> u(u1, u2);
-      const double err = std::abs(equilibrium(wrist, u).q0[0] - wrist.closed_form_equilibrium(u)[0]);
+      const double err =
+          std::abs(equilibrium(wrist, u).q0[0] - wrist.closed_form_equilibrium(u)[0]);
       CHECK(err < 1e-12, "wrist eq. (31): error %g at u = (%g, %g)", err, u1, u2);
     }
   // Invalid parameters throw InvalidArgument, never abort.

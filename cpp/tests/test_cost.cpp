@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <random>
 
+#include "check.hpp"
 #include "impedance_transfer/ilqg.hpp"
 #include "impedance_transfer/plants.hpp"
-#include "check.hpp"
 
 using namespace impedance_transfer;
 
@@ -30,8 +30,8 @@ void check_expansion(const char* name, const Model& m, const Cost<Model::NX, Mod
     CHECK(dg.lx == d.lx && dg.lu == d.lu, "%s t=%d: gradient-only expansion differs", name, t);
     if (!quad.has_torque) {
       const auto& hc = quad.hessian[t == 0 ? 0 : 1];
-      CHECK(hc.lxx == d.lxx && hc.luu == d.luu && hc.lux == d.lux, "%s t=%d: constant Hessian differs",
-            name, t);
+      CHECK(hc.lxx == d.lxx && hc.luu == d.luu && hc.lux == d.lux,
+            "%s t=%d: constant Hessian differs", name, t);
     }
     Vec<double, NZ> grad;
     grad << d.lx, d.lu;
@@ -48,12 +48,13 @@ void check_expansion(const char* name, const Model& m, const Cost<Model::NX, Mod
       Vec<double, NZ> e = Vec<double, NZ>::Zero();
       e[i] = h;
       const double g_fd = (f(z + e) - f(z - e)) / (2 * h);
-      CHECK(std::abs(grad[i] - g_fd) <= 1e-6 * (1 + std::abs(g_fd)), "%s t=%d: l_z[%d] = %.12g, FD %.12g",
-            name, t, i, grad[i], g_fd);
+      CHECK(std::abs(grad[i] - g_fd) <= 1e-6 * (1 + std::abs(g_fd)),
+            "%s t=%d: l_z[%d] = %.12g, FD %.12g", name, t, i, grad[i], g_fd);
       for (int j = 0; j < NZ; ++j) {
         Vec<double, NZ> ej = Vec<double, NZ>::Zero();
         ej[j] = h;
-        const double h_fd = (f(z + e + ej) - f(z + e - ej) - f(z - e + ej) + f(z - e - ej)) / (4 * h * h);
+        const double h_fd =
+            (f(z + e + ej) - f(z + e - ej) - f(z - e + ej) + f(z - e - ej)) / (4 * h * h);
         CHECK(std::abs(hess(i, j) - h_fd) <= 1e-4 * (1 + std::abs(h_fd)),
               "%s t=%d: l_zz(%d,%d) = %.10g, FD %.10g", name, t, i, j, hess(i, j), h_fd);
       }
@@ -73,10 +74,14 @@ int main() {
     c.dt = 0.02;
     c.previous_command_offset = Rate::kPreviousCommandOffset;
     c.rate_from_start = from_start;
-    c.bases = {{BasisKind::RunningSquaredError, 0, 0.7, 1.3},  {BasisKind::RunningSquaredError, 1, -0.2, 0.4},
-               {BasisKind::CommandSquared, -1, 0.3, 0.05},     {BasisKind::CommandSquared, 1, -0.5, 0.2},
-               {BasisKind::CommandRateSquared, -1, 0.0, 1e-3}, {BasisKind::CommandRateSquared, 0, 0.0, 2e-3},
-               {BasisKind::TerminalSquaredError, 0, 1.0, 100.0}, {BasisKind::TerminalNegative, 1, 0.0, 1.0}};
+    c.bases = {{BasisKind::RunningSquaredError, 0, 0.7, 1.3},
+               {BasisKind::RunningSquaredError, 1, -0.2, 0.4},
+               {BasisKind::CommandSquared, -1, 0.3, 0.05},
+               {BasisKind::CommandSquared, 1, -0.5, 0.2},
+               {BasisKind::CommandRateSquared, -1, 0.0, 1e-3},
+               {BasisKind::CommandRateSquared, 0, 0.0, 2e-3},
+               {BasisKind::TerminalSquaredError, 0, 1.0, 100.0},
+               {BasisKind::TerminalNegative, 1, 0.0, 1.0}};
     for (int trial = 0; trial < 5; ++trial) {
       Vec<double, Rate::NX> x;
       Vec<double, Rate::NU> u;
@@ -91,7 +96,8 @@ int main() {
   for_each_plant_type([&](auto p) {
     using Plant = decltype(p);
     const Plant plant;
-    const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01, Integrator::RK4);
+    const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01,
+                                                     Integrator::RK4);
     using M = decltype(m);
     Cost<M::NX, M::NU> c;
     c.bases = {{BasisKind::TorqueSquared, -1, 0.0, 2.0},
@@ -101,7 +107,8 @@ int main() {
     const auto& box = plant.command_box();
     for (int trial = 0; trial < 3; ++trial) {
       Vec<double, M::NU> u;
-      for (int k = 0; k < M::NU; ++k) u[k] = box.lower[k] + (0.5 + 0.4 * U(gen)) * (box.upper[k] - box.lower[k]);
+      for (int k = 0; k < M::NU; ++k)
+        u[k] = box.lower[k] + (0.5 + 0.4 * U(gen)) * (box.upper[k] - box.lower[k]);
       Vec<double, M::NX> x;
       for (int i = 0; i < M::NX; ++i) x[i] = 0.3 * U(gen);
       check_expansion(Plant::kName, m, c, x, u);

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <random>
 
+#include "check.hpp"
 #include "impedance_transfer/ilqg.hpp"
 #include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/plants.hpp"
-#include "check.hpp"
 
 using namespace impedance_transfer;
 
@@ -35,16 +35,26 @@ T expression(int which, const T& a, const T& b, const T& c) {
   using std::tan;
   using std::tanh;
   switch (which) {
-    case 0: return a * b + c;
-    case 1: return a / b - c * a;
-    case 2: return sin(a * b) + cos(c);
-    case 3: return tan(a) * exp(b * c);
-    case 4: return sqrt(b * b + c) * log(b);
-    case 5: return tanh(a * c) + atan(b - a);
-    case 6: return atan2(a + c, b);
-    case 7: return pow(b, 2.5) * abs(a - 2.0);
-    case 8: return 3.0 / (a * a + b) + 2.0 * c - 1.5 + (4.0 - a) / 2.0;
-    case 9: return sinh(a * b) * cosh(c - a);
+    case 0:
+      return a * b + c;
+    case 1:
+      return a / b - c * a;
+    case 2:
+      return sin(a * b) + cos(c);
+    case 3:
+      return tan(a) * exp(b * c);
+    case 4:
+      return sqrt(b * b + c) * log(b);
+    case 5:
+      return tanh(a * c) + atan(b - a);
+    case 6:
+      return atan2(a + c, b);
+    case 7:
+      return pow(b, 2.5) * abs(a - 2.0);
+    case 8:
+      return 3.0 / (a * a + b) + 2.0 * c - 1.5 + (4.0 - a) / 2.0;
+    case 9:
+      return sinh(a * b) * cosh(c - a);
     default: {
       T r = a;
       r *= b;
@@ -86,7 +96,8 @@ void check_operations() {
 
 // F_zz of a discrete model, nested duals (the independent reference).
 template <class Model>
-void nested_hessians(const Model& m, const Vec<double, Model::NX>& x, const Vec<double, Model::NU>& u,
+void nested_hessians(const Model& m, const Vec<double, Model::NX>& x,
+                     const Vec<double, Model::NU>& u,
                      typename StepDerivatives<Model>::Hessians* H) {
   constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   using Dz = Dual<double, NZ>;
@@ -112,40 +123,46 @@ void check_model(const char* name, const Model& m, const Vec<double, Model::NX>&
   // The step's value comes back with its derivatives (the expanding rollout
   // of ILQG steps with it): it must be step's own value.
   const Vec<double, NX> y = m.template step<double>(x, u);
-  const Vec<double, NX> y2 = SD::second(m, x, u, &A, &B, &H);  // the model's closed form where it has one
+  const Vec<double, NX> y2 =
+      SD::second(m, x, u, &A, &B, &H);  // the model's closed form where it has one
   const Vec<double, NX> yj = SD::second_ad(m, x, u, &Aj, &Bj, &Hj);
   const Vec<double, NX> y1 = SD::first_ad(m, x, u, &A1, &B1);
   const Vec<double, NX> yf = SD::first(m, x, u, &A1, &B1);
   for (const auto& v : {y2, yj, y1, yf})
-    CHECK((v - y).norm() <= 1e-15 * (1 + y.norm()), "%s: value beside the derivatives %g off step", name,
-          (v - y).norm());
+    CHECK((v - y).norm() <= 1e-15 * (1 + y.norm()), "%s: value beside the derivatives %g off step",
+          name, (v - y).norm());
   nested_hessians(m, x, u, &Hn);
   CHECK((A - A1).norm() <= 1e-14 * (1 + A1.norm()) && (B - B1).norm() <= 1e-14 * (1 + B1.norm()),
         "%s: first-order part of the second-order pass", name);
   CHECK((Aj - A1).norm() <= 1e-14 * (1 + A1.norm()) && (Bj - B1).norm() <= 1e-14 * (1 + B1.norm()),
         "%s: first-order part of the jet pass", name);
   for (int i = 0; i < NX; ++i)
-    CHECK((Hj[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: jet F_zz[%d] vs nested duals", name, i);
+    CHECK((Hj[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: jet F_zz[%d] vs nested duals",
+          name, i);
   // Central differences of the exact Jacobian [A B] along each z direction.
   const double h = 1e-6;
   for (int i = 0; i < NX; ++i) {
-    CHECK((H[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: F_zz[%d] vs nested duals", name, i);
+    CHECK((H[i] - Hn[i]).norm() <= 1e-11 * (1 + Hn[i].norm()), "%s: F_zz[%d] vs nested duals", name,
+          i);
     CHECK((H[i] - H[i].transpose()).norm() == 0.0, "%s: F_zz[%d] symmetric", name, i);
   }
   for (int c = 0; c < NZ; ++c) {
     Vec<double, NX> xp = x, xm = x;
     Vec<double, NU> up = u, um = u;
-    if (c < NX) xp[c] += h, xm[c] -= h;
-    else up[c - NX] += h, um[c - NX] -= h;
+    if (c < NX)
+      xp[c] += h, xm[c] -= h;
+    else
+      up[c - NX] += h, um[c - NX] -= h;
     Mat<double, NX, NX> Ap, Am;
     Mat<double, NX, NU> Bp, Bm;
     SD::first(m, xp, up, &Ap, &Bp);
     SD::first(m, xm, um, &Am, &Bm);
     for (int i = 0; i < NX; ++i) {
       for (int j = 0; j < NZ; ++j) {
-        const double fd = j < NX ? (Ap(i, j) - Am(i, j)) / (2 * h) : (Bp(i, j - NX) - Bm(i, j - NX)) / (2 * h);
-        CHECK(std::abs(fd - H[i](j, c)) <= 1e-5 * (1 + std::abs(fd)), "%s: F_zz[%d](%d, %d) %g vs FD %g",
-              name, i, j, c, H[i](j, c), fd);
+        const double fd =
+            j < NX ? (Ap(i, j) - Am(i, j)) / (2 * h) : (Bp(i, j - NX) - Bm(i, j - NX)) / (2 * h);
+        CHECK(std::abs(fd - H[i](j, c)) <= 1e-5 * (1 + std::abs(fd)),
+              "%s: F_zz[%d](%d, %d) %g vs FD %g", name, i, j, c, H[i](j, c), fd);
       }
     }
   }
@@ -153,7 +170,8 @@ void check_model(const char* name, const Model& m, const Vec<double, Model::NX>&
 
 int main() {
   check_operations();
-  static_assert(has_step_derivatives<VsaPendulum>::value, "the pendulum has closed-form derivatives");
+  static_assert(has_step_derivatives<VsaPendulum>::value,
+                "the pendulum has closed-form derivatives");
   static_assert(!has_step_derivatives<AutodiffOnly<VsaPendulum>>::value, "AutodiffOnly hides it");
   static_assert(!has_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value,
                 "plant models use AD");
@@ -167,7 +185,8 @@ int main() {
     Vec<double, 2 * Plant::P> x;
     x.setConstant(0.2);
     x[0] = equilibrium(plant, u).q0[0] + 0.1;
-    const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01, Integrator::RK4);
+    const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01,
+                                                     Integrator::RK4);
     check_model(Plant::kName, m, x, u);
   });
   return impedance_transfer_test::report();

@@ -32,7 +32,8 @@ void run_plant(const Plant& plant) {
     if (t >= 10000 && t < 12000) target = ranges.upper + 0.5 * (ranges.upper - ranges.lower);
     if (t == 15000) target[0] = std::numeric_limits<double>::quiet_NaN();
     tracker.step(u, target, &un, &info);
-    if (t == 15000) CHECK(info.status & kTrackerNonFiniteTarget, "%s: NaN target not flagged", Plant::kName);
+    if (t == 15000)
+      CHECK(info.status & kTrackerNonFiniteTarget, "%s: NaN target not flagged", Plant::kName);
     in_box = in_box && box.contains(un);
     finite = finite && un.allFinite();
     u = un;
@@ -46,7 +47,8 @@ void run_plant(const Plant& plant) {
   Vec<double, S> bad = u;
   bad[0] = std::numeric_limits<double>::quiet_NaN();
   tracker.step(bad, bench::reference<Plant::P>(ranges, 0.0), &un, &info);
-  CHECK((info.status & kTrackerNonFiniteCommand) && un.allFinite(), "%s: NaN command", Plant::kName);
+  CHECK((info.status & kTrackerNonFiniteCommand) && un.allFinite(), "%s: NaN command",
+        Plant::kName);
 
   // 3. Constant reachable target (the features of an interior command) is
   //    reached to 1e-6 (normalised).
@@ -59,8 +61,8 @@ void run_plant(const Plant& plant) {
     err = info.error.cwiseAbs().maxCoeff();
   }
   CHECK(err < 1e-6, "%s: constant target error %.3g", Plant::kName, err);
-  std::printf("%-14s allocations %ld, final error %.3g, newton iterations %d\n", Plant::kName, allocs,
-              err, info.newton_iterations);
+  std::printf("%-14s allocations %ld, final error %.3g, newton iterations %d\n", Plant::kName,
+              allocs, err, info.newton_iterations);
 }
 
 int main() {

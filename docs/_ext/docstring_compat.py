@@ -38,8 +38,9 @@ def _owner_module(what: str, name: str, obj: Any) -> str | None:
     return None
 
 
-def escape_core_docstring(app: Any, what: str, name: str, obj: Any, options: Any,
-                          lines: list[str]) -> None:
+def escape_core_docstring(
+    app: Any, what: str, name: str, obj: Any, options: Any, lines: list[str]
+) -> None:
     """Escape ``|`` in the docstrings of ``impedance_transfer._core``."""
     if lines and _owner_module(what, name, obj) == CORE_MODULE:
         lines[:] = [line.replace("|", "\\|") for line in lines]

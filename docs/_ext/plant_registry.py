@@ -55,7 +55,7 @@ def plant_rst(cls: Any) -> list[str]:
         f"   {info.summary}.",
         "",
         (
-            f"   Registry name ``{info.name}`` (``REGISTRY[\"{info.name}\"]``); {role}; "
+            f'   Registry name ``{info.name}`` (``REGISTRY["{info.name}"]``); {role}; '
             f"P = {info.P} joint{'s' if info.P > 1 else ''}, S = {info.S} commands; "
             f"features {', '.join(f'``{n}``' for n in info.feature_names)}; "
             f"servo-lag dynamics: {'yes' if info.has_servo else 'no'}; "
@@ -71,7 +71,11 @@ def plant_rst(cls: Any) -> list[str]:
         "        - meaning",
     ]
     for c in info.commands:
-        lines += [f"      * - ``{c.name}``", f"        - {_cell(c.unit)}", f"        - {_cell(c.doc)}"]
+        lines += [
+            f"      * - ``{c.name}``",
+            f"        - {_cell(c.unit)}",
+            f"        - {_cell(c.doc)}",
+        ]
     lines += [
         "",
         "   .. list-table:: Keyword parameters",
@@ -96,21 +100,27 @@ def plant_rst(cls: Any) -> list[str]:
             f"   .. py:method:: {preset}(**overrides)",
             "      :classmethod:",
             "",
-            (f"      Preset: {_preset_doc(cls, preset)}. The same as "
-             f"``{info.class_name}.preset(\"{preset}\", **overrides)``."),
+            (
+                f"      Preset: {_preset_doc(cls, preset)}. The same as "
+                f'``{info.class_name}.preset("{preset}", **overrides)``.'
+            ),
             "",
         ]
     if closed:
         lines += [
             "   .. py:method:: closed_form_equilibrium(u)",
             "",
-            ("      Equilibrium q0(u) in closed form (checked against the Newton solve); see "
-             ":meth:`Plant.closed_form_equilibrium`."),
+            (
+                "      Equilibrium q0(u) in closed form (checked against the Newton solve); see "
+                ":meth:`Plant.closed_form_equilibrium`."
+            ),
             "",
             "   .. py:method:: closed_form_stiffness(u)",
             "",
-            ("      Equilibrium stiffness K(u) in closed form; see "
-             ":meth:`Plant.closed_form_stiffness`."),
+            (
+                "      Equilibrium stiffness K(u) in closed form; see "
+                ":meth:`Plant.closed_form_stiffness`."
+            ),
             "",
         ]
     lines += ["   All other methods are those of :class:`Plant`.", ""]
@@ -134,8 +144,9 @@ class PlantRegistryDirective(SphinxDirective):
         return node.children
 
 
-def skip_registry_classes(app: Any, what: str, name: str, obj: Any, skip: bool,
-                          options: Any) -> bool | None:
+def skip_registry_classes(
+    app: Any, what: str, name: str, obj: Any, skip: bool, options: Any
+) -> bool | None:
     """Skip the generated plant classes in automodule (the directive documents them)."""
     from impedance_transfer.plants import REGISTRY
 

@@ -39,7 +39,9 @@ def rewrite(app: Any, docname: str, source: list[str]) -> None:
         except ValueError:
             return m.group(0)
         kind = "tree" if resolved.is_dir() else "blob"
-        link = f"{url}/{kind}/{app.config.repository_branch}/{rel}" + (f"#{anchor}" if anchor else "")
+        link = f"{url}/{kind}/{app.config.repository_branch}/{rel}" + (
+            f"#{anchor}" if anchor else ""
+        )
         return f"{m.group(1)}{link}{m.group(3)}"
 
     source[0] = LINK.sub(repl, source[0])

@@ -168,20 +168,39 @@ def _global_options(with_defaults: bool) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(add_help=False)
     d: dict[str, Any] = {} if with_defaults else {"default": argparse.SUPPRESS}
     level = p.add_mutually_exclusive_group()
-    level.add_argument("-v", "--verbose", dest="log_level", action="store_const",
-                       const=logging.DEBUG, help="more status on stderr", **d)
-    level.add_argument("-q", "--quiet", dest="log_level", action="store_const",
-                       const=logging.WARNING, help="only warnings and errors on stderr", **d)
-    p.add_argument("--debug", action="store_true",
-                   help="show the traceback of an error instead of one line", **d)
+    level.add_argument(
+        "-v",
+        "--verbose",
+        dest="log_level",
+        action="store_const",
+        const=logging.DEBUG,
+        help="more status on stderr",
+        **d,
+    )
+    level.add_argument(
+        "-q",
+        "--quiet",
+        dest="log_level",
+        action="store_const",
+        const=logging.WARNING,
+        help="only warnings and errors on stderr",
+        **d,
+    )
+    p.add_argument(
+        "--debug",
+        action="store_true",
+        help="show the traceback of an error instead of one line",
+        **d,
+    )
     if with_defaults:
         p.set_defaults(log_level=logging.INFO, debug=False)
     return p
 
 
 def _study_options(p: argparse.ArgumentParser, *, seed_help: str = "random seed") -> None:
-    p.add_argument("--out", type=output_dir, default=Path("out"),
-                   help="output folder (default: out)")
+    p.add_argument(
+        "--out", type=output_dir, default=Path("out"), help="output folder (default: out)"
+    )
     p.add_argument("--quick", action="store_true", help="reduced study (tests, CI)")
     p.add_argument("--seed", type=int, default=0, help=f"{seed_help} (default: 0)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -192,24 +211,27 @@ def _progress(args: argparse.Namespace) -> bool:
 
 
 def _wrote(paths: Sequence[Path], out: Path) -> None:
-    log.info("wrote %s (output folder: %s)", ", ".join(str(p) for p in paths),
-             Path(out).resolve())
+    log.info("wrote %s (output folder: %s)", ", ".join(str(p) for p in paths), Path(out).resolve())
 
 
 # -- ranges ---------------------------------------------------------------------------------
 
 
-def add_ranges(
-    sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser
-) -> None:
+def add_ranges(sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser) -> None:
     p = sub.add_parser(
-        "ranges", parents=[common],
+        "ranges",
+        parents=[common],
         help="print each plant's admissible q0/k ranges and draw q0 and k over the command box",
     )
-    p.add_argument("--out", type=output_dir, default=Path("out"),
-                   help="output folder (default: out)")
-    p.add_argument("--grid", type=int_at_least(2), default=61,
-                   help="grid points per command axis in the maps (>= 2, default 61)")
+    p.add_argument(
+        "--out", type=output_dir, default=Path("out"), help="output folder (default: out)"
+    )
+    p.add_argument(
+        "--grid",
+        type=int_at_least(2),
+        default=61,
+        help="grid points per command axis in the maps (>= 2, default 61)",
+    )
     p.set_defaults(func=run_ranges, parser=p)
 
 
@@ -227,17 +249,23 @@ def run_ranges(args: argparse.Namespace) -> int:
 
 def add_table1(p: argparse.ArgumentParser) -> None:
     _study_options(p, seed_help="seed of the start states")
-    p.add_argument("--expert", choices=("printed", "paper-cost"), default="printed",
-                   help="the expert wrist, with the paper's printed parameters (default) or "
-                   "with g_r fitted to the paper's expert cost -0.026")
+    p.add_argument(
+        "--expert",
+        choices=("printed", "paper-cost"),
+        default="printed",
+        help="the expert wrist, with the paper's printed parameters (default) or "
+        "with g_r fitted to the paper's expert cost -0.026",
+    )
 
 
 def reproduce_table1(args: argparse.Namespace) -> int:
     from .studies import table1
 
-    s = table1.Table1Settings.quick(args.seed, expert=args.expert.replace("-", "_")) \
-        if args.quick else table1.Table1Settings(seed=args.seed,
-                                                 expert=args.expert.replace("-", "_"))
+    s = (
+        table1.Table1Settings.quick(args.seed, expert=args.expert.replace("-", "_"))
+        if args.quick
+        else table1.Table1Settings(seed=args.seed, expert=args.expert.replace("-", "_"))
+    )
     s.validate()
     res = table1.run(s, progress=_progress(args))
     paths = table1.write(res, args.out)
@@ -249,16 +277,23 @@ def reproduce_table1(args: argparse.Namespace) -> int:
 
 def add_human_hitting(p: argparse.ArgumentParser) -> None:
     _study_options(p, seed_help="seed of the synthetic experiment")
-    p.add_argument("--recordings", type=existing_dir, default=None,
-                   help="folder of .csv/.npz hitting trials (default: the synthetic experiment)")
+    p.add_argument(
+        "--recordings",
+        type=existing_dir,
+        default=None,
+        help="folder of .csv/.npz hitting trials (default: the synthetic experiment)",
+    )
 
 
 def reproduce_human_hitting(args: argparse.Namespace) -> int:
     from .emg.io import RecordingError
     from .studies import human_hitting
 
-    s = human_hitting.HumanHittingSettings.quick(args.seed) if args.quick else \
-        human_hitting.HumanHittingSettings.default(args.seed)
+    s = (
+        human_hitting.HumanHittingSettings.quick(args.seed)
+        if args.quick
+        else human_hitting.HumanHittingSettings.default(args.seed)
+    )
     if args.recordings is not None:
         s = s.with_recordings(args.recordings)
     try:
@@ -274,23 +309,51 @@ def reproduce_human_hitting(args: argparse.Namespace) -> int:
 
 def add_teleop(p: argparse.ArgumentParser) -> None:
     _study_options(p, seed_help="seed of the synthetic EMG")
-    p.add_argument("--emg", type=existing_file, default=None,
-                   help="EMG recording (.csv, .npz, .xdf, or BioPatRec .mat); default: the "
-                   "built-in synthetic 25 s protocol")
-    p.add_argument("--channels", type=channel_pair, default=None,
-                   help="FLEXOR,EXTENSOR channel names in the recording (default: "
-                   "flexor,extensor; BioPatRec: ch3,ch1)")
-    p.add_argument("--duration", type=positive_float, default=None,
-                   help=f"use only the first DURATION s of the EMG (--quick: {QUICK_TELEOP_S:g})")
+    p.add_argument(
+        "--emg",
+        type=existing_file,
+        default=None,
+        help="EMG recording (.csv, .npz, .xdf, or BioPatRec .mat); default: the "
+        "built-in synthetic 25 s protocol",
+    )
+    p.add_argument(
+        "--channels",
+        type=channel_pair,
+        default=None,
+        help="FLEXOR,EXTENSOR channel names in the recording (default: "
+        "flexor,extensor; BioPatRec: ch3,ch1)",
+    )
+    p.add_argument(
+        "--duration",
+        type=positive_float,
+        default=None,
+        help=f"use only the first DURATION s of the EMG (--quick: {QUICK_TELEOP_S:g})",
+    )
     p.add_argument("--no-servo", action="store_true", help="simulate without servo lag")
-    p.add_argument("--servo-alpha", type=positive_float, default=25.0,
-                   help="servo bandwidth alpha [1/s] (default 25: lag about 2/alpha = 80 ms)")
-    p.add_argument("--rate-limit", type=nonnegative_float, default=2 * math.pi,
-                   help="largest commanded servo speed [rad/s] (default 2 pi; 0 = unlimited)")
-    p.add_argument("--kappa-p", type=positive_float, default=50.0,
-                   help="tracking gain of eq. 18 [1/s] (default 50)")
-    p.add_argument("--robots", type=robot_list, default=("maccepa", "edinburgh_sea"),
-                   help="comma-separated robots to track (default: maccepa,edinburgh_sea)")
+    p.add_argument(
+        "--servo-alpha",
+        type=positive_float,
+        default=25.0,
+        help="servo bandwidth alpha [1/s] (default 25: lag about 2/alpha = 80 ms)",
+    )
+    p.add_argument(
+        "--rate-limit",
+        type=nonnegative_float,
+        default=2 * math.pi,
+        help="largest commanded servo speed [rad/s] (default 2 pi; 0 = unlimited)",
+    )
+    p.add_argument(
+        "--kappa-p",
+        type=positive_float,
+        default=50.0,
+        help="tracking gain of eq. 18 [1/s] (default 50)",
+    )
+    p.add_argument(
+        "--robots",
+        type=robot_list,
+        default=("maccepa", "edinburgh_sea"),
+        help="comma-separated robots to track (default: maccepa,edinburgh_sea)",
+    )
 
 
 def reproduce_teleop(args: argparse.Namespace) -> int:
@@ -319,8 +382,9 @@ def reproduce_teleop(args: argparse.Namespace) -> int:
                     f"channels are {', '.join(src.channels)}"
                 )
         inp = teleoperation.load_emg_input(src, args.channels, settings.filter)
-    duration = args.duration if args.duration is not None else (
-        QUICK_TELEOP_S if args.quick else None)
+    duration = (
+        args.duration if args.duration is not None else (QUICK_TELEOP_S if args.quick else None)
+    )
     inp = inp.cropped(duration)
     res = teleoperation.run(inp, settings, progress=_progress(args))
     paths = teleoperation.write(res, args.out)
@@ -339,13 +403,18 @@ class Study(NamedTuple):
 
 #: Studies of ``impedance-transfer reproduce NAME``. Add a study by adding one entry.
 REPRODUCE_STUDIES: dict[str, Study] = {
-    "table1": Study("Sec. IV-A simulation study: Table I, Figs. 5-6", add_table1,
-                    reproduce_table1),
+    "table1": Study("Sec. IV-A simulation study: Table I, Figs. 5-6", add_table1, reproduce_table1),
     "human-hitting": Study(
         "Sec. IV-C: learning from recorded human hitting, transfer to the Edinburgh SEA, Fig. 9",
-        add_human_hitting, reproduce_human_hitting),
-    "teleop": Study("Sec. IV-B teleoperation study: EMG -> human q0, k -> tracked by the "
-                    "simulated MACCEPA and Edinburgh SEA, Fig. 7", add_teleop, reproduce_teleop),
+        add_human_hitting,
+        reproduce_human_hitting,
+    ),
+    "teleop": Study(
+        "Sec. IV-B teleoperation study: EMG -> human q0, k -> tracked by the "
+        "simulated MACCEPA and Edinburgh SEA, Fig. 7",
+        add_teleop,
+        reproduce_teleop,
+    ),
 }
 #: Top-level commands that are ``reproduce`` studies under another name (same parser).
 ALIASES = {"teleop": "teleop"}
@@ -355,12 +424,14 @@ def _dispatch(args: argparse.Namespace) -> int:
     return REPRODUCE_STUDIES[args.study].run(args)
 
 
-def add_reproduce(
-    sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser
-) -> None:
-    p = sub.add_parser("reproduce", parents=[common], help="reproduce a study of the paper",
-                       description="Reproduce a study of the paper; each has its own options "
-                       "(impedance-transfer reproduce STUDY --help).")
+def add_reproduce(sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser) -> None:
+    p = sub.add_parser(
+        "reproduce",
+        parents=[common],
+        help="reproduce a study of the paper",
+        description="Reproduce a study of the paper; each has its own options "
+        "(impedance-transfer reproduce STUDY --help).",
+    )
     studies = p.add_subparsers(dest="study", metavar="STUDY", required=True)
     for name, study in REPRODUCE_STUDIES.items():
         sp = studies.add_parser(name, parents=[common], help=study.help, description=study.help)
@@ -429,8 +500,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (InputError, ValueError, TypeError, OSError, ImportError) as e:
         # bad input (a ValueError such as RecordingError names the file), an unwritable
         # path, a missing optional dependency (pyxdf for .xdf)
-        print(f"{args.parser.prog}: error: {_one_line(e)} (--debug shows the traceback)",
-              file=sys.stderr)
+        print(
+            f"{args.parser.prog}: error: {_one_line(e)} (--debug shows the traceback)",
+            file=sys.stderr,
+        )
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(f"{args.parser.prog}: interrupted", file=sys.stderr)

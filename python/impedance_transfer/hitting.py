@@ -175,11 +175,22 @@ def hitting_values(
     return psi[0] if single else psi
 
 
-def _psi(q_T: NDArray[np.float64], qdot_T: NDArray[np.float64], tau: NDArray[np.float64],
-         dt: float, q_target: float) -> NDArray[np.float64]:
+def _psi(
+    q_T: NDArray[np.float64],
+    qdot_T: NDArray[np.float64],
+    tau: NDArray[np.float64],
+    dt: float,
+    q_target: float,
+) -> NDArray[np.float64]:
     """Eq. (33) bases (B, 3) from terminal q, qdot (B, P) and torques tau (B, T * P)."""
-    return np.stack([np.sum((q_T - q_target) ** 2, axis=1), -np.sum(qdot_T, axis=1),
-                     dt * np.sum(tau**2, axis=1)], axis=1)
+    return np.stack(
+        [
+            np.sum((q_T - q_target) ** 2, axis=1),
+            -np.sum(qdot_T, axis=1),
+            dt * np.sum(tau**2, axis=1),
+        ],
+        axis=1,
+    )
 
 
 def eq33_cost(psi: ArrayLike, weights: ArrayLike) -> NDArray[np.float64]:
@@ -474,9 +485,17 @@ def solve_hitting(
     def one(g: int) -> list[ilqg.IlqgResult]:
         rows = groups[g]
         return ilqg.solve_batch(
-            plant, X[rows], base.with_weights(uniq[g]), horizon=task.horizon, dt=task.dt,
-            method=task.method, u_init=None if U0 is None else U0[rows], settings=settings,
-            servo=servo, servo_alpha=servo_alpha, noise=noise,
+            plant,
+            X[rows],
+            base.with_weights(uniq[g]),
+            horizon=task.horizon,
+            dt=task.dt,
+            method=task.method,
+            u_init=None if U0 is None else U0[rows],
+            settings=settings,
+            servo=servo,
+            servo_alpha=servo_alpha,
+            noise=noise,
             threads=threads if len(groups) == 1 else 1,
         )
 

@@ -109,7 +109,7 @@ class Basis:
         try:
             kind = getattr(BasisKind, self.kind)
         except AttributeError:
-            valid = [k for k in BasisKind.__members__]
+            valid = list(BasisKind.__members__)
             raise ValueError(f"unknown basis kind {self.kind!r}; valid: {valid}") from None
         for name in ("target", "weight"):
             v = float(getattr(self, name))
@@ -284,7 +284,9 @@ def command_rate_squared(command: int = -1, weight: float = 1.0) -> Basis:
     return Basis("command_rate_squared", command, 0.0, weight)
 
 
-def state_error(index: int, target: float = 0.0, weight: float = 1.0, terminal: bool = False) -> Basis:
+def state_error(
+    index: int, target: float = 0.0, weight: float = 1.0, terminal: bool = False
+) -> Basis:
     """Squared state error (x_i - target)^2, along the trajectory or at its end.
 
     Parameters
@@ -302,7 +304,9 @@ def state_error(index: int, target: float = 0.0, weight: float = 1.0, terminal: 
     -------
     Basis
     """
-    return Basis("terminal_squared_error" if terminal else "running_squared_error", index, target, weight)
+    return Basis(
+        "terminal_squared_error" if terminal else "running_squared_error", index, target, weight
+    )
 
 
 def hitting_cost(
@@ -406,8 +410,14 @@ def _model(
     return dyn, int(dyn.NX), int(dyn.NU), plant.P
 
 
-def _problem(cost: Cost, n: int, dt: float, settings: IlqgSettings | None, noise: Noise | None,
-             u_previous: ArrayLike | None) -> _core.IlqgProblemSpec:
+def _problem(
+    cost: Cost,
+    n: int,
+    dt: float,
+    settings: IlqgSettings | None,
+    noise: Noise | None,
+    u_previous: ArrayLike | None,
+) -> _core.IlqgProblemSpec:
     if not isinstance(cost, Cost):
         raise TypeError(f"cost must be an ilqg.Cost, got {type(cost)!r}")
     if settings is not None and not isinstance(settings, IlqgSettings):
@@ -556,5 +566,18 @@ def solve(
     x = np.asarray(x0, dtype=float)
     if x.ndim != 1:
         raise ValueError(f"x0 must be one state (NX,), got shape {x.shape}; see solve_batch")
-    return solve_batch(plant, x, cost, horizon, dt, method, u_init, settings,
-                       servo, servo_alpha, noise, u_previous, threads=1)[0]
+    return solve_batch(
+        plant,
+        x,
+        cost,
+        horizon,
+        dt,
+        method,
+        u_init,
+        settings,
+        servo,
+        servo_alpha,
+        noise,
+        u_previous,
+        threads=1,
+    )[0]

@@ -498,9 +498,7 @@ def mwal(
     D = demonstrations
     psi_D = _finite_array(bases(D.states, D.controls), "bases(states, controls)", 2)
     if psi_D.shape[0] != D.J:
-        raise ValueError(
-            f"bases returned {psi_D.shape[0]} rows for {D.J} demonstrations"
-        )
+        raise ValueError(f"bases returned {psi_D.shape[0]} rows for {D.J} demonstrations")
     I = psi_D.shape[1]
     if I < 2:
         raise ValueError(f"MWAL needs at least 2 cost bases, got I = {I}")

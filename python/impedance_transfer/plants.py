@@ -207,7 +207,9 @@ def vech_indices(P: int) -> list[int]:
 def _warn_unconverged(what: str, status: Any, residual: Any) -> None:
     status = [status] if isinstance(status, SolveStatus) else list(status)
     residual = np.atleast_1d(residual)
-    bad = [i for i, s in enumerate(status) if s not in (SolveStatus.converged, SolveStatus.singular)]
+    bad = [
+        i for i, s in enumerate(status) if s not in (SolveStatus.converged, SolveStatus.singular)
+    ]
     if bad:
         i = bad[0]
         warnings.warn(
@@ -639,7 +641,9 @@ class Plant:
         if q is None:
             K = np.asarray(self.impedance(u).K)
         else:
-            K = np.asarray(self._impl.stiffness_at(q, np.zeros(self.P) if qdot is None else qdot, u))
+            K = np.asarray(
+                self._impl.stiffness_at(q, np.zeros(self.P) if qdot is None else qdot, u)
+            )
         if self.P == 1:
             return float(K.reshape(-1)[0]) if K.ndim == 2 else K.reshape(-1)
         return K
@@ -960,9 +964,7 @@ def _plant_class(info: Any) -> type[Plant]:
 #: Every plant of the C++ registry, by name; the contract tests run on each entry.
 REGISTRY: dict[str, type[Plant]] = {info.name: _plant_class(info) for info in _core.PLANTS}
 #: The robot plants (driven by motors), by name.
-ROBOTS: dict[str, type[Plant]] = {
-    n: c for n, c in REGISTRY.items() if c.role == PlantRole.robot
-}
+ROBOTS: dict[str, type[Plant]] = {n: c for n, c in REGISTRY.items() if c.role == PlantRole.robot}
 _CLASSES: dict[str, type[Plant]] = {cls.__name__: cls for cls in REGISTRY.values()}
 __all__ += sorted(_CLASSES)
 

@@ -35,8 +35,12 @@ __all__ = [
 
 _REF: dict[str, Any] = {"color": "tab:red", "lw": 0.9, "ls": ":"}  # the target q*, every figure
 _LIMIT: dict[str, Any] = {"color": "0.45", "lw": 0.8, "ls": "-."}  # an equilibrium range
-_OUTSIDE_LEGEND: dict[str, Any] = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0),
-                                   "fontsize": 8, "frameon": False}
+_OUTSIDE_LEGEND: dict[str, Any] = {
+    "loc": "upper left",
+    "bbox_to_anchor": (1.01, 1.0),
+    "fontsize": 8,
+    "frameon": False,
+}
 
 
 def _subplots(*args: Any, **kw: Any) -> tuple[Figure, Any]:
@@ -83,8 +87,12 @@ def _done(fig: Figure, path: str | Path | None) -> Figure:
     return fig
 
 
-def _limits_if_left(ax: Axes, q: ArrayLike, limits: tuple[float, float] | None,
-                    label: str = "actuator's $q_0$ range") -> bool:
+def _limits_if_left(
+    ax: Axes,
+    q: ArrayLike,
+    limits: tuple[float, float] | None,
+    label: str = "actuator's $q_0$ range",
+) -> bool:
     """Draw the range [lo, hi] [rad] on ``ax`` when ``q`` leaves it; True if drawn."""
     if limits is None:
         return False
@@ -113,8 +121,9 @@ def plot_command_maps(maps: list[dict[str, Any]], path: str | Path | None = None
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = _subplots(len(maps), 2, figsize=(10, 3.2 * max(len(maps), 1)), squeeze=False,
-                          layout="constrained")
+    fig, axes = _subplots(
+        len(maps), 2, figsize=(10, 3.2 * max(len(maps), 1)), squeeze=False, layout="constrained"
+    )
     for row, m in zip(axes, maps):
         for ax, key, title, unit in (
             (row[0], "q0", "equilibrium $q_0$", "$q_0$ [rad]"),
@@ -141,8 +150,9 @@ def _steps(
     return t, np.append(v, v[-1])
 
 
-def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
-              path: str | Path | None = None) -> Figure:
+def plot_fig5(
+    columns: list[tuple[Any, ...]], q_target: float, path: str | Path | None = None
+) -> Figure:
     """Fig. 5: joint angle, stiffness, torque and velocity of each trajectory, one column per
     trajectory, each row on one y-scale so that the columns compare.
 
@@ -161,8 +171,14 @@ def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = _subplots(4, len(columns), figsize=(2.6 * len(columns) + 1.8, 8.4),
-                          sharex=True, sharey="row", squeeze=False)
+    fig, axes = _subplots(
+        4,
+        len(columns),
+        figsize=(2.6 * len(columns) + 1.8, 8.4),
+        sharex=True,
+        sharey="row",
+        squeeze=False,
+    )
     labels = ("$q$ [rad]", "$k$ [N m/rad]", r"$\tau$ [N m]", r"$\dot q$ [rad/s]")
     limits_drawn = False
     for c, col in enumerate(columns):
@@ -170,8 +186,13 @@ def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
         limits = col[2] if len(col) > 2 else None
         ax = axes[:, c]
         ax[0].plot(tr.t, tr.q, "k", label="joint angle $q$")
-        ax[0].step(*_steps(tr.t, tr.q0), "b--", where="post", lw=0.8,
-                   label="equilibrium $q_0$ of the command")
+        ax[0].step(
+            *_steps(tr.t, tr.q0),
+            "b--",
+            where="post",
+            lw=0.8,
+            label="equilibrium $q_0$ of the command",
+        )
         ax[0].axhline(q_target, **_REF, label="target $q^*$")
         limits_drawn |= _limits_if_left(ax[0], tr.q, limits)
         ax[1].step(*_steps(tr.t, tr.k), "k", where="post")
@@ -193,16 +214,30 @@ def plot_fig5(columns: list[tuple[Any, ...]], q_target: float,
         q = np.asarray(col[1].q, dtype=float)
         for extreme, va, y in ((q.min(), "bottom", 0.03), (q.max(), "top", 0.97)):
             if not lo - pad <= extreme <= hi + pad:
-                axes[0, c].text(0.03, y, f"off scale: q reaches {extreme:+.1f} rad",
-                                transform=axes[0, c].transAxes, va=va, fontsize=7,
-                                color="tab:purple", zorder=5,
-                                bbox={"facecolor": "w", "edgecolor": "none", "alpha": 0.8})
+                axes[0, c].text(
+                    0.03,
+                    y,
+                    f"off scale: q reaches {extreme:+.1f} rad",
+                    transform=axes[0, c].transAxes,
+                    va=va,
+                    fontsize=7,
+                    color="tab:purple",
+                    zorder=5,
+                    bbox={"facecolor": "w", "edgecolor": "none", "alpha": 0.8},
+                )
     handles: dict[str, Any] = {}
     for a in axes[0]:  # one legend for the figure, every reference line once
         for h, lab in zip(*a.get_legend_handles_labels()):
             handles.setdefault(lab, h)
-    fig.legend(list(handles.values()), list(handles.keys()), loc="upper center",
-               ncol=len(handles), fontsize=8, frameon=False, bbox_to_anchor=(0.5, 1.0))
+    fig.legend(
+        list(handles.values()),
+        list(handles.keys()),
+        loc="upper center",
+        ncol=len(handles),
+        fontsize=8,
+        frameon=False,
+        bbox_to_anchor=(0.5, 1.0),
+    )
     fig.tight_layout(rect=(0, 0, 1, 0.96))
     return _done(fig, path)
 
@@ -224,8 +259,9 @@ def plot_fig6(columns: list[tuple[Any, ...]], path: str | Path | None = None) ->
     -------
     matplotlib.figure.Figure
     """
-    fig, axes = _subplots(2, len(columns), figsize=(2.8 * len(columns), 4.8), sharex=True,
-                          squeeze=False)
+    fig, axes = _subplots(
+        2, len(columns), figsize=(2.8 * len(columns), 4.8), sharex=True, squeeze=False
+    )
     boxed = False
     for c, col in enumerate(columns):
         title, tr, names = col[0], col[1], col[2]
@@ -244,8 +280,13 @@ def plot_fig6(columns: list[tuple[Any, ...]], path: str | Path | None = None) ->
         axes[0, c].set_title(title, fontsize=9)
         axes[1, c].set_xlabel("t [s]")
     if boxed:
-        fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="upper center", fontsize=8,
-                   frameon=False, bbox_to_anchor=(0.5, 1.0))
+        fig.legend(
+            *axes[0, 0].get_legend_handles_labels(),
+            loc="upper center",
+            fontsize=8,
+            frameon=False,
+            bbox_to_anchor=(0.5, 1.0),
+        )
         fig.tight_layout(rect=(0, 0, 1, 0.94))
     else:
         fig.tight_layout()
@@ -309,18 +350,20 @@ def plot_fig9(
     for a in ax[0]:
         a.axvline(0.0, color="k", ls="--", lw=0.8, label="impact")
         a.set_xlabel("time to impact [s]")
-    ax[0, 2].axhline(float(human["mean_qdot"][-1]), color="k", ls=":", lw=0.8,
-                     label="mean impact velocity")
+    ax[0, 2].axhline(
+        float(human["mean_qdot"][-1]), color="k", ls=":", lw=0.8, label="mean impact velocity"
+    )
     ax[0, 0].set_ylim(bottom=0.0)
-    ax[0, 0].set_title(f"(a) smoothed EMG (clipped at 0), start {start_deg:+.0f} deg",
-                       fontsize=10)
+    ax[0, 0].set_title(f"(a) smoothed EMG (clipped at 0), start {start_deg:+.0f} deg", fontsize=10)
     ax[0, 0].set_ylabel("activation [-]")
     ax[0, 1].set_title("(b) human wrist angle", fontsize=10)
     ax[0, 1].set_ylabel("$q$ [rad]")
     ax[0, 2].set_title("(c) human wrist velocity", fontsize=10)
     ax[0, 2].set_ylabel(r"$\dot q$ [rad/s]")
-    style = {"direct": {"color": "tab:green", "lw": 3.0},
-             "inverse_optimal": {"color": "k", "lw": 1.0}}
+    style = {
+        "direct": {"color": "tab:green", "lw": 3.0},
+        "inverse_optimal": {"color": "k", "lw": 1.0},
+    }
     names = {"direct": "direct", "inverse_optimal": "inverse optimal"}
     q_all = []
     for name, r in robot.items():
@@ -334,19 +377,28 @@ def plot_fig9(
         ax[1, 2].plot(t, r["qdot"], **st, label=lab)
         q_all.append(np.asarray(r["q"]))
         if r.get("crossing_time") is not None:
-            ax[1, 1].axvline(r["crossing_time"], color=st["color"], ls="--", lw=0.8,
-                             label=f"{lab}: reaches $q^*$")
+            ax[1, 1].axvline(
+                r["crossing_time"],
+                color=st["color"],
+                ls="--",
+                lw=0.8,
+                label=f"{lab}: reaches $q^*$",
+            )
             ax[1, 2].axvline(r["crossing_time"], color=st["color"], ls="--", lw=0.8)
-            ax[1, 2].axhline(r["crossing_velocity"], color=st["color"], ls=":", lw=0.8,
-                             label=f"{lab}: velocity at $q^*$")
+            ax[1, 2].axhline(
+                r["crossing_velocity"],
+                color=st["color"],
+                ls=":",
+                lw=0.8,
+                label=f"{lab}: velocity at $q^*$",
+            )
     if command_bounds is not None:
         lo, hi = (np.atleast_1d(np.asarray(b, dtype=float)) for b in command_bounds)
         for k, v in enumerate(sorted(set(np.concatenate([lo, hi]).tolist()))):
             ax[1, 0].axhline(v, **_LIMIT, label="command box" if k == 0 else None)
     ax[1, 1].axhline(q_target, **_REF, label="ball $q^*$")
     if q_all:
-        _limits_if_left(ax[1, 1], np.concatenate(q_all), q0_range,
-                        label="robot's $q_0$ range")
+        _limits_if_left(ax[1, 1], np.concatenate(q_all), q0_range, label="robot's $q_0$ range")
     ax[1, 0].set_title("(d) robot motor commands", fontsize=10)
     ax[1, 0].set_ylabel("command [rad]")
     ax[1, 1].set_title("(e) robot joint angle", fontsize=10)
@@ -388,21 +440,29 @@ def plot_teleop(result: Any, robot: str, path: str | Path | None = None) -> Figu
     phases = list(result.phases.items())
     skip = result.t[0] + result.settings.skip
     ax = axes[0]
-    for j, name in enumerate(("flexor", "extensor")):
+    for j in range(2):  # flexor, extensor
         ax.plot(result.t_emg, result.emg[:, j], lw=0.2, color=colours[j], alpha=0.3)
     ax.set_ylabel("raw EMG [recording units]")
     lim = np.percentile(np.abs(result.emg), 99.9) if result.emg.size else 1.0
     ax.set_ylim(-1.1 * lim, 1.1 * lim)
     ax2 = ax.twinx()
     for j, name in enumerate(("flexor", "extensor")):
-        ax2.plot(result.t_emg, result.activation_emg[:, j], lw=1.4, color=colours[j],
-                 label=f"{name} activation")
+        ax2.plot(
+            result.t_emg,
+            result.activation_emg[:, j],
+            lw=1.4,
+            color=colours[j],
+            label=f"{name} activation",
+        )
         ax2.plot([], [], lw=0.8, color=colours[j], alpha=0.4, label=f"{name} raw EMG (left axis)")
     ax2.set_ylim(-0.05, 1.15)
     ax2.set_ylabel("activation [-]")
     ax2.legend(**{**_OUTSIDE_LEGEND, "bbox_to_anchor": (1.07, 1.0)})
-    ax.set_title(f"(a) EMG and activations (normalised to rest and m.v.c., clipped to [0, 1])"
-                 f"  -  {result.description}", fontsize=9)
+    ax.set_title(
+        f"(a) EMG and activations (normalised to rest and m.v.c., clipped to [0, 1])"
+        f"  -  {result.description}",
+        fontsize=9,
+    )
     for name, (a, b) in phases:
         ax2.text(0.5 * (a + b), 1.1, labels.get(name, name), ha="center", va="center", fontsize=8)
     ax = axes[1]
@@ -412,16 +472,26 @@ def plot_teleop(result: Any, robot: str, path: str | Path | None = None) -> Figu
         if r.theta is not r.u:
             ax.plot(result.t, r.theta[:, i], ":", lw=1.0, color=c, label=f"servo $\\theta_{i + 1}$")
         for k, v in enumerate((r.command_lower[i], r.command_upper[i])):
-            ax.axhline(v, color=c, lw=0.6, alpha=0.5,
-                       label=f"$u_{i + 1}$ command box" if k == 0 else None)
+            ax.axhline(
+                v, color=c, lw=0.6, alpha=0.5, label=f"$u_{i + 1}$ command box" if k == 0 else None
+            )
     ax.set_ylabel("command [rad]")
     ax.set_title(f"(b) {robot} motor commands", fontsize=9)
     ax.legend(**_OUTSIDE_LEGEND)
-    for ax, j, title, unit in ((axes[2], 0, "(c) equilibrium position", "$q_0$ [rad]"),
-                               (axes[3], 1, "(d) stiffness", "$k$ [N m/rad]")):
+    for ax, j, title, unit in (
+        (axes[2], 0, "(c) equilibrium position", "$q_0$ [rad]"),
+        (axes[3], 1, "(d) stiffness", "$k$ [N m/rad]"),
+    ):
         if getattr(r, "reach_rmse", 0.0) > 0.01:  # only where it differs visibly
-            ax.plot(result.t, r.phi_reachable[:, j], color="tab:green", lw=3.0, alpha=0.35,
-                    label="nearest reachable", zorder=1)
+            ax.plot(
+                result.t,
+                r.phi_reachable[:, j],
+                color="tab:green",
+                lw=3.0,
+                alpha=0.35,
+                label="nearest reachable",
+                zorder=1,
+            )
         ax.plot(result.t, r.phi_target[:, j], color="red", lw=1.3, label="desired", zorder=2)
         ax.plot(result.t, r.phi[:, j], "k--", lw=1.0, label="realised", zorder=3)
         lo, hi = r.ranges.lower[j], r.ranges.upper[j]
@@ -431,12 +501,18 @@ def plot_teleop(result: Any, robot: str, path: str | Path | None = None) -> Figu
         ax.set_title(
             f"{title}: normalised RMSE {r.rmse[j]:.3f} (after {result.settings.skip:g} s), "
             f"lag {r.lag[j] * 1e3:.0f} ms, RMSE without lag {r.rmse_aligned[j]:.3f}",
-            fontsize=9)
+            fontsize=9,
+        )
     for ax in axes:
-        for n, (a, b) in phases[0::2]:
+        for _n, (a, b) in phases[0::2]:
             ax.axvspan(a, b, color="0.9", zorder=0)
-        ax.axvline(skip, color="0.6", lw=0.6, ls=":",
-                   label="start-up (not in the RMSE)" if ax is not axes[0] else None)
+        ax.axvline(
+            skip,
+            color="0.6",
+            lw=0.6,
+            ls=":",
+            label="start-up (not in the RMSE)" if ax is not axes[0] else None,
+        )
     for ax in axes[1:]:
         ax.legend(**_OUTSIDE_LEGEND)
     axes[-1].set_xlabel("time [s]")

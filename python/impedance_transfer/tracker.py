@@ -264,7 +264,12 @@ class Tracker:
             On a misshapen or non-finite reference or initial command.
         """
         return self._core.track(
-            phi_target, u_init, bool(simulate), bool(servo), x0, float(servo_alpha),
+            phi_target,
+            u_init,
+            bool(simulate),
+            bool(servo),
+            x0,
+            float(servo_alpha),
             integrator(method),
         )
 

@@ -302,8 +302,9 @@ class FeatureTransferSettings:
             raise ValueError(f"gain must be in (0, 1], got {self.gain!r}")
         if int(self.settle_periods) != self.settle_periods or self.settle_periods < 0:
             raise ValueError(f"settle_periods must be >= 0, got {self.settle_periods!r}")
-        if self.reseed_error is not None and not (np.isfinite(self.reseed_error)
-                                                  and self.reseed_error > 0):
+        if self.reseed_error is not None and not (
+            np.isfinite(self.reseed_error) and self.reseed_error > 0
+        ):
             raise ValueError(f"reseed_error must be positive or None, got {self.reseed_error!r}")
         if int(self.reseed_refine) != self.reseed_refine or self.reseed_refine < 0:
             raise ValueError(f"reseed_refine must be an integer >= 0, got {self.reseed_refine!r}")
@@ -349,15 +350,19 @@ def feature_transfer(
     s = FeatureTransferSettings() if settings is None else settings
     U_e = np.asarray(expert_controls, dtype=float)
     if U_e.shape != (task.steps, expert.S):
-        raise ValueError(f"expert_controls must have shape {(task.steps, expert.S)}, got "
-                         f"{U_e.shape}")
+        raise ValueError(
+            f"expert_controls must have shape {(task.steps, expert.S)}, got {U_e.shape}"
+        )
     phi_e = np.atleast_2d(expert.features(U_e))  # eqs. (31)-(32), (T, NF)
     target = robot.ranges().map_from(expert.ranges(), phi_e)
     period = task.dt / s.substeps
     tracker = Tracker(robot, TrackerSettings(kappa_p=s.gain / period, dt=period))
     lo, hi = robot.command_bounds
-    u_start = (tracker.command_for(target[0], grid=s.start_grid) if s.start == "command_for"
-               else 0.5 * (lo + hi))
+    u_start = (
+        tracker.command_for(target[0], grid=s.start_grid)
+        if s.start == "command_for"
+        else 0.5 * (lo + hi)
+    )
     settle = tracker.track(np.repeat(target[:1], max(s.settle_periods, 1), axis=0), u_start)
     # Block t of `substeps` periods tracks target t; the command at the block's end is held
     # over task step t (piecewise constant, like the expert's and ILQG's commands).
@@ -385,8 +390,13 @@ def feature_transfer(
                 ut = np.clip(b.u_after[-1], lo, hi)
                 e = step_errors(ut[None], target[t : t + 1])[0]
                 if e > s.reseed_error:
-                    ug = np.clip(tracker.command_for(target[t], grid=s.start_grid,
-                                                     refine_steps=s.reseed_refine), lo, hi)
+                    ug = np.clip(
+                        tracker.command_for(
+                            target[t], grid=s.start_grid, refine_steps=s.reseed_refine
+                        ),
+                        lo,
+                        hi,
+                    )
                     if step_errors(ug[None], target[t : t + 1])[0] < e:
                         ut, reseeds = ug, reseeds + 1
                 U[t] = u = ut
@@ -449,10 +459,15 @@ def inverse_optimal_transfer(
     for i in range(X0.shape[0]):
         out.append(
             trajectory_from_commands(
-                robot, X0[i], sol.controls[i], task, "inverse_optimal", name,
-                states=sol.states[i], ok=bool(sol.ok[i]),
-                info={"ilqg_status": sol.status[i],
-                      "ilqg_iterations": int(sol.iterations[i])},
+                robot,
+                X0[i],
+                sol.controls[i],
+                task,
+                "inverse_optimal",
+                name,
+                states=sol.states[i],
+                ok=bool(sol.ok[i]),
+                info={"ilqg_status": sol.status[i], "ilqg_iterations": int(sol.iterations[i])},
             )
         )
     return out

@@ -162,20 +162,18 @@ inline Dual<T, N>& operator-=(Dual<T, N>& a, S b) {
   return a;
 }
 
-#define IT_DUAL_COMPARE(OP)                                                  \
-  template <class T, int N>                                                  \
-  bool operator OP(const Dual<T, N>& a, const Dual<T, N>& b) {               \
-    return value_of(a) OP value_of(b);                                       \
-  }                                                                          \
-  template <class T, int N, class S,                                         \
-            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
-  bool operator OP(const Dual<T, N>& a, S b) {                               \
-    return value_of(a) OP static_cast<double>(b);                            \
-  }                                                                          \
-  template <class T, int N, class S,                                         \
-            class = std::enable_if_t<std::is_arithmetic<S>::value>>          \
-  bool operator OP(S a, const Dual<T, N>& b) {                               \
-    return static_cast<double>(a) OP value_of(b);                            \
+#define IT_DUAL_COMPARE(OP)                                                                  \
+  template <class T, int N>                                                                  \
+  bool operator OP(const Dual<T, N>& a, const Dual<T, N>& b) {                               \
+    return value_of(a) OP value_of(b);                                                       \
+  }                                                                                          \
+  template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>> \
+  bool operator OP(const Dual<T, N>& a, S b) {                                               \
+    return value_of(a) OP static_cast<double>(b);                                            \
+  }                                                                                          \
+  template <class T, int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>> \
+  bool operator OP(S a, const Dual<T, N>& b) {                                               \
+    return static_cast<double>(a) OP value_of(b);                                            \
   }
 IT_DUAL_COMPARE(<)
 IT_DUAL_COMPARE(>)

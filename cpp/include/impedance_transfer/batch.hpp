@@ -50,7 +50,8 @@ inline Eigen::Index batch_rows(std::initializer_list<std::pair<const char*, Eige
     if (in.second != 1 && in.second != n) {
       std::ostringstream os;
       os << "batch sizes disagree:";
-      for (const auto& other : inputs) os << " " << other.first << " has " << other.second << " rows";
+      for (const auto& other : inputs)
+        os << " " << other.first << " has " << other.second << " rows";
       throw InvalidArgument(os.str());
     }
   return n;
@@ -64,7 +65,8 @@ inline void check_rows(const char* name, const RowMatrixRef& a, Eigen::Index col
                           " values per row (shape (" + std::to_string(cols) + ",) or (N, " +
                           std::to_string(cols) + ")), got shape (" + std::to_string(a.rows()) +
                           ", " + std::to_string(a.cols()) + ")");
-  if (a.rows() == 0 && !allow_empty) throw InvalidArgument(std::string(name) + " is empty (0 rows)");
+  if (a.rows() == 0 && !allow_empty)
+    throw InvalidArgument(std::string(name) + " is empty (0 rows)");
   for (Eigen::Index i = 0; i < a.rows(); ++i)
     for (Eigen::Index j = 0; j < a.cols(); ++j)
       if (!std::isfinite(a(i, j)))
@@ -107,8 +109,8 @@ struct EquilibriumBatch {
 
 // Equilibrium impedance of a batch (eqs. 14-17).
 struct ImpedanceBatch {
-  RowMatrix q0;    // (N, P)
-  MatrixStack K;   // (N, P, P) [N m/rad]
+  RowMatrix q0;      // (N, P)
+  MatrixStack K;     // (N, P, P) [N m/rad]
   MatrixStack J_q0;  // (N, P, S) d q0 / du
   MatrixStack J_k;   // (N, P*P, S) d vec(K) / du, column-major vec
   std::vector<SolveStatus> status;
@@ -129,10 +131,10 @@ struct StateImpedanceBatch {
 
 // Torque and its exact first and mixed second derivatives of a batch.
 struct TorqueDerivativesBatch {
-  RowMatrix tau;                          // (N, P)
+  RowMatrix tau;                             // (N, P)
   MatrixStack dtau_dq, dtau_dqdot, dtau_du;  // (N, P, P), (N, P, P), (N, P, S)
-  MatrixStack d2tau_dq2, d2tau_dqdqdot;   // (N, P*P, P): column l is vec(d (dtau/dq) / d z_l)
-  MatrixStack d2tau_dqdu;                 // (N, P*P, S)
+  MatrixStack d2tau_dq2, d2tau_dqdqdot;      // (N, P*P, P): column l is vec(d (dtau/dq) / d z_l)
+  MatrixStack d2tau_dqdu;                    // (N, P*P, S)
 };
 
 template <class Plant>
@@ -165,7 +167,8 @@ struct PlantBatch {
     const Eigen::Index N = check_qqu(q, qdot, u);
     MatrixStack K(N, P, P);
     for (Eigen::Index n = 0; n < N; ++n)
-      K.set(n, impedance_transfer::stiffness(p, row_at<P>(q, n), row_at<S>(u, n), row_at<P>(qdot, n)));
+      K.set(n,
+            impedance_transfer::stiffness(p, row_at<P>(q, n), row_at<S>(u, n), row_at<P>(qdot, n)));
     return K;
   }
 
@@ -214,15 +217,16 @@ struct PlantBatch {
     return q_init ? row_at<P>(*q_init, n) : p.equilibrium_guess(u);
   }
 
-  static EquilibriumBatch equilibrium(const Plant& p, const RowMatrixRef& u, const RowMatrix* q_init,
-                                      const RowMatrix* qdot, const Eigen::VectorXd& tau_ext,
-                                      const NewtonSettings& s) {
+  static EquilibriumBatch equilibrium(const Plant& p, const RowMatrixRef& u,
+                                      const RowMatrix* q_init, const RowMatrix* qdot,
+                                      const Eigen::VectorXd& tau_ext, const NewtonSettings& s) {
     check_rows("u", u, S);
     check_in_box(p, "u", u);
     if (q_init) check_rows("q_init", *q_init, P);
     if (qdot) check_rows("qdot", *qdot, P);
-    const Eigen::Index N = batch_rows(
-        {{"u", u.rows()}, {"q_init", q_init ? q_init->rows() : 1}, {"qdot", qdot ? qdot->rows() : 1}});
+    const Eigen::Index N = batch_rows({{"u", u.rows()},
+                                       {"q_init", q_init ? q_init->rows() : 1},
+                                       {"qdot", qdot ? qdot->rows() : 1}});
     s.validate();
     const Vec<double, P> te = external_torque(tau_ext);
     EquilibriumBatch r;

@@ -18,20 +18,21 @@ namespace impedance_transfer {
 
 struct BoxQpSettings {
   int max_iterations = 50;
-  double min_step = 1e-12;      // projected line search: smallest step
-  double armijo = 0.1;          // sufficient decrease of the projected line search
+  double min_step = 1e-12;            // projected line search: smallest step
+  double armijo = 0.1;                // sufficient decrease of the projected line search
   double gradient_tolerance = 1e-13;  // relative norm of the free gradient
 };
 
 template <int n>
 struct BoxQpWorkspace {
-  SmallCholesky<n> llt;  // factor of H on the free set (masked)
+  SmallCholesky<n> llt;                          // factor of H on the free set (masked)
   Vec<double, n> free = Vec<double, n>::Ones();  // 1 where the variable is free, 0 where clamped
   // Active set of the last solution: -1 at the lower bound, +1 at the upper,
   // 0 free. The next call (next ILQG iteration, same time step) tries it first.
   std::array<int, n> side{};
-  int attempts = 0;        // active-set attempts of the fast path (1: the guess held; 0: Newton solved it)
-  int iterations = 0;      // projected-Newton iterations (0: the fast path solved it)
+  int attempts =
+      0;  // active-set attempts of the fast path (1: the guess held; 0: Newton solved it)
+  int iterations = 0;  // projected-Newton iterations (0: the fast path solved it)
   void reset() { side.fill(0); }
 };
 
@@ -69,8 +70,8 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 // decides). Plain arrays so that an inlining caller keeps them in registers.
 template <int n>
 inline bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const double (&lo)[n],
-                            const double (&hi)[n], double (&x)[n], BoxQpWorkspace<n>* ws,
-                            int attempts = n + 2) {
+                         const double (&hi)[n], double (&x)[n], BoxQpWorkspace<n>* ws,
+                         int attempts = n + 2) {
   for (int attempt = 0; attempt < attempts; ++attempt) {
     double xg[n], M[n][n];
     bool fr[n];
@@ -94,9 +95,12 @@ inline bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const do
     std::array<int, n> next = ws->side;
     for (int k = 0; k < n; ++k) {
       if (fr[k]) {
-        if (!(xg[k] > lo[k])) next[k] = -1;
-        else if (!(xg[k] < hi[k])) next[k] = 1;
-        else continue;
+        if (!(xg[k] > lo[k]))
+          next[k] = -1;
+        else if (!(xg[k] < hi[k]))
+          next[k] = 1;
+        else
+          continue;
       } else {
         double grad = g[k];
         for (int j = 0; j < n; ++j) grad += H[k][j] * xg[j];
@@ -177,8 +181,7 @@ bool box_qp_newton(const Mat<double, n, n>& H, const Vec<double, n>& g, const Ve
   if (ws->free.sum() > 0.0 && (!factored || ws->free != free_prev)) {
     if (!ws->llt.compute(masked<n>(H, ws->free))) return false;
   }
-  for (int k = 0; k < n; ++k)
-    ws->side[k] = ws->free[k] != 0.0 ? 0 : (x[k] <= lo[k] ? -1 : 1);
+  for (int k = 0; k < n; ++k) ws->side[k] = ws->free[k] != 0.0 ? 0 : (x[k] <= lo[k] ? -1 : 1);
   return true;
 }
 
@@ -204,4 +207,3 @@ bool box_qp(const Mat<double, n, n>& H, const Vec<double, n>& g, const Vec<doubl
 }
 
 }  // namespace impedance_transfer
-

@@ -34,12 +34,18 @@ enum class BasisKind {
 
 inline const char* basis_kind_name(BasisKind k) {
   switch (k) {
-    case BasisKind::TerminalSquaredError: return "terminal_squared_error";
-    case BasisKind::TerminalNegative: return "terminal_negative";
-    case BasisKind::RunningSquaredError: return "running_squared_error";
-    case BasisKind::CommandSquared: return "command_squared";
-    case BasisKind::CommandRateSquared: return "command_rate_squared";
-    case BasisKind::TorqueSquared: return "torque_squared";
+    case BasisKind::TerminalSquaredError:
+      return "terminal_squared_error";
+    case BasisKind::TerminalNegative:
+      return "terminal_negative";
+    case BasisKind::RunningSquaredError:
+      return "running_squared_error";
+    case BasisKind::CommandSquared:
+      return "command_squared";
+    case BasisKind::CommandRateSquared:
+      return "command_rate_squared";
+    case BasisKind::TorqueSquared:
+      return "torque_squared";
   }
   return "unknown";
 }
@@ -61,8 +67,8 @@ struct CostBasis {
 template <int NX, int NU>
 struct Cost {
   std::vector<CostBasis> bases;
-  double dt = 0.01;              // time step [s] (command-rate basis, integration)
-  bool integrate_running = true; // s = dt (true) or s = 1 (false)
+  double dt = 0.01;               // time step [s] (command-rate basis, integration)
+  bool integrate_running = true;  // s = dt (true) or s = 1 (false)
   // Offset in x of the previous command u_{t-1} (rate-augmented models), -1 if absent.
   int previous_command_offset = -1;
   // Whether x_0 carries a meaningful u_{-1}; otherwise the rate basis starts at t = 1.
@@ -80,7 +86,8 @@ struct Cost {
     if (bases.empty()) throw InvalidArgument("cost must have at least one basis, got none");
     for (std::size_t n = 0; n < bases.size(); ++n) {
       const auto& b = bases[n];
-      const std::string at = "cost basis " + std::to_string(n) + " (" + basis_kind_name(b.kind) + ")";
+      const std::string at =
+          "cost basis " + std::to_string(n) + " (" + basis_kind_name(b.kind) + ")";
       if (!std::isfinite(b.weight))
         throw InvalidArgument(at + ": weight must be finite, got " + format_value(b.weight));
       if (!std::isfinite(b.target))
@@ -90,16 +97,25 @@ struct Cost {
       switch (b.kind) {
         case BasisKind::TerminalSquaredError:
         case BasisKind::TerminalNegative:
-        case BasisKind::RunningSquaredError: limit = NX; break;
-        case BasisKind::CommandSquared: limit = NU; all_ok = true; break;
+        case BasisKind::RunningSquaredError:
+          limit = NX;
+          break;
+        case BasisKind::CommandSquared:
+          limit = NU;
+          all_ok = true;
+          break;
         case BasisKind::CommandRateSquared:
           limit = NU;
           all_ok = true;
           if (previous_command_offset < 0)
             throw InvalidArgument(at + ": needs a model that carries the previous command");
           break;
-        case BasisKind::TorqueSquared: limit = n_joints; all_ok = true; break;
-        default: throw InvalidArgument(at + ": unknown basis kind");
+        case BasisKind::TorqueSquared:
+          limit = n_joints;
+          all_ok = true;
+          break;
+        default:
+          throw InvalidArgument(at + ": unknown basis kind");
       }
       if (!((b.index >= 0 && b.index < limit) || (all_ok && b.index == -1)))
         throw InvalidArgument(at + ": index must be in [" + (all_ok ? std::string("-1") : "0") +
@@ -164,8 +180,11 @@ struct QuadraticRunningCost {
               add_square(NX + k, o, 0.0, w / (c.dt * c.dt), 1);
             }
           break;
-        case BasisKind::TorqueSquared: has_torque = true; break;
-        default: break;  // terminal bases
+        case BasisKind::TorqueSquared:
+          has_torque = true;
+          break;
+        default:
+          break;  // terminal bases
       }
     }
     for (int v = 0; v < 2; ++v) {
@@ -206,7 +225,8 @@ double running_basis_value(const Model& model, const Cost<Model::NX, Model::NU>&
   using cost_detail::sq;
   constexpr int NU = Model::NU;
   switch (b.kind) {
-    case BasisKind::RunningSquaredError: return sq(x[b.index] - b.target);
+    case BasisKind::RunningSquaredError:
+      return sq(x[b.index] - b.target);
     case BasisKind::CommandSquared: {
       if (b.index >= 0) return sq(u[b.index] - b.target);
       double s = 0;
@@ -226,7 +246,8 @@ double running_basis_value(const Model& model, const Cost<Model::NX, Model::NU>&
       if (b.index >= 0) return sq(tau[b.index]);
       return tau.squaredNorm();
     }
-    default: return 0.0;
+    default:
+      return 0.0;
   }
 }
 
@@ -261,11 +282,11 @@ double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
 // basis only the gradient is written (the Hessian is q.hessian's).
 template <class Model>
 inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
-                                        const QuadraticRunningCost<Model::NX, Model::NU>& q,
-                                        const Vec<double, Model::NX>& x,
-                                        const Vec<double, Model::NU>& u, int t,
-                                        CostDerivatives<Model::NX, Model::NU>* d,
-                                        bool hessian = true) {
+                                     const QuadraticRunningCost<Model::NX, Model::NU>& q,
+                                     const Vec<double, Model::NX>& x,
+                                     const Vec<double, Model::NU>& u, int t,
+                                     CostDerivatives<Model::NX, Model::NU>* d,
+                                     bool hessian = true) {
   constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   const int v = t == 0 ? 0 : 1;
   const auto& H = q.H[v];
@@ -274,7 +295,10 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
     double s = g[i];
     for (int j = 0; j < NX; ++j) s += H(i, j) * x[j];
     for (int k = 0; k < NU; ++k) s += H(i, NX + k) * u[k];
-    if (i < NX) d->lx[i] = s; else d->lu[i - NX] = s;
+    if (i < NX)
+      d->lx[i] = s;
+    else
+      d->lu[i - NX] = s;
   }
   if (!q.has_torque && !hessian) return;
   d->lxx = H.template topLeftCorner<NX, NX>();
@@ -296,12 +320,18 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
       if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
     for (int i = 0; i < NZ; ++i) {
       const double gi = w * e.g[i];
-      if (i < NX) d->lx[i] += gi; else d->lu[i - NX] += gi;
+      if (i < NX)
+        d->lx[i] += gi;
+      else
+        d->lu[i - NX] += gi;
       for (int j = 0; j < NZ; ++j) {
         const double h = w * e.hessian(i, j);
-        if (i < NX && j < NX) d->lxx(i, j) += h;
-        else if (i >= NX && j >= NX) d->luu(i - NX, j - NX) += h;
-        else if (i >= NX && j < NX) d->lux(i - NX, j) += h;
+        if (i < NX && j < NX)
+          d->lxx(i, j) += h;
+        else if (i >= NX && j >= NX)
+          d->luu(i - NX, j - NX) += h;
+        else if (i >= NX && j < NX)
+          d->lux(i - NX, j) += h;
       }
     }
   }

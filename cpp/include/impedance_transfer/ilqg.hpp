@@ -49,29 +49,33 @@ enum class IlqgStatus {
 
 inline const char* ilqg_status_name(IlqgStatus s) {
   switch (s) {
-    case IlqgStatus::Converged: return "converged";
-    case IlqgStatus::MaxIterations: return "max_iterations";
-    case IlqgStatus::Stalled: return "stalled";
-    case IlqgStatus::Diverged: return "diverged";
+    case IlqgStatus::Converged:
+      return "converged";
+    case IlqgStatus::MaxIterations:
+      return "max_iterations";
+    case IlqgStatus::Stalled:
+      return "stalled";
+    case IlqgStatus::Diverged:
+      return "diverged";
   }
   return "unknown";
 }
 
 struct IlqgSettings {
   int max_iterations = 200;
-  double cost_tolerance = 1e-12;      // |J_old - J_new| <= tol (1 + |J|) after a full step
-  double gradient_tolerance = 1e-9;   // || u - clamp(u - dJ/du) ||_inf <= tol
+  double cost_tolerance = 1e-12;     // |J_old - J_new| <= tol (1 + |J|) after a full step
+  double gradient_tolerance = 1e-9;  // || u - clamp(u - dJ/du) ||_inf <= tol
   // Full DDP: add V_x . F_zz to Q_xx, Q_ux, Q_uu. On by default: the bilinear
   // stiffness terms of VSAs make it cut iterations 5-10x (bench/README.md).
   bool second_order = true;
-  double mu_init = 1e-6;              // LM regulariser on Q_uu
-  double mu_min = 1e-10;              // below this mu is set to 0
-  double mu_max = 1e10;               // cap (bounds mu, does not stop the solver)
-  double mu_factor = 1.6;             // schedule factor (Tassa et al. 2012)
-  int line_search_steps = 12;         // alphas 1, f, f^2, ...
+  double mu_init = 1e-6;       // LM regulariser on Q_uu
+  double mu_min = 1e-10;       // below this mu is set to 0
+  double mu_max = 1e10;        // cap (bounds mu, does not stop the solver)
+  double mu_factor = 1.6;      // schedule factor (Tassa et al. 2012)
+  int line_search_steps = 12;  // alphas 1, f, f^2, ...
   double line_search_factor = 0.5;
-  double armijo = 1e-4;               // accept if actual >= armijo * predicted decrease
-  int max_stall = 20;                 // rejected iterations at mu_max before Stalled
+  double armijo = 1e-4;  // accept if actual >= armijo * predicted decrease
+  int max_stall = 20;    // rejected iterations at mu_max before Stalled
   int box_qp_iterations = 50;
 
   void validate() const {
@@ -85,16 +89,21 @@ struct IlqgSettings {
     if (!(mu_max >= mu_min))
       throw InvalidArgument("mu_max must be >= mu_min, got " + format_value(mu_max));
     require_positive("mu_factor", mu_factor);
-    if (!(mu_factor > 1)) throw InvalidArgument("mu_factor must be > 1, got " + format_value(mu_factor));
+    if (!(mu_factor > 1))
+      throw InvalidArgument("mu_factor must be > 1, got " + format_value(mu_factor));
     if (line_search_steps < 1)
-      throw InvalidArgument("line_search_steps must be >= 1, got " + std::to_string(line_search_steps));
+      throw InvalidArgument("line_search_steps must be >= 1, got " +
+                            std::to_string(line_search_steps));
     require_positive("line_search_factor", line_search_factor);
     if (!(line_search_factor < 1))
-      throw InvalidArgument("line_search_factor must be < 1, got " + format_value(line_search_factor));
+      throw InvalidArgument("line_search_factor must be < 1, got " +
+                            format_value(line_search_factor));
     require_nonnegative("armijo", armijo);
-    if (max_stall < 1) throw InvalidArgument("max_stall must be >= 1, got " + std::to_string(max_stall));
+    if (max_stall < 1)
+      throw InvalidArgument("max_stall must be >= 1, got " + std::to_string(max_stall));
     if (box_qp_iterations < 1)
-      throw InvalidArgument("box_qp_iterations must be >= 1, got " + std::to_string(box_qp_iterations));
+      throw InvalidArgument("box_qp_iterations must be >= 1, got " +
+                            std::to_string(box_qp_iterations));
   }
 };
 
@@ -161,7 +170,8 @@ struct IlqgResult {
 template <class M>
 using step_derivatives_result = decltype(std::declval<const M&>().step_derivatives(
     std::declval<const Vec<double, M::NX>&>(), std::declval<const Vec<double, M::NU>&>(),
-    static_cast<Mat<double, M::NX, M::NX>*>(nullptr), static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
+    static_cast<Mat<double, M::NX, M::NX>*>(nullptr),
+    static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
     static_cast<std::array<Mat<double, M::NX + M::NU, M::NX + M::NU>, M::NX>*>(nullptr)));
 template <class M, class = void>
 struct has_step_derivatives : std::false_type {};
@@ -180,8 +190,8 @@ struct StepDerivatives {
   using Hessians = std::array<Mat<double, NZ, NZ>, NX>;
 
   inline static Vec<double, NX> first(const Model& m, const Vec<double, NX>& x,
-                                         const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                         Mat<double, NX, NU>* B) {
+                                      const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                      Mat<double, NX, NU>* B) {
     if constexpr (has_step_derivatives<Model>::value) {
       return m.step_derivatives(x, u, A, B, nullptr);
     } else {
@@ -189,8 +199,8 @@ struct StepDerivatives {
     }
   }
   inline static Vec<double, NX> second(const Model& m, const Vec<double, NX>& x,
-                                          const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                          Mat<double, NX, NU>* B, Hessians* H) {
+                                       const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                       Mat<double, NX, NU>* B, Hessians* H) {
     if constexpr (has_step_derivatives<Model>::value) {
       return m.step_derivatives(x, u, A, B, H);
     } else {
@@ -198,8 +208,9 @@ struct StepDerivatives {
     }
   }
 
-  static Vec<double, NX> first_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                                  Mat<double, NX, NX>* A, Mat<double, NX, NU>* B) {
+  static Vec<double, NX> first_ad(const Model& m, const Vec<double, NX>& x,
+                                  const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                  Mat<double, NX, NU>* B) {
     using D = Dual<double, NZ>;
     Vec<D, NX> xd;
     Vec<D, NU> ud;
@@ -213,8 +224,9 @@ struct StepDerivatives {
     }
     return value;
   }
-  static Vec<double, NX> second_ad(const Model& m, const Vec<double, NX>& x, const Vec<double, NU>& u,
-                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B, Hessians* H) {
+  static Vec<double, NX> second_ad(const Model& m, const Vec<double, NX>& x,
+                                   const Vec<double, NU>& u, Mat<double, NX, NX>* A,
+                                   Mat<double, NX, NU>* B, Hessians* H) {
     using J = Jet2<NZ>;
     Vec<J, NX> xd;
     Vec<J, NU> ud;
@@ -279,10 +291,12 @@ class IlqgSolver {
 
   void validate(const Problem& p, const IlqgSettings& s) const {
     s.validate();
-    if (p.horizon < 1) throw InvalidArgument("horizon must be >= 1 step, got " + std::to_string(p.horizon));
+    if (p.horizon < 1)
+      throw InvalidArgument("horizon must be >= 1 step, got " + std::to_string(p.horizon));
     for (int i = 0; i < NX; ++i)
       if (!std::isfinite(p.x0[i]))
-        throw InvalidArgument("x0[" + std::to_string(i) + "] must be finite, got " + format_value(p.x0[i]));
+        throw InvalidArgument("x0[" + std::to_string(i) + "] must be finite, got " +
+                              format_value(p.x0[i]));
     CommandBox<NU> box{p.lower, p.upper};
     box.validate();
     p.cost.validate(Model::P);
@@ -467,14 +481,15 @@ class IlqgSolver {
   double nominal_cost() const {
     const auto& c = p_->cost;
     double J = 0;
-    for (int t = 0; t < N_; ++t) J += running_cost(model_, c, X_[t], U_[t], t) + noise_cost(U_[t], W_[t]);
+    for (int t = 0; t < N_; ++t)
+      J += running_cost(model_, c, X_[t], U_[t], t) + noise_cost(U_[t], W_[t]);
     return J + terminal_cost(c, X_[N_]);
   }
 
   // Expands step t's dynamics and running cost at (x, u) into D; returns
   // the next state F(x, u).
   inline StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
-                                 TrajectoryExpansion<Model>* D) const {
+                              TrajectoryExpansion<Model>* D) const {
     // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
     running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.has_torque);
     if (s_->second_order)
@@ -583,7 +598,9 @@ class IlqgSolver {
     Xn_[0] = p_->x0;
     double J = 0;
     for (int t = 0; t < N_; ++t) {
-      Un_[t] = (U_[t] + alpha * k_[t] + K_[t] * (Xn_[t] - X_[t])).cwiseMax(p_->lower).cwiseMin(p_->upper);
+      Un_[t] = (U_[t] + alpha * k_[t] + K_[t] * (Xn_[t] - X_[t]))
+                   .cwiseMax(p_->lower)
+                   .cwiseMin(p_->upper);
       J += running_cost(model_, c, Xn_[t], Un_[t], t) + noise_cost(Un_[t], W_[t]);
       if constexpr (Expand)
         Xn_[t + 1] = expand_step(t, Xn_[t], Un_[t], &Dn_);
@@ -677,8 +694,8 @@ class IlqgSolver {
   std::vector<StateVec> X_, Xn_;
   std::vector<ControlVec> U_, Un_;
   QuadraticRunningCost<NX, NU> quad_;  // the problem's quadratic running bases
-  TrajectoryExpansion<Model> D_;   // along the nominal X_, U_
-  TrajectoryExpansion<Model> Dn_;  // along the candidate Xn_, Un_ of a full step
+  TrajectoryExpansion<Model> D_;       // along the nominal X_, U_
+  TrajectoryExpansion<Model> Dn_;      // along the candidate Xn_, Un_ of a full step
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
   std::vector<ControlVec> W_;  // noise weights 0.5 diag(Q_uu) per step
@@ -695,16 +712,17 @@ std::vector<IlqgResult<Model::NX, Model::NU>> solve_batch(
   const int n = static_cast<int>(problems.size());
   if (!u_init.empty() && static_cast<int>(u_init.size()) != n)
     throw InvalidArgument("u_init must be empty or hold one sequence per problem, got " +
-                          std::to_string(u_init.size()) + " for " + std::to_string(n) + " problems");
+                          std::to_string(u_init.size()) + " for " + std::to_string(n) +
+                          " problems");
   {
     IlqgSolver<Model> check(model);
     for (int i = 0; i < n; ++i) {  // throw before any thread starts
       check.validate(problems[i], s);
       if (!u_init.empty() && !u_init[i].empty() &&
           static_cast<int>(u_init[i].size()) != problems[i].horizon)
-        throw InvalidArgument("u_init[" + std::to_string(i) + "] must have horizon = " +
-                              std::to_string(problems[i].horizon) + " rows, got " +
-                              std::to_string(u_init[i].size()));
+        throw InvalidArgument("u_init[" + std::to_string(i) +
+                              "] must have horizon = " + std::to_string(problems[i].horizon) +
+                              " rows, got " + std::to_string(u_init[i].size()));
     }
   }
   std::vector<IlqgResult<Model::NX, Model::NU>> out(n);

@@ -129,7 +129,8 @@ struct VsaPendulum {
   // The Euler step given sin q (step computes it, step_derivatives shares it).
   template <class T>
   Vec<T, NX> step_with_sin(const Vec<T, NX>& x, const Vec<T, NU>& u, const T& sin_q) const {
-    const T qddot = (-gravity_torque * sin_q - damping * x[1] + actuator_torque<T>(x, u)[0]) / inertia;
+    const T qddot =
+        (-gravity_torque * sin_q - damping * x[1] + actuator_torque<T>(x, u)[0]) / inertia;
     Vec<T, NX> xn;
     xn[0] = x[0] + dt * x[1];
     xn[1] = x[1] + dt * qddot;

@@ -17,12 +17,12 @@ namespace impedance_transfer {
 // Everything a solve needs besides the model and the start state.
 struct IlqgProblemSpec {
   std::vector<CostBasis> bases;
-  int horizon = 0;                 // N steps
-  double dt = 0.01;                // time step [s]
-  bool integrate_running = true;   // running costs times dt (true) or per-step sums
-  Eigen::VectorXd lower, upper;    // command box (NU,); empty = the model's
+  int horizon = 0;                // N steps
+  double dt = 0.01;               // time step [s]
+  bool integrate_running = true;  // running costs times dt (true) or per-step sums
+  Eigen::VectorXd lower, upper;   // command box (NU,); empty = the model's
   Eigen::VectorXd noise_additive, noise_multiplicative;  // (NU,) or one value; empty = 0
-  Eigen::VectorXd u_previous;      // u_{-1} for command-rate costs; empty = rate from t = 1
+  Eigen::VectorXd u_previous;  // u_{-1} for command-rate costs; empty = rate from t = 1
   IlqgSettings settings;
 };
 
@@ -34,13 +34,13 @@ struct IlqgHistory {
 
 // One solution: the closed-loop policy u = clamp(controls[t] + gains[t] (x - states[t])).
 struct IlqgSolution {
-  RowMatrix states;       // (N+1, NX)
-  RowMatrix controls;     // (N, NU)
-  MatrixStack gains;      // (N, NU, NX)
-  RowMatrix feedforward;  // (N, NU)
+  RowMatrix states;                    // (N+1, NX)
+  RowMatrix controls;                  // (N, NU)
+  MatrixStack gains;                   // (N, NU, NX)
+  RowMatrix feedforward;               // (N, NU)
   MatrixStack gains_previous_command;  // (N, NU, NU) with a command-rate cost, else empty
-  Eigen::VectorXd psi;    // per-basis values (MWAL, eqs. 20-23)
-  Eigen::VectorXd lower, upper;  // the command box the policy clamps to
+  Eigen::VectorXd psi;                 // per-basis values (MWAL, eqs. 20-23)
+  Eigen::VectorXd lower, upper;        // the command box the policy clamps to
   IlqgStatus status = IlqgStatus::MaxIterations;
   int iterations = 0;
   double cost = 0, expected_cost = 0, mu = 0, projected_gradient = 0, solve_time_s = 0;
@@ -167,15 +167,15 @@ IlqgSolution to_solution(const IlqgResult<NX, NU>& r, const IlqgProblem<NX, NU>&
 }
 
 template <class Model>
-std::vector<IlqgSolution> solve_problems(const Model& model,
-                                         const std::vector<IlqgProblem<Model::NX, Model::NU>>& problems,
-                                         const std::vector<RowMatrix>& u_init,
-                                         const IlqgProblemSpec& a, int threads, int nx_base) {
+std::vector<IlqgSolution> solve_problems(
+    const Model& model, const std::vector<IlqgProblem<Model::NX, Model::NU>>& problems,
+    const std::vector<RowMatrix>& u_init, const IlqgProblemSpec& a, int threads, int nx_base) {
   const auto u0 = warm_starts<Model::NU>(u_init, problems.size(), a.horizon);
   const auto res = solve_batch(model, problems, u0, a.settings, threads);
   std::vector<IlqgSolution> out;
   out.reserve(res.size());
-  for (std::size_t i = 0; i < res.size(); ++i) out.push_back(to_solution(res[i], problems[i], nx_base));
+  for (std::size_t i = 0; i < res.size(); ++i)
+    out.push_back(to_solution(res[i], problems[i], nx_base));
   return out;
 }
 

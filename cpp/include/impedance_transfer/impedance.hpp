@@ -26,22 +26,27 @@ enum class SolveStatus {
 
 inline const char* to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Converged: return "converged";
-    case SolveStatus::MaxIterations: return "max_iterations";
-    case SolveStatus::Stalled: return "stalled";
-    case SolveStatus::Singular: return "singular";
-    case SolveStatus::NonFinite: return "non_finite";
+    case SolveStatus::Converged:
+      return "converged";
+    case SolveStatus::MaxIterations:
+      return "max_iterations";
+    case SolveStatus::Stalled:
+      return "stalled";
+    case SolveStatus::Singular:
+      return "singular";
+    case SolveStatus::NonFinite:
+      return "non_finite";
   }
   return "unknown";
 }
 
 struct NewtonSettings {
-  int max_iterations = 50;        // hard bound on Newton iterations
-  double residual_tol = 1e-13;    // |tau + tau_ext|_inf [N m] for convergence
-  double step_tol = 1e-15;        // |dq|_inf [rad] below which progress has stalled
-  double max_step = 0.5;          // trust radius on |dq|_inf per iteration [rad]
-  int max_backtracks = 30;        // line-search halvings per iteration (0: plain Newton)
-  double singular_tol = 1e-12;    // smallest stiffness eigenvalue treated as nonsingular
+  int max_iterations = 50;      // hard bound on Newton iterations
+  double residual_tol = 1e-13;  // |tau + tau_ext|_inf [N m] for convergence
+  double step_tol = 1e-15;      // |dq|_inf [rad] below which progress has stalled
+  double max_step = 0.5;        // trust radius on |dq|_inf per iteration [rad]
+  int max_backtracks = 30;      // line-search halvings per iteration (0: plain Newton)
+  double singular_tol = 1e-12;  // smallest stiffness eigenvalue treated as nonsingular
 
   void validate() const {
     if (!(max_iterations >= 0 && max_iterations <= 100000))
@@ -94,8 +99,8 @@ Vec<double, P> newton_direction(const Mat<double, P, P>& K, const Vec<double, P>
 // Least-squares solve K X = Y that stays finite when K is singular
 // (minimum-norm via Tikhonov regularisation of the smallest eigenvalues).
 template <int P, int C>
-Mat<double, P, C> stiffness_solve(const Mat<double, P, P>& K, const Mat<double, P, C>& Y, double tol,
-                                  bool* singular) {
+Mat<double, P, C> stiffness_solve(const Mat<double, P, P>& K, const Mat<double, P, C>& Y,
+                                  double tol, bool* singular) {
   if constexpr (P == 1) {
     const double k = K(0, 0);
     *singular = !(std::abs(k) > tol);
@@ -154,7 +159,8 @@ EquilibriumResult<Plant::P> equilibrium(const Plant& plant, const Vec<double, Pl
       auto jac_try = torque_slope(plant, q_try, qdot, u);
       const Vec<double, P> r_try = jac_try.tau + tau_ext;
       const double n_try = r_try.cwiseAbs().maxCoeff();
-      if (settings.max_backtracks == 0 || (std::isfinite(n_try) && n_try < rnorm * (1 - 1e-4 * alpha))) {
+      if (settings.max_backtracks == 0 ||
+          (std::isfinite(n_try) && n_try < rnorm * (1 - 1e-4 * alpha))) {
         q = q_try;
         jac = jac_try;
         r = r_try;
@@ -189,10 +195,9 @@ EquilibriumResult<Plant::P> equilibrium(const Plant& plant, const Vec<double, Pl
 
 // K = -d tau / d q at (q, qdot, u), eq. (15).
 template <class Plant>
-Mat<double, Plant::P, Plant::P> stiffness(const Plant& plant, const Vec<double, Plant::P>& q,
-                                          const Vec<double, Plant::S>& u,
-                                          const Vec<double, Plant::P>& qdot =
-                                              Vec<double, Plant::P>::Zero()) {
+Mat<double, Plant::P, Plant::P> stiffness(
+    const Plant& plant, const Vec<double, Plant::P>& q, const Vec<double, Plant::S>& u,
+    const Vec<double, Plant::P>& qdot = Vec<double, Plant::P>::Zero()) {
   return -torque_slope(plant, q, qdot, u).dtau_dq;
 }
 
@@ -202,8 +207,8 @@ template <int P, int S>
 struct Impedance {
   Vec<double, P> q0;
   Mat<double, P, P> K;
-  Mat<double, P, S> J_q0;       // d q0 / du
-  Mat<double, P * P, S> J_k;    // d vec(K) / du (column-major vec)
+  Mat<double, P, S> J_q0;     // d q0 / du
+  Mat<double, P * P, S> J_k;  // d vec(K) / du (column-major vec)
   EquilibriumResult<P> info;
 };
 
@@ -227,7 +232,8 @@ ImpedanceOf<Plant> impedance_at_equilibrium(const Plant& plant, const Vec<double
   out.J_q0 = detail::stiffness_solve<P, S>(out.K, d.dtau_du, settings.singular_tol, &singular);
   // vec(K(u)) = -vec(dtau/dq)(q0(u), u): total derivative through q0.
   out.J_k = -(d.d2tau_dqdu + d.d2tau_dq2 * out.J_q0);
-  if (singular && out.info.status == SolveStatus::Converged) out.info.status = SolveStatus::Singular;
+  if (singular && out.info.status == SolveStatus::Converged)
+    out.info.status = SolveStatus::Singular;
   return out;
 }
 
@@ -244,11 +250,11 @@ ImpedanceOf<Plant> impedance_at_equilibrium(const Plant& plant, const Vec<double
 template <int P, int S>
 struct StateImpedance {
   Vec<double, P> q0;
-  Mat<double, P, P> K;              // at the current state
-  Mat<double, P, S> J_q0;           // d q0 / du
-  Mat<double, P * P, S> J_k;        // d vec(K) / du at the current state
-  Mat<double, P, 2 * P> P_q0;       // d q0 / dx
-  Mat<double, P * P, 2 * P> P_k;    // d vec(K) / dx
+  Mat<double, P, P> K;            // at the current state
+  Mat<double, P, S> J_q0;         // d q0 / du
+  Mat<double, P * P, S> J_k;      // d vec(K) / du at the current state
+  Mat<double, P, 2 * P> P_q0;     // d q0 / dx
+  Mat<double, P * P, 2 * P> P_k;  // d vec(K) / dx
   EquilibriumResult<P> info;
 };
 
@@ -270,8 +276,8 @@ StateImpedance<Plant::P, Plant::S> impedance_at_state(const Plant& plant,
   bool singular = false;
   Mat<double, P, P + S> rhs;
   rhs << j0.dtau_dqdot, j0.dtau_du;
-  const Mat<double, P, P + S> sol = detail::stiffness_solve<P, P + S>(K0, rhs, settings.singular_tol,
-                                                                      &singular);
+  const Mat<double, P, P + S> sol =
+      detail::stiffness_solve<P, P + S>(K0, rhs, settings.singular_tol, &singular);
   out.J_q0 = sol.template rightCols<S>();
   out.P_q0.template leftCols<P>().setZero();  // q0 does not depend on the current q
   out.P_q0.template rightCols<P>() = sol.template leftCols<P>();
@@ -281,7 +287,8 @@ StateImpedance<Plant::P, Plant::S> impedance_at_state(const Plant& plant,
   out.J_k = -d.d2tau_dqdu;
   out.P_k.template leftCols<P>() = -d.d2tau_dq2;
   out.P_k.template rightCols<P>() = -d.d2tau_dqdqdot;
-  if (singular && out.info.status == SolveStatus::Converged) out.info.status = SolveStatus::Singular;
+  if (singular && out.info.status == SolveStatus::Converged)
+    out.info.status = SolveStatus::Singular;
   return out;
 }
 

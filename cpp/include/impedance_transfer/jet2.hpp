@@ -172,18 +172,18 @@ inline Jet2<N> operator/(S a, const Jet2<N>& b) {
   return chain2(b, c * inv, -c * inv * inv, 2.0 * c * inv * inv * inv);
 }
 
-#define IT_JET2_COMPARE(OP)                                                                      \
-  template <int N>                                                                               \
-  bool operator OP(const Jet2<N>& a, const Jet2<N>& b) {                                         \
-    return a.v OP b.v;                                                                           \
-  }                                                                                              \
-  template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>              \
-  bool operator OP(const Jet2<N>& a, S b) {                                                      \
-    return a.v OP static_cast<double>(b);                                                        \
-  }                                                                                              \
-  template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>              \
-  bool operator OP(S a, const Jet2<N>& b) {                                                      \
-    return static_cast<double>(a) OP b.v;                                                        \
+#define IT_JET2_COMPARE(OP)                                                         \
+  template <int N>                                                                  \
+  bool operator OP(const Jet2<N>& a, const Jet2<N>& b) {                            \
+    return a.v OP b.v;                                                              \
+  }                                                                                 \
+  template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>> \
+  bool operator OP(const Jet2<N>& a, S b) {                                         \
+    return a.v OP static_cast<double>(b);                                           \
+  }                                                                                 \
+  template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>> \
+  bool operator OP(S a, const Jet2<N>& b) {                                         \
+    return static_cast<double>(a) OP b.v;                                           \
   }
 IT_JET2_COMPARE(<)
 IT_JET2_COMPARE(>)

@@ -71,13 +71,11 @@ inline void require_finite(const char* name, double v) {
 }
 inline void require_positive(const char* name, double v) {
   require_finite(name, v);
-  if (!(v > 0))
-    throw InvalidArgument(std::string(name) + " must be > 0, got " + format_value(v));
+  if (!(v > 0)) throw InvalidArgument(std::string(name) + " must be > 0, got " + format_value(v));
 }
 inline void require_nonnegative(const char* name, double v) {
   require_finite(name, v);
-  if (!(v >= 0))
-    throw InvalidArgument(std::string(name) + " must be >= 0, got " + format_value(v));
+  if (!(v >= 0)) throw InvalidArgument(std::string(name) + " must be >= 0, got " + format_value(v));
 }
 
 // Admissible command box lower <= u <= upper (element-wise).

@@ -41,11 +41,11 @@ struct ParamField {
   const char* name;
   const char* unit;
   const char* doc;
-  M Params::*member;
+  M Params::* member;
 };
 
 template <class Params, class M>
-constexpr ParamField<Params, M> param(const char* name, M Params::*member, const char* unit,
+constexpr ParamField<Params, M> param(const char* name, M Params::* member, const char* unit,
                                       const char* doc) {
   return {name, unit, doc, member};
 }

@@ -59,7 +59,8 @@ template <int P, int S>
 Mat<double, num_features<P>(), S> feature_jacobian(const Impedance<P, S>& imp) {
   Mat<double, num_features<P>(), S> J;
   J.template topRows<P>() = imp.J_q0;
-  for (int e = 0; e < num_stiffness_elements<P>(); ++e) J.row(P + e) = imp.J_k.row(vech_index<P>(e));
+  for (int e = 0; e < num_stiffness_elements<P>(); ++e)
+    J.row(P + e) = imp.J_k.row(vech_index<P>(e));
   return J;
 }
 
@@ -157,7 +158,10 @@ FeatureRanges<Plant::P> compute_ranges(const Plant& plant, const RangeSettings& 
           step *= 0.3;
         }
       }
-      if (sign < 0) out.lower[f] = best; else out.upper[f] = best;
+      if (sign < 0)
+        out.lower[f] = best;
+      else
+        out.upper[f] = best;
     }
   }
   return out;

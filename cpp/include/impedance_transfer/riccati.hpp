@@ -42,10 +42,10 @@ struct ValueExpansion {
 // over z) may be null: iLQR, the Gauss-Newton approximation.
 template <int NX, int NU>
 inline void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX>& A,
-                           const Mat<double, NX, NU>& B, const CostDerivatives<NX, NU>& l,
-                           const CostDerivatives<NX, NU>& lh,
-                           const std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz,
-                           QExpansion<NX, NU>* q) {
+                        const Mat<double, NX, NU>& B, const CostDerivatives<NX, NU>& l,
+                        const CostDerivatives<NX, NU>& lh,
+                        const std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz,
+                        QExpansion<NX, NU>* q) {
   constexpr int NZ = NX + NU;
   double Fz[NX][NZ];  // [A B]
   for (int r = 0; r < NX; ++r) {
@@ -88,8 +88,8 @@ inline void q_expansion(const ValueExpansion<NX>& V, const Mat<double, NX, NX>& 
 // k' Q_u and 0.5 k' Q_uu k to dV0, dV1.
 template <int NX, int NU>
 inline void value_update(const QExpansion<NX, NU>& q, const double (&k)[NU],
-                            const double (&K)[NU][NX], ValueExpansion<NX>* V, double* dV0,
-                            double* dV1) {
+                         const double (&K)[NU][NX], ValueExpansion<NX>* V, double* dV0,
+                         double* dV1) {
   double Quuk[NU], QuuK[NU][NX];
   for (int u = 0; u < NU; ++u) {
     double s = 0.0;

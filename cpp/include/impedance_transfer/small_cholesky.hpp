@@ -17,8 +17,8 @@ template <int n>
 struct SmallCholesky {
   // Plain arrays, not Eigen members: the factor stays in registers where the
   // caller inlines it (riccati.hpp).
-  double L[n][n] = {};  // strictly lower part used (unit diagonal implied)
-  double d[n] = {};     // pivots d_j
+  double L[n][n] = {};   // strictly lower part used (unit diagonal implied)
+  double d[n] = {};      // pivots d_j
   double inv_d[n] = {};  // 1 / d_j
 
   // Factors A (lower triangle read). False if A is not positive definite

@@ -16,31 +16,31 @@ struct TrackOptions {
   bool servo = false;         // with servo lag (plants with kHasServo only)
   double servo_alpha = 25.0;  // servo bandwidth alpha [1/s]
   Integrator method = Integrator::RK4;
-  Eigen::VectorXd x0;         // start state (NX,); empty = at rest at the equilibrium of u_init
+  Eigen::VectorXd x0;  // start state (NX,); empty = at rest at the equilibrium of u_init
 };
 
 // A tracked trajectory: u[t] is the command held over period t, phi[t] its
 // features; u[0] = u_init and u[t + 1] = step(u[t], phi_target[t]);
 // x[t + 1] is the state after period t under u[t].
 struct TrackerResult {
-  RowMatrix u;                         // (T, S)
-  RowMatrix phi;                       // (T, NF) features at u[t], robot units
-  RowMatrix error;                     // (T, NF) normalised target - phi (0 where untracked)
+  RowMatrix u;      // (T, S)
+  RowMatrix phi;    // (T, NF) features at u[t], robot units
+  RowMatrix error;  // (T, NF) normalised target - phi (0 where untracked)
   Eigen::Matrix<unsigned, Eigen::Dynamic, 1> status;  // (T,) TrackerFlag bits
-  Eigen::VectorXi newton_iterations;   // (T,)
-  Eigen::VectorXd sigma_min;           // (T,)
-  Eigen::VectorXd u_next;              // (S,) command after the last period
-  RowMatrix x;                         // (T+1, NX) when simulated, else (0, 0)
-  double dt = 0;                       // control period [s]
+  Eigen::VectorXi newton_iterations;                  // (T,)
+  Eigen::VectorXd sigma_min;                          // (T,)
+  Eigen::VectorXd u_next;                             // (S,) command after the last period
+  RowMatrix x;                                        // (T+1, NX) when simulated, else (0, 0)
+  double dt = 0;                                      // control period [s]
   int P = 0;
-  bool servo = false;                  // x includes the servo states
+  bool servo = false;  // x includes the servo states
 };
 
 namespace detail {
 
 template <class Plant, bool kServo>
-void run_track(Tracker<Plant>& tracker, const RowMatrixRef& targets, const Vec<double, Plant::S>& u0,
-               const TrackOptions& opt, TrackerResult* out) {
+void run_track(Tracker<Plant>& tracker, const RowMatrixRef& targets,
+               const Vec<double, Plant::S>& u0, const TrackOptions& opt, TrackerResult* out) {
   constexpr int P = Plant::P, S = Plant::S, NF = num_features<P>();
   using Dyn = JointDynamics<Plant, kServo>;
   constexpr int NX = Dyn::NX;

@@ -62,13 +62,13 @@ namespace impedance_transfer {
 // Status of one tracker step: a bit set, 0 means tracking normally.
 enum TrackerFlag : unsigned {
   kTrackerOk = 0,
-  kTrackerBoxActive = 1u << 0,          // a command is held on the command box
-  kTrackerRateLimited = 1u << 1,        // the rate was scaled down to the rate limit
-  kTrackerDamped = 1u << 2,             // damped least squares active (near-singular J)
-  kTrackerNotConverged = 1u << 3,       // Newton budget spent; features from the best iterate
-  kTrackerNonFiniteTarget = 1u << 4,    // target NaN/inf: command held
-  kTrackerNonFiniteCommand = 1u << 5,   // input command NaN/inf: last good command returned
-  kTrackerNonFiniteImpedance = 1u << 6, // impedance evaluated non-finite: command held
+  kTrackerBoxActive = 1u << 0,           // a command is held on the command box
+  kTrackerRateLimited = 1u << 1,         // the rate was scaled down to the rate limit
+  kTrackerDamped = 1u << 2,              // damped least squares active (near-singular J)
+  kTrackerNotConverged = 1u << 3,        // Newton budget spent; features from the best iterate
+  kTrackerNonFiniteTarget = 1u << 4,     // target NaN/inf: command held
+  kTrackerNonFiniteCommand = 1u << 5,    // input command NaN/inf: last good command returned
+  kTrackerNonFiniteImpedance = 1u << 6,  // impedance evaluated non-finite: command held
 };
 
 // Settings of the tracker, the same struct for every plant: vectors that
@@ -95,9 +95,9 @@ struct TrackerSettings {
   // (Sugihara 2011): keeps the steps bounded and convergent when the target
   // is unreachable, vanishes as a reachable target is approached.
   double dls_error_gain = 0.5;
-  int newton_iterations = 3;     // Newton steps per control period (warm started)
-  int newton_backtracks = 4;     // line-search halvings per Newton step
-  double newton_tol = 1e-13;     // equilibrium residual [N m] accepted as converged
+  int newton_iterations = 3;  // Newton steps per control period (warm started)
+  int newton_backtracks = 4;  // line-search halvings per Newton step
+  double newton_tol = 1e-13;  // equilibrium residual [N m] accepted as converged
 };
 
 template <int P, int S>
@@ -107,10 +107,10 @@ struct TrackerInfo {
   Vec<double, NF> phi = Vec<double, NF>::Zero();    // features at the input command (robot units)
   Vec<double, NF> error = Vec<double, NF>::Zero();  // normalised target - phi (0 if not tracked)
   Vec<double, S> u_dot = Vec<double, S>::Zero();    // applied command rate [command unit/s]
-  double sigma_min = 0;      // smallest relevant singular value of the normalised primary J
-  double lambda = 0;         // DLS damping used on the primary task
-  int newton_iterations = 0; // Newton steps this period
-  double residual = 0;       // equilibrium residual |tau(q0, u)| [N m]
+  double sigma_min = 0;       // smallest relevant singular value of the normalised primary J
+  double lambda = 0;          // DLS damping used on the primary task
+  int newton_iterations = 0;  // Newton steps this period
+  double residual = 0;        // equilibrium residual |tau(q0, u)| [N m]
 };
 
 namespace detail {
@@ -331,25 +331,30 @@ class Tracker {
     }
     const CommandVec u_raw = uc + settings_.dt * u_dot;
     *u_next = box.clamp(u_raw);
-    if (box_active || (*u_next - u_raw).cwiseAbs().maxCoeff() > 0) info->status |= kTrackerBoxActive;
+    if (box_active || (*u_next - u_raw).cwiseAbs().maxCoeff() > 0)
+      info->status |= kTrackerBoxActive;
     info->u_dot = (*u_next - uc) / settings_.dt;
     return info->status;
   }
 
  private:
   // Eq. (18) with two strict priority levels, on the free commands.
-  CommandVec resolve(const Mat<double, NF, S>& Jh, const FeatureVec& r_dot, const CommandVec& u0_dot,
-                     const CommandVec& free, Info* info) const {
+  CommandVec resolve(const Mat<double, NF, S>& Jh, const FeatureVec& r_dot,
+                     const CommandVec& u0_dot, const CommandVec& free, Info* info) const {
     info->status &= ~static_cast<unsigned>(kTrackerDamped);
     Mat<double, NF, S> J1 = Jh * free.asDiagonal(), J2 = J1;
     FeatureVec r1 = r_dot, r2 = r_dot;
     int m1 = 0, m2 = 0;
     for (int f = 0; f < NF; ++f) {
       const int pr = priority_[f];
-      if (pr != 1) J1.row(f).setZero(), r1[f] = 0;
-      else ++m1;
-      if (pr != 2) J2.row(f).setZero(), r2[f] = 0;
-      else ++m2;
+      if (pr != 1)
+        J1.row(f).setZero(), r1[f] = 0;
+      else
+        ++m1;
+      if (pr != 2)
+        J2.row(f).setZero(), r2[f] = 0;
+      else
+        ++m2;
     }
     const int nfree = static_cast<int>(free.sum());
     const int k1 = std::min(m1, nfree), k2 = std::min(m2, nfree - k1);
@@ -412,7 +417,8 @@ class Tracker {
     for (const auto& n : s.low_priority) {
       const int f = index_of(n, "low_priority");
       if (priority_[f] == 0)
-        throw InvalidArgument("low_priority feature '" + n + "' must also be tracked (in features)");
+        throw InvalidArgument("low_priority feature '" + n +
+                              "' must also be tracked (in features)");
       priority_[f] = 2;
     }
     require_nonnegative("nullspace_gain", s.nullspace_gain);
@@ -439,17 +445,17 @@ class Tracker {
       const double v = s.preferred_command[i];
       if (!std::isfinite(v) || v < box.lower[i] || v > box.upper[i])
         throw InvalidArgument("preferred_command[" + std::to_string(i) + "] = " + format_value(v) +
-                              " must lie in the command box [" + format_value(box.lower[i]) +
-                              ", " + format_value(box.upper[i]) + "] of " + Plant::kName);
+                              " must lie in the command box [" + format_value(box.lower[i]) + ", " +
+                              format_value(box.upper[i]) + "] of " + Plant::kName);
       preferred_[i] = v;
     }
     for (int f = 0; f < NF; ++f) {
       require_finite("ranges.lower", ranges_.lower[f]);
       require_finite("ranges.upper", ranges_.upper[f]);
       if (!(ranges_.upper[f] >= ranges_.lower[f]))
-        throw InvalidArgument("ranges: upper[" + std::to_string(f) + "] = " +
-                              format_value(ranges_.upper[f]) + " must be >= lower = " +
-                              format_value(ranges_.lower[f]));
+        throw InvalidArgument("ranges: upper[" + std::to_string(f) +
+                              "] = " + format_value(ranges_.upper[f]) +
+                              " must be >= lower = " + format_value(ranges_.lower[f]));
     }
   }
 

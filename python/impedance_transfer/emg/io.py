@@ -135,8 +135,9 @@ def _check_rate(source: Any, fs: Any, what: str = "sample rate") -> float:
         raise RecordingError(source, f"{what} {fs!r} is not a number") from None
     if not (math.isfinite(v) and 0 < v <= MAX_SAMPLE_RATE):
         raise RecordingError(
-            source, f"{what} {v!r} Hz is not a physical sample rate (0 < fs <= "
-            f"{MAX_SAMPLE_RATE:g} Hz)")
+            source,
+            f"{what} {v!r} Hz is not a physical sample rate (0 < fs <= {MAX_SAMPLE_RATE:g} Hz)",
+        )
     return v
 
 
@@ -324,15 +325,14 @@ def _uniform_fs(t: NDArray[np.float64], path: Path, rtol: float = 1e-3) -> float
     if np.any(bad):
         i = int(np.argmax(bad))
         raise RecordingError(
-            path, f"time column is not uniformly sampled: step {dt[i]!r} s at row {i + 1} "
-            f"vs median {med!r} s (dropped samples?)"
+            path,
+            f"time column is not uniformly sampled: step {dt[i]!r} s at row {i + 1} "
+            f"vs median {med!r} s (dropped samples?)",
         )
     return _check_rate(path, 1.0 / med, "sample rate of the time column")
 
 
-def _recording(
-    p: Path, data: NDArray[np.float64], fs: float, chans: Sequence[str]
-) -> EmgRecording:
+def _recording(p: Path, data: NDArray[np.float64], fs: float, chans: Sequence[str]) -> EmgRecording:
     try:
         return EmgRecording(data, fs, tuple(chans), source=str(p))
     except ValueError as e:
@@ -381,11 +381,15 @@ def read_csv(path: str | Path, fs: float | None = None, time_column: str = "time
                 try:
                     rows.append([float(c) for c in row])
                 except ValueError:
-                    raise RecordingError(p, f"line {lineno} has a non-numeric field: {row}") \
-                        from None
+                    raise RecordingError(
+                        p, f"line {lineno} has a non-numeric field: {row}"
+                    ) from None
     except UnicodeDecodeError as e:
-        raise RecordingError(p, f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
-                             f"{e.start}): not a CSV file?") from None
+        raise RecordingError(
+            p,
+            f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
+            f"{e.start}): not a CSV file?",
+        ) from None
     except csv.Error as e:
         raise RecordingError(p, f"is not a readable CSV file ({e})") from None
     except OSError as e:
@@ -451,8 +455,9 @@ def _load_npz(p: Path) -> dict[str, NDArray[Any]]:
     except Exception as e:  # noqa: BLE001 - any failure of the parser means an unreadable file
         raise RecordingError(p, f"cannot be read as NPZ ({type(e).__name__}: {e})") from None
     if not isinstance(z, np.lib.npyio.NpzFile):
-        raise RecordingError(p, f"is a single .npy array (shape {np.shape(z)}), not an .npz "
-                             "archive of named arrays")
+        raise RecordingError(
+            p, f"is a single .npy array (shape {np.shape(z)}), not an .npz archive of named arrays"
+        )
     try:
         with z:
             return {k: np.asarray(z[k]) for k in z.files}
@@ -665,7 +670,8 @@ def read_biopatrec(path: str | Path) -> BioPatRecSession:
         mat = scipy.io.loadmat(p, squeeze_me=True, struct_as_record=False)
     except Exception as e:  # noqa: BLE001 - MatReadError, zlib.error, ...: a corrupt file
         raise RecordingError(
-            p, f"not a readable MATLAB .mat file ({type(e).__name__}: {e})") from None
+            p, f"not a readable MATLAB .mat file ({type(e).__name__}: {e})"
+        ) from None
     if "recSession" not in mat:
         keys = [k for k in mat if not k.startswith("__")]
         raise RecordingError(p, f"no 'recSession' struct (BioPatRec); variables: {keys}")
@@ -674,7 +680,8 @@ def read_biopatrec(path: str | Path) -> BioPatRecSession:
     missing = {"sF", "tdata", "mov"} - fields
     if missing:
         raise RecordingError(
-            p, f"recSession lacks field(s) {sorted(missing)}; has {sorted(fields)}")
+            p, f"recSession lacks field(s) {sorted(missing)}; has {sorted(fields)}"
+        )
     try:
         tdata = np.asarray(r.tdata, dtype=float)
     except (TypeError, ValueError):
@@ -685,12 +692,13 @@ def read_biopatrec(path: str | Path) -> BioPatRecSession:
         tdata = tdata[:, :, None]
     if tdata.ndim != 3:
         raise RecordingError(
-            p, f"recSession.tdata must be (samples, channels, movements), got shape "
-            f"{tdata.shape}")
+            p, f"recSession.tdata must be (samples, channels, movements), got shape {tdata.shape}"
+        )
     movs = tuple(str(m) for m in np.atleast_1d(r.mov))
     if len(movs) != tdata.shape[2]:
         raise RecordingError(
-            p, f"{len(movs)} movement names for tdata with {tdata.shape[2]} movements")
+            p, f"{len(movs)} movement names for tdata with {tdata.shape[2]} movements"
+        )
     if not np.all(np.isfinite(tdata)):
         raise RecordingError(p, "recSession.tdata contains non-finite samples")
     fs = _check_rate(p, r.sF, "recSession.sF")
@@ -709,14 +717,11 @@ def read_biopatrec(path: str | Path) -> BioPatRecSession:
     if not (math.isfinite(rt) and rt >= 0):
         raise RecordingError(p, f"recSession.rT = {rt!r} s is not a rest time >= 0")
     if not (math.isfinite(nr) and nr == int(nr) and nr >= 1):
-        raise RecordingError(
-            p, f"recSession.nR = {nr!r} is not a positive number of repetitions")
+        raise RecordingError(p, f"recSession.nR = {nr!r} is not a positive number of repetitions")
     return BioPatRecSession(tdata, fs, movs, ct, rt, int(nr), source=str(p))
 
 
-def read_xdf(
-    path: str | Path, stream: str | None = None, stream_type: str = "EMG"
-) -> EmgRecording:
+def read_xdf(path: str | Path, stream: str | None = None, stream_type: str = "EMG") -> EmgRecording:
     """Read the EMG stream of an XDF file (the format LabRecorder saves LSL sessions in).
 
     Needs the optional dependency pyxdf (``pip install 'impedance-transfer[xdf]'``).
@@ -753,8 +758,9 @@ def read_xdf(
         raise ImportError("reading XDF needs pyxdf: pip install 'impedance-transfer[xdf]'") from e
     try:
         # one stream's samples at its nominal rate: no clock synchronisation or dejittering
-        streams, _ = pyxdf.load_xdf(str(p), synchronize_clocks=False,
-                                    dejitter_timestamps=False, verbose=False)
+        streams, _ = pyxdf.load_xdf(
+            str(p), synchronize_clocks=False, dejitter_timestamps=False, verbose=False
+        )
     except Exception as e:  # noqa: BLE001 - pyxdf raises many types for a corrupt file
         raise RecordingError(p, f"not a readable XDF file ({type(e).__name__}: {e})") from None
 
@@ -787,8 +793,9 @@ def read_xdf(
     fs = _check_rate(p, nominal, f"{where}: nominal_srate")
     x = s["time_series"]
     if not isinstance(x, np.ndarray) or x.dtype.kind not in "fiu":
-        raise RecordingError(p, f"{where} has non-numeric samples "
-                             f"(channel_format {field(info, 'channel_format')!r})")
+        raise RecordingError(
+            p, f"{where} has non-numeric samples (channel_format {field(info, 'channel_format')!r})"
+        )
     data = _check_samples(p, np.asarray(x, dtype=float), f"{where} samples")
     n_ch = data.shape[1]
     labels: list[str] = []
@@ -803,8 +810,13 @@ def read_xdf(
     if ts.shape[0] == data.shape[0] and ts.shape[0] > 1:
         gaps = int(np.sum(np.diff(ts) > 1.5 / fs))
         if gaps:
-            log.warning("%s: %s: %d timestamp gap(s) over 1.5 sample periods (dropped "
-                        "samples?); samples are read as recorded", p, where, gaps)
+            log.warning(
+                "%s: %s: %d timestamp gap(s) over 1.5 sample periods (dropped "
+                "samples?); samples are read as recorded",
+                p,
+                where,
+                gaps,
+            )
     return _recording(p, data, fs, labels)
 
 
@@ -1034,9 +1046,7 @@ def _validate(
             raise fail(f"missing EMG channel(s) {missing}; found {list(channels)}")
     n = t.shape[0]
     if q.shape[0] != n or e.shape[0] != n:
-        raise fail(
-            f"lengths differ: time has {n} samples, angle {q.shape[0]}, emg {e.shape[0]}"
-        )
+        raise fail(f"lengths differ: time has {n} samples, angle {q.shape[0]}, emg {e.shape[0]}")
     if n < min_samples:
         raise fail(f"only {n} samples, need at least {min_samples}")
     for name, arr in (("time", t), ("angle", q), ("emg", e)):
@@ -1044,15 +1054,14 @@ def _validate(
         if np.any(bad):
             idx = np.argwhere(bad)[0]
             row = int(idx[0])
-            where = f"sample {row}" + (f", channel {channels[int(idx[1])]!r}" if arr.ndim == 2 else "")
+            where = f"sample {row}" + (
+                f", channel {channels[int(idx[1])]!r}" if arr.ndim == 2 else ""
+            )
             raise fail(f"{name} has a non-finite value ({arr[tuple(idx)]!r}) at {where}")
     d = np.diff(t)
     if np.any(d <= 0):
         i = int(np.argmax(d <= 0))
-        raise fail(
-            f"time is not strictly increasing at sample {i + 1} "
-            f"({t[i]!r} -> {t[i + 1]!r})"
-        )
+        raise fail(f"time is not strictly increasing at sample {i + 1} ({t[i]!r} -> {t[i + 1]!r})")
     med = float(np.median(d))
     dev = np.abs(d - med) / med
     if np.any(dev > rate_tolerance):
@@ -1062,13 +1071,18 @@ def _validate(
             f"is {med:.6g} s ({100 * dev[i]:.1f}% off, tolerance {100 * rate_tolerance:.1f}%)"
         )
     rate = _check_rate(source, 1.0 / med, "sample rate of the time column")
-    for label, r in (("declared sample_rate", declared_rate), ("expected sample rate", expected_rate)):
+    for label, r in (
+        ("declared sample_rate", declared_rate),
+        ("expected sample rate", expected_rate),
+    ):
         if r is not None and abs(rate - r) > rate_tolerance * r:
             raise fail(f"{label} is {r:g} Hz but the time column gives {rate:.6g} Hz")
     if impact_time is not None:
         it = float(impact_time)
         if not math.isfinite(it) or not (t[0] <= it <= t[-1]):
-            raise fail(f"impact_time {impact_time!r} lies outside the recording [{t[0]}, {t[-1]}] s")
+            raise fail(
+                f"impact_time {impact_time!r} lies outside the recording [{t[0]}, {t[-1]}] s"
+            )
     if start_position_deg is not None and not math.isfinite(float(start_position_deg)):
         raise fail(f"start_position_deg is not finite: {start_position_deg!r}")
     return TrialRecording(
@@ -1110,8 +1124,11 @@ def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], NDArray[np.f
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as e:
-        raise RecordingError(path, f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
-                             f"{e.start}): not a CSV file?") from None
+        raise RecordingError(
+            path,
+            f"is not UTF-8 text (byte {e.object[e.start]:#04x} at offset "
+            f"{e.start}): not a CSV file?",
+        ) from None
     except OSError as e:
         raise RecordingError(path, f"cannot be read ({e.strerror or e})") from None
     meta: dict[str, str] = {}
@@ -1121,12 +1138,16 @@ def _read_trial_csv(path: Path) -> tuple[dict[str, str], list[str], NDArray[np.f
         body = lines[k].lstrip("#").strip()
         if body:
             if ":" not in body:
-                raise RecordingError(path, f"line {k + 1}: metadata must read '# key: value', got {lines[k]!r}")
+                raise RecordingError(
+                    path, f"line {k + 1}: metadata must read '# key: value', got {lines[k]!r}"
+                )
             key, value = body.split(":", 1)
             meta[key.strip()] = value.strip()
         k += 1
     if k == len(lines):
-        raise RecordingError(path, "has no header line (expected e.g. 'time,angle,emg_flexor,emg_extensor')")
+        raise RecordingError(
+            path, "has no header line (expected e.g. 'time,angle,emg_flexor,emg_extensor')"
+        )
     reader = csv.reader(io.StringIO("\n".join(lines[k:])))
     header = [h.strip() for h in next(reader)]
     rows: list[list[float]] = []
@@ -1193,7 +1214,9 @@ def read_trial(
         emg_cols = [h for h in header if h.startswith("emg_")]
         unknown = [h for h in header if h not in ("time", "angle") and h not in emg_cols]
         if unknown:
-            raise RecordingError(path, f"unknown column(s) {unknown}; EMG columns must be named emg_<channel>")
+            raise RecordingError(
+                path, f"unknown column(s) {unknown}; EMG columns must be named emg_<channel>"
+            )
         if not emg_cols:
             raise RecordingError(path, f"no EMG columns (named emg_<channel>) in header {header}")
         column = {h: i for i, h in enumerate(header)}
@@ -1212,7 +1235,9 @@ def read_trial(
             if k not in ("time", "angle", "emg", "channels") and np.asarray(v).ndim == 0
         }
         time = arrays["time"]
-        angle = np.asarray(arrays["angle"], dtype=float) * _angle_scale(path, meta.get("angle_unit"))
+        angle = np.asarray(arrays["angle"], dtype=float) * _angle_scale(
+            path, meta.get("angle_unit")
+        )
         emg = arrays["emg"]
         channels = [str(c) for c in np.atleast_1d(arrays["channels"])]
     else:
@@ -1224,15 +1249,23 @@ def read_trial(
     impact = _meta_float(path, meta, "impact_time")
     extra = {k: v for k, v in meta.items() if k not in _META_FLOAT + ("format", "angle_unit")}
     return _validate(
-        path, time, angle, emg, channels, start, impact,
-        declared_rate=declared, metadata=extra, expected_channels=expected_channels,
-        expected_rate=expected_rate, rate_tolerance=rate_tolerance, min_samples=min_samples,
+        path,
+        time,
+        angle,
+        emg,
+        channels,
+        start,
+        impact,
+        declared_rate=declared,
+        metadata=extra,
+        expected_channels=expected_channels,
+        expected_rate=expected_rate,
+        rate_tolerance=rate_tolerance,
+        min_samples=min_samples,
     )
 
 
-def read_trials(
-    directory: str | Path, pattern: str = "*", **kw: Any
-) -> list[TrialRecording]:
+def read_trials(directory: str | Path, pattern: str = "*", **kw: Any) -> list[TrialRecording]:
     """Read every ``.csv``/``.npz`` recording in a directory (sorted by name).
 
     Parameters
@@ -1319,15 +1352,24 @@ def write_trial(rec: TrialRecording, path: str | Path, *, precision: int = 9) ->
         np.savetxt(out, data, delimiter=",", fmt=f"%.{precision}g")
         path.write_text(out.getvalue())
     elif suffix == ".npz":
-        extra: dict[str, Any] = {"format": TRIAL_FORMAT, "angle_unit": "rad",
-                                 "sample_rate": rec.sample_rate}
+        extra: dict[str, Any] = {
+            "format": TRIAL_FORMAT,
+            "angle_unit": "rad",
+            "sample_rate": rec.sample_rate,
+        }
         if rec.start_position_deg is not None:
             extra["start_position_deg"] = rec.start_position_deg
         if rec.impact_time is not None:
             extra["impact_time"] = rec.impact_time
         extra.update({k: str(v) for k, v in rec.metadata.items()})
-        np.savez(path, time=rec.time, angle=rec.angle, emg=rec.emg,
-                 channels=np.array(rec.channels), **extra)
+        np.savez(
+            path,
+            time=rec.time,
+            angle=rec.angle,
+            emg=rec.emg,
+            channels=np.array(rec.channels),
+            **extra,
+        )
     else:
         raise ValueError(f"path must end in .csv or .npz, got {str(path)!r}")
     return path

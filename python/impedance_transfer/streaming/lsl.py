@@ -30,8 +30,9 @@ from numpy.typing import ArrayLike, NDArray
 try:
     import pylsl
 except ImportError as e:  # pylsl is the optional extra [lsl]; only this module needs it
-    raise ImportError("impedance_transfer.streaming.lsl needs pylsl: "
-                      "pip install 'impedance-transfer[lsl]'") from e
+    raise ImportError(
+        "impedance_transfer.streaming.lsl needs pylsl: pip install 'impedance-transfer[lsl]'"
+    ) from e
 
 from ..emg.io import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
@@ -178,16 +179,17 @@ class EmgInlet:
             The sender's stamps [s], shape ``(n,)``; n = 0 when nothing arrived within
             ``timeout``.
         """
-        _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=1,
-                                       dest_obj=self._buf)
+        _, ts = self._inlet.pull_chunk(timeout=float(timeout), max_samples=1, dest_obj=self._buf)
         n = len(ts)
         if n == 0:
             return self._buf[:0].copy(), np.zeros(0)
-        _, more = self._inlet.pull_chunk(timeout=0.0, max_samples=self._buf.shape[0] - 1,
-                                         dest_obj=self._buf[1:])
+        _, more = self._inlet.pull_chunk(
+            timeout=0.0, max_samples=self._buf.shape[0] - 1, dest_obj=self._buf[1:]
+        )
         n += len(more)
-        return self._buf[:n].copy(), np.concatenate([np.asarray(ts, dtype=float),
-                                                     np.asarray(more, dtype=float)])
+        return self._buf[:n].copy(), np.concatenate(
+            [np.asarray(ts, dtype=float), np.asarray(more, dtype=float)]
+        )
 
     def close(self) -> None:
         """Close the stream."""

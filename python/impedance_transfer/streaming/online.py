@@ -180,8 +180,9 @@ class ChunkOutput:
 class _SteppingTracker(Protocol):
     """What the pipeline steps: ``step(u, phi_target) -> (u_next, info)``."""
 
-    def step(self, u: NDArray[np.float64], phi_target: NDArray[np.float64], /) -> tuple[Any, Any]:
-        ...
+    def step(
+        self, u: NDArray[np.float64], phi_target: NDArray[np.float64], /
+    ) -> tuple[Any, Any]: ...
 
 
 class OnlinePipeline:
@@ -347,7 +348,8 @@ class OnlinePipeline:
             ts = np.asarray(timestamps, dtype=float)
             if ts.ndim != 1:
                 raise ValueError(
-                    f"timestamps must be one-dimensional, one per sample, got shape {ts.shape}")
+                    f"timestamps must be one-dimensional, one per sample, got shape {ts.shape}"
+                )
             if ts.shape[0] != x.shape[0]:
                 raise ValueError(f"timestamps has {ts.shape[0]} entries for {x.shape[0]} samples")
             self._check_time(ts, info)

@@ -123,8 +123,10 @@ def table(report: dict[str, Any]) -> str:
     """
     lines = [f"{'plant':<16}{'P':>2}{'S':>3}  {'q0 range [deg]':<36} k range [N m/rad] (vech K)"]
     for name, r in report.items():
-        q0 = ", ".join(f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]"
-                       for a, b in zip(r["q0_min"], r["q0_max"]))
+        q0 = ", ".join(
+            f"[{np.rad2deg(a):+.1f}, {np.rad2deg(b):+.1f}]"
+            for a, b in zip(r["q0_min"], r["q0_max"])
+        )
         k = ", ".join(f"[{a + 0.0:.3f}, {b + 0.0:.3f}]" for a, b in zip(r["k_min"], r["k_max"]))
         lines.append(f"{name:<16}{r['P']:>2}{r['S']:>3}  {q0:<36} {k}")
     return "\n".join(lines)

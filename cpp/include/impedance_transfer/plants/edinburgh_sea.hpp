@@ -25,13 +25,13 @@ class EdinburghSEA {
   // fit is reproduced by impedance_transfer.studies.table1.calibration.fit_edinburgh_sea).
   // hardware() gives Howard's lab device.
   struct Params {
-    double L = 0.0515;       // servo lever length [m]
-    double h = 0.0513;       // horizontal offset of the lever pivots [m]
-    double d = 0.0749;       // vertical offset of the lever pivots [m]
-    double a = 0.0208;       // link attachment radius [m]
-    double kappa = 672.0;    // spring constant [N/m]
-    double s0 = 0.0404;      // spring rest length [m]
-    double u_min = 0.0;      // both servo commands in [u_min, u_max] [rad]
+    double L = 0.0515;     // servo lever length [m]
+    double h = 0.0513;     // horizontal offset of the lever pivots [m]
+    double d = 0.0749;     // vertical offset of the lever pivots [m]
+    double a = 0.0208;     // link attachment radius [m]
+    double kappa = 672.0;  // spring constant [N/m]
+    double s0 = 0.0404;    // spring rest length [m]
+    double u_min = 0.0;    // both servo commands in [u_min, u_max] [rad]
     double u_max = 3.141592653589793;
     JointInertia<1> joint;
   };
@@ -40,16 +40,15 @@ class EdinburghSEA {
     return {{"u1", "rad", "angle of servo lever 1"}, {"u2", "rad", "angle of servo lever 2"}};
   }
   static constexpr auto param_fields() {
-    return std::make_tuple(
-        param("L", &Params::L, "m", "servo lever length"),
-        param("h", &Params::h, "m", "horizontal offset of the lever pivots"),
-        param("d", &Params::d, "m", "vertical offset of the lever pivots"),
-        param("a", &Params::a, "m", "link attachment radius"),
-        param("kappa", &Params::kappa, "N/m", "spring constant"),
-        param("s0", &Params::s0, "m", "spring rest length"),
-        param("u_min", &Params::u_min, "rad", "servo command lower bound"),
-        param("u_max", &Params::u_max, "rad", "servo command upper bound"),
-        param("joint", &Params::joint, "", ""));
+    return std::make_tuple(param("L", &Params::L, "m", "servo lever length"),
+                           param("h", &Params::h, "m", "horizontal offset of the lever pivots"),
+                           param("d", &Params::d, "m", "vertical offset of the lever pivots"),
+                           param("a", &Params::a, "m", "link attachment radius"),
+                           param("kappa", &Params::kappa, "N/m", "spring constant"),
+                           param("s0", &Params::s0, "m", "spring rest length"),
+                           param("u_min", &Params::u_min, "rad", "servo command lower bound"),
+                           param("u_max", &Params::u_max, "rad", "servo command upper bound"),
+                           param("joint", &Params::joint, "", ""));
   }
   static std::vector<Preset<Params>> presets() {
     return {{"hardware", "Howard's lab device geometry", hardware()}};

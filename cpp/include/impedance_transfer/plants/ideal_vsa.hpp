@@ -52,8 +52,8 @@ class IdealVSA {
     require_positive("k_min", p.k_min);
     require_positive("k_max", p.k_max);
     if (!(p.k_max > p.k_min))
-      throw InvalidArgument("k_max = " + format_value(p.k_max) + " must be > k_min = " +
-                            format_value(p.k_min));
+      throw InvalidArgument("k_max = " + format_value(p.k_max) +
+                            " must be > k_min = " + format_value(p.k_min));
     p.joint.validate();
     box_.lower.template head<P>().setConstant(-p.q0_max);
     box_.upper.template head<P>().setConstant(p.q0_max);

@@ -21,15 +21,15 @@ class Maccepa {
   static constexpr bool kHasServo = true;
 
   struct Params {
-    double B = 0.03;    // lever arm on the joint [m] (Braun et al. hardware)
-    double C = 0.125;   // lever length on motor 1 [m]
-    double r = 0.01;    // pretension drum radius [m]
+    double B = 0.03;   // lever arm on the joint [m] (Braun et al. hardware)
+    double C = 0.125;  // lever length on motor 1 [m]
+    double r = 0.01;   // pretension drum radius [m]
     // Spring constant [N/m]: calibrated so that k(u2 = pi/2) = 1.976 N m/rad,
     // the default wrist's maximum stiffness (calibration.py reproduces it).
     double kappa = 3186.8;
-    double u1_max = 1.857;                  // |u1| <= u1_max [rad], the wrist's q0 range
-    double u2_min = 0.0;                    // pretension motor range [rad]
-    double u2_max = 1.5707963267948966;     // pi/2
+    double u1_max = 1.857;               // |u1| <= u1_max [rad], the wrist's q0 range
+    double u2_min = 0.0;                 // pretension motor range [rad]
+    double u2_max = 1.5707963267948966;  // pi/2
     JointInertia<1> joint;
   };
 

@@ -23,14 +23,14 @@ class MuscleJoint {
   static constexpr bool kHasServo = false;  // muscles: the activation acts directly
 
   struct Params {
-    Mat<double, M_, P_> A = default_moment_arms();         // moment arms [m], flexor first
-    double k0 = 121.62;                                  // muscle base stiffness [N/m]
-    double g_k = 1459.44;                                // stiffness gain [N/m]
-    double b0 = 0.0;      // muscle base damping [N s/m]; 54.1 for the full model (Sec. IV-C)
-    double g_b = 0.0;     // damping gain [N s/m]; 108.1 for the full model
+    Mat<double, M_, P_> A = default_moment_arms();  // moment arms [m], flexor first
+    double k0 = 121.62;                             // muscle base stiffness [N/m]
+    double g_k = 1459.44;                           // stiffness gain [N/m]
+    double b0 = 0.0;   // muscle base damping [N s/m]; 54.1 for the full model (Sec. IV-C)
+    double g_b = 0.0;  // damping gain [N s/m]; 108.1 for the full model
     Vec<double, M_> g_r = Vec<double, M_>::Constant(0.05);  // rest-length gain [m]
     Vec<double, M_> pretension = Vec<double, M_>::Zero();   // l_(q=0) - l_0 [m]
-    double u_min = 0.0;   // activations in [u_min, u_max]
+    double u_min = 0.0;                                     // activations in [u_min, u_max]
     double u_max = 1.0;
     JointInertia<P_> joint;
   };
@@ -55,8 +55,9 @@ class MuscleJoint {
     Params full;
     full.b0 = 54.1;  // Sec. IV-C: command-dependent muscle damping
     full.g_b = 108.1;
-    return {{"full_muscle_model", "with command-dependent damping b0 = 54.1, g_b = 108.1 N s/m "
-                                  "(Sec. IV-C)",
+    return {{"full_muscle_model",
+             "with command-dependent damping b0 = 54.1, g_b = 108.1 N s/m "
+             "(Sec. IV-C)",
              full}};
   }
 
@@ -101,12 +102,13 @@ class MuscleJoint {
       T dl = T(p_.pretension[m]) + p_.g_r[m] * u[m];  // l_r(u) - l(0)
       T dldot = T(0.0);
       for (int j = 0; j < P_; ++j) {
-        dl -= p_.A(m, j) * q[j];          // - A q: muscle shortens as q grows
-        dldot += p_.A(m, j) * qdot[j];    // A qdot
+        dl -= p_.A(m, j) * q[j];        // - A q: muscle shortens as q grows
+        dldot += p_.A(m, j) * qdot[j];  // A qdot
       }
       T tension = (p_.k0 + p_.g_k * u[m]) * dl;  // eq. (27)
-      if (p_.b0 != 0.0 || p_.g_b != 0.0) tension -= (p_.b0 + p_.g_b * u[m]) * dldot;  // (off by default)
-      for (int j = 0; j < P_; ++j) tau[j] += p_.A(m, j) * tension;                      // eq. (26)
+      if (p_.b0 != 0.0 || p_.g_b != 0.0)
+        tension -= (p_.b0 + p_.g_b * u[m]) * dldot;                 // (off by default)
+      for (int j = 0; j < P_; ++j) tau[j] += p_.A(m, j) * tension;  // eq. (26)
     }
     return tau;
   }

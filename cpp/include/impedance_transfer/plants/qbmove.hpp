@@ -25,8 +25,9 @@ class QbMove {
   static constexpr bool kHasServo = true;
 
   struct Params {
-    double a = 8.9992;  // exponential stiffness coefficient of each elastic element [1/rad] (ARM.md)
-    double k = 0.0019;  // torque coefficient of each elastic element [N m] (ARM.md)
+    double a =
+        8.9992;  // exponential stiffness coefficient of each elastic element [1/rad] (ARM.md)
+    double k = 0.0019;     // torque coefficient of each elastic element [N m] (ARM.md)
     double r_max = 1.857;  // |r| <= r_max [rad], the wrist's q0 range
     // Pretension range [rad]: d_max gives K = 1.976 N m/rad at equilibrium, the
     // default wrist's maximum stiffness, as the other robots are calibrated.

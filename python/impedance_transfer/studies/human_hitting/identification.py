@@ -384,8 +384,15 @@ def identify_wrist(
 
     r0 = residuals(z0)
     res = optimize.least_squares(
-        residuals, z0, bounds=(lo / scale, hi / scale), method="trf", jac=s.jac,
-        xtol=s.xtol, ftol=s.ftol, gtol=s.gtol, max_nfev=s.max_nfev,
+        residuals,
+        z0,
+        bounds=(lo / scale, hi / scale),
+        method="trf",
+        jac=s.jac,
+        xtol=s.xtol,
+        ftol=s.ftol,
+        gtol=s.gtol,
+        max_nfev=s.max_nfev,
     )
     z = res.x
     theta = z * scale
@@ -417,8 +424,9 @@ def identify_wrist(
         dsum = float(2 * theta[i] + theta[j])
         gvec = np.zeros(n)
         gvec[i], gvec[j] = 2 * scale[i], scale[j]
-        dsum_se = (math.inf if cov_z is None
-                   else float(np.sqrt(max(float(gvec @ cov_z @ gvec), 0.0))))
+        dsum_se = (
+            math.inf if cov_z is None else float(np.sqrt(max(float(gvec @ cov_z @ gvec), 0.0)))
+        )
     at_bound = [nm for nm, v, a, b, t in zip(names, theta, lo, hi, tol) if v - a < t or b - v < t]
     return Identification(
         plant=fitted,

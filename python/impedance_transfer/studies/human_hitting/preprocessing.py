@@ -209,9 +209,7 @@ class MeanTrajectory:
         return float(self.t[1] - self.t[0])
 
 
-def butter_smooth(
-    x: ArrayLike, cutoff_hz: float, fs: float, order: int = 4
-) -> NDArray[np.float64]:
+def butter_smooth(x: ArrayLike, cutoff_hz: float, fs: float, order: int = 4) -> NDArray[np.float64]:
     """Zero-phase Butterworth low-pass along axis 0 (forward-backward, sosfiltfilt).
 
     Parameters

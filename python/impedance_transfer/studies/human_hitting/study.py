@@ -129,8 +129,9 @@ class HumanHittingSettings:
         HumanHittingSettings
         """
         return cls(
-            synthetic=SyntheticSettings(start_positions_deg=(0.0, -20.0), trials_per_start=3,
-                                        seed=seed),
+            synthetic=SyntheticSettings(
+                start_positions_deg=(0.0, -20.0), trials_per_start=3, seed=seed
+            ),
             mwal_iterations=8,
         )
 
@@ -172,7 +173,9 @@ class HumanHittingSettings:
             If a setting is out of range or unknown.
         """
         if int(self.mwal_iterations) != self.mwal_iterations or self.mwal_iterations < 1:
-            raise ValueError(f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}")
+            raise ValueError(
+                f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}"
+            )
         if not (self.mwal_alpha > 0 and math.isfinite(self.mwal_alpha)):
             raise ValueError(
                 f"mwal_alpha must be > 0: it is the reward-convention rate (Sec. IV-C: +300), "
@@ -340,15 +343,16 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
         stats["iterations"] += int(fb.iterations.sum())
         stats["not_converged"] += int(np.sum(~fb.ok))
         stats["ilqg_s"] += fb.solve_time_s
-        return ForwardResult(psi=-fb.psi, warm_start=fb.controls, states=fb.states,
-                             controls=fb.controls, ok=fb.ok)
+        return ForwardResult(
+            psi=-fb.psi, warm_start=fb.controls, states=fb.states, controls=fb.controls, ok=fb.ok
+        )
 
     w_true = None if truth is None else np.asarray(truth["weights"], dtype=float)
     ms = MWALSettings(alpha=s.mwal_alpha, iterations=s.mwal_iterations, convention="reward")
-    with tqdm(total=s.mwal_iterations, desc="MWAL", unit="it", leave=False,
-              disable=not progress) as bar:
-        learnt = mwal(demo, rewards, forward, ms, w_true=w_true,
-                      callback=lambda p: bar.update(1))
+    with tqdm(
+        total=s.mwal_iterations, desc="MWAL", unit="it", leave=False, disable=not progress
+    ) as bar:
+        learnt = mwal(demo, rewards, forward, ms, w_true=w_true, callback=lambda p: bar.update(1))
     w = np.asarray(learnt.weights, dtype=float).reshape(-1)
     expert_psi = -rewards(demo.states, demo.controls)
     seconds["mwal"] = time.perf_counter() - t0
@@ -364,14 +368,19 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
     t_r = np.arange(N + 1) * dt_r
     robot_task = HittingTask(q_target=q_t, horizon=s.robot_horizon, dt=dt_r)
     inv = solve_hitting(robot, X0, w, robot_task, servo=s.servo, servo_alpha=s.servo_alpha)
-    stats["robot"] = {"iterations": inv.iterations.tolist(), "status": inv.status,
-                      "ilqg_s": inv.solve_time_s}
+    stats["robot"] = {
+        "iterations": inv.iterations.tolist(),
+        "status": inv.status,
+        "ilqg_s": inv.solve_time_s,
+    }
     lo, hi = robot.command_bounds
     direct_U = np.stack([lo + np.clip(m.controls, 0.0, 1.0) * (hi - lo) for m in means])
     direct_X = np.stack([rdyn.rollout(x0, u, dt_r) for x0, u in zip(X0, direct_U)])
     routes = {}
-    for name, Xr, Ur in (("inverse_optimal", inv.states, inv.controls),
-                         ("direct", direct_X, direct_U)):
+    for name, Xr, Ur in (
+        ("inverse_optimal", inv.states, inv.controls),
+        ("direct", direct_X, direct_U),
+    ):
         routes[name] = {
             "t": t_r,
             "states": Xr,
@@ -382,9 +391,19 @@ def run(settings: HumanHittingSettings | None = None, progress: bool = False) ->
     routes["inverse_optimal"]["ok"] = inv.ok
     seconds["transfer"] = time.perf_counter() - t0
     return HumanHittingResult(
-        settings=s, recordings=recs, aligned=aligned, means=means, identification=ident,
-        mwal=learnt, expert_psi=expert_psi, weights=w, robot=routes, truth=truth,
-        seconds=seconds, forward_stats=stats, robot_plant=robot,
+        settings=s,
+        recordings=recs,
+        aligned=aligned,
+        means=means,
+        identification=ident,
+        mwal=learnt,
+        expert_psi=expert_psi,
+        weights=w,
+        robot=routes,
+        truth=truth,
+        seconds=seconds,
+        forward_stats=stats,
+        robot_plant=robot,
     )
 
 
@@ -416,7 +435,7 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
         "identification": r.identification.as_dict(),
         "mwal": {
             "convention": f"reward (bases r = -psi), alpha = +{s.mwal_alpha:g}; equivalent to "
-                          f"alpha = -{s.mwal_alpha:g} on the cost bases psi",
+            f"alpha = -{s.mwal_alpha:g} on the cost bases psi",
             "iterations": int(r.mwal.iterations),
             "beta": float(r.mwal.beta),
             "status": r.mwal.status.name,
@@ -446,19 +465,31 @@ def summarise(r: HumanHittingResult) -> dict[str, Any]:
     if r.truth is not None:
         wt = np.asarray(r.truth["weights"], dtype=float)
         scale = np.abs(r.expert_psi).mean(axis=0)
-        ang = math.degrees(math.acos(min(1.0, float(r.weights @ wt / np.linalg.norm(r.weights)
-                                                    / np.linalg.norm(wt)))))
+        ang = math.degrees(
+            math.acos(
+                min(1.0, float(r.weights @ wt / np.linalg.norm(r.weights) / np.linalg.norm(wt)))
+            )
+        )
         subj = r.truth["subject"]
-        true_p = {"inertia": subj["inertia"], "g_r1": subj["g_r"][0], "g_r2": subj["g_r"][1],
-                  "b0": subj["b0"], "g_b": subj["g_b"], "damping": subj["damping"]}
+        true_p = {
+            "inertia": subj["inertia"],
+            "g_r1": subj["g_r"][0],
+            "g_r2": subj["g_r"][1],
+            "b0": subj["b0"],
+            "g_b": subj["g_b"],
+            "damping": subj["damping"],
+        }
         fitted = r.identification.params
         out["truth"] = {
             "weights": wt.tolist(),
             "weight_angle_deg": ang,
             "weight_angle_value_scaled_deg": scaled_angle(r.weights, wt, scale),
             "subject": subj,
-            "relative_parameter_error": {k: (fitted[k] - true_p[k]) / true_p[k]
-                                         for k in fitted if k in true_p and true_p[k] != 0},
+            "relative_parameter_error": {
+                k: (fitted[k] - true_p[k]) / true_p[k]
+                for k in fitted
+                if k in true_p and true_p[k] != 0
+            },
             "damping_sum_true": 2 * subj["b0"] + subj["g_b"],
         }
     return out
@@ -496,21 +527,32 @@ def write(r: HumanHittingResult, out: Path) -> dict[str, Path]:
     trials = [a for a in r.aligned if a.start_position_deg == lab]
     paths["png"] = out / "fig9_human_hitting.png"
     plot_fig9(
-        human={"trials": [{"tau": a.tau, "q": a.q, "qdot": a.qdot, "u": a.u} for a in trials],
-               "mean_t": r.means[j].t - r.means[j].t[-1],
-               "mean_q": r.means[j].states[:, 0], "mean_qdot": r.means[j].states[:, 1]},
-        robot={name: {"t": route["t"], "q": route["states"][j, :, 0],
-                      "qdot": route["states"][j, :, 1], "u": route["controls"][j],
-                      "crossing_time": route["metrics"][j].crossing_time,
-                      "crossing_velocity": route["metrics"][j].crossing_velocity}
-               for name, route in r.robot.items()},
-        q_target=r.settings.preprocess.q_target if r.truth is None
+        human={
+            "trials": [{"tau": a.tau, "q": a.q, "qdot": a.qdot, "u": a.u} for a in trials],
+            "mean_t": r.means[j].t - r.means[j].t[-1],
+            "mean_q": r.means[j].states[:, 0],
+            "mean_qdot": r.means[j].states[:, 1],
+        },
+        robot={
+            name: {
+                "t": route["t"],
+                "q": route["states"][j, :, 0],
+                "qdot": route["states"][j, :, 1],
+                "u": route["controls"][j],
+                "crossing_time": route["metrics"][j].crossing_time,
+                "crossing_velocity": route["metrics"][j].crossing_velocity,
+            }
+            for name, route in r.robot.items()
+        },
+        q_target=r.settings.preprocess.q_target
+        if r.truth is None
         else math.radians(r.truth["settings"]["q_target_deg"]),
         start_deg=lab,
         path=paths["png"],
         command_bounds=r.robot_plant.command_bounds if r.robot_plant is not None else None,
-        q0_range=None if r.robot_plant is None else (
-            float(r.robot_plant.ranges().q0_min[0]), float(r.robot_plant.ranges().q0_max[0])),
+        q0_range=None
+        if r.robot_plant is None
+        else (float(r.robot_plant.ranges().q0_min[0]), float(r.robot_plant.ranges().q0_max[0])),
     )
     return paths
 
@@ -530,24 +572,37 @@ def table(r: HumanHittingResult) -> str:
     """
     sm = summarise(r)
     lines = [
-        (f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
-         f"{sm['start_positions_deg']} deg"),
+        (
+            f"human hitting ({sm['source']}): {sm['n_recordings']} recordings, start positions "
+            f"{sm['start_positions_deg']} deg"
+        ),
         f"learnt weights {np.round(r.weights, 5).tolist()} ({', '.join(BASIS_NAMES)})",
-        (f"{'route':<18}{'impact qdot [rad/s]':>20}{'qdot(T) [rad/s]':>17}{'miss [deg]':>12}"
-         f"{'hits':>6}"),
+        (
+            f"{'route':<18}{'impact qdot [rad/s]':>20}{'qdot(T) [rad/s]':>17}{'miss [deg]':>12}"
+            f"{'hits':>6}"
+        ),
     ]
     for name in ("inverse_optimal", "direct"):
         m = sm["robot"][name]
-        lines.append(f"{name:<18}{m['mean_impact_velocity']:>20.3f}{m['mean_qdot_T']:>17.3f}"
-                     f"{m['mean_miss_deg']:>12.2f}{m['hits']:>3}/{len(sm['start_positions_deg'])}")
+        lines.append(
+            f"{name:<18}{m['mean_impact_velocity']:>20.3f}{m['mean_qdot_T']:>17.3f}"
+            f"{m['mean_miss_deg']:>12.2f}{m['hits']:>3}/{len(sm['start_positions_deg'])}"
+        )
     if "truth" in sm:
-        lines.append(f"angle to the hidden weights {sm['truth']['weight_angle_deg']:.2f} deg "
-                     f"(value-scaled {sm['truth']['weight_angle_value_scaled_deg']:.2f} deg)")
+        lines.append(
+            f"angle to the hidden weights {sm['truth']['weight_angle_deg']:.2f} deg "
+            f"(value-scaled {sm['truth']['weight_angle_value_scaled_deg']:.2f} deg)"
+        )
     return "\n".join(lines)
 
 
-def main(out: Path, recordings: Path | None = None, quick: bool = False, seed: int = 0,
-         progress: bool = True) -> HumanHittingResult:
+def main(
+    out: Path,
+    recordings: Path | None = None,
+    quick: bool = False,
+    seed: int = 0,
+    progress: bool = True,
+) -> HumanHittingResult:
     """Run the study (synthetic, or on ``recordings``), write its JSON and Fig. 9 into ``out``
     and print :func:`table`.
 

@@ -81,7 +81,10 @@ class SubjectParams:
         """The subject's wrist, ``HumanWrist.preset("full_muscle_model")`` with these values."""
         return HumanWrist.preset(
             "full_muscle_model",
-            inertia=self.inertia, g_r=np.array(self.g_r), b0=self.b0, g_b=self.g_b,
+            inertia=self.inertia,
+            g_r=np.array(self.g_r),
+            b0=self.b0,
+            g_b=self.g_b,
             damping=self.damping,
         )
 
@@ -174,8 +177,14 @@ class SyntheticSettings:
         n = self.horizon / self.control_dt
         if abs(n - round(n)) > 1e-9:
             raise ValueError(f"horizon / control_dt must be an integer, got {self.horizon!r}")
-        for name in ("sigma_motor", "sigma_emg_mult", "sigma_emg_add", "sigma_angle_deg",
-                     "start_jitter_deg", "post_impact"):
+        for name in (
+            "sigma_motor",
+            "sigma_emg_mult",
+            "sigma_emg_add",
+            "sigma_angle_deg",
+            "start_jitter_deg",
+            "post_impact",
+        ):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0):
                 raise ValueError(f"{name} must be >= 0, got {v!r}")
@@ -339,8 +348,10 @@ def generate_recordings(
         U, X = plan.controls, plan.states
         opt_U[start], opt_X[start], opt_L[start] = U, X, plan.gains
         if progress:
-            progress(f"ILQG plan from {start:+.0f} deg: q(T) = {math.degrees(X[-1, 0]):.1f} deg, "
-                     f"qdot(T) = {X[-1, 1]:.2f} rad/s ({plan.iterations} iterations)")
+            progress(
+                f"ILQG plan from {start:+.0f} deg: q(T) = {math.degrees(X[-1, 0]):.1f} deg, "
+                f"qdot(T) = {X[-1, 1]:.2f} rad/s ({plan.iterations} iterations)"
+            )
         for trial in range(s.trials_per_start):
             for _attempt in range(10):
                 q0 = math.radians(start) + math.radians(s.start_jitter_deg) * rng.standard_normal()
@@ -385,7 +396,9 @@ def generate_recordings(
             # cmd row k is held over [t_k, t_k+1); the sample at t_k records it
             noise_m = _band_noise(rng, n_keep, s.emg_noise_hz, fs, 2)
             noise_a = _band_noise(rng, n_keep, s.emg_noise_hz, fs, 2)
-            emg = np.maximum(cmd_k * (1 + s.sigma_emg_mult * noise_m) + s.sigma_emg_add * noise_a, 0.0)
+            emg = np.maximum(
+                cmd_k * (1 + s.sigma_emg_mult * noise_m) + s.sigma_emg_add * noise_a, 0.0
+            )
             angle = Xs[:, 0] + math.radians(s.sigma_angle_deg) * rng.standard_normal(n_keep)
             recs.append(
                 TrialRecording(
@@ -400,8 +413,12 @@ def generate_recordings(
                 ).validated()
             )
     return SyntheticStudy(
-        recordings=recs, subject=subj, settings=s, optimal_controls=opt_U,
-        optimal_states=opt_X, gains=opt_L,
+        recordings=recs,
+        subject=subj,
+        settings=s,
+        optimal_controls=opt_U,
+        optimal_states=opt_X,
+        gains=opt_L,
         info={"redraws": redraws, "plan_status": plan_status},
     )
 

@@ -168,8 +168,9 @@ def _maccepa_commands(robot: Plant, target: NDArray[np.float64]) -> NDArray[np.f
     return np.stack([target[:, 0], lo[1] + n_k * (hi[1] - lo[1])], axis=1)
 
 
-def _maccepa_torque_field(expert: Plant, unit: Plant, q0_max: float,
-                          grid: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def _maccepa_torque_field(
+    expert: Plant, unit: Plant, q0_max: float, grid: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Expert torques and unit-kappa MACCEPA torques on a grid of expert commands u_e and joint
     angles q in [-q0_max, q0_max] (qdot = 0). The MACCEPA is commanded to the expert's
     normalised features (the feature route's correspondence); that command does not depend on
@@ -257,8 +258,14 @@ def calibrate_maccepa(
             kappa = float(te @ tm / (tm @ tm))
         err = float(np.sqrt(np.mean((kappa * tm - te) ** 2) / np.mean(te**2)))
     robot = Maccepa(**{**maccepa_params, "kappa": kappa, "u1_max": t.q0_max})
-    return MaccepaCalibration(kappa=float(kappa), u1_max=t.q0_max, targets=t,
-                              ranges=robot.ranges(), criterion=criterion, torque_rms_error=err)
+    return MaccepaCalibration(
+        kappa=float(kappa),
+        u1_max=t.q0_max,
+        targets=t,
+        ranges=robot.ranges(),
+        criterion=criterion,
+        torque_rms_error=err,
+    )
 
 
 # -- Edinburgh SEA ------------------------------------------------------------------------------
@@ -366,9 +373,13 @@ def _sea_ranges(params: dict[str, float], grids: tuple[int, ...]) -> NDArray[np.
             k_edges = robot.impedance(_EDGE_COMMANDS).K.reshape(-1)
     except ValueError:
         return None
-    v = np.array([min(min(r.k_min[0] for r in rs), k_edges.min()),
-                  max(max(r.k_max[0] for r in rs), k_edges.max()),
-                  max(r.q0_max[0] for r in rs)])
+    v = np.array(
+        [
+            min(min(r.k_min[0] for r in rs), k_edges.min()),
+            max(max(r.k_max[0] for r in rs), k_edges.max()),
+            max(r.q0_max[0] for r in rs),
+        ]
+    )
     return v if np.all(np.isfinite(v)) else None
 
 
@@ -411,8 +422,10 @@ def fit_edinburgh_sea(
     if start is not None:
         unknown = set(start) - set(SEA_FIT_PARAMETERS)
         if unknown:
-            raise ValueError(f"start has unknown parameters {sorted(unknown)}; "
-                             f"fit parameters are {SEA_FIT_PARAMETERS}")
+            raise ValueError(
+                f"start has unknown parameters {sorted(unknown)}; "
+                f"fit parameters are {SEA_FIT_PARAMETERS}"
+            )
         p0.update({k: float(v) for k, v in start.items()})
         bad = {k: v for k, v in p0.items() if not (np.isfinite(v) and v > 0)}
         if bad:
@@ -430,8 +443,12 @@ def fit_edinburgh_sea(
         objective,
         x0,
         method="Nelder-Mead",
-        options={"xatol": s.xatol, "fatol": s.fatol, "maxfev": s.max_evaluations,
-                 "maxiter": s.max_evaluations},
+        options={
+            "xatol": s.xatol,
+            "fatol": s.fatol,
+            "maxfev": s.max_evaluations,
+            "maxiter": s.max_evaluations,
+        },
     )
     params = {n: float(v) for n, v in zip(SEA_FIT_PARAMETERS, np.exp(res.x))}
     robot = EdinburghSEA(**params)
@@ -470,8 +487,9 @@ SEA_Q0_LIMIT = 1.0
 
 @lru_cache(maxsize=8)
 def _sea_fit(targets: CapabilityTargets, q0_target: float) -> SEAFit:
-    return fit_edinburgh_sea(targets, SEAFitSettings(q0_target=q0_target),
-                             start=shipped_sea_geometry())
+    return fit_edinburgh_sea(
+        targets, SEAFitSettings(q0_target=q0_target), start=shipped_sea_geometry()
+    )
 
 
 def calibrated_robots(
@@ -521,8 +539,12 @@ def calibrated_robots(
     robots: dict[str, Plant] = {"edinburgh_sea": sea.plant(), "maccepa": mc.plant()}
     record = {
         "targets": mc.targets.as_dict(),
-        "maccepa": {**mc.params(), "criterion": mc.criterion,
-                    "torque_rms_error": mc.torque_rms_error, "ranges": mc.ranges.as_dict()},
+        "maccepa": {
+            **mc.params(),
+            "criterion": mc.criterion,
+            "torque_rms_error": mc.torque_rms_error,
+            "ranges": mc.ranges.as_dict(),
+        },
         "edinburgh_sea": {
             **sea.params,
             "q0_target": sea.q0_target,

@@ -60,12 +60,17 @@ class ExpertFit:
 
     def as_dict(self) -> dict[str, Any]:
         """The fields as a JSON-ready dict."""
-        return {"g_r": self.g_r, "mean_cost": self.mean_cost, "target": self.target,
-                "evaluations": self.evaluations}
+        return {
+            "g_r": self.g_r,
+            "mean_cost": self.mean_cost,
+            "target": self.target,
+            "evaluations": self.evaluations,
+        }
 
 
-def mean_optimal_cost(expert: Plant, X0: ArrayLike, task: HittingTask,
-                      settings: ilqg.IlqgSettings | None = None) -> float:
+def mean_optimal_cost(
+    expert: Plant, X0: ArrayLike, task: HittingTask, settings: ilqg.IlqgSettings | None = None
+) -> float:
     """Mean over the start states of the expert's ILQG-optimal cost (33) with the task weights.
 
     Parameters
@@ -90,8 +95,10 @@ def mean_optimal_cost(expert: Plant, X0: ArrayLike, task: HittingTask,
     """
     sol = solve_hitting(expert, X0, task.weights, task, settings=settings)
     if not np.all(sol.ok):
-        raise RuntimeError(f"ILQG failed on the expert for {int(np.sum(~sol.ok))} start(s): "
-                           f"{sorted(set(sol.status))}")
+        raise RuntimeError(
+            f"ILQG failed on the expert for {int(np.sum(~sol.ok))} start(s): "
+            f"{sorted(set(sol.status))}"
+        )
     return float(np.mean(sol.psi @ np.asarray(task.weights, dtype=float)))
 
 
@@ -149,8 +156,10 @@ def fit_wrist_to_cost(
 
     f_lo, f_hi = gap(lo), gap(hi)
     if np.sign(f_lo) == np.sign(f_hi):
-        raise ValueError(f"the expert's mean cost does not cross {target} for g_r in {bracket}: "
-                         f"{f_lo + target:.4f} .. {f_hi + target:.4f}")
+        raise ValueError(
+            f"the expert's mean cost does not cross {target} for g_r in {bracket}: "
+            f"{f_lo + target:.4f} .. {f_hi + target:.4f}"
+        )
     g = float(brentq(gap, lo, hi, xtol=xtol))
     return ExpertFit(g_r=g, mean_cost=gap(g) + target, target=float(target), evaluations=calls)
 
@@ -174,9 +183,13 @@ def start_grid(start_deg: tuple[float, float] = (-20.0, 0.0), n: int = 21) -> ND
     return np.stack([q, np.zeros_like(q)], axis=1)
 
 
-def expert_for(regime: str, start_deg: tuple[float, float] = (-20.0, 0.0),
-               task: HittingTask | None = None, settings: ilqg.IlqgSettings | None = None,
-               target: float = PAPER_EXPERT_COST) -> tuple[Plant, dict[str, Any]]:
+def expert_for(
+    regime: str,
+    start_deg: tuple[float, float] = (-20.0, 0.0),
+    task: HittingTask | None = None,
+    settings: ilqg.IlqgSettings | None = None,
+    target: float = PAPER_EXPERT_COST,
+) -> tuple[Plant, dict[str, Any]]:
     """The study's expert in ``regime`` and a JSON-ready record of how it was made.
 
     Parameters

@@ -67,23 +67,34 @@ from .expert import EXPERT_REGIMES, expert_for
 #: Table I of the paper (mean, sd), and the expert's demonstration cost.
 PAPER: dict[str, Any] = {
     "expert": (-0.026, 0.002),
-    "edinburgh_sea": {"direct": (-0.014, 0.005), "feature": (-0.017, 0.007),
-                      "inverse_optimal": (-0.027, 0.004)},
+    "edinburgh_sea": {
+        "direct": (-0.014, 0.005),
+        "feature": (-0.017, 0.007),
+        "inverse_optimal": (-0.027, 0.004),
+    },
     "maccepa": {"feature": (-0.017, 0.006), "inverse_optimal": (-0.066, 0.003)},
 }
 ROBOT_LABELS = {"edinburgh_sea": "Edinburgh SEA (Swinger)", "maccepa": "MACCEPA"}
-ROUTES = {"edinburgh_sea": ("direct", "feature", "inverse_optimal"),
-          "maccepa": ("feature", "inverse_optimal")}
+ROUTES = {
+    "edinburgh_sea": ("direct", "feature", "inverse_optimal"),
+    "maccepa": ("feature", "inverse_optimal"),
+}
 
 
 #: Defaults that depend on the expert regime (see the module docstring).
 REGIME_DEFAULTS: dict[str, dict[str, Any]] = {
-    "printed": {"alpha": -1.0e4, "maccepa_calibration": "stiffness",
-                "alpha_reason": "the paper's -300 leaves the weights about 50 deg from the truth "
-                "after 150 iterations (value gap 1e-4): the impact velocity dominates the "
-                "normalised value vectors; -1e4 gives the smallest final value gap"},
-    "paper_cost": {"alpha": -300.0, "maccepa_calibration": "torque",
-                   "alpha_reason": "the paper's rate"},
+    "printed": {
+        "alpha": -1.0e4,
+        "maccepa_calibration": "stiffness",
+        "alpha_reason": "the paper's -300 leaves the weights about 50 deg from the truth "
+        "after 150 iterations (value gap 1e-4): the impact velocity dominates the "
+        "normalised value vectors; -1e4 gives the smallest final value gap",
+    },
+    "paper_cost": {
+        "alpha": -300.0,
+        "maccepa_calibration": "torque",
+        "alpha_reason": "the paper's rate",
+    },
 }
 
 
@@ -205,15 +216,19 @@ class Table1Settings:
             if int(v) != v or v < 1:
                 raise ValueError(f"{name} must be a positive integer, got {v!r}")
         if self.resolved("maccepa_calibration") not in MACCEPA_CRITERIA:
-            raise ValueError(f"maccepa_calibration must be one of {MACCEPA_CRITERIA}, got "
-                             f"{self.maccepa_calibration!r}")
+            raise ValueError(
+                f"maccepa_calibration must be one of {MACCEPA_CRITERIA}, got "
+                f"{self.maccepa_calibration!r}"
+            )
         a = self.resolved("alpha")
         if not (np.isfinite(a) and a < 0):
             raise ValueError(f"alpha must be negative (cost convention), got {a!r}")
-        if self.sea_q0_target is not None and not (np.isfinite(self.sea_q0_target)
-                                                   and self.sea_q0_target > 0):
-            raise ValueError(f"sea_q0_target must be positive [rad] or None, got "
-                             f"{self.sea_q0_target!r}")
+        if self.sea_q0_target is not None and not (
+            np.isfinite(self.sea_q0_target) and self.sea_q0_target > 0
+        ):
+            raise ValueError(
+                f"sea_q0_target must be positive [rad] or None, got {self.sea_q0_target!r}"
+            )
         lo, hi = self.start_deg
         if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
             raise ValueError(f"start_deg must be a finite (low, high) pair, got {self.start_deg!r}")
@@ -261,8 +276,11 @@ def stats(values: ArrayLike) -> dict[str, float | int]:
         "mean", "sd", "n".
     """
     v = np.asarray(values, dtype=float)
-    return {"mean": float(np.mean(v)), "sd": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
-            "n": int(v.size)}
+    return {
+        "mean": float(np.mean(v)),
+        "sd": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
+        "n": int(v.size),
+    }
 
 
 def start_states(
@@ -309,12 +327,15 @@ def ilqg_forward(
         The forward solver for :func:`impedance_transfer.mwal.mwal`.
     """
 
-    def forward(
-        weights: NDArray[np.float64], x0: NDArray[np.float64], warm: Any
-    ) -> ForwardResult:
+    def forward(weights: NDArray[np.float64], x0: NDArray[np.float64], warm: Any) -> ForwardResult:
         sol = solve_hitting(plant, x0, weights, task, u_init=warm, settings=settings)
-        return ForwardResult(psi=sol.psi, warm_start=sol.controls, states=sol.states,
-                             controls=sol.controls, ok=sol.ok)
+        return ForwardResult(
+            psi=sol.psi,
+            warm_start=sol.controls,
+            states=sol.states,
+            controls=sol.controls,
+            ok=sol.ok,
+        )
 
     return forward
 
@@ -362,8 +383,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     # The expert (in its regime) and the robots calibrated to it.
     t0 = time.perf_counter()
     expert, expert_record = expert_for(s.expert, s.start_deg, task, settings=ils)
-    robots, calibration = calibrated_robots(s.sea_q0_target, expert,
-                                            s.resolved("maccepa_calibration"))
+    robots, calibration = calibrated_robots(
+        s.sea_q0_target, expert, s.resolved("maccepa_calibration")
+    )
     calibration["expert"] = expert_record
     seconds["calibration"] = time.perf_counter() - t0
     tick()
@@ -387,10 +409,14 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     pooled = mwal(D, bases, forward, ms, w_true=w_true, callback=lambda p: tick())
     per_demo = None
     if s.per_demonstration:
-        per_demo = mwal(D, bases, forward,
-                        MWALSettings(alpha=alpha, iterations=s.mwal_iterations,
-                                     mode="per_demonstration"),
-                        w_true=w_true, callback=lambda p: tick())
+        per_demo = mwal(
+            D,
+            bases,
+            forward,
+            MWALSettings(alpha=alpha, iterations=s.mwal_iterations, mode="per_demonstration"),
+            w_true=w_true,
+            callback=lambda p: tick(),
+        )
     seconds["mwal"] = time.perf_counter() - t0
 
     # Evaluation starts: the expert's own optimal trajectories (the material of the direct and
@@ -406,27 +432,42 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     for name, robot in robots.items():
         routes: dict[str, list[RobotTrajectory]] = {}
         if "direct" in ROUTES[name]:
-            routes["direct"] = [direct_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
-                                                name) for i in range(s.n_evaluation)]
-        routes["feature"] = [feature_transfer(expert, robot, ev.controls[i], X0_eval[i], task,
-                                              name, s.feature) for i in range(s.n_evaluation)]
-        routes["inverse_optimal"] = inverse_optimal_transfer(robot, X0_eval, pooled.weights,
-                                                             task, name, settings=ils)
+            routes["direct"] = [
+                direct_transfer(expert, robot, ev.controls[i], X0_eval[i], task, name)
+                for i in range(s.n_evaluation)
+            ]
+        routes["feature"] = [
+            feature_transfer(expert, robot, ev.controls[i], X0_eval[i], task, name, s.feature)
+            for i in range(s.n_evaluation)
+        ]
+        routes["inverse_optimal"] = inverse_optimal_transfer(
+            robot, X0_eval, pooled.weights, task, name, settings=ils
+        )
         if per_demo is not None:
             W_eval = per_demo.weights[np.arange(s.n_evaluation) % s.n_demonstrations]
             # warm started from the pooled weights' optimum (same robot, nearby weights)
             warm = np.stack([t.controls for t in routes["inverse_optimal"]])
             routes["inverse_optimal_per_demonstration"] = inverse_optimal_transfer(
-                robot, X0_eval, W_eval, task, name, u_init=warm, settings=ils)
+                robot, X0_eval, W_eval, task, name, u_init=warm, settings=ils
+            )
         scored[name] = routes
         tick()
     seconds["transfer"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    expert_eval = [trajectory_from_commands(expert, X0_eval[i], ev.controls[i], task,
-                                            "expert", "human_wrist", states=ev.states[i],
-                                            ok=bool(ev.ok[i]))
-                   for i in range(s.n_evaluation)]
+    expert_eval = [
+        trajectory_from_commands(
+            expert,
+            X0_eval[i],
+            ev.controls[i],
+            task,
+            "expert",
+            "human_wrist",
+            states=ev.states[i],
+            ok=bool(ev.ok[i]),
+        )
+        for i in range(s.n_evaluation)
+    ]
     summary = summarise(s, w_true, demo, pooled, per_demo, expert_eval, scored, calibration)
     seconds["evaluation"] += time.perf_counter() - t0
     tick()
@@ -437,9 +478,14 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
     for name, routes in scored.items():
         for route, trs in routes.items():
             examples[f"{name}/{route}"] = trs[0]
-    return Table1Result(summary=summary, seconds=seconds, examples=examples,
-                        mwal_pooled=pooled, mwal_per_demonstration=per_demo,
-                        plants={"expert": expert, **robots})
+    return Table1Result(
+        summary=summary,
+        seconds=seconds,
+        examples=examples,
+        mwal_pooled=pooled,
+        mwal_per_demonstration=per_demo,
+        plants={"expert": expert, **robots},
+    )
 
 
 def summarise(
@@ -491,20 +537,25 @@ def summarise(
                 continue
             c = [t.cost for t in trs]
             err = np.array([abs(t.states[-1, 0] - s.task.q_target) for t in trs])
-            block[route] = {**stats(c), "reached_fraction": float(np.mean(err < tol)),
-                            "terminal_error_deg_mean": float(np.rad2deg(err.mean())),
-                            "impact_velocity_mean": float(np.mean([t.states[-1, 1] for t in trs])),
-                            "solver_ok_fraction": float(np.mean([t.ok for t in trs]))}
+            block[route] = {
+                **stats(c),
+                "reached_fraction": float(np.mean(err < tol)),
+                "terminal_error_deg_mean": float(np.rad2deg(err.mean())),
+                "impact_velocity_mean": float(np.mean([t.states[-1, 1] for t in trs])),
+                "solver_ok_fraction": float(np.mean([t.ok for t in trs])),
+            }
             if route == "feature":  # normalised feature error of the tracked commands
                 block[route]["tracking_error_rms_mean"] = float(
-                    np.mean([t.info["tracking_error_rms"] for t in trs]))
+                    np.mean([t.info["tracking_error_rms"] for t in trs])
+                )
         out[name] = block
         means = {r: block[r]["mean"] for r in block}
         ordering[name] = {
             "best_to_worst": sorted(means, key=means.__getitem__),
             "inverse_optimal_beats_feature": means["inverse_optimal"] < means["feature"],
             "inverse_optimal_beats_direct": (means["inverse_optimal"] < means["direct"])
-            if "direct" in means else None,
+            if "direct" in means
+            else None,
             "inverse_optimal_beats_expert": means["inverse_optimal"] < out["expert"]["mean"],
             "feature_reaches_target": block["feature"]["reached_fraction"] >= 0.5,
         }
@@ -515,8 +566,9 @@ def summarise(
         "angle_deg": float(angle),
         "norm_error": float(norm),
         "mwal_status": pooled.status.name,
-        "angle_deg_history_every_10": (None if pooled.history.angle_deg is None
-                                       else pooled.history.angle_deg[::10, 0].tolist()),
+        "angle_deg_history_every_10": (
+            None if pooled.history.angle_deg is None else pooled.history.angle_deg[::10, 0].tolist()
+        ),
         "delta_w_last": float(pooled.history.delta_w[-1, 0]),
         "forward_failures": int(pooled.history.forward_failures.sum()),
     }
@@ -526,21 +578,33 @@ def summarise(
             "weights": np.asarray(per_demo.weights).tolist(),
             "angle_deg": a.tolist(),
             "angle_deg_median": float(np.median(a)),
-            **{name: {"inverse_optimal": stats([t.cost for t in
-                                                routes["inverse_optimal_per_demonstration"]])}
-               for name, routes in scored.items()},
+            **{
+                name: {
+                    "inverse_optimal": stats(
+                        [t.cost for t in routes["inverse_optimal_per_demonstration"]]
+                    )
+                }
+                for name, routes in scored.items()
+            },
         }
     st = asdict(s)
     st["task"]["basis_names"] = list(BASIS_NAMES)
     st["robots"] = calibration
     st["alpha"] = s.resolved("alpha")
     st["maccepa_calibration"] = s.resolved("maccepa_calibration")
-    st["mwal"] = {"alpha": s.resolved("alpha"), "alpha_paper": -300.0,
-                  "alpha_reason": REGIME_DEFAULTS[s.expert]["alpha_reason"]
-                  if s.alpha is None else "set explicitly",
-                  "iterations": s.mwal_iterations, "beta": pooled.beta,
-                  "convention": "cost", "normalise_values": True, "select": "last",
-                  "value_gap_final": float(pooled.history.value_gap[-1, 0])}
+    st["mwal"] = {
+        "alpha": s.resolved("alpha"),
+        "alpha_paper": -300.0,
+        "alpha_reason": REGIME_DEFAULTS[s.expert]["alpha_reason"]
+        if s.alpha is None
+        else "set explicitly",
+        "iterations": s.mwal_iterations,
+        "beta": pooled.beta,
+        "convention": "cost",
+        "normalise_values": True,
+        "select": "last",
+        "value_gap_final": float(pooled.history.value_gap[-1, 0]),
+    }
     out["settings"] = st
     return out
 
@@ -568,10 +632,15 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
 
     st = summary["settings"]
     ex = st["robots"]["expert"]
-    regime = (f"expert regime: {ex['regime']}" + (f" (g_r = {ex['g_r']:.5f} m fitted to the "
-              f"paper's expert cost {ex['target']})" if ex["regime"] == "paper_cost" else
-              " (the paper's printed wrist parameters)")
-              + f"; MACCEPA calibrated by {st['maccepa_calibration']}")
+    regime = (
+        f"expert regime: {ex['regime']}"
+        + (
+            f" (g_r = {ex['g_r']:.5f} m fitted to the paper's expert cost {ex['target']})"
+            if ex["regime"] == "paper_cost"
+            else " (the paper's printed wrist parameters)"
+        )
+        + f"; MACCEPA calibrated by {st['maccepa_calibration']}"
+    )
     lines = [
         "# Table I: average cost (33) of imitated trajectories",
         "",
@@ -592,16 +661,20 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
         f"Expert during demonstrations: {cell(e)} (paper: {pcell(PAPER['expert'])}).",
         "",
         "Ordering (best to worst): "
-        + "; ".join(f"{ROBOT_LABELS[n]}: {' < '.join(o['best_to_worst'])}"
-                    for n, o in summary["ordering"].items()),
+        + "; ".join(
+            f"{ROBOT_LABELS[n]}: {' < '.join(o['best_to_worst'])}"
+            for n, o in summary["ordering"].items()
+        ),
         "",
         (
             f"MWAL weights: learned {np.round(summary['weights']['learned'], 5).tolist()}, "
             f"true {summary['weights']['true']}, angle {summary['weights']['angle_deg']:.3f} deg."
         ),
         "",
-        (f"Mean |q(T) - q*| [deg] and fraction within {summary['settings']['reach_tolerance_deg']}"
-        " deg, mean qdot(T) [rad/s]:"),
+        (
+            f"Mean |q(T) - q*| [deg] and fraction within {summary['settings']['reach_tolerance_deg']}"
+            " deg, mean qdot(T) [rad/s]:"
+        ),
         "",
         "| robot | direct | feature | inverse optimal |",
         "|---|---|---|---|",
@@ -609,10 +682,15 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
     for name in ("edinburgh_sea", "maccepa"):
         b = summary[name]
         row = [ROBOT_LABELS[name]] + [
-            "-" if r not in b else (f"{b[r]['terminal_error_deg_mean']:.1f}, "
-                                    f"{b[r]['reached_fraction']:.2f}, "
-                                    f"{b[r]['impact_velocity_mean']:.1f}")
-            for r in ("direct", "feature", "inverse_optimal")]
+            "-"
+            if r not in b
+            else (
+                f"{b[r]['terminal_error_deg_mean']:.1f}, "
+                f"{b[r]['reached_fraction']:.2f}, "
+                f"{b[r]['impact_velocity_mean']:.1f}"
+            )
+            for r in ("direct", "feature", "inverse_optimal")
+        ]
         lines.append("| " + " | ".join(row) + " |")
     pd = summary.get("per_demonstration")
     if pd is not None:
@@ -620,30 +698,42 @@ def markdown(summary: dict[str, Any], seconds: dict[str, float]) -> str:
             "",
             "Per-demonstration MWAL (one chain per demonstration; evaluation start i uses chain "
             f"i mod J): median angle {pd['angle_deg_median']:.2f} deg; inverse optimal "
-            + "; ".join(f"{ROBOT_LABELS[n]} {cell(pd[n]['inverse_optimal'])}"
-                        for n in ("edinburgh_sea", "maccepa")) + ".",
+            + "; ".join(
+                f"{ROBOT_LABELS[n]} {cell(pd[n]['inverse_optimal'])}"
+                for n in ("edinburgh_sea", "maccepa")
+            )
+            + ".",
         ]
     m = summary["settings"]["mwal"]
     checks = []
     for n, o in summary["ordering"].items():
-        items = [k for k in ("inverse_optimal_beats_feature", "inverse_optimal_beats_direct",
-                             "inverse_optimal_beats_expert", "feature_reaches_target")
-                 if o.get(k) is not None]
+        items = [
+            k
+            for k in (
+                "inverse_optimal_beats_feature",
+                "inverse_optimal_beats_direct",
+                "inverse_optimal_beats_expert",
+                "feature_reaches_target",
+            )
+            if o.get(k) is not None
+        ]
         checks.append(f"{ROBOT_LABELS[n]}: " + ", ".join(f"{k} {o[k]}" for k in items))
     lines += [
         "",
         "Ordering checks: " + "; ".join(checks) + ".",
         "",
-        (f"MWAL alpha = {m['alpha']:g} (paper {m['alpha_paper']:g}: {m['alpha_reason']}); "
-        f"P = {m['iterations']}, final value gap {m['value_gap_final']:.2e}."),
+        (
+            f"MWAL alpha = {m['alpha']:g} (paper {m['alpha_paper']:g}: {m['alpha_reason']}); "
+            f"P = {m['iterations']}, final value gap {m['value_gap_final']:.2e}."
+        ),
         "",
         (
             "Absolute numbers differ from the paper: with the printed wrist parameters the "
             "expert's converged optimum is about -0.11, not -0.026 (impact velocity about 46 "
             "rad/s; see README and docs/models.md); the ordering is what is compared. "
             "`--expert paper-cost` runs the study with g_r fitted to the paper's expert cost."
-            if ex["regime"] == "printed" else
-            "The expert's g_r is fitted so that its mean cost over a grid of starts equals the "
+            if ex["regime"] == "printed"
+            else "The expert's g_r is fitted so that its mean cost over a grid of starts equals the "
             "paper's; the robots' numbers are computed, not fitted."
         ),
         "",
@@ -689,11 +779,13 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
         r = robots[name]["ranges"]
         q0_range[name] = (r["q0_min"][0], r["q0_max"][0])
     cols5 = [("Expert (wrist)", ex["expert"], q0_range["expert"])]
-    for key, title in (("edinburgh_sea/direct", "SEA direct"),
-                       ("edinburgh_sea/feature", "SEA feature"),
-                       ("edinburgh_sea/inverse_optimal", "SEA inv. opt."),
-                       ("maccepa/feature", "MACCEPA feature"),
-                       ("maccepa/inverse_optimal", "MACCEPA inv. opt.")):
+    for key, title in (
+        ("edinburgh_sea/direct", "SEA direct"),
+        ("edinburgh_sea/feature", "SEA feature"),
+        ("edinburgh_sea/inverse_optimal", "SEA inv. opt."),
+        ("maccepa/feature", "MACCEPA feature"),
+        ("maccepa/inverse_optimal", "MACCEPA inv. opt."),
+    ):
         cols5.append((title, ex[key], q0_range[key.split("/")[0]]))
     paths["fig5"] = out / "fig5.png"
     plot_fig5(cols5, q_target, path=paths["fig5"])
@@ -703,18 +795,21 @@ def write(result: Table1Result, out: Path) -> dict[str, Path]:
     def box(name: str) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
         return result.plants[name].command_bounds if name in result.plants else None
 
-    cols6 = [("Expert (wrist)", ex["expert"], act, box("expert")),
-             ("SEA feature", ex["edinburgh_sea/feature"], rad, box("edinburgh_sea")),
-             ("MACCEPA feature", ex["maccepa/feature"], rad, box("maccepa")),
-             ("SEA inv. opt.", ex["edinburgh_sea/inverse_optimal"], rad, box("edinburgh_sea")),
-             ("MACCEPA inv. opt.", ex["maccepa/inverse_optimal"], rad, box("maccepa"))]
+    cols6 = [
+        ("Expert (wrist)", ex["expert"], act, box("expert")),
+        ("SEA feature", ex["edinburgh_sea/feature"], rad, box("edinburgh_sea")),
+        ("MACCEPA feature", ex["maccepa/feature"], rad, box("maccepa")),
+        ("SEA inv. opt.", ex["edinburgh_sea/inverse_optimal"], rad, box("edinburgh_sea")),
+        ("MACCEPA inv. opt.", ex["maccepa/inverse_optimal"], rad, box("maccepa")),
+    ]
     paths["fig6"] = out / "fig6.png"
     plot_fig6(cols6, path=paths["fig6"])
     return paths
 
 
-def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True,
-         expert: str = "printed") -> Table1Result:
+def main(
+    out: Path, quick: bool = False, seed: int = 0, progress: bool = True, expert: str = "printed"
+) -> Table1Result:
     """Run the study and write its files into ``out`` (:func:`write`).
 
     Parameters
@@ -741,8 +836,11 @@ def main(out: Path, quick: bool = False, seed: int = 0, progress: bool = True,
     OSError
         If the folder or a file cannot be written.
     """
-    s = Table1Settings.quick(seed, expert=expert) if quick else Table1Settings(seed=seed,
-                                                                              expert=expert)
+    s = (
+        Table1Settings.quick(seed, expert=expert)
+        if quick
+        else Table1Settings(seed=seed, expert=expert)
+    )
     res = run(s, progress=progress)
     write(res, out)
     return res

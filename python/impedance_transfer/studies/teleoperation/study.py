@@ -259,8 +259,7 @@ def load_emg_input(
     ValueError
         If a movement is unknown or the calibration levels are degenerate.
     """
-    src = path if isinstance(path, (emg.EmgRecording, emg.BioPatRecSession)) else \
-        emg.read_emg(path)
+    src = path if isinstance(path, (emg.EmgRecording, emg.BioPatRecSession)) else emg.read_emg(path)
     if isinstance(src, emg.BioPatRecSession):
         rec = src.concatenate(list(movements))
         names = (
@@ -540,7 +539,10 @@ def track_robot(
     # near its box centre; eq. 18 is local), at rest with the servos settled there
     u_init = tracker.command_for(phi_t[0])
     res = tracker.track(
-        phi_t, u_init, simulate=True, servo=settings.servo,
+        phi_t,
+        u_init,
+        simulate=True,
+        servo=settings.servo,
         servo_alpha=settings.servo_alpha,
     )
     phi_cmd = np.asarray(res.phi)
@@ -681,8 +683,10 @@ def table(res: TeleopResult) -> str:
     """
     lines = [
         res.description,
-        (f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
-         f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)"),
+        (
+            f"{'robot':<16}{'RMSE q0':>9}{'RMSE k':>9}{'lag q0 [s]':>12}{'lag k [s]':>11}"
+            f"{'aligned q0':>12}{'aligned k':>11}{'reach':>8}  corr(u, k target)"
+        ),
     ]
     for name, r in res.robots.items():
         lines.append(
@@ -690,9 +694,11 @@ def table(res: TeleopResult) -> str:
             f"{r.rmse_aligned[0]:>12.4f}{r.rmse_aligned[1]:>11.4f}{r.reach_rmse:>8.4f}"
             f"  {np.round(r.k_command_corr, 3).tolist()}"
         )
-    lines.append("RMSE normalised by each robot's ranges, after the first "
-                 f"{res.settings.skip:g} s; realised = features at the servo positions; reach = "
-                 "RMS distance of the targets to the robot's reachable (q0, k) set")
+    lines.append(
+        "RMSE normalised by each robot's ranges, after the first "
+        f"{res.settings.skip:g} s; realised = features at the servo positions; reach = "
+        "RMS distance of the targets to the robot's reachable (q0, k) set"
+    )
     return "\n".join(lines)
 
 
