@@ -13,7 +13,12 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "docs" / "_ext"))
-sys.path.insert(0, str(ROOT / "python"))
+# The source tree first only where a developer build put the extension there; else the
+# installed package.
+if any(
+    p.suffix in (".so", ".pyd") for p in (ROOT / "python" / "impedance_transfer").glob("_core*")
+):
+    sys.path.insert(0, str(ROOT / "python"))
 
 import impedance_transfer  # noqa: E402  (after the sys.path set-up above)
 
