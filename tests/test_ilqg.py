@@ -1,4 +1,4 @@
-"""Certificates for the ILQG solver (issue 4).
+"""Certificates for the ILQG solver.
 
 - optimum = an independent optimiser (scipy L-BFGS-B, single shooting on the same discretised
   problem, with its own cost evaluation and finite-difference gradients) to 1e-6 relative cost,

@@ -1,4 +1,4 @@
-// The VSA pendulum of issue 4 as a crocoddyl action model (hand-written
+// The VSA pendulum (ilqg_models.hpp) as a crocoddyl action model (hand-written
 // analytic derivatives, the way crocoddyl users write models), solved with
 // crocoddyl's BoxFDDP and BoxDDP in the process of bench/ilqg.cpp.
 #pragma once
