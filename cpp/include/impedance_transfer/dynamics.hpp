@@ -4,9 +4,16 @@
 //   x = (q, qdot)                      without servo lag,
 //   x = (q, qdot, theta, thetadot)     with the second-order servo model
 //        thetaddot = alpha^2 (u - theta) - 2 alpha thetadot  (docs/models.md),
-//   I qddot + b qdot = tau(q, qdot, theta or u) + tau_ext.
+//   I qddot + b qdot = tau(q, qdot, theta or u) + tau_ext
+// for constant-inertia joints, and for a two-link arm (links.hpp)
+//   M(q) qddot + C(q, qdot) qdot + B qdot = tau + tau_ext + J(q)' F_ext(x, xdot)
+// with an optional hand force field F_ext.
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
+#include "impedance_transfer/links.hpp"
 #include "impedance_transfer/plant.hpp"
 
 namespace impedance_transfer {
@@ -24,11 +31,13 @@ class JointDynamics {
   static constexpr int NU = S;
   using StateVec = Vec<double, NX>;
   using ControlVec = Vec<double, NU>;
+  using Body = std::decay_t<decltype(std::declval<const Plant&>().joint())>;
+  static constexpr bool kHasHand = Body::kHasKinematics;
 
   explicit JointDynamics(const Plant& plant, double servo_alpha = 25.0)
       : plant_(plant), servo_alpha_(servo_alpha) {
     if (kServo) require_positive("servo_alpha", servo_alpha);
-    inertia_inv_ = plant.joint().inertia.inverse();
+    if constexpr (Body::kConstantInertia) inertia_inv_ = plant.joint().inertia.inverse();
     tau_ext_.setZero();
   }
 
@@ -36,6 +45,26 @@ class JointDynamics {
   double servo_alpha() const { return servo_alpha_; }
   const Vec<double, P>& tau_ext() const { return tau_ext_; }
   void set_tau_ext(const Vec<double, P>& tau_ext) { tau_ext_ = tau_ext; }
+  // Hand force field F_ext(x, xdot) (arms only).
+  const HandForceField& force_field() const { return field_; }
+  void set_force_field(const HandForceField& field) {
+    static_assert(kHasHand, "a hand force field needs a body with kinematics (TwoLinkArm)");
+    field.validate();
+    field_ = field;
+  }
+
+  // Hand position and velocity along the state (arms only).
+  template <class T>
+  Vec<T, 2> hand_position(const Vec<T, NX>& x) const {
+    static_assert(kHasHand, "hand_position needs a body with kinematics (TwoLinkArm)");
+    return plant_.joint().template hand<T>(Vec<T, 2>(x.template head<2>()));
+  }
+  template <class T>
+  Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
+    static_assert(kHasHand, "hand_velocity needs a body with kinematics (TwoLinkArm)");
+    return plant_.joint().template hand_velocity<T>(Vec<T, 2>(x.template head<2>()),
+                                                    Vec<T, 2>(x.template segment<2>(2)));
+  }
 
   // The command that reaches the actuator: the servo position with lag, else u.
   template <class T>
@@ -69,7 +98,19 @@ class JointDynamics {
     for (int j = 0; j < P; ++j) rhs[j] += tau_ext_[j];
     Vec<T, NX> xdot;
     xdot.template head<P>() = qdot;
-    xdot.template segment<P>(P) = inertia_inv_ * rhs;
+    if constexpr (Body::kConstantInertia) {
+      xdot.template segment<P>(P) = inertia_inv_ * rhs;
+    } else {
+      const Body& body = plant_.joint();
+      const Vec<T, P> q = x.template head<P>();
+      rhs -= body.template coriolis<T>(q, qdot);
+      if (field_.active()) {
+        const Mat<T, 2, 2> J = body.template hand_jacobian<T>(q);
+        const Vec<T, 2> F = field_.force<T>(body.template hand<T>(q), Vec<T, 2>(J * qdot));
+        rhs += J.transpose() * F;
+      }
+      xdot.template segment<P>(P) = solve_2x2<T>(body.template mass_matrix<T>(q), rhs);
+    }
     if constexpr (kServo) {
       const Vec<T, S> theta = x.template segment<S>(2 * P);
       const Vec<T, S> thetadot = x.template segment<S>(2 * P + S);
@@ -125,8 +166,9 @@ class JointDynamics {
 
   Plant plant_;
   double servo_alpha_;
-  Mat<double, P, P> inertia_inv_;
+  Mat<double, P, P> inertia_inv_ = Mat<double, P, P>::Zero();  // constant-inertia joints
   Vec<double, P> tau_ext_;
+  HandForceField field_;
 };
 
 }  // namespace impedance_transfer

@@ -6,7 +6,7 @@
 //   static constexpr int P, S;
 //   template <class T> Vec<T, P> torque(q, qdot, u) const;  // tau(q, qdot, u)
 //   const CommandBox<S>& command_box() const;               // admissible u
-//   const JointInertia<P>& joint() const;                   // I, b of eq. (25)
+//   const Body& joint() const;        // JointInertia<P> (I, b of eq. 25) or TwoLinkArm (links.hpp)
 //   Vec<double, P> equilibrium_guess(u) const;              // Newton start
 //
 // and the registry declarations of plant_description.hpp (name, role,
@@ -49,6 +49,9 @@ struct has_closed_forms<Plant,
                                     decltype(std::declval<const Plant&>().closed_form_stiffness(
                                         std::declval<const Vec<double, Plant::S>&>()))>>
     : std::true_type {};
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDegree = kPi / 180.0;  // one degree [rad]
 
 // Thrown for invalid user input (bad parameters, shapes, NaN); bound to
 // Python's ValueError.
@@ -112,6 +115,8 @@ struct CommandBox {
 template <int P>
 struct JointInertia {
   static constexpr int kJoints = P;
+  static constexpr bool kConstantInertia = true;
+  static constexpr bool kHasKinematics = false;
   Mat<double, P, P> inertia = Mat<double, P, P>::Identity() * 4.5e-3;  // I [kg m^2]
   Mat<double, P, P> damping = Mat<double, P, P>::Identity() * 5e-3;    // b [N m s/rad]
 

@@ -9,6 +9,18 @@
 
 namespace impedance_transfer {
 
+// Eq. (7) for one joint at angle q with lever command u1 and pretension u2
+// (shared with the two-joint MaccepaArm).
+template <class T>
+T maccepa_torque(double B, double C, double r, double kappa, const T& q, const T& u1, const T& u2) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T phi = u1 - q;
+  const T A = sqrt(B * B + C * C - 2.0 * B * C * cos(phi));
+  return kappa * B * C * sin(phi) * (1.0 + (r * u2 - (C - B)) / A);
+}
+
 class Maccepa {
  public:
   static constexpr int P = 1;
@@ -69,14 +81,8 @@ class Maccepa {
 
   template <class T>
   Vec<T, P> torque(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u) const {
-    using std::cos;
-    using std::sin;
-    using std::sqrt;
-    const T phi = u[0] - q[0];
-    const double B = p_.B, C = p_.C;
-    const T A = sqrt(B * B + C * C - 2.0 * B * C * cos(phi));
     Vec<T, P> tau;
-    tau[0] = p_.kappa * B * C * sin(phi) * (1.0 + (p_.r * u[1] - (C - B)) / A);  // eq. (7)
+    tau[0] = maccepa_torque<T>(p_.B, p_.C, p_.r, p_.kappa, q[0], u[0], u[1]);  // eq. (7)
     return tau;
   }
 

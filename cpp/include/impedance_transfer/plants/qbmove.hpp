@@ -13,6 +13,14 @@
 
 namespace impedance_transfer {
 
+// tau = 2 k cosh(a d) sinh(a (r - q)) for one joint (shared with QbMoveArm).
+template <class T>
+T qbmove_torque(double a, double k, const T& q, const T& r, const T& d) {
+  using std::cosh;
+  using std::sinh;
+  return 2.0 * k * cosh(a * d) * sinh(a * (r - q));
+}
+
 class QbMove {
  public:
   static constexpr int P = 1;
@@ -61,10 +69,8 @@ class QbMove {
 
   template <class T>
   Vec<T, P> torque(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u) const {
-    using std::cosh;
-    using std::sinh;
     Vec<T, P> tau;
-    tau[0] = 2.0 * p_.k * cosh(p_.a * u[1]) * sinh(p_.a * (u[0] - q[0]));
+    tau[0] = qbmove_torque<T>(p_.a, p_.k, q[0], u[0], u[1]);
     return tau;
   }
 

@@ -1,42 +1,59 @@
-// Antagonistic Kelvin-Voigt muscle model of the human wrist, eqs. (25)-(29),
-// in the consistent form of docs/models.md, written for P joints and M muscles:
+// Kelvin-Voigt muscle model of eqs. (25)-(29), in the consistent form of
+// docs/models.md, written for P joints and M muscles:
 //   tau = A' [ K_m(u) (l_q0 - l_0 + diag(g_r) u - A q) - B_m(u) A qdot ],
 //   K_m = diag(k0 + g_k u), B_m = diag(b0 + g_b u),
 // with A the M x P moment-arm matrix. Closed forms: eqs. (31)-(32).
+// Registered twice: the paper's two-muscle wrist (P = 1, constant inertia) and
+// the six-muscle two-link arm of Katayama & Kawato (1993) (P = 2, docs/arm.md).
 #pragma once
 
+#include "impedance_transfer/links.hpp"
 #include "impedance_transfer/plant.hpp"
 
 namespace impedance_transfer {
 
-template <int P_, int M_>
+template <int P_, int M_, class Body_ = JointInertia<P_>>
 class MuscleJoint {
  public:
   static constexpr int P = P_;
   static constexpr int S = M_;  // one activation per muscle
-  static_assert(P_ == 1 && M_ == 2, "registered as human_wrist (P = 1, two muscles)");
-  static constexpr const char* kName = "human_wrist";
-  static constexpr const char* kClassName = "HumanWrist";
+  static constexpr bool kArm = P_ == 2 && M_ == 6;
+  static_assert((P_ == 1 && M_ == 2) || kArm,
+                "registered as human_wrist (P = 1, two muscles) and human_arm (P = 2, six)");
+  static constexpr const char* kName = kArm ? "human_arm" : "human_wrist";
+  static constexpr const char* kClassName = kArm ? "HumanArm" : "HumanWrist";
   static constexpr const char* kSummary =
-      "Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor";
+      kArm ? "Six-muscle two-link human arm (Katayama & Kawato 1993), the muscle law of eqs. "
+             "(26)-(29)"
+           : "Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor";
   static constexpr PlantRole kRole = PlantRole::Human;
   static constexpr bool kHasServo = false;  // muscles: the activation acts directly
 
+  // Wrist: Sec. IV-A; arm: Katayama & Kawato (1993) pp. 356-357 (docs/arm.md),
+  // with b0 = 54.1, g_b = 108.1 N s/m and g_r in metres.
   struct Params {
     Mat<double, M_, P_> A = default_moment_arms();  // moment arms [m], flexor first
-    double k0 = 121.62;                             // muscle base stiffness [N/m]
-    double g_k = 1459.44;                           // stiffness gain [N/m]
-    double b0 = 0.0;   // muscle base damping [N s/m]; 54.1 for the full model (Sec. IV-C)
-    double g_b = 0.0;  // damping gain [N s/m]; 108.1 for the full model
-    Vec<double, M_> g_r = Vec<double, M_>::Constant(0.05);  // rest-length gain [m]
-    Vec<double, M_> pretension = Vec<double, M_>::Zero();   // l_(q=0) - l_0 [m]
-    double u_min = 0.0;                                     // activations in [u_min, u_max]
+    double k0 = kArm ? 810.8 : 121.62;              // muscle base stiffness [N/m]
+    double g_k = kArm ? 1621.6 : 1459.44;           // stiffness gain [N/m]
+    double b0 = kArm ? 54.1 : 0.0;    // base damping [N s/m]; wrist: 54.1 for the full model
+    double g_b = kArm ? 108.1 : 0.0;  // damping gain [N s/m]
+    Vec<double, M_> g_r = default_rest_gain();          // rest-length gain [m]
+    Vec<double, M_> pretension = default_pretension();  // l_(q=0) - l_0 [m]
+    double u_min = 0.0;                                 // activations in [u_min, u_max]
     double u_max = 1.0;
-    JointInertia<P_> joint;
+    Body_ joint;
   };
 
   static std::vector<SignalInfo> commands() {
-    return {{"u_flexor", "", "flexor activation"}, {"u_extensor", "", "extensor activation"}};
+    if constexpr (kArm)
+      return {{"u_sf", "", "shoulder flexor activation"},
+              {"u_se", "", "shoulder extensor activation"},
+              {"u_ef", "", "elbow flexor activation"},
+              {"u_ee", "", "elbow extensor activation"},
+              {"u_bf", "", "bi-articular flexor activation"},
+              {"u_be", "", "bi-articular extensor activation"}};
+    else
+      return {{"u_flexor", "", "flexor activation"}, {"u_extensor", "", "extensor activation"}};
   }
   static constexpr auto param_fields() {
     return std::make_tuple(
@@ -52,6 +69,12 @@ class MuscleJoint {
         param("joint", &Params::joint, "", ""));
   }
   static std::vector<Preset<Params>> presets() {
+    if constexpr (kArm) {
+      Params rigid;  // Katayama & Kawato's damping off: the wrist's default form
+      rigid.b0 = 0.0;
+      rigid.g_b = 0.0;
+      return {{"without_damping", "muscle damping b0 = g_b = 0", rigid}};
+    }
     Params full;
     full.b0 = 54.1;  // Sec. IV-C: command-dependent muscle damping
     full.g_b = 108.1;
@@ -62,10 +85,33 @@ class MuscleJoint {
   }
 
   static Mat<double, M_, P_> default_moment_arms() {
-    Mat<double, M_, P_> A = Mat<double, M_, P_>::Zero();
-    if (P_ == 1 && M_ == 2) A << 0.025, -0.025;
+    Mat<double, M_, P_> A;
+    if constexpr (kArm)  // rows: muscles in command order; columns: shoulder, elbow [m]
+      A << 0.04, 0.0, -0.04, 0.0, 0.0, 0.025, 0.0, -0.025, 0.028, 0.035, -0.028, -0.035;
+    else
+      A << 0.025, -0.025;
     return A;
   }
+  static Vec<double, M_> default_rest_gain() {
+    Vec<double, M_> g;
+    if constexpr (kArm)  // 3.491, 3.491, 2.182, 2.182, 5.498, 5.498 cm
+      g << 0.03491, 0.03491, 0.02182, 0.02182, 0.05498, 0.05498;
+    else
+      g.setConstant(0.05);
+    return g;
+  }
+  // Arm: the minimum-norm l_m0 - l_0 that puts the equilibrium at u = 0 at
+  // q = (45, 70) deg (docs/arm.md). With K_m = k0 I at u = 0, A'(p - A q*) = 0
+  // and the minimum-norm p is A q*. Wrist: zero (q0 = 0 at rest).
+  static Vec<double, P_> rest_posture() {
+    Vec<double, P_> q;
+    if constexpr (kArm)
+      q << 45.0 * kDegree, 70.0 * kDegree;
+    else
+      q.setZero();
+    return q;
+  }
+  static Vec<double, M_> default_pretension() { return default_moment_arms() * rest_posture(); }
 
   MuscleJoint() : MuscleJoint(Params{}) {}
   explicit MuscleJoint(const Params& p) : p_(p) {
@@ -132,7 +178,7 @@ class MuscleJoint {
     return Vec<double, P>::Zero();
   }
   const CommandBox<S>& command_box() const { return box_; }
-  const JointInertia<P>& joint() const { return p_.joint; }
+  const Body_& joint() const { return p_.joint; }
   const Params& params() const { return p_; }
 
  private:
@@ -141,5 +187,6 @@ class MuscleJoint {
 };
 
 using HumanWrist = MuscleJoint<1, 2>;
+using HumanArm = MuscleJoint<2, 6, TwoLinkArm>;
 
 }  // namespace impedance_transfer
