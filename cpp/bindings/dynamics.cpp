@@ -18,6 +18,63 @@ inline py::object rows_output(RowMatrix rows, bool single) {
   return py::cast(std::move(rows));
 }
 
+// A (2, 2) matrix from a float, a (2, 2) array or 4 values; the name is in every error.
+inline Mat<double, 2, 2> to_mat2(py::handle obj, const char* name) {
+  const py::array_t<double> a = as_float_array(obj, name);
+  const double* v = a.data();
+  Mat<double, 2, 2> m;
+  if (a.size() == 1 && a.ndim() <= 1)
+    m = Mat<double, 2, 2>::Identity() * v[0];
+  else if (a.size() == 4 && (a.ndim() == 1 || (a.ndim() == 2 && a.shape(0) == 2)))
+    m << v[0], v[1], v[2], v[3];
+  else
+    throw InvalidArgument(std::string(name) + " must be a float or have shape (2, 2), got " +
+                          std::to_string(a.size()) + " values");
+  return m;
+}
+
+void bind_force_field(py::module_& m) {
+  py::class_<HandForceField>(
+      m, "HandForceField",
+      "Hand force field F = K_f (x - origin) + B_f xdot [N] acting on an arm's hand; K_f = beta n "
+      "n'\n"
+      "is the divergent field of Burdet et al. (2001) (n the unit normal of the reach).")
+      .def(py::init([](py::handle stiffness, py::handle damping, py::handle origin) {
+             HandForceField f;
+             if (!stiffness.is_none()) f.stiffness = to_mat2(stiffness, "stiffness");
+             if (!damping.is_none()) f.damping = to_mat2(damping, "damping");
+             if (!origin.is_none()) f.origin = to_vector(origin, "origin", 2);
+             f.validate();
+             return f;
+           }),
+           py::arg("stiffness") = py::none(), py::arg("damping") = py::none(),
+           py::arg("origin") = py::none())
+      .def_property_readonly(
+          "stiffness", [](const HandForceField& f) { return Eigen::MatrixXd(f.stiffness); },
+          "K_f (2, 2) [N/m]")
+      .def_property_readonly(
+          "damping", [](const HandForceField& f) { return Eigen::MatrixXd(f.damping); },
+          "B_f (2, 2) [N s/m]")
+      .def_property_readonly(
+          "origin", [](const HandForceField& f) { return Eigen::VectorXd(f.origin); },
+          "origin of the field (2,) [m]")
+      .def(
+          "force",
+          [](const HandForceField& f, py::handle x, py::handle xdot) {
+            const Eigen::VectorXd a = to_vector(x, "x", 2), b = to_vector(xdot, "xdot", 2);
+            return Eigen::VectorXd(f.force<double>(Vec<double, 2>(a), Vec<double, 2>(b)));
+          },
+          py::arg("x"), py::arg("xdot"), "F(x, xdot) (2,) [N]")
+      .def("__repr__", [](const HandForceField& f) {
+        std::ostringstream os;
+        os << "HandForceField(stiffness=[[" << f.stiffness(0, 0) << ", " << f.stiffness(0, 1)
+           << "], [" << f.stiffness(1, 0) << ", " << f.stiffness(1, 1) << "]], damping=[["
+           << f.damping(0, 0) << ", " << f.damping(0, 1) << "], [" << f.damping(1, 0) << ", "
+           << f.damping(1, 1) << "]], origin=[" << f.origin[0] << ", " << f.origin[1] << "])";
+        return os.str();
+      });
+}
+
 inline py::object stack_output(const MatrixStack& s, bool single) {
   py::array a = stack_view(s, py::handle());  // a copy: s is a temporary
   return single ? py::object(a[py::int_(0)]) : py::object(a);
@@ -102,6 +159,40 @@ py::object bind_dyn(py::module_& m, const std::string& name) {
             return rows_output(B::actuator_torque(d, a.m, b.m), a.single && b.single);
           },
           py::arg("x"), py::arg("u"), "actuator torque tau along (x, u) -> (N, P) [N m]");
+  if constexpr (Dyn::kHasHand) {
+    cls.def_property(
+           "force_field", [](const Dyn& d) { return d.force_field(); },
+           [](Dyn& d, const HandForceField& f) { d.set_force_field(f); },
+           "hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)")
+        .def(
+            "hand_position",
+            [](const Dyn& d, py::handle x) {
+              const Rows a = to_rows(x, NX, "x");
+              check_rows("x", a.m, NX);
+              RowMatrix out(a.m.rows(), 2);
+              for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
+                const Vec<double, 2> v = d.template hand_position<double>(row_at<NX>(a.m, n));
+                out(n, 0) = v[0];
+                out(n, 1) = v[1];
+              }
+              return rows_output(std::move(out), a.single);
+            },
+            py::arg("x"), "hand position (2,) or (N, 2) [m] along states x")
+        .def(
+            "hand_velocity",
+            [](const Dyn& d, py::handle x) {
+              const Rows a = to_rows(x, NX, "x");
+              check_rows("x", a.m, NX);
+              RowMatrix out(a.m.rows(), 2);
+              for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
+                const Vec<double, 2> v = d.template hand_velocity<double>(row_at<NX>(a.m, n));
+                out(n, 0) = v[0];
+                out(n, 1) = v[1];
+              }
+              return rows_output(std::move(out), a.single);
+            },
+            py::arg("x"), "hand velocity (2,) or (N, 2) [m/s] along states x");
+  }
   return cls;
 }
 
@@ -111,6 +202,7 @@ void bind_dynamics(py::module_& m) {
   py::enum_<Integrator>(m, "Integrator", "Time discretisation of xdot = f(x, u)")
       .value("euler", Integrator::Euler)
       .value("rk4", Integrator::RK4);
+  bind_force_field(m);
   for_each_plant_type([&](auto plant) {
     using Plant = decltype(plant);
     const std::string name = Plant::kClassName;

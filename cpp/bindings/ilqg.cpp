@@ -16,7 +16,10 @@ void bind_types(py::module_& m) {
       .value("running_squared_error", BasisKind::RunningSquaredError)
       .value("command_squared", BasisKind::CommandSquared)
       .value("command_rate_squared", BasisKind::CommandRateSquared)
-      .value("torque_squared", BasisKind::TorqueSquared);
+      .value("torque_squared", BasisKind::TorqueSquared)
+      .value("hand_terminal_squared_error", BasisKind::HandTerminalSquaredError)
+      .value("hand_terminal_velocity", BasisKind::HandTerminalVelocity)
+      .value("hand_running_squared_error", BasisKind::HandRunningSquaredError);
   py::class_<CostBasis>(m, "CostBasis", "One weighted cost basis: kind, index, target, weight")
       .def(py::init([](BasisKind k, int index, double target, double weight) {
              return CostBasis{k, index, target, weight};

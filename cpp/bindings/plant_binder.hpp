@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "common.hpp"
+#include "impedance_transfer/dynamics.hpp"
 #include "impedance_transfer/ranges.hpp"
 
 namespace impedance_transfer::bindings {
@@ -24,6 +25,7 @@ struct PlantInfo {
   PlantRole role = PlantRole::Robot;
   int P = 0, S = 0, NF = 0;
   bool has_servo = false;
+  bool has_hand = false;  // a two-link arm: configuration-dependent M(q), hand kinematics
   std::vector<SignalInfo> commands;
   std::vector<ParamInfo> params;
   std::vector<std::string> presets;
@@ -73,15 +75,21 @@ void def_matrix_property(py::class_<Params>& c, const std::string& name, Get get
       doc);
 }
 
-template <class Params, class M>
-void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
-                std::vector<ParamInfo>* info) {
-  const Params defaults{};
-  auto member = f.member;
+template <class T, class = void>
+struct has_param_fields : std::false_type {};
+template <class T>
+struct has_param_fields<T, std::void_t<decltype(T::param_fields())>> : std::true_type {};
+
+// Binds one field reached through get(Params&) -> M&; a nested struct that
+// declares its own param_fields() (the TwoLinkArm body) is flattened into its
+// fields, so every parameter is one keyword of the plant class.
+template <class Params, class M, class Get>
+void bind_field(py::class_<Params>& c, const char* fname, const char* unit, const char* doc,
+                Get get, const M& default_value, std::vector<ParamInfo>* info) {
   if constexpr (std::is_same_v<M, double>) {
     c.def_property(
-        f.name, [member](const Params& p) { return p.*member; },
-        [member, name = std::string(f.name)](Params& p, py::object v) {
+        fname, [get](const Params& p) { return get(const_cast<Params&>(p)); },
+        [get, name = std::string(fname)](Params& p, py::object v) {
           double x;
           try {
             x = v.cast<double>();
@@ -89,42 +97,136 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
             throw InvalidArgument(name + " must be a float, got " +
                                   std::string(py::str(py::repr(v))));
           }
-          p.*member = x;
+          get(p) = x;
         },
-        (std::string(f.doc) + " [" + f.unit + "]").c_str());
-    info->push_back({f.name, f.unit, f.doc, py::float_(defaults.*member), {}});
+        (std::string(doc) + " [" + unit + "]").c_str());
+    info->push_back({fname, unit, doc, py::float_(default_value), {}});
   } else if constexpr (is_joint_inertia<M>::value) {
     constexpr int P = M::kJoints;
     using PP = Mat<double, P, P>;
     def_matrix_property<Params, PP>(
-        c, "inertia", [member](Params& p) -> PP& { return (p.*member).inertia; },
+        c, "inertia", [get](Params& p) -> PP& { return get(p).inertia; },
         "link inertia I (P, P) [kg m^2]", true);
     def_matrix_property<Params, PP>(
-        c, "damping", [member](Params& p) -> PP& { return (p.*member).damping; },
+        c, "damping", [get](Params& p) -> PP& { return get(p).damping; },
         "joint viscous damping b (P, P) [N m s/rad]", true);
     info->push_back({"inertia",
                      "kg m^2",
                      "link inertia I (P, P)",
-                     py::cast(Eigen::MatrixXd((defaults.*member).inertia)),
+                     py::cast(Eigen::MatrixXd(default_value.inertia)),
                      {P, P}});
     info->push_back({"damping",
                      "N m s/rad",
                      "joint viscous damping b (P, P)",
-                     py::cast(Eigen::MatrixXd((defaults.*member).damping)),
+                     py::cast(Eigen::MatrixXd(default_value.damping)),
                      {P, P}});
+  } else if constexpr (has_param_fields<M>::value) {
+    std::apply(
+        [&](const auto&... f) {
+          (bind_field(
+               c, f.name, f.unit, f.doc,
+               [get, member = f.member](Params& p) -> auto& { return get(p).*member; },
+               default_value.*(f.member), info),
+           ...);
+        },
+        M::param_fields());
   } else {
     static_assert(is_fixed_matrix<M>::value,
-                  "a parameter is a double, an Eigen array or the joint");
-    def_matrix_property<Params, M>(
-        c, f.name, [member](Params& p) -> M& { return p.*member; },
-        (std::string(f.doc) + " [" + f.unit + "]").c_str(), M::ColsAtCompileTime != 1);
+                  "a parameter is a double, an Eigen array, the joint or a body");
+    def_matrix_property<Params, M>(c, fname, get, (std::string(doc) + " [" + unit + "]").c_str(),
+                                   M::ColsAtCompileTime != 1);
     std::vector<Eigen::Index> shape{M::RowsAtCompileTime};
     if (M::ColsAtCompileTime != 1) shape.push_back(M::ColsAtCompileTime);
-    const Eigen::MatrixXd d = defaults.*member;
-    info->push_back({f.name, f.unit, f.doc,
+    const Eigen::MatrixXd d = default_value;
+    info->push_back({fname, unit, doc,
                      M::ColsAtCompileTime == 1 ? py::cast(Eigen::VectorXd(d.col(0))) : py::cast(d),
                      shape});
   }
+}
+
+template <class Params, class M>
+void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
+                std::vector<ParamInfo>* info) {
+  const Params defaults{};
+  auto member = f.member;
+  bind_field(
+      c, f.name, f.unit, f.doc, [member](Params& p) -> M& { return p.*member; }, defaults.*member,
+      info);
+}
+
+// Configuration-dependent rigid-body terms and kinematics of an arm (links.hpp).
+template <class Plant>
+void bind_body_methods(py::class_<Plant>& cls) {
+  auto per_row = [](const Plant& p, py::handle q, int cols, auto fn) {
+    const Rows a = to_rows(q, 2, "q");
+    check_rows("q", a.m, 2);
+    RowMatrix out(a.m.rows(), cols);
+    for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
+      const auto v = fn(p.joint(), row_at<2>(a.m, n));
+      for (int c = 0; c < cols; ++c) out(n, c) = v[c];  // element-wise: no packet copy
+    }
+    return std::make_pair(std::move(out), a.single);
+  };
+  auto matrices = [](RowMatrix flat, bool single) -> py::object {
+    MatrixStack s(flat.rows(), 2, 2);
+    for (Eigen::Index n = 0; n < flat.rows(); ++n) {
+      Mat<double, 2, 2> m;
+      m << flat(n, 0), flat(n, 1), flat(n, 2), flat(n, 3);
+      s.set(n, m);
+    }
+    py::array out = stack_view(s, py::handle());
+    return single ? py::object(out[py::int_(0)]) : py::object(out);
+  };
+  cls.def(
+         "mass_matrix",
+         [per_row, matrices](const Plant& p, py::handle q) {
+           auto [m, single] = per_row(p, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+             const Mat<double, 2, 2> M = b.mass_matrix<double>(x);
+             return Eigen::RowVector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1));
+           });
+           return matrices(std::move(m), single);
+         },
+         py::arg("q"), "inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]")
+      .def(
+          "hand",
+          [per_row](const Plant& p, py::handle q) {
+            auto [m, single] = per_row(p, q, 2, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+              return Eigen::RowVector2d(b.hand<double>(x).transpose());
+            });
+            return joint_output(std::move(m), single);
+          },
+          py::arg("q"), "hand position x(q): (2,) or (N, 2) [m]")
+      .def(
+          "hand_jacobian",
+          [per_row, matrices](const Plant& p, py::handle q) {
+            auto [m, single] = per_row(p, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+              const Mat<double, 2, 2> J = b.hand_jacobian<double>(x);
+              return Eigen::RowVector4d(J(0, 0), J(0, 1), J(1, 0), J(1, 1));
+            });
+            return matrices(std::move(m), single);
+          },
+          py::arg("q"), "hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]")
+      .def(
+          "endpoint_stiffness",
+          [](const Plant& p, py::handle q, py::handle K_q, py::handle force) {
+            const Eigen::VectorXd qq = to_vector(q, "q", 2);
+            const Eigen::VectorXd k = to_flat(K_q, "K_q");
+            if (k.size() != 4)
+              throw InvalidArgument("K_q must have shape (2, 2), got " + std::to_string(k.size()) +
+                                    " values");
+            Mat<double, 2, 2> K;
+            K << k[0], k[1], k[2], k[3];
+            Vec<double, 2> F = Vec<double, 2>::Zero();
+            if (!force.is_none()) F = to_vector(force, "force", 2);
+            check_rows("q", RowMatrix(qq.transpose()), 2);
+            check_rows("K_q", RowMatrix(k.transpose()), 4);
+            check_rows("force", RowMatrix(F.transpose()), 2);
+            return Eigen::MatrixXd(endpoint_stiffness(p.joint(), qq, K, F));
+          },
+          py::arg("q"), py::arg("K_q"), py::arg("force") = py::none(),
+          "Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with\n"
+          "joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).\n"
+          "Raises ValueError where J is singular.");
 }
 
 template <class Plant>
@@ -143,6 +245,7 @@ PlantInfo bind_plant(py::module_& m) {
   info.S = S;
   info.NF = NF;
   info.has_servo = Plant::kHasServo;
+  info.has_hand = JointDynamics<Plant>::kHasHand;
   info.commands = Plant::commands();
   info.feature_names = feature_names<P>();
 
@@ -167,11 +270,16 @@ PlantInfo bind_plant(py::module_& m) {
           "command_upper", [](const Plant& p) { return Eigen::VectorXd(p.command_box().upper); },
           "upper corner of the admissible command box, shape (S,)")
       .def_property_readonly(
-          "inertia", [](const Plant& p) { return Eigen::MatrixXd(p.joint().inertia); },
-          "link inertia I, shape (P, P) [kg m^2]")
-      .def_property_readonly(
           "damping", [](const Plant& p) { return Eigen::MatrixXd(p.joint().damping); },
           "joint viscous damping b, shape (P, P) [N m s/rad]");
+  using Body = std::decay_t<decltype(std::declval<const Plant&>().joint())>;
+  if constexpr (Body::kConstantInertia) {
+    cls.def_property_readonly(
+        "inertia", [](const Plant& p) { return Eigen::MatrixXd(p.joint().inertia); },
+        "link inertia I, shape (P, P) [kg m^2]");
+  } else {
+    bind_body_methods<Plant>(cls);
+  }
 
   cls.def(
       "torque",
@@ -286,8 +394,10 @@ PlantInfo bind_plant(py::module_& m) {
           const Rows ur = to_rows(u, S, "u");
           check_rows("u", ur.m, S);
           RowMatrix out(ur.m.rows(), Eigen::Index{Plant::P});
-          for (Eigen::Index n = 0; n < ur.m.rows(); ++n)
-            out.row(n) = p.closed_form_equilibrium(row_at<S>(ur.m, n)).transpose();
+          for (Eigen::Index n = 0; n < ur.m.rows(); ++n) {
+            const Vec<double, Plant::P> q0 = p.closed_form_equilibrium(row_at<S>(ur.m, n));
+            for (int j = 0; j < Plant::P; ++j) out(n, j) = q0[j];
+          }
           return joint_output(std::move(out), ur.single);
         },
         py::arg("u"), "Equilibrium q0(u) in closed form (docs/models.md)");

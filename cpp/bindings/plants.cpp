@@ -114,6 +114,8 @@ void bind_registry_types(py::module_& m) {
       .def_readonly("S", &PlantInfo::S, "number of commands")
       .def_readonly("NF", &PlantInfo::NF, "number of features (q0, vech K)")
       .def_readonly("has_servo", &PlantInfo::has_servo, "servo-lag dynamics available")
+      .def_readonly("has_hand", &PlantInfo::has_hand,
+                    "a two-link arm: M(q), hand kinematics, endpoint stiffness")
       .def_readonly("commands", &PlantInfo::commands)
       .def_readonly("params", &PlantInfo::params)
       .def_readonly("presets", &PlantInfo::presets, "names of the preset parameter sets")

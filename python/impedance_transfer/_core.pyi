@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'CoupledVsaArm', 'CoupledVsaArmDynamics', 'CoupledVsaArmParams', 'CoupledVsaArmServoDynamics', 'CoupledVsaArmTracker', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HandForceField', 'HumanArm', 'HumanArmDynamics', 'HumanArmParams', 'HumanArmTracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaArm', 'MaccepaArmDynamics', 'MaccepaArmParams', 'MaccepaArmServoDynamics', 'MaccepaArmTracker', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveArm', 'QbMoveArmDynamics', 'QbMoveArmParams', 'QbMoveArmServoDynamics', 'QbMoveArmTracker', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
 class BasisKind:
     """
     Cost basis functions (cost.hpp)
@@ -24,10 +24,19 @@ class BasisKind:
       command_rate_squared
     
       torque_squared
+    
+      hand_terminal_squared_error
+    
+      hand_terminal_velocity
+    
+      hand_running_squared_error
     """
-    __members__: typing.ClassVar[dict[str, BasisKind]]  # value = {'terminal_squared_error': <BasisKind.terminal_squared_error: 0>, 'terminal_negative': <BasisKind.terminal_negative: 1>, 'running_squared_error': <BasisKind.running_squared_error: 2>, 'command_squared': <BasisKind.command_squared: 3>, 'command_rate_squared': <BasisKind.command_rate_squared: 4>, 'torque_squared': <BasisKind.torque_squared: 5>}
+    __members__: typing.ClassVar[dict[str, BasisKind]]  # value = {'terminal_squared_error': <BasisKind.terminal_squared_error: 0>, 'terminal_negative': <BasisKind.terminal_negative: 1>, 'running_squared_error': <BasisKind.running_squared_error: 2>, 'command_squared': <BasisKind.command_squared: 3>, 'command_rate_squared': <BasisKind.command_rate_squared: 4>, 'torque_squared': <BasisKind.torque_squared: 5>, 'hand_terminal_squared_error': <BasisKind.hand_terminal_squared_error: 6>, 'hand_terminal_velocity': <BasisKind.hand_terminal_velocity: 7>, 'hand_running_squared_error': <BasisKind.hand_running_squared_error: 8>}
     command_rate_squared: typing.ClassVar[BasisKind]  # value = <BasisKind.command_rate_squared: 4>
     command_squared: typing.ClassVar[BasisKind]  # value = <BasisKind.command_squared: 3>
+    hand_running_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.hand_running_squared_error: 8>
+    hand_terminal_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.hand_terminal_squared_error: 6>
+    hand_terminal_velocity: typing.ClassVar[BasisKind]  # value = <BasisKind.hand_terminal_velocity: 7>
     running_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.running_squared_error: 2>
     terminal_negative: typing.ClassVar[BasisKind]  # value = <BasisKind.terminal_negative: 1>
     terminal_squared_error: typing.ClassVar[BasisKind]  # value = <BasisKind.terminal_squared_error: 0>
@@ -90,6 +99,405 @@ class CostBasis:
         ...
     @weight.setter
     def weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CoupledVsaArm:
+    """
+    Two-link arm with six exponential elastic units along the human's muscle lines (bi-articular pair): full joint stiffness
+    """
+    Dynamics = CoupledVsaArmDynamics
+    ServoDynamics = CoupledVsaArmServoDynamics
+    Tracker = CoupledVsaArmTracker
+    def __init__(self, params: CoupledVsaArmParams) -> None:
+        ...
+    def endpoint_stiffness(self, q: typing.Any, K_q: typing.Any, force: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with
+        joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).
+        Raises ValueError where J is singular.
+        """
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
+        """
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
+        """
+    def hand(self, q: typing.Any) -> typing.Any:
+        """
+        hand position x(q): (2,) or (N, 2) [m]
+        """
+    def hand_jacobian(self, q: typing.Any) -> typing.Any:
+        """
+        hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]
+        """
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
+        """
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Any:
+        """
+        inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]
+        """
+    def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
+        phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
+        """
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
+        """
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
+        """
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
+        """
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
+        """
+    @property
+    def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower corner of the admissible command box, shape (S,)
+        """
+    @property
+    def command_upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper corner of the admissible command box, shape (S,)
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        joint viscous damping b, shape (P, P) [N m s/rad]
+        """
+    @property
+    def params(self) -> CoupledVsaArmParams:
+        """
+        Parameters (a copy)
+        """
+class CoupledVsaArmDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 6
+    NX: typing.ClassVar[int] = 4
+    has_servo: typing.ClassVar[bool] = False
+    def __init__(self, plant: CoupledVsaArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> CoupledVsaArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class CoupledVsaArmParams:
+    """
+    Parameters of CoupledVsaArm: Two-link arm with six exponential elastic units along the human's muscle lines (bi-articular pair): full joint stiffness
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def A(self) -> typing.Any:
+        """
+        unit moment arms (6, 2), HumanArm's muscle order [m]
+        """
+    @A.setter
+    def A(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I1(self) -> float:
+        """
+        upper-arm inertia about its centre of mass [kg m^2]
+        """
+    @I1.setter
+    def I1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I2(self) -> float:
+        """
+        forearm inertia about its centre of mass [kg m^2]
+        """
+    @I2.setter
+    def I2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L1(self) -> float:
+        """
+        upper-arm length [m]
+        """
+    @L1.setter
+    def L1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L2(self) -> float:
+        """
+        forearm length (elbow to hand) [m]
+        """
+    @L2.setter
+    def L2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg1(self) -> float:
+        """
+        shoulder to upper-arm centre of mass [m]
+        """
+    @Lg1.setter
+    def Lg1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg2(self) -> float:
+        """
+        elbow to forearm centre of mass [m]
+        """
+    @Lg2.setter
+    def Lg2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def a(self) -> float:
+        """
+        exponential stiffening coefficient [1/m]
+        """
+    @a.setter
+    def a(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        joint viscous damping B (2, 2) [N m s/rad]
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa(self) -> float:
+        """
+        unit stiffness when unstretched [N/m]
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        """
+        upper-arm mass [kg]
+        """
+    @m1.setter
+    def m1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        """
+        forearm mass [kg]
+        """
+    @m2.setter
+    def m2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def q_c(self) -> typing.Any:
+        """
+        posture at which relaxed units are unstretched [rad]
+        """
+    @q_c.setter
+    def q_c(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rho(self) -> float:
+        """
+        motor drum radius [m]
+        """
+    @rho.setter
+    def rho(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def theta_max(self) -> float:
+        """
+        motor command upper bound [rad]
+        """
+    @theta_max.setter
+    def theta_max(self, arg1: typing.Any) -> None:
+        ...
+class CoupledVsaArmServoDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 6
+    NX: typing.ClassVar[int] = 16
+    has_servo: typing.ClassVar[bool] = True
+    def __init__(self, plant: CoupledVsaArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> CoupledVsaArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class CoupledVsaArmTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 5
+    P: typing.ClassVar[int] = 2
+    S: typing.ClassVar[int] = 6
+    def __init__(self, plant: CoupledVsaArm, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Any) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
         ...
 class EdinburghSEA:
     """
@@ -439,6 +847,403 @@ class EquilibriumResult:
         """
         SolveStatus per row
         """
+class HandForceField:
+    """
+    Hand force field F = K_f (x - origin) + B_f xdot [N] acting on an arm's hand; K_f = beta n n'
+    is the divergent field of Burdet et al. (2001) (n the unit normal of the reach).
+    """
+    def __init__(self, stiffness: typing.Any = None, damping: typing.Any = None, origin: typing.Any = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def force(self, x: typing.Any, xdot: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        F(x, xdot) (2,) [N]
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        B_f (2, 2) [N s/m]
+        """
+    @property
+    def origin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        origin of the field (2,) [m]
+        """
+    @property
+    def stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        K_f (2, 2) [N/m]
+        """
+class HumanArm:
+    """
+    Six-muscle two-link human arm (Katayama & Kawato 1993), the muscle law of eqs. (26)-(29)
+    """
+    ServoDynamics = None
+    Dynamics = HumanArmDynamics
+    Tracker = HumanArmTracker
+    def __init__(self, params: HumanArmParams) -> None:
+        ...
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium q0(u) in closed form (docs/models.md)
+        """
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
+        """
+    def endpoint_stiffness(self, q: typing.Any, K_q: typing.Any, force: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with
+        joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).
+        Raises ValueError where J is singular.
+        """
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
+        """
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
+        """
+    def hand(self, q: typing.Any) -> typing.Any:
+        """
+        hand position x(q): (2,) or (N, 2) [m]
+        """
+    def hand_jacobian(self, q: typing.Any) -> typing.Any:
+        """
+        hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]
+        """
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
+        """
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Any:
+        """
+        inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]
+        """
+    def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
+        phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
+        """
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
+        """
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
+        """
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
+        """
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
+        """
+    @property
+    def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower corner of the admissible command box, shape (S,)
+        """
+    @property
+    def command_upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper corner of the admissible command box, shape (S,)
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        joint viscous damping b, shape (P, P) [N m s/rad]
+        """
+    @property
+    def params(self) -> HumanArmParams:
+        """
+        Parameters (a copy)
+        """
+class HumanArmDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 6
+    NX: typing.ClassVar[int] = 4
+    has_servo: typing.ClassVar[bool] = False
+    def __init__(self, plant: HumanArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> HumanArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class HumanArmParams:
+    """
+    Parameters of HumanArm: Six-muscle two-link human arm (Katayama & Kawato 1993), the muscle law of eqs. (26)-(29)
+    """
+    @staticmethod
+    def without_damping() -> HumanArmParams:
+        """
+        muscle damping b0 = g_b = 0
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def A(self) -> typing.Any:
+        """
+        moment arms (M, P), flexor first [m]
+        """
+    @A.setter
+    def A(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I1(self) -> float:
+        """
+        upper-arm inertia about its centre of mass [kg m^2]
+        """
+    @I1.setter
+    def I1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I2(self) -> float:
+        """
+        forearm inertia about its centre of mass [kg m^2]
+        """
+    @I2.setter
+    def I2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L1(self) -> float:
+        """
+        upper-arm length [m]
+        """
+    @L1.setter
+    def L1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L2(self) -> float:
+        """
+        forearm length (elbow to hand) [m]
+        """
+    @L2.setter
+    def L2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg1(self) -> float:
+        """
+        shoulder to upper-arm centre of mass [m]
+        """
+    @Lg1.setter
+    def Lg1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg2(self) -> float:
+        """
+        elbow to forearm centre of mass [m]
+        """
+    @Lg2.setter
+    def Lg2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def b0(self) -> float:
+        """
+        muscle base damping [N s/m]
+        """
+    @b0.setter
+    def b0(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        joint viscous damping B (2, 2) [N m s/rad]
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def g_b(self) -> float:
+        """
+        muscle damping gain [N s/m]
+        """
+    @g_b.setter
+    def g_b(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def g_k(self) -> float:
+        """
+        muscle stiffness gain [N/m]
+        """
+    @g_k.setter
+    def g_k(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def g_r(self) -> typing.Any:
+        """
+        rest-length gain per muscle (M,) [m]
+        """
+    @g_r.setter
+    def g_r(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k0(self) -> float:
+        """
+        muscle base stiffness [N/m]
+        """
+    @k0.setter
+    def k0(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        """
+        upper-arm mass [kg]
+        """
+    @m1.setter
+    def m1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        """
+        forearm mass [kg]
+        """
+    @m2.setter
+    def m2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pretension(self) -> typing.Any:
+        """
+        l_(q=0) - l_0 per muscle (M,) [m]
+        """
+    @pretension.setter
+    def pretension(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u_max(self) -> float:
+        """
+        activation upper bound []
+        """
+    @u_max.setter
+    def u_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u_min(self) -> float:
+        """
+        activation lower bound []
+        """
+    @u_min.setter
+    def u_min(self, arg1: typing.Any) -> None:
+        ...
+class HumanArmTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 5
+    P: typing.ClassVar[int] = 2
+    S: typing.ClassVar[int] = 6
+    def __init__(self, plant: HumanArm, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Any) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
+        ...
 class HumanWrist:
     """
     Two-muscle human wrist, eqs. (25)-(29): Kelvin-Voigt flexor and extensor
@@ -1745,6 +2550,421 @@ class Maccepa:
         """
         Parameters (a copy)
         """
+class MaccepaArm:
+    """
+    Two-link arm with a MACCEPA (eq. 7) per joint: u = (u1_s, u1_e, u2_s, u2_e), diagonal K
+    """
+    Dynamics = MaccepaArmDynamics
+    ServoDynamics = MaccepaArmServoDynamics
+    Tracker = MaccepaArmTracker
+    def __init__(self, params: MaccepaArmParams) -> None:
+        ...
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium q0(u) in closed form (docs/models.md)
+        """
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
+        """
+    def endpoint_stiffness(self, q: typing.Any, K_q: typing.Any, force: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with
+        joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).
+        Raises ValueError where J is singular.
+        """
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
+        """
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
+        """
+    def hand(self, q: typing.Any) -> typing.Any:
+        """
+        hand position x(q): (2,) or (N, 2) [m]
+        """
+    def hand_jacobian(self, q: typing.Any) -> typing.Any:
+        """
+        hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]
+        """
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
+        """
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Any:
+        """
+        inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]
+        """
+    def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
+        phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
+        """
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
+        """
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
+        """
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
+        """
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
+        """
+    @property
+    def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower corner of the admissible command box, shape (S,)
+        """
+    @property
+    def command_upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper corner of the admissible command box, shape (S,)
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        joint viscous damping b, shape (P, P) [N m s/rad]
+        """
+    @property
+    def params(self) -> MaccepaArmParams:
+        """
+        Parameters (a copy)
+        """
+class MaccepaArmDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 4
+    NX: typing.ClassVar[int] = 4
+    has_servo: typing.ClassVar[bool] = False
+    def __init__(self, plant: MaccepaArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> MaccepaArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class MaccepaArmParams:
+    """
+    Parameters of MaccepaArm: Two-link arm with a MACCEPA (eq. 7) per joint: u = (u1_s, u1_e, u2_s, u2_e), diagonal K
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def B(self) -> float:
+        """
+        lever arm on the joint [m]
+        """
+    @B.setter
+    def B(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def C(self) -> float:
+        """
+        lever length on the equilibrium motor [m]
+        """
+    @C.setter
+    def C(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I1(self) -> float:
+        """
+        upper-arm inertia about its centre of mass [kg m^2]
+        """
+    @I1.setter
+    def I1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I2(self) -> float:
+        """
+        forearm inertia about its centre of mass [kg m^2]
+        """
+    @I2.setter
+    def I2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L1(self) -> float:
+        """
+        upper-arm length [m]
+        """
+    @L1.setter
+    def L1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L2(self) -> float:
+        """
+        forearm length (elbow to hand) [m]
+        """
+    @L2.setter
+    def L2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg1(self) -> float:
+        """
+        shoulder to upper-arm centre of mass [m]
+        """
+    @Lg1.setter
+    def Lg1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg2(self) -> float:
+        """
+        elbow to forearm centre of mass [m]
+        """
+    @Lg2.setter
+    def Lg2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        joint viscous damping B (2, 2) [N m s/rad]
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa(self) -> typing.Any:
+        """
+        spring constants (shoulder, elbow) [N/m]
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        """
+        upper-arm mass [kg]
+        """
+    @m1.setter
+    def m1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        """
+        forearm mass [kg]
+        """
+    @m2.setter
+    def m2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r(self) -> float:
+        """
+        pretension drum radius [m]
+        """
+    @r.setter
+    def r(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u1_lower(self) -> typing.Any:
+        """
+        lever command lower bounds [rad]
+        """
+    @u1_lower.setter
+    def u1_lower(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u1_upper(self) -> typing.Any:
+        """
+        lever command upper bounds [rad]
+        """
+    @u1_upper.setter
+    def u1_upper(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u2_max(self) -> float:
+        """
+        pretension command upper bound [rad]
+        """
+    @u2_max.setter
+    def u2_max(self, arg1: typing.Any) -> None:
+        ...
+class MaccepaArmServoDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 4
+    NX: typing.ClassVar[int] = 12
+    has_servo: typing.ClassVar[bool] = True
+    def __init__(self, plant: MaccepaArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> MaccepaArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class MaccepaArmTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 5
+    P: typing.ClassVar[int] = 2
+    S: typing.ClassVar[int] = 4
+    def __init__(self, plant: MaccepaArm, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Any) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
+        ...
 class MaccepaDynamics:
     """
     State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
@@ -2098,6 +3318,11 @@ class PlantInfo:
     def feature_names(self) -> list[str]:
         ...
     @property
+    def has_hand(self) -> bool:
+        """
+        a two-link arm: M(q), hand kinematics, endpoint stiffness
+        """
+    @property
     def has_servo(self) -> bool:
         """
         servo-lag dynamics available
@@ -2245,6 +3470,405 @@ class QbMove:
         """
         Parameters (a copy)
         """
+class QbMoveArm:
+    """
+    Two-link arm with a qbmove-style antagonistic joint per joint: u = (r_s, r_e, d_s, d_e)
+    """
+    Dynamics = QbMoveArmDynamics
+    ServoDynamics = QbMoveArmServoDynamics
+    Tracker = QbMoveArmTracker
+    def __init__(self, params: QbMoveArmParams) -> None:
+        ...
+    def closed_form_equilibrium(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium q0(u) in closed form (docs/models.md)
+        """
+    def closed_form_stiffness(self, u: typing.Any) -> typing.Any:
+        """
+        Equilibrium stiffness K(u) in closed form (docs/models.md)
+        """
+    def endpoint_stiffness(self, q: typing.Any, K_q: typing.Any, force: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with
+        joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).
+        Raises ValueError where J is singular.
+        """
+    def equilibrium(self, u: typing.Any, q_init: typing.Any = None, qdot: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> EquilibriumResult:
+        """
+        Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),
+        u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).
+        Returns an EquilibriumResult.
+        """
+    def hand(self, q: typing.Any) -> typing.Any:
+        """
+        hand position x(q): (2,) or (N, 2) [m]
+        """
+    def hand_jacobian(self, q: typing.Any) -> typing.Any:
+        """
+        hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]
+        """
+    def impedance(self, u: typing.Any, q_init: typing.Any = None, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> ImpedanceResult:
+        """
+        Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,
+        J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, residual.
+        """
+    def impedance_at_state(self, x: typing.Any, u: typing.Any, tau_ext: typing.Any = None, settings: NewtonSettings = ...) -> StateImpedanceResult:
+        """
+        Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves
+        tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,
+        P_k = d vec(K)/dx. Returns a StateImpedanceResult.
+        """
+    def mass_matrix(self, q: typing.Any) -> typing.Any:
+        """
+        inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]
+        """
+    def ranges(self, grid_points: typing.SupportsInt | typing.SupportsIndex = 0, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+        """
+        Admissible feature ranges over the command box: (lower, upper), each (NF,) for
+        phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.
+        """
+    def stiffness_at(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]
+        """
+    def torque(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)
+        or (N, S); a single row broadcasts. A float for one point of a one-joint plant.
+        """
+    def torque_derivatives(self, q: typing.Any, qdot: typing.Any, u: typing.Any) -> TorqueDerivatives:
+        """
+        Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.
+        """
+    @property
+    def command_lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower corner of the admissible command box, shape (S,)
+        """
+    @property
+    def command_upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper corner of the admissible command box, shape (S,)
+        """
+    @property
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        joint viscous damping b, shape (P, P) [N m s/rad]
+        """
+    @property
+    def params(self) -> QbMoveArmParams:
+        """
+        Parameters (a copy)
+        """
+class QbMoveArmDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 4
+    NX: typing.ClassVar[int] = 4
+    has_servo: typing.ClassVar[bool] = False
+    def __init__(self, plant: QbMoveArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> QbMoveArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveArmParams:
+    """
+    Parameters of QbMoveArm: Two-link arm with a qbmove-style antagonistic joint per joint: u = (r_s, r_e, d_s, d_e)
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def I1(self) -> float:
+        """
+        upper-arm inertia about its centre of mass [kg m^2]
+        """
+    @I1.setter
+    def I1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def I2(self) -> float:
+        """
+        forearm inertia about its centre of mass [kg m^2]
+        """
+    @I2.setter
+    def I2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L1(self) -> float:
+        """
+        upper-arm length [m]
+        """
+    @L1.setter
+    def L1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def L2(self) -> float:
+        """
+        forearm length (elbow to hand) [m]
+        """
+    @L2.setter
+    def L2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg1(self) -> float:
+        """
+        shoulder to upper-arm centre of mass [m]
+        """
+    @Lg1.setter
+    def Lg1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def Lg2(self) -> float:
+        """
+        elbow to forearm centre of mass [m]
+        """
+    @Lg2.setter
+    def Lg2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def a(self) -> float:
+        """
+        exponential stiffness coefficient [1/rad]
+        """
+    @a.setter
+    def a(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d_max(self) -> typing.Any:
+        """
+        pretension command upper bounds [rad]
+        """
+    @d_max.setter
+    def d_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> typing.Any:
+        """
+        joint viscous damping B (2, 2) [N m s/rad]
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k(self) -> float:
+        """
+        torque coefficient of each elastic element [N m]
+        """
+    @k.setter
+    def k(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        """
+        upper-arm mass [kg]
+        """
+    @m1.setter
+    def m1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        """
+        forearm mass [kg]
+        """
+    @m2.setter
+    def m2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r_lower(self) -> typing.Any:
+        """
+        equilibrium command lower bounds [rad]
+        """
+    @r_lower.setter
+    def r_lower(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r_upper(self) -> typing.Any:
+        """
+        equilibrium command upper bounds [rad]
+        """
+    @r_upper.setter
+    def r_upper(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveArmServoDynamics:
+    """
+    State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
+    with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),
+    u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.
+    """
+    NU: typing.ClassVar[int] = 4
+    NX: typing.ClassVar[int] = 12
+    has_servo: typing.ClassVar[bool] = True
+    def __init__(self, plant: QbMoveArm, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+        ...
+    def actuator_torque(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        actuator torque tau along (x, u) -> (N, P) [N m]
+        """
+    def f(self, x: typing.Any, u: typing.Any) -> typing.Any:
+        """
+        xdot = f(x, u)
+        """
+    def f_jacobians(self, x: typing.Any, u: typing.Any) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact
+        """
+    def hand_position(self, x: typing.Any) -> typing.Any:
+        """
+        hand position (2,) or (N, 2) [m] along states x
+        """
+    def hand_velocity(self, x: typing.Any) -> typing.Any:
+        """
+        hand velocity (2,) or (N, 2) [m/s] along states x
+        """
+    def rollout(self, x0: typing.Any, U: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Open-loop simulation: states (T+1, NX) under commands U (T, NU)
+        """
+    def step(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> typing.Any:
+        """
+        x_{t+1} with zero-order hold on u over dt [s]
+        """
+    def step_jacobians(self, x: typing.Any, u: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> tuple[typing.Any, typing.Any, typing.Any]:
+        """
+        (x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact
+        """
+    @property
+    def force_field(self) -> HandForceField:
+        """
+        hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)
+        """
+    @force_field.setter
+    def force_field(self, arg1: HandForceField) -> None:
+        ...
+    @property
+    def plant(self) -> QbMoveArm:
+        ...
+    @property
+    def servo_alpha(self) -> float:
+        """
+        servo bandwidth alpha [1/s]
+        """
+    @property
+    def tau_ext(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        constant external joint torque (P,) [N m]
+        """
+    @tau_ext.setter
+    def tau_ext(self, arg1: typing.Any) -> None:
+        ...
+class QbMoveArmTracker:
+    """
+    Resolved equilibrium & stiffness tracker, eq. (18), for one plant (tracker.hpp).
+    Features phi = (q0, vech(K)) in robot units; internally normalised by the ranges.
+    """
+    NF: typing.ClassVar[int] = 5
+    P: typing.ClassVar[int] = 2
+    S: typing.ClassVar[int] = 4
+    def __init__(self, plant: QbMoveArm, ranges_lower: typing.Any, ranges_upper: typing.Any, settings: TrackerSettings = ...) -> None:
+        ...
+    def invalidate(self) -> None:
+        """
+        Forget the warm start (the next step solves from scratch)
+        """
+    def reset(self, u: typing.Any) -> None:
+        """
+        Full equilibrium solve at u: the warm start of the next step
+        """
+    def step(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        One control period without argument checks: command u (S,), target phi (NF,) ->
+        (u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.
+        """
+    def step_checked(self, u: typing.Any, phi_target: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], TrackerStepInfo]:
+        """
+        As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite
+        value or a command outside the box.
+        """
+    def step_status(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], phi_target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int]:
+        """
+        As step, returning only (u_next, status) (lower overhead)
+        """
+    def track(self, phi_target: typing.Any, u_init: typing.Any, simulate: bool = False, servo: bool = False, x0: typing.Any = None, servo_alpha: typing.SupportsFloat | typing.SupportsIndex = 25.0, method: Integrator = ...) -> TrackerResult:
+        """
+        Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm
+        start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with
+        servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a
+        TrackerResult.
+        """
+    @property
+    def preferred_command(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved preferred command of the nullspace objective
+        """
+    @property
+    def priority(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        per feature: 0 = not tracked, 1 = primary, 2 = secondary
+        """
+    @property
+    def rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        resolved |u_dot| limit per command (inf = unlimited)
+        """
+    @property
+    def settings(self) -> TrackerSettings:
+        ...
 class QbMoveDynamics:
     """
     State-space joint dynamics xdot = f(x, u) of I qddot + b qdot = tau + tau_ext (eq. 25/30);
@@ -2970,6 +4594,34 @@ def ilqg_solve(dynamics: QbMoveDynamics, x0: typing.Any, problem: IlqgProblemSpe
     released. Returns a list of IlqgResult.
     """
 @typing.overload
+def ilqg_solve(dynamics: HumanArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: MaccepaArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: QbMoveArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: CoupledVsaArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
 def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
@@ -2997,5 +4649,26 @@ def ilqg_solve(dynamics: QbMoveServoDynamics, x0: typing.Any, problem: IlqgProbl
     all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
     released. Returns a list of IlqgResult.
     """
-PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove)]
+@typing.overload
+def ilqg_solve(dynamics: MaccepaArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: QbMoveArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: CoupledVsaArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove), PlantInfo(human_arm), PlantInfo(maccepa_arm), PlantInfo(qbmove_arm), PlantInfo(coupled_vsa_arm)]
 TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}

@@ -30,7 +30,17 @@ enum class BasisKind {
   CommandSquared = 3,        // (u_t[k] - r)^2, k = -1: all commands
   CommandRateSquared = 4,    // ((u_t[k] - u_{t-1}[k]) / dt)^2, needs a model that carries u_{t-1}
   TorqueSquared = 5,         // tau_j(x_t, u_t)^2, j = -1: all joints (eq. 33 effort)
+  // Task-space bases of a two-link arm (links.hpp): hand position x_h, velocity v_h.
+  HandTerminalSquaredError = 6,  // (x_h(T)[i] - r)^2, i = 0 (x) or 1 (y), r [m]
+  HandTerminalVelocity = 7,      // -v_h(T) . n, n = (cos r, sin r): speed along r [rad]
+  HandRunningSquaredError = 8,   // (x_h,t[i] - r)^2, e.g. the lateral deviation of a reach
 };
+
+// Whether a discrete model exposes hand_position / hand_velocity (an arm).
+template <class Model, class = void>
+struct model_has_hand : std::false_type {};
+template <class Model>
+struct model_has_hand<Model, std::enable_if_t<Model::kHasHand>> : std::true_type {};
 
 inline const char* basis_kind_name(BasisKind k) {
   switch (k) {
@@ -46,12 +56,23 @@ inline const char* basis_kind_name(BasisKind k) {
       return "command_rate_squared";
     case BasisKind::TorqueSquared:
       return "torque_squared";
+    case BasisKind::HandTerminalSquaredError:
+      return "hand_terminal_squared_error";
+    case BasisKind::HandTerminalVelocity:
+      return "hand_terminal_velocity";
+    case BasisKind::HandRunningSquaredError:
+      return "hand_running_squared_error";
   }
   return "unknown";
 }
 
 inline bool is_terminal(BasisKind k) {
-  return k == BasisKind::TerminalSquaredError || k == BasisKind::TerminalNegative;
+  return k == BasisKind::TerminalSquaredError || k == BasisKind::TerminalNegative ||
+         k == BasisKind::HandTerminalSquaredError || k == BasisKind::HandTerminalVelocity;
+}
+inline bool is_hand_basis(BasisKind k) {
+  return k == BasisKind::HandTerminalSquaredError || k == BasisKind::HandTerminalVelocity ||
+         k == BasisKind::HandRunningSquaredError;
 }
 
 struct CostBasis {
@@ -80,8 +101,13 @@ struct Cost {
       if (b.kind == BasisKind::TorqueSquared) return true;
     return false;
   }
+  bool has_running_hand() const {
+    for (const auto& b : bases)
+      if (b.kind == BasisKind::HandRunningSquaredError) return true;
+    return false;
+  }
 
-  void validate(int n_joints) const {
+  void validate(int n_joints, bool has_hand = false) const {
     require_positive("dt", dt);
     if (bases.empty()) throw InvalidArgument("cost must have at least one basis, got none");
     for (std::size_t n = 0; n < bases.size(); ++n) {
@@ -113,6 +139,17 @@ struct Cost {
         case BasisKind::TorqueSquared:
           limit = n_joints;
           all_ok = true;
+          break;
+        case BasisKind::HandTerminalSquaredError:
+        case BasisKind::HandRunningSquaredError:
+        case BasisKind::HandTerminalVelocity:
+          if (!has_hand) throw InvalidArgument(at + ": needs an arm model with a hand (has_hand)");
+          limit = b.kind == BasisKind::HandTerminalVelocity ? 1 : 2;
+          all_ok = b.kind == BasisKind::HandTerminalVelocity;
+          if (all_ok && b.index != -1)
+            throw InvalidArgument(at +
+                                  ": index must be -1 (the direction is the target angle), got " +
+                                  std::to_string(b.index));
           break;
         default:
           throw InvalidArgument(at + ": unknown basis kind");
@@ -147,6 +184,9 @@ struct QuadraticRunningCost {
   std::array<Mat<double, NZ, NZ>, 2> H;  // [0]: t = 0, [1]: t >= 1
   std::array<Vec<double, NZ>, 2> g;
   bool has_torque = false;
+  bool has_hand = false;  // a running task-space basis (expanded by AD per step)
+  // Whether the running-cost Hessian varies along the trajectory.
+  bool per_step_hessian() const { return has_torque || has_hand; }
   // H in the blocks of CostDerivatives (gradient parts zero): the whole
   // running-cost Hessian where !has_torque.
   std::array<CostDerivatives<NX, NU>, 2> hessian;
@@ -182,6 +222,9 @@ struct QuadraticRunningCost {
           break;
         case BasisKind::TorqueSquared:
           has_torque = true;
+          break;
+        case BasisKind::HandRunningSquaredError:
+          has_hand = true;
           break;
         default:
           break;  // terminal bases
@@ -246,15 +289,38 @@ double running_basis_value(const Model& model, const Cost<Model::NX, Model::NU>&
       if (b.index >= 0) return sq(tau[b.index]);
       return tau.squaredNorm();
     }
+    case BasisKind::HandRunningSquaredError:
+      if constexpr (model_has_hand<Model>::value)
+        return sq(model.template hand_position<double>(x)[b.index] - b.target);
+      return 0.0;
     default:
       return 0.0;
   }
 }
 
-template <int NX, int NU>
-double terminal_basis_value(const CostBasis& b, const Vec<double, NX>& x) {
+// A task-space basis on any scalar (second-order jets give its expansion).
+template <class Model, class T>
+T hand_basis(const Model& model, const CostBasis& b, const Vec<T, Model::NX>& x) {
+  using cost_detail::sq;
+  if constexpr (model_has_hand<Model>::value) {
+    if (b.kind == BasisKind::HandTerminalVelocity) {
+      const Vec<T, 2> v = model.template hand_velocity<T>(x);
+      return -(std::cos(b.target) * v[0] + std::sin(b.target) * v[1]);
+    }
+    return sq(model.template hand_position<T>(x)[b.index] - b.target);
+  } else {
+    (void)model;
+    (void)b;
+    return T(x[0] * 0.0);
+  }
+}
+
+template <class Model>
+double terminal_basis_value(const Model& model, const CostBasis& b,
+                            const Vec<double, Model::NX>& x) {
   if (b.kind == BasisKind::TerminalSquaredError) return cost_detail::sq(x[b.index] - b.target);
   if (b.kind == BasisKind::TerminalNegative) return -x[b.index];
+  if (is_hand_basis(b.kind)) return hand_basis<Model, double>(model, b, x);
   return 0.0;
 }
 
@@ -268,11 +334,12 @@ double running_cost(const Model& model, const Cost<Model::NX, Model::NU>& c,
   return c.running_scale() * s;
 }
 
-template <int NX, int NU>
-double terminal_cost(const Cost<NX, NU>& c, const Vec<double, NX>& x) {
+template <class Model>
+double terminal_cost(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                     const Vec<double, Model::NX>& x) {
   double s = 0;
   for (const auto& b : c.bases)
-    if (is_terminal(b.kind)) s += b.weight * terminal_basis_value<NX, NU>(b, x);
+    if (is_terminal(b.kind)) s += b.weight * terminal_basis_value(model, b, x);
   return s;
 }
 
@@ -300,12 +367,27 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
     else
       d->lu[i - NX] = s;
   }
-  if (!q.has_torque && !hessian) return;
+  if (!q.has_torque && !q.has_hand && !hessian) return;
   d->lxx = H.template topLeftCorner<NX, NX>();
   d->luu = H.template bottomRightCorner<NU, NU>();
   d->lux = H.template bottomLeftCorner<NU, NX>();
-  if (!q.has_torque) return;
+  if (!q.has_torque && !q.has_hand) return;
   const double s = c.running_scale();
+  if constexpr (model_has_hand<Model>::value) {
+    for (const auto& b : c.bases) {
+      if (b.kind != BasisKind::HandRunningSquaredError) continue;
+      // The hand depends on x only: second-order jets over x.
+      using J = Jet2<NX>;
+      Vec<J, NX> xd;
+      for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
+      const J e = hand_basis<Model, J>(model, b, xd);
+      const double w = s * b.weight;
+      for (int i = 0; i < NX; ++i) {
+        d->lx[i] += w * e.g[i];
+        for (int j = 0; j < NX; ++j) d->lxx(i, j) += w * e.hessian(i, j);
+      }
+    }
+  }
   for (const auto& b : c.bases) {
     if (b.kind != BasisKind::TorqueSquared) continue;
     // tau^2 on second-order jets over z = (x, u): value, gradient and Hessian in one pass.
@@ -337,14 +419,29 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
   }
 }
 
-// Exact expansion of the weighted terminal cost at x_N.
-template <int NX, int NU>
-void terminal_cost_derivatives(const Cost<NX, NU>& c, const Vec<double, NX>& x, double* h,
-                               Vec<double, NX>* hx, Mat<double, NX, NX>* hxx) {
+// Exact expansion of the weighted terminal cost at x_N (the task-space bases by
+// second-order jets through the hand kinematics).
+template <class Model>
+void terminal_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
+                               const Vec<double, Model::NX>& x, double* h,
+                               Vec<double, Model::NX>* hx, Mat<double, Model::NX, Model::NX>* hxx) {
+  constexpr int NX = Model::NX;
   *h = 0;
   hx->setZero();
   hxx->setZero();
   for (const auto& b : c.bases) {
+    if (is_hand_basis(b.kind) && is_terminal(b.kind)) {
+      using J = Jet2<NX>;
+      Vec<J, NX> xd;
+      for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
+      const J e = hand_basis<Model, J>(model, b, xd);
+      *h += b.weight * e.v;
+      for (int i = 0; i < NX; ++i) {
+        (*hx)[i] += b.weight * e.g[i];
+        for (int j = 0; j < NX; ++j) (*hxx)(i, j) += b.weight * e.hessian(i, j);
+      }
+      continue;
+    }
     if (b.kind == BasisKind::TerminalSquaredError) {
       const double e = x[b.index] - b.target;
       *h += b.weight * e * e;
@@ -366,7 +463,7 @@ std::vector<double> basis_values(const Model& model, const Cost<Model::NX, Model
   for (std::size_t i = 0; i < c.bases.size(); ++i) {
     const auto& b = c.bases[i];
     if (is_terminal(b.kind)) {
-      psi[i] = terminal_basis_value<Model::NX, Model::NU>(b, X[N]);
+      psi[i] = terminal_basis_value(model, b, X[N]);
     } else {
       double s = 0;
       for (int t = 0; t < N; ++t) s += running_basis_value(model, c, b, X[t], U[t], t);

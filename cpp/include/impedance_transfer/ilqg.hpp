@@ -299,7 +299,7 @@ class IlqgSolver {
                               format_value(p.x0[i]));
     CommandBox<NU> box{p.lower, p.upper};
     box.validate();
-    p.cost.validate(Model::P);
+    p.cost.validate(Model::P, model_has_hand<Model>::value);
     p.noise.validate();
   }
 
@@ -472,7 +472,7 @@ class IlqgSolver {
       J += running_cost(model_, c, X_[t], U_[t], t);
       X_[t + 1] = expand_step(t, X_[t], U_[t], &D_);
     }
-    J += terminal_cost(c, X_[N_]);
+    J += terminal_cost(model_, c, X_[N_]);
     expand_terminal(X_[N_], &D_);
     return J;
   }
@@ -483,7 +483,7 @@ class IlqgSolver {
     double J = 0;
     for (int t = 0; t < N_; ++t)
       J += running_cost(model_, c, X_[t], U_[t], t) + noise_cost(U_[t], W_[t]);
-    return J + terminal_cost(c, X_[N_]);
+    return J + terminal_cost(model_, c, X_[N_]);
   }
 
   // Expands step t's dynamics and running cost at (x, u) into D; returns
@@ -491,14 +491,14 @@ class IlqgSolver {
   inline StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
                               TrajectoryExpansion<Model>* D) const {
     // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
-    running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.has_torque);
+    running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.per_step_hessian());
     if (s_->second_order)
       return StepDerivatives<Model>::second(model_, x, u, &D->A[t], &D->B[t], &D->Fzz[t]);
     return StepDerivatives<Model>::first(model_, x, u, &D->A[t], &D->B[t]);
   }
   void expand_terminal(const StateVec& x, TrajectoryExpansion<Model>* D) const {
     double h;
-    terminal_cost_derivatives(p_->cost, x, &h, &D->hx, &D->hxx);
+    terminal_cost_derivatives(model_, p_->cost, x, &h, &D->hx, &D->hxx);
   }
 
   // Expansion along the nominal X_, U_ into D_.
@@ -541,7 +541,7 @@ class IlqgSolver {
     const auto* B = D_.B.data();
     const auto* L = D_.L.data();
     const auto* Fzz = s_->second_order ? D_.Fzz.data() : nullptr;
-    const bool hessian_per_step = quad_.has_torque;  // else constant (expand_step)
+    const bool hessian_per_step = quad_.per_step_hessian();  // else constant (expand_step)
     for (int t = N_ - 1; t >= 0; --t) {
       const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
       q_expansion<NX, NU>(V, A[t], B[t], L[t], lh, Fzz ? Fzz + t : nullptr, &q);
@@ -607,7 +607,7 @@ class IlqgSolver {
       else
         Xn_[t + 1] = model_.template step<double>(Xn_[t], Un_[t]);
     }
-    J += terminal_cost(c, Xn_[N_]);
+    J += terminal_cost(model_, c, Xn_[N_]);
     if constexpr (Expand) expand_terminal(Xn_[N_], &Dn_);
     return J;
   }
@@ -672,7 +672,7 @@ class IlqgSolver {
       J += running_cost(model_, p_->cost, X_[t], U_[t], t);
       Jn += noise_cost(U_[t], W_[t]);
     }
-    J += terminal_cost(p_->cost, X_[N]);
+    J += terminal_cost(model_, p_->cost, X_[N]);
     info.cost = J;
     info.expected_cost = J + Jn;
     r->states = X_;

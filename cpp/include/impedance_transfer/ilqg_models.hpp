@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 
+#include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/dynamics.hpp"
 
 namespace impedance_transfer {
@@ -31,6 +32,7 @@ class DiscreteJointModel {
   static constexpr int NX = Dyn::NX;
   static constexpr int NU = Dyn::NU;
   static constexpr int P = Dyn::P;
+  static constexpr bool kHasHand = Dyn::kHasHand;  // task-space cost bases (cost.hpp)
   using Dynamics = Dyn;
 
   DiscreteJointModel(const Dyn& dyn, double dt, Integrator method)
@@ -45,6 +47,14 @@ class DiscreteJointModel {
   template <class T>
   Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
     return dyn_.template actuator_torque<T>(x, u);
+  }
+  template <class T>
+  Vec<T, 2> hand_position(const Vec<T, NX>& x) const {
+    return dyn_.template hand_position<T>(x);
+  }
+  template <class T>
+  Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
+    return dyn_.template hand_velocity<T>(x);
   }
   Vec<double, NU> command_lower() const { return dyn_.plant().command_box().lower; }
   Vec<double, NU> command_upper() const { return dyn_.plant().command_box().upper; }
@@ -175,6 +185,7 @@ class WithPreviousCommand {
   static constexpr int NX = NXB + NU;
   static constexpr int P = Base::P;
   static constexpr int kPreviousCommandOffset = NXB;
+  static constexpr bool kHasHand = model_has_hand<Base>::value;
 
   explicit WithPreviousCommand(const Base& base) : base_(base) {}
 
@@ -188,6 +199,14 @@ class WithPreviousCommand {
   template <class T>
   Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
     return base_.template actuator_torque<T>(Vec<T, NXB>(x.template head<NXB>()), u);
+  }
+  template <class T>
+  Vec<T, 2> hand_position(const Vec<T, NX>& x) const {
+    return base_.template hand_position<T>(Vec<T, NXB>(x.template head<NXB>()));
+  }
+  template <class T>
+  Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
+    return base_.template hand_velocity<T>(Vec<T, NXB>(x.template head<NXB>()));
   }
   Vec<double, NU> command_lower() const { return base_.command_lower(); }
   Vec<double, NU> command_upper() const { return base_.command_upper(); }
