@@ -349,10 +349,21 @@ def test_every_plant_solves():
             if servo and not plant.has_servo:
                 continue
             NX = 2 * plant.P + (2 * plant.S if servo else 0)
-            cost = ilqg.Cost(
-                (ilqg.state_error(0, 0.3, 1.0, terminal=True), ilqg.command_squared(weight=1e-4))
+            # Start at rest at the equilibrium of the box centre (motors there too), and move
+            # joint 0 by 0.1 rad: a task every plant can do within its model's validity.
+            lo, hi = plant.command_bounds
+            u_mid = 0.5 * (lo + hi)
+            q_mid = np.atleast_1d(plant.equilibrium(u_mid))
+            x0 = np.hstack(
+                [q_mid, np.zeros(plant.P)] + ([u_mid, np.zeros(plant.S)] if servo else [])
             )
-            r = ilqg.solve(plant, np.zeros(NX), cost, horizon=0.1, servo=servo)
+            cost = ilqg.Cost(
+                (
+                    ilqg.state_error(0, float(q_mid[0]) + 0.1, 1.0, terminal=True),
+                    ilqg.command_squared(weight=1e-4),
+                )
+            )
+            r = ilqg.solve(plant, x0, cost, horizon=0.1, servo=servo)
             lo, hi = plant.command_bounds
             assert r.states.shape == (11, NX) and r.gains.shape == (10, plant.S, NX)
             assert np.all(r.controls >= lo) and np.all(r.controls <= hi)
@@ -361,7 +372,7 @@ def test_every_plant_solves():
                 r.cost
                 < ilqg.solve(
                     plant,
-                    np.zeros(NX),
+                    x0,
                     cost,
                     horizon=0.1,
                     servo=servo,

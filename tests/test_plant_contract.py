@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from conftest import random_commands, random_points
@@ -196,13 +198,25 @@ def test_dynamics_jacobians_match_finite_differences(plant: Plant) -> None:
         assert fx.shape == (10, nx, nx)
 
 
+def _coriolis(plant: Plant, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """C(q, qdot) qdot of a two-link arm from its parameters (docs/arm.md), written anew."""
+    p = plant.params
+    h = p["m2"] * p["L1"] * p["Lg2"] * np.sin(q[:, 1])
+    return np.stack([-h * qd[:, 1] * (2 * qd[:, 0] + qd[:, 1]), h * qd[:, 0] ** 2], axis=1)
+
+
 def test_euler_step_is_eq30(plant: Plant) -> None:
-    """x_{t+1} = x_t + dt (qdot, (tau - b qdot) / I) for the plain joint dynamics."""
+    """x_{t+1} = x_t + dt (qdot, I^-1 (tau - b qdot)) for the plain joint dynamics; for an arm
+    M(q)^-1 (tau - B qdot - C(q, qdot) qdot)."""
     q, qd, u = random_points(plant, 5, seed=13)
     x = np.concatenate([q, qd], axis=1)
     tau = np.reshape(plant.torque(q, qd, u), (-1, plant.P))
-    Iinv = np.linalg.inv(plant.inertia)
-    qdd = (tau - qd @ plant.damping.T) @ Iinv.T
+    rhs = tau - qd @ plant.damping.T
+    if plant.has_hand:
+        rhs = rhs - _coriolis(plant, q, qd)
+        qdd = np.linalg.solve(plant.mass_matrix(q), rhs[..., None])[..., 0]
+    else:
+        qdd = rhs @ np.linalg.inv(plant.inertia).T
     expect = x + 0.01 * np.concatenate([qd, qdd], axis=1)
     np.testing.assert_allclose(plant.step(x, u, 0.01, "euler"), expect, rtol=1e-13, atol=1e-15)
 
@@ -213,7 +227,8 @@ def test_rk4_converges_at_fourth_order(plant: Plant) -> None:
     u = lo + np.linspace(0.8, 0.3, plant.S) * (hi - lo)  # asymmetric: the joint moves
     # Steps small against the fastest natural period at the start (stiff plants need more).
     K = np.atleast_2d(plant.stiffness(q=x0[: plant.P], u=u))
-    omega = np.sqrt(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(plant.inertia, K)))))
+    M = plant.mass_matrix(x0[: plant.P]) if plant.has_hand else plant.inertia
+    omega = np.sqrt(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(M, K)))))
     n0 = max(20, int(np.ceil(0.2 * omega / 0.25)))
     finals = []
     for n in (n0, 2 * n0, 4 * n0):
@@ -225,7 +240,11 @@ def test_rk4_converges_at_fourth_order(plant: Plant) -> None:
 
 def test_ranges_bracket_dense_samples(plant: Plant) -> None:
     r = plant.ranges()
-    u = random_commands(plant, 500, seed=14, margin=0.0)
+    # Uniform samples and the box's vertices (in six dimensions uniform samples alone stay far
+    # from the corners, where muscle-like plants have their extremes).
+    lo, hi = plant.command_bounds
+    corners = lo + (hi - lo) * np.array(list(itertools.product((0.0, 1.0), repeat=plant.S)))
+    u = np.vstack([random_commands(plant, 500, seed=14, margin=0.0), corners])
     phi = plant.features(u)
     assert np.all(phi >= r.lower - 1e-9) and np.all(phi <= r.upper + 1e-9)
     # the computed extremes are attained (not loose): dense samples come close
@@ -249,8 +268,12 @@ def test_invalid_inputs_raise(plant: Plant) -> None:
         plant.step(np.zeros(2 * plant.P), lo, dt=0.0)
     with pytest.raises(TypeError, match="unknown parameter"):
         type(plant)(not_a_parameter=1.0)
-    with pytest.raises(ValueError, match="inertia"):
-        type(plant)(inertia=-1.0)
+    if plant.has_hand:
+        with pytest.raises(ValueError, match="m1"):
+            type(plant)(m1=-1.0)
+    else:
+        with pytest.raises(ValueError, match="inertia"):
+            type(plant)(inertia=-1.0)
 
 
 def test_newton_reports_non_convergence(plant: Plant) -> None:

@@ -192,7 +192,9 @@ def test_rate_limits_respected(robot):
     rate = 0.4 * (hi - lo)  # per second
     tr = Tracker(robot, TrackerSettings(rate_limit=rate))
     target = robot.features(lo + 0.9 * (hi - lo))
-    res = tr.track(np.tile(target, (3000, 1)), lo + 0.1 * (hi - lo))
+    res = tr.track(
+        np.tile(target, (6000, 1)), lo + 0.1 * (hi - lo)
+    )  # 2 s rate-limited, then settle
     u_all = np.vstack([res.u, res.u_next])
     rates = np.abs(np.diff(u_all, axis=0)) / tr.settings.dt
     assert np.all(rates <= rate * (1 + 1e-9))

@@ -42,6 +42,9 @@ __all__ = [
     "VsaPendulum",
     "command_rate_squared",
     "command_squared",
+    "hand_running_error",
+    "hand_terminal_error",
+    "hand_terminal_speed",
     "hitting_cost",
     "negative_terminal_velocity",
     "pendulum_cost",
@@ -66,7 +69,8 @@ IlqgResult = _core.IlqgResult
 #: Per-iteration record of a solve (IlqgResult.history).
 IlqgHistory = _core.IlqgHistory
 #: The cost basis kinds: terminal_squared_error, terminal_negative, running_squared_error,
-#: command_squared, command_rate_squared, torque_squared.
+#: command_squared, command_rate_squared, torque_squared, and for arms
+#: hand_terminal_squared_error, hand_terminal_velocity, hand_running_squared_error.
 BasisKind = _core.BasisKind
 #: The benchmark "VSA pendulum" (closed-form step derivatives; see bench/README.md).
 VsaPendulum = _core.VsaPendulum
@@ -226,6 +230,63 @@ def terminal_velocity_squared(joint: int = 0, P: int = 1, weight: float = 1.0) -
     Basis
     """
     return Basis("terminal_squared_error", P + joint, 0.0, weight)
+
+
+def hand_terminal_error(axis: int, target: float, weight: float = 1.0) -> Basis:
+    """Terminal hand position error (x_h(T)[axis] - target)^2 of an arm (docs/arm.md).
+
+    Parameters
+    ----------
+    axis : int
+        0 for the hand's x coordinate, 1 for y.
+    target : float
+        Target coordinate [m].
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
+    return Basis("hand_terminal_squared_error", axis, target, weight)
+
+
+def hand_terminal_speed(direction: float, weight: float = 1.0) -> Basis:
+    """Negative terminal hand speed along a direction, -v_h(T) . (cos a, sin a).
+
+    Parameters
+    ----------
+    direction : float
+        Direction angle a of the hit in the plane [rad], from the x axis.
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
+    return Basis("hand_terminal_velocity", -1, direction, weight)
+
+
+def hand_running_error(axis: int, target: float, weight: float = 1.0) -> Basis:
+    """Running hand position error, the integral of (x_h(t)[axis] - target)^2.
+
+    With the axis normal to a straight reach it penalises the lateral deviation.
+
+    Parameters
+    ----------
+    axis : int
+        0 for the hand's x coordinate, 1 for y.
+    target : float
+        Reference coordinate [m].
+    weight : float, optional
+        Weight.
+
+    Returns
+    -------
+    Basis
+    """
+    return Basis("hand_running_squared_error", axis, target, weight)
 
 
 def torque_squared(joint: int = -1, weight: float = 1.0) -> Basis:
@@ -397,16 +458,18 @@ def _steps(horizon: float, dt: float) -> int:
 
 
 def _model(
-    plant: Plant | VsaPendulum, servo: bool, servo_alpha: float
+    plant: Plant | VsaPendulum, servo: bool, servo_alpha: float, force_field: Any = None
 ) -> tuple[Any, int, int, int]:
     """(C++ model, NX, NU, P)."""
     if isinstance(plant, _core.VsaPendulum):
+        if force_field is not None:
+            raise ValueError("force_field needs an arm plant, not the VSA pendulum")
         return plant, 2, 2, 1
     if not isinstance(plant, Plant):
         raise TypeError(
             f"plant must be an impedance_transfer.plants.Plant or ilqg.VsaPendulum, got {type(plant)!r}"
         )
-    dyn = plant.dynamics(servo=servo, servo_alpha=servo_alpha)
+    dyn = plant.dynamics(servo=servo, servo_alpha=servo_alpha, force_field=force_field)
     return dyn, int(dyn.NX), int(dyn.NU), plant.P
 
 
@@ -450,6 +513,7 @@ def solve_batch(
     noise: Noise | None = None,
     u_previous: ArrayLike | None = None,
     threads: int = 0,
+    force_field: Any = None,
 ) -> list[IlqgResult]:
     """Solve one problem per start state, in parallel C++ threads.
 
@@ -470,6 +534,8 @@ def solve_batch(
         ``(B, N, NU)`` one per start state; default: the box midpoint.
     threads : int, optional
         Number of C++ threads; 0 (default) uses all cores.
+    force_field : HandForceField, optional
+        As for :func:`solve`.
 
     Returns
     -------
@@ -484,7 +550,7 @@ def solve_batch(
         If the horizon is not a whole number of positive steps, ``threads`` is negative, or an
         input is misshapen or not finite.
     """
-    model, NX, NU, _ = _model(plant, servo, servo_alpha)
+    model, NX, NU, _ = _model(plant, servo, servo_alpha, force_field)
     if isinstance(model, _core.VsaPendulum):
         dt = model.dt
         method = "euler"
@@ -514,6 +580,7 @@ def solve(
     servo_alpha: float = 25.0,
     noise: Noise | None = None,
     u_previous: ArrayLike | None = None,
+    force_field: Any = None,
 ) -> IlqgResult:
     """Solve one ILQG problem from a start state.
 
@@ -544,6 +611,8 @@ def solve(
         deterministic model).
     u_previous : array_like, optional
         u_{-1} for command-rate costs; default: the rate is counted from t = 1.
+    force_field : HandForceField, optional
+        A hand force field on an arm plant (e.g. :func:`impedance_transfer.arm.divergent_field`).
 
     Returns
     -------
@@ -580,4 +649,5 @@ def solve(
         noise,
         u_previous,
         threads=1,
+        force_field=force_field,
     )[0]

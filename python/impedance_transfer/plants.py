@@ -306,6 +306,9 @@ class Plant:
         ``PlantRole.human`` (a demonstrator) or ``PlantRole.robot``.
     has_servo : bool
         Whether the servo-lag dynamics apply to the commands (``dynamics(servo=True)``).
+    has_hand : bool
+        Whether the plant is a two-link arm (configuration-dependent inertia
+        :meth:`mass_matrix`, hand kinematics :meth:`hand`, :meth:`endpoint_stiffness`).
     has_closed_form : bool
         Whether the equilibrium and stiffness have closed forms (:meth:`closed_form_equilibrium`,
         :meth:`closed_form_stiffness`).
@@ -330,6 +333,7 @@ class Plant:
     info: ClassVar[Any]
     role: ClassVar[Any]
     has_servo: ClassVar[bool]
+    has_hand: ClassVar[bool]
     has_closed_form: ClassVar[bool]
     command_names: ClassVar[tuple[str, ...]]
     command_units: ClassVar[tuple[str, ...]]
@@ -415,8 +419,138 @@ class Plant:
 
     @property
     def inertia(self) -> NDArray[np.float64]:
-        """Link inertia I of eq. (25), shape (P, P) [kg m^2]."""
+        """Link inertia I of eq. (25), shape (P, P) [kg m^2].
+
+        Raises
+        ------
+        NotImplementedError
+            For an arm (``has_hand``), whose inertia depends on the configuration: use
+            :meth:`mass_matrix`.
+        """
+        if self.has_hand:
+            raise NotImplementedError(
+                f"{type(self).__name__} is an arm: its inertia M(q) depends on q, use mass_matrix(q)"
+            )
         return self._impl.inertia
+
+    def _arm(self, what: str) -> Any:
+        if not self.has_hand:
+            raise NotImplementedError(f"{type(self).__name__} has no hand: {what} needs an arm")
+        return getattr(self._impl, what)
+
+    def mass_matrix(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Inertia matrix M(q) of the two-link arm (docs/arm.md).
+
+        Parameters
+        ----------
+        q : array_like, shape (2,) or (N, 2)
+            Joint angles [rad] (shoulder, elbow).
+
+        Returns
+        -------
+        ndarray, shape (2, 2) or (N, 2, 2)
+            M(q) [kg m^2], symmetric positive definite.
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant is not an arm (``has_hand`` false).
+        ValueError
+            If ``q`` has the wrong shape or is not finite.
+        """
+        return self._arm("mass_matrix")(q)
+
+    def hand(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Hand position x(q) = (L1 c1 + L2 c12, L1 s1 + L2 s12) [m], shape (2,) or (N, 2).
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant is not an arm.
+        ValueError
+            If ``q`` has the wrong shape or is not finite.
+        """
+        return self._arm("hand")(q)
+
+    def hand_jacobian(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Hand Jacobian J(q) = dx/dq [m/rad], shape (2, 2) or (N, 2, 2).
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant is not an arm.
+        ValueError
+            If ``q`` has the wrong shape or is not finite.
+        """
+        return self._arm("hand_jacobian")(q)
+
+    def endpoint_stiffness(
+        self, q: ArrayLike, K_q: ArrayLike, force: ArrayLike | None = None
+    ) -> NDArray[np.float64]:
+        """Endpoint stiffness ``K_x = J^-T (K_q - K_g) J^-1`` (docs/arm.md).
+
+        Parameters
+        ----------
+        q : array_like, shape (2,)
+            Joint angles [rad].
+        K_q : array_like, shape (2, 2)
+            Joint stiffness [N m/rad].
+        force : array_like, shape (2,), optional
+            Hand force F [N]; its geometric stiffness ``K_g = d(J' F)/dq`` is subtracted.
+            Default zero (an unloaded hand).
+
+        Returns
+        -------
+        ndarray, shape (2, 2)
+            K_x [N/m].
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant is not an arm.
+        ValueError
+            If the arm is singular at ``q`` (elbow at 0 or pi), or an input is malformed.
+        """
+        fn = self._arm("endpoint_stiffness")
+        try:
+            K = np.asarray(K_q, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(f"K_q must be a real (2, 2) array, got {K_q!r}") from None
+        if K.shape != (2, 2):
+            raise ValueError(f"K_q must have shape (2, 2), got {K.shape}")
+        return fn(q, K.ravel(), force)
+
+    def endpoint_impedance(
+        self, u: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Hand equilibrium and endpoint stiffness at the equilibrium of commands ``u``.
+
+        Parameters
+        ----------
+        u : array_like, shape (S,)
+            Commands inside the command box.
+
+        Returns
+        -------
+        x0 : ndarray, shape (2,)
+            Hand equilibrium x(q0) [m].
+        K_x : ndarray, shape (2, 2)
+            Endpoint stiffness at q0 [N/m] (unloaded hand).
+        q0 : ndarray, shape (2,)
+            Joint equilibrium [rad].
+
+        Raises
+        ------
+        NotImplementedError
+            If the plant is not an arm.
+        ValueError
+            If ``u`` is malformed or outside the box, or the equilibrium is singular.
+        """
+        self._arm("hand")
+        imp = self.impedance(u)
+        q0 = np.asarray(imp.q0, dtype=np.float64)
+        K = np.asarray(imp.K, dtype=np.float64)
+        return self.hand(q0), self.endpoint_stiffness(q0, K), q0
 
     @property
     def damping(self) -> NDArray[np.float64]:
@@ -725,7 +859,11 @@ class Plant:
 
     # -- dynamics --------------------------------------------------------------------------------
     def dynamics(
-        self, servo: bool = False, servo_alpha: float = 25.0, tau_ext: ArrayLike | None = None
+        self,
+        servo: bool = False,
+        servo_alpha: float = 25.0,
+        tau_ext: ArrayLike | None = None,
+        force_field: Any = None,
     ) -> Any:
         """State-space joint dynamics xdot = f(x, u) of eq. (30), optionally with servo lag.
 
@@ -738,17 +876,24 @@ class Plant:
             Servo bandwidth alpha [1/s].
         tau_ext : array_like, optional
             Constant external torque [N m], shape ``(P,)``.
+        force_field : HandForceField, optional
+            A hand force field F_ext(x, xdot) acting through J(q)' F_ext (arms only; see
+            :func:`impedance_transfer.arm.divergent_field`).
 
         Returns
         -------
         object
             The bound C++ dynamics: ``f``, ``f_jacobians``, ``step``, ``step_jacobians``,
-            ``rollout``, ``actuator_torque``, ``NX``, ``NU``.
+            ``rollout``, ``actuator_torque``, ``NX``, ``NU``; for an arm also
+            ``hand_position``, ``hand_velocity`` and ``force_field``.
 
         Raises
         ------
         ValueError
-            If ``servo`` is requested for a plant without a servo-lag model (``has_servo``).
+            If ``servo`` is requested for a plant without a servo-lag model (``has_servo``),
+            or a force field for a plant without a hand.
+        TypeError
+            If ``force_field`` is not a ``HandForceField``.
         """
         cls = self._core_cls.ServoDynamics if servo else self._core_cls.Dynamics
         if cls is None:
@@ -756,6 +901,14 @@ class Plant:
         dyn = cls(self._impl, float(servo_alpha))
         if tau_ext is not None:
             dyn.tau_ext = tau_ext
+        if force_field is not None:
+            if not self.has_hand:
+                raise ValueError(f"{type(self).__name__} has no hand: force_field needs an arm")
+            if not isinstance(force_field, _core.HandForceField):
+                raise TypeError(
+                    f"force_field must be a HandForceField, got {type(force_field).__name__}"
+                )
+            dyn.force_field = force_field
         return dyn
 
     @cached_property
@@ -932,6 +1085,7 @@ def _plant_class(info: Any) -> type[Plant]:
         "info": info,
         "role": info.role,
         "has_servo": info.has_servo,
+        "has_hand": info.has_hand,
         "has_closed_form": hasattr(core_cls, "closed_form_equilibrium"),
         "command_names": tuple(c.name for c in info.commands),
         "command_units": tuple(c.unit for c in info.commands),
