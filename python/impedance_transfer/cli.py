@@ -7,6 +7,7 @@ Commands::
     reproduce human-hitting     Sec. IV-C: learning from human hitting, Fig. 9
     reproduce teleop            Sec. IV-B teleoperation study: Fig. 7
     teleop                      the same command (the same parser) as ``reproduce teleop``
+    sweep CONFIG                a study over a grid of configurations (serial, processes, Ray)
 
 Without a command, ``reproduce table1`` runs on its defaults.
 
@@ -442,8 +443,92 @@ def add_reproduce(sub: argparse._SubParsersAction[Any], common: argparse.Argumen
         sub.choices[alias] = studies.choices[name]  # one parser under both names
 
 
+# -- sweep CONFIG ---------------------------------------------------------------------------
+
+
+def add_sweep(sub: argparse._SubParsersAction[Any], common: argparse.ArgumentParser) -> None:
+    from .sweep.config import shipped_names
+
+    p = sub.add_parser(
+        "sweep",
+        parents=[common],
+        help="run a study over a list or grid of configurations (resumable; serial, local "
+        "processes or Ray)",
+        description="Run the study of a sweep specification over its configurations. Each "
+        "finished configuration is stored under OUT/records by its content hash, so a sweep "
+        "that is stopped and started again runs only the rest. Results: OUT/results.json, "
+        ".csv (and .parquet with pyarrow), and the study's report. Exit status 1 if a "
+        "configuration failed (its error is in the results).",
+    )
+    p.add_argument(
+        "config",
+        metavar="CONFIG",
+        help="sweep specification (.toml), or a shipped one by name: " + ", ".join(shipped_names()),
+    )
+    p.add_argument(
+        "--backend",
+        choices=("serial", "process", "ray"),
+        default="process",
+        help="where the configurations run (default: process)",
+    )
+    p.add_argument(
+        "--address",
+        default=None,
+        help="Ray cluster to connect to (HOST:PORT, ray://HOST:PORT or auto; --backend ray); "
+        "default: start a local cluster",
+    )
+    p.add_argument(
+        "--workers",
+        type=int_at_least(1),
+        default=None,
+        help="worker processes, or CPUs of a local Ray cluster (default: the CPU count)",
+    )
+    p.add_argument("--out", type=output_dir, required=True, help="output folder (the store)")
+    p.add_argument("--quick", action="store_true", help="the specification's reduced sweep")
+    p.add_argument(
+        "--retry-failed", action="store_true", help="run stored failed configurations again"
+    )
+    p.add_argument(
+        "--max-retries",
+        type=int_at_least(0),
+        default=None,
+        help="retries of a configuration whose worker process died (default: the spec's, 2)",
+    )
+    p.add_argument("--no-report", action="store_true", help="write the results table only")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=run_sweep_command, parser=p)
+
+
+def run_sweep_command(args: argparse.Namespace) -> int:
+    from .sweep import load_spec, make_backend, run_sweep
+    from .sweep.registry import resolve_report
+
+    spec = load_spec(args.config, quick=args.quick)
+    retries = spec.max_retries if args.max_retries is None else args.max_retries
+    if args.address is not None and args.backend != "ray":
+        raise InputError("argument --address: only with --backend ray")
+    with make_backend(args.backend, args.workers, args.address, retries) as backend:
+        res = run_sweep(
+            spec, args.out, backend, progress=_progress(args), retry_failed=args.retry_failed
+        )
+    paths = [p for k, p in res.paths.items() if k != "manifest"]
+    report = None if args.no_report else resolve_report(spec.study)
+    if report is not None and res.ok:
+        made = report(res.records, args.out)
+        paths += list(made.values())
+        md = made.get("md")
+        if md is not None:
+            print(md.read_text())
+    print(
+        f"{spec.label}: {len(res.records)} configurations, {res.executed} run, {res.resumed} "
+        f"resumed, {res.failed} failed ({res.seconds:.1f} s)"
+    )
+    _wrote(paths, args.out)
+    return 1 if res.failed else 0
+
+
 # Registered subcommands, in help order.
-SUBCOMMANDS = [add_ranges, add_reproduce]
+SUBCOMMANDS = [add_ranges, add_reproduce, add_sweep]
 
 
 def build_parser() -> argparse.ArgumentParser:

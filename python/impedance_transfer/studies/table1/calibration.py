@@ -499,7 +499,8 @@ def calibrated_robots(
 ) -> tuple[dict[str, Plant], dict[str, Any]]:
     """The two robots of the simulation study, calibrated to ``expert`` (default: the wrist).
 
-    The MACCEPA's kappa and u1 range are computed from the expert's ranges. The SEA is the fit
+    The MACCEPA's kappa and u1 range are computed from the expert's ranges; both robots take
+    the expert's link inertia and damping (Sec. IV-A). The SEA is the fit
     started from the shipped geometry (the solution of ``docs/models.md``; the fit polishes it
     onto the exact targets): from the hardware start Nelder-Mead reaches other exact solutions
     of the coarse objective whose stiffness dips below the target between grid points (see the
@@ -536,7 +537,10 @@ def calibrated_robots(
         raise ValueError(f"q0_target must be positive [rad], got {q0_target!r}")
     sea = _sea_fit(t, float(q0_target))
     mc = calibrate_maccepa(t, expert=e, criterion=maccepa_criterion)
-    robots: dict[str, Plant] = {"edinburgh_sea": sea.plant(), "maccepa": mc.plant()}
+    # Sec. IV-A: "the dynamics parameters (e.g., inertia, damping ...) of the robots are made
+    # identical to those of the human".
+    link = {k: e.params[k] for k in ("inertia", "damping")}
+    robots: dict[str, Plant] = {"edinburgh_sea": sea.plant(**link), "maccepa": mc.plant(**link)}
     record = {
         "targets": mc.targets.as_dict(),
         "maccepa": {

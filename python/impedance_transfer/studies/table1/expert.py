@@ -20,6 +20,7 @@ The regime changes only the expert; the robots are then calibrated to it as in e
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -109,6 +110,7 @@ def fit_wrist_to_cost(
     bracket: tuple[float, float] = (0.004, 0.05),
     settings: ilqg.IlqgSettings | None = None,
     xtol: float = 1e-7,
+    wrist_params: Mapping[str, Any] | None = None,
 ) -> ExpertFit:
     """g_r (both muscles alike) such that the wrist's mean optimal cost over X0 equals target.
 
@@ -127,6 +129,8 @@ def fit_wrist_to_cost(
         ILQG settings.
     xtol : float, optional
         Tolerance on g_r [m].
+    wrist_params : mapping, optional
+        Other ``HumanWrist`` parameters of the fitted wrist (default: the printed ones).
 
     Returns
     -------
@@ -152,7 +156,8 @@ def fit_wrist_to_cost(
     def gap(g: float) -> float:
         nonlocal calls
         calls += 1
-        return mean_optimal_cost(HumanWrist(g_r=[g, g]), X0, task, settings) - target
+        wrist = HumanWrist(**{**dict(wrist_params or {}), "g_r": [g, g]})
+        return mean_optimal_cost(wrist, X0, task, settings) - target
 
     f_lo, f_hi = gap(lo), gap(hi)
     if np.sign(f_lo) == np.sign(f_hi):
@@ -189,6 +194,7 @@ def expert_for(
     task: HittingTask | None = None,
     settings: ilqg.IlqgSettings | None = None,
     target: float = PAPER_EXPERT_COST,
+    wrist_params: Mapping[str, Any] | None = None,
 ) -> tuple[Plant, dict[str, Any]]:
     """The study's expert in ``regime`` and a JSON-ready record of how it was made.
 
@@ -204,6 +210,10 @@ def expert_for(
         ILQG settings of the fit.
     target : float, optional
         The mean cost "paper_cost" fits g_r to.
+    wrist_params : mapping, optional
+        ``HumanWrist`` parameters that replace the printed ones in either regime (for
+        sensitivity studies; "paper_cost" then fits g_r of that wrist, so ``g_r`` here is
+        only allowed with "printed").
 
     Returns
     -------
@@ -215,12 +225,25 @@ def expert_for(
     Raises
     ------
     ValueError
-        If ``regime`` is unknown, or as for :func:`fit_wrist_to_cost`.
+        If ``regime`` is unknown, ``wrist_params`` sets g_r in "paper_cost", or as for
+        :func:`fit_wrist_to_cost`.
     """
+    wp = dict(wrist_params or {})
+    extra = {"wrist_params": wp} if wp else {}
     if regime == "printed":
-        wrist = HumanWrist()
-        return wrist, {"regime": regime, "g_r": list(wrist.params["g_r"])}
+        wrist = HumanWrist(**wp)
+        return wrist, {"regime": regime, "g_r": list(wrist.params["g_r"]), **extra}
     if regime == "paper_cost":
-        fit = fit_wrist_to_cost(target, start_grid(start_deg), task, settings=settings)
-        return HumanWrist(g_r=[fit.g_r, fit.g_r]), {"regime": regime, **fit.as_dict()}
+        if "g_r" in wp:
+            raise ValueError(
+                "wrist_params must not set g_r in the 'paper_cost' regime (it is fitted)"
+            )
+        fit = fit_wrist_to_cost(
+            target, start_grid(start_deg), task, settings=settings, wrist_params=wp
+        )
+        return HumanWrist(**{**wp, "g_r": [fit.g_r, fit.g_r]}), {
+            "regime": regime,
+            **fit.as_dict(),
+            **extra,
+        }
     raise ValueError(f"expert regime must be one of {EXPERT_REGIMES}, got {regime!r}")

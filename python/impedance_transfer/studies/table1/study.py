@@ -136,6 +136,9 @@ class Table1Settings:
         How close to q* [deg] a terminal angle counts as reaching it.
     ilqg_gradient_tolerance : float, optional
         ILQG's projected-gradient tolerance.
+    wrist : dict, optional
+        ``HumanWrist`` parameters that replace the printed ones (``expert.expert_for``; for
+        sensitivity sweeps); default none.
     """
 
     seed: int = 0
@@ -161,6 +164,8 @@ class Table1Settings:
     # warm-started MWAL solves reach the same optimum at either (the line search takes
     # round-off-level steps there); 1e-8 saves their last iterations.
     ilqg_gradient_tolerance: float = 1e-8
+    # HumanWrist parameters replacing the printed ones (sensitivity sweeps); {} = as printed.
+    wrist: dict[str, Any] = field(default_factory=dict)
 
     def resolved(self, name: str) -> Any:
         """The setting ``name`` with None replaced by the expert regime's default.
@@ -382,7 +387,9 @@ def run(settings: Table1Settings | None = None, progress: bool = False) -> Table
 
     # The expert (in its regime) and the robots calibrated to it.
     t0 = time.perf_counter()
-    expert, expert_record = expert_for(s.expert, s.start_deg, task, settings=ils)
+    expert, expert_record = expert_for(
+        s.expert, s.start_deg, task, settings=ils, wrist_params=s.wrist
+    )
     robots, calibration = calibrated_robots(
         s.sea_q0_target, expert, s.resolved("maccepa_calibration")
     )
