@@ -252,27 +252,44 @@ def add_table1(p: argparse.ArgumentParser) -> None:
     _study_options(p, seed_help="seed of the start states")
     p.add_argument(
         "--expert",
-        choices=("printed", "paper-cost"),
-        default="printed",
-        help="the expert wrist, with the paper's printed parameters (default) or "
-        "with g_r fitted to the paper's expert cost -0.026",
+        choices=("paper-cost", "printed"),
+        default="paper-cost",
+        help="the expert wrist: g_r fitted to the paper's expert cost -0.026 (default; the "
+        "single correction of a printed value that best reproduces Table I, "
+        "docs/studies/sweep-parameter-off.md) or the parameters as printed",
+    )
+    p.add_argument(
+        "--no-printed",
+        action="store_true",
+        help="with --expert paper-cost, skip the printed-parameter table run beside it "
+        "(into OUT/printed)",
     )
 
 
 def reproduce_table1(args: argparse.Namespace) -> int:
     from .studies import table1
 
-    s = (
-        table1.Table1Settings.quick(args.seed, expert=args.expert.replace("-", "_"))
-        if args.quick
-        else table1.Table1Settings(seed=args.seed, expert=args.expert.replace("-", "_"))
-    )
-    s.validate()
-    res = table1.run(s, progress=_progress(args))
-    paths = table1.write(res, args.out)
-    print(paths["md"].read_text())
-    log.info("seconds: %s", ", ".join(f"{k} {v:.2f}" for k, v in res.seconds.items()))
-    _wrote(list(paths.values()), args.out)
+    regimes = [args.expert.replace("-", "_")]
+    if regimes[0] == "paper_cost" and not args.no_printed:
+        regimes.append("printed")  # the parameters as printed, beside the corrected expert
+    paths_all: list[Path] = []
+    for i, regime in enumerate(regimes):
+        s = (
+            table1.Table1Settings.quick(args.seed, expert=regime)
+            if args.quick
+            else table1.Table1Settings(seed=args.seed, expert=regime)
+        )
+        s.validate()
+        res = table1.run(s, progress=_progress(args))
+        paths = table1.write(res, args.out if i == 0 else Path(args.out) / regime)
+        if i > 0:
+            print(f"\n## Beside it: the expert with the parameters as printed ({paths['md']})\n")
+        print(paths["md"].read_text())
+        log.info(
+            "seconds (%s): %s", regime, ", ".join(f"{k} {v:.2f}" for k, v in res.seconds.items())
+        )
+        paths_all += list(paths.values())
+    _wrote(paths_all, args.out)
     return 0
 
 

@@ -6,8 +6,9 @@ a Ray cluster. One configuration is one task; every backend calls the same
 - ``process``: a pool of ``workers`` local processes (``concurrent.futures`` with the "spawn"
   start method: the study's C++ extension and its threads are never forked). At most
   ``workers`` tasks are in flight, so when a worker process dies (the pool breaks) the tasks it
-  could have been running are known: they are retried on a fresh pool, up to ``max_retries``
-  times each, then recorded as failed.
+  could have been running are known: they are run again on a fresh pool, one at a time, so that
+  a death is charged to the task that caused it; a task that kills its worker more than
+  ``max_retries`` times is recorded as failed.
 - ``ray``: tasks on a Ray cluster (the optional ``[ray]`` extra): an existing one by
   ``address`` ("auto", "HOST:PORT", "ray://HOST:PORT"), or a local one started for the sweep
   with ``workers`` CPUs and stopped after it. A task whose worker process dies is retried by Ray
@@ -144,47 +145,58 @@ class ProcessBackend(Backend):
     def run(self, tasks: list[Task], done: Done) -> None:
         pool = self._pool or self._fresh_pool()
         queue = list(reversed(tasks))  # pop() from the end keeps the given order
-        attempts: dict[str, int] = {}
+        suspects: list[Task] = []  # in flight when the pool broke: rerun one at a time
+        attempts: dict[str, int] = {}  # submissions
+        deaths: dict[str, int] = {}  # deaths certainly caused by the task (it ran alone)
         running: dict[Future[dict[str, Any]], Task] = {}
-        while queue or running:
-            while queue and len(running) < self.workers:
-                t = queue.pop()
-                attempts[t.key] = attempts.get(t.key, 0) + 1
-                running[pool.submit(execute, t.study, t.key, t.config)] = t
+
+        def submit(t: Task) -> None:
+            attempts[t.key] = attempts.get(t.key, 0) + 1
+            running[pool.submit(execute, t.study, t.key, t.config)] = t
+
+        while queue or suspects or running:
+            # After a break the tasks that were in flight run alone, so that a death is charged
+            # to the task that caused it, not to its neighbours in the pool.
+            if suspects:
+                if not running:
+                    submit(suspects.pop())
+            else:
+                while queue and len(running) < self.workers:
+                    submit(queue.pop())
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
-            broken = False
+            lost: list[Task] = []
             for f in finished:
                 t = running.pop(f)
                 try:
                     rec = f.result()
                 except BrokenProcessPool:
-                    broken = True
-                    self._retry_or_fail(t, attempts, queue, done)
+                    lost.append(t)
                     continue
                 rec["attempts"] = attempts[t.key]
                 done(rec)
-            if broken:
-                # A dead worker breaks the whole pool: every task still in flight is lost with
-                # it and is retried (or recorded) like the one that was running there.
-                for f, t in list(running.items()):
-                    try:
-                        rec = f.result()
-                    except BrokenProcessPool:
-                        self._retry_or_fail(t, attempts, queue, done)
-                    else:
-                        rec["attempts"] = attempts[t.key]
-                        done(rec)
-                running.clear()
-                log.warning("a worker process died; restarting the pool of %d", self.workers)
-                pool = self._fresh_pool()
-
-    def _retry_or_fail(
-        self, t: Task, attempts: dict[str, int], queue: list[Task], done: Done
-    ) -> None:
-        if attempts[t.key] <= self.max_retries:
-            queue.append(t)
-        else:
-            done(_died(t, attempts[t.key], "the worker process died"))
+            if not lost:
+                continue
+            # A dead worker breaks the whole pool: every task still in flight is lost with it.
+            for f, t in list(running.items()):
+                try:
+                    rec = f.result()
+                except BrokenProcessPool:
+                    lost.append(t)
+                else:
+                    rec["attempts"] = attempts[t.key]
+                    done(rec)
+            running.clear()
+            if len(lost) == 1:  # it ran alone, or its neighbours had finished: its own death
+                t = lost[0]
+                deaths[t.key] = deaths.get(t.key, 0) + 1
+                if deaths[t.key] > self.max_retries:
+                    done(_died(t, attempts[t.key], "the worker process died"))
+                else:
+                    suspects.append(t)
+            else:
+                suspects.extend(reversed(lost))
+            log.warning("a worker process died; restarting the pool of %d", self.workers)
+            pool = self._fresh_pool()
 
     def close(self) -> None:
         if self._pool is not None:

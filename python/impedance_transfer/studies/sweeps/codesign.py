@@ -31,11 +31,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ... import ilqg
 from ...hitting import HittingTask, hitting_values, solve_hitting
 from ...mwal import Demonstrations, MWALSettings, mwal
 from ...plants import EdinburghSEA, Maccepa, Plant
 from ...transfer import feature_transfer, inverse_optimal_transfer
-from ..table1 import REGIME_DEFAULTS, ilqg_forward, start_states
+from ..table1 import REGIME_DEFAULTS, Table1Settings, ilqg_forward, start_states
 from ..table1.calibration import calibrated_robots
 from ..table1.expert import expert_for
 
@@ -84,6 +85,8 @@ class ExpertSetup:
         MWAL's learnt weights (pooled).
     task : HittingTask
         The task.
+    settings : IlqgSettings
+        The ILQG settings of the study's solves.
     """
 
     expert: Plant
@@ -93,6 +96,7 @@ class ExpertSetup:
     expert_cost: float
     weights: NDArray[np.float64]
     task: HittingTask
+    settings: ilqg.IlqgSettings
 
 
 @lru_cache(maxsize=4)
@@ -130,13 +134,14 @@ def expert_setup(
         If the regime is unknown.
     """
     task = HittingTask()
+    ils = Table1Settings().ilqg_settings()  # the study's ILQG tolerance
     w_true = np.asarray(task.weights, dtype=float)
     rng = np.random.default_rng(seed)
     X0_demo = start_states(rng, n_demonstrations, (-20.0, 0.0))
     X0 = start_states(rng, n_evaluation, (-20.0, 0.0))
-    wrist, _ = expert_for(expert, (-20.0, 0.0), task)
+    wrist, _ = expert_for(expert, (-20.0, 0.0), task, settings=ils)
     robots, _ = calibrated_robots(None, wrist, str(REGIME_DEFAULTS[expert]["maccepa_calibration"]))
-    demo = solve_hitting(wrist, X0_demo, w_true, task)
+    demo = solve_hitting(wrist, X0_demo, w_true, task, settings=ils)
     a = float(REGIME_DEFAULTS[expert]["alpha"] if alpha is None else alpha)
 
     def bases(X: NDArray[np.float64], U: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -145,10 +150,10 @@ def expert_setup(
     pooled = mwal(
         Demonstrations(demo.states, demo.controls),
         bases,
-        ilqg_forward(wrist, task),
+        ilqg_forward(wrist, task, ils),
         MWALSettings(alpha=a, iterations=mwal_iterations, convention="cost"),
     )
-    ev = solve_hitting(wrist, X0, w_true, task)
+    ev = solve_hitting(wrist, X0, w_true, task, settings=ils)
     return ExpertSetup(
         expert=wrist,
         robots={k: dict(r.params) for k, r in robots.items()},
@@ -157,6 +162,7 @@ def expert_setup(
         expert_cost=float(np.mean(ev.cost)),
         weights=np.asarray(pooled.weights, dtype=float),
         task=task,
+        settings=ils,
     )
 
 
@@ -257,7 +263,7 @@ def design_task(
         feature_transfer(st.expert, plant, st.expert_controls[i], st.X0[i], task, robot)
         for i in range(n)
     ]
-    io = inverse_optimal_transfer(plant, st.X0, st.weights, task, robot)
+    io = inverse_optimal_transfer(plant, st.X0, st.weights, task, robot, settings=st.settings)
     warm = np.stack([t.controls for t in io])
     best = inverse_optimal_transfer(
         plant, st.X0, np.asarray(task.weights), task, robot, u_init=warm

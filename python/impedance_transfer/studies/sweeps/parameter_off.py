@@ -258,8 +258,19 @@ def _log_ratio(name: str, value: float) -> float:
 
 
 def _table1(changes: Mapping[str, float], quick: bool, seed: int) -> dict[str, Any]:
-    """Table I with the changed expert, the paper's alpha and the torque-matched MACCEPA."""
+    """Table I with the changed expert, the paper's alpha and the torque-matched MACCEPA; a
+    study that cannot be set up for that expert (e.g. no valid robot calibration) is recorded
+    as ``{"error": ...}`` beside the expert's behaviour."""
     wrist, task = apply_changes(changes)
+    try:
+        return _table1_run(wrist, task, quick, seed)
+    except (ValueError, RuntimeError) as e:
+        return {"error": f"{type(e).__name__}: {e}"}
+
+
+def _table1_run(
+    wrist: dict[str, Any], task: dict[str, Any], quick: bool, seed: int
+) -> dict[str, Any]:
     r = table1_task(
         seed=seed,
         expert="printed",
@@ -554,7 +565,9 @@ def _candidate_row(
         "back_swing": beh["back_swing"],
         "fig5_like": beh["fig5_like"],
     }
-    if t1:
+    if t1 and "error" in t1:
+        row["table1_error"] = t1["error"]
+    elif t1:
         row["claims_held"] = int(sum(t1["claims"].values()))
         row["claims_total"] = len(t1["claims"])
         row["paper_distance"] = t1["paper_distance"]
