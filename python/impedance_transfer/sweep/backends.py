@@ -272,7 +272,7 @@ class RayBackend(Backend):
             "ray: %s cluster with %d CPU(s) on %d node(s)",
             "a local" if address is None else f"the {address}",
             self.workers,
-            len([n for n in ray.nodes() if n.get("Alive")]),
+            len([n for n in ray.nodes() if n.get("Alive")]),  # type: ignore[no-untyped-call]
         )
 
     def run(self, tasks: list[Task], done: Done) -> None:

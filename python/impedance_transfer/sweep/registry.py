@@ -52,7 +52,7 @@ def _load(ref: str, what: str) -> Callable[..., Any]:
         raise ValueError(f"cannot load {what} {ref!r}: {e}") from None
     if not callable(fn):
         raise ValueError(f"{what} {ref!r} is not callable")
-    return fn  # type: ignore[no-any-return]
+    return fn
 
 
 def resolve(study: str) -> Callable[..., dict[str, Any]]:

@@ -288,8 +288,17 @@ def design_task(
 # -- report -----------------------------------------------------------------------------------
 
 
+#: A design whose stiffness goes negative somewhere in its command box (springs in compression
+#: past the geometry's fold) is unstable there; it is reported but not ranked.
+K_MIN_VALID = -1e-6
+
+
 def _ok(records: list[dict[str, Any]], robot: str) -> list[dict[str, Any]]:
     return [r for r in records if r["status"] == "ok" and r["config"].get("robot") == robot]
+
+
+def _valid(record: dict[str, Any]) -> bool:
+    return bool(record["result"]["ranges"]["k"][0] >= K_MIN_VALID)
 
 
 def _pareto(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.int64]:
@@ -305,7 +314,8 @@ def _pareto(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.int64]
 
 def best_designs(records: list[dict[str, Any]], n: int = 5) -> dict[str, Any]:
     """Per robot: the calibrated design's scores and the ``n`` best designs by the
-    inverse-optimal and by the feature route.
+    inverse-optimal and by the feature route (among those with a non-negative stiffness over
+    the command box).
 
     Parameters
     ----------
@@ -317,8 +327,8 @@ def best_designs(records: list[dict[str, Any]], n: int = 5) -> dict[str, Any]:
     Returns
     -------
     dict
-        robot -> {"count", "failed", "calibrated" (or None), "inverse_optimal", "feature"
-        (lists of {"config", "result"})}.
+        robot -> {"count", "negative_stiffness" (designs not ranked), "failed", "calibrated"
+        (or None), "inverse_optimal", "feature" (lists of {"config", "result"})}.
     """
     out: dict[str, Any] = {}
     for robot in DESIGN_PARAMETERS:
@@ -330,13 +340,14 @@ def best_designs(records: list[dict[str, Any]], n: int = 5) -> dict[str, Any]:
         )
         block: dict[str, Any] = {
             "count": len(rs),
+            "negative_stiffness": sum(1 for r in rs if not _valid(r)),
             "failed": sum(
                 1 for r in records if r["status"] != "ok" and r["config"].get("robot") == robot
             ),
             "calibrated": None if cal is None else cal["result"],
         }
         for route in ("inverse_optimal", "feature"):
-            top = sorted(rs, key=lambda r: r["result"][route]["mean"])[:n]
+            top = sorted(filter(_valid, rs), key=lambda r: r["result"][route]["mean"])[:n]
             block[route] = [{"config": r["config"], "result": r["result"]} for r in top]
         out[robot] = block
     return out
@@ -357,7 +368,11 @@ def markdown(best: dict[str, Any]) -> str:
     lines = ["# Robot co-design", ""]
     for robot, b in best.items():
         units = DESIGN_PARAMETERS[robot]
-        lines += [f"## {robot} ({b['count']} designs, {b['failed']} failed)", ""]
+        lines += [
+            f"## {robot} ({b['count']} designs, {b['failed']} failed, "
+            f"{b['negative_stiffness']} with a negative stiffness in the box, not ranked)",
+            "",
+        ]
         if b["calibrated"] is not None:
             c = b["calibrated"]
             lines += [
@@ -423,7 +438,13 @@ def plot(records: list[dict[str, Any]], path: Path) -> Path:
         fe = np.array([r["result"]["feature"]["mean"] for r in rs])
         ax.plot(tau, fe, "x", color="tab:orange", alpha=0.5, ms=4, label="feature route")
         ax.plot(tau, io, ".", color="tab:blue", alpha=0.6, ms=5, label="inverse-optimal route")
-        front = _pareto(tau, io)
+        ok = np.array([_valid(r) for r in rs])
+        if (~ok).any():
+            ax.plot(
+                tau[~ok], io[~ok], ".", color="0.6", ms=5, label="negative stiffness (not ranked)"
+            )
+        idx = np.flatnonzero(ok)
+        front = idx[_pareto(tau[ok], io[ok])]
         ax.plot(
             tau[front], io[front], "-", color="tab:blue", lw=1.2, label="Pareto front (inv. opt.)"
         )

@@ -173,6 +173,8 @@ def apply_changes(changes: Mapping[str, float]) -> tuple[dict[str, Any], dict[st
             weights["w1 w2 w3".split().index(name)] = v
     if weights != list(_TASK.weights):
         task["weights"] = weights
+    if "horizon" in task and "dt" in task:  # both changed: dt = T / N, N whole
+        task["dt"] = round(task["horizon"] / max(1, round(task["horizon"] / task["dt"])), 12)
     return wrist, task
 
 
