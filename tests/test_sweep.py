@@ -326,6 +326,9 @@ def test_cli_sweep_exit_status(tmp_path: Path, capsys: pytest.CaptureFixture[str
         (["sweep", "codesign", "--backend", "mpi", "--out", out], "--backend"),
     ):
         capsys.readouterr()
-        code = cli.main(argv)
+        try:
+            code = cli.main(argv)
+        except SystemExit as e:  # argparse's own errors
+            code = e.code
         err = capsys.readouterr().err
         assert code == 2 and match in err and len(err.strip().splitlines()) == 1, err

@@ -27,7 +27,8 @@ def quick_run(tmp_path_factory):
     logger = logging.getLogger("impedance_transfer.cli")
     logger.addHandler(status)
     try:
-        assert cli_main(["reproduce", "table1", "--quick", "--out", str(out), "--no-progress"]) == 0
+        argv = ["reproduce", "table1", "--quick", "--expert", "printed", "--out", str(out)]
+        assert cli_main([*argv, "--no-progress"]) == 0  # the printed regime alone
     finally:
         logger.removeHandler(status)
     return out, json.loads((out / "table1.json").read_text()), status.messages

@@ -127,9 +127,9 @@ class ProcessBackend(Backend):
     def __init__(
         self, workers: int | None = None, max_retries: int = 2, start_method: str = "spawn"
     ) -> None:
-        self.workers = int(workers or os.cpu_count() or 1)
-        if self.workers < 1:
+        if workers is not None and int(workers) < 1:
             raise ValueError(f"workers must be >= 1, got {workers!r}")
+        self.workers = int(workers or os.cpu_count() or 1)
         if max_retries < 0:
             raise ValueError(f"max_retries must be >= 0, got {max_retries!r}")
         self.max_retries = int(max_retries)
