@@ -83,6 +83,9 @@ void bind_types(py::module_& m) {
           "gains", [](py::object self) { return stack_view(self.cast<const R&>().gains, self); },
           "(N, NU, NX) feedback gains L_t")
       .def_readonly("feedforward", &R::feedforward, "(N, NU)")
+      .def_readonly("noise_weights", &R::noise_weights,
+                    "(N, NU) weights W of the expected cost: expected_cost = cost + sum W (a + m "
+                    "u)^2 (zeros without noise)")
       .def_property_readonly(
           "gains_previous_command",
           [](py::object self) -> py::object {
@@ -98,10 +101,14 @@ void bind_types(py::module_& m) {
       .def_property_readonly("converged", &R::converged)
       .def_readonly("iterations", &R::iterations)
       .def_readonly("cost", &R::cost, "deterministic cost of the nominal trajectory")
-      .def_readonly("expected_cost", &R::expected_cost, "cost + noise term")
+      .def_readonly("expected_cost", &R::expected_cost,
+                    "cost + noise term: the second-order expected cost of the policy "
+                    "controls[t] + gains[t] (x - states[t]) under the noise")
       .def_readonly("mu", &R::mu)
       .def_readonly("projected_gradient", &R::projected_gradient)
       .def_readonly("backward_failures", &R::backward_failures)
+      .def_readonly("noise_updates", &R::noise_updates,
+                    "outer updates of the noise weights (0 without noise)")
       .def_readonly("solve_time_s", &R::solve_time_s)
       .def_readonly("dt", &R::dt, "time step [s]")
       .def_readonly("history", &R::history)

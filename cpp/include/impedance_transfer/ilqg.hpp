@@ -9,8 +9,16 @@
 //   - optional second-order dynamics terms V_x . F_zz (full DDP),
 //   - control-multiplicative (signal-dependent) noise
 //       u_noisy = u + diag(sigma_add + sigma_mult .* u) eps,  eps ~ N(0, I):
-//     the expected cost to second order adds 0.5 tr(V_xx' B C C' B') per step,
-//     which enters Q_u, Q_uu (so the gains account for it); zero noise = iLQR.
+//     the expected cost of the closed-loop policy to second order is
+//       Phi(U; W) = J(U) + sum_t sum_k W_tk (a_k + m_k u_tk)^2,
+//     W_t = 0.5 diag(Q_uu,t) from the value function of the policy at the
+//     nominal U (add_noise). The solution is a fixed point (Todorov & Li
+//     2005): U optimal for Phi(.; W) with W = W(U). The weights are frozen
+//     while the nominal is optimised for them (a fixed objective: line search
+//     and convergence tests compare values of one function) and then moved
+//     towards W(U) with a relaxation (update_noise_weights); converged means
+//     the projected gradient of Phi(.; W(U)) at U is below tolerance. Zero
+//     noise = iLQR/DDP, untouched by all of this.
 //
 // Time convention: x_{t+1} = F(x_t, u_t), t = 0..N-1, running costs on
 // (x_t, u_t), terminal cost on x_N (cost.hpp).
@@ -151,6 +159,7 @@ struct IlqgInfo {
   double mu = 0;
   double projected_gradient = 0;  // || u - clamp(u - dJ/du) ||_inf at the solution
   int backward_failures = 0;
+  int noise_updates = 0;  // refreshes of the noise weights W(U) (noise only)
   double solve_time_s = 0;
   std::vector<IlqgIteration> history;
 };
@@ -161,7 +170,8 @@ struct IlqgResult {
   std::vector<Vec<double, NU>> controls;   // u_0..u_{N-1}
   std::vector<Mat<double, NU, NX>> gains;  // L_t: u = u_t + L_t (x - x_t)
   std::vector<Vec<double, NU>> feedforward;
-  std::vector<double> psi;  // per-basis values (MWAL)
+  std::vector<Vec<double, NU>> noise_weights;  // W_t of the expected cost (0 without noise)
+  std::vector<double> psi;                     // per-basis values (MWAL)
   IlqgInfo info;
 };
 
@@ -335,6 +345,17 @@ class IlqgSolver {
       finish(&r, t_start, false);
       return r;
     }
+    const bool noisy = p.noise.active();
+    // With noise the objective is the expected cost Phi(U; W) with the weights
+    // W = W(U) of the nominal (add_noise); W is frozen between refreshes.
+    double pg_fixed = 0.0;     // projected gradient of Phi(.; W(U)) at U (noise only)
+    bool inner_small = false;  // the last step was full and changed Phi(.; W) by round-off
+    if (noisy) {
+      beta_ = 1.0;
+      have_residual_ = false;
+      pg_fixed = update_noise_weights();
+      J_ = nominal_cost();
+    }
     double mu = s.mu_init, delta = 1.0;
     int stall = 0;
     bool full_step_taken = true;  // by the last accepted iteration
@@ -354,12 +375,31 @@ class IlqgSolver {
         }
         continue;
       }
-      // The expected objective of the nominal under the freshly computed noise
-      // weights (without noise it is the cost J_ already known).
-      if (p.noise.active()) J_ = nominal_cost();
       h.gradient = pg_;
       h.expected_reduction = -(dV_[0] + dV_[1]);
-      if (h.gradient <= s.gradient_tolerance) {
+      if (noisy) {
+        // Outer step on the weights once the nominal is (nearly) optimal for
+        // the frozen ones: a solution when it is stationary for its own
+        // weights W(U) too, or when neither the last full step nor the
+        // refresh changes Phi.
+        if (inner_small || h.gradient <= s.gradient_tolerance ||
+            h.gradient <= kInnerFraction * pg_fixed) {
+          ++info.noise_updates;
+          const double J_frozen = J_;
+          pg_fixed = update_noise_weights(&J_fixed_);
+          J_ = nominal_cost();
+          h.cost = J_;
+          info.history.push_back(h);
+          if (pg_fixed <= s.gradient_tolerance ||
+              (inner_small &&
+               std::abs(J_fixed_ - J_frozen) <= s.cost_tolerance * (1.0 + std::abs(J_)))) {
+            info.status = IlqgStatus::Converged;
+            break;
+          }
+          inner_small = false;
+          continue;
+        }
+      } else if (h.gradient <= s.gradient_tolerance) {
         h.cost = J_;
         info.history.push_back(h);
         info.status = IlqgStatus::Converged;
@@ -410,10 +450,12 @@ class IlqgSolver {
         h.accepted = true;
         h.cost = J_;
         info.history.push_back(h);
-        if (alpha == 1.0 && std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(J_))) {
+        const bool small = std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(J_));
+        if (!noisy && alpha == 1.0 && small) {
           info.status = IlqgStatus::Converged;
           break;
         }
+        inner_small = alpha == 1.0 && small;
       } else {
         increase(&mu, &delta);
         h.cost = J_;
@@ -445,6 +487,8 @@ class IlqgSolver {
     k_.resize(N);
     K_.resize(N);
     W_.resize(N);
+    Wprev_.resize(N);
+    R_.resize(N);
     qp_.resize(N);
   }
 
@@ -456,6 +500,53 @@ class IlqgSolver {
     *delta = std::min(1.0 / s_->mu_factor, *delta / s_->mu_factor);
     *mu = *mu * *delta;
     if (*mu < s_->mu_min) *mu = 0.0;
+  }
+
+  // The noise weights of the nominal, W(U) = 0.5 diag(Q_uu) of a backward pass
+  // at U with the smallest regulariser of 0, mu_min, 10 mu_min, ... for which
+  // Q_uu is positive definite on the free set (the same ladder as the final
+  // gains): a function of U alone, so that Phi(U; W(U)) is a well-defined
+  // expected cost. Leaves that pass's policy (k_, K_), pg_ and dV_.
+  bool refresh_noise_weights() {
+    refresh_weights_ = true;
+    bool done = backward_pass(0.0);
+    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
+    refresh_weights_ = false;
+    return done;
+  }
+
+  // One step of the fixed-point iteration on the weights: W <- W + beta (W(U) - W),
+  // with the relaxation beta from the last two residuals r = W(U) - W (in the
+  // metric of their effect on Phi, weights g^2 = (a + m u)^2): along r the
+  // damped map multiplies it by rho = 1 - beta + beta lambda, so lambda, the
+  // undamped map's factor, follows from the observed rho, and beta = 1 / (1 -
+  // lambda) removes that component (Irons & Tuck 1969, Aitken's delta^2 for
+  // vectors). It turns the period-2 oscillation of plain refreshes (lambda
+  // near -1 where the gains and the noise weights of neighbouring steps
+  // react to each other) into convergence. Returns the projected gradient of
+  // Phi(.; W(U)) at U, the residual of the fixed point; *J_fixed = Phi(U; W(U)).
+  double update_noise_weights(double* J_fixed = nullptr) {
+    for (int t = 0; t < N_; ++t) Wprev_[t] = W_[t];
+    refresh_noise_weights();
+    const double pg_fixed = pg_;
+    if (J_fixed) *J_fixed = nominal_cost();
+    double rr = 0.0, rp = 0.0;
+    for (int t = 0; t < N_; ++t) {
+      const ControlVec g2 = p_->noise.scale(U_[t]).cwiseAbs2();
+      const ControlVec r = W_[t] - Wprev_[t];
+      rr += g2.dot(r.cwiseAbs2());
+      rp += g2.dot(r.cwiseProduct(R_[t]));
+      R_[t] = r;
+    }
+    if (have_residual_ && rr_prev_ > 0.0) {
+      const double rho = rp / rr_prev_;
+      const double lambda = (rho - 1.0 + beta_) / beta_;
+      beta_ = lambda < 0.0 ? std::max(kBetaMin, 1.0 / (1.0 - lambda)) : 1.0;
+    }
+    have_residual_ = true;
+    rr_prev_ = rr;
+    for (int t = 0; t < N_; ++t) W_[t] = Wprev_[t] + beta_ * R_[t];
+    return pg_fixed;
   }
 
   double noise_cost(const ControlVec& u, const ControlVec& W) const {
@@ -510,11 +601,14 @@ class IlqgSolver {
   // Noise term of step t. The applied command u + C(u) eps, C = diag(a + m .* u), enters
   // both the running cost and the dynamics, so to second order the expected cost-to-go
   // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
-  // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu]). W is frozen for the line search and its
-  // u-dependence through C(u) is added to Q_u, Q_uu (Todorov & Li 2005).
+  // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu], before this step's own noise term). A
+  // refreshing pass (refresh_weights_) computes W(U) so; every other pass reads the frozen
+  // W_. Either way the term's u-dependence through C(u) is added to Q_u, Q_uu
+  // (Todorov & Li 2005).
   void add_noise(int t, QExpansion<NX, NU>* q) {
     const auto& nz = p_->noise;
-    for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
+    if (refresh_weights_)
+      for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
     const ControlVec g = nz.scale(U_[t]);
     for (int k = 0; k < NU; ++k) {
       q->Qu[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
@@ -570,13 +664,17 @@ class IlqgSolver {
       // K = -Q_uu,ff^-1 Q_ux,f on the free rows, 0 on the clamped ones (the
       // masked factor; not factored at all when every command is clamped).
       double K[NU][NX];
-      bool any_free = false;
-      for (int u = 0; u < NU; ++u) any_free = any_free || ws.free[u] != 0.0;
-      for (int j = 0; j < NX; ++j) {
-        double c[NU];
-        for (int u = 0; u < NU; ++u) c[u] = ws.free[u] != 0.0 ? q.Qux[u][j] : 0.0;
-        if (any_free) ws.llt.solve_in_place(c);
-        for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+      if (refresh_weights_) {
+        if (!nominal_gains(H, q, K)) return false;
+      } else {
+        bool any_free = false;
+        for (int u = 0; u < NU; ++u) any_free = any_free || ws.free[u] != 0.0;
+        for (int j = 0; j < NX; ++j) {
+          double c[NU];
+          for (int u = 0; u < NU; ++u) c[u] = ws.free[u] != 0.0 ? q.Qux[u][j] : 0.0;
+          if (any_free) ws.llt.solve_in_place(c);
+          for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+        }
       }
       for (int u = 0; u < NU; ++u) {
         k_[t][u] = k[u];
@@ -586,6 +684,24 @@ class IlqgSolver {
     }
     pg_ = pg;
     dV_ = {dV0, dV1};
+    return true;
+  }
+
+  // Gains of the policy whose expected cost the noise weights W(U) describe:
+  // the LQG feedback K = -Q_uu^-1 Q_ux on every command (Todorov & Li 2005),
+  // the box acting on the nominal only. Gains zeroed on the commands the
+  // step's box QP clamps would make W, and so the expected cost, jump with
+  // every change of that active set, and the weights would never settle.
+  bool nominal_gains(const double (&H)[NU][NU], const QExpansion<NX, NU>& q,
+                     double (&K)[NU][NX]) const {
+    SmallCholesky<NU> llt;
+    if (!llt.compute(H)) return false;
+    for (int j = 0; j < NX; ++j) {
+      double c[NU];
+      for (int u = 0; u < NU; ++u) c[u] = q.Qux[u][j];
+      llt.solve_in_place(c);
+      for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+    }
     return true;
   }
 
@@ -660,8 +776,10 @@ class IlqgSolver {
       // Gains at the final nominal: unregularised when Q_uu allows (the exact
       // sensitivity of the optimal control in DDP mode), else the smallest mu that works.
       double mu = 0.0;
+      refresh_weights_ = true;  // with noise: the weights W(U) of the final nominal
       bool done = backward_pass(mu);
       for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
+      refresh_weights_ = false;
       if (!done) {
         for (int t = 0; t < N; ++t) K_[t].setZero();
       }
@@ -679,6 +797,7 @@ class IlqgSolver {
     r->controls = U_;
     r->gains = std::vector<Mat<double, NU, NX>>(K_.begin(), K_.end());
     r->feedforward = std::vector<ControlVec>(k_.begin(), k_.end());
+    r->noise_weights = std::vector<ControlVec>(W_.begin(), W_.end());
     r->psi = basis_values(model_, p_->cost, X_, U_);
     info.solve_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -698,7 +817,15 @@ class IlqgSolver {
   TrajectoryExpansion<Model> Dn_;      // along the candidate Xn_, Un_ of a full step
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
-  std::vector<ControlVec> W_;  // noise weights 0.5 diag(Q_uu) per step
+  std::vector<ControlVec> W_;          // noise weights 0.5 diag(Q_uu) per step
+  bool refresh_weights_ = false;       // backward_pass recomputes W_ (else reads it)
+  std::vector<ControlVec> Wprev_, R_;  // weights before the refresh, residual W(U) - W
+  double beta_ = 1.0, rr_prev_ = 0.0, J_fixed_ = 0.0;
+  bool have_residual_ = false;
+  static constexpr double kBetaMin = 0.05;
+  // The weights are refreshed once the gradient for the frozen ones is below
+  // this fraction of the fixed-point residual (an inexact outer iteration).
+  static constexpr double kInnerFraction = 0.1;
   std::vector<BoxQpWorkspace<NU>> qp_;
 };
 

@@ -38,6 +38,7 @@ struct IlqgSolution {
   RowMatrix controls;                  // (N, NU)
   MatrixStack gains;                   // (N, NU, NX)
   RowMatrix feedforward;               // (N, NU)
+  RowMatrix noise_weights;             // (N, NU) W_t of the expected cost (0 without noise)
   MatrixStack gains_previous_command;  // (N, NU, NU) with a command-rate cost, else empty
   Eigen::VectorXd psi;                 // per-basis values (MWAL, eqs. 20-23)
   Eigen::VectorXd lower, upper;        // the command box the policy clamps to
@@ -45,6 +46,7 @@ struct IlqgSolution {
   int iterations = 0;
   double cost = 0, expected_cost = 0, mu = 0, projected_gradient = 0, solve_time_s = 0;
   int backward_failures = 0;
+  int noise_updates = 0;  // outer updates of the noise weights
   double dt = 0;
   IlqgHistory history;
 
@@ -123,6 +125,7 @@ IlqgSolution to_solution(const IlqgResult<NX, NU>& r, const IlqgProblem<NX, NU>&
   s.states.resize(N + 1, nx_base);
   s.controls.resize(N, NU);
   s.feedforward.resize(N, NU);
+  s.noise_weights.resize(N, NU);
   s.gains = MatrixStack(N, NU, nx_base);
   if (nx_base < NX) s.gains_previous_command = MatrixStack(N, NU, NX - nx_base);
   for (Eigen::Index t = 0; t <= N; ++t)
@@ -131,6 +134,7 @@ IlqgSolution to_solution(const IlqgResult<NX, NU>& r, const IlqgProblem<NX, NU>&
     for (int k = 0; k < NU; ++k) {
       s.controls(t, k) = r.controls[t][k];
       s.feedforward(t, k) = r.feedforward[t][k];
+      s.noise_weights(t, k) = r.noise_weights[t][k];
     }
     s.gains.set(t, r.gains[t].leftCols(nx_base));
     if (nx_base < NX) s.gains_previous_command.set(t, r.gains[t].rightCols(NX - nx_base));
@@ -145,6 +149,7 @@ IlqgSolution to_solution(const IlqgResult<NX, NU>& r, const IlqgProblem<NX, NU>&
   s.mu = r.info.mu;
   s.projected_gradient = r.info.projected_gradient;
   s.backward_failures = r.info.backward_failures;
+  s.noise_updates = r.info.noise_updates;
   s.solve_time_s = r.info.solve_time_s;
   s.dt = p.cost.dt;
   const auto& h = r.info.history;
