@@ -680,7 +680,14 @@ class IlqgSolver {
         k_[t][u] = k[u];
         for (int j = 0; j < NX; ++j) K_[t](u, j) = K[u][j];
       }
-      value_update<NX, NU>(q, k, K, &V, &dV0, &dV1);
+      if (refresh_weights_) {
+        // The value of the nominal's own policy u = u_t + K (x - x_t), without the step k:
+        // then V_xx, and so W(U), is the curvature of its closed-loop cost-to-go.
+        const double none[NU] = {};
+        value_update<NX, NU>(q, none, K, &V, &dV0, &dV1);
+      } else {
+        value_update<NX, NU>(q, k, K, &V, &dV0, &dV1);
+      }
     }
     pg_ = pg;
     dV_ = {dV0, dV1};
