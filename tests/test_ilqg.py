@@ -228,17 +228,19 @@ def _pendulum_jac(x, u):
 
 # -- signal-dependent noise -----------------------------------------------------------------------
 def _pendulum_mc(r, noise: ilqg.Noise, n: int, seed: int) -> np.ndarray:
-    """Monte Carlo costs of the closed-loop policy with u_noisy = u + (a + m u) eps."""
+    """Monte Carlo costs of the closed-loop policy with u_noisy = u + (a + m u) eps.
+
+    The policy is u = controls[t] + gains[t] (x - states[t]) with its feedback unclamped,
+    the policy whose second-order expected cost the solver reports (docs/noisy-ilqg.md).
+    """
     rng = np.random.default_rng(seed)
-    model = ilqg.VsaPendulum()
-    lo, hi = np.array(model.lower), np.array(model.upper)
     add = np.broadcast_to(np.asarray(noise.additive, dtype=float), (2,))
     mul = np.broadcast_to(np.asarray(noise.multiplicative, dtype=float), (2,))
     N = len(r.controls)
     X = np.tile(r.states[0], (n, 1))
     J = np.zeros(n)
     for t in range(N):
-        u = r.policy(t, X, lo, hi)
+        u = r.controls[t] + (X - r.states[t]) @ r.gains[t].T
         u = u + (add + mul * u) * rng.standard_normal((n, 2))
         q, v = X[:, 0], X[:, 1]
         J += (q - 1) ** 2 + 0.1 * v**2 + 0.01 * np.sum(u**2, axis=1)

@@ -1356,7 +1356,7 @@ class IlqgResult:
     @property
     def expected_cost(self) -> float:
         """
-        cost + noise term
+        cost + noise term: the second-order expected cost of the policy controls[t] + gains[t] (x - states[t]) under the noise
         """
     @property
     def feedforward(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
@@ -1387,6 +1387,16 @@ class IlqgResult:
     @property
     def mu(self) -> float:
         ...
+    @property
+    def noise_updates(self) -> int:
+        """
+        outer updates of the noise weights (0 without noise)
+        """
+    @property
+    def noise_weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N, NU) weights W of the expected cost: expected_cost = cost + sum W (a + m u)^2 (zeros without noise)
+        """
     @property
     def projected_gradient(self) -> float:
         ...

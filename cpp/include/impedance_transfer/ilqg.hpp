@@ -508,10 +508,9 @@ class IlqgSolver {
   // gains): a function of U alone, so that Phi(U; W(U)) is a well-defined
   // expected cost. Leaves that pass's policy (k_, K_), pg_ and dV_.
   bool refresh_noise_weights() {
-    refresh_weights_ = true;
-    bool done = backward_pass(0.0);
-    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
-    refresh_weights_ = false;
+    bool done = backward_pass<true>(0.0);
+    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0)
+      done = backward_pass<true>(mu);
     return done;
   }
 
@@ -602,12 +601,13 @@ class IlqgSolver {
   // both the running cost and the dynamics, so to second order the expected cost-to-go
   // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
   // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu], before this step's own noise term). A
-  // refreshing pass (refresh_weights_) computes W(U) so; every other pass reads the frozen
+  // refreshing pass (Refresh) computes W(U) so; every other pass reads the frozen
   // W_. Either way the term's u-dependence through C(u) is added to Q_u, Q_uu
   // (Todorov & Li 2005).
+  template <bool Refresh>
   void add_noise(int t, QExpansion<NX, NU>* q) {
     const auto& nz = p_->noise;
-    if (refresh_weights_)
+    if constexpr (Refresh)
       for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
     const ControlVec g = nz.scale(U_[t]);
     for (int k = 0; k < NU; ++k) {
@@ -618,6 +618,9 @@ class IlqgSolver {
 
   // Also computes the projected gradient of the nominal (pg_), whose adjoint
   // recursion reads the same A, B, l per step.
+  // Refresh: the pass that computes the noise weights W(U) of the nominal
+  // (refresh_noise_weights); otherwise the frozen W_ are read.
+  template <bool Refresh = false>
   bool backward_pass(double mu) {
     ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
     for (int i = 0; i < NX; ++i) {
@@ -639,7 +642,7 @@ class IlqgSolver {
     for (int t = N_ - 1; t >= 0; --t) {
       const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
       q_expansion<NX, NU>(V, A[t], B[t], L[t], lh, Fzz ? Fzz + t : nullptr, &q);
-      if (noisy) add_noise(t, &q);
+      if (noisy) add_noise<Refresh>(t, &q);
       pg = std::max(pg, adjoint_step(t, lam));
       // The step's box QP on k: min 0.5 k'(Q_uu + mu I)k + Q_u'k, lower <= u + k <= upper.
       double H[NU][NU], lo[NU], hi[NU], k[NU];
@@ -664,7 +667,7 @@ class IlqgSolver {
       // K = -Q_uu,ff^-1 Q_ux,f on the free rows, 0 on the clamped ones (the
       // masked factor; not factored at all when every command is clamped).
       double K[NU][NX];
-      if (refresh_weights_) {
+      if constexpr (Refresh) {
         if (!nominal_gains(H, q, K)) return false;
       } else {
         bool any_free = false;
@@ -680,7 +683,7 @@ class IlqgSolver {
         k_[t][u] = k[u];
         for (int j = 0; j < NX; ++j) K_[t](u, j) = K[u][j];
       }
-      if (refresh_weights_) {
+      if constexpr (Refresh) {
         // The value of the nominal's own policy u = u_t + K (x - x_t), without the step k:
         // then V_xx, and so W(U), is the curvature of its closed-loop cost-to-go.
         const double none[NU] = {};
@@ -783,10 +786,13 @@ class IlqgSolver {
       // Gains at the final nominal: unregularised when Q_uu allows (the exact
       // sensitivity of the optimal control in DDP mode), else the smallest mu that works.
       double mu = 0.0;
-      refresh_weights_ = true;  // with noise: the weights W(U) of the final nominal
-      bool done = backward_pass(mu);
-      for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
-      refresh_weights_ = false;
+      bool done;
+      if (p_->noise.active()) {  // the weights W(U) of the final nominal, with its gains
+        done = refresh_noise_weights();
+      } else {
+        done = backward_pass(mu);
+        for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
+      }
       if (!done) {
         for (int t = 0; t < N; ++t) K_[t].setZero();
       }
@@ -825,7 +831,6 @@ class IlqgSolver {
   std::vector<ControlVec> k_;
   std::vector<Mat<double, NU, NX>> K_;
   std::vector<ControlVec> W_;          // noise weights 0.5 diag(Q_uu) per step
-  bool refresh_weights_ = false;       // backward_pass recomputes W_ (else reads it)
   std::vector<ControlVec> Wprev_, R_;  // weights before the refresh, residual W(U) - W
   double beta_ = 1.0, rr_prev_ = 0.0, J_fixed_ = 0.0;
   bool have_residual_ = false;
