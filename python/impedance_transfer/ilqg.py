@@ -61,7 +61,9 @@ IlqgSettings = _core.IlqgSettings
 #: closed-loop policy u = clamp(controls[t] + L[t] (x - states[t])) (``policy(t, x)``),
 #: feedforward, psi per basis, cost, expected_cost, status, converged, iterations, mu,
 #: projected_gradient, backward_failures, solve_time_s, history, dt, and
-#: gains_previous_command (N, NU, NU) with a command-rate cost (else None).
+#: gains_previous_command (N, NU, NU) with a command-rate cost (else None). With noise:
+#: noise_weights W (N, NU), expected_cost = cost + sum W (a + m u)^2 (the policy's feedback
+#: unclamped, docs/noisy-ilqg.md), and noise_updates.
 IlqgResult = _core.IlqgResult
 #: Per-iteration record of a solve (IlqgResult.history).
 IlqgHistory = _core.IlqgHistory
