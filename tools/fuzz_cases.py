@@ -1,0 +1,1001 @@
+"""Randomised calls through the public Python API and the contract they are judged by.
+
+Each *target* builds one call from a :class:`Source` of random choices: a plant method with
+one argument corrupted (NaN, inf, 1e300, a wrong shape, a complex or string array, a command
+outside the box), a settings struct with one bad field, a corrupted recording file, a live
+stream chunk with bad samples or stamps. :func:`classify` runs the call and sorts its outcome:
+
+- ``finite``: a result whose every number is finite;
+- ``flagged``: a non-finite number inside a result whose status says the call failed;
+- ``named_error``: ValueError / TypeError (or a subclass) whose message names the corrupted
+  argument (the contract);
+- ``unnamed_error``: ValueError / TypeError that does not name it;
+- ``other_exception``: any other exception type escaping the API;
+- ``nonfinite``: a non-finite number, not flagged, for finite input;
+- ``accepted_invalid``: invalid input (non-finite, misshapen, outside the box) silently
+  accepted, or a live stream that raised on stream data;
+- ``memory``: MemoryError.
+
+Crashes and hangs are classified by the campaign driver (``tools/fuzz_campaign.py``), which
+runs the calls in subprocesses. The same targets drive the Hypothesis tests
+(``tests/test_fuzz.py``) through :class:`HypothesisSource`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+import math
+import os
+import tempfile
+import warnings
+import zipfile
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import impedance_transfer as it
+import numpy as np
+from impedance_transfer import ilqg
+from impedance_transfer.plants import REGISTRY, NewtonSettings
+
+OUTCOMES = (
+    "finite",
+    "flagged",
+    "named_error",
+    "unnamed_error",
+    "other_exception",
+    "nonfinite",
+    "accepted_invalid",
+    "memory",
+    "crash",
+    "hang",
+)
+#: Outcomes that break the contract.
+DEFECTS = (
+    "unnamed_error",
+    "other_exception",
+    "nonfinite",
+    "accepted_invalid",
+    "memory",
+    "crash",
+    "hang",
+)
+
+
+# -- sources of random choices -----------------------------------------------------------------
+class Source:
+    """Random choices from a NumPy generator (the campaign)."""
+
+    def __init__(self, seed: Sequence[int] | int) -> None:
+        self.rng = np.random.default_rng(seed)
+
+    def pick(self, seq: Sequence[Any]) -> Any:
+        return seq[int(self.rng.integers(len(seq)))]
+
+    def unit(self) -> float:
+        return float(self.rng.random())
+
+    def int(self, lo: int, hi: int) -> int:
+        return int(self.rng.integers(lo, hi + 1))
+
+    def coin(self, p: float = 0.5) -> bool:
+        return bool(self.rng.random() < p)
+
+
+class HypothesisSource(Source):
+    """Random choices drawn by Hypothesis (``st.data()``), so failures shrink."""
+
+    def __init__(self, data: Any) -> None:
+        from hypothesis import strategies as st
+
+        self.data, self.st = data, st
+
+    def pick(self, seq: Sequence[Any]) -> Any:
+        return seq[self.data.draw(self.st.integers(0, len(seq) - 1))]
+
+    def unit(self) -> float:
+        return float(self.data.draw(self.st.floats(0.0, 1.0)))
+
+    def int(self, lo: int, hi: int) -> int:
+        return int(self.data.draw(self.st.integers(lo, hi)))
+
+    def coin(self, p: float = 0.5) -> bool:
+        return bool(self.data.draw(self.st.booleans()))
+
+
+@dataclasses.dataclass
+class Call:
+    """One call: ``fn()`` and what was done to its arguments.
+
+    ``names``: the corrupted arguments (a named error mentions one of them; empty for a valid
+    call). ``invalid``: the input is invalid (must raise). ``stream``: live stream data, which
+    must never raise.
+    """
+
+    target: str
+    fn: Callable[[], Any]
+    names: tuple[str, ...] = ()
+    invalid: bool = False
+    stream: bool = False
+    what: str = ""
+
+
+# -- values ------------------------------------------------------------------------------------
+NONFINITE = (math.nan, math.inf, -math.inf)
+HUGE = (1e300, -1e300, 1e30, -1e30, 1e6, -1e6)
+TINY = (5e-324, -5e-324, 1e-300)
+BAD_TYPES: tuple[Any, ...] = ("x", None, [1.0], [[1.0, 2.0]], 1 + 1j, object(), {"a": 1})
+BIG_INTS = (10**30, -(10**30), 2**63, 2**31)
+
+
+def bad_scalar(src: Source) -> tuple[Any, bool]:
+    """A scalar meant to break a float parameter: (value, finite float?)."""
+    kind = src.int(0, 4)
+    if kind == 0:
+        return src.pick(NONFINITE), False
+    if kind == 1:
+        return src.pick(HUGE), True
+    if kind == 2:
+        return src.pick(TINY + (0.0, -1.0, -0.5)), True
+    if kind == 3:
+        return src.pick(BAD_TYPES), False
+    return src.pick(BIG_INTS), True
+
+
+def bad_int(src: Source) -> tuple[Any, bool]:
+    """A value meant to break an integer parameter: (value, an int?)."""
+    kind = src.int(0, 3)
+    if kind == 0:
+        return src.pick((-1, 0, -(10**9), 10**9, 2**31, 2**63, 10**30)), True
+    if kind == 1:
+        return src.pick((1.5, math.nan, math.inf, -math.inf, 1e300)), False
+    if kind == 2:
+        return src.pick(("3", None, [1], 1j, True)), False
+    return src.pick((1, 2, 3, 5, 10)), True
+
+
+def good_vector(src: Source, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    return lo + (hi - lo) * np.array([src.unit() for _ in range(len(lo))])
+
+
+def corrupt_array(src: Source, good: np.ndarray, may_batch: bool = True) -> tuple[Any, bool, str]:
+    """``good`` (shape (n,)), perhaps corrupted: (value, valid and finite?, what)."""
+    n = good.shape[0]
+    kind = src.int(0, 11)
+    if kind <= 2:  # valid: single row, batch or list
+        if may_batch and src.coin():
+            return np.tile(good, (src.int(1, 4), 1)), True, "batch"
+        return (good.tolist() if src.coin() else good), True, "valid"
+    if kind == 3:
+        v = good.astype(float).copy()
+        v[src.int(0, n - 1)] = src.pick(NONFINITE)
+        return v, False, "non-finite"
+    if kind == 4:
+        v = good.astype(float).copy()
+        v[src.int(0, n - 1)] = src.pick(HUGE)
+        return v, True, "huge"
+    if kind == 5:
+        return np.zeros(src.pick((0, n + 1, n + 3))), False, "wrong length"
+    if kind == 6:
+        return np.zeros((2, 2, n)), False, "3-d"
+    if kind == 7:
+        return good.astype(complex) + 1j, False, "complex"
+    if kind == 8:
+        return np.array(["a"] * n), False, "strings"
+    if kind == 9:
+        return np.zeros((0, n)), True, "empty batch"  # an empty result or a named error
+    if kind == 10:
+        return src.pick((None, "abc", object(), [[1.0], [1.0, 2.0]])), False, "bad type"
+    v = good.astype(float).copy()
+    v[src.int(0, n - 1)] = src.pick(TINY)
+    return v, True, "denormal"
+
+
+#: Result fields that echo an input as received (documented), not computed values.
+ECHOED = ("timestamps", "rate_limit")
+#: Bound C++ classes whose numbers are results (not plants, trackers or settings).
+RESULT_SUFFIXES = ("Result", "Info", "Derivatives", "History")
+
+
+def finite_tree(obj: Any, depth: int = 0) -> bool:
+    """Whether every number in a result (arrays, floats, containers, bound structs) is finite."""
+    if obj is None or isinstance(obj, (str, bytes, bool, enumerate)):
+        return True
+    if isinstance(obj, (int, np.integer)):
+        return True
+    if isinstance(obj, (float, np.floating)):
+        return math.isfinite(float(obj))
+    if isinstance(obj, complex):
+        return False
+    if isinstance(obj, np.ndarray):
+        if obj.dtype.kind in "fc":
+            return bool(np.all(np.isfinite(obj)))
+        if obj.dtype.kind == "O":
+            return all(finite_tree(v, depth + 1) for v in obj.ravel()[:1000])
+        return True
+    if depth > 3:
+        return True
+    if isinstance(obj, dict):
+        return all(finite_tree(v, depth + 1) for v in obj.values())
+    if isinstance(obj, (list, tuple)):
+        return all(finite_tree(v, depth + 1) for v in obj[:2000])
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return all(
+            finite_tree(getattr(obj, f.name), depth + 1)
+            for f in dataclasses.fields(obj)
+            if f.name not in ECHOED
+        )
+    cls = type(obj)
+    if cls.__module__ == "impedance_transfer._core" and cls.__name__.endswith(RESULT_SUFFIXES):
+        # a bound C++ result struct: its data properties
+        for name in dir(obj):
+            if name.startswith("_"):
+                continue
+            try:
+                v = getattr(obj, name)
+            except Exception:  # noqa: BLE001 - a property that needs arguments
+                continue
+            if callable(v) or isinstance(v, type) or name in ECHOED:
+                continue
+            if not finite_tree(v, depth + 1):
+                return False
+    return True
+
+
+def flagged(obj: Any) -> bool:
+    """Whether a result reports a failure in its status (then non-finite values are allowed)."""
+    status = getattr(obj, "status", None)
+    if status is None and isinstance(obj, tuple) and len(obj) == 2:
+        status = getattr(
+            obj[1], "status", obj[1] if isinstance(obj[1], (int, np.integer)) else None
+        )
+    if status is None:
+        return False
+    name = getattr(status, "name", None)
+    if name is not None:
+        return name not in ("converged", "ok", "singular")
+    if isinstance(status, (int, np.integer)):
+        return int(status) != 0
+    if isinstance(status, np.ndarray):
+        return bool(np.any(status != 0))
+    if isinstance(status, list):
+        return any(getattr(s, "name", "ok") not in ("converged", "ok", "singular") for s in status)
+    return False
+
+
+def classify(call: Call) -> tuple[str, str]:
+    """Run a call: (outcome, detail)."""
+    try:
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            result = call.fn()
+    except MemoryError as e:
+        return "memory", f"MemoryError: {str(e)[:120]}"
+    except (ValueError, TypeError) as e:
+        msg = str(e)
+        detail = f"{type(e).__name__}: {msg[:160]}"
+        if call.stream:
+            return "accepted_invalid", "raised on stream data: " + detail
+        low = msg.lower()
+        if "incompatible function arguments" in low or "incompatible constructor" in low:
+            return "unnamed_error", detail
+        if not call.names or any(n.lower() in low for n in call.names):
+            return "named_error", detail
+        return "unnamed_error", detail
+    except Exception as e:  # noqa: BLE001 - every other type escaping the API is classified
+        return "other_exception", f"{type(e).__name__}: {str(e)[:160]}"
+    if call.invalid and not call.stream:
+        return "accepted_invalid", call.what
+    if finite_tree(result):
+        return "finite", ""
+    if flagged(result):
+        return "flagged", ""
+    return "nonfinite", call.what
+
+
+# -- shared objects ----------------------------------------------------------------------------
+PLANT_NAMES = sorted(REGISTRY)
+_PLANTS: dict[str, Any] = {}
+_TRACKERS: dict[str, Any] = {}
+_EMG: dict[str, Any] = {}
+
+
+def plant(name: str) -> Any:
+    if name not in _PLANTS:
+        _PLANTS[name] = REGISTRY[name]()
+    return _PLANTS[name]
+
+
+def tracker(name: str) -> Any:
+    if name not in _TRACKERS:
+        _TRACKERS[name] = it.Tracker(plant(name))
+    return _TRACKERS[name]
+
+
+def box(p: Any) -> tuple[np.ndarray, np.ndarray]:
+    return p.command_bounds
+
+
+def command(src: Source, p: Any) -> tuple[Any, bool, str]:
+    """A command for p: inside the box, outside it, or corrupted."""
+    lo, hi = box(p)
+    good = good_vector(src, lo, hi)
+    if src.coin(0.15):  # outside the box (finite)
+        v = good.copy()
+        i = src.int(0, len(v) - 1)
+        v[i] = src.pick((hi[i] + 1.0, lo[i] - 1.0, 1e6, -1e6, 1e300))
+        return v, False, "outside the box"
+    return corrupt_array(src, good)
+
+
+# -- plants ------------------------------------------------------------------------------------
+def t_plant_init(src: Source) -> Call:
+    cls = REGISTRY[src.pick(PLANT_NAMES)]
+    fields = list(cls.info.params)
+    f = src.pick(fields)
+    if f.shape:
+        default = np.asarray(f.default, dtype=float)
+        v, ok, what = corrupt_array(src, default.ravel(), may_batch=False)
+        if isinstance(v, np.ndarray) and v.size == default.size and ok:
+            v = v.reshape(default.shape)
+    else:
+        v, ok = bad_scalar(src)
+        what = repr(v)
+    return Call("plant.__init__", lambda: cls(**{f.name: v}), (f.name,), what=str(what))
+
+
+def t_plant_method(src: Source) -> Call:
+    name = src.pick(PLANT_NAMES)
+    p = plant(name)
+    P = p.P
+    method = src.pick(
+        (
+            "torque",
+            "torque_derivatives",
+            "stiffness",
+            "equilibrium",
+            "impedance",
+            "features",
+            "impedance_at_state",
+            "state_derivative",
+            "step",
+            "simulate",
+            "closed_form",
+        )
+    )
+    q_good = np.array([src.unit() * 2 - 1 for _ in range(P)])
+    qd_good = np.array([src.unit() * 10 - 5 for _ in range(P)])
+    which = src.int(0, 3)  # the argument to corrupt (0: the command)
+    if method in ("impedance", "features", "closed_form") or (method, which) == ("equilibrium", 2):
+        which = 0  # these take the command alone
+    u, u_ok, u_what = command(src, p)
+    if which != 0:
+        lo, hi = box(p)
+        u, u_ok, u_what = good_vector(src, lo, hi), True, ""
+    q, q_ok, q_what = corrupt_array(src, q_good) if which == 1 else (q_good, True, "")
+    qd, qd_ok, qd_what = corrupt_array(src, qd_good) if which == 2 else (qd_good, True, "")
+    ok = u_ok and q_ok and qd_ok
+    what = f"{method}: {u_what or q_what or qd_what}"
+    arg = {0: "u", 1: "q", 2: "qdot", 3: "u"}[which]
+    if method == "torque":
+        fn: Callable[[], Any] = lambda: p.torque(q, qd, u)
+    elif method == "torque_derivatives":
+        fn = lambda: p.torque_derivatives(q, qd, u)
+    elif method == "stiffness":
+        fn = lambda: p.stiffness(q, u, qd)
+    elif method == "equilibrium":
+        te = None
+        if which == 3:
+            te, ok, w = corrupt_array(src, np.zeros(P), may_batch=False)
+            arg, what = "tau_ext", f"{method}: tau_ext {w}"
+        fn = lambda: p.equilibrium(u, tau_ext=te)
+        if which == 1:
+            arg = "q_init"
+            fn = lambda: p.equilibrium(u, q_init=q)
+    elif method == "impedance":
+        fn = lambda: p.impedance(u)
+    elif method == "features":
+        fn = lambda: p.features(u)
+    elif method == "impedance_at_state":
+        x = np.concatenate([q_good, qd_good])
+        if which in (1, 2):
+            x, ok, w = corrupt_array(src, x)
+            arg, what = "x", f"{method}: x {w}"
+        fn = lambda: p.impedance_at_state(x, u)
+    elif method in ("state_derivative", "step"):
+        x = np.concatenate([q_good, qd_good])
+        if which in (1, 2):
+            x, ok, w = corrupt_array(src, x)
+            arg, what = "x", f"{method}: x {w}"
+        if method == "state_derivative":
+            fn = lambda: p.state_derivative(x, u)
+        else:
+            dt: Any = 1e-3
+            if which == 3:
+                dt, ok = bad_scalar(src)
+                ok = ok and isinstance(dt, float) and 0 < dt <= 1.0
+                arg, what = "dt", f"step: dt = {dt!r}"
+            fn = lambda: p.step(x, u, dt)
+    elif method == "simulate":
+        x0 = np.concatenate([q_good, qd_good])
+        T = src.int(0, 20)
+        lo, hi = box(p)
+        U: Any = np.array([good_vector(src, lo, hi) for _ in range(T)]).reshape(T, p.S)
+        dt = 1e-3
+        kw: dict[str, Any] = {}
+        if which == 0 and T > 0:
+            U = np.tile(u, (T, 1)) if isinstance(u, np.ndarray) and u.shape == (p.S,) else u
+            arg = "U"
+        elif which == 1:
+            x0, ok, w = corrupt_array(src, x0, may_batch=False)
+            arg, what = "x0", f"simulate: x0 {w}"
+        elif which == 2:
+            dt, ok = bad_scalar(src)
+            ok = ok and isinstance(dt, float) and 0 < dt <= 1.0
+            arg, what = "dt", f"simulate: dt = {dt!r}"
+        elif p.has_servo:
+            a, ok = bad_scalar(src)
+            kw = {"servo": True, "servo_alpha": a}
+            ok = ok and isinstance(a, float) and 0 < a <= 1e4
+            arg, what = "servo_alpha", f"simulate: servo_alpha = {a!r}"
+        fn = lambda: p.simulate(x0, U, dt, **kw)
+    else:
+        if not p.has_closed_form:
+            fn = lambda: p.features(u)
+        else:
+            fn = lambda: (p.closed_form_equilibrium(u), p.closed_form_stiffness(u))
+    return Call(f"plant.{method}", fn, (arg,), invalid=not ok, what=what)
+
+
+def t_ranges(src: Source) -> Call:
+    p = plant(src.pick(PLANT_NAMES))
+    g = src.pick((-5, -1, 0, 1, 2, 3, 4, 1000, 10**9, 2.5, math.nan, "10", None))
+    ok = isinstance(g, int) and not isinstance(g, bool) and 2 <= g <= 50
+    return Call("plant.ranges", lambda: p.ranges(g), ("grid_points",), invalid=not (ok or g == 0))
+
+
+def t_newton_settings(src: Source) -> Call:
+    p = plant(src.pick(PLANT_NAMES))
+    fields = list(NewtonSettings().as_dict())
+    f = src.pick(fields)
+    v, _ = bad_int(src) if isinstance(NewtonSettings().as_dict()[f], int) else bad_scalar(src)
+    lo, hi = box(p)
+    u = 0.5 * (lo + hi)
+    return Call(
+        "plant.NewtonSettings", lambda: p.equilibrium(u, settings=NewtonSettings(**{f: v})), (f,)
+    )
+
+
+# -- tracker -----------------------------------------------------------------------------------
+def t_tracker_settings(src: Source) -> Call:
+    name = src.pick(PLANT_NAMES)
+    d = it.TrackerSettings().as_dict()
+    f = src.pick(list(d))
+    if isinstance(d[f], int) and not isinstance(d[f], bool):
+        v, _ = bad_int(src)
+    elif isinstance(d[f], list):
+        v = src.pick(([1.0], [math.nan], [1.0, 2.0, 3.0, 4.0, 5.0], "q0", [1], 1e300, -1.0, ["zz"]))
+    else:
+        v, _ = bad_scalar(src)
+    return Call(
+        "tracker.__init__",
+        lambda: it.Tracker(plant(name), it.TrackerSettings(**{f: v})),
+        (f,),
+    )
+
+
+def target_features(src: Source, name: str) -> tuple[np.ndarray, bool, str]:
+    r = plant(name).ranges()
+    good = r.lower + (r.upper - r.lower) * np.array([src.unit() for _ in r.lower])
+    v, ok, what = corrupt_array(src, good, may_batch=False)
+    return v, ok, what
+
+
+def t_tracker_step(src: Source) -> Call:
+    name = src.pick(PLANT_NAMES)
+    tr = tracker(name)
+    tgt, ok, what = target_features(src, name)
+    if src.coin(0.3):
+        u_bad, u_ok, u_what = command(src, plant(name))
+        return Call(
+            "tracker.step",
+            lambda: tr.step(u_bad, tgt),
+            ("u", "phi_target"),
+            invalid=not (ok and u_ok),
+            what=f"{u_what}, {what}",
+        )
+    lo, hi = box(plant(name))
+    u = good_vector(src, lo, hi)
+    return Call("tracker.step", lambda: tr.step(u, tgt), ("phi_target",), not ok, what=what)
+
+
+def t_tracker_track(src: Source) -> Call:
+    name = src.pick(PLANT_NAMES)
+    p, tr = plant(name), tracker(name)
+    lo, hi = box(p)
+    T = src.int(0, 30)
+    tgt_row, ok, what = target_features(src, name)
+    r = p.ranges()
+    tgt: Any = np.tile(0.5 * (r.lower + r.upper), (T, 1))
+    if T and isinstance(tgt_row, np.ndarray) and tgt_row.shape == (tgt.shape[1],):
+        tgt = tgt.astype(tgt_row.dtype)
+        tgt[src.int(0, T - 1)] = tgt_row
+    elif T:
+        tgt = tgt_row
+    else:
+        ok = True
+    u0 = good_vector(src, lo, hi)
+    kind = src.int(0, 3)
+    if kind == 0:
+        return Call("tracker.track", lambda: tr.track(tgt, u0), ("phi_target",), not ok, what=what)
+    if kind == 1:
+        u, ok, what = command(src, p)
+        return Call(
+            "tracker.track", lambda: tr.track(tgt[:1] if T else tgt, u), ("u_init",), not ok
+        )
+    if kind == 2:
+        a, ok = bad_scalar(src)
+        servo = p.has_servo
+        ok = ok and isinstance(a, float) and 0 < a <= 1e4
+        t2 = np.tile(0.5 * (r.lower + r.upper), (5, 1))
+        return Call(
+            "tracker.track",
+            lambda: tr.track(t2, u0, simulate=True, servo=servo, servo_alpha=a),
+            ("servo_alpha",),
+            invalid=not ok,
+        )
+    x0 = np.zeros(2 * p.P + (2 * p.S if False else 0))
+    x0v, ok, what = corrupt_array(src, x0, may_batch=False)
+    t2 = np.tile(0.5 * (r.lower + r.upper), (5, 1))
+    return Call(
+        "tracker.track", lambda: tr.track(t2, u0, simulate=True, x0=x0v), ("x0",), not ok, what=what
+    )
+
+
+def t_command_for(src: Source) -> Call:
+    name = src.pick(PLANT_NAMES)
+    tr = tracker(name)
+    tgt, ok, what = target_features(src, name)
+    if src.coin(0.5):
+        return Call(
+            "tracker.command_for",
+            lambda: tr.command_for(tgt, refine_steps=10),
+            ("phi_target",),
+            not ok,
+            what=what,
+        )
+    r = plant(name).ranges()
+    mid = 0.5 * (r.lower + r.upper)
+    g = src.pick((-3, -1, 1, 2, 3, 10, 10**4, 10**9, 2.5, math.nan, "5", None))
+    steps = src.pick((0, 10, -1, 10**12, 1.5, None))
+    arg = src.pick(("grid", "refine_steps"))
+    if arg == "grid":
+        ok = isinstance(g, int) and not isinstance(g, bool) and 2 <= g <= 100
+        return Call(
+            "tracker.command_for",
+            lambda: tr.command_for(mid, grid=g, refine_steps=10),
+            ("grid",),
+            invalid=not ok,
+        )
+    ok = isinstance(steps, int) and 0 <= steps <= 10**6
+    return Call(
+        "tracker.command_for",
+        lambda: tr.command_for(mid, grid=5, refine_steps=steps),
+        ("refine_steps",),
+        invalid=not ok,
+    )
+
+
+# -- ILQG --------------------------------------------------------------------------------------
+ILQG_PLANTS = ("human_wrist", "maccepa", "edinburgh_sea")
+
+
+def t_ilqg(src: Source) -> Call:
+    name = src.pick([n for n in ILQG_PLANTS if n in REGISTRY] or PLANT_NAMES[:1])
+    p = plant(name)
+    P = p.P
+    x0 = np.zeros(2 * P)
+    x0[0] = -0.17
+    bases = [ilqg.terminal_position_error(0.0, weight=1.0), ilqg.torque_squared(weight=1e-3)]
+    kw: dict[str, Any] = {"horizon": 0.05, "dt": 0.01}
+    names: tuple[str, ...] = ()
+    ok = True
+    kind = src.int(0, 6)
+    settings = ilqg.IlqgSettings(max_iterations=30)
+    if kind == 0:
+        x0, ok, what = corrupt_array(src, x0, may_batch=False)
+        names = ("x0",)
+    elif kind == 1:
+        f = src.pick(list(ilqg.IlqgSettings().as_dict()))
+        d = ilqg.IlqgSettings().as_dict()[f]
+        v = (
+            bad_int(src)[0]
+            if isinstance(d, int) and not isinstance(d, bool)
+            else bad_scalar(src)[0]
+        )
+        if f == "max_iterations" and isinstance(v, int) and v > 50:
+            v = src.pick((10**9, 10**30, 2**31))  # huge budgets must be refused, not run
+        names = (f,)
+
+        def fn() -> Any:
+            s = ilqg.IlqgSettings(**{f: v})
+            return ilqg.solve(p, x0, ilqg.Cost(tuple(bases)), settings=s, **kw)
+
+        return Call("ilqg.settings", fn, names)
+    elif kind == 2:
+        w, _ = bad_scalar(src)
+        t, _ = bad_scalar(src)
+        which = src.pick(("weight", "target"))
+        kindname = src.pick(
+            ("torque_squared", "terminal_squared_error", "command_squared", "running_squared_error")
+        )
+        b = ilqg.Basis(
+            kindname,
+            index=0 if kindname != "torque_squared" else -1,
+            **({"weight": w} if which == "weight" else {"target": t}),
+        )
+        bases = [b, *bases]
+        names = (which,)
+        v = w if which == "weight" else t
+        ok = isinstance(v, float) and math.isfinite(v) and (which == "target" or v >= 0)
+        if which == "target" and isinstance(v, float) and abs(v) > 1e150:
+            ok = False  # squares overflow
+    elif kind == 3:
+        dt, dok = bad_scalar(src)
+        kw = {"horizon": 0.05 if src.coin() else dt, "dt": dt}
+        names = ("dt", "horizon")
+        ok = dok and isinstance(dt, float) and 1e-6 <= dt <= 0.05
+    elif kind == 4:
+        m, mok = bad_scalar(src)
+        kw["noise"] = ilqg.Noise(multiplicative=m)
+        names = ("noise", "multiplicative")
+        ok = mok and isinstance(m, float) and 0 <= m <= 10
+    elif kind == 5:
+        lo, hi = box(p)
+        U, ok, what = corrupt_array(src, 0.5 * (lo + hi), may_batch=False)
+        names = ("u_init",)
+        kw["u_init"] = U
+    else:
+        h = src.pick((0.05, 1e9, -1.0, 0.0, math.nan, 1e300, 0.051))
+        kw["horizon"] = h
+        names = ("horizon",)
+        ok = h in (0.05,)
+
+    def solve() -> Any:
+        return ilqg.solve(p, x0, ilqg.Cost(tuple(bases)), settings=settings, **kw)
+
+    return Call("ilqg.solve", solve, names, invalid=not ok)
+
+
+# -- MWAL --------------------------------------------------------------------------------------
+def _toy_forward(w: np.ndarray, x0: np.ndarray, warm: Any) -> Any:
+    from impedance_transfer.mwal import ForwardResult
+
+    w = np.asarray(w, dtype=float)
+    psi = 1.0 / (1.0 + np.abs(w)) + 0.01 * np.abs(x0[:, :1])
+    return ForwardResult(psi=psi)
+
+
+def _toy_bases(X: np.ndarray, U: np.ndarray) -> np.ndarray:
+    return np.stack([np.mean(X[:, :, 0] ** 2, axis=1), np.mean(U[:, :, 0] ** 2, axis=1)], axis=1)
+
+
+def t_mwal(src: Source) -> Call:
+    from impedance_transfer.mwal import Demonstrations, MWALSettings, mwal
+
+    J, T = src.int(1, 3), src.int(1, 4)
+    X = np.ones((J, T + 1, 2)) * 0.1
+    U = np.ones((J, T, 1)) * 0.2
+    kind = src.int(0, 2)
+    if kind == 0:
+        X2, ok, what = corrupt_array(src, X.ravel(), may_batch=False)
+        if ok and isinstance(X2, np.ndarray) and X2.size == X.size:
+            X2 = X2.reshape(X.shape)
+
+        def fn() -> Any:
+            return mwal(Demonstrations(X2, U), _toy_bases, _toy_forward, MWALSettings(iterations=3))
+
+        return Call("mwal", fn, ("states",), invalid=not ok or not np.shape(X2) == X.shape)
+    f = src.pick(["alpha", "iterations", "tol", "w_init"])
+    if f == "iterations":
+        v, _ = bad_int(src)
+        if isinstance(v, int) and v > 100:
+            v = src.pick((10**9, 10**30))
+    elif f == "w_init":
+        v = src.pick(((1.0, -1.0), (math.nan, 1.0), (1.0,), (0.0, 0.0), (1e300, 1e300), "ab"))
+    else:
+        v, _ = bad_scalar(src)
+
+    def fn2() -> Any:
+        s = MWALSettings(**{f: v})
+        return mwal(Demonstrations(X, U), _toy_bases, _toy_forward, s)
+
+    return Call("mwal", fn2, (f,))
+
+
+# -- EMG ---------------------------------------------------------------------------------------
+def t_emg_filter(src: Source) -> Call:
+    from impedance_transfer.emg import EmgFilter, FilterSettings
+
+    d = dataclasses.asdict(FilterSettings())
+    kind = src.int(0, 2)
+    if kind == 0:
+        f = src.pick(list(d))
+        if f in ("band_order", "envelope_order"):
+            v, _ = bad_int(src)
+            if isinstance(v, int) and v > 20:
+                v = src.pick((10**9, 10**6, 1e9))
+        elif f == "band":
+            v = src.pick(
+                ((20.0,), (math.nan, 100.0), (100.0, 20.0), (-1.0, 10.0), "ab", (1e300, 1e301))
+            )
+        else:
+            v, _ = bad_scalar(src)
+
+        def fn() -> Any:
+            return EmgFilter(1000.0, FilterSettings(**{f: v})).causal(np.ones((50, 2)))
+
+        return Call("emg.FilterSettings", fn, (f, "settings"))
+    if kind == 1:
+        fs, ok = bad_scalar(src)
+        if src.coin(0.3):
+            fs = src.pick((1e300, 1e30, 1e12, 5e-324))
+        return Call("emg.EmgFilter", lambda: EmgFilter(fs).causal(np.ones((50, 2))), ("fs",))
+    filt = _EMG.setdefault("filter", EmgFilter(1000.0))
+    x, ok, what = corrupt_array(src, np.ones(2) * 0.3, may_batch=False)
+    method = src.pick(("offline", "causal"))
+    data: Any = np.tile(x, (40, 1)) if isinstance(x, np.ndarray) and x.ndim == 1 else x
+    return Call(f"emg.{method}", lambda: getattr(filt, method)(data), ("x",), not ok, what=what)
+
+
+def t_mapping(src: Source) -> Call:
+    from impedance_transfer.emg.mapping import ActivationToImpedance
+
+    m = _EMG.setdefault("mapping", ActivationToImpedance(plant("maccepa")))
+    a, ok, what = corrupt_array(src, np.array([src.unit(), src.unit()]))
+    if src.coin(0.2):
+        a, ok, what = src.pick((0.5, [0.5], np.array([0.5]))), False, "one activation"
+    if outside_unit(a):
+        ok = False
+    return Call("emg.robot_targets", lambda: m.robot_targets(a), ("activation",), not ok, what=what)
+
+
+def outside_unit(a: Any) -> bool:
+    """Whether a real array has values outside [0, 1] (the wrist's command box)."""
+    if not isinstance(a, np.ndarray) or a.dtype.kind not in "fiu" or a.size == 0:
+        return False
+    return bool(np.any((a < 0) | (a > 1)))
+
+
+def _pipeline() -> Any:
+    from impedance_transfer.emg import EmgFilter, Normaliser
+    from impedance_transfer.emg.mapping import ActivationToImpedance
+    from impedance_transfer.streaming import OnlinePipeline
+
+    if "pipeline" not in _EMG:
+        fs = 500.0
+        robot = plant("maccepa")
+        tr = it.Tracker(robot, it.TrackerSettings(dt=1.0 / fs))
+        lo, hi = box(robot)
+        _EMG["pipeline"] = OnlinePipeline(
+            EmgFilter(fs),
+            Normaliser(rest=np.zeros(2), mvc=np.ones(2)),
+            ActivationToImpedance(robot),
+            tracker=tr,
+            u_init=0.5 * (lo + hi),
+        )
+    return _EMG["pipeline"]
+
+
+def t_online(src: Source) -> Call:
+    pipe = _pipeline()
+    n = src.int(0, 12)
+    x = np.abs(np.array([[src.unit(), src.unit()] for _ in range(n)])).reshape(n, 2)
+    t0 = pipe.samples / 500.0 + 100.0
+    ts: Any = t0 + np.arange(n) / 500.0
+    kind = src.int(0, 6)
+    if kind == 0 and n:
+        x[src.int(0, n - 1), src.int(0, 1)] = src.pick(NONFINITE + HUGE)
+    elif kind == 1 and n:
+        ts = ts.copy()
+        ts[src.int(0, n - 1)] = src.pick(NONFINITE + HUGE + (-1.0, 0.0))
+    elif kind == 2 and n:
+        ts = ts[::-1].copy()
+    elif kind == 3 and n:
+        ts = ts + src.pick((1.0, 1e6, 1e300, -1e300))
+    elif kind == 4:
+        ts = None
+    elif kind == 5:
+        bad = src.pick(("2d", "short", "complex", "strings"))
+        if bad == "2d":
+            tsb: Any = np.tile(ts, (2, 1))
+        elif bad == "short":
+            tsb = ts[: max(0, n - 1)] if n else np.zeros(1)
+        elif bad == "complex":
+            tsb = ts.astype(complex)
+        else:
+            tsb = np.array(["a"] * n)
+        return Call("online.process", lambda: pipe.process(x, tsb), ("timestamps",), invalid=True)
+    else:
+        bad_x = src.pick((np.zeros((n, 3)), np.zeros((n, 2, 1)), x.astype(complex), "abc"))
+        return Call("online.process", lambda: pipe.process(bad_x, ts), ("samples",), invalid=True)
+    return Call("online.process", lambda: pipe.process(x, ts), (), stream=True)
+
+
+# -- readers -----------------------------------------------------------------------------------
+def _tmpdir() -> Path:
+    if "tmp" not in _EMG:
+        _EMG["tmp"] = Path(tempfile.mkdtemp(prefix="it-fuzz-"))
+    return Path(_EMG["tmp"])
+
+
+def _valid_file(kind: str, path: Path, src: Source) -> None:
+    from impedance_transfer.emg.io import EmgRecording, write_csv, write_npz
+
+    n = src.int(1, 30)
+    rec = EmgRecording(np.ones((n, 2)) * 0.1, 1000.0, ("flexor", "extensor"))
+    if kind == "csv":
+        write_csv(rec, path)
+    elif kind == "npz":
+        write_npz(rec, path)
+    else:
+        import scipy.io
+
+        sess = {
+            "sF": src.pick((1000.0, 1e300, -5.0, 0.0, math.nan, 2000.0, "abc", np.zeros(0))),
+            "tdata": src.pick((np.ones((n, 2, 1)), np.zeros((0, 2, 1)), np.ones((n, 2, 1)))),
+            "mov": np.array(["rest"], dtype=object),
+            "nR": src.pick((1.0, -5.0, 2.5, 3.0, math.nan)),
+            "cT": src.pick((1.0, -1.0, 2.0)),
+            "rT": 0.0,
+        }
+        scipy.io.savemat(path, {"recSession": sess}, do_compression=src.coin())
+
+
+def t_reader(src: Source) -> Call:
+    from impedance_transfer.emg.io import read_emg
+
+    kind = src.pick(("csv", "npz", "mat"))
+    path = _tmpdir() / f"rec{os.getpid()}_{src.int(0, 10**6)}.{kind}"
+    _valid_file(kind, path, src)
+    raw = bytearray(path.read_bytes())
+    mutation = src.int(0, 6)
+    if mutation == 1 and raw:  # byte flips
+        for _ in range(src.int(1, 8)):
+            i = src.int(0, len(raw) - 1)
+            raw[i] ^= 1 << src.int(0, 7)
+    elif mutation == 2:  # truncated
+        raw = raw[: src.int(0, max(0, len(raw) - 1))]
+    elif mutation == 3:  # non-UTF-8 / garbage
+        raw = bytearray(b"\xff\xfe\x00garbage\x80\x81") + raw[:20]
+    elif mutation == 4:  # another format renamed
+        buf = io.BytesIO()
+        np.save(buf, np.ones((4, 2)))
+        raw = bytearray(buf.getvalue())
+    elif mutation == 5 and kind == "npz":  # a member flipped inside the zip (CRC)
+        z = io.BytesIO()
+        with zipfile.ZipFile(z, "w") as zf:
+            zf.writestr("emg.npy", b"\x93NUMPY" + bytes(src.int(0, 60)))
+            zf.writestr("fs.npy", b"junk")
+        raw = bytearray(z.getvalue())
+    elif mutation == 6:
+        raw = bytearray()
+    path.write_bytes(bytes(raw))
+
+    def fn() -> Any:
+        try:
+            return read_emg(path, fs=1000.0) if kind == "csv" else read_emg(path)
+        finally:
+            path.unlink(missing_ok=True)
+
+    return Call("io.read_emg", fn, (path.name, str(path)))
+
+
+def t_trial_reader(src: Source) -> Call:
+    from impedance_transfer.emg.io import TrialRecording, read_trial, write_trial
+
+    kind = src.pick(("csv", "npz"))
+    path = _tmpdir() / f"trial{os.getpid()}_{src.int(0, 10**6)}.{kind}"
+    n = src.int(2, 40)
+    t = np.arange(n) / 500.0
+    rec = TrialRecording(
+        t, 0.1 * t, np.full((n, 2), 0.2), start_position_deg=-10.0, impact_time=t[-1]
+    )
+    write_trial(rec, path)
+    raw = bytearray(path.read_bytes())
+    mutation = src.int(0, 5)
+    if mutation == 1 and kind == "csv":  # impossible metadata
+        key = src.pick(("sample_rate", "impact_time", "start_position_deg", "angle_unit"))
+        value = src.pick(("1e300", "-5", "nan", "abc", "inf", "", "1e-300"))
+        raw = bytearray(f"# {key}: {value}\n".encode()) + raw
+    elif mutation == 2 and raw:
+        for _ in range(src.int(1, 8)):
+            i = src.int(0, len(raw) - 1)
+            raw[i] ^= 1 << src.int(0, 7)
+    elif mutation == 3:
+        raw = raw[: src.int(0, max(0, len(raw) - 1))]
+    elif mutation == 4:
+        raw = bytearray(b"\xff\xfe\x00\x81") + raw
+    elif mutation == 5:
+        raw = bytearray()
+    path.write_bytes(bytes(raw))
+
+    def fn() -> Any:
+        try:
+            return read_trial(path, expected_rate=500.0 if src.coin() else None)
+        finally:
+            path.unlink(missing_ok=True)
+
+    return Call("io.read_trial", fn, (path.name, str(path)))
+
+
+# -- hitting, calibration, metrics -------------------------------------------------------------
+def t_misc(src: Source) -> Call:
+    from impedance_transfer.hitting import impact_metrics
+
+    kind = src.int(0, 3)
+    if kind == 0:
+        n = src.pick((0, 1, 2, 5, 20))
+        t = np.arange(n) * 0.01
+        X: Any = np.column_stack([np.linspace(-0.2, 0.1, n), np.ones(n)]) if n else np.zeros((0, 2))
+        if src.coin(0.3):
+            X = src.pick((np.zeros(5), np.zeros((5, 1)), X.astype(complex) if n else "x"))
+        qt = src.pick((0.0, math.nan, 1e300))
+        return Call(
+            "hitting.impact_metrics",
+            lambda: impact_metrics(t, X, qt),
+            ("X", "t", "q_target", "trajectory"),
+            invalid=math.isnan(qt),
+        )
+    if kind == 1:
+        from impedance_transfer.studies.table1.calibration import capability_targets
+
+        e = src.pick(("wrist", None, 3, plant("maccepa"), plant("human_wrist")))
+        return Call("calibration.capability_targets", lambda: capability_targets(e), ("expert",))
+    if kind == 2:
+        from impedance_transfer.studies.teleoperation.metrics import command_grid
+
+        pts = src.pick((2, 3, 0, -1, 10**6, 10**9, 2.5, "3"))
+        return Call(
+            "metrics.command_grid", lambda: command_grid([0.0, 0.0], [1.0, 1.0], pts), ("points",)
+        )
+    from impedance_transfer.transfer import map_commands
+
+    u, ok, what = corrupt_array(src, np.array([src.unit(), src.unit()]))
+    return Call(
+        "transfer.map_commands",
+        lambda: map_commands(plant("human_wrist"), plant("maccepa"), u),
+        ("u_expert",),
+        invalid=not ok or outside_unit(u),
+        what=what,
+    )
+
+
+#: (name, weight, generator): a call's target is drawn by weight.
+TARGETS: tuple[tuple[str, float, Callable[[Source], Call]], ...] = (
+    ("plant_init", 10, t_plant_init),
+    ("plant_method", 30, t_plant_method),
+    ("ranges", 0.3, t_ranges),
+    ("newton_settings", 5, t_newton_settings),
+    ("tracker_settings", 4, t_tracker_settings),
+    ("tracker_step", 12, t_tracker_step),
+    ("tracker_track", 4, t_tracker_track),
+    ("command_for", 0.3, t_command_for),
+    ("ilqg", 1.5, t_ilqg),
+    ("mwal", 2, t_mwal),
+    ("emg_filter", 4, t_emg_filter),
+    ("mapping", 3, t_mapping),
+    ("online", 5, t_online),
+    ("reader", 2, t_reader),
+    ("trial_reader", 1.5, t_trial_reader),
+    ("misc", 3, t_misc),
+)
+
+
+def draw_call(src: Source) -> Call:
+    """One call, its target drawn by the weights of :data:`TARGETS`."""
+    w = np.array([t[1] for t in TARGETS])
+    u = src.unit() * w.sum()
+    i = int(np.searchsorted(np.cumsum(w), u, side="right"))
+    return TARGETS[min(i, len(TARGETS) - 1)][2](src)
