@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import re
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import pytest
@@ -31,11 +29,7 @@ def test_stub_declares_every_public_name() -> None:
     importlib.util.find_spec("pybind11_stubgen") is None, reason="pybind11-stubgen not installed"
 )
 def test_stub_matches_generated() -> None:
-    with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run(
-            [sys.executable, "-m", "pybind11_stubgen", "impedance_transfer._core", "-o", tmp],
-            check=True,
-            capture_output=True,
-        )
-        generated = (Path(tmp) / "impedance_transfer" / "_core.pyi").read_text()
-    assert generated == STUB.read_text(), "run tools/generate_stubs.py and commit _core.pyi"
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+    from generate_stubs import generate  # pybind11-stubgen and the one fix-up the stub needs
+
+    assert generate() == STUB.read_text(), "run tools/generate_stubs.py and commit _core.pyi"

@@ -23,7 +23,9 @@ def generate() -> str:
             check=True,
             capture_output=True,
         )
-        return (Path(tmp) / "impedance_transfer" / "_core.pyi").read_text()
+        text = (Path(tmp) / "impedance_transfer" / "_core.pyi").read_text()
+    # the settings' fallback keyword constructors (def_settings) take values of any type
+    return text.replace("(self, **kwargs) ->", "(self, **kwargs: typing.Any) ->")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -175,23 +176,73 @@ void def_rows(py::class_<Shaped<T>>& c, const char* name, Get get, const char* d
       doc);
 }
 
+// A Python value converted to a field's C++ type, or an error naming the
+// field ("TrackerSettings.newton_iterations must be an int ...") instead of
+// pybind11's "incompatible function arguments": an integer out of the C++
+// range is a ValueError, any other mismatch a TypeError.
+template <class T>
+const char* type_label() {
+  if constexpr (std::is_same_v<T, bool>)
+    return "a bool";
+  else if constexpr (std::is_integral_v<T>)
+    return "an int";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a float";
+  else
+    return "a value of the field's type";
+}
+
+template <class T>
+T named_cast(py::handle v, const std::string& where) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // an exact integer (no float, no bool), within the C++ range
+    if (!py::isinstance<py::bool_>(v) && (py::isinstance<py::int_>(v) || PyIndex_Check(v.ptr()))) {
+      const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
+      if (!i) throw py::error_already_set();
+      try {
+        return i.cast<T>();
+      } catch (py::cast_error&) {
+        throw InvalidArgument(
+            where + " must be an int in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
+            std::to_string(std::numeric_limits<T>::max()) + "], got " + std::string(py::str(i)));
+      }
+    }
+  } else {
+    try {
+      return v.cast<T>();
+    } catch (py::cast_error&) {
+    }
+  }
+  throw py::type_error(where + " must be " + type_label<T>() + ", got " +
+                       std::string(py::str(py::repr(v))) + " (" +
+                       std::string(py::str(py::type::handle_of(v).attr("__name__"))) + ")");
+}
+
 // Keyword-only constructor and read-write fields of a settings struct:
 // def_settings(cls, field("max_iterations", &S::max_iterations, "doc"), ...).
 // The keyword defaults are those of a value-initialised S, so each default
 // exists once, in C++. A field may take another Python type A and convert it
-// (e.g. one float for a per-command vector).
+// (e.g. one float for a per-command vector); the conversion gets the field's
+// qualified name for its error messages.
 template <class S, class M, class A = M>
 struct Field {
   const char* name;
   M S::* member;
   const char* doc;
-  M (*convert)(const A&) = nullptr;
+  M (*convert)(const A&, const std::string&) = nullptr;
 
-  M from(const A& a) const {
+  M from(const A& a, const std::string& where) const {
     if constexpr (std::is_same_v<A, M>)
       return a;
     else
-      return convert(a);
+      return convert(a, where);
+  }
+  // Any Python value: converted, or an error naming the field.
+  M from_object(py::handle v, const std::string& where) const {
+    if constexpr (std::is_same_v<A, M>)
+      return named_cast<M>(v, where);
+    else
+      return convert(py::reinterpret_borrow<py::object>(v), where);
   }
 };
 template <class S, class M>
@@ -199,30 +250,40 @@ Field<S, M> field(const char* name, M S::* member, const char* doc) {
   return {name, member, doc};
 }
 template <class S, class M, class A>
-Field<S, M, A> field(const char* name, M S::* member, const char* doc, M (*convert)(const A&)) {
+Field<S, M, A> field(const char* name, M S::* member, const char* doc,
+                     M (*convert)(const A&, const std::string&)) {
   return {name, member, doc, convert};
 }
 
 // One float (the same for every entry), None (empty) or a sequence of floats.
-inline std::vector<double> values_or_scalar(const py::object& v) {
+inline std::vector<double> values_or_scalar(const py::object& v, const std::string& where) {
   if (v.is_none()) return {};
-  if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) return {v.cast<double>()};
-  const py::array_t<double> a = as_float_array(v, "value");
+  if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v))
+    return {named_cast<double>(v, where)};
+  const py::array_t<double> a = as_float_array(v, where.c_str());
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
 // None (empty), one name, or a sequence of names.
-inline std::vector<std::string> names_or_none(const py::object& v) {
+inline std::vector<std::string> names_or_none(const py::object& v, const std::string& where) {
   if (v.is_none()) return {};
   if (py::isinstance<py::str>(v)) return {v.cast<std::string>()};
+  if (!py::isinstance<py::iterable>(v))
+    throw py::type_error(where + " must be a feature name or a sequence of names, got " +
+                         std::string(py::str(py::repr(v))));
   std::vector<std::string> out;
   for (py::handle item : v) {
     if (!py::isinstance<py::str>(item))
-      throw InvalidArgument("feature names must be strings, got " +
-                            std::string(py::str(py::repr(item))));
+      throw py::type_error(where + ": feature names must be strings, got " +
+                           std::string(py::str(py::repr(item))));
     out.push_back(item.cast<std::string>());
   }
   return out;
+}
+
+template <class S>
+std::string settings_name() {
+  return std::string(py::str(py::type::of<S>().attr("__name__")));
 }
 
 template <class S, class... M, class... A>
@@ -230,13 +291,38 @@ void def_settings(py::class_<S>& c, Field<S, M, A>... f) {
   const S d{};
   c.def(py::init([f...](const A&... v) {
           S s;
-          ((s.*(f.member) = f.from(v)), ...);
+          const std::string cls = settings_name<S>() + ".";
+          ((s.*(f.member) = f.from(v, cls + f.name)), ...);
           return s;
         }),
         py::kw_only(), (py::arg(f.name) = py::cast(d.*(f.member)))...);
+  // Reached when the typed signature does not match: the same construction
+  // from any Python values, with errors that name the setting and the value.
+  c.def(py::init([f...](const py::kwargs& kw) {
+          S s;
+          const std::string cls = settings_name<S>();
+          for (const auto& item : kw) {
+            const std::string key = py::str(item.first);
+            bool found = false;
+            ((key == f.name
+                  ? (s.*(f.member) = f.from_object(item.second, cls + "." + f.name), found = true)
+                  : false),
+             ...);
+            if (!found) {
+              std::string valid;
+              ((valid += (valid.empty() ? "" : ", ") + std::string(f.name)), ...);
+              throw py::type_error(cls + ": unknown setting '" + key + "'; valid: " + valid);
+            }
+          }
+          return s;
+        }),
+        "Keyword construction from any Python values (errors name the setting)");
   (c.def_property(
        f.name, [f](const S& s) { return s.*(f.member); },
-       [f](S& s, const A& v) { s.*(f.member) = f.from(v); }, f.doc),
+       [f](S& s, py::handle v) {
+         s.*(f.member) = f.from_object(v, settings_name<S>() + "." + f.name);
+       },
+       f.doc),
    ...);
   c.def(
       "as_dict",
@@ -247,7 +333,7 @@ void def_settings(py::class_<S>& c, Field<S, M, A>... f) {
       },
       "The settings as a dict of plain values");
   c.def("__repr__", [f...](const S& s) {
-    std::string r = std::string(py::str(py::type::of<S>().attr("__name__"))) + "(";
+    std::string r = settings_name<S>() + "(";
     bool first = true;
     ((r += (first ? "" : ", ") + std::string(f.name) + "=" +
            std::string(py::str(py::repr(py::cast(s.*(f.member))))),

@@ -268,7 +268,13 @@ void bind_types(py::module_& m) {
                py::arg("not_converged") = static_cast<unsigned>(kTrackerNotConverged),
                py::arg("non_finite_target") = static_cast<unsigned>(kTrackerNonFiniteTarget),
                py::arg("non_finite_command") = static_cast<unsigned>(kTrackerNonFiniteCommand),
-               py::arg("non_finite_impedance") = static_cast<unsigned>(kTrackerNonFiniteImpedance));
+               py::arg("non_finite_impedance") = static_cast<unsigned>(kTrackerNonFiniteImpedance),
+               py::arg("target_saturated") = static_cast<unsigned>(kTrackerTargetSaturated),
+               py::arg("non_finite_step") = static_cast<unsigned>(kTrackerNonFiniteStep),
+               py::arg("non_finite_state") = static_cast<unsigned>(kTrackerNonFiniteState));
+  m.attr("TRACKER_MAX_NORMALISED_ERROR") = kMaxNormalisedError;
+  m.attr("TRACKER_MAX_GAIN") = kMaxGain;
+  m.attr("MAX_SERVO_ALPHA") = kMaxServoAlpha;
 }
 
 }  // namespace

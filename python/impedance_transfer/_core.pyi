@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'MAX_SERVO_ALPHA', 'Maccepa', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TRACKER_MAX_GAIN', 'TRACKER_MAX_NORMALISED_ERROR', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve']
 class BasisKind:
     """
     Cost basis functions (cost.hpp)
@@ -1415,8 +1415,14 @@ class IlqgSettings:
     """
     def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
+    @typing.overload
     def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool = True, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50) -> None:
         ...
+    @typing.overload
+    def __init__(self, **kwargs: typing.Any) -> None:
+        """
+        Keyword construction from any Python values (errors name the setting)
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -1431,7 +1437,7 @@ class IlqgSettings:
         accept if actual >= armijo * predicted decrease
         """
     @armijo.setter
-    def armijo(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def armijo(self, arg1: typing.Any) -> None:
         ...
     @property
     def box_qp_iterations(self) -> int:
@@ -1439,7 +1445,7 @@ class IlqgSettings:
         box QP iteration bound
         """
     @box_qp_iterations.setter
-    def box_qp_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def box_qp_iterations(self, arg1: typing.Any) -> None:
         ...
     @property
     def cost_tolerance(self) -> float:
@@ -1447,7 +1453,7 @@ class IlqgSettings:
         relative cost change after a full step
         """
     @cost_tolerance.setter
-    def cost_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def cost_tolerance(self, arg1: typing.Any) -> None:
         ...
     @property
     def gradient_tolerance(self) -> float:
@@ -1455,7 +1461,7 @@ class IlqgSettings:
         projected gradient inf-norm
         """
     @gradient_tolerance.setter
-    def gradient_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def gradient_tolerance(self, arg1: typing.Any) -> None:
         ...
     @property
     def line_search_factor(self) -> float:
@@ -1463,7 +1469,7 @@ class IlqgSettings:
         f
         """
     @line_search_factor.setter
-    def line_search_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def line_search_factor(self, arg1: typing.Any) -> None:
         ...
     @property
     def line_search_steps(self) -> int:
@@ -1471,7 +1477,7 @@ class IlqgSettings:
         step sizes 1, f, f^2, ...
         """
     @line_search_steps.setter
-    def line_search_steps(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def line_search_steps(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_iterations(self) -> int:
@@ -1479,7 +1485,7 @@ class IlqgSettings:
         iteration budget
         """
     @max_iterations.setter
-    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_iterations(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_stall(self) -> int:
@@ -1487,7 +1493,7 @@ class IlqgSettings:
         rejected iterations at mu_max before stalled
         """
     @max_stall.setter
-    def max_stall(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_stall(self, arg1: typing.Any) -> None:
         ...
     @property
     def mu_factor(self) -> float:
@@ -1495,7 +1501,7 @@ class IlqgSettings:
         schedule factor (Tassa et al. 2012)
         """
     @mu_factor.setter
-    def mu_factor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_factor(self, arg1: typing.Any) -> None:
         ...
     @property
     def mu_init(self) -> float:
@@ -1503,7 +1509,7 @@ class IlqgSettings:
         initial Levenberg-Marquardt regulariser on Q_uu
         """
     @mu_init.setter
-    def mu_init(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_init(self, arg1: typing.Any) -> None:
         ...
     @property
     def mu_max(self) -> float:
@@ -1511,7 +1517,7 @@ class IlqgSettings:
         cap of mu
         """
     @mu_max.setter
-    def mu_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def mu_min(self) -> float:
@@ -1519,7 +1525,7 @@ class IlqgSettings:
         below this mu is set to 0
         """
     @mu_min.setter
-    def mu_min(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mu_min(self, arg1: typing.Any) -> None:
         ...
     @property
     def second_order(self) -> bool:
@@ -1527,7 +1533,7 @@ class IlqgSettings:
         DDP: second-order dynamics terms
         """
     @second_order.setter
-    def second_order(self, arg1: bool) -> None:
+    def second_order(self, arg1: typing.Any) -> None:
         ...
 class IlqgStatus:
     """
@@ -1988,8 +1994,14 @@ class NewtonSettings:
     """
     def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
+    @typing.overload
     def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 50, residual_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-13, step_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-15, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.5, max_backtracks: typing.SupportsInt | typing.SupportsIndex = 30, singular_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> None:
         ...
+    @typing.overload
+    def __init__(self, **kwargs: typing.Any) -> None:
+        """
+        Keyword construction from any Python values (errors name the setting)
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -2004,7 +2016,7 @@ class NewtonSettings:
         line-search halvings per iteration
         """
     @max_backtracks.setter
-    def max_backtracks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_backtracks(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_iterations(self) -> int:
@@ -2012,7 +2024,7 @@ class NewtonSettings:
         iteration bound
         """
     @max_iterations.setter
-    def max_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def max_iterations(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_step(self) -> float:
@@ -2020,7 +2032,7 @@ class NewtonSettings:
         trust radius on |dq|_inf [rad]
         """
     @max_step.setter
-    def max_step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def max_step(self, arg1: typing.Any) -> None:
         ...
     @property
     def residual_tol(self) -> float:
@@ -2028,7 +2040,7 @@ class NewtonSettings:
         |tau + tau_ext|_inf [N m] for convergence
         """
     @residual_tol.setter
-    def residual_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def residual_tol(self, arg1: typing.Any) -> None:
         ...
     @property
     def singular_tol(self) -> float:
@@ -2036,7 +2048,7 @@ class NewtonSettings:
         smallest stiffness eigenvalue treated as nonsingular
         """
     @singular_tol.setter
-    def singular_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def singular_tol(self, arg1: typing.Any) -> None:
         ...
     @property
     def step_tol(self) -> float:
@@ -2044,7 +2056,7 @@ class NewtonSettings:
         |dq|_inf [rad] of a stalled step
         """
     @step_tol.setter
-    def step_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def step_tol(self, arg1: typing.Any) -> None:
         ...
 class ParamInfo:
     """
@@ -2712,8 +2724,14 @@ class TrackerSettings:
     """
     def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
+    @typing.overload
     def __init__(self, *, kappa_p: typing.SupportsFloat | typing.SupportsIndex = 50.0, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, rate_limit: typing.Any = [], features: typing.Any = [], low_priority: typing.Any = [], nullspace_gain: typing.SupportsFloat | typing.SupportsIndex = 0.0, preferred_command: typing.Any = [], dls_epsilon: typing.SupportsFloat | typing.SupportsIndex = 0.01, dls_lambda_max: typing.SupportsFloat | typing.SupportsIndex = 0.05, dls_error_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, newton_iterations: typing.SupportsInt | typing.SupportsIndex = 3, newton_backtracks: typing.SupportsInt | typing.SupportsIndex = 4, newton_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-13) -> None:
         ...
+    @typing.overload
+    def __init__(self, **kwargs: typing.Any) -> None:
+        """
+        Keyword construction from any Python values (errors name the setting)
+        """
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
@@ -2728,7 +2746,7 @@ class TrackerSettings:
         singular-value threshold of the damping rule
         """
     @dls_epsilon.setter
-    def dls_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dls_epsilon(self, arg1: typing.Any) -> None:
         ...
     @property
     def dls_error_gain(self) -> float:
@@ -2736,7 +2754,7 @@ class TrackerSettings:
         Levenberg-Marquardt error term gain
         """
     @dls_error_gain.setter
-    def dls_error_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dls_error_gain(self, arg1: typing.Any) -> None:
         ...
     @property
     def dls_lambda_max(self) -> float:
@@ -2744,7 +2762,7 @@ class TrackerSettings:
         damping at sigma_min = 0
         """
     @dls_lambda_max.setter
-    def dls_lambda_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dls_lambda_max(self, arg1: typing.Any) -> None:
         ...
     @property
     def dt(self) -> float:
@@ -2752,7 +2770,7 @@ class TrackerSettings:
         control period [s]
         """
     @dt.setter
-    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dt(self, arg1: typing.Any) -> None:
         ...
     @property
     def features(self) -> list[str]:
@@ -2768,7 +2786,7 @@ class TrackerSettings:
         feedback gain of r_dot [1/s] (Sec. III-A)
         """
     @kappa_p.setter
-    def kappa_p(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kappa_p(self, arg1: typing.Any) -> None:
         ...
     @property
     def low_priority(self) -> list[str]:
@@ -2784,7 +2802,7 @@ class TrackerSettings:
         halvings per Newton step
         """
     @newton_backtracks.setter
-    def newton_backtracks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def newton_backtracks(self, arg1: typing.Any) -> None:
         ...
     @property
     def newton_iterations(self) -> int:
@@ -2792,7 +2810,7 @@ class TrackerSettings:
         Newton steps per control period
         """
     @newton_iterations.setter
-    def newton_iterations(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def newton_iterations(self, arg1: typing.Any) -> None:
         ...
     @property
     def newton_tol(self) -> float:
@@ -2800,7 +2818,7 @@ class TrackerSettings:
         equilibrium residual accepted [N m]
         """
     @newton_tol.setter
-    def newton_tol(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def newton_tol(self, arg1: typing.Any) -> None:
         ...
     @property
     def nullspace_gain(self) -> float:
@@ -2808,7 +2826,7 @@ class TrackerSettings:
         gain toward the preferred command [1/s]
         """
     @nullspace_gain.setter
-    def nullspace_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def nullspace_gain(self, arg1: typing.Any) -> None:
         ...
     @property
     def preferred_command(self) -> list[float]:
@@ -2997,5 +3015,8 @@ def ilqg_solve(dynamics: QbMoveServoDynamics, x0: typing.Any, problem: IlqgProbl
     all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
     released. Returns a list of IlqgResult.
     """
+MAX_SERVO_ALPHA: float = 10000.0
 PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove)]
-TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64}
+TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64, 'target_saturated': 128, 'non_finite_step': 256, 'non_finite_state': 512}
+TRACKER_MAX_GAIN: float = 1000000.0
+TRACKER_MAX_NORMALISED_ERROR: float = 1000.0

@@ -54,6 +54,11 @@ inline bool is_terminal(BasisKind k) {
   return k == BasisKind::TerminalSquaredError || k == BasisKind::TerminalNegative;
 }
 
+// Bounds of a basis's weight and target: the weighted squares of any
+// finite state within them stay far from overflow.
+inline constexpr double kMaxCostWeight = 1e12;
+inline constexpr double kMaxCostTarget = 1e6;
+
 struct CostBasis {
   BasisKind kind = BasisKind::TerminalSquaredError;
   int index = 0;        // state, command or joint index (-1: all, where allowed)
@@ -92,6 +97,16 @@ struct Cost {
         throw InvalidArgument(at + ": weight must be finite, got " + format_value(b.weight));
       if (!std::isfinite(b.target))
         throw InvalidArgument(at + ": target must be finite, got " + format_value(b.target));
+      // A squared basis with a negative weight is unbounded below (the problem
+      // has no minimum); targets are bounded so that the squares stay finite.
+      if (b.kind != BasisKind::TerminalNegative && b.weight < 0)
+        throw InvalidArgument(at + ": weight must be >= 0 (a negative weight on a squared " +
+                              "basis makes the cost unbounded below), got " +
+                              format_value(b.weight));
+      if (std::abs(b.weight) > kMaxCostWeight || std::abs(b.target) > kMaxCostTarget)
+        throw InvalidArgument(at + ": |weight| must be <= " + format_value(kMaxCostWeight) +
+                              " and |target| <= " + format_value(kMaxCostTarget) + ", got " +
+                              format_value(b.weight) + " and " + format_value(b.target));
       int limit = 0;
       bool all_ok = false;
       switch (b.kind) {

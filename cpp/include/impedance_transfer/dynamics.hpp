@@ -13,6 +13,10 @@ namespace impedance_transfer {
 
 enum class Integrator { Euler = 0, RK4 = 1 };
 
+// Upper bound of the servo bandwidth alpha [1/s] (a 1.6 kHz servo): beyond it
+// alpha^2 overflows the stiff servo states at any usable time step.
+inline constexpr double kMaxServoAlpha = 1e4;
+
 template <class Plant_, bool kServo = false>
 class JointDynamics {
  public:
@@ -27,7 +31,12 @@ class JointDynamics {
 
   explicit JointDynamics(const Plant& plant, double servo_alpha = 25.0)
       : plant_(plant), servo_alpha_(servo_alpha) {
-    if (kServo) require_positive("servo_alpha", servo_alpha);
+    if (kServo) {
+      require_positive("servo_alpha", servo_alpha);
+      if (!(servo_alpha <= kMaxServoAlpha))
+        throw InvalidArgument("servo_alpha must be <= " + format_value(kMaxServoAlpha) +
+                              " 1/s, got " + format_value(servo_alpha));
+    }
     inertia_inv_ = plant.joint().inertia.inverse();
     tau_ext_.setZero();
   }

@@ -51,7 +51,39 @@ struct IlqgSolution {
   bool converged() const { return status == IlqgStatus::Converged; }
 };
 
+// Bounds on the work of one call (each limit far above any task here): the
+// horizon, the number of start states and the iteration budgets of the
+// settings. IlqgSettings::validate checks the lower bounds and the rest.
+struct IlqgLimits {
+  static constexpr int kMaxHorizon = 1000000;   // steps
+  static constexpr long kMaxProblems = 100000;  // start states per call
+  static constexpr int kMaxIterations = 100000;
+  static constexpr int kMaxLineSearchSteps = 64;
+  static constexpr int kMaxStall = 100000;
+  static constexpr int kMaxBoxQpIterations = 10000;
+};
+// Bound of the noise standard deviations (additive in command units, multiplicative per unit
+// command).
+inline constexpr double kMaxNoise = 100.0;
+
 namespace detail {
+
+inline void check_limit(const char* name, long value, long lo, long hi) {
+  if (value < lo || value > hi)
+    throw InvalidArgument(std::string(name) + " must be in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got " + std::to_string(value));
+}
+
+inline void check_budgets(const IlqgProblemSpec& a, Eigen::Index problems) {
+  using L = IlqgLimits;
+  check_limit("horizon (steps)", a.horizon, 1, L::kMaxHorizon);
+  check_limit("number of start states", static_cast<long>(problems), 0, L::kMaxProblems);
+  const IlqgSettings& s = a.settings;
+  check_limit("max_iterations", s.max_iterations, 0, L::kMaxIterations);
+  check_limit("line_search_steps", s.line_search_steps, 1, L::kMaxLineSearchSteps);
+  check_limit("max_stall", s.max_stall, 1, L::kMaxStall);
+  check_limit("box_qp_iterations", s.box_qp_iterations, 1, L::kMaxBoxQpIterations);
+}
 
 inline bool has_command_rate(const std::vector<CostBasis>& bases) {
   for (const auto& b : bases)
@@ -92,6 +124,13 @@ IlqgProblem<Model::NX, Model::NU> make_problem(const Model& model, const Vec<dou
   p.noise.additive = optional_vector<NU>(a.noise_additive, "noise_additive", zero, true);
   p.noise.multiplicative =
       optional_vector<NU>(a.noise_multiplicative, "noise_multiplicative", zero, true);
+  for (int k = 0; k < NU; ++k)  // standard deviations (per unit command for multiplicative)
+    if (!(p.noise.additive[k] >= 0 && p.noise.additive[k] <= kMaxNoise &&
+          p.noise.multiplicative[k] >= 0 && p.noise.multiplicative[k] <= kMaxNoise))
+      throw InvalidArgument("noise standard deviations must be in [0, " + format_value(kMaxNoise) +
+                            "], got additive " + format_value(p.noise.additive[k]) +
+                            " and multiplicative " + format_value(p.noise.multiplicative[k]) +
+                            " for command " + std::to_string(k));
   return p;
 }
 
@@ -188,8 +227,7 @@ std::vector<IlqgSolution> solve_rows(const Model& model, const RowMatrixRef& X0,
                                      const IlqgProblemSpec& a, const std::vector<RowMatrix>& u_init,
                                      int threads) {
   constexpr int NX = Model::NX, NU = Model::NU;
-  if (a.horizon < 1)
-    throw InvalidArgument("horizon must be >= 1 step, got " + std::to_string(a.horizon));
+  detail::check_budgets(a, X0.rows());
   check_time_step(a.dt);
   check_rows("x0", X0, NX);
   if (!detail::has_command_rate(a.bases)) {

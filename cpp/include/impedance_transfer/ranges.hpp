@@ -93,6 +93,32 @@ struct FeatureRanges {
 struct RangeSettings {
   int grid_points = 0;         // per command dimension; 0 picks ~20000 samples in all
   int refine_iterations = 60;  // projected-gradient refinement of each extreme
+
+  // Bounds on the work: grid_points is 0 or >= 2 with at most kMaxSamples
+  // grid samples in all (grid_points^S); refine_iterations in [0, 10000].
+  static constexpr long kMaxSamples = 1000000;
+  static constexpr int kMaxRefineIterations = 10000;
+
+  void validate(int S) const {
+    if (grid_points != 0) {
+      if (grid_points < 2)
+        throw InvalidArgument(
+            "grid_points must be 0 (the default resolution) or >= 2 (the box "
+            "corners), got " +
+            std::to_string(grid_points));
+      double total = 1;
+      for (int i = 0; i < S; ++i) total *= grid_points;
+      if (total > kMaxSamples)
+        throw InvalidArgument("grid_points = " + std::to_string(grid_points) + " gives " +
+                              format_value(total) + " grid samples over " + std::to_string(S) +
+                              " commands; at most " + std::to_string(kMaxSamples) +
+                              " are allowed (grid_points^S)");
+    }
+    if (refine_iterations < 0 || refine_iterations > kMaxRefineIterations)
+      throw InvalidArgument("refine_iterations must be in [0, " +
+                            std::to_string(kMaxRefineIterations) + "], got " +
+                            std::to_string(refine_iterations));
+  }
 };
 
 // Extremes of q0 and of the stiffness elements over the command box: a grid
@@ -102,6 +128,7 @@ struct RangeSettings {
 template <class Plant>
 FeatureRanges<Plant::P> compute_ranges(const Plant& plant, const RangeSettings& settings = {}) {
   constexpr int P = Plant::P, S = Plant::S, NF = num_features<P>();
+  settings.validate(S);
   const CommandBox<S>& box = plant.command_box();
   int n = settings.grid_points;
   if (n <= 0) n = std::max(3, static_cast<int>(std::floor(std::pow(20000.0, 1.0 / S))));

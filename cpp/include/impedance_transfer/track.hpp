@@ -84,6 +84,7 @@ void run_track(Tracker<Plant>& tracker, const RowMatrixRef& targets,
     if (opt.simulate) {
       x = dyn.template step<double>(x, u, dt, opt.method);
       for (int i = 0; i < NX; ++i) out->x(t + 1, i) = x[i];
+      if (!x.allFinite()) out->status[t] |= kTrackerNonFiniteState;  // diverged (flagged)
     }
     u = un;
   }
@@ -112,6 +113,9 @@ TrackerResult track(const Tracker<Plant>& tracker, const RowMatrixRef& targets,
   if (opt.servo) {
     if constexpr (Plant::kHasServo) {
       require_positive("servo_alpha", opt.servo_alpha);
+      if (!(opt.servo_alpha <= kMaxServoAlpha))
+        throw InvalidArgument("servo_alpha must be <= " + format_value(kMaxServoAlpha) +
+                              " 1/s, got " + format_value(opt.servo_alpha));
       detail::run_track<Plant, true>(copy, targets, u_init, opt, &out);
     } else {
       throw InvalidArgument(std::string(Plant::kName) + " has no servo-lag model (servo = True)");

@@ -69,7 +69,19 @@ enum TrackerFlag : unsigned {
   kTrackerNonFiniteTarget = 1u << 4,     // target NaN/inf: command held
   kTrackerNonFiniteCommand = 1u << 5,    // input command NaN/inf: last good command returned
   kTrackerNonFiniteImpedance = 1u << 6,  // impedance evaluated non-finite: command held
+  kTrackerTargetSaturated = 1u << 7,     // target beyond kMaxNormalisedError ranges: error capped
+  kTrackerNonFiniteStep = 1u << 8,       // a non-finite rate or diagnostic: command held
+  kTrackerNonFiniteState = 1u << 9,      // co-simulated joint state not finite (track only)
 };
+
+// Largest normalised feature error |e_f| used by a step, in units of the
+// feature's range: a target further away is unreachable anyway and only its
+// direction matters, while its full size would overflow r_dot and the
+// error-dependent damping. The step then sets kTrackerTargetSaturated.
+inline constexpr double kMaxNormalisedError = 1e3;
+
+// Bound of the tracker's gains (kappa_p, nullspace_gain, dls_error_gain) [1/s].
+inline constexpr double kMaxGain = 1e6;
 
 // Settings of the tracker, the same struct for every plant: vectors that
 // depend on the plant's size (rate limits, preferred command, feature
@@ -260,8 +272,13 @@ class Tracker {
     // Normalised task: J_hat = diag(1/range) J diag(box width), e = (target - phi)/range.
     const Mat<double, NF, S> Jh = range_inv_.asDiagonal() * J * box_width_.asDiagonal();
     FeatureVec e = range_inv_.cwiseProduct(phi_target - phi);
-    for (int f = 0; f < NF; ++f)
+    for (int f = 0; f < NF; ++f) {
       if (priority_[f] == 0) e[f] = 0;
+      if (!(std::abs(e[f]) <= kMaxNormalisedError)) {  // also a difference that overflowed
+        e[f] = e[f] > 0 ? kMaxNormalisedError : -kMaxNormalisedError;
+        info->status |= kTrackerTargetSaturated;
+      }
+    }
     info->error = e;
     const FeatureVec r_dot = settings_.kappa_p * e;
     const CommandVec u_hat = box.normalise(uc);
@@ -334,6 +351,14 @@ class Tracker {
     if (box_active || (*u_next - u_raw).cwiseAbs().maxCoeff() > 0)
       info->status |= kTrackerBoxActive;
     info->u_dot = (*u_next - uc) / settings_.dt;
+    // Never report a step with a non-finite quantity inside: hold the command.
+    if (!u_raw.allFinite() || !u_next->allFinite() || !info->u_dot.allFinite() ||
+        !std::isfinite(info->sigma_min) || !std::isfinite(info->lambda) ||
+        !std::isfinite(info->residual)) {
+      *u_next = uc;
+      info->u_dot.setZero();
+      info->status |= kTrackerNonFiniteStep;
+    }
     return info->status;
   }
 
@@ -388,8 +413,17 @@ class Tracker {
   // per-feature vectors; every error names the setting and the value.
   void resolve() {
     const Settings& s = settings_;
+    // Documented bounds (far beyond any real controller) that keep every
+    // product of a step finite: gains and the period below kMaxGain / 10 s.
+    auto bounded = [](const char* name, double v, double hi) {
+      if (!(v <= hi))
+        throw InvalidArgument(std::string(name) + " must be <= " + format_value(hi) + ", got " +
+                              format_value(v));
+    };
     require_positive("kappa_p", s.kappa_p);
+    bounded("kappa_p", s.kappa_p, kMaxGain);
     require_positive("dt", s.dt);
+    bounded("dt", s.dt, 10.0);
     if (s.rate_limit.size() != 0 && s.rate_limit.size() != 1 &&
         s.rate_limit.size() != static_cast<std::size_t>(S))
       throw InvalidArgument("rate_limit must be empty (unlimited), one value or " +
@@ -398,9 +432,9 @@ class Tracker {
     for (int i = 0; i < S; ++i) {
       const double r = s.rate_limit.empty() ? std::numeric_limits<double>::infinity()
                                             : s.rate_limit[s.rate_limit.size() == 1 ? 0 : i];
-      if (std::isnan(r) || !(r > 0))
+      if (std::isnan(r) || !(r > 0) || (std::isfinite(r) && r < 1e-12))
         throw InvalidArgument("rate_limit[" + std::to_string(i) +
-                              "] must be > 0 (inf = unlimited), got " + format_value(r));
+                              "] must be >= 1e-12 (inf = unlimited), got " + format_value(r));
       rate_limit_[i] = r;
     }
     const std::vector<std::string> names = feature_names<P>();
@@ -422,10 +456,15 @@ class Tracker {
       priority_[f] = 2;
     }
     require_nonnegative("nullspace_gain", s.nullspace_gain);
+    bounded("nullspace_gain", s.nullspace_gain, kMaxGain);
     require_positive("dls_epsilon", s.dls_epsilon);
+    bounded("dls_epsilon", s.dls_epsilon, 1e3);
     require_nonnegative("dls_lambda_max", s.dls_lambda_max);
+    bounded("dls_lambda_max", s.dls_lambda_max, 1e3);
     require_nonnegative("dls_error_gain", s.dls_error_gain);
+    bounded("dls_error_gain", s.dls_error_gain, kMaxGain);
     require_nonnegative("newton_tol", s.newton_tol);
+    bounded("newton_tol", s.newton_tol, 1e3);
     if (s.newton_iterations < 1 || s.newton_iterations > 1000)
       throw InvalidArgument("newton_iterations must be in [1, 1000], got " +
                             std::to_string(s.newton_iterations));
