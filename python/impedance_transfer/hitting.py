@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import ilqg
+from . import _checks, ilqg
 from .plants import Plant
 
 __all__ = [
@@ -345,9 +345,22 @@ def impact_metrics(t: ArrayLike, X: ArrayLike, q_target: float) -> ImpactMetrics
     Returns
     -------
     ImpactMetrics
+
+    Raises
+    ------
+    TypeError
+        If an input is not real.
+    ValueError
+        If an input is not finite, or t and X are not one trajectory of N + 1 >= 1 samples.
     """
-    t = np.asarray(t, dtype=float)
-    X = np.asarray(X, dtype=float)
+    t = _checks.real_array("t", t, ndim=(1,))
+    X = _checks.real_array("X", X, ndim=(2,))
+    q_target = _checks.real("q_target", q_target)
+    if X.shape[0] < 1 or X.shape[1] < 2 or t.shape[0] != X.shape[0]:
+        raise ValueError(
+            f"impact_metrics needs a trajectory of N >= 1 samples: t (N,) and X (N, >= 2) "
+            f"with columns (q, qdot), got t {t.shape} and X {X.shape}"
+        )
     q, qd = X[:, 0], X[:, 1]
     ct = cv = None
     for k in range(1, len(q)):

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _checks, _core
 from .plants import Plant, integrator
 
 __all__ = [
@@ -111,11 +111,13 @@ class Basis:
         except AttributeError:
             valid = list(BasisKind.__members__)
             raise ValueError(f"unknown basis kind {self.kind!r}; valid: {valid}") from None
-        for name in ("target", "weight"):
-            v = float(getattr(self, name))
-            if not np.isfinite(v):
-                raise ValueError(f"basis {self.kind}: {name} must be finite, got {v!r}")
-        return _core.CostBasis(kind, int(self.index), float(self.target), float(self.weight))
+        where = f"basis {self.kind}"
+        index = _checks.integer(f"{where}: index", self.index, lo=-1, hi=10**6)
+        target = _checks.real(f"{where}: target", self.target)
+        weight = _checks.real(f"{where}: weight", self.weight)
+        # the C++ Cost::validate rejects negative weights of squared bases and out-of-range
+        # weights and targets, naming the basis
+        return _core.CostBasis(kind, index, target, weight)
 
 
 @dataclass(frozen=True)
@@ -384,12 +386,18 @@ class Noise:
     multiplicative: ArrayLike = 0.0
 
 
+#: Most steps N = horizon / dt of one problem (the C++ bound).
+MAX_HORIZON_STEPS = 1_000_000
+
+
 def _steps(horizon: float, dt: float) -> int:
-    horizon, dt = float(horizon), float(dt)
-    if not np.isfinite(dt) or dt <= 0:
-        raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
-    if not np.isfinite(horizon) or horizon <= 0:
-        raise ValueError(f"horizon must be a positive finite duration [s], got {horizon!r}")
+    dt = _checks.real("dt (time step [s])", dt, lo=0.0, lo_open=True, hi=10.0)
+    horizon = _checks.real("horizon [s]", horizon, lo=0.0, lo_open=True)
+    if horizon / dt > MAX_HORIZON_STEPS:
+        raise ValueError(
+            f"horizon = {horizon!r} s at dt = {dt!r} s is {horizon / dt:.3g} steps; at most "
+            f"{MAX_HORIZON_STEPS} are allowed"
+        )
     n = round(horizon / dt)
     if n < 1 or abs(n * dt - horizon) > 1e-9 * max(1.0, horizon):
         raise ValueError(f"horizon = {horizon!r} s must be a whole number of steps dt = {dt!r} s")
@@ -429,10 +437,15 @@ def _problem(
     a.integrate_running = bool(cost.integrate)
     a.settings = settings if settings is not None else IlqgSettings()
     if noise is not None:
-        a.noise_additive = np.atleast_1d(np.asarray(noise.additive, dtype=float))
-        a.noise_multiplicative = np.atleast_1d(np.asarray(noise.multiplicative, dtype=float))
+        if not isinstance(noise, Noise):
+            raise TypeError(f"noise must be an ilqg.Noise, got {type(noise).__name__}")
+        for name in ("additive", "multiplicative"):
+            v = _checks.real_array(f"noise.{name}", getattr(noise, name), ndim=(0, 1))
+            if np.any(v < 0):
+                raise ValueError(f"noise.{name} must be >= 0 (standard deviations), got {v}")
+            setattr(a, f"noise_{name}", np.atleast_1d(v))
     if u_previous is not None:
-        a.u_previous = np.atleast_1d(np.asarray(u_previous, dtype=float))
+        a.u_previous = np.atleast_1d(_checks.real_array("u_previous", u_previous, ndim=(0, 1)))
     return a
 
 
@@ -493,7 +506,7 @@ def solve_batch(
         raise ValueError(f"threads must be an integer >= 0, got {threads!r}")
     warm: list[NDArray[np.float64]] = []
     if u_init is not None:
-        U = np.asarray(u_init, dtype=float)
+        U = _checks.real_array("u_init", u_init, ndim=(1, 2, 3))
         if U.ndim == 1:
             U = np.broadcast_to(U, (n, U.shape[0]))
         warm = list(U) if U.ndim == 3 else [U]
@@ -563,7 +576,7 @@ def solve(
     --------
     solve_batch : many start states at once.
     """
-    x = np.asarray(x0, dtype=float)
+    x = _checks.real_array("x0", x0, finite=False)
     if x.ndim != 1:
         raise ValueError(f"x0 must be one state (NX,), got shape {x.shape}; see solve_batch")
     return solve_batch(

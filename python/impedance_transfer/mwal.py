@@ -31,6 +31,8 @@ from typing import Any, Callable, Literal, Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _checks
+
 __all__ = [
     "Demonstrations",
     "ForwardResult",
@@ -51,7 +53,7 @@ __all__ = [
 
 
 def _finite_array(a: ArrayLike, name: str, ndim: int) -> NDArray[np.float64]:
-    arr = np.asarray(a, dtype=float)
+    arr = _checks.real_array(name, a, finite=False)
     if arr.ndim != ndim:
         raise ValueError(f"{name} must be a {ndim}-d array, got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -216,6 +218,10 @@ class ForwardSolver(Protocol):
 # ---------------------------------------------------------------------------------------------
 
 
+#: Most MWAL iterations P of one run (each runs the forward solver once).
+MAX_ITERATIONS = 100_000
+
+
 @dataclass(frozen=True)
 class MWALSettings:
     """Parameters of Algorithm 1.
@@ -226,7 +232,8 @@ class MWALSettings:
         Learning rate (footnote 11); negative with ``convention="cost"`` (Sec. IV-A: -300),
         positive with ``convention="reward"`` (Sec. IV-C: +300).
     iterations : int, optional
-        P, the number of MWAL iterations (Sec. IV-A: 150); also sets beta (step 3).
+        P, the number of MWAL iterations (Sec. IV-A: 150); also sets beta (step 3); at most
+        ``MAX_ITERATIONS`` (10^5).
     convention : {'cost', 'reward'}, optional
         Whether the bases are costs (lower is better) or rewards (higher is better).
     normalise_values : bool, optional
@@ -258,13 +265,15 @@ class MWALSettings:
 
         Raises
         ------
+        TypeError
+            If a number has the wrong type.
         ValueError
             If a setting is out of range or alpha's sign does not fit ``convention``.
         """
         if self.convention not in ("cost", "reward"):
             raise ValueError(f"convention must be 'cost' or 'reward', got {self.convention!r}")
-        a = float(self.alpha)
-        if not math.isfinite(a) or a == 0.0:
+        a = _checks.real("alpha", self.alpha)
+        if a == 0.0:
             raise ValueError(f"alpha must be finite and non-zero, got {self.alpha!r}")
         if self.convention == "cost" and a > 0:
             raise ValueError(
@@ -277,14 +286,14 @@ class MWALSettings:
                 f"alpha = {a!r} < 0 with convention='reward': for reward bases alpha must be "
                 "positive (Sec. IV-C uses +300)"
             )
-        if int(self.iterations) != self.iterations or self.iterations < 1:
-            raise ValueError(f"iterations (P) must be a positive integer, got {self.iterations!r}")
+        _checks.integer("iterations (P)", self.iterations, lo=1, hi=MAX_ITERATIONS)
+        if self.w_init is not None:
+            _checks.real_array("w_init", self.w_init, ndim=(1,))
         if self.mode not in ("pooled", "per_demonstration"):
             raise ValueError(f"mode must be 'pooled' or 'per_demonstration', got {self.mode!r}")
         if self.select not in ("last", "min_gap"):
             raise ValueError(f"select must be 'last' or 'min_gap', got {self.select!r}")
-        if not (math.isfinite(self.tol) and self.tol >= 0):
-            raise ValueError(f"tol must be finite and >= 0, got {self.tol!r}")
+        _checks.real("tol", self.tol, lo=0.0)
 
 
 @dataclass

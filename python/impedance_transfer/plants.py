@@ -32,7 +32,7 @@ from typing import Any, ClassVar, Literal, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _checks, _core
 
 __all__ = [
     "REGISTRY",
@@ -220,6 +220,28 @@ def _warn_unconverged(what: str, status: Any, residual: Any) -> None:
         )
 
 
+#: Largest time step of a simulation or an integrator step [s] (the C++ bound).
+MAX_DT = 10.0
+#: Largest servo bandwidth alpha [1/s] of the servo-lag model (the C++ bound).
+MAX_SERVO_ALPHA = float(_core.MAX_SERVO_ALPHA)
+#: Most grid samples in all (grid_points ** S) of :meth:`Plant.ranges`.
+MAX_RANGE_SAMPLES = 1_000_000
+
+
+def _finite_result(what: str, out: Any, **args: Any) -> Any:
+    """``out`` if every value is finite, else a ValueError naming the inputs (the model's
+    values overflow: the inputs are beyond the range where the model is meaningful)."""
+    a = np.asarray(out, dtype=float)
+    if np.all(np.isfinite(a)):
+        return out
+    bad = np.argwhere(~np.isfinite(a))[0]
+    shown = ", ".join(f"{k} = {np.asarray(v).tolist()!r}"[:200] for k, v in args.items())
+    raise ValueError(
+        f"{what} is not finite (at index {bad.tolist()}) for the finite inputs {shown}: "
+        "the inputs are beyond the range where the model's values are representable"
+    )
+
+
 def check_dt(dt: float) -> float:
     """Check a time step.
 
@@ -235,13 +257,12 @@ def check_dt(dt: float) -> float:
 
     Raises
     ------
+    TypeError
+        If ``dt`` is not a real number.
     ValueError
-        If ``dt`` is not positive and finite.
+        If ``dt`` is not in (0, MAX_DT] (MAX_DT = 10 s).
     """
-    dt = float(dt)
-    if not np.isfinite(dt) or dt <= 0:
-        raise ValueError(f"dt must be a positive finite time step [s], got {dt!r}")
-    return dt
+    return _checks.real("dt (time step [s])", dt, lo=0.0, lo_open=True, hi=MAX_DT)
 
 
 def integrator(method: str | Integrator) -> Integrator:
@@ -296,6 +317,18 @@ class Plant:
         If a value is invalid (non-finite, out of range, an empty command box); the message
         names the parameter and the value.
 
+    Notes
+    -----
+    Commands outside the admissible command box (``command_bounds``, tolerance 1e-9) are
+    rejected by every method of this class with a ValueError naming the argument (``u`` or
+    ``U``), the row and the box: torque, torque_derivatives, stiffness, equilibrium,
+    impedance, impedance_at_state, features, state_derivative, step, simulate and the closed
+    forms. The box is the actuator's physical range; nothing is clamped silently. The bound
+    dynamics objects of :meth:`dynamics` evaluate the model at any finite command (the
+    model's analytic extension, for noisy rollouts). A result that is not finite for finite
+    inputs (states so large that the model's values overflow) raises a ValueError naming the
+    inputs.
+
     Attributes
     ----------
     name : str
@@ -349,7 +382,13 @@ class Plant:
             if key not in valid:
                 raise TypeError(f"{type(self).__name__}: unknown parameter {key!r}; valid: {valid}")
             setattr(p, key, value)  # the C++ setter checks the type and shape
-        self._impl = self._core_cls(p)  # validates the values; ValueError names the parameter
+        try:
+            self._impl = self._core_cls(p)  # validates the values
+        except ValueError as e:  # a derived check (e.g. the command box) names the parameters
+            if not overrides:
+                raise
+            given = ", ".join(f"{k}={v!r}" for k, v in overrides.items())
+            raise ValueError(f"{type(self).__name__}({given}): {e}") from None
 
     @classmethod
     def preset(cls, name: str, **overrides: Any) -> Plant:
@@ -449,10 +488,21 @@ class Plant:
         bad = np.flatnonzero(np.any((ur < lo - tol) | (ur > hi + tol) | ~np.isfinite(ur), axis=1))
         if bad.size:
             i = int(bad[0])
+            if not np.all(np.isfinite(ur[i])):
+                raise ValueError(f"{name}[{i}] = {ur[i].tolist()} is not finite")
             raise ValueError(
                 f"{name}[{i}] = {ur[i].tolist()} is outside the admissible command box "
                 f"[{lo.tolist()}, {hi.tolist()}] of {type(self).__name__}"
             )
+
+    def _check_box(self, u: Any, name: str = "u") -> None:
+        """check_commands for real arrays (others are rejected by the C++ shape checks)."""
+        try:
+            a = np.asarray(u) if not isinstance(u, np.ndarray) else u
+        except ValueError:  # ragged: the C++ conversion names it
+            return
+        if a.dtype.kind in "fiub" and a.size and a.ndim in (1, 2) and a.shape[-1] == self.S:
+            self.check_commands(a, name)
 
     # -- torque and derivatives --------------------------------------------------------------
     def torque(self, q: ArrayLike, qdot: ArrayLike, u: ArrayLike) -> float | NDArray[np.float64]:
@@ -474,9 +524,11 @@ class Plant:
         Raises
         ------
         ValueError
-            On a wrong shape or a non-finite input.
+            On a wrong shape, a non-finite input, a command outside the box, or a torque that
+            is not finite (the inputs beyond the model's range).
         """
-        return self._impl.torque(q, qdot, u)
+        self._check_box(u)
+        return _finite_result("torque", self._impl.torque(q, qdot, u), q=q, qdot=qdot, u=u)
 
     def torque_derivatives(self, q: ArrayLike, qdot: ArrayLike, u: ArrayLike) -> TorqueDerivatives:
         """Torque and its exact derivatives by forward-mode automatic differentiation.
@@ -492,8 +544,17 @@ class Plant:
             ``tau``, ``dtau_dq``, ``dtau_dqdot``, ``dtau_du`` and the mixed second derivatives
             ``d2tau_dq2``, ``d2tau_dqdqdot``, ``d2tau_dqdu`` (each column one differentiation
             variable of vec(d tau / d q), the layout of J_k).
+
+        Raises
+        ------
+        ValueError
+            As for :meth:`torque`.
         """
-        return self._impl.torque_derivatives(q, qdot, u)
+        self._check_box(u)
+        d = self._impl.torque_derivatives(q, qdot, u)
+        for field in ("tau", "dtau_dq", "dtau_dqdot", "dtau_du"):
+            _finite_result(f"torque_derivatives ({field})", getattr(d, field), q=q, qdot=qdot, u=u)
+        return d
 
     # -- impedance (eqs. 14-17) -----------------------------------------------------------------
     @overload
@@ -572,6 +633,8 @@ class Plant:
         ConvergenceWarning
             If a row did not converge (its status says why).
         """
+        if settings is not None and not isinstance(settings, NewtonSettings):
+            raise TypeError(f"settings must be a NewtonSettings, got {type(settings).__name__}")
         r = self._impl.equilibrium(u, q_init, None, tau_ext, settings or _DEFAULT_NEWTON)
         _warn_unconverged("equilibrium", r.status, r.residual)
         return r if full_output else r.q0
@@ -634,15 +697,17 @@ class Plant:
         TypeError
             If ``u`` is missing.
         ValueError
-            On a wrong shape or a non-finite input.
+            On a wrong shape, a non-finite input or a command outside the box.
         """
         if u is None:
             raise TypeError("stiffness() needs the command u")
         if q is None:
             K = np.asarray(self.impedance(u).K)
         else:
+            self._check_box(u)
+            qd = np.zeros(self.P) if qdot is None else qdot
             K = np.asarray(
-                self._impl.stiffness_at(q, np.zeros(self.P) if qdot is None else qdot, u)
+                _finite_result("stiffness", self._impl.stiffness_at(q, qd, u), q=q, qdot=qd, u=u)
             )
         if self.P == 1:
             return float(K.reshape(-1)[0]) if K.ndim == 2 else K.reshape(-1)
@@ -671,7 +736,13 @@ class Plant:
         StateImpedanceResult
             ``q0`` (P,), ``K`` (P, P), ``J_q0`` (P, S), ``J_k`` (P P, S), ``P_q0`` (P, 2 P) and
             ``P_k`` (P P, 2 P), with the Newton ``status``, ``residual`` and ``iterations``.
+
+        Raises
+        ------
+        ValueError
+            On a wrong shape, a non-finite input or a command outside the box.
         """
+        self._check_box(u)
         return self._impl.impedance_at_state(x, u, tau_ext, _DEFAULT_NEWTON)
 
     def features(self, u: ArrayLike) -> NDArray[np.float64]:
@@ -707,12 +778,29 @@ class Plant:
         Parameters
         ----------
         grid_points : int, optional
-            Grid points per command axis; 0 (default) picks about 20000 samples in all.
+            Grid points per command axis: 0 (default) picks about 20000 samples in all, else
+            at least 2 (the box corners) and at most ``MAX_RANGE_SAMPLES`` (10^6) samples in
+            all (``grid_points ** S``).
 
         Returns
         -------
         FeatureRanges
+
+        Raises
+        ------
+        TypeError
+            If ``grid_points`` is not an integer.
+        ValueError
+            If it is negative, 1, or gives more than 10^6 grid samples.
         """
+        grid_points = _checks.integer("grid_points", grid_points, lo=0, hi=MAX_RANGE_SAMPLES)
+        if grid_points == 1:
+            raise ValueError("grid_points must be 0 (the default resolution) or >= 2, got 1")
+        if grid_points**self.S > MAX_RANGE_SAMPLES:
+            raise ValueError(
+                f"grid_points = {grid_points} gives {grid_points}**{self.S} grid samples; at most "
+                f"{MAX_RANGE_SAMPLES} are allowed"
+            )
         if grid_points == 0:
             return self._default_ranges
         lo, hi = self._impl.ranges(grid_points)
@@ -735,7 +823,7 @@ class Plant:
             Add the second-order critically damped servo model: x = (q, qdot, theta, thetadot)
             with thetaddot = alpha^2 (u - theta) - 2 alpha thetadot. Without it x = (q, qdot).
         servo_alpha : float, optional
-            Servo bandwidth alpha [1/s].
+            Servo bandwidth alpha [1/s], in (0, MAX_SERVO_ALPHA] (10^4).
         tau_ext : array_like, optional
             Constant external torque [N m], shape ``(P,)``.
 
@@ -743,17 +831,20 @@ class Plant:
         -------
         object
             The bound C++ dynamics: ``f``, ``f_jacobians``, ``step``, ``step_jacobians``,
-            ``rollout``, ``actuator_torque``, ``NX``, ``NU``.
+            ``rollout``, ``actuator_torque``, ``NX``, ``NU``. They evaluate the model at any
+            finite command (no box check).
 
         Raises
         ------
         ValueError
-            If ``servo`` is requested for a plant without a servo-lag model (``has_servo``).
+            If ``servo`` is requested for a plant without a servo-lag model (``has_servo``),
+            or ``servo_alpha`` is out of its bounds.
         """
         cls = self._core_cls.ServoDynamics if servo else self._core_cls.Dynamics
         if cls is None:
             raise ValueError(f"{type(self).__name__} has no servo-lag model")
-        dyn = cls(self._impl, float(servo_alpha))
+        alpha = _checks.real("servo_alpha", servo_alpha, lo=0.0, lo_open=True, hi=MAX_SERVO_ALPHA)
+        dyn = cls(self._impl, alpha)
         if tau_ext is not None:
             dyn.tau_ext = tau_ext
         return dyn
@@ -776,8 +867,15 @@ class Plant:
         -------
         numpy.ndarray
             xdot, the shape of ``x``.
+
+        Raises
+        ------
+        ValueError
+            On a wrong shape, a non-finite input, a command outside the box, or an xdot that
+            is not finite (a state beyond the model's range).
         """
-        return self._plain_dynamics.f(x, u)
+        self._check_box(u)
+        return _finite_result("state_derivative", self._plain_dynamics.f(x, u), x=x, u=u)
 
     def step(
         self, x: ArrayLike, u: ArrayLike, dt: float, method: str | Integrator = "rk4"
@@ -803,9 +901,14 @@ class Plant:
         Raises
         ------
         ValueError
-            If ``dt`` is not a positive finite step or ``method`` is unknown.
+            If ``dt`` is not in (0, 10] s, ``method`` is unknown, a command is outside the box,
+            or the step's state is not finite (the step too long for the dynamics, or a
+            state beyond the model's range).
         """
-        return self._plain_dynamics.step(x, u, check_dt(dt), integrator(method))
+        h = check_dt(dt)
+        self._check_box(u)
+        out = self._plain_dynamics.step(x, u, h, integrator(method))
+        return _finite_result("step", out, x=x, u=u, dt=h)
 
     def simulate(
         self,
@@ -835,6 +938,13 @@ class Plant:
         numpy.ndarray
             States, shape ``(T + 1, NX)``, starting with ``x0``.
 
+        Raises
+        ------
+        ValueError
+            If ``dt`` is not in (0, 10] s, a command is outside the box, an input is misshapen
+            or not finite, or the simulated state is not finite (the step too long for the
+            dynamics).
+
         Examples
         --------
         >>> import numpy as np
@@ -843,8 +953,18 @@ class Plant:
         >>> X.shape
         (101, 2)
         """
+        h = check_dt(dt)
         dyn = self.dynamics(**dyn_kw) if dyn_kw else self._plain_dynamics
-        return dyn.rollout(x0, U, check_dt(dt), integrator(method))
+        self._check_box(U, "U")
+        X = dyn.rollout(x0, U, h, integrator(method))
+        if not np.all(np.isfinite(X)):
+            t = int(np.argwhere(~np.all(np.isfinite(X), axis=1))[0, 0])
+            raise ValueError(
+                f"simulate: the state is not finite after step {t} of {X.shape[0] - 1} "
+                f"(dt = {h!r} s, x0 = {np.asarray(x0).tolist()!r}): the time step is too long "
+                "for the plant's dynamics or the state left the model's range"
+            )
+        return X
 
     # -- closed forms (plants with has_closed_form) -----------------------------------------------
     def _closed_form(self, what: str) -> Any:
@@ -872,9 +992,11 @@ class Plant:
         NotImplementedError
             If the plant has no closed form (``has_closed_form`` is False).
         ValueError
-            On a wrong shape or a non-finite input.
+            On a wrong shape, a non-finite input or a command outside the box.
         """
-        return self._closed_form("equilibrium")(u)
+        f = self._closed_form("equilibrium")
+        self._check_box(u)
+        return _finite_result("closed_form_equilibrium", f(u), u=u)
 
     def closed_form_stiffness(self, u: ArrayLike) -> float | NDArray[np.float64]:
         """Equilibrium stiffness K(u) in closed form (docs/models.md), for plants with
@@ -895,9 +1017,11 @@ class Plant:
         NotImplementedError
             If the plant has no closed form (``has_closed_form`` is False).
         ValueError
-            On a wrong shape or a non-finite input.
+            On a wrong shape, a non-finite input or a command outside the box.
         """
-        return self._closed_form("stiffness")(u)
+        f = self._closed_form("stiffness")
+        self._check_box(u)
+        return _finite_result("closed_form_stiffness", f(u), u=u)
 
 
 def _preset_method(preset: str, doc: str) -> Any:

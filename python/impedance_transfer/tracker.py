@@ -31,8 +31,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
-from .plants import FeatureRanges, Plant, integrator
+from . import _checks, _core
+from .plants import MAX_SERVO_ALPHA, FeatureRanges, Plant, integrator
 
 __all__ = [
     "Tracker",
@@ -61,6 +61,12 @@ TrackerResult = _core.TrackerResult
 TrackerStepInfo = _core.TrackerStepInfo
 
 _FLAGS = dict(_core.TRACKER_FLAGS)
+#: Largest normalised feature error of a step, in feature ranges (``target_saturated`` beyond).
+MAX_NORMALISED_ERROR = float(_core.TRACKER_MAX_NORMALISED_ERROR)
+#: Most grid points in all (grid ** S) of :meth:`Tracker.command_for`.
+MAX_COMMAND_GRID = 100_000
+#: Most refinement periods of :meth:`Tracker.command_for`.
+MAX_REFINE_STEPS = 1_000_000
 
 
 class TrackerStatus(enum.IntFlag):
@@ -77,6 +83,10 @@ class TrackerStatus(enum.IntFlag):
     non_finite_target = _FLAGS["non_finite_target"]  # NaN target: command held
     non_finite_command = _FLAGS["non_finite_command"]  # NaN command: last good one returned
     non_finite_impedance = _FLAGS["non_finite_impedance"]  # impedance NaN: command held
+    # target more than MAX_NORMALISED_ERROR ranges away: the error is capped (direction kept)
+    target_saturated = _FLAGS["target_saturated"]
+    non_finite_step = _FLAGS["non_finite_step"]  # a non-finite rate or diagnostic: command held
+    non_finite_state = _FLAGS["non_finite_state"]  # co-simulated state diverged (track only)
 
 
 def feature_names(P: int) -> tuple[str, ...]:
@@ -260,9 +270,20 @@ class Tracker:
 
         Raises
         ------
+        TypeError
+            If ``servo_alpha`` is not a real number.
         ValueError
-            On a misshapen or non-finite reference or initial command.
+            On a misshapen or non-finite reference or initial command, an initial command
+            outside the box, or ``servo_alpha`` outside (0, 10^4] 1/s. A simulated state that
+            diverges is flagged (``TrackerStatus.non_finite_state``), not raised.
         """
+        servo_alpha = _checks.real(
+            "servo_alpha", servo_alpha, lo=0.0, lo_open=True, hi=MAX_SERVO_ALPHA
+        )
+        if x0 is not None:
+            x0 = _checks.real_array("x0", x0, ndim=(1,))
+            if x0.shape[0] == 0:
+                raise ValueError("x0 is empty; pass the start state (NX,) or None (at rest)")
         return self._core.track(
             phi_target,
             u_init,
@@ -300,9 +321,11 @@ class Tracker:
         phi_target : array_like
             Target features in robot units, shape ``(NF,)``.
         grid : int, optional
-            Grid points per command; 0 (default) gives about 4000 points in all.
+            Grid points per command; 0 (default) gives about 4000 points in all, else at least
+            2 and at most ``MAX_COMMAND_GRID`` (10^5) points in all (``grid ** S``).
         refine_steps : int, optional
-            Tracker periods on the constant target after the grid search (0: none).
+            Tracker periods on the constant target after the grid search (0: none), at most
+            ``MAX_REFINE_STEPS`` (10^6).
 
         Returns
         -------
@@ -311,12 +334,22 @@ class Tracker:
 
         Raises
         ------
+        TypeError
+            If ``grid`` or ``refine_steps`` is not an integer, or ``phi_target`` not real.
         ValueError
-            If ``phi_target`` is not NF finite values.
+            If ``phi_target`` is not NF finite values, or ``grid`` or ``refine_steps`` is out
+            of its bounds.
         """
-        target = np.asarray(phi_target, dtype=float)
-        if target.shape != (self.NF,) or not np.all(np.isfinite(target)):
+        target = _checks.real_array("phi_target", phi_target)
+        if target.shape != (self.NF,):
             raise ValueError(f"phi_target must be {self.NF} finite values, got {phi_target!r}")
+        grid = _checks.integer("grid", grid, lo=0, hi=MAX_COMMAND_GRID)
+        refine_steps = _checks.integer("refine_steps", refine_steps, lo=0, hi=MAX_REFINE_STEPS)
+        if grid == 1 or grid**self.S > MAX_COMMAND_GRID:
+            raise ValueError(
+                f"grid must be 0 (default) or >= 2 with grid**S <= {MAX_COMMAND_GRID} points, "
+                f"got grid = {grid} for S = {self.S}"
+            )
         lo, hi = self.robot.command_bounds
         n = grid if grid > 0 else max(3, round(4000 ** (1.0 / self.S)))
         U, phi = self._grid_features(int(n))

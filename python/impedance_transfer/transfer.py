@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import ilqg
+from . import _checks, ilqg
 from .hitting import HittingTask, eq33_cost, hitting_values, solve_hitting
 from .plants import Plant
 from .tracker import Tracker, TrackerResult, TrackerSettings
@@ -194,15 +194,23 @@ def map_commands(expert: Plant, robot: Plant, u_expert: ArrayLike) -> NDArray[np
 
     Raises
     ------
+    TypeError
+        If ``u_expert`` is not real.
     ValueError
-        If the plants have different numbers of commands.
+        If the plants have different numbers of commands, or ``u_expert`` is misshapen, not
+        finite or outside the expert's command box.
     """
     if expert.S != robot.S:
         raise ValueError(
             f"direct transfer needs as many commands on both plants: {type(expert).__name__} "
             f"has {expert.S}, {type(robot).__name__} has {robot.S}"
         )
-    U = np.asarray(u_expert, dtype=float)
+    U = _checks.real_array("u_expert", u_expert, ndim=(1, 2))
+    if U.shape[-1] != expert.S:
+        raise ValueError(
+            f"u_expert must have shape (S,) or (T, S) with S = {expert.S}, got {U.shape}"
+        )
+    expert.check_commands(U, "u_expert")
     elo, ehi = expert.command_bounds
     rlo, rhi = robot.command_bounds
     return rlo + (U - elo) / (ehi - elo) * (rhi - rlo)

@@ -3,7 +3,16 @@ and their readers (:mod:`.io`), synthetic EMG (:mod:`.synthetic`), activations -
 (:mod:`.mapping`). Every reader raises :class:`RecordingError` for a file it cannot use.
 This module only re-exports."""
 
-from .filters import EmgFilter, FilterSettings, Normaliser, StreamingEmgFilter, as_signal
+from .filters import (
+    MAX_ABS_SAMPLE,
+    MAX_FILTER_ORDER,
+    MAX_FILTER_RATE,
+    EmgFilter,
+    FilterSettings,
+    Normaliser,
+    StreamingEmgFilter,
+    as_signal,
+)
 from .io import (
     BIOPATREC_WRIST_CHANNELS,
     MAX_SAMPLE_RATE,
@@ -35,6 +44,9 @@ from .synthetic import (
 
 __all__ = [
     "BIOPATREC_WRIST_CHANNELS",
+    "MAX_ABS_SAMPLE",
+    "MAX_FILTER_ORDER",
+    "MAX_FILTER_RATE",
     "MAX_SAMPLE_RATE",
     "TRIAL_FORMAT",
     "WRIST_CHANNELS",

@@ -22,13 +22,30 @@ import numpy as np
 import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _checks
+
 __all__ = [
+    "MAX_ABS_SAMPLE",
+    "MAX_FILTER_ORDER",
+    "MAX_FILTER_RATE",
     "EmgFilter",
     "FilterSettings",
     "Normaliser",
     "StreamingEmgFilter",
     "as_signal",
 ]
+
+
+#: Highest Butterworth order of a filter stage (beyond it the design is numerically poor and
+#: the state grows without purpose).
+MAX_FILTER_ORDER = 20
+#: Highest sample rate (and band edge) [Hz] a filter is designed for (the readers' bound).
+MAX_FILTER_RATE = 1e6
+#: Lowest band edge, notch or cut-off frequency [Hz] (a lower one designs a degenerate filter).
+MIN_FILTER_FREQUENCY = 1e-3
+#: Largest magnitude of a raw sample (in any unit: volts, millivolts or ADC counts are far
+#: below it); larger samples would overflow the filter states.
+MAX_ABS_SAMPLE = 1e12
 
 
 @dataclass(frozen=True)
@@ -54,6 +71,15 @@ class FilterSettings:
         Cut-off [Hz] of the low-pass that smooths the rectified signal.
     envelope_order : int, optional
         Its Butterworth order.
+
+    Raises
+    ------
+    TypeError
+        If a field has the wrong type (an order that is not an integer, a band that is not a
+        pair).
+    ValueError
+        If a frequency is not finite or outside [10^-3, 10^6] Hz, an order is outside
+        [1, MAX_FILTER_ORDER] (20), or ``nyquist_fraction`` is not in (0, 1].
     """
 
     band: tuple[float, float] | None = (20.0, 450.0)
@@ -64,18 +90,37 @@ class FilterSettings:
     envelope_cutoff: float = 3.0
     envelope_order: int = 2
 
+    def __post_init__(self) -> None:
+        """Types and bounds of every field (the rate-dependent checks are EmgFilter's)."""
+        if self.band is not None:
+            if isinstance(self.band, (str, bytes)) or not hasattr(self.band, "__len__"):
+                raise TypeError(f"band must be (low, high) in Hz or None, got {self.band!r}")
+            if len(self.band) != 2:
+                raise ValueError(f"band must be (low, high) in Hz, got {self.band!r}")
+            for i, edge in enumerate(self.band):
+                _checks.real(f"band[{i}] [Hz]", edge, lo=MIN_FILTER_FREQUENCY, hi=MAX_FILTER_RATE)
+        _checks.integer("band_order", self.band_order, lo=1, hi=MAX_FILTER_ORDER)
+        _checks.real("nyquist_fraction", self.nyquist_fraction, lo=0.0, lo_open=True, hi=1.0)
+        if self.powerline is not None:
+            _checks.real(
+                "powerline [Hz]", self.powerline, lo=MIN_FILTER_FREQUENCY, hi=MAX_FILTER_RATE
+            )
+        _checks.real("powerline_q", self.powerline_q, lo=0.0, lo_open=True, hi=1e6)
+        _checks.real(
+            "envelope_cutoff [Hz]",
+            self.envelope_cutoff,
+            lo=MIN_FILTER_FREQUENCY,
+            hi=MAX_FILTER_RATE,
+        )
+        _checks.integer("envelope_order", self.envelope_order, lo=1, hi=MAX_FILTER_ORDER)
+
 
 def _positive(name: str, value: Any) -> float:
-    v = float(value)
-    if not np.isfinite(v) or v <= 0:
-        raise ValueError(f"{name} must be positive and finite, got {value!r}")
-    return v
+    return _checks.real(name, value, lo=0.0, lo_open=True)
 
 
-def _order(name: str, value: Any) -> int:
-    if isinstance(value, bool) or int(value) != value or int(value) < 1:
-        raise ValueError(f"{name} must be a positive integer, got {value!r}")
-    return int(value)
+def _order(name: str, value: Any, hi: int = MAX_FILTER_ORDER) -> int:
+    return _checks.integer(name, value, lo=1, hi=hi)
 
 
 def as_signal(x: ArrayLike, name: str = "x", channels: int | None = None) -> NDArray[np.float64]:
@@ -97,18 +142,36 @@ def as_signal(x: ArrayLike, name: str = "x", channels: int | None = None) -> NDA
 
     Raises
     ------
+    TypeError
+        If ``x`` holds complex numbers, strings or other objects.
     ValueError
-        If ``x`` is not 1-d or 2-d, or has another number of channels than ``channels``;
-        the message names ``name``.
+        If ``x`` is not 1-d or 2-d, is ragged, or has another number of channels than
+        ``channels``; the message names ``name``.
     """
-    arr = np.asarray(x, dtype=float)
+    arr = _checks.real_array(name, x, finite=False)
     if arr.ndim == 1:
         arr = arr[:, None]
     if arr.ndim != 2:
         raise ValueError(f"{name} must have shape (N,) or (N, C), got {arr.shape}")
+    if arr.shape[1] == 0:
+        raise ValueError(f"{name} has no channels (shape {arr.shape})")
     if channels is not None and arr.shape[1] != channels:
         raise ValueError(f"{name} must have {channels} channel(s), got shape {arr.shape}")
     return arr
+
+
+def check_samples(x: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+    """``x`` if every sample is finite and within +-MAX_ABS_SAMPLE, else a ValueError naming
+    ``name`` and the first bad row (larger samples would overflow the filters' states)."""
+    bad = ~(np.abs(x) <= MAX_ABS_SAMPLE)
+    if bad.any():
+        i = int(np.argwhere(bad)[0, 0])
+        what = "a non-finite" if not np.all(np.isfinite(x[i])) else "an out-of-range"
+        raise ValueError(
+            f"{name} contains {what} sample at row {i}: {x[i].tolist()} "
+            f"(samples must be finite and within +-{MAX_ABS_SAMPLE:g})"
+        )
+    return x
 
 
 class EmgFilter:
@@ -146,8 +209,10 @@ class EmgFilter:
     """
 
     def __init__(self, fs: float, settings: FilterSettings | None = None) -> None:
-        self.fs = _positive("fs", fs)
+        self.fs = _checks.real("fs [Hz]", fs, lo=0.0, lo_open=True, hi=MAX_FILTER_RATE)
         self.settings = s = FilterSettings() if settings is None else settings
+        if not isinstance(s, FilterSettings):
+            raise TypeError(f"settings must be a FilterSettings, got {type(s).__name__}")
         nyq = 0.5 * self.fs
         sections = []
         self.band: tuple[float, float] | None = None
@@ -198,11 +263,7 @@ class EmgFilter:
         return f"EmgFilter(fs={self.fs}, band={self.band}, settings={self.settings})"
 
     def _check(self, x: ArrayLike) -> NDArray[np.float64]:
-        arr = as_signal(x)
-        if not np.all(np.isfinite(arr)):
-            i = int(np.argwhere(~np.isfinite(arr))[0, 0])
-            raise ValueError(f"x contains a non-finite sample at row {i}: {arr[i].tolist()}")
-        return arr
+        return check_samples(as_signal(x), "x")
 
     def offline(self, x: ArrayLike) -> NDArray[np.float64]:
         """Zero-phase envelope of raw EMG, for recorded files.
@@ -253,6 +314,8 @@ class EmgFilter:
             If ``x`` is misshapen or holds a non-finite sample.
         """
         arr = self._check(x)
+        if arr.shape[0] == 0:
+            return arr.copy()
         y = arr if self.pre_sos is None else scipy.signal.sosfilt(self.pre_sos, arr, axis=0)
         return scipy.signal.sosfilt(self.envelope_sos, np.abs(y), axis=0)
 
@@ -303,7 +366,7 @@ class StreamingEmgFilter:
 
     def __init__(self, filt: EmgFilter, channels: int) -> None:
         self.filter = filt
-        self.channels = _order("channels", channels)
+        self.channels = _order("channels", channels, hi=100_000)
         self.reset()
 
     def reset(self) -> None:
@@ -334,10 +397,7 @@ class StreamingEmgFilter:
         ValueError
             If the chunk has the wrong number of channels or holds a non-finite sample.
         """
-        x = as_signal(chunk, "chunk", self.channels)
-        if not np.all(np.isfinite(x)):
-            i = int(np.argwhere(~np.isfinite(x))[0, 0])
-            raise ValueError(f"chunk contains a non-finite sample at row {i}: {x[i].tolist()}")
+        x = check_samples(as_signal(chunk, "chunk", self.channels), "chunk")
         if x.shape[0] == 0:
             return x.copy()
         f = self.filter

@@ -66,6 +66,7 @@ import scipy.io
 from numpy.typing import ArrayLike, NDArray
 
 from .filters import _positive, as_signal
+from .matcheck import MatFormatError, check_mat5
 
 __all__ = [
     "BIOPATREC_WRIST_CHANNELS",
@@ -660,14 +661,23 @@ def read_biopatrec(path: str | Path) -> BioPatRecSession:
     Raises
     ------
     RecordingError
-        If the file is missing, not a readable MAT file (also truncated or with corrupt
-        compressed data), lacks the recSession fields, or holds impossible values: no samples,
+        If the file is missing, not a readable MATLAB v5 MAT file (also truncated, with
+        corrupt compressed data, or with element sizes that disagree with its arrays: checked
+        before parsing), lacks the recSession fields, or holds impossible values: no samples,
         non-finite samples, a sample rate outside (0, MAX_SAMPLE_RATE] Hz, a repetition count
         that is not a positive integer, negative contraction/rest times.
     """
     p = _file(path)
     try:
-        mat = scipy.io.loadmat(p, squeeze_me=True, struct_as_record=False)
+        raw = p.read_bytes()
+    except OSError as e:
+        raise RecordingError(p, f"cannot be read ({e.strerror or e})") from None
+    try:  # the structure first: scipy trusts the sizes in the file and may crash on bad ones
+        check_mat5(raw)
+    except MatFormatError as e:
+        raise RecordingError(p, f"not a readable MATLAB v5 .mat file ({e})") from None
+    try:
+        mat = scipy.io.loadmat(io.BytesIO(raw), squeeze_me=True, struct_as_record=False)
     except Exception as e:  # noqa: BLE001 - MatReadError, zlib.error, ...: a corrupt file
         raise RecordingError(
             p, f"not a readable MATLAB .mat file ({type(e).__name__}: {e})"

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import plants
+from .. import _checks, plants
 from .filters import as_signal
 
 __all__ = ["ActivationToImpedance"]
@@ -62,21 +62,29 @@ class ActivationToImpedance:
         Parameters
         ----------
         activation : array_like
-            Activations (flexor, extensor), shape ``(N, 2)``, in [0, 1].
+            Activations (flexor, extensor) in [0, 1]: shape ``(N, 2)``, or ``(2,)`` for one
+            sample.
 
         Returns
         -------
         numpy.ndarray
-            phi_h, shape ``(N, NF)``.
+            phi_h, shape ``(N, NF)`` (``(NF,)`` for one sample).
 
         Raises
         ------
+        TypeError
+            If the activations are not real numbers.
         ValueError
-            If the activations are misshapen or outside the wrist's command box.
+            If the activations are misshapen, not finite or outside the wrist's command box.
         """
-        a = as_signal(activation, "activation", self.human.S)
+        S = self.human.S
+        raw = _checks.real_array("activation", activation, finite=False)
+        if raw.shape == (S,):  # one sample (flexor, extensor), not S samples of one channel
+            return np.asarray(self.human_features(raw[None, :]))[0]
+        a = as_signal(raw, "activation", S)
         if a.shape[0] == 0:
             return np.zeros((0, self.human_ranges.lower.shape[0]))
+        self.human.check_commands(a, "activation")
         return np.atleast_2d(self.human.features(a))
 
     def robot_targets(self, activation: ArrayLike) -> NDArray[np.float64]:
@@ -90,7 +98,7 @@ class ActivationToImpedance:
         Returns
         -------
         numpy.ndarray
-            The robot's target features, shape ``(N, NF)``.
+            The robot's target features, shape ``(N, NF)`` (``(NF,)`` for one sample).
 
         Raises
         ------

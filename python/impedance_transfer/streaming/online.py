@@ -7,7 +7,8 @@ ranges (Fig. 7 caption) -> optional tracker step (eq. 18) per sample.
 
 Stream faults are reported, never raised, in each chunk's :class:`ChunkInfo`:
 
-- non-finite raw samples (NaN/inf) are replaced by the channel's last finite raw sample (0
+- non-finite raw samples (NaN/inf), and samples beyond +-``MAX_ABS_SAMPLE`` (10^12, which
+  would overflow the filter state), are replaced by the channel's last good raw sample (0
   before the first), so the filter state stays finite; they are counted in ``nan_samples``;
 - timestamp steps longer than ``gap_tolerance / fs`` count as dropped samples
   (``dropped_samples``, ``gaps``); the filter runs on the samples received;
@@ -32,7 +33,8 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..emg.filters import EmgFilter, Normaliser, as_signal
+from .. import _checks
+from ..emg.filters import MAX_ABS_SAMPLE, EmgFilter, Normaliser, as_signal
 from ..emg.mapping import ActivationToImpedance
 from ..tracker import TrackerStatus
 
@@ -92,7 +94,8 @@ class ChunkInfo:
     n_samples : int, optional
         Samples in the chunk.
     nan_samples : int, optional
-        Samples with a non-finite value (replaced by the channel's last finite sample).
+        Samples with a non-finite or out-of-range value (replaced by the channel's last good
+        sample).
     dropped_samples : int, optional
         Samples missing upstream, from the timestamp gaps.
     gaps : list of (int, int), optional
@@ -279,7 +282,7 @@ class OnlinePipeline:
         self.samples = 0
 
     def _clean(self, x: NDArray[np.float64], info: ChunkInfo) -> NDArray[np.float64]:
-        bad = ~np.isfinite(x)
+        bad = ~(np.abs(x) <= MAX_ABS_SAMPLE)  # NaN, inf, or so large it would overflow the filter
         if not bad.any():
             if x.shape[0]:
                 self._last_finite = x[-1].copy()
@@ -337,6 +340,8 @@ class OnlinePipeline:
 
         Raises
         ------
+        TypeError
+            If ``samples`` or ``timestamps`` holds complex numbers, strings or other objects.
         ValueError
             If ``samples`` is not (n, C) with the pipeline's C channels, or ``timestamps`` is
             not one-dimensional with n entries (a malformed call, not stream data).
@@ -345,7 +350,7 @@ class OnlinePipeline:
         info = ChunkInfo(n_samples=x.shape[0])
         ts = None
         if timestamps is not None:
-            ts = np.asarray(timestamps, dtype=float)
+            ts = _checks.real_array("timestamps", timestamps, finite=False)
             if ts.ndim != 1:
                 raise ValueError(
                     f"timestamps must be one-dimensional, one per sample, got shape {ts.shape}"

@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import optimize
 
-from ...plants import HumanWrist, Plant
+from ...plants import HumanWrist, Integrator, Plant
 
 __all__ = [
     "DEFAULT_BOUNDS",
@@ -169,6 +169,11 @@ def _value(base: dict[str, Any], name: str) -> float:
 def simulate_segments(plant: Plant, segments: Sequence[Segment]) -> list[NDArray[np.float64]]:
     """Model states of each segment under its recorded commands (C++ RK4).
 
+    The recorded commands are noisy measurements of activations, a little outside the wrist's
+    command box [0, 1] at times; they are used as measured, through the dynamics object (the
+    model's smooth extension, which ``Plant.simulate`` does not evaluate outside the box):
+    clipping the noise at 0 would bias the fit.
+
     Parameters
     ----------
     plant : impedance_transfer.plants.Plant
@@ -181,7 +186,8 @@ def simulate_segments(plant: Plant, segments: Sequence[Segment]) -> list[NDArray
     list of numpy.ndarray
         The simulated states of each segment, shape ``(n + 1, 2)``.
     """
-    return [plant.simulate(s.x0, s.U, s.dt) for s in segments]
+    dyn = plant.dynamics()
+    return [np.asarray(dyn.rollout(s.x0, s.U, s.dt, Integrator.rk4)) for s in segments]
 
 
 @dataclass(frozen=True)

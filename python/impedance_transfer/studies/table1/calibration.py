@@ -87,10 +87,14 @@ def capability_targets(expert: Plant | None = None) -> CapabilityTargets:
 
     Raises
     ------
+    TypeError
+        If ``expert`` is not a plant.
     ValueError
         If the expert has more than one joint.
     """
     e = HumanWrist() if expert is None else expert
+    if not isinstance(e, Plant):
+        raise TypeError(f"expert must be a plants.Plant (e.g. HumanWrist()), got {expert!r}")
     if e.P != 1:
         raise ValueError(f"capability calibration is defined for one joint, got P = {e.P}")
     r = e.ranges()

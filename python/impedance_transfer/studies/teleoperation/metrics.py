@@ -11,7 +11,7 @@ import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
 
-from ... import plants
+from ... import _checks, plants
 
 __all__ = [
     "aligned_rmse",
@@ -141,6 +141,10 @@ def aligned_rmse(
     return np.array(out)
 
 
+#: Most commands of a :func:`command_grid` (points ** S).
+MAX_GRID_POINTS = 10_000_000
+
+
 def command_grid(lower: ArrayLike, upper: ArrayLike, points: int) -> NDArray[np.float64]:
     """All commands of a regular grid over the box [lower, upper].
 
@@ -158,13 +162,23 @@ def command_grid(lower: ArrayLike, upper: ArrayLike, points: int) -> NDArray[np.
 
     Raises
     ------
+    TypeError
+        If ``points`` is not an integer or a corner not real.
     ValueError
-        If ``lower`` and ``upper`` have different lengths.
+        If ``lower`` and ``upper`` have different lengths, or the grid would hold more than
+        ``MAX_GRID_POINTS`` (10^7) commands.
     """
-    lo, hi = np.atleast_1d(lower), np.atleast_1d(upper)
+    lo = _checks.real_array("lower", np.atleast_1d(lower), ndim=(1,))
+    hi = _checks.real_array("upper", np.atleast_1d(upper), ndim=(1,))
     if lo.shape != hi.shape:
         raise ValueError(f"lower and upper must have equal lengths, got {lo.shape} and {hi.shape}")
-    axes = [np.linspace(a, b, int(points)) for a, b in zip(lo, hi)]
+    points = _checks.integer("points", points, lo=1, hi=MAX_GRID_POINTS)
+    if points ** lo.shape[0] > MAX_GRID_POINTS:
+        raise ValueError(
+            f"points = {points} gives {points}**{lo.shape[0]} commands; at most "
+            f"{MAX_GRID_POINTS} are allowed"
+        )
+    axes = [np.linspace(a, b, points) for a, b in zip(lo, hi)]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
 
 

@@ -1,0 +1,147 @@
+"""Argument checks of the Python layer: one place that turns a bad scalar or array into a
+ValueError / TypeError naming the argument and the value.
+
+Every public function checks its scalar and size arguments with these before any work starts,
+so that an argument of the wrong type never escapes as an ``OverflowError``, an ``IndexError``
+or a reshape message from deep inside NumPy, and a size argument never asks for unbounded work
+(each has a documented upper bound).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["integer", "real", "real_array"]
+
+
+def real(
+    name: str,
+    value: Any,
+    *,
+    lo: float | None = None,
+    hi: float | None = None,
+    lo_open: bool = False,
+) -> float:
+    """A finite real number in [lo, hi] (or (lo, hi] with ``lo_open``).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name in the error message.
+    value : object
+        The value to check: a Python or NumPy real number (not a bool, a string or complex).
+    lo, hi : float, optional
+        Bounds; None: unbounded on that side.
+    lo_open : bool, optional
+        Exclude ``lo`` itself.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number.
+    ValueError
+        If it is not finite or outside the bounds.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
+    try:
+        v = float(value)
+    except OverflowError:  # an int beyond the float range
+        raise ValueError(f"{name} = {value!r} is beyond the float range") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if lo is not None and (v < lo or (lo_open and v == lo)):
+        op = ">" if lo_open else ">="
+        raise ValueError(f"{name} must be {op} {lo:g}, got {value!r}")
+    if hi is not None and v > hi:
+        raise ValueError(f"{name} must be <= {hi:g}, got {value!r}")
+    return v
+
+
+def integer(name: str, value: Any, *, lo: int, hi: int) -> int:
+    """An integer in [lo, hi] (a Python or NumPy integer; not a bool, a float or a string).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name in the error message.
+    value : object
+        The value to check.
+    lo, hi : int
+        Inclusive bounds (the upper one is the documented bound on the work it asks for).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not an integer.
+    ValueError
+        If it is outside [lo, hi].
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {value!r} ({type(value).__name__})")
+    v = int(value)
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} must be an integer in [{lo}, {hi}], got {v}")
+    return v
+
+
+def real_array(
+    name: str, value: ArrayLike, *, finite: bool = True, ndim: tuple[int, ...] | None = None
+) -> NDArray[np.float64]:
+    """An array of real numbers as float64 (bool and integer arrays are converted).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name in the error message.
+    value : array_like
+        The values.
+    finite : bool, optional
+        Reject NaN and inf.
+    ndim : tuple of int, optional
+        The admissible numbers of dimensions; default: any.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    TypeError
+        If ``value`` holds complex numbers, strings or other objects.
+    ValueError
+        If it is ragged, has another number of dimensions than ``ndim``, or (with ``finite``)
+        a non-finite value; the message names ``name``.
+    """
+    if value is None:
+        raise TypeError(f"{name} must be an array of real numbers, got None")
+    try:
+        a = np.asarray(value)
+    except ValueError as e:  # ragged nested sequences
+        raise ValueError(f"{name} must be a regular array of real numbers ({e})") from None
+    if a.dtype.kind not in "fiub":
+        raise TypeError(
+            f"{name} must hold real numbers, got dtype {a.dtype} "
+            f"({'complex values' if a.dtype.kind == 'c' else 'not numbers'})"
+        )
+    a = a.astype(np.float64, copy=False)
+    if ndim is not None and a.ndim not in ndim:
+        want = " or ".join(f"{d}-d" for d in ndim)
+        raise ValueError(f"{name} must be {want}, got shape {a.shape}")
+    if finite and not np.all(np.isfinite(a)):
+        i = tuple(int(j) for j in np.argwhere(~np.isfinite(a))[0])
+        raise ValueError(f"{name} contains a non-finite value {a[i]!r} at index {list(i)}")
+    return a
