@@ -159,8 +159,20 @@ def good_vector(src: Source, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return lo + (hi - lo) * np.array([src.unit() for _ in range(len(lo))])
 
 
-def corrupt_array(src: Source, good: np.ndarray, may_batch: bool = True) -> tuple[Any, bool, str]:
-    """``good`` (shape (n,)), perhaps corrupted: (value, valid and finite?, what)."""
+def corrupt_array(
+    src: Source, good: np.ndarray, may_batch: bool = True, optional: bool = False
+) -> tuple[Any, bool, str]:
+    """``good`` (shape (n,)), perhaps corrupted: (value, valid and finite?, what).
+
+    ``optional``: the argument may be None (its default).
+    """
+    v, ok, what = _corrupt_array(src, good, may_batch)
+    if optional and v is None:
+        return v, True, "None (the default)"
+    return v, ok, what
+
+
+def _corrupt_array(src: Source, good: np.ndarray, may_batch: bool) -> tuple[Any, bool, str]:
     n = good.shape[0]
     kind = src.int(0, 11)
     if kind <= 2:  # valid: single row, batch or list
@@ -176,7 +188,10 @@ def corrupt_array(src: Source, good: np.ndarray, may_batch: bool = True) -> tupl
         v[src.int(0, n - 1)] = src.pick(HUGE)
         return v, True, "huge"
     if kind == 5:
-        return np.zeros(src.pick((0, n + 1, n + 3))), False, "wrong length"
+        m = src.pick((0, n + 1, n + 3))
+        if n == 1 and m > 0:  # (N,) is a batch of N rows when a row has one value
+            return np.zeros(m), True, "batch of one-value rows"
+        return np.zeros(m), False, "wrong length"
     if kind == 6:
         return np.zeros((2, 2, n)), False, "3-d"
     if kind == 7:
@@ -373,8 +388,15 @@ def t_plant_method(src: Source) -> Call:
     if which != 0:
         lo, hi = box(p)
         u, u_ok, u_what = good_vector(src, lo, hi), True, ""
-    q, q_ok, q_what = corrupt_array(src, q_good) if which == 1 else (q_good, True, "")
-    qd, qd_ok, qd_what = corrupt_array(src, qd_good) if which == 2 else (qd_good, True, "")
+    opt_q = method in ("stiffness", "equilibrium")  # q (q_init) may be None there
+    q, q_ok, q_what = (
+        corrupt_array(src, q_good, optional=opt_q) if which == 1 else (q_good, True, "")
+    )
+    qd, qd_ok, qd_what = (
+        corrupt_array(src, qd_good, optional=method == "stiffness")
+        if which == 2
+        else (qd_good, True, "")
+    )
     ok = u_ok and q_ok and qd_ok
     what = f"{method}: {u_what or q_what or qd_what}"
     arg = {0: "u", 1: "q", 2: "qdot", 3: "u"}[which]
@@ -383,11 +405,13 @@ def t_plant_method(src: Source) -> Call:
     elif method == "torque_derivatives":
         fn = lambda: p.torque_derivatives(q, qd, u)
     elif method == "stiffness":
+        if qd is None:
+            ok = q_ok and u_ok  # qdot None: the default, 0
         fn = lambda: p.stiffness(q, u, qd)
     elif method == "equilibrium":
         te = None
         if which == 3:
-            te, ok, w = corrupt_array(src, np.zeros(P), may_batch=False)
+            te, ok, w = corrupt_array(src, np.zeros(P), may_batch=False, optional=True)
             arg, what = "tau_ext", f"{method}: tau_ext {w}"
         fn = lambda: p.equilibrium(u, tau_ext=te)
         if which == 1:
@@ -427,6 +451,8 @@ def t_plant_method(src: Source) -> Call:
         if which == 0 and T > 0:
             U = np.tile(u, (T, 1)) if isinstance(u, np.ndarray) and u.shape == (p.S,) else u
             arg = "U"
+        elif which == 0:
+            ok, what = True, "simulate: no steps"  # T = 0: the valid empty command sequence
         elif which == 1:
             x0, ok, w = corrupt_array(src, x0, may_batch=False)
             arg, what = "x0", f"simulate: x0 {w}"
@@ -437,6 +463,7 @@ def t_plant_method(src: Source) -> Call:
         elif p.has_servo:
             a, ok = bad_scalar(src)
             kw = {"servo": True, "servo_alpha": a}
+            x0 = np.concatenate([x0, np.zeros(2 * p.S)])  # with the servo states
             ok = ok and isinstance(a, float) and 0 < a <= 1e4
             arg, what = "servo_alpha", f"simulate: servo_alpha = {a!r}"
         fn = lambda: p.simulate(x0, U, dt, **kw)
@@ -451,7 +478,7 @@ def t_plant_method(src: Source) -> Call:
 def t_ranges(src: Source) -> Call:
     p = plant(src.pick(PLANT_NAMES))
     g = src.pick((-5, -1, 0, 1, 2, 3, 4, 1000, 10**9, 2.5, math.nan, "10", None))
-    ok = isinstance(g, int) and not isinstance(g, bool) and 2 <= g <= 50
+    ok = isinstance(g, int) and not isinstance(g, bool) and 2 <= g and g**p.S <= 10**6
     return Call("plant.ranges", lambda: p.ranges(g), ("grid_points",), invalid=not (ok or g == 0))
 
 
@@ -529,11 +556,10 @@ def t_tracker_track(src: Source) -> Call:
     kind = src.int(0, 3)
     if kind == 0:
         return Call("tracker.track", lambda: tr.track(tgt, u0), ("phi_target",), not ok, what=what)
+    valid = np.tile(0.5 * (r.lower + r.upper), (3, 1))
     if kind == 1:
         u, ok, what = command(src, p)
-        return Call(
-            "tracker.track", lambda: tr.track(tgt[:1] if T else tgt, u), ("u_init",), not ok
-        )
+        return Call("tracker.track", lambda: tr.track(valid, u), ("u_init",), not ok, what=what)
     if kind == 2:
         a, ok = bad_scalar(src)
         servo = p.has_servo
@@ -546,7 +572,7 @@ def t_tracker_track(src: Source) -> Call:
             invalid=not ok,
         )
     x0 = np.zeros(2 * p.P + (2 * p.S if False else 0))
-    x0v, ok, what = corrupt_array(src, x0, may_batch=False)
+    x0v, ok, what = corrupt_array(src, x0, may_batch=False, optional=True)
     t2 = np.tile(0.5 * (r.lower + r.upper), (5, 1))
     return Call(
         "tracker.track", lambda: tr.track(t2, u0, simulate=True, x0=x0v), ("x0",), not ok, what=what
@@ -638,22 +664,32 @@ def t_ilqg(src: Source) -> Call:
         bases = [b, *bases]
         names = (which,)
         v = w if which == "weight" else t
-        ok = isinstance(v, float) and math.isfinite(v) and (which == "target" or v >= 0)
+        ok = (
+            isinstance(v, (int, float))
+            and not isinstance(v, bool)
+            and math.isfinite(v)
+            and (which == "target" or v >= 0)
+        )
         if which == "target" and isinstance(v, float) and abs(v) > 1e150:
             ok = False  # squares overflow
     elif kind == 3:
         dt, dok = bad_scalar(src)
         kw = {"horizon": 0.05 if src.coin() else dt, "dt": dt}
         names = ("dt", "horizon")
-        ok = dok and isinstance(dt, float) and 1e-6 <= dt <= 0.05
+        ok = dok and isinstance(dt, float) and 0 < dt <= 10.0
+        if ok and kw["horizon"] != dt:  # 0.05 s must be a whole number of at most 10^6 steps
+            n = 0.05 / dt
+            ok = n <= 1e6 and abs(round(n) * dt - 0.05) <= 1e-9 * 0.05
     elif kind == 4:
         m, mok = bad_scalar(src)
         kw["noise"] = ilqg.Noise(multiplicative=m)
         names = ("noise", "multiplicative")
-        ok = mok and isinstance(m, float) and 0 <= m <= 10
+        if isinstance(m, list) and len(m) == 1:  # one value as a list
+            m, mok = m[0], True
+        ok = mok and isinstance(m, (int, float)) and not isinstance(m, bool) and 0 <= m <= 100
     elif kind == 5:
         lo, hi = box(p)
-        U, ok, what = corrupt_array(src, 0.5 * (lo + hi), may_batch=False)
+        U, ok, what = corrupt_array(src, 0.5 * (lo + hi), may_batch=False, optional=True)
         names = ("u_init",)
         kw["u_init"] = U
     else:
@@ -696,7 +732,13 @@ def t_mwal(src: Source) -> Call:
         def fn() -> Any:
             return mwal(Demonstrations(X2, U), _toy_bases, _toy_forward, MWALSettings(iterations=3))
 
-        return Call("mwal", fn, ("states",), invalid=not ok or not np.shape(X2) == X.shape)
+        try:
+            shape_ok = np.ndim(X2) == 3 and np.shape(X2)[:2] == X.shape[:2]  # any NX is valid
+        except ValueError:  # ragged
+            shape_ok = False
+        if what == "3-d":  # zeros of another NX: valid demonstrations when J and T fit
+            ok = True
+        return Call("mwal", fn, ("states", "bases"), invalid=not (ok and shape_ok))
     f = src.pick(["alpha", "iterations", "tol", "w_init"])
     if f == "iterations":
         v, _ = bad_int(src)
@@ -744,6 +786,8 @@ def t_emg_filter(src: Source) -> Call:
         return Call("emg.EmgFilter", lambda: EmgFilter(fs).causal(np.ones((50, 2))), ("fs",))
     filt = _EMG.setdefault("filter", EmgFilter(1000.0))
     x, ok, what = corrupt_array(src, np.ones(2) * 0.3, may_batch=False)
+    if what == "wrong length" and np.size(x) > 0:
+        ok = True  # another number of channels: the filters take any
     method = src.pick(("offline", "causal"))
     data: Any = np.tile(x, (40, 1)) if isinstance(x, np.ndarray) and x.ndim == 1 else x
     return Call(f"emg.{method}", lambda: getattr(filt, method)(data), ("x",), not ok, what=what)
@@ -765,7 +809,7 @@ def outside_unit(a: Any) -> bool:
     """Whether a real array has values outside [0, 1] (the wrist's command box)."""
     if not isinstance(a, np.ndarray) or a.dtype.kind not in "fiu" or a.size == 0:
         return False
-    return bool(np.any((a < 0) | (a > 1)))
+    return bool(np.any((a < -1e-9) | (a > 1 + 1e-9)))  # the box tolerance of check_commands
 
 
 def _pipeline() -> Any:
@@ -816,7 +860,12 @@ def t_online(src: Source) -> Call:
             tsb = ts.astype(complex)
         else:
             tsb = np.array(["a"] * n)
-        return Call("online.process", lambda: pipe.process(x, tsb), ("timestamps",), invalid=True)
+        return Call(
+            "online.process",
+            lambda: pipe.process(x, tsb),
+            ("timestamps",),
+            invalid=n > 0 or bad in ("2d", "short", "complex"),  # 0 string stamps are 0 floats
+        )
     else:
         bad_x = src.pick((np.zeros((n, 3)), np.zeros((n, 2, 1)), x.astype(complex), "abc"))
         return Call("online.process", lambda: pipe.process(bad_x, ts), ("samples",), invalid=True)
