@@ -31,6 +31,7 @@ __all__ = [
     "divergent_field",
     "field_reaching_cost",
     "inverse_kinematics",
+    "joint_features_from_endpoint",
     "planar_hitting_cost",
 ]
 
@@ -209,3 +210,52 @@ def field_reaching_cost(
         torque_squared(-1, float(w[3])),
     )
     return Cost(bases)
+
+
+def joint_features_from_endpoint(
+    plant: Plant, x0: ArrayLike, K_x: ArrayLike
+) -> NDArray[np.float64]:
+    """Joint features phi = (q0, vech K_q) of a task-space target (x0, K_x).
+
+    ``q0 = inverse_kinematics(x0)`` (elbow flexed) and ``K_q = J(q0)' K_x J(q0)``: the exact
+    inverse of ``Plant.endpoint_stiffness`` for an unloaded hand at its equilibrium (there
+    the geometric stiffness K_g vanishes, docs/arm.md), so a robot tracking these features
+    has the hand equilibrium x0 and the endpoint stiffness K_x.
+
+    Parameters
+    ----------
+    plant : Plant
+        The arm whose link lengths and Jacobian are used.
+    x0 : array_like, shape (2,) or (N, 2)
+        Hand equilibrium [m].
+    K_x : array_like, shape (2, 2) or (N, 2, 2)
+        Endpoint stiffness [N/m] (symmetric).
+
+    Returns
+    -------
+    ndarray, shape (5,) or (N, 5)
+        (q0_0, q0_1, K_00, K_01, K_11) [rad, N m/rad].
+
+    Raises
+    ------
+    ValueError
+        If a point is out of reach, or the shapes do not match.
+    TypeError
+        If ``plant`` is not an arm.
+    """
+    a = _arm(plant)
+    X = np.asarray(x0, dtype=np.float64)
+    K = np.asarray(K_x, dtype=np.float64)
+    one = X.ndim == 1
+    X, K = np.atleast_2d(X), K.reshape((-1, 2, 2)) if K.size else K
+    if X.shape[1:] != (2,) or K.shape != (X.shape[0], 2, 2):
+        raise ValueError(f"x0 (N, 2) and K_x (N, 2, 2) must match, got {X.shape} and {K.shape}")
+    if not np.all(np.isfinite(K)):
+        raise ValueError("K_x contains non-finite values")
+    out = np.empty((X.shape[0], 5))
+    for i in range(X.shape[0]):
+        q = inverse_kinematics(a, X[i])
+        J = np.asarray(a.hand_jacobian(q))
+        Kq = J.T @ (0.5 * (K[i] + K[i].T)) @ J
+        out[i] = (q[0], q[1], Kq[0, 0], Kq[0, 1], Kq[1, 1])
+    return out[0] if one else out

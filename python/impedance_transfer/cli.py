@@ -6,6 +6,7 @@ Commands::
     reproduce table1            Sec. IV-A simulation study: Table I, Figs. 5-6
     reproduce human-hitting     Sec. IV-C: learning from human hitting, Fig. 9
     reproduce teleop            Sec. IV-B teleoperation study: Fig. 7
+    reproduce arm               two-link arms: hitting and a divergent field, three robot arms
     teleop                      the same command (the same parser) as ``reproduce teleop``
 
 Without a command, ``reproduce table1`` runs on its defaults.
@@ -393,6 +394,27 @@ def reproduce_teleop(args: argparse.Namespace) -> int:
     return 0
 
 
+def add_arm(p: argparse.ArgumentParser) -> None:
+    _study_options(p, seed_help="seed of the start states and the rollout noise")
+
+
+def reproduce_arm(args: argparse.Namespace) -> int:
+    from .studies import arm
+
+    s = (
+        arm.ArmStudySettings.quick(args.seed)
+        if args.quick
+        else arm.ArmStudySettings(seed=args.seed)
+    )
+    s.validate()
+    res = arm.run(s, progress=_progress(args))
+    paths = arm.write(res, args.out)
+    print(paths["md"].read_text())
+    log.info("seconds: %s", ", ".join(f"{k} {v:.2f}" for k, v in res.seconds.items()))
+    _wrote(list(paths.values()), args.out)
+    return 0
+
+
 class Study(NamedTuple):
     """One ``reproduce`` study: its help line, its options, its runner (args -> exit code)."""
 
@@ -414,6 +436,12 @@ REPRODUCE_STUDIES: dict[str, Study] = {
         "simulated MACCEPA and Edinburgh SEA, Fig. 7",
         add_teleop,
         reproduce_teleop,
+    ),
+    "arm": Study(
+        "two-link arms: hitting in the plane and reaching through a divergent field, human arm "
+        "-> coupled VSA, MACCEPA and qbmove arms by the three routes",
+        add_arm,
+        reproduce_arm,
     ),
 }
 #: Top-level commands that are ``reproduce`` studies under another name (same parser).

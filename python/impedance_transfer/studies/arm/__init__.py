@@ -1,0 +1,28 @@
+"""The arm study (docs/studies/arm.md): the paper's pipeline on two-link arms, two tasks
+(:mod:`.tasks`), the robots' calibration to the human arm (:mod:`.calibration`), the routes
+(:mod:`.routes`), the scores (:mod:`.scoring`), the pipeline and its files (:mod:`.study`) and
+the figures (:mod:`.plots`)."""
+
+from .study import (
+    ROBOTS,
+    ROUTES,
+    ArmStudyResult,
+    ArmStudySettings,
+    TaskResult,
+    main,
+    markdown,
+    run,
+    write,
+)
+
+__all__ = [
+    "ROBOTS",
+    "ROUTES",
+    "ArmStudyResult",
+    "ArmStudySettings",
+    "TaskResult",
+    "main",
+    "markdown",
+    "run",
+    "write",
+]
