@@ -113,9 +113,9 @@ class ArmStudySettings:
     """
 
     seed: int = 0
-    n_demonstrations: int = 6
-    n_evaluation: int = 6
-    mwal_iterations: int = 30
+    n_demonstrations: int = 8
+    n_evaluation: int = 10
+    mwal_iterations: int = 40
     alpha: float = -300.0
     demo_iterations: int = 60
     warm_iterations: int = 15
