@@ -84,7 +84,7 @@ def plot_hand_paths(
     Parameters
     ----------
     task_result : TaskResult
-        One task of :func:`.study.run`.
+        One task of :func:`impedance_transfer.studies.arm.study.run`.
     plants : dict
         "human_arm" and the robots -> plants.
     path : str or Path, optional
@@ -199,7 +199,7 @@ def plot_joint_profiles(
     Parameters
     ----------
     task_result : TaskResult
-        One task of :func:`.study.run`.
+        One task of :func:`impedance_transfer.studies.arm.study.run`.
     plants : dict
         "human_arm" and the robots -> plants.
     path : str or Path, optional

@@ -227,7 +227,7 @@ def feature_route(
     -------
     ArmTrajectory
         ``info``: the RMS normalised tracking error over the tracked primary features, the
-        mean |K_01| residual [N m/rad], the targets' mean and largest distance to the reachable
+        mean absolute K_01 residual [N m/rad], the targets' mean and largest distance to the reachable
         set, and the union of the tracker's status bits.
     """
     s = FeatureRouteSettings() if settings is None else settings

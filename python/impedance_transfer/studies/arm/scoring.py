@@ -140,9 +140,9 @@ class Rollouts:
     hand : numpy.ndarray
         Hand paths [m], shape ``(R, T + 1, 2)``.
     endpoint_error : numpy.ndarray
-        |x_h(T) - target| [m], shape ``(R,)``.
+        ``norm(x_h(T) - target)`` [m], shape ``(R,)``.
     lateral_max : numpy.ndarray
-        max_t |lateral deviation| [m], shape ``(R,)`` (NaN for the hitting task).
+        ``max_t abs(lateral deviation)`` [m], shape ``(R,)`` (NaN for the hitting task).
     success : numpy.ndarray
         Per rollout, shape ``(R,)``.
     """

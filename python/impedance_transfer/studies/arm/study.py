@@ -7,7 +7,7 @@ For each task (:mod:`.tasks`: hitting in the plane, reaching through a divergent
 2. **MWAL** (Algorithm 1, pooled, cost convention, footnote-11 normalised values) on the
    human's dynamics; its forward solve is the same noisy ILQG, warm started per start from
    the previous iteration.
-3. **Transfer** from fresh starts to each robot calibrated to the human (:mod:`.calibration`):
+3. **Transfer** from fresh starts to each robot calibrated to the human (:mod:`impedance_transfer.studies.arm.calibration`):
    direct (``CoupledVsaArm`` only), feature (joint space and task space) and inverse optimal
    (:mod:`.routes`).
 4. **Scoring** (:mod:`.scoring`): every trajectory with the true human cost (w_true' psi of the

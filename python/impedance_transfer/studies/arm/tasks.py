@@ -142,7 +142,8 @@ class FieldReachingTask:
     rollouts : int
         Noisy rollouts per start state for the success rate.
     success_radius, lateral_limit : float
-        Success: |x_h(T) - target| < success_radius and max_t |lateral| < lateral_limit [m].
+        Success: ``norm(x_h(T) - target) < success_radius`` and
+        ``max_t abs(lateral) < lateral_limit`` [m].
     """
 
     start: tuple[float, float] = (0.0, 0.30)

@@ -130,7 +130,7 @@ class Table1Settings:
         reach).
     maccepa_calibration : {'torque', 'stiffness'}, optional
         What the MACCEPA's spring constant matches: the expert's torques under the feature
-        correspondence, or the expert's stiffness range (:mod:`.calibration`); None: the
+        correspondence, or the expert's stiffness range (:mod:`impedance_transfer.studies.table1.calibration`); None: the
         regime's.
     reach_tolerance_deg : float, optional
         How close to q* [deg] a terminal angle counts as reaching it.
