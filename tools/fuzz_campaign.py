@@ -69,38 +69,50 @@ def worker(seed: int, start: int, stop: int, memory_mb: int) -> None:
     out.flush()
 
 
+class _Lines:
+    """Lines from a pipe, read unbuffered so that select() sees every pending byte."""
+
+    def __init__(self, fd: int) -> None:
+        self.fd, self.buf, self.eof = fd, b"", False
+
+    def next(self, timeout: float) -> str | None:
+        """The next line, "" at end of file, None if none came within ``timeout`` seconds."""
+        deadline = time.monotonic() + timeout
+        while b"\n" not in self.buf:
+            if self.eof:
+                return ""
+            left = deadline - time.monotonic()
+            ready, _, _ = select.select([self.fd], [], [], max(0.0, left))
+            if not ready:
+                return None
+            chunk = os.read(self.fd, 65536)
+            if not chunk:
+                self.eof = True
+                if not self.buf:
+                    return ""
+                self.buf += b"\n"
+            self.buf += chunk
+        line, self.buf = self.buf.split(b"\n", 1)
+        return line.decode()
+
+
 def run_block(seed: int, start: int, stop: int, args: argparse.Namespace) -> list[dict[str, Any]]:
     """Run a block in workers, restarting after a crash or hang."""
     records: list[dict[str, Any]] = []
     k = start
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", PYTHONHASHSEED="0")
     while k < stop:
-        cmd = [
-            sys.executable,
-            __file__,
-            "--worker",
-            "--seed",
-            str(seed),
-            "--start",
-            str(k),
-            "--stop",
-            str(stop),
-            "--memory-mb",
-            str(args.memory_mb),
-        ]
-        proc = subprocess.Popen(
-            cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env, text=True, bufsize=1
-        )
+        cmd = [sys.executable, __file__, "--worker", "--seed", str(seed), "--start", str(k)]
+        cmd += ["--stop", str(stop), "--memory-mb", str(args.memory_mb)]
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env)
         assert proc.stdout is not None
+        lines = _Lines(proc.stdout.fileno())
         current: int | None = None
-        began = time.monotonic()
+        done: set[int] = set()
         startup = True
         while True:
-            limit = args.call_timeout + (60.0 if startup else 0.0)
-            ready, _, _ = select.select(
-                [proc.stdout], [], [], max(0.0, limit - (time.monotonic() - began))
-            )
-            if not ready:  # no line within the limit: a hang
+            line = lines.next(args.call_timeout + (60.0 if startup else 0.0))
+            if line is None:  # no line within the limit: a hang
                 proc.kill()
                 proc.wait()
                 kk = current if current is not None else k
@@ -114,35 +126,33 @@ def run_block(seed: int, start: int, stop: int, args: argparse.Namespace) -> lis
                 )
                 k = kk + 1
                 break
-            line = proc.stdout.readline()
-            if not line:  # the worker died
+            if line == "":  # the worker exited: after the block, or it died during a call
                 rc = proc.wait()
-                if current is None or current >= stop:
-                    k = stop
+                if current is None or current in done:
+                    k = stop if current is None or current >= stop - 1 else current + 1
                     break
-                done = {r["k"] for r in records[-1:]}
-                if current not in done:
-                    records.append(
-                        {
-                            "k": current,
-                            "target": "?",
-                            "outcome": "crash",
-                            "detail": f"worker exit status {rc}",
-                        }
-                    )
+                records.append(
+                    {
+                        "k": current,
+                        "target": "?",
+                        "outcome": "crash",
+                        "detail": f"worker exit status {rc}",
+                    }
+                )
                 k = current + 1
                 break
             msg = json.loads(line)
             if "begin" in msg:
                 current = msg["begin"]
-                began = time.monotonic()
                 startup = False
                 continue
             records.append(msg)
+            done.add(msg["k"])
             if msg["k"] == stop - 1:
                 proc.wait()
                 k = stop
                 break
+        proc.stdout.close()
     return records
 
 
@@ -174,7 +184,8 @@ def main(argv: list[str] | None = None) -> int:
     from concurrent.futures import ThreadPoolExecutor
 
     t0 = time.monotonic()
-    blocks = [(s, min(s + args.block, args.calls)) for s in range(0, args.calls, args.block)]
+    first, last = args.start, args.start + args.calls
+    blocks = [(s, min(s + args.block, last)) for s in range(first, last, args.block)]
     records: list[dict[str, Any]] = []
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as ex:
         for recs in ex.map(lambda b: run_block(args.seed, b[0], b[1], args), blocks):

@@ -23,10 +23,12 @@ runs the calls in subprocesses. The same targets drive the Hypothesis tests
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
 import io
 import math
 import os
+import shutil
 import tempfile
 import warnings
 import zipfile
@@ -876,6 +878,7 @@ def t_online(src: Source) -> Call:
 def _tmpdir() -> Path:
     if "tmp" not in _EMG:
         _EMG["tmp"] = Path(tempfile.mkdtemp(prefix="it-fuzz-"))
+        atexit.register(shutil.rmtree, _EMG["tmp"], ignore_errors=True)
     return Path(_EMG["tmp"])
 
 
