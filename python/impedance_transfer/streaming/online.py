@@ -303,10 +303,14 @@ class OnlinePipeline:
             self._unstamped += ts.shape[0]
             return
         good = ts[idx]
+        with np.errstate(over="ignore"):  # stamps a clock jump apart: an inf step is a gap
+            if self._last_t is None:
+                dt = np.diff(good)
+            else:
+                dt = np.diff(np.concatenate([[self._last_t], good]))
         if self._last_t is None:
-            dt, at, between = np.diff(good), idx[1:], np.diff(idx) - 1
+            at, between = idx[1:], np.diff(idx) - 1
         else:  # the last finite stamp sits _unstamped samples before this chunk
-            dt = np.diff(np.concatenate([[self._last_t], good]))
             at = idx
             between = np.diff(np.concatenate([[-1 - self._unstamped], idx])) - 1
         info.disordered += int(np.sum(dt <= 0))
