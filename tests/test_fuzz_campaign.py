@@ -2,7 +2,7 @@
 hard crashes and hangs are caught too (``tools/fuzz_campaign.py``; figures in
 docs/reliability.md).
 
-Deselected by default; run with ``pytest -m fuzz`` (about 15-30 minutes on two cores). A short
+Deselected by default; run with ``pytest -m fuzz`` (under 3 minutes with two workers). A short
 run of the same driver is part of the default suite.
 """
 
