@@ -54,7 +54,7 @@ void check_energy() {
   const double E0 = plant.links.kinetic_energy(x.head<2>(), x.tail<2>());
   double worst = 0;
   for (int t = 0; t < 2000; ++t) {  // 2 s at dt = 1 ms
-    x = dyn.step<double>(x, u, 1e-3, Integrator::RK4);
+    x = dyn.template step<double>(x, u, 1e-3, Integrator::RK4);
     const double E = plant.links.kinetic_energy(x.head<2>(), x.tail<2>());
     worst = std::max(worst, std::abs(E - E0) / E0);
   }
@@ -94,7 +94,8 @@ void check_step_jacobians(bool with_field) {
         a[j] += h;
         b[j] -= h;
         const Vec<double, NX> fd =
-            (dyn.step<double>(a, u, 0.01, m) - dyn.step<double>(b, u, 0.01, m)) / (2 * h);
+            (dyn.template step<double>(a, u, 0.01, m) - dyn.template step<double>(b, u, 0.01, m)) /
+            (2 * h);
         err = std::max(err, (fd - A.col(j)).cwiseAbs().maxCoeff());
         scale = std::max(scale, A.col(j).cwiseAbs().maxCoeff());
       }
@@ -103,7 +104,8 @@ void check_step_jacobians(bool with_field) {
         a[k] += h;
         b[k] -= h;
         const Vec<double, NX> fd =
-            (dyn.step<double>(x, a, 0.01, m) - dyn.step<double>(x, b, 0.01, m)) / (2 * h);
+            (dyn.template step<double>(x, a, 0.01, m) - dyn.template step<double>(x, b, 0.01, m)) /
+            (2 * h);
         err = std::max(err, (fd - B.col(k)).cwiseAbs().maxCoeff());
       }
       CHECK(err < 1e-6 * scale, "%s%s: step Jacobian vs differences %.3e", Plant::kName,
