@@ -94,6 +94,13 @@ def test_endpoint_stiffness_bad_input() -> None:
         arm.inverse_kinematics(h, [1.0, 0.0])
 
 
+def test_ilqg_with_servo_lag_on_an_arm_is_a_clear_error() -> None:
+    h, x0, cost = _reach_problem()
+    robot = ARMS["maccepa_arm"]()
+    with pytest.raises(ValueError, match="servo"):
+        ilqg.solve(robot, np.zeros(12), cost, horizon=0.1, servo=True)
+
+
 def test_divergent_field_pushes_away_from_the_line() -> None:
     f = arm.divergent_field(300.0, [0.0, 0.3], [0.0, 0.5])
     np.testing.assert_allclose(f.force([0.01, 0.4], [0.0, 0.0]), [3.0, 0.0])

@@ -348,8 +348,8 @@ def test_every_plant_solves():
     for cls in REGISTRY.values() if isinstance(REGISTRY, dict) else REGISTRY:
         plant = cls()
         for servo in (False, True):
-            if servo and not plant.has_servo:
-                continue
+            if servo and (not plant.has_servo or plant.has_hand):
+                continue  # ILQG with servo lag: the one-joint robots
             NX = 2 * plant.P + (2 * plant.S if servo else 0)
             # Start at rest at the equilibrium of the box centre (motors there too), and move
             # joint 0 by 0.1 rad: a task every plant can do within its model's validity.

@@ -4677,27 +4677,6 @@ def ilqg_solve(dynamics: QbMoveServoDynamics, x0: typing.Any, problem: IlqgProbl
     all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
     released. Returns a list of IlqgResult.
     """
-@typing.overload
-def ilqg_solve(dynamics: MaccepaArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
-    """
-    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
-    """
-@typing.overload
-def ilqg_solve(dynamics: QbMoveArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
-    """
-    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
-    """
-@typing.overload
-def ilqg_solve(dynamics: CoupledVsaArmServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
-    """
-    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
-    """
 MAX_SERVO_ALPHA: float = 10000.0
 PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove), PlantInfo(human_arm), PlantInfo(maccepa_arm), PlantInfo(qbmove_arm), PlantInfo(coupled_vsa_arm)]
 TRACKER_FLAGS: dict = {'box_active': 1, 'rate_limited': 2, 'damped': 4, 'not_converged': 8, 'non_finite_target': 16, 'non_finite_command': 32, 'non_finite_impedance': 64, 'target_saturated': 128, 'non_finite_step': 256, 'non_finite_state': 512}

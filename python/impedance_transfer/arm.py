@@ -72,7 +72,8 @@ def inverse_kinematics(plant: Plant, x: ArrayLike, elbow_up: bool = False) -> ND
     Raises
     ------
     ValueError
-        If ``x`` is out of reach (|x| > L1 + L2 or < |L1 - L2|) or malformed.
+        If ``x`` is out of reach (farther than L1 + L2 from the shoulder, or nearer than
+        abs(L1 - L2)) or malformed.
     TypeError
         If ``plant`` is not an arm.
     """

@@ -479,6 +479,11 @@ def _model(
         raise TypeError(
             f"plant must be an impedance_transfer.plants.Plant or ilqg.VsaPendulum, got {type(plant)!r}"
         )
+    if servo and plant.has_hand:
+        raise ValueError(
+            f"servo=True: ILQG with servo lag is available for the one-joint robots, not for "
+            f"the arm {type(plant).__name__} (ILQG on an arm runs on its joint dynamics)"
+        )
     dyn = plant.dynamics(servo=servo, servo_alpha=servo_alpha, force_field=force_field)
     return dyn, int(dyn.NX), int(dyn.NU), plant.P
 
@@ -618,7 +623,8 @@ def solve(
     settings : IlqgSettings, optional
         Tolerances, regularisation, line search; default ``IlqgSettings()``.
     servo : bool, optional
-        Include the servo lag (x then has 2 P + 2 S entries).
+        Include the servo lag (x then has 2 P + 2 S entries); for the one-joint robots (ILQG
+        on an arm runs on its joint dynamics).
     servo_alpha : float, optional
         Servo bandwidth alpha [1/s].
     noise : Noise, optional
