@@ -16,19 +16,25 @@ find_path(IT_CROCODDYL_INCLUDE crocoddyl/core/solvers/box-fddp.hpp
 find_library(IT_CROCODDYL_LIBRARY crocoddyl HINTS ${IT_PEER_PREFIXES} PATH_SUFFIXES lib)
 find_path(IT_BOOST_INCLUDE boost/version.hpp HINTS ${IT_PEER_PREFIXES} PATH_SUFFIXES include)
 if(IT_CROCODDYL_INCLUDE AND IT_CROCODDYL_LIBRARY AND IT_BOOST_INCLUDE)
-  message(STATUS "impedance_transfer: crocoddyl at ${IT_CROCODDYL_LIBRARY}, building the ILQG peer benchmark")
-  set(target impedance-transfer-bench-ilqg-crocoddyl)
-  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/../ilqg.cpp)
-  target_compile_definitions(${target} PRIVATE IT_WITH_CROCODDYL)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${IT_CROCODDYL_INCLUDE}
-                             ${IT_BOOST_INCLUDE})
-  target_link_libraries(${target} PRIVATE impedance_transfer_core ${IT_CROCODDYL_LIBRARY} Threads::Threads)
+  message(STATUS "impedance_transfer: crocoddyl at ${IT_CROCODDYL_LIBRARY}, building the crocoddyl peer benchmarks")
   get_filename_component(IT_CROCODDYL_LIBDIR ${IT_CROCODDYL_LIBRARY} DIRECTORY)
-  # RPATH (not RUNPATH) so that libcrocoddyl finds its own dependencies in the same prefix.
-  set_target_properties(${target} PROPERTIES BUILD_RPATH ${IT_CROCODDYL_LIBDIR})
-  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-    target_link_options(${target} PRIVATE -Wl,--disable-new-dtags)
-  endif()
+  # impedance-transfer-bench-<topic>-crocoddyl from bench/<topic>.cpp with IT_WITH_CROCODDYL.
+  function(it_crocoddyl_peer topic)
+    set(target impedance-transfer-bench-${topic}-crocoddyl)
+    add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/../${topic}.cpp)
+    target_compile_definitions(${target} PRIVATE IT_WITH_CROCODDYL)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${IT_CROCODDYL_INCLUDE}
+                               ${IT_BOOST_INCLUDE})
+    target_link_libraries(${target} PRIVATE impedance_transfer_core ${IT_CROCODDYL_LIBRARY}
+                          Threads::Threads)
+    # RPATH (not RUNPATH) so that libcrocoddyl finds its own dependencies in the same prefix.
+    set_target_properties(${target} PROPERTIES BUILD_RPATH ${IT_CROCODDYL_LIBDIR})
+    if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+      target_link_options(${target} PRIVATE -Wl,--disable-new-dtags)
+    endif()
+  endfunction()
+  it_crocoddyl_peer(ilqg)  # VSA pendulum (crocoddyl_pendulum.hpp)
+  it_crocoddyl_peer(arm)   # six-muscle arm reach (crocoddyl_arm.hpp)
 else()
-  message(STATUS "impedance_transfer: crocoddyl not found, skipping the ILQG peer benchmark")
+  message(STATUS "impedance_transfer: crocoddyl not found, skipping the crocoddyl peer benchmarks")
 endif()
