@@ -380,6 +380,7 @@ int main(int argc, char** argv) {
   double beta = 100.0, nullspace_gain = 10.0;
   ArmReach defaults;
   double w_activation = defaults.w_activation, w_effort = defaults.w_effort;
+  double th_stop_tight = 1e-12;  // crocoddyl's th_stop of the extra rows
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json"))
       json = true;
@@ -399,12 +400,15 @@ int main(int argc, char** argv) {
       w_activation = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--torque-effort") && i + 1 < argc)
       w_effort = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--th-stop") && i + 1 < argc)
+      th_stop_tight = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr,
-                   "usage: %s [--json] [--steps N >= 1000] [--repeats R >= 1] [--beta N/m] "
-                   "[--nullspace-gain 1/s] [--activation-effort W] [--torque-effort W] "
-                   "[--tracker-only | --ilqg-only]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--json] [--steps N >= 1000] [--repeats R >= 1] [--beta N/m] "
+          "[--nullspace-gain 1/s] [--activation-effort W] [--torque-effort W] [--th-stop T] "
+          "[--tracker-only | --ilqg-only]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -420,6 +424,10 @@ int main(int argc, char** argv) {
       !(nullspace_gain > 0 && std::isfinite(nullspace_gain))) {
     std::fprintf(stderr, "--beta and --nullspace-gain must be finite and > 0, got %g and %g\n",
                  beta, nullspace_gain);
+    return 2;
+  }
+  if (!(th_stop_tight > 0 && std::isfinite(th_stop_tight))) {
+    std::fprintf(stderr, "--th-stop must be finite and > 0, got %g\n", th_stop_tight);
     return 2;
   }
   if (!(w_activation >= 0 && w_effort >= 0 && std::isfinite(w_activation + w_effort)) ||
@@ -486,8 +494,9 @@ int main(int argc, char** argv) {
       rows.push_back(run_ours(model, p, u0, false, R, "ours iLQR (AD)"));
       rows.push_back(run_ours(ArmClosedForm(model, rk4), p, u0, false, R, "ours iLQR (closed)"));
 #ifdef IT_WITH_CROCODDYL
-      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, false, R, time_it));
-      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, true, R, time_it));
+      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, false, 1e-9, R, time_it));
+      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, true, 1e-9, R, time_it));
+      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, false, th_stop_tight, R, time_it));
 #endif
       finish_group(rows, first,
                    b == 0.0 ? "reach" : "reach_field_" + std::to_string(static_cast<int>(b)),
@@ -537,12 +546,12 @@ int main(int argc, char** argv) {
           "naive eq. 18\n(full Newton, central differences, JacobiSVD) in the same process, %d "
           "steps\n",
           steps, std::min(steps, 5000));
-      std::printf("%-20s %2s %7s %7s %7s %7s %8s %9s %8s %6s %5s %6s %5s %5s %9s %9s %8s\n",
+      std::printf("%-22s %2s %7s %7s %7s %7s %8s %9s %8s %6s %5s %6s %5s %5s %9s %9s %8s\n",
                   "plant", "S", "block", "median", "p99", "p99.9", "max", "baseline", "speedup",
                   "clock", "alloc", "newton", "box", "damp", "rms err", "base err", "gap");
       for (const auto& r : trows)
         std::printf(
-            "%-20s %2d %7.1f %7.1f %7.1f %7.1f %8.1f %9.1f %7.1fx %6.1f %5ld %6.2f %5.3f %5.3f "
+            "%-22s %2d %7.1f %7.1f %7.1f %7.1f %8.1f %9.1f %7.1fx %6.1f %5ld %6.2f %5.3f %5.3f "
             "%9.2e %9.2e %8.1e\n",
             r.plant.c_str(), r.S, r.block_median, r.step.median, r.step.p99, r.step.p999,
             r.step.max, r.baseline.median, r.baseline.median / r.step.median, r.clock_ns,
@@ -558,10 +567,10 @@ int main(int argc, char** argv) {
           "ILQG, HumanArm reach (0, 0.30) -> (0, 0.45) m, T = 50, dt = 0.01, RK4, warm start u = "
           "0.5,\neffort %g int |u|^2 + %g int |tau|^2; reach_field_B: divergent field of B N/m\n",
           w_activation, w_effort);
-      std::printf("%-20s %-20s %4s %16s %9s %6s %5s %-14s %10s %9s %8s\n", "problem", "solver", "T",
+      std::printf("%-20s %-26s %4s %16s %9s %6s %5s %-14s %10s %9s %8s\n", "problem", "solver", "T",
                   "cost", "gap", "iters", "full", "status", "time [ms]", "IQR [ms]", "ratio");
       for (const Row& r : rows)
-        std::printf("%-20s %-20s %4d %16.9f %9.1e %6d %5d %-14s %10.4f %9.4f %8.4f\n",
+        std::printf("%-20s %-26s %4d %16.9f %9.1e %6d %5d %-14s %10.4f %9.4f %8.4f\n",
                     r.problem.c_str(), r.solver.c_str(), r.horizon, r.cost, r.cost_gap,
                     r.iterations, r.full_iterations, r.status.c_str(), 1e3 * r.time.median,
                     1e3 * (r.time.q75 - r.time.q25), r.ratio);

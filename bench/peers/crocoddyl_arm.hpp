@@ -85,12 +85,14 @@ class ArmReachAction : public crocoddyl::ActionModelAbstract {
 };
 
 // One crocoddyl solve of the reaching problem from the feasible warm start
-// (the rollout of u0), th_stop = 1e-9, 1000 iterations at most, one thread.
+// (the rollout of u0), 1000 iterations at most, one thread. th_stop bounds
+// crocoddyl's own stopping measure (a squared-gradient norm, scale dependent);
+// bench/ilqg.cpp uses 1e-9.
 template <class TimeIt>
 Row run_crocoddyl_arm(const impedance_transfer::bench::ArmRk4& arm,
                       const impedance_transfer::bench::V4& x0,
                       const std::vector<impedance_transfer::bench::V6>& u0, bool box_ddp,
-                      int repeats, TimeIt&& time_it) {
+                      double th_stop, int repeats, TimeIt&& time_it) {
   const int T = static_cast<int>(u0.size());
   auto running = std::make_shared<ArmReachAction>(arm);
   auto terminal = std::make_shared<ArmReachAction>(arm);
@@ -109,10 +111,15 @@ Row run_crocoddyl_arm(const impedance_transfer::bench::ArmRk4& arm,
     solver.reset(new crocoddyl::SolverBoxDDP(problem));
   else
     solver.reset(new crocoddyl::SolverBoxFDDP(problem));
-  solver->set_th_stop(1e-9);
+  solver->set_th_stop(th_stop);
   Row row;
   row.time = time_it([&] { solver->solve(xs, us, 1000, false); }, repeats);
   row.solver = box_ddp ? "crocoddyl BoxDDP" : "crocoddyl BoxFDDP";
+  if (th_stop != 1e-9) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " (%.0e)", th_stop);
+    row.solver += buf;
+  }
   row.horizon = T;
   row.cost = solver->get_cost();
   row.iterations = static_cast<int>(solver->get_iter());
