@@ -11,6 +11,7 @@
 
 #include "check.hpp"
 #include "impedance_transfer/ilqg.hpp"
+#include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/plants.hpp"
 
 using namespace impedance_transfer;
@@ -109,8 +110,12 @@ int main() {
       Vec<double, M::NU> u;
       for (int k = 0; k < M::NU; ++k)
         u[k] = box.lower[k] + (0.5 + 0.4 * U(gen)) * (box.upper[k] - box.lower[k]);
+      // Joint angles near the command's equilibrium, where the models hold (an
+      // exponential spring deflected by a whole radian gives kN m torques whose
+      // squares central differences cannot resolve).
+      const Vec<double, Plant::P> q0 = equilibrium(plant, u).q0;
       Vec<double, M::NX> x;
-      for (int i = 0; i < M::NX; ++i) x[i] = 0.3 * U(gen);
+      for (int i = 0; i < M::NX; ++i) x[i] = (i < Plant::P ? q0[i] : 0.0) + 0.3 * U(gen);
       check_expansion(Plant::kName, m, c, x, u);
     }
   });
