@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import impedance_transfer
 import pytest
 from impedance_transfer import cli
 from impedance_transfer.sweep import (
@@ -26,6 +27,9 @@ from impedance_transfer.sweep import (
 from impedance_transfer.sweep.registry import execute, jsonable
 
 HERE = Path(__file__).resolve().parent
+# The folder the tests import impedance_transfer from (the installed wheel, or python/ of an
+# in-place build): worker processes must import the same package.
+PACKAGE_ROOT = str(Path(impedance_transfer.__file__).resolve().parent.parent)
 ROOT = HERE.parent
 
 
@@ -33,7 +37,7 @@ ROOT = HERE.parent
 def _workers_import_tests(monkeypatch: pytest.MonkeyPatch) -> None:
     """Spawned worker processes import the test tasks from this folder."""
     path = os.pathsep.join(
-        p for p in (str(HERE), str(ROOT / "python"), os.environ.get("PYTHONPATH", "")) if p
+        p for p in (str(HERE), PACKAGE_ROOT, os.environ.get("PYTHONPATH", "")) if p
     )
     monkeypatch.setenv("PYTHONPATH", path)
     if str(HERE) not in sys.path:

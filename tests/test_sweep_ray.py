@@ -17,6 +17,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import impedance_transfer
 import pytest
 
 ray = pytest.importorskip(
@@ -32,6 +33,9 @@ from impedance_transfer.sweep import (  # noqa: E402
 )
 
 HERE = Path(__file__).resolve().parent
+# The folder the tests import impedance_transfer from (the installed wheel, or python/ of an
+# in-place build): worker processes must import the same package.
+PACKAGE_ROOT = str(Path(impedance_transfer.__file__).resolve().parent.parent)
 ROOT = HERE.parent
 OBJECT_STORE = str(80 * 1024 * 1024)  # bytes per node: the tasks pass only small dicts
 
@@ -49,7 +53,7 @@ TOKEN_ENV = "RAY_AUTH_TOKEN_PATH"
 def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(
-        p for p in (str(HERE), str(ROOT / "python"), env.get("PYTHONPATH", "")) if p
+        p for p in (str(HERE), PACKAGE_ROOT, env.get("PYTHONPATH", "")) if p
     )
     env["RAY_USAGE_STATS_ENABLED"] = "0"
     env.pop("RAY_ADDRESS", None)
