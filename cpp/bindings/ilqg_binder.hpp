@@ -48,13 +48,20 @@ void bind_dyn_solver(py::module_& m) {
       py::arg("method") = Integrator::RK4, py::arg("threads") = 1, kSolveDoc);
 }
 
+// ILQG with servo lag is compiled for the one-joint robots. The arms' servo
+// models (12 and 16 states, second-order jets over up to 22 variables) would
+// about double the extension's compile time; ILQG on an arm runs on its joint
+// dynamics (python/impedance_transfer/ilqg.py tells a caller so).
+template <class Plant>
+inline constexpr bool kIlqgServo = Plant::kHasServo && Plant::P == 1;
+
 // Binds the solver for the plain dynamics of every plant (servo = false) or
-// for the servo-lag dynamics of those that have it (servo = true).
+// for the servo-lag dynamics of the plants of kIlqgServo (servo = true).
 template <bool kServo>
 void bind_registry_solvers(py::module_& m) {
   for_each_plant_type([&](auto plant) {
     using Plant = decltype(plant);
-    if constexpr (!kServo || Plant::kHasServo) bind_dyn_solver<JointDynamics<Plant, kServo>>(m);
+    if constexpr (!kServo || kIlqgServo<Plant>) bind_dyn_solver<JointDynamics<Plant, kServo>>(m);
   });
 }
 
