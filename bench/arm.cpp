@@ -163,12 +163,56 @@ struct TrackerRow {
   std::string plant;
   int S = 0;
   Quantiles step, baseline;
+  // A constant-work payload calibrated to the step's median and timed between
+  // the steps: the tail the machine itself adds (interrupts, preemption).
+  Quantiles reference;
   double block_median = 0, baseline_block = 0, clock_ns = 0, mean_newton = 0;
   double box_active = 0, damped = 0, not_converged = 0;  // fractions of steps
   double rms_error = 0, baseline_rms_error = 0;          // normalised feature error
   double max_command_gap = 0;  // max |u_ours - u_naive| / box width, same inputs
   long allocations = 0;
 };
+
+// A dependent chain of multiply-adds: constant work, no memory traffic.
+inline double payload_sink = 0;
+inline void payload(int n) {
+  double x = payload_sink;
+  for (int i = 0; i < n; ++i) x = x * 0.9999999 + 1e-9;
+  payload_sink = x;
+}
+// The payload length whose median time is target_ns.
+inline int calibrate_payload(double target_ns) {
+  int n = 64;
+  for (int round = 0; round < 6; ++round) {
+    std::vector<double> t(2000);
+    for (auto& x : t) {
+      const auto t0 = Clock::now();
+      payload(n);
+      x = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    }
+    const double med = quantiles(t).median;
+    n = std::max(1, static_cast<int>(n * target_ns / std::max(med, 1.0)));
+  }
+  return n;
+}
+
+// Single-step times of `steps` tracker steps from u_start on the targets.
+template <class T, class Targets>
+std::vector<double> time_steps(T* tracker, const Targets& targets, const typename T::CommandVec& u0,
+                               int steps) {
+  typename T::Info info;
+  typename T::CommandVec u = u0, un;
+  tracker->reset(u);
+  std::vector<double> ns(std::min<std::size_t>(steps, targets.size()));
+  for (std::size_t t = 0; t < ns.size(); ++t) {
+    const auto t0 = Clock::now();
+    tracker->step(u, targets[t], &un, &info);
+    ns[t] = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    u = un;
+  }
+  tracker->reset(u0);
+  return ns;
+}
 
 template <class Plant>
 TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 0.0) {
@@ -192,7 +236,9 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
   for (int t = 0; t < std::min(steps, 1000); ++t) tracker.step(u, targets[t], &u, &info);
   u = u_start;
   tracker.reset(u);
-  std::vector<double> ns(steps);
+  std::vector<double> ns(steps), ref(steps);
+  const int work =
+      calibrate_payload(quantiles(time_steps(&tracker, targets, u_start, 2000)).median);
   const long a0 = alloc_counter::allocations();
   for (int t = 0; t < steps; ++t) {
     const auto t0 = Clock::now();
@@ -200,9 +246,13 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
     const auto t1 = Clock::now();
     u = un;
     ns[t] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    const auto t2 = Clock::now();
+    payload(work);
+    ref[t] = std::chrono::duration<double, std::nano>(Clock::now() - t2).count();
   }
   row.allocations = alloc_counter::allocations() - a0;
   row.step = quantiles(ns);
+  row.reference = quantiles(ref);
   // Untimed pass from the same start: status flags, Newton count, tracking error.
   u = u_start;
   tracker.reset(u);
@@ -514,17 +564,19 @@ int main(int argc, char** argv) {
       const TrackerRow& r = trows[i];
       std::printf(
           "%s\n  {\"plant\": \"%s\", \"S\": %d, \"step\": {\"median\": %.1f, \"p99\": %.1f, "
-          "\"p99.9\": %.1f, \"max\": %.1f}, \"block_median\": %.1f, \"clock_overhead\": %.1f, "
+          "\"p99.9\": %.1f, \"max\": %.1f}, \"reference_payload\": {\"median\": %.1f, \"p99\": "
+          "%.1f, "
+          "\"p99.9\": %.1f}, \"block_median\": %.1f, \"clock_overhead\": %.1f, "
           "\"baseline\": {\"median\": %.1f, \"p99\": %.1f, \"p99.9\": %.1f, \"mean\": %.1f}, "
           "\"speedup_median\": %.2f, \"allocations\": %ld, \"mean_newton_iterations\": %.3f, "
           "\"box_active_fraction\": %.4f, \"damped_fraction\": %.4f, "
           "\"not_converged_fraction\": %.4f, \"rms_feature_error\": %.3g, "
           "\"baseline_rms_feature_error\": %.3g, \"max_command_gap\": %.3g}",
           i ? "," : "", r.plant.c_str(), r.S, r.step.median, r.step.p99, r.step.p999, r.step.max,
-          r.block_median, r.clock_ns, r.baseline.median, r.baseline.p99, r.baseline.p999,
-          r.baseline_block, r.baseline.median / r.step.median, r.allocations, r.mean_newton,
-          r.box_active, r.damped, r.not_converged, r.rms_error, r.baseline_rms_error,
-          r.max_command_gap);
+          r.reference.median, r.reference.p99, r.reference.p999, r.block_median, r.clock_ns,
+          r.baseline.median, r.baseline.p99, r.baseline.p999, r.baseline_block,
+          r.baseline.median / r.step.median, r.allocations, r.mean_newton, r.box_active, r.damped,
+          r.not_converged, r.rms_error, r.baseline_rms_error, r.max_command_gap);
     }
     std::printf("\n], \"model_check_max_relative_deviation\": %.3g, \"ilqg\": [", model_gap);
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -546,21 +598,24 @@ int main(int argc, char** argv) {
           "naive eq. 18\n(full Newton, central differences, JacobiSVD) in the same process, %d "
           "steps\n",
           steps, std::min(steps, 5000));
-      std::printf("%-22s %2s %7s %7s %7s %7s %8s %9s %8s %6s %5s %6s %5s %5s %9s %9s %8s\n",
-                  "plant", "S", "block", "median", "p99", "p99.9", "max", "baseline", "speedup",
-                  "clock", "alloc", "newton", "box", "damp", "rms err", "base err", "gap");
+      std::printf("%-22s %2s %7s %7s %7s %7s %8s %8s %9s %9s %8s %6s %5s %6s %5s %5s %9s %9s %8s\n",
+                  "plant", "S", "block", "median", "p99", "p99.9", "max", "ref med", "ref p99.9",
+                  "baseline", "speedup", "clock", "alloc", "newton", "box", "damp", "rms err",
+                  "base err", "gap");
       for (const auto& r : trows)
         std::printf(
-            "%-22s %2d %7.1f %7.1f %7.1f %7.1f %8.1f %9.1f %7.1fx %6.1f %5ld %6.2f %5.3f %5.3f "
-            "%9.2e %9.2e %8.1e\n",
+            "%-22s %2d %7.1f %7.1f %7.1f %7.1f %8.1f %8.1f %9.1f %9.1f %7.1fx %6.1f %5ld %6.2f "
+            "%5.3f %5.3f %9.2e %9.2e %8.1e\n",
             r.plant.c_str(), r.S, r.block_median, r.step.median, r.step.p99, r.step.p999,
-            r.step.max, r.baseline.median, r.baseline.median / r.step.median, r.clock_ns,
-            r.allocations, r.mean_newton, r.box_active, r.damped, r.rms_error, r.baseline_rms_error,
-            r.max_command_gap);
+            r.step.max, r.reference.median, r.reference.p999, r.baseline.median,
+            r.baseline.median / r.step.median, r.clock_ns, r.allocations, r.mean_newton,
+            r.box_active, r.damped, r.rms_error, r.baseline_rms_error, r.max_command_gap);
       std::printf(
           "speedup = baseline median / single-step median; box, damp = fraction of steps with the "
           "box\nactive / damped least squares; rms err = normalised feature error after 0.5 s; gap "
-          "= largest\n|u_ours - u_naive| / box width from the same inputs (2000 steps).\n\n");
+          "= largest\n|u_ours - u_naive| / box width from the same inputs (2000 steps); ref = a "
+          "constant-work\npayload of the step's median length timed after every step (the "
+          "machine's own tail).\n\n");
     }
     if (!rows.empty()) {
       std::printf(

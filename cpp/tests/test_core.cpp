@@ -55,6 +55,27 @@ void check_plant() {
       const Mat<double, P, P> ad2 = Eigen::Map<const Mat<double, P, P>>(d.d2tau_dqdu.col(k).data());
       CHECK((fd2 - ad2).norm() < 1e-5 * (1 + fd2.norm()), "%s: d2tau/dqdu", Plant::kName);
     }
+    for (int l = 0; l < P; ++l) {
+      Vec<double, P> a = q, b = q;
+      a[l] += h;
+      b[l] -= h;
+      const Mat<double, P, P> fd2 =
+          (torque_jacobians(plant, a, qd, u).dtau_dq - torque_jacobians(plant, b, qd, u).dtau_dq) /
+          (2 * h);
+      const Mat<double, P, P> ad2 = Eigen::Map<const Mat<double, P, P>>(d.d2tau_dq2.col(l).data());
+      CHECK((fd2 - ad2).norm() < 1e-5 * (1 + fd2.norm()), "%s: d2tau/dq2", Plant::kName);
+    }
+    if constexpr (has_closed_torque_derivatives<Plant>::value) {  // closed form vs nested duals
+      const auto ad = torque_derivatives_ad(plant, q, qd, u);
+      auto close = [](const auto& x, const auto& y) {
+        return (x - y).cwiseAbs().maxCoeff() <= 1e-12 * (1 + y.cwiseAbs().maxCoeff());
+      };
+      CHECK(close(d.tau, ad.tau) && close(d.dtau_dq, ad.dtau_dq) &&
+                close(d.dtau_dqdot, ad.dtau_dqdot) && close(d.dtau_du, ad.dtau_du) &&
+                close(d.d2tau_dq2, ad.d2tau_dq2) && close(d.d2tau_dqdqdot, ad.d2tau_dqdqdot) &&
+                close(d.d2tau_dqdu, ad.d2tau_dqdu),
+            "%s: closed-form torque derivatives vs AD", Plant::kName);
+    }
     // RK4 step Jacobian vs differences.
     const JointDynamics<Plant> dyn(plant);
     Vec<double, 2 * P> x;
@@ -76,6 +97,8 @@ void check_plant() {
 }
 
 int main() {
+  static_assert(has_closed_torque_derivatives<CoupledVsaArm>::value,
+                "the coupled arm's closed-form derivatives are checked above");
   for_each_plant_type([](auto p) { check_plant<decltype(p)>(); });
   const HumanWrist wrist;
   for (double u1 = 0; u1 <= 1.0; u1 += 0.125)

@@ -234,9 +234,9 @@ TorqueSlope<Plant::P> torque_slope(const Plant& plant, const Vec<double, Plant::
 // Value, first and the mixed second derivatives, by one nested pass:
 // inner duals over q (P directions), outer duals over z = (q, qdot, u).
 template <class Plant>
-TorqueDerivativesOf<Plant> torque_derivatives(const Plant& plant, const Vec<double, Plant::P>& q,
-                                              const Vec<double, Plant::P>& qdot,
-                                              const Vec<double, Plant::S>& u) {
+TorqueDerivativesOf<Plant> torque_derivatives_ad(const Plant& plant, const Vec<double, Plant::P>& q,
+                                                 const Vec<double, Plant::P>& qdot,
+                                                 const Vec<double, Plant::S>& u) {
   constexpr int P = Plant::P, S = Plant::S, N = 2 * P + S;
   using Di = Dual<double, P>;
   using D = Dual<Di, N>;
@@ -264,6 +264,31 @@ TorqueDerivativesOf<Plant> torque_derivatives(const Plant& plant, const Vec<doub
     for (int k = 0; k < S; ++k) r.dtau_du(i, k) = tau[i].d[2 * P + k].v;
   }
   return r;
+}
+
+// A plant may supply these derivatives in closed form,
+//   TorqueDerivatives<P, S> torque_derivatives(q, qdot, u) const;
+// then every algorithm uses it (cpp/tests/test_core.cpp checks it against the
+// nested duals above). The nested pass costs 2P + S outer directions of
+// P-direction duals; a closed form is worth it where the impedance runs in a
+// control loop with many commands.
+template <class Plant, class = void>
+struct has_closed_torque_derivatives : std::false_type {};
+template <class Plant>
+struct has_closed_torque_derivatives<
+    Plant,
+    std::void_t<decltype(std::declval<const Plant&>().torque_derivatives(
+        std::declval<const Vec<double, Plant::P>&>(), std::declval<const Vec<double, Plant::P>&>(),
+        std::declval<const Vec<double, Plant::S>&>()))>> : std::true_type {};
+
+template <class Plant>
+TorqueDerivativesOf<Plant> torque_derivatives(const Plant& plant, const Vec<double, Plant::P>& q,
+                                              const Vec<double, Plant::P>& qdot,
+                                              const Vec<double, Plant::S>& u) {
+  if constexpr (has_closed_torque_derivatives<Plant>::value)
+    return plant.torque_derivatives(q, qdot, u);
+  else
+    return torque_derivatives_ad(plant, q, qdot, u);
 }
 
 // Plain double evaluation.

@@ -27,8 +27,9 @@
 //   dls_error_gain |e|^2 of the level's normalised error (Sugihara 2011,
 //   "solvability-unconcerned" IK: bounded, convergent steps toward a
 //   least-squares point for unreachable targets, no effect at e = 0), and
-//   J^+ = V diag(1/(sigma^2 + lambda^2)) V' J'
-//   from the eigen-decomposition of J'J (fixed size, closed form for s <= 3).
+//   J^+ = J' (J J' + lambda^2)^-1 = (J'J + lambda^2)^-1 J' by a Cholesky solve
+//   on the side of J whose nonzero lines carry its rank (fixed size; eigenvalues
+//   only for sigma_min, closed form for s <= 3).
 // - Command box: a bounded active-set loop on the linearised step (as in
 //   bounded-variable least squares): a free command whose step would leave
 //   the box is fixed on its bound (its column removed from J, the rest
@@ -56,6 +57,8 @@
 #include <vector>
 
 #include "impedance_transfer/ranges.hpp"
+#include "impedance_transfer/small_cholesky.hpp"
+#include "impedance_transfer/small_eigen.hpp"
 
 namespace impedance_transfer {
 
@@ -130,16 +133,74 @@ namespace detail {
 // Damped pseudoinverse of A (M x S) with k meaningful singular values (the
 // others are structurally zero: dropped rows or frozen commands). Returns
 // sigma_min of those k and the damping used (rule above).
+//
+// J^+ = (A'A + lambda^2)^+ A' = A' (A A' + lambda^2)^+. Where the k singular
+// values belong to exactly the k nonzero rows (or columns) of A, the Gram
+// matrix of that side is nonsingular once the zero lines get a unit diagonal
+// (those lines multiply zeros of A'): Laguerre's iteration for sigma_min^2
+// (small_eigen.hpp) and one L D L' solve give J^+. Otherwise (a secondary task whose rank is
+// below its nonzero lines, or an undamped nearly singular A) the full
+// eigen-decomposition of A'A drops the structural zeros explicitly.
 template <int M, int S>
 void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambda_max,
                  double lambda2_error, Mat<double, S, M>* pinv, double* sigma_min, double* lambda,
                  bool* near_singular) {
+  *near_singular = false;
   if (k <= 0) {
     pinv->setZero();
     *sigma_min = 0;
     *lambda = 0;
-    *near_singular = false;
     return;
+  }
+  auto damping = [&](double s2min) {
+    double lambda2 = 0;
+    const double smin = std::sqrt(std::max(s2min, 0.0));
+    if (smin < epsilon) {
+      const double ratio = smin / epsilon;
+      lambda2 = lambda_max * lambda_max * (1 - ratio * ratio);
+      *near_singular = lambda2 > 0;
+    }
+    *sigma_min = smin;
+    return lambda2 + lambda2_error;
+  };
+  int rows = 0, cols = 0;
+  for (int f = 0; f < M; ++f) rows += A.row(f).cwiseAbs().maxCoeff() > 0 ? 1 : 0;
+  for (int i = 0; i < S; ++i) cols += A.col(i).cwiseAbs().maxCoeff() > 0 ? 1 : 0;
+  // Gram matrix G of one side (D x D); false where the fast path does not apply.
+  auto gram_side = [&](const auto& G, auto solve) {
+    constexpr int D = std::decay_t<decltype(G)>::RowsAtCompileTime;
+    // Zero lines of G get a diagonal above every eigenvalue (its trace + 1)
+    // for sigma_min, and a unit diagonal in the factor.
+    Mat<double, D, D> H = G;
+    const double trace = G.trace();
+    for (int i = 0; i < D; ++i)
+      if (!(G.row(i).cwiseAbs().maxCoeff() > 0)) H(i, i) = trace + 1.0;
+    const double s2min = smallest_eigenvalue_psd<D>(H);
+    const bool near_before = *near_singular;
+    const double lambda2 = damping(s2min);
+    if (!(s2min + lambda2 > 1e-8 * std::max(trace, 1e-300))) {
+      *near_singular = near_before;
+      return false;
+    }
+    for (int i = 0; i < D; ++i) H(i, i) = H(i, i) > trace ? 1.0 : G(i, i) + lambda2;
+    SmallCholesky<D> llt;
+    if (!llt.compute(H)) {
+      *near_singular = near_before;
+      return false;
+    }
+    solve(llt);
+    *lambda = std::sqrt(lambda2);
+    return true;
+  };
+  if (k == rows) {
+    const Mat<double, M, M> G = A * A.transpose();
+    if (gram_side(G, [&](const auto& llt) { *pinv = llt.solve(A).transpose(); })) return;
+  } else if (k == cols) {
+    const Mat<double, S, S> G = A.transpose() * A;
+    if (gram_side(G, [&](const auto& llt) {
+          *pinv = llt.template solve<M>(Mat<double, S, M>(A.transpose()));
+        }))
+      return;
   }
   const Mat<double, S, S> G = A.transpose() * A;
   Eigen::SelfAdjointEigenSolver<Mat<double, S, S>> es;
@@ -148,16 +209,7 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
   else
     es.compute(G);
   const Vec<double, S>& ev = es.eigenvalues();  // ascending
-  const double s2min = std::max(ev[S - k], 0.0);
-  const double smin = std::sqrt(s2min);
-  double lambda2 = 0;
-  *near_singular = false;
-  if (smin < epsilon) {
-    const double ratio = smin / epsilon;
-    lambda2 = lambda_max * lambda_max * (1 - ratio * ratio);
-    *near_singular = lambda2 > 0;
-  }
-  lambda2 += lambda2_error;
+  const double lambda2 = damping(ev[S - k]);
   const double floor = 1e-14 * std::max(ev[S - 1], 1e-300);
   Vec<double, S> d;
   for (int i = 0; i < S; ++i) {
@@ -166,7 +218,6 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
   }
   const auto& V = es.eigenvectors();
   *pinv = V * d.asDiagonal() * V.transpose() * A.transpose();
-  *sigma_min = smin;
   *lambda = std::sqrt(lambda2);
 }
 

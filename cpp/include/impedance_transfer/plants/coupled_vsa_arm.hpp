@@ -95,6 +95,41 @@ class CoupledVsaArm {
     return tau;
   }
 
+  // Closed form of the torque's derivatives (plant.hpp): with k_i = kappa exp(a s_i),
+  //   d tau / d q = -A' diag(k) A,   d tau / d u_k = rho k_k A_k',
+  //   d(d tau_j / d q_m) / d q_l = a sum_i k_i A_ij A_im A_il,
+  //   d(d tau_j / d q_m) / d u_k = -a rho k_k A_kj A_km.
+  // Six exponentials instead of nested duals over ten directions: the tracker's
+  // stiffness Jacobian J_k needs these at every control period.
+  TorqueDerivatives<P, S> torque_derivatives(const Vec<double, P>& q,
+                                             const Vec<double, P>& /*qdot*/,
+                                             const Vec<double, S>& u) const {
+    TorqueDerivatives<P, S> d;
+    d.tau.setZero();
+    d.dtau_dq.setZero();
+    d.dtau_dqdot.setZero();
+    d.d2tau_dq2.setZero();
+    d.d2tau_dqdqdot.setZero();
+    const Vec<double, P> dq = q - p_.q_c;
+    for (int i = 0; i < 6; ++i) {
+      const double s = p_.rho * u[i] - p_.A(i, 0) * dq[0] - p_.A(i, 1) * dq[1];
+      const double e = std::exp(p_.a * s);
+      const double F = (p_.kappa / p_.a) * (e - 1.0);
+      const double k = p_.kappa * e;
+      for (int j = 0; j < 2; ++j) {
+        d.tau[j] += p_.A(i, j) * F;
+        d.dtau_du(j, i) = p_.rho * k * p_.A(i, j);
+        for (int m = 0; m < 2; ++m) {
+          const double aa = p_.A(i, j) * p_.A(i, m);
+          d.dtau_dq(j, m) -= k * aa;
+          d.d2tau_dqdu(j + P * m, i) = -p_.a * p_.rho * k * aa;
+          for (int l = 0; l < 2; ++l) d.d2tau_dq2(j + P * m, l) += p_.a * k * aa * p_.A(i, l);
+        }
+      }
+    }
+    return d;
+  }
+
   Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const {
     // The linearised equilibrium: A' kappa (rho theta - A (q - q_c)) = 0.
     const Mat<double, 2, 2> AtA = p_.A.transpose() * p_.A;
