@@ -68,7 +68,7 @@ double smallest_eigenvalue_psd(const Mat<double, n, n>& G, int max_iterations = 
     // (two like joints give close or double eigenvalues). Near such a root
     // g^2 / h tends to m from above, and the step with m in place of 1 is exact
     // there; it may overshoot a close pair of simple roots, which the factor
-    // at its end detects, and the plain step from x follows.
+    // at its end detects (then most of the step, or the plain step from x).
     const double m =
         multiple ? std::min(std::max(std::floor(g * g / h), 1.0), static_cast<double>(n)) : 1.0;
     const double step = n / (g + std::sqrt((n - m) / m * spread));
@@ -93,6 +93,17 @@ double smallest_eigenvalue_psd(const Mat<double, n, n>& G, int max_iterations = 
     // hit exactly), past it otherwise.
     const double tol = 1e-11 * next + 1e-15 * scale;
     if (factor_at(next - tol)) return next;
+    // Past a close pair by about half its gap: most of the step is still
+    // short of mu_1 while x is far from the pair compared with its gap.
+    bool moved = false;
+    for (const double fraction : {0.99, 0.9}) {
+      if (factor_at(x + fraction * step)) {
+        x += fraction * step;
+        moved = true;
+        break;
+      }
+    }
+    if (moved) continue;
     multiple = false;
     if (!factor_at(x)) return x;
   }
