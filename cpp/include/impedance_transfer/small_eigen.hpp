@@ -23,10 +23,11 @@ namespace impedance_transfer {
 
 // mu_1 of a symmetric PSD G (lower triangle read). 0 where G is singular to
 // working precision, NaN where G is not finite. At most `max_iterations`
-// Laguerre steps (three to five from x = 0, also for a double or triple
-// mu_1); `iterations` returns the number taken. The error is of the order of
-// the rounding in G, eps |G|, as for a QR eigen-solver, and at most about
-// 1e-10 mu_1 where mu_1 and mu_2 are closer than that.
+// Laguerre steps: typically three to five from x = 0, also for a double or
+// triple mu_1, up to about a dozen where mu_1 and mu_2 form a close pair
+// (cpp/tests/test_small_eigen.cpp); `iterations` returns the number taken.
+// The error is of the order of the rounding in G, eps |G|, as for a QR
+// eigen-solver, and at most about 1e-10 mu_1 at a close pair.
 template <int n>
 double smallest_eigenvalue_psd(const Mat<double, n, n>& G, int max_iterations = 40,
                                int* iterations = nullptr) {
