@@ -33,6 +33,7 @@
 
 #include "alloc_counter.hpp"
 #include "arm_reach.hpp"
+#include "bench_common.hpp"
 #include "impedance_transfer/tracker.hpp"
 
 using namespace impedance_transfer;
@@ -42,15 +43,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 // ---------------------------------------------------------------- (a) tracker
-
-struct Quantiles {
-  double median = 0, p99 = 0, p999 = 0, max = 0;
-};
-Quantiles quantiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<size_t>(p * v.size()))]; };
-  return {q(0.5), q(0.99), q(0.999), v.back()};
-}
 
 // The moving target: the features of a command trajectory u*(t) that sweeps the
 // middle 80 % of each command's range at incommensurate frequencies, so that
@@ -162,10 +154,10 @@ class NaiveTracker {
 struct TrackerRow {
   std::string plant;
   int S = 0;
-  Quantiles step, baseline;
+  Tail step, baseline;
   // A constant-work payload calibrated to the step's median and timed between
   // the steps: the tail the machine itself adds (interrupts, preemption).
-  Quantiles reference;
+  Tail reference;
   double block_median = 0, baseline_block = 0, clock_ns = 0, mean_newton = 0;
   double box_active = 0, damped = 0, not_converged = 0;  // fractions of steps
   double rms_error = 0, baseline_rms_error = 0;          // normalised feature error
@@ -190,7 +182,7 @@ inline int calibrate_payload(double target_ns) {
       payload(n);
       x = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
     }
-    const double med = quantiles(t).median;
+    const double med = tail(t).median;
     n = std::max(1, static_cast<int>(n * target_ns / std::max(med, 1.0)));
   }
   return n;
@@ -237,8 +229,7 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
   u = u_start;
   tracker.reset(u);
   std::vector<double> ns(steps), ref(steps);
-  const int work =
-      calibrate_payload(quantiles(time_steps(&tracker, targets, u_start, 2000)).median);
+  const int work = calibrate_payload(tail(time_steps(&tracker, targets, u_start, 2000)).median);
   const long a0 = alloc_counter::allocations();
   for (int t = 0; t < steps; ++t) {
     const auto t0 = Clock::now();
@@ -251,8 +242,8 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
     ref[t] = std::chrono::duration<double, std::nano>(Clock::now() - t2).count();
   }
   row.allocations = alloc_counter::allocations() - a0;
-  row.step = quantiles(ns);
-  row.reference = quantiles(ref);
+  row.step = tail(ns);
+  row.reference = tail(ref);
   // Untimed pass from the same start: status flags, Newton count, tracking error.
   u = u_start;
   tracker.reset(u);
@@ -284,14 +275,8 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
     }
     blocks.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / 100);
   }
-  row.block_median = quantiles(blocks).median;
-  std::vector<double> c(10000);
-  for (auto& x : c) {
-    const auto t0 = Clock::now();
-    const auto t1 = Clock::now();
-    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
-  }
-  row.clock_ns = quantiles(c).median;
+  row.block_median = tail(blocks).median;
+  row.clock_ns = bench::clock_overhead_ns();
 
   // Baseline on the same targets (fewer steps: it is ~100x slower).
   const NaiveTracker<Plant> naive(plant, ranges, s);
@@ -310,7 +295,7 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
     bns[t] = std::chrono::duration<double, std::nano>(t1 - t0).count();
   }
   row.baseline_block = std::chrono::duration<double, std::nano>(Clock::now() - tb0).count() / nb;
-  row.baseline = quantiles(bns);
+  row.baseline = tail(bns);
   // The naive tracker's own tracking error (its features at its commands).
   {
     Eigen::VectorXd ue = u_start;

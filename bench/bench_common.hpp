@@ -1,5 +1,6 @@
 // Shared timing helpers of the C++ benchmark binaries: repeated timed batches,
-// median and spread in ns per call, a text table and JSON on stdout.
+// median and spread in ns per call, the tail of single-call times, a text
+// table and JSON on stdout.
 #pragma once
 
 #include <algorithm>
@@ -30,6 +31,30 @@ Stats time_per_call(F&& f, int calls, int repeats = 31) {
   std::sort(per.begin(), per.end());
   auto q = [&](double p) { return per[static_cast<size_t>(p * (per.size() - 1) + 0.5)]; };
   return {q(0.5), q(0.1), q(0.9), per.front()};
+}
+
+// Tail of single-call times, the figures of a real-time loop: quantile p is
+// the element at floor(p n) of the sorted times; zeros without samples.
+struct Tail {
+  double median = 0, p90 = 0, p99 = 0, p999 = 0, max = 0;
+};
+inline Tail tail(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<size_t>(p * v.size()))]; };
+  return {q(0.5), q(0.9), q(0.99), q(0.999), v.back()};
+}
+
+// Median time of an empty pair of clock reads [ns]: the overhead inside every
+// single-call figure.
+inline double clock_overhead_ns(int samples = 10000) {
+  std::vector<double> c(samples);
+  for (auto& x : c) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto t1 = std::chrono::steady_clock::now();
+    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  }
+  return tail(c).median;
 }
 
 // Keeps results alive so the optimiser cannot drop the timed work.

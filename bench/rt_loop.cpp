@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "impedance_transfer/dynamics.hpp"
 #include "tracker_cases.hpp"
 
@@ -42,16 +43,6 @@ inline timespec to_timespec(long long ns) {
   ts.tv_sec = static_cast<time_t>(ns / 1000000000LL);
   ts.tv_nsec = static_cast<long>(ns % 1000000000LL);
   return ts;
-}
-
-struct Q {
-  double median, p99, p999, max;
-};
-Q quantiles(std::vector<double> v) {
-  if (v.empty()) return {0, 0, 0, 0};
-  std::sort(v.begin(), v.end());
-  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<size_t>(p * v.size()))]; };
-  return {q(0.5), q(0.99), q(0.999), v.back()};
 }
 
 struct Options {
@@ -119,7 +110,7 @@ int run(const Plant& plant, const Options& o, const char* sched) {
     }
   }
   const long counted = std::max(1L, n - static_cast<long>(0.5 * o.rate));
-  const Q L = quantiles(latency), Jt = quantiles(jitter), W = quantiles(work);
+  const bench::Tail L = bench::tail(latency), Jt = bench::tail(jitter), W = bench::tail(work);
   const double rmse_q0 = std::sqrt(err_q0 / counted), rmse_k = std::sqrt(err_k / counted),
                rmse_lag = std::sqrt(lag_err / counted);
   const double pns = static_cast<double>(period);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "bench_common.hpp"
 #include "tracker_cases.hpp"
 
 using namespace impedance_transfer;
@@ -27,14 +28,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-struct Stats {
-  double median, p90, p99, p999, max;
-};
-Stats stats(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<size_t>(p * v.size()))]; };
-  return {q(0.5), q(0.9), q(0.99), q(0.999), v.back()};
-}
+using bench::Tail;
+using bench::tail;
 
 // The baseline: eq. (18) without warm start, fixed-size types or damping rule.
 template <class Plant>
@@ -56,7 +51,7 @@ Vec<double, Plant::S> naive_step(const Plant& plant, const FeatureRanges<Plant::
 
 struct Row {
   std::string plant;
-  Stats step, baseline;
+  Tail step, baseline;
   double block_median, clock_ns, mean_newton;
   long allocations;
 };
@@ -97,7 +92,7 @@ Row bench_plant(const Plant& plant, const char* name, int steps) {
     row.mean_newton += info.newton_iterations;
   }
   row.mean_newton /= steps;
-  row.step = stats(ns);
+  row.step = tail(ns);
   // Blocks of 100 steps: no per-step clock overhead.
   std::vector<double> blocks;
   for (int b = 0; b + 100 <= steps; b += 100) {
@@ -108,15 +103,8 @@ Row bench_plant(const Plant& plant, const char* name, int steps) {
     }
     blocks.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / 100);
   }
-  row.block_median = stats(blocks).median;
-  // Clock overhead.
-  std::vector<double> c(10000);
-  for (auto& x : c) {
-    const auto t0 = Clock::now();
-    const auto t1 = Clock::now();
-    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
-  }
-  row.clock_ns = stats(c).median;
+  row.block_median = tail(blocks).median;
+  row.clock_ns = bench::clock_overhead_ns();
   // Baseline, same targets.
   const int nb = std::min(steps, 20000);
   std::vector<double> bns(nb);
@@ -129,7 +117,7 @@ Row bench_plant(const Plant& plant, const char* name, int steps) {
     sink = sink + ub[0];
     bns[t] = std::chrono::duration<double, std::nano>(t1 - t0).count();
   }
-  row.baseline = stats(bns);
+  row.baseline = tail(bns);
   return row;
 }
 
