@@ -177,16 +177,15 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
     for (int i = 0; i < D; ++i)
       if (!(G.row(i).cwiseAbs().maxCoeff() > 0)) H(i, i) = trace + 1.0;
     const double s2min = smallest_eigenvalue_psd<D>(H);
-    const bool near_before = *near_singular;
     const double lambda2 = damping(s2min);
     if (!(s2min + lambda2 > 1e-8 * std::max(trace, 1e-300))) {
-      *near_singular = near_before;
+      *near_singular = false;  // the fallback below decides
       return false;
     }
     for (int i = 0; i < D; ++i) H(i, i) = H(i, i) > trace ? 1.0 : G(i, i) + lambda2;
     SmallCholesky<D> llt;
     if (!llt.compute(H)) {
-      *near_singular = near_before;
+      *near_singular = false;  // the fallback below decides
       return false;
     }
     solve(llt);
