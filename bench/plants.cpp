@@ -5,6 +5,8 @@
 //   Newton equilibrium (AD Jacobian)     vs  Newton with finite-difference slope,
 //   stiffness K = -dtau/dq (AD)          vs  central difference in q.
 // Usage: impedance-transfer-bench-plants [--json] [--quick]
+#include <Eigen/LU>
+
 #include <cmath>
 #include <cstdio>
 #include <random>

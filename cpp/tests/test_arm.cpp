@@ -4,6 +4,9 @@
 // field), the human arm's K_q = A' K_m A against the closed form and the
 // published values, endpoint stiffness against the published eigenvalues and a
 // difference of the hand force, and the task-space cost bases' expansions.
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include <cmath>
 #include <cstdio>
 #include <random>

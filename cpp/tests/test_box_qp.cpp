@@ -13,6 +13,7 @@
 #include <random>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "check.hpp"
 #include "impedance_transfer/box_qp.hpp"

@@ -79,7 +79,8 @@ void check_plant() {
     // RK4 step Jacobian vs differences.
     const JointDynamics<Plant> dyn(plant);
     Vec<double, 2 * P> x;
-    x << q, qd;
+    x.template head<P>() = q;
+    x.template tail<P>() = qd;
     Vec<double, 2 * P> xn;
     Mat<double, 2 * P, 2 * P> A;
     Mat<double, 2 * P, S> B;

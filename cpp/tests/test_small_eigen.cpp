@@ -4,6 +4,7 @@
 // spectra, and the damped pseudoinverse (tracker.hpp) against the same formula
 // evaluated from a full SVD, with dropped rows, frozen columns and rank below
 // the nonzero lines. Exit status 0 = pass.
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 

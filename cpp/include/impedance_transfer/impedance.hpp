@@ -5,14 +5,14 @@
 // size and allocation free, so it can run inside a real-time loop.
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "impedance_transfer/plant.hpp"
+#include "impedance_transfer/small_cholesky.hpp"
+#include "impedance_transfer/small_linalg.hpp"
 
 namespace impedance_transfer {
 
@@ -81,19 +81,18 @@ Vec<double, P> newton_direction(const Mat<double, P, P>& K, const Vec<double, P>
     // Scalar fast path: Newton where the slope is stable, gradient flow otherwise.
     const double k = K(0, 0);
     return Vec<double, 1>(k > tol ? r[0] / k : r[0] / std::max(std::abs(k) + 1e-6, 1.0));
+  } else {
+    const Mat<double, P, P> Ks = 0.5 * (K + K.transpose());
+    SmallCholesky<P> llt;  // K = L D L': every pivot d_j > tol (as diag(L L') > sqrt(tol))
+    if (llt.compute(Ks) && *std::min_element(llt.d, llt.d + P) > tol) return llt.solve(r);
+    const double scale = std::max(Ks.diagonal().cwiseAbs().maxCoeff(), 1.0);
+    double mu = 1e-6 * scale;
+    for (int i = 0; i < 60; ++i, mu *= 10) {
+      if (llt.compute(Mat<double, P, P>(Ks + mu * Mat<double, P, P>::Identity())))
+        return llt.solve(r);
+    }
+    return r / scale;
   }
-  const Mat<double, P, P> Ks = 0.5 * (K + K.transpose());
-  Eigen::LLT<Mat<double, P, P>> llt(Ks);
-  if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > std::sqrt(tol))
-    return llt.solve(r);
-  const double scale = std::max(Ks.diagonal().cwiseAbs().maxCoeff(), 1.0);
-  double mu = 1e-6 * scale;
-  for (int i = 0; i < 60; ++i, mu *= 10) {
-    const Mat<double, P, P> Km = Ks + mu * Mat<double, P, P>::Identity();
-    Eigen::LLT<Mat<double, P, P>> l2(Km);
-    if (l2.info() == Eigen::Success) return l2.solve(r);
-  }
-  return r / scale;
 }
 
 // Least-squares solve K X = Y that stays finite when K is singular
@@ -106,18 +105,27 @@ Mat<double, P, C> stiffness_solve(const Mat<double, P, P>& K, const Mat<double, 
     *singular = !(std::abs(k) > tol);
     if (!*singular) return Y / k;
     return Y * (k / (k * k + tol * tol));  // Tikhonov: finite as k -> 0
+  } else {
+    SmallLU<P> lu;
+    lu.compute(K);
+    const double scale = std::max(K.cwiseAbs().maxCoeff(), 1e-300);
+    if (std::abs(lu.det) > std::pow(tol * scale, P)) {
+      *singular = false;
+      return lu.template solve<C>(Y);
+    }
+    *singular = true;
+    // (K'K + eps^2 I)^-1 K' Y, the minimum-norm solution where tol = 0.
+    const double eps = tol * std::max(scale, 1.0);
+    SymmetricEigen<P> es;
+    es.compute(Mat<double, P, P>(K.transpose() * K));
+    const double floor = 1e-14 * std::max(es.values[P - 1], 1e-300);
+    Vec<double, P> d;
+    for (int i = 0; i < P; ++i) {
+      const double e = std::max(es.values[i], 0.0) + eps * eps;
+      d[i] = e > (eps > 0.0 ? 0.0 : floor) ? 1.0 / e : 0.0;
+    }
+    return es.vectors * d.asDiagonal() * es.vectors.transpose() * K.transpose() * Y;
   }
-  Eigen::PartialPivLU<Mat<double, P, P>> lu(K);
-  const double scale = std::max(K.cwiseAbs().maxCoeff(), 1e-300);
-  const double det = std::abs(lu.determinant());
-  if (det > std::pow(tol * scale, P)) {
-    *singular = false;
-    return lu.solve(Y);
-  }
-  *singular = true;
-  const double eps = tol * std::max(scale, 1.0);
-  const Mat<double, P, P> KtK = K.transpose() * K + eps * eps * Mat<double, P, P>::Identity();
-  return KtK.ldlt().solve(K.transpose() * Y);
 }
 
 }  // namespace detail

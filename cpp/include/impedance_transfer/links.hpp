@@ -64,10 +64,10 @@ struct TwoLinkArm {
     require_positive("I2", I2);
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) require_finite("damping", damping(i, j));
-    Eigen::SelfAdjointEigenSolver<Mat<double, 2, 2>> eb(0.5 * (damping + damping.transpose()));
-    if (!(eb.eigenvalues().minCoeff() >= 0))
+    const double damping_min = SymmetricEigen<2>::smallest(damping);
+    if (!(damping_min >= 0))
       throw InvalidArgument("damping must be positive semidefinite, smallest eigenvalue " +
-                            format_value(eb.eigenvalues().minCoeff()));
+                            format_value(damping_min));
   }
 
   // M(q): symmetric positive definite for every q (det = a d - b^2 cos^2 q2 > 0).

@@ -19,8 +19,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+#include <Eigen/LU>  // closed-form determinant() and inverse() of the 2 x 2 and smaller matrices
 
 #include <cmath>
 #include <sstream>
@@ -31,6 +30,7 @@
 
 #include "impedance_transfer/autodiff.hpp"
 #include "impedance_transfer/plant_description.hpp"
+#include "impedance_transfer/small_linalg.hpp"
 
 namespace impedance_transfer {
 
@@ -127,14 +127,14 @@ struct JointInertia {
         require_finite("damping", damping(i, j));
       }
     // Inertia must be symmetric positive definite, damping positive semidefinite.
-    Eigen::SelfAdjointEigenSolver<Mat<double, P, P>> ei(0.5 * (inertia + inertia.transpose()));
-    if (!(ei.eigenvalues().minCoeff() > 0))
+    const double inertia_min = SymmetricEigen<P>::smallest(inertia);
+    if (!(inertia_min > 0))
       throw InvalidArgument("inertia must be positive definite, smallest eigenvalue " +
-                            format_value(ei.eigenvalues().minCoeff()));
-    Eigen::SelfAdjointEigenSolver<Mat<double, P, P>> eb(0.5 * (damping + damping.transpose()));
-    if (!(eb.eigenvalues().minCoeff() >= 0))
+                            format_value(inertia_min));
+    const double damping_min = SymmetricEigen<P>::smallest(damping);
+    if (!(damping_min >= 0))
       throw InvalidArgument("damping must be positive semidefinite, smallest eigenvalue " +
-                            format_value(eb.eigenvalues().minCoeff()));
+                            format_value(damping_min));
   }
 };
 

@@ -48,8 +48,6 @@
 //   the status flags and the command is held.
 #pragma once
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -59,6 +57,7 @@
 #include "impedance_transfer/ranges.hpp"
 #include "impedance_transfer/small_cholesky.hpp"
 #include "impedance_transfer/small_eigen.hpp"
+#include "impedance_transfer/small_linalg.hpp"
 
 namespace impedance_transfer {
 
@@ -205,12 +204,9 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
       return;
   }
   const Mat<double, S, S> G = A.transpose() * A;
-  Eigen::SelfAdjointEigenSolver<Mat<double, S, S>> es;
-  if constexpr (S <= 3)
-    es.computeDirect(G);
-  else
-    es.compute(G);
-  const Vec<double, S>& ev = es.eigenvalues();  // ascending
+  SymmetricEigen<S> es;
+  es.compute(G);
+  const Vec<double, S>& ev = es.values;  // ascending
   const double lambda2 = damping(ev[S - k]);
   const double floor = 1e-14 * std::max(ev[S - 1], 1e-300);
   Vec<double, S> d;
@@ -218,7 +214,7 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
     const double e = std::max(ev[i], 0.0) + lambda2;
     d[i] = (i >= S - k && e > floor) ? 1.0 / e : 0.0;
   }
-  const auto& V = es.eigenvectors();
+  const auto& V = es.vectors;
   *pinv = V * d.asDiagonal() * V.transpose() * A.transpose();
   *lambda = std::sqrt(lambda2);
 }

@@ -133,7 +133,9 @@ class CoupledVsaArm {
   Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const {
     // The linearised equilibrium: A' kappa (rho theta - A (q - q_c)) = 0.
     const Mat<double, 2, 2> AtA = p_.A.transpose() * p_.A;
-    return p_.q_c + AtA.ldlt().solve(p_.A.transpose() * (p_.rho * u));
+    SmallLU<2> lu;  // A'A is nonsingular (validate)
+    lu.compute(AtA);
+    return p_.q_c + lu.solve<1>(p_.A.transpose() * (p_.rho * u));
   }
   const CommandBox<S>& command_box() const { return box_; }
   const TwoLinkArm& joint() const { return p_.joint; }

@@ -165,7 +165,9 @@ class MuscleJoint {
     const Mat<double, P, P> k = p_.A.transpose() * km.asDiagonal() * p_.A;
     const Vec<double, P> rhs =
         p_.A.transpose() * km.asDiagonal() * (p_.pretension + p_.g_r.cwiseProduct(u));
-    return k.lu().solve(rhs);
+    SmallLU<P> lu;  // A' K_m A is positive definite (validate)
+    lu.compute(k);
+    return lu.template solve<1>(rhs);
   }
   // Eq. (32): K = A' K_m A.
   Mat<double, P, P> closed_form_stiffness(const Vec<double, S>& u) const {
