@@ -86,7 +86,16 @@ if(IT_BUILD_PYTHON)
   list(GET IT_PYBIND11_INFO 1 IT_PYBIND11_VERSION)
   it_stage_headers(pybind11 ${IT_PYBIND11_VERSION} ${IT_PYBIND11_INCLUDE} IT_PYBIND11_STAGED)
 
-  file(GLOB IT_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  # Longest compiles first, so that two cores stay busy to the end of a cold build.
+  set(IT_BINDING_SOURCES ilqg_arms.cpp plants.cpp tracker.cpp dynamics.cpp ilqg.cpp ilqg_servo.cpp
+                         module.cpp)
+  list(TRANSFORM IT_BINDING_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/)
+  file(GLOB IT_BINDING_FOUND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  foreach(src ${IT_BINDING_FOUND})
+    if(NOT src IN_LIST IT_BINDING_SOURCES)
+      message(FATAL_ERROR "impedance_transfer: ${src} is not listed in IT_BINDING_SOURCES")
+    endif()
+  endforeach()
   Python_add_library(_core MODULE WITH_SOABI ${IT_BINDING_SOURCES})
   target_include_directories(_core SYSTEM PRIVATE ${IT_PYBIND11_STAGED})
   target_link_libraries(_core PRIVATE impedance_transfer_core Threads::Threads)

@@ -1,7 +1,8 @@
 // Bindings of the ILQG solver (ilqg.hpp, ilqg_rows.hpp) and its cost bases
 // (cost.hpp): settings, problem and result structs, and one `ilqg_solve`
-// overload per discrete model (every plant's dynamics here, with servo lag in
-// ilqg_servo.cpp, and the VSA pendulum benchmark).
+// overload per discrete model (the one-joint plants' dynamics and the VSA
+// pendulum benchmark here; the multi-joint plants in ilqg_arms.cpp, servo lag
+// in ilqg_servo.cpp).
 #include "bindings.hpp"
 #include "ilqg_binder.hpp"
 
@@ -187,7 +188,8 @@ void bind_ilqg(py::module_& m) {
       },
       py::arg("dynamics"), py::arg("x0"), py::arg("problem"), py::arg("u_init") = py::list(),
       py::arg("method") = Integrator::Euler, py::arg("threads") = 1, kSolveDoc);
-  bind_registry_solvers<false>(m);
+  bind_registry_solvers<SolverGroup::OneJoint>(m);
+  bind_ilqg_arms(m);
   bind_ilqg_servo(m);
 }
 

@@ -55,16 +55,25 @@ void bind_dyn_solver(py::module_& m) {
 template <class Plant>
 inline constexpr bool kIlqgServo = Plant::kHasServo && Plant::P == 1;
 
-// Binds the solver for the plain dynamics of every plant (servo = false) or
-// for the servo-lag dynamics of the plants of kIlqgServo (servo = true).
-template <bool kServo>
+// The solver overloads fall into three groups of similar compile time, one
+// translation unit each so that they build in parallel: the plain dynamics of
+// the one-joint plants (ilqg.cpp), of the multi-joint plants (ilqg_arms.cpp),
+// and the servo-lag dynamics of the plants of kIlqgServo (ilqg_servo.cpp).
+enum class SolverGroup { OneJoint, MultiJoint, Servo };
+
+template <SolverGroup G>
 void bind_registry_solvers(py::module_& m) {
   for_each_plant_type([&](auto plant) {
     using Plant = decltype(plant);
-    if constexpr (!kServo || kIlqgServo<Plant>) bind_dyn_solver<JointDynamics<Plant, kServo>>(m);
+    if constexpr (G == SolverGroup::Servo) {
+      if constexpr (kIlqgServo<Plant>) bind_dyn_solver<JointDynamics<Plant, true>>(m);
+    } else if constexpr ((G == SolverGroup::MultiJoint) == (Plant::P > 1)) {
+      bind_dyn_solver<JointDynamics<Plant, false>>(m);
+    }
   });
 }
 
+void bind_ilqg_arms(py::module_& m);
 void bind_ilqg_servo(py::module_& m);
 
 }  // namespace impedance_transfer::bindings

@@ -1,10 +1,9 @@
-// ILQG solve overloads for the servo-lag models (kIlqgServo): a second
-// translation unit of the ILQG bindings, so that the two halves compile in
-// parallel.
+// ILQG solve overloads for the servo-lag models (kIlqgServo): one of the three
+// translation units of the solver bindings (ilqg_binder.hpp).
 #include "ilqg_binder.hpp"
 
 namespace impedance_transfer::bindings {
 
-void bind_ilqg_servo(py::module_& m) { bind_registry_solvers<true>(m); }
+void bind_ilqg_servo(py::module_& m) { bind_registry_solvers<SolverGroup::Servo>(m); }
 
 }  // namespace impedance_transfer::bindings

@@ -4587,13 +4587,6 @@ def ilqg_solve(dynamics: IdealVSADynamics, x0: typing.Any, problem: IlqgProblemS
     released. Returns a list of IlqgResult.
     """
 @typing.overload
-def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
-    """
-    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
-    """
-@typing.overload
 def ilqg_solve(dynamics: MaccepaDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
@@ -4616,6 +4609,13 @@ def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Any, problem: IlqgProble
     """
 @typing.overload
 def ilqg_solve(dynamics: QbMoveDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
+    """
+    ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
+    released. Returns a list of IlqgResult.
+    """
+@typing.overload
+def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
     all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
