@@ -5,7 +5,6 @@
 // evaluated from a full SVD, with dropped rows, frozen columns and rank below
 // the nonzero lines. Exit status 0 = pass.
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -17,18 +16,9 @@
 #include "impedance_transfer/tracker.hpp"
 
 #include "check.hpp"
+#include "random_orthogonal.hpp"
 
 using namespace impedance_transfer;
-
-template <int n>
-Mat<double, n, n> random_rotation(std::mt19937& gen) {
-  std::normal_distribution<double> N01;
-  Mat<double, n, n> Q;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) Q(i, j) = N01(gen);
-  const Eigen::HouseholderQR<Mat<double, n, n>> qr(Q);
-  return qr.householderQ();
-}
 
 template <int n>
 void check_smallest_eigenvalue() {
@@ -50,7 +40,7 @@ void check_smallest_eigenvalue() {
       if (kind == 5) mu[1] = mu[0] * (1 + 1e-5);
       if (kind == 6) mu[0] = mu[n - 1] * 1e-12;
       if (kind == 7) mu[0] = 0;
-      const Mat<double, n, n> O = random_rotation<n>(gen);
+      const Mat<double, n, n> O = impedance_transfer_test::random_orthogonal<n>(gen);
       Mat<double, n, n> G = O * mu.asDiagonal() * O.transpose();
       G = 0.5 * (G + G.transpose()).eval();
       const Eigen::SelfAdjointEigenSolver<Mat<double, n, n>> es(G, Eigen::EigenvaluesOnly);

@@ -5,7 +5,6 @@
 // Exit status 0 = pass.
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/QR>
 
 #include <cmath>
 #include <cstdio>
@@ -16,25 +15,16 @@
 #include "impedance_transfer/small_linalg.hpp"
 
 #include "check.hpp"
+#include "random_orthogonal.hpp"
 
 using namespace impedance_transfer;
-
-template <int n>
-Mat<double, n, n> random_orthogonal(std::mt19937& gen) {
-  std::normal_distribution<double> N01;
-  Mat<double, n, n> Q;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) Q(i, j) = N01(gen);
-  const Eigen::HouseholderQR<Mat<double, n, n>> qr(Q);
-  return qr.householderQ();
-}
 
 template <int n>
 void check_symmetric_eigen() {
   std::mt19937 gen(23 + n);
   std::normal_distribution<double> N01;
-  const char* kinds[] = {"definite",  "indefinite", "double",  "all equal", "pair 1e-9",
-                         "singular",  "scale 1e-300", "scale 1e+300"};
+  const char* kinds[] = {"definite",  "indefinite", "double",       "all equal",
+                         "pair 1e-9", "singular",   "scale 1e-300", "scale 1e+300"};
   int most_sweeps = 0;
   for (int kind = 0; kind < 8; ++kind) {
     double worst_value = 0, worst_vector = 0;
@@ -50,7 +40,7 @@ void check_symmetric_eigen() {
       if (kind == 5) mu[0] = 0;
       if (kind == 6) mu *= 1e-300;
       if (kind == 7) mu *= 1e300;
-      const Mat<double, n, n> O = random_orthogonal<n>(gen);
+      const Mat<double, n, n> O = impedance_transfer_test::random_orthogonal<n>(gen);
       Mat<double, n, n> A = O * mu.asDiagonal() * O.transpose();
       A = 0.5 * (A + A.transpose()).eval();
       const Eigen::SelfAdjointEigenSolver<Mat<double, n, n>> ref(A);
@@ -59,12 +49,13 @@ void check_symmetric_eigen() {
       CHECK(ok, "n = %d, %s: not converged", n, kinds[kind]);
       most_sweeps = std::max(most_sweeps, es.sweeps);
       const double norm = ref.eigenvalues().cwiseAbs().maxCoeff();
-      worst_value = std::max(
-          worst_value, (es.values - ref.eigenvalues()).cwiseAbs().maxCoeff() / norm);
+      worst_value =
+          std::max(worst_value, (es.values - ref.eigenvalues()).cwiseAbs().maxCoeff() / norm);
       // Eigenvectors: orthonormal and reconstructing A (they are not unique
       // inside a multiple eigenvalue, so compare A, not V).
-      const double orth =
-          (es.vectors.transpose() * es.vectors - Mat<double, n, n>::Identity()).cwiseAbs().maxCoeff();
+      const double orth = (es.vectors.transpose() * es.vectors - Mat<double, n, n>::Identity())
+                              .cwiseAbs()
+                              .maxCoeff();
       const double rec =
           (es.vectors * es.values.asDiagonal() * es.vectors.transpose() - A).cwiseAbs().maxCoeff() /
           norm;
@@ -103,11 +94,12 @@ void check_lu() {
     const Eigen::PartialPivLU<Mat<double, n, n>> ref(A);
     SmallLU<n> lu;
     CHECK(lu.compute(A), "SmallLU<%d>: random matrix reported singular", n);
-    worst_det = std::max(worst_det, std::abs(lu.det - ref.determinant()) /
-                                        std::abs(ref.determinant()));
+    worst_det =
+        std::max(worst_det, std::abs(lu.det - ref.determinant()) / std::abs(ref.determinant()));
     const Mat<double, n, 3> X = lu.template solve<3>(B);
     // Backward error of the solve, relative to |A| |X| + |B|.
-    const double scale = A.cwiseAbs().maxCoeff() * X.cwiseAbs().maxCoeff() + B.cwiseAbs().maxCoeff();
+    const double scale =
+        A.cwiseAbs().maxCoeff() * X.cwiseAbs().maxCoeff() + B.cwiseAbs().maxCoeff();
     worst_solve = std::max(worst_solve, (A * X - B).cwiseAbs().maxCoeff() / scale);
   }
   CHECK(worst_det < 1e-10, "SmallLU<%d>: determinant error %.3g", n, worst_det);

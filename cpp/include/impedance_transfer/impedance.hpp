@@ -5,7 +5,6 @@
 // size and allocation free, so it can run inside a real-time loop.
 #pragma once
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>

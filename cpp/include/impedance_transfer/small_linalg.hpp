@@ -131,10 +131,10 @@ struct SymmetricEigen {
           // Rotation angle: t = tan(phi) of the smaller root of
           // t^2 + 2 theta t - 1 = 0, theta = (a_qq - a_pp) / (2 a_pq).
           const double theta = (a[q][q] - a[p][p]) / (2.0 * apq);
-          const double t = std::abs(theta) > 1e150
-                               ? 0.5 / theta
-                               : (theta >= 0 ? 1.0 : -1.0) /
-                                     (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+          const double t =
+              std::abs(theta) > 1e150
+                  ? 0.5 / theta
+                  : (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
           const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c, tau = s / (1.0 + c);
           a[p][p] -= t * apq;
           a[q][q] += t * apq;
