@@ -1,6 +1,10 @@
 // C++ unit test of the core (no Python): for every plant of the registry,
 // AD derivatives vs central differences, Newton equilibrium residual, K > 0,
 // the wrist's closed form (eq. 31) and RK4 step Jacobians vs differences.
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -97,10 +101,77 @@ void check_plant() {
   }
 }
 
+// The impedance solves' small linear algebra (impedance.hpp): the Newton
+// direction and the stiffness solve J = K^-1 Y, with its regularised and
+// minimum-norm forms where K is singular, against Eigen's general solvers.
+void check_impedance_solves() {
+  std::mt19937 gen(5);
+  std::normal_distribution<double> N01;
+  double worst_regular = 0, worst_singular = 0, worst_min_norm = 0, worst_newton = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Mat<double, 2, 2> K;
+    Mat<double, 2, 3> Y;
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) K(i, j) = N01(gen);
+      for (int j = 0; j < 3; ++j) Y(i, j) = N01(gen);
+    }
+    bool singular = true;
+    const Mat<double, 2, 3> X = detail::stiffness_solve<2, 3>(K, Y, 1e-9, &singular);
+    const Mat<double, 2, 3> X_ref = K.fullPivLu().solve(Y);
+    CHECK(!singular, "stiffness_solve: a random K reported singular");
+    worst_regular = std::max(worst_regular,
+                             (X - X_ref).cwiseAbs().maxCoeff() / (1 + X_ref.cwiseAbs().maxCoeff()));
+    // Rank one: (K'K + eps^2 I)^-1 K' Y with eps = tol max(|K|, 1).
+    const Vec<double, 2> a(N01(gen), N01(gen)), b(N01(gen), N01(gen));
+    const Mat<double, 2, 2> K1 = a * b.transpose();
+    const double tol = 1e-6, eps = tol * std::max(K1.cwiseAbs().maxCoeff(), 1.0);
+    const Mat<double, 2, 3> X1 = detail::stiffness_solve<2, 3>(K1, Y, tol, &singular);
+    // The regularised normal equations (K'K + eps^2 I) X = K' Y, as a backward error: their
+    // condition number is about |K|^2 / eps^2, so solutions agree only to about 1e-4.
+    const Mat<double, 2, 2> KtK = K1.transpose() * K1 + eps * eps * Mat<double, 2, 2>::Identity();
+    CHECK(singular, "stiffness_solve: a rank-one K not reported singular");
+    const Mat<double, 2, 3> rhs = K1.transpose() * Y;
+    worst_singular = std::max(
+        worst_singular,
+        (KtK * X1 - rhs).cwiseAbs().maxCoeff() /
+            (KtK.cwiseAbs().maxCoeff() * X1.cwiseAbs().maxCoeff() + rhs.cwiseAbs().maxCoeff()));
+    // tol = 0 and an exactly singular K (integer rank one, det = 0 in floating point): the
+    // minimum-norm least-squares solution K^+ Y.
+    std::uniform_int_distribution<int> small(1, 4);
+    const Vec<double, 2> ai(small(gen), -small(gen)), bi(small(gen), small(gen));
+    const Mat<double, 2, 2> K0 = ai * bi.transpose();
+    const Mat<double, 2, 3> X0 = detail::stiffness_solve<2, 3>(K0, Y, 0.0, &singular);
+    CHECK(singular, "stiffness_solve: an exactly singular K with tol = 0 not reported singular");
+    const Eigen::JacobiSVD<Mat<double, 2, 2>> svd(K0, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Mat<double, 2, 3> X0_ref = svd.solve(Y);
+    worst_min_norm = std::max(
+        worst_min_norm, (X0 - X0_ref).cwiseAbs().maxCoeff() / (1 + X0_ref.cwiseAbs().maxCoeff()));
+    // Newton direction: K^-1 r for a positive definite K, else a finite step
+    // towards lower residual along the gradient flow (r' dq > 0).
+    const Mat<double, 2, 2> Kpd = K * K.transpose() + 0.1 * Mat<double, 2, 2>::Identity();
+    const Vec<double, 2> r(N01(gen), N01(gen));
+    const Vec<double, 2> dq = detail::newton_direction<2>(Kpd, r, 1e-9);
+    worst_newton = std::max(worst_newton, (dq - Kpd.llt().solve(r)).cwiseAbs().maxCoeff() /
+                                              (1 + dq.cwiseAbs().maxCoeff()));
+    const Mat<double, 2, 2> Kin = -Kpd;  // negative definite: an unstable equilibrium
+    const Vec<double, 2> dq_in = detail::newton_direction<2>(Kin, r, 1e-9);
+    CHECK(dq_in.allFinite() && r.dot(dq_in) > 0,
+          "newton_direction: the step at a negative definite K must follow the residual");
+  }
+  CHECK(worst_regular < 1e-10, "stiffness_solve vs FullPivLU: error %.3g", worst_regular);
+  CHECK(worst_singular < 1e-13, "stiffness_solve, singular K: backward error %.3g", worst_singular);
+  CHECK(worst_min_norm < 1e-12, "stiffness_solve, tol = 0 vs the SVD: error %.3g", worst_min_norm);
+  CHECK(worst_newton < 1e-12, "newton_direction vs LLT: error %.3g", worst_newton);
+  std::printf(
+      "impedance solves: regular %.2e, singular (backward) %.2e, minimum norm %.2e, Newton %.2e\n",
+      worst_regular, worst_singular, worst_min_norm, worst_newton);
+}
+
 int main() {
   static_assert(has_closed_torque_derivatives<CoupledVsaArm>::value,
                 "the coupled arm's closed-form derivatives are checked above");
   for_each_plant_type([](auto p) { check_plant<decltype(p)>(); });
+  check_impedance_solves();
   const HumanWrist wrist;
   for (double u1 = 0; u1 <= 1.0; u1 += 0.125)
     for (double u2 = 0; u2 <= 1.0; u2 += 0.125) {

@@ -123,7 +123,9 @@ Mat<double, P, C> stiffness_solve(const Mat<double, P, P>& K, const Mat<double, 
       const double e = std::max(es.values[i], 0.0) + eps * eps;
       d[i] = e > (eps > 0.0 ? 0.0 : floor) ? 1.0 / e : 0.0;
     }
-    return es.vectors * d.asDiagonal() * es.vectors.transpose() * K.transpose() * Y;
+    // Right to left: the explicit inverse would carry entries of 1 / eps^2.
+    const Mat<double, P, C> Z = es.vectors.transpose() * (K.transpose() * Y);
+    return es.vectors * (d.asDiagonal() * Z);
   }
 }
 
