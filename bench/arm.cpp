@@ -188,22 +188,23 @@ inline int calibrate_payload(double target_ns) {
   return n;
 }
 
-// Single-step times of `steps` tracker steps from u_start on the targets.
-template <class T, class Targets>
-std::vector<double> time_steps(T* tracker, const Targets& targets, const typename T::CommandVec& u0,
-                               int steps) {
+// Single-step times of ns->size() tracker steps from u0 on the targets, with
+// after(t) run untimed after step t; the tracker is reset to u0 before and
+// after. Allocation free (ns is sized by the caller).
+template <class T, class Targets, class After>
+void time_steps(T* tracker, const Targets& targets, const typename T::CommandVec& u0,
+                std::vector<double>* ns, After&& after) {
   typename T::Info info;
   typename T::CommandVec u = u0, un;
   tracker->reset(u);
-  std::vector<double> ns(std::min<std::size_t>(steps, targets.size()));
-  for (std::size_t t = 0; t < ns.size(); ++t) {
+  for (std::size_t t = 0; t < ns->size(); ++t) {
     const auto t0 = Clock::now();
     tracker->step(u, targets[t], &un, &info);
-    ns[t] = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    (*ns)[t] = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
     u = un;
+    after(t);
   }
   tracker->reset(u0);
-  return ns;
 }
 
 template <class Plant>
@@ -226,21 +227,15 @@ TrackerRow bench_tracker(const Plant& plant, int steps, double nullspace_gain = 
   Vec<double, S> u = u_start, un;
   tracker.reset(u);
   for (int t = 0; t < std::min(steps, 1000); ++t) tracker.step(u, targets[t], &u, &info);
-  u = u_start;
-  tracker.reset(u);
-  std::vector<double> ns(steps), ref(steps);
-  const int work = calibrate_payload(tail(time_steps(&tracker, targets, u_start, 2000)).median);
+  std::vector<double> ns(steps), ref(steps), calibration(std::min(steps, 2000));
+  time_steps(&tracker, targets, u_start, &calibration, [](std::size_t) {});
+  const int work = calibrate_payload(tail(calibration).median);
   const long a0 = alloc_counter::allocations();
-  for (int t = 0; t < steps; ++t) {
+  time_steps(&tracker, targets, u_start, &ns, [&](std::size_t t) {
     const auto t0 = Clock::now();
-    tracker.step(u, targets[t], &un, &info);
-    const auto t1 = Clock::now();
-    u = un;
-    ns[t] = std::chrono::duration<double, std::nano>(t1 - t0).count();
-    const auto t2 = Clock::now();
     payload(work);
-    ref[t] = std::chrono::duration<double, std::nano>(Clock::now() - t2).count();
-  }
+    ref[t] = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+  });
   row.allocations = alloc_counter::allocations() - a0;
   row.step = tail(ns);
   row.reference = tail(ref);

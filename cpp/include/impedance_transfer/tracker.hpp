@@ -194,16 +194,15 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
   // The smaller side where both qualify (a square block of nonzero lines).
   const bool row_side = k == rows && (k != cols || M <= S);
   if (row_side) {
-    const Mat<double, M, M> G = A * A.transpose();
-    if (gram_side(G, [&](const auto& llt) { *pinv = llt.solve(A).transpose(); })) return;
-  } else if (k == cols) {
-    const Mat<double, S, S> G = A.transpose() * A;
-    if (gram_side(G, [&](const auto& llt) {
-          *pinv = llt.template solve<M>(Mat<double, S, M>(A.transpose()));
-        }))
-      return;
+    const Mat<double, M, M> GM = A * A.transpose();
+    if (gram_side(GM, [&](const auto& llt) { *pinv = llt.solve(A).transpose(); })) return;
   }
+  // The column side's Gram matrix, also the fallback's.
   const Mat<double, S, S> G = A.transpose() * A;
+  if (!row_side && k == cols && gram_side(G, [&](const auto& llt) {
+        *pinv = llt.template solve<M>(Mat<double, S, M>(A.transpose()));
+      }))
+    return;
   SymmetricEigen<S> es;
   es.compute(G);
   const Vec<double, S>& ev = es.values;  // ascending
@@ -214,8 +213,9 @@ void damped_pinv(const Mat<double, M, S>& A, int k, double epsilon, double lambd
     const double e = std::max(ev[i], 0.0) + lambda2;
     d[i] = (i >= S - k && e > floor) ? 1.0 / e : 0.0;
   }
+  // Right to left: V diag(d) V' alone would carry entries up to 1 / floor.
   const auto& V = es.vectors;
-  *pinv = V * d.asDiagonal() * V.transpose() * A.transpose();
+  *pinv = V * (d.asDiagonal() * (V.transpose() * A.transpose()));
   *lambda = std::sqrt(lambda2);
 }
 
