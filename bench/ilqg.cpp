@@ -1,5 +1,6 @@
 // Benchmark of the ILQG solver (ilqg.hpp) on the "VSA pendulum" (ilqg_models.hpp) at
-// T = 20, 100, 500 steps and on the hitting task of eq. (33) for the wrist.
+// T = 20, 100, 500 steps and on the hitting task of eq. (33) for the wrist, with and
+// without a command-rate cost.
 //
 // Built twice from this file: `impedance-transfer-bench-ilqg` (ours only; the
 // baseline is our own iLQR mode) and, when crocoddyl is installed,
@@ -179,6 +180,25 @@ int main(int argc, char** argv) {
     rows.push_back(run_ours("hitting_wrist", model, p, u0, false, R));
     rows.push_back(run_ours("hitting_wrist", model, p, u0, true, R));
     finish_group(rows, first, "ours iLQR");
+
+    // The same with a command-rate cost, which carries u_{t-1} in the state
+    // (WithPreviousCommand): its step derivatives embedded from the wrist's
+    // AD against AD through the augmented step (jets over 2 more variables).
+    using Rate = WithPreviousCommand<Model>;
+    const Rate rate(model);
+    Cost<4, 2> cr;
+    cr.dt = c.dt;
+    cr.previous_command_offset = Rate::kPreviousCommandOffset;
+    cr.bases = c.bases;
+    cr.bases.push_back({BasisKind::CommandRateSquared, -1, 0.0, 1e-6});
+    IlqgSolver<Rate> rate_solver(rate);
+    auto pr = rate_solver.make_problem(Vec<double, 4>(-10.0 * M_PI / 180.0, 0.0, 0.5, 0.5), 18, cr);
+    const std::size_t first_rate = rows.size();
+    for (bool ddp : {false, true}) {
+      rows.push_back(run_ours("hitting_rate", AutodiffOnly<Rate>(rate), pr, u0, ddp, R, " (AD)"));
+      rows.push_back(run_ours("hitting_rate", rate, pr, u0, ddp, R));
+    }
+    finish_group(rows, first_rate, "ours iLQR (AD)");
   }
 
   if (json) {
@@ -209,7 +229,8 @@ int main(int argc, char** argv) {
                   1e3 * (r.time.q75 - r.time.q25), 1e6 * r.per_iteration,
                   1e6 * r.per_full_iteration, r.ratio);
     std::printf(
-        "ratio = median time / median time of the group's baseline (%s; hitting: ours iLQR),\n"
+        "ratio = median time / median time of the group's baseline (%s; hitting: ours iLQR;\n"
+        "hitting_rate: ours iLQR (AD), AD through the step with u_{t-1} in the state),\n"
         "measured in this process. gap = relative cost above the group's best. full = iterations\n"
         "with a complete backward pass (ours also counts the cheap attempts retried with a larger\n"
         "regulariser; crocoddyl does not), us/full = time per complete iteration.\n",

@@ -176,12 +176,12 @@ void check_human_arm() {
   CHECK(err < 1e-4 * Kx.cwiseAbs().maxCoeff(), "K_x vs hand-force differences %.3e", err);
 }
 
-// Task-space cost bases: value, gradient and Hessian against differences.
-void check_hand_costs() {
-  using Dyn = JointDynamics<HumanArm>;
-  const HumanArm arm;
-  const DiscreteJointModel<Dyn> model(Dyn(arm), 0.01, Integrator::RK4);
-  constexpr int NX = 4, NU = 6;
+// Task-space cost bases: value, gradient and Hessian against differences, on
+// a model and on the same model with u_{t-1} in its state (whose bases
+// differentiate the base model's hand, cost_model in cost.hpp).
+template <class Model>
+void check_hand_costs(const char* name, const Model& model, const Vec<double, Model::NX>& x) {
+  constexpr int NX = Model::NX, NU = Model::NU;
   Cost<NX, NU> c;
   c.bases = {{BasisKind::HandTerminalSquaredError, 0, 0.1, 3.0},
              {BasisKind::HandTerminalSquaredError, 1, 0.5, 2.0},
@@ -189,13 +189,12 @@ void check_hand_costs() {
              {BasisKind::HandRunningSquaredError, 0, 0.05, 4.0},
              {BasisKind::TorqueSquared, -1, 0.0, 0.1}};
   c.validate(2, true);
-  const Vec<double, NX> x(0.7, 1.3, 0.5, -0.8);
   const Vec<double, NU> u = Vec<double, NU>::Constant(0.3);
   double h0;
   Vec<double, NX> hx;
   Mat<double, NX, NX> hxx;
   terminal_cost_derivatives(model, c, x, &h0, &hx, &hxx);
-  CHECK(std::abs(h0 - terminal_cost(model, c, x)) < 1e-12, "terminal value");
+  CHECK(std::abs(h0 - terminal_cost(model, c, x)) < 1e-12, "%s: terminal value", name);
   const double e = 1e-5;
   double gerr = 0, herr = 0;
   for (int i = 0; i < NX; ++i) {
@@ -212,7 +211,8 @@ void check_hand_costs() {
     terminal_cost_derivatives(model, c, b, &hb, &gb, &Hb);
     herr = std::max(herr, ((ga - gb) / (2 * e) - hxx.col(i)).cwiseAbs().maxCoeff());
   }
-  CHECK(gerr < 1e-7 && herr < 1e-6, "terminal hand bases: gradient %.3e, Hessian %.3e", gerr, herr);
+  CHECK(gerr < 1e-7 && herr < 1e-6, "%s: terminal hand bases: gradient %.3e, Hessian %.3e", name,
+        gerr, herr);
 
   const QuadraticRunningCost<NX, NU> q(c);
   CostDerivatives<NX, NU> d;
@@ -227,14 +227,25 @@ void check_hand_costs() {
         std::abs((running_cost(model, c, a, u, 3) - running_cost(model, c, b, u, 3)) / (2 * e) -
                  d.lx[i]));
   }
-  CHECK(rerr < 1e-7, "running hand basis gradient %.3e", rerr);
+  CHECK(rerr < 1e-7, "%s: running hand basis gradient %.3e", name, rerr);
   bool threw = false;
   try {
     c.validate(2, false);
   } catch (const InvalidArgument&) {
     threw = true;
   }
-  CHECK(threw, "hand bases rejected for a model without a hand");
+  CHECK(threw, "%s: hand bases rejected for a model without a hand", name);
+}
+
+void check_hand_costs() {
+  using Dyn = JointDynamics<HumanArm>;
+  using Model = DiscreteJointModel<Dyn>;
+  const Model model(Dyn(HumanArm{}), 0.01, Integrator::RK4);
+  const Vec<double, 4> x(0.7, 1.3, 0.5, -0.8);
+  check_hand_costs("human_arm", model, x);
+  Vec<double, 10> xa;
+  xa << x, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
+  check_hand_costs("human_arm with u_{t-1}", WithPreviousCommand<Model>(model), xa);
 }
 
 }  // namespace

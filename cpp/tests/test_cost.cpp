@@ -4,10 +4,13 @@
 // the bases one by one with no shared code. Every running basis, all-index and
 // single-index forms, the command-rate basis at t = 0 (off unless
 // rate_from_start) and t >= 1, on the VSA pendulum with the previous command
-// carried in the state and on every plant (torque basis) under RK4.
+// carried in the state and on every plant (torque basis) under RK4, with and
+// without the previous command in its state.
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "check.hpp"
 #include "impedance_transfer/ilqg.hpp"
@@ -117,6 +120,19 @@ int main() {
       Vec<double, M::NX> x;
       for (int i = 0; i < M::NX; ++i) x[i] = (i < Plant::P ? q0[i] : 0.0) + 0.3 * U(gen);
       check_expansion(Plant::kName, m, c, x, u);
+      // With u_{t-1} in the state the torque basis differentiates the base
+      // model's torque over (x, u) (cost_model): the same against differences
+      // over the augmented state, beside a command-rate basis.
+      using Rate = WithPreviousCommand<M>;
+      Cost<Rate::NX, Rate::NU> cr;
+      cr.dt = 0.01;
+      cr.previous_command_offset = Rate::kPreviousCommandOffset;
+      cr.bases = std::vector<CostBasis>{{BasisKind::TorqueSquared, -1, 0.0, 2.0},
+                                        {BasisKind::CommandRateSquared, -1, 0.0, 1e-4},
+                                        {BasisKind::RunningSquaredError, 0, 0.3, 0.5}};
+      Vec<double, Rate::NX> xr;
+      xr << x, u + 0.05 * Vec<double, M::NU>::Constant(U(gen));
+      check_expansion((std::string(Plant::kName) + " with u_{t-1}").c_str(), Rate(m), cr, xr, u);
     }
   });
   return impedance_transfer_test::report();

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
+#include <type_traits>
 
 #include "check.hpp"
 #include "impedance_transfer/ilqg.hpp"
@@ -175,8 +177,18 @@ int main() {
   static_assert(!has_step_derivatives<AutodiffOnly<VsaPendulum>>::value, "AutodiffOnly hides it");
   static_assert(!has_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value,
                 "plant models use AD");
+  static_assert(has_step_derivatives<WithPreviousCommand<VsaPendulum>>::value &&
+                    cheap_step_derivatives<WithPreviousCommand<VsaPendulum>>::value,
+                "u_{t-1} in the state embeds the closed form");
+  static_assert(!cheap_step_derivatives<
+                    WithPreviousCommand<DiscreteJointModel<JointDynamics<Maccepa>>>>::value,
+                "embedding AD derivatives keeps them out of the line search's rollout");
   VsaPendulum pend;
   check_model("VSA pendulum", pend, Vec<double, 2>(0.4, -0.7), Vec<double, 2>(1.1, 2.5));
+  // u_{t-1} in the state: the embedded base derivatives against AD through the
+  // augmented step (check_model's references), on a closed form and on AD.
+  check_model("VSA pendulum with u_{t-1}", WithPreviousCommand<VsaPendulum>(pend),
+              Vec<double, 4>(0.4, -0.7, 0.9, 1.7), Vec<double, 2>(1.1, 2.5));
   for_each_plant_type([](auto p) {
     using Plant = decltype(p);
     const Plant plant;
@@ -188,6 +200,12 @@ int main() {
     const DiscreteJointModel<JointDynamics<Plant>> m(JointDynamics<Plant>(plant), 0.01,
                                                      Integrator::RK4);
     check_model(Plant::kName, m, x, u);
+    if constexpr (std::is_same_v<Plant, HumanWrist> || std::is_same_v<Plant, QbMoveArm>) {
+      Vec<double, 2 * Plant::P + Plant::S> xa;
+      xa << x, box.lower + 0.61 * (box.upper - box.lower);
+      check_model((std::string(Plant::kName) + " with u_{t-1}").c_str(),
+                  WithPreviousCommand<decltype(m)>(m), xa, u);
+    }
   });
   return impedance_transfer_test::report();
 }

@@ -313,6 +313,22 @@ double running_basis_value(const Model& model, const Cost<Model::NX, Model::NU>&
   }
 }
 
+// The model whose actuator torque and hand kinematics the cost bases
+// differentiate: the model itself, or the base a model names as CostModel
+// when the bases read only its leading CostModel::NX states
+// (WithPreviousCommand, ilqg_models.hpp), so that the jets run over fewer
+// variables and share the base model's instantiations.
+template <class Model, class = void>
+struct cost_model {
+  using type = Model;
+  static const Model& of(const Model& m) { return m; }
+};
+template <class Model>
+struct cost_model<Model, std::void_t<typename Model::CostModel>> {
+  using type = typename Model::CostModel;
+  static const type& of(const Model& m) { return m.base(); }
+};
+
 // A task-space basis on any scalar (second-order jets give its expansion).
 template <class Model, class T>
 T hand_basis(const Model& model, const CostBasis& b, const Vec<T, Model::NX>& x) {
@@ -388,47 +404,51 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
   d->lux = H.template bottomLeftCorner<NU, NX>();
   if (!q.has_torque && !q.has_hand) return;
   const double s = c.running_scale();
+  using CM = typename cost_model<Model>::type;
+  const CM& cm = cost_model<Model>::of(model);
+  constexpr int NC = CM::NX;  // the leading states the torque and the hand read
+  const Vec<double, NC> xc = x.template head<NC>();
   if constexpr (model_has_hand<Model>::value) {
     for (const auto& b : c.bases) {
       if (b.kind != BasisKind::HandRunningSquaredError) continue;
       // The hand depends on x only: second-order jets over x.
-      using J = Jet2<NX>;
-      Vec<J, NX> xd;
-      for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
-      const J e = hand_basis<Model, J>(model, b, xd);
+      using J = Jet2<NC>;
+      Vec<J, NC> xd;
+      for (int i = 0; i < NC; ++i) xd[i] = J::variable(xc[i], i);
+      const J e = hand_basis<CM, J>(cm, b, xd);
       const double w = s * b.weight;
-      for (int i = 0; i < NX; ++i) {
+      for (int i = 0; i < NC; ++i) {
         d->lx[i] += w * e.g[i];
-        for (int j = 0; j < NX; ++j) d->lxx(i, j) += w * e.hessian(i, j);
+        for (int j = 0; j < NC; ++j) d->lxx(i, j) += w * e.hessian(i, j);
       }
     }
   }
   for (const auto& b : c.bases) {
     if (b.kind != BasisKind::TorqueSquared) continue;
-    // tau^2 on second-order jets over z = (x, u): value, gradient and Hessian in one pass.
+    // tau^2 on second-order jets over (x_c, u): value, gradient and Hessian in one pass.
     const double w = s * b.weight;
-    using J = Jet2<NZ>;
-    Vec<J, NX> xd;
+    using J = Jet2<NC + NU>;
+    Vec<J, NC> xd;
     Vec<J, NU> ud;
-    seed_state_command<J>(x, u, &xd, &ud);
-    const auto tau = model.template actuator_torque<J>(xd, ud);
+    seed_state_command<J>(xc, u, &xd, &ud);
+    const auto tau = cm.template actuator_torque<J>(xd, ud);
     J e(0.0);
     for (int j = 0; j < tau.size(); ++j)
       if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
-    for (int i = 0; i < NZ; ++i) {
+    for (int i = 0; i < NC + NU; ++i) {
       const double gi = w * e.g[i];
-      if (i < NX)
+      if (i < NC)
         d->lx[i] += gi;
       else
-        d->lu[i - NX] += gi;
-      for (int j = 0; j < NZ; ++j) {
+        d->lu[i - NC] += gi;
+      for (int j = 0; j < NC + NU; ++j) {
         const double h = w * e.hessian(i, j);
-        if (i < NX && j < NX)
+        if (i < NC && j < NC)
           d->lxx(i, j) += h;
-        else if (i >= NX && j >= NX)
-          d->luu(i - NX, j - NX) += h;
-        else if (i >= NX && j < NX)
-          d->lux(i - NX, j) += h;
+        else if (i >= NC && j >= NC)
+          d->luu(i - NC, j - NC) += h;
+        else if (i >= NC && j < NC)
+          d->lux(i - NC, j) += h;
       }
     }
   }
@@ -440,20 +460,21 @@ template <class Model>
 void terminal_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
                                const Vec<double, Model::NX>& x, double* h,
                                Vec<double, Model::NX>* hx, Mat<double, Model::NX, Model::NX>* hxx) {
-  constexpr int NX = Model::NX;
+  using CM = typename cost_model<Model>::type;
+  constexpr int NC = CM::NX;  // the leading states the hand reads
   *h = 0;
   hx->setZero();
   hxx->setZero();
   for (const auto& b : c.bases) {
     if (is_hand_basis(b.kind) && is_terminal(b.kind)) {
-      using J = Jet2<NX>;
-      Vec<J, NX> xd;
-      for (int i = 0; i < NX; ++i) xd[i] = J::variable(x[i], i);
-      const J e = hand_basis<Model, J>(model, b, xd);
+      using J = Jet2<NC>;
+      Vec<J, NC> xd;
+      for (int i = 0; i < NC; ++i) xd[i] = J::variable(x[i], i);
+      const J e = hand_basis<CM, J>(cost_model<Model>::of(model), b, xd);
       *h += b.weight * e.v;
-      for (int i = 0; i < NX; ++i) {
+      for (int i = 0; i < NC; ++i) {
         (*hx)[i] += b.weight * e.g[i];
-        for (int j = 0; j < NX; ++j) (*hxx)(i, j) += b.weight * e.hessian(i, j);
+        for (int j = 0; j < NC; ++j) (*hxx)(i, j) += b.weight * e.hessian(i, j);
       }
       continue;
     }

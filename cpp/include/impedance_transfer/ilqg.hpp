@@ -45,6 +45,7 @@
 #include "impedance_transfer/ilqg_models.hpp"
 #include "impedance_transfer/jet2.hpp"
 #include "impedance_transfer/riccati.hpp"
+#include "impedance_transfer/step_derivatives.hpp"
 
 namespace impedance_transfer {
 
@@ -175,86 +176,6 @@ struct IlqgResult {
   IlqgInfo info;
 };
 
-// Whether a model provides closed-form step derivatives (ilqg_models.hpp):
-// step_derivatives(x, u, A, B, F_zz) returning the next state.
-template <class M>
-using step_derivatives_result = decltype(std::declval<const M&>().step_derivatives(
-    std::declval<const Vec<double, M::NX>&>(), std::declval<const Vec<double, M::NU>&>(),
-    static_cast<Mat<double, M::NX, M::NX>*>(nullptr),
-    static_cast<Mat<double, M::NX, M::NU>*>(nullptr),
-    static_cast<std::array<Mat<double, M::NX + M::NU, M::NX + M::NU>, M::NX>*>(nullptr)));
-template <class M, class = void>
-struct has_step_derivatives : std::false_type {};
-template <class M>
-struct has_step_derivatives<M, std::void_t<step_derivatives_result<M>>>
-    : std::is_convertible<step_derivatives_result<M>, Vec<double, M::NX>> {};
-
-// Exact step derivatives: the model's closed form where it has one, else
-// forward-mode AD (first order (A, B) in one pass, or with the second
-// derivatives F_zz, z = (x, u), in one second-order pass, jet2.hpp). Each
-// returns the step's value F(x, u) too (AD has it on the jets, a closed form
-// returns it), so that a rollout that expands needs no second evaluation.
-template <class Model>
-struct StepDerivatives {
-  static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
-  using Hessians = std::array<Mat<double, NZ, NZ>, NX>;
-
-  inline static Vec<double, NX> first(const Model& m, const Vec<double, NX>& x,
-                                      const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                      Mat<double, NX, NU>* B) {
-    if constexpr (has_step_derivatives<Model>::value) {
-      return m.step_derivatives(x, u, A, B, nullptr);
-    } else {
-      return first_ad(m, x, u, A, B);
-    }
-  }
-  inline static Vec<double, NX> second(const Model& m, const Vec<double, NX>& x,
-                                       const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                       Mat<double, NX, NU>* B, Hessians* H) {
-    if constexpr (has_step_derivatives<Model>::value) {
-      return m.step_derivatives(x, u, A, B, H);
-    } else {
-      return second_ad(m, x, u, A, B, H);
-    }
-  }
-
-  static Vec<double, NX> first_ad(const Model& m, const Vec<double, NX>& x,
-                                  const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                  Mat<double, NX, NU>* B) {
-    using D = Dual<double, NZ>;
-    Vec<D, NX> xd;
-    Vec<D, NU> ud;
-    seed_state_command<D>(x, u, &xd, &ud);
-    const Vec<D, NX> y = m.template step<D>(xd, ud);
-    Vec<double, NX> value;
-    for (int i = 0; i < NX; ++i) {
-      value[i] = y[i].v;
-      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].d[j];
-      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].d[NX + k];
-    }
-    return value;
-  }
-  static Vec<double, NX> second_ad(const Model& m, const Vec<double, NX>& x,
-                                   const Vec<double, NU>& u, Mat<double, NX, NX>* A,
-                                   Mat<double, NX, NU>* B, Hessians* H) {
-    using J = Jet2<NZ>;
-    Vec<J, NX> xd;
-    Vec<J, NU> ud;
-    seed_state_command<J>(x, u, &xd, &ud);
-    const Vec<J, NX> y = m.template step<J>(xd, ud);
-    Vec<double, NX> value;
-    for (int i = 0; i < NX; ++i) {
-      value[i] = y[i].v;
-      for (int j = 0; j < NX; ++j) (*A)(i, j) = y[i].g[j];
-      for (int k = 0; k < NU; ++k) (*B)(i, k) = y[i].g[NX + k];
-      int p = 0;
-      for (int a = 0; a < NZ; ++a)
-        for (int b = a; b < NZ; ++b, ++p) (*H)[i](a, b) = (*H)[i](b, a) = y[i].h[p];
-    }
-    return value;
-  }
-};
-
 // The derivatives of the dynamics and the cost along one trajectory, what the
 // backward pass reads.
 template <class Model>
@@ -283,7 +204,7 @@ class IlqgSolver {
   using ControlVec = Vec<double, NU>;
   using Problem = IlqgProblem<NX, NU>;
   // Whether the line search's full step expands along its rollout (solve).
-  static constexpr bool kExpandInRollout = has_step_derivatives<Model>::value;
+  static constexpr bool kExpandInRollout = cheap_step_derivatives<Model>::value;
   using Result = IlqgResult<NX, NU>;
 
   explicit IlqgSolver(const Model& model) : model_(model) {}

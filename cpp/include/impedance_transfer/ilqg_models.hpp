@@ -22,6 +22,7 @@
 
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/dynamics.hpp"
+#include "impedance_transfer/step_derivatives.hpp"
 
 namespace impedance_transfer {
 
@@ -177,6 +178,11 @@ class AutodiffOnly {
 
 // A model whose state also carries the previous command, x' = (x, u_{t-1}),
 // so that command-rate costs ((u_t - u_{t-1}) / dt)^2 stay Markov.
+//
+// The step (x, u_{t-1}), u -> (F(x, u), u) is the base step plus a copy of u,
+// so its derivatives are the base model's embedded (step_derivatives): the
+// jets run over the base's NX + NU variables, not NX + 2 NU, and the costs
+// differentiate the base's torque and hand kinematics (CostModel, cost.hpp).
 template <class Base>
 class WithPreviousCommand {
  public:
@@ -186,8 +192,41 @@ class WithPreviousCommand {
   static constexpr int P = Base::P;
   static constexpr int kPreviousCommandOffset = NXB;
   static constexpr bool kHasHand = model_has_hand<Base>::value;
+  static constexpr bool kCheapStepDerivatives = cheap_step_derivatives<Base>::value;
+  using CostModel = Base;  // the costs read the leading NXB states only
 
   explicit WithPreviousCommand(const Base& base) : base_(base) {}
+
+  // A' = [A 0; 0 0], B' = [B; I], F'_zz[i] = F_zz[i] of the base on the rows and
+  // columns of (x, u) for i < NXB and zero for the copied command (linear).
+  Vec<double, NX> step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u,
+                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B,
+                                   std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
+    using SD = StepDerivatives<Base>;
+    const Vec<double, NXB> xb = x.template head<NXB>();
+    Mat<double, NXB, NXB> Ab;
+    Mat<double, NXB, NU> Bb;
+    Vec<double, NX> xn;
+    if (Fzz) {
+      typename SD::Hessians Hb;
+      xn.template head<NXB>() = SD::second(base_, xb, u, &Ab, &Bb, &Hb);
+      constexpr int NZB = NXB + NU;
+      // Base variable a (x_b then u) is augmented variable a, or a + NU for u.
+      auto at = [](int a) { return a < NXB ? a : a + NU; };
+      for (int i = 0; i < NX; ++i) (*Fzz)[i].setZero();
+      for (int i = 0; i < NXB; ++i)
+        for (int a = 0; a < NZB; ++a)
+          for (int b = 0; b < NZB; ++b) (*Fzz)[i](at(a), at(b)) = Hb[i](a, b);
+    } else {
+      xn.template head<NXB>() = SD::first(base_, xb, u, &Ab, &Bb);
+    }
+    A->setZero();
+    A->template topLeftCorner<NXB, NXB>() = Ab;
+    B->template topRows<NXB>() = Bb;
+    B->template bottomRows<NU>().setIdentity();
+    xn.template tail<NU>() = u;
+    return xn;
+  }
 
   template <class T>
   Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
