@@ -135,6 +135,13 @@ inline py::object joint_output(RowMatrix rows, bool single) {
   return py::cast(std::move(rows));
 }
 
+// A class constant as a static property: a function pointer, whose type is
+// the same for every class and value.
+template <class V, V Value>
+V static_value(py::object) {
+  return Value;
+}
+
 // Releases the GIL for batch loops over more than a few rows (for a single
 // row the release costs more than it frees).
 class ReleaseGil {

@@ -80,10 +80,77 @@ inline py::object stack_output(const MatrixStack& s, bool single) {
   return single ? py::object(a[py::int_(0)]) : py::object(a);
 }
 
+// The methods of one dynamics class as plain functions of py::handle
+// arguments, `self` included, so that every plant's binding has the same C++
+// signature and pybind11's machinery is compiled once per method, not once per
+// plant and method (as in plant_binder.hpp).
+template <class Dyn>
+struct DynamicsMethods {
+  static constexpr int NX = Dyn::NX, NU = Dyn::NU;
+  using B = DynamicsBatch<Dyn>;
+
+  static const Dyn& dyn(py::handle self) { return self.cast<const Dyn&>(); }
+
+  static py::object f(py::handle self, py::handle x, py::handle u) {
+    const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
+    return rows_output(B::f(dyn(self), a.m, b.m), a.single && b.single);
+  }
+  static auto jacobians(py::handle self, py::handle x, py::handle u, bool discrete, double dt,
+                        Integrator method) {
+    const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
+    const bool single = a.single && b.single;
+    const JacobianBatch j = B::jacobians(dyn(self), a.m, b.m, discrete, dt, method);
+    return py::make_tuple(rows_output(j.value, single), stack_output(j.A, single),
+                          stack_output(j.B, single));
+  }
+  static auto f_jacobians(py::handle self, py::handle x, py::handle u) {
+    return jacobians(self, x, u, false, 0.0, Integrator::Euler);
+  }
+  static py::object step(py::handle self, py::handle x, py::handle u, double dt,
+                         Integrator method) {
+    const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
+    return rows_output(B::step(dyn(self), a.m, b.m, dt, method), a.single && b.single);
+  }
+  static auto step_jacobians(py::handle self, py::handle x, py::handle u, double dt,
+                             Integrator method) {
+    return jacobians(self, x, u, true, dt, method);
+  }
+  static RowMatrix rollout(py::handle self, py::handle x0, py::handle U, double dt,
+                           Integrator method) {
+    const Dyn& d = dyn(self);
+    const Eigen::VectorXd x = to_vector(x0, "x0", NX);
+    if (x.size() == 0) throw InvalidArgument("x0 must have " + std::to_string(NX) + " elements");
+    const Rows u = to_rows(U, NU, "U");
+    const ReleaseGil nogil(u.m.rows());
+    return B::rollout(d, x, u.m, dt, method);
+  }
+  static py::object actuator_torque(py::handle self, py::handle x, py::handle u) {
+    const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
+    return rows_output(B::actuator_torque(dyn(self), a.m, b.m), a.single && b.single);
+  }
+  // Hand position (velocity) along states x, for the arms.
+  template <bool Velocity>
+  static py::object hand(py::handle self, py::handle x) {
+    const Dyn& d = dyn(self);
+    const Rows a = to_rows(x, NX, "x");
+    check_rows("x", a.m, NX);
+    RowMatrix out(a.m.rows(), 2);
+    for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
+      const Vec<double, NX> xn = row_at<NX>(a.m, n);
+      const Vec<double, 2> v =
+          Velocity ? d.template hand_velocity<double>(xn) : d.template hand_position<double>(xn);
+      out(n, 0) = v[0];
+      out(n, 1) = v[1];
+    }
+    return rows_output(std::move(out), a.single);
+  }
+  static py::object hand_position(py::handle self, py::handle x) { return hand<false>(self, x); }
+  static py::object hand_velocity(py::handle self, py::handle x) { return hand<true>(self, x); }
+};
+
 template <class Dyn>
 py::object bind_dyn(py::module_& m, const std::string& name) {
   using Plant = typename Dyn::Plant;
-  using B = DynamicsBatch<Dyn>;
   static constexpr int NX = Dyn::NX, NU = Dyn::NU;
   py::class_<Dyn> cls(
       m, name.c_str(),
@@ -91,11 +158,9 @@ py::object bind_dyn(py::module_& m, const std::string& name) {
       "with servo lag x also holds the motor positions and velocities. Inputs x (NX,) or (N, NX),\n"
       "u (NU,) or (N, NU); a single row broadcasts and one point in gives one point out.");
   cls.def(py::init<const Plant&, double>(), py::arg("plant"), py::arg("servo_alpha") = 25.0)
-      .def_property_readonly_static(
-          "NX", [](py::object) { return NX; }, "state dimension")
-      .def_property_readonly_static(
-          "NU", [](py::object) { return NU; }, "command dimension")
-      .def_property_readonly_static("has_servo", [](py::object) { return Dyn::kHasServo; })
+      .def_property_readonly_static("NX", &static_value<int, NX>, "state dimension")
+      .def_property_readonly_static("NU", &static_value<int, NU>, "command dimension")
+      .def_property_readonly_static("has_servo", &static_value<bool, Dyn::kHasServo>)
       .def_property_readonly("plant", &Dyn::plant)
       .def_property_readonly("servo_alpha", &Dyn::servo_alpha, "servo bandwidth alpha [1/s]")
       .def_property(
@@ -103,95 +168,30 @@ py::object bind_dyn(py::module_& m, const std::string& name) {
           [](Dyn& d, py::handle t) {
             d.set_tau_ext(PlantBatch<Plant>::external_torque(to_vector(t, "tau_ext", Plant::P)));
           },
-          "constant external joint torque (P,) [N m]")
-      .def(
-          "f",
-          [](const Dyn& d, py::handle x, py::handle u) {
-            const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
-            return rows_output(B::f(d, a.m, b.m), a.single && b.single);
-          },
-          py::arg("x"), py::arg("u"), "xdot = f(x, u)")
-      .def(
-          "f_jacobians",
-          [](const Dyn& d, py::handle x, py::handle u) {
-            const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
-            const bool single = a.single && b.single;
-            const JacobianBatch j = B::jacobians(d, a.m, b.m, false, 0.0, Integrator::Euler);
-            return py::make_tuple(rows_output(j.value, single), stack_output(j.A, single),
-                                  stack_output(j.B, single));
-          },
-          py::arg("x"), py::arg("u"), "(f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact")
-      .def(
-          "step",
-          [](const Dyn& d, py::handle x, py::handle u, double dt, Integrator method) {
-            const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
-            return rows_output(B::step(d, a.m, b.m, dt, method), a.single && b.single);
-          },
-          py::arg("x"), py::arg("u"), py::arg("dt"), py::arg("method") = Integrator::RK4,
-          "x_{t+1} with zero-order hold on u over dt [s]")
-      .def(
-          "step_jacobians",
-          [](const Dyn& d, py::handle x, py::handle u, double dt, Integrator method) {
-            const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
-            const bool single = a.single && b.single;
-            const JacobianBatch j = B::jacobians(d, a.m, b.m, true, dt, method);
-            return py::make_tuple(rows_output(j.value, single), stack_output(j.A, single),
-                                  stack_output(j.B, single));
-          },
-          py::arg("x"), py::arg("u"), py::arg("dt"), py::arg("method") = Integrator::RK4,
-          "(x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact")
-      .def(
-          "rollout",
-          [](const Dyn& d, py::handle x0, py::handle U, double dt, Integrator method) {
-            const Eigen::VectorXd x = to_vector(x0, "x0", NX);
-            if (x.size() == 0)
-              throw InvalidArgument("x0 must have " + std::to_string(NX) + " elements");
-            const Rows u = to_rows(U, NU, "U");
-            const ReleaseGil nogil(u.m.rows());
-            return B::rollout(d, x, u.m, dt, method);
-          },
-          py::arg("x0"), py::arg("U"), py::arg("dt"), py::arg("method") = Integrator::RK4,
-          "Open-loop simulation: states (T+1, NX) under commands U (T, NU)")
-      .def(
-          "actuator_torque",
-          [](const Dyn& d, py::handle x, py::handle u) {
-            const Rows a = to_rows(x, NX, "x"), b = to_rows(u, NU, "u");
-            return rows_output(B::actuator_torque(d, a.m, b.m), a.single && b.single);
-          },
-          py::arg("x"), py::arg("u"), "actuator torque tau along (x, u) -> (N, P) [N m]");
+          "constant external joint torque (P,) [N m]");
+  using Fn = DynamicsMethods<Dyn>;
+  cls.def("f", &Fn::f, py::arg("x"), py::arg("u"), "xdot = f(x, u)");
+  cls.def("f_jacobians", &Fn::f_jacobians, py::arg("x"), py::arg("u"),
+          "(f, df/dx (N, NX, NX), df/du (N, NX, NU)), exact");
+  cls.def("step", &Fn::step, py::arg("x"), py::arg("u"), py::arg("dt"),
+          py::arg("method") = Integrator::RK4, "x_{t+1} with zero-order hold on u over dt [s]");
+  cls.def("step_jacobians", &Fn::step_jacobians, py::arg("x"), py::arg("u"), py::arg("dt"),
+          py::arg("method") = Integrator::RK4,
+          "(x_{t+1}, A = dx_{t+1}/dx_t (N, NX, NX), B = dx_{t+1}/du_t (N, NX, NU)), exact");
+  cls.def("rollout", &Fn::rollout, py::arg("x0"), py::arg("U"), py::arg("dt"),
+          py::arg("method") = Integrator::RK4,
+          "Open-loop simulation: states (T+1, NX) under commands U (T, NU)");
+  cls.def("actuator_torque", &Fn::actuator_torque, py::arg("x"), py::arg("u"),
+          "actuator torque tau along (x, u) -> (N, P) [N m]");
   if constexpr (Dyn::kHasHand) {
     cls.def_property(
-           "force_field", [](const Dyn& d) { return d.force_field(); },
-           [](Dyn& d, const HandForceField& f) { d.set_force_field(f); },
-           "hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)")
-        .def(
-            "hand_position",
-            [](const Dyn& d, py::handle x) {
-              const Rows a = to_rows(x, NX, "x");
-              check_rows("x", a.m, NX);
-              RowMatrix out(a.m.rows(), 2);
-              for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
-                const Vec<double, 2> v = d.template hand_position<double>(row_at<NX>(a.m, n));
-                out(n, 0) = v[0];
-                out(n, 1) = v[1];
-              }
-              return rows_output(std::move(out), a.single);
-            },
-            py::arg("x"), "hand position (2,) or (N, 2) [m] along states x")
-        .def(
-            "hand_velocity",
-            [](const Dyn& d, py::handle x) {
-              const Rows a = to_rows(x, NX, "x");
-              check_rows("x", a.m, NX);
-              RowMatrix out(a.m.rows(), 2);
-              for (Eigen::Index n = 0; n < a.m.rows(); ++n) {
-                const Vec<double, 2> v = d.template hand_velocity<double>(row_at<NX>(a.m, n));
-                out(n, 0) = v[0];
-                out(n, 1) = v[1];
-              }
-              return rows_output(std::move(out), a.single);
-            },
-            py::arg("x"), "hand velocity (2,) or (N, 2) [m/s] along states x");
+        "force_field", [](const Dyn& d) { return d.force_field(); },
+        [](Dyn& d, const HandForceField& f) { d.set_force_field(f); },
+        "hand force field F_ext(x, xdot) acting through J(q)' F_ext (a HandForceField)");
+    cls.def("hand_position", &Fn::hand_position, py::arg("x"),
+            "hand position (2,) or (N, 2) [m] along states x");
+    cls.def("hand_velocity", &Fn::hand_velocity, py::arg("x"),
+            "hand velocity (2,) or (N, 2) [m/s] along states x");
   }
   return cls;
 }

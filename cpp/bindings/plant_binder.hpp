@@ -154,10 +154,14 @@ void bind_param(py::class_<Params>& c, const ParamField<Params, M>& f,
       info);
 }
 
-// Configuration-dependent rigid-body terms and kinematics of an arm (links.hpp).
+// Configuration-dependent rigid-body terms and kinematics of an arm (links.hpp),
+// as plain functions of py::handle (see PlantMethods below).
 template <class Plant>
-void bind_body_methods(py::class_<Plant>& cls) {
-  auto per_row = [](const Plant& p, py::handle q, int cols, auto fn) {
+struct BodyMethods {
+  // fn(body, q) -> row of `cols` values, for each row of q (2,) or (N, 2).
+  template <class F>
+  static std::pair<RowMatrix, bool> per_row(py::handle self, py::handle q, int cols, F fn) {
+    const Plant& p = self.cast<const Plant&>();
     const Rows a = to_rows(q, 2, "q");
     check_rows("q", a.m, 2);
     RowMatrix out(a.m.rows(), cols);
@@ -165,9 +169,10 @@ void bind_body_methods(py::class_<Plant>& cls) {
       const auto v = fn(p.joint(), row_at<2>(a.m, n));
       for (int c = 0; c < cols; ++c) out(n, c) = v[c];  // element-wise: no packet copy
     }
-    return std::make_pair(std::move(out), a.single);
-  };
-  auto matrices = [](RowMatrix flat, bool single) -> py::object {
+    return {std::move(out), a.single};
+  }
+  // Rows of 4 values as 2 x 2 matrices: (2, 2) for one point, else (N, 2, 2).
+  static py::object matrices(const RowMatrix& flat, bool single) {
     MatrixStack s(flat.rows(), 2, 2);
     for (Eigen::Index n = 0; n < flat.rows(); ++n) {
       Mat<double, 2, 2> m;
@@ -176,63 +181,150 @@ void bind_body_methods(py::class_<Plant>& cls) {
     }
     py::array out = stack_view(s, py::handle());
     return single ? py::object(out[py::int_(0)]) : py::object(out);
-  };
-  cls.def(
-         "mass_matrix",
-         [per_row, matrices](const Plant& p, py::handle q) {
-           auto [m, single] = per_row(p, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
-             const Mat<double, 2, 2> M = b.mass_matrix<double>(x);
-             return Eigen::RowVector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1));
-           });
-           return matrices(std::move(m), single);
-         },
-         py::arg("q"), "inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]")
-      .def(
-          "hand",
-          [per_row](const Plant& p, py::handle q) {
-            auto [m, single] = per_row(p, q, 2, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
-              return Eigen::RowVector2d(b.hand<double>(x).transpose());
-            });
-            return joint_output(std::move(m), single);
-          },
-          py::arg("q"), "hand position x(q): (2,) or (N, 2) [m]")
-      .def(
-          "hand_jacobian",
-          [per_row, matrices](const Plant& p, py::handle q) {
-            auto [m, single] = per_row(p, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
-              const Mat<double, 2, 2> J = b.hand_jacobian<double>(x);
-              return Eigen::RowVector4d(J(0, 0), J(0, 1), J(1, 0), J(1, 1));
-            });
-            return matrices(std::move(m), single);
-          },
-          py::arg("q"), "hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]")
-      .def(
-          "endpoint_stiffness",
-          [](const Plant& p, py::handle q, py::handle K_q, py::handle force) {
-            const Eigen::VectorXd qq = to_vector(q, "q", 2);
-            const Eigen::VectorXd k = to_flat(K_q, "K_q");
-            if (k.size() != 4)
-              throw InvalidArgument("K_q must have shape (2, 2), got " + std::to_string(k.size()) +
-                                    " values");
-            Mat<double, 2, 2> K;
-            K << k[0], k[1], k[2], k[3];
-            Vec<double, 2> F = Vec<double, 2>::Zero();
-            if (!force.is_none()) F = to_vector(force, "force", 2);
-            check_rows("q", RowMatrix(qq.transpose()), 2);
-            check_rows("K_q", RowMatrix(k.transpose()), 4);
-            check_rows("force", RowMatrix(F.transpose()), 2);
-            return Eigen::MatrixXd(endpoint_stiffness(p.joint(), qq, K, F));
-          },
-          py::arg("q"), py::arg("K_q"), py::arg("force") = py::none(),
+  }
+  static py::object mass_matrix(py::handle self, py::handle q) {
+    auto [m, single] = per_row(self, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+      const Mat<double, 2, 2> M = b.mass_matrix<double>(x);
+      return Eigen::RowVector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1));
+    });
+    return matrices(m, single);
+  }
+  static py::object hand(py::handle self, py::handle q) {
+    auto [m, single] = per_row(self, q, 2, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+      return Eigen::RowVector2d(b.hand<double>(x).transpose());
+    });
+    return joint_output(std::move(m), single);
+  }
+  static py::object hand_jacobian(py::handle self, py::handle q) {
+    auto [m, single] = per_row(self, q, 4, [](const TwoLinkArm& b, const Vec<double, 2>& x) {
+      const Mat<double, 2, 2> J = b.hand_jacobian<double>(x);
+      return Eigen::RowVector4d(J(0, 0), J(0, 1), J(1, 0), J(1, 1));
+    });
+    return matrices(m, single);
+  }
+  static Eigen::MatrixXd endpoint_stiffness(py::handle self, py::handle q, py::handle K_q,
+                                            py::handle force) {
+    const Plant& p = self.cast<const Plant&>();
+    const Eigen::VectorXd qq = to_vector(q, "q", 2);
+    const Eigen::VectorXd k = to_flat(K_q, "K_q");
+    if (k.size() != 4)
+      throw InvalidArgument("K_q must have shape (2, 2), got " + std::to_string(k.size()) +
+                            " values");
+    Mat<double, 2, 2> K;
+    K << k[0], k[1], k[2], k[3];
+    Vec<double, 2> F = Vec<double, 2>::Zero();
+    if (!force.is_none()) F = to_vector(force, "force", 2);
+    check_rows("q", RowMatrix(qq.transpose()), 2);
+    check_rows("K_q", RowMatrix(k.transpose()), 4);
+    check_rows("force", RowMatrix(F.transpose()), 2);
+    return impedance_transfer::endpoint_stiffness(p.joint(), qq, K, F);
+  }
+};
+
+template <class Plant>
+void bind_body_methods(py::class_<Plant>& cls) {
+  using Fn = BodyMethods<Plant>;
+  cls.def("mass_matrix", &Fn::mass_matrix, py::arg("q"),
+          "inertia matrix M(q): (2, 2) or (N, 2, 2) [kg m^2]");
+  cls.def("hand", &Fn::hand, py::arg("q"), "hand position x(q): (2,) or (N, 2) [m]");
+  cls.def("hand_jacobian", &Fn::hand_jacobian, py::arg("q"),
+          "hand Jacobian J(q) = dx/dq: (2, 2) or (N, 2, 2) [m/rad]");
+  cls.def("endpoint_stiffness", &Fn::endpoint_stiffness, py::arg("q"), py::arg("K_q"),
+          py::arg("force") = py::none(),
           "Endpoint stiffness K_x = J^-T (K_q - K_g) J^-1 (2, 2) [N/m] at joint angles q with\n"
           "joint stiffness K_q and hand force F (K_g = d(J' F)/dq; zero when unloaded).\n"
           "Raises ValueError where J is singular.");
 }
 
+// The batch methods of one plant (batch.hpp) as plain functions of py::handle
+// arguments, `self` included: every plant's method then has the same C++
+// signature, so that pybind11's dispatcher, argument loader and signature are
+// compiled once per method rather than once per plant and method. Only the
+// bodies, which call the plant's own batch code, are per plant.
+template <class Plant>
+struct PlantMethods {
+  static constexpr int P = Plant::P, S = Plant::S;
+  using B = PlantBatch<Plant>;
+
+  static const Plant& plant(py::handle self) { return self.cast<const Plant&>(); }
+
+  static Eigen::VectorXd command_lower(py::handle self) { return plant(self).command_box().lower; }
+  static Eigen::VectorXd command_upper(py::handle self) { return plant(self).command_box().upper; }
+  static Eigen::MatrixXd damping(py::handle self) { return plant(self).joint().damping; }
+  static Eigen::MatrixXd inertia(py::handle self) { return plant(self).joint().inertia; }
+
+  static py::object torque(py::handle self, py::handle q, py::handle qdot, py::handle u) {
+    const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+    return joint_output(B::torque(plant(self), a.m, b.m, c.m), a.single && b.single && c.single);
+  }
+  static py::object stiffness_at(py::handle self, py::handle q, py::handle qdot, py::handle u) {
+    const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+    const MatrixStack K = B::stiffness(plant(self), a.m, b.m, c.m);
+    py::array out = stack_view(K, py::handle());
+    return (a.single && b.single && c.single) ? py::object(out[py::int_(0)]) : py::object(out);
+  }
+  static Shaped<TorqueDerivativesBatch> torque_derivatives(py::handle self, py::handle q,
+                                                           py::handle qdot, py::handle u) {
+    const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
+    return {B::torque_derivatives(plant(self), a.m, b.m, c.m), a.single && b.single && c.single};
+  }
+  static Shaped<EquilibriumBatch> equilibrium(py::handle self, py::handle u, py::handle q_init,
+                                              py::handle qdot, py::handle tau_ext,
+                                              const NewtonSettings& s) {
+    const Plant& p = plant(self);
+    const Rows ur = to_rows(u, S, "u");
+    std::optional<Rows> qi, qd;
+    if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
+    if (!qdot.is_none()) qd = to_rows(qdot, P, "qdot");
+    const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+    Shaped<EquilibriumBatch> r;
+    r.single = ur.single && (!qi || qi->single) && (!qd || qd->single);
+    const ReleaseGil nogil(ur.m.rows());
+    r.value = B::equilibrium(p, ur.m, qi ? &qi->m : nullptr, qd ? &qd->m : nullptr, te, s);
+    return r;
+  }
+  static Shaped<ImpedanceBatch> impedance(py::handle self, py::handle u, py::handle q_init,
+                                          py::handle tau_ext, const NewtonSettings& s) {
+    const Plant& p = plant(self);
+    const Rows ur = to_rows(u, S, "u");
+    std::optional<Rows> qi;
+    if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
+    const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+    Shaped<ImpedanceBatch> r;
+    r.single = ur.single && (!qi || qi->single);
+    const ReleaseGil nogil(ur.m.rows());
+    r.value = B::impedance(p, ur.m, qi ? &qi->m : nullptr, te, s);
+    return r;
+  }
+  static Shaped<StateImpedanceBatch> impedance_at_state(py::handle self, py::handle x, py::handle u,
+                                                        py::handle tau_ext,
+                                                        const NewtonSettings& s) {
+    const Plant& p = plant(self);
+    const Rows xr = to_rows(x, 2 * P, "x"), ur = to_rows(u, S, "u");
+    const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
+    Shaped<StateImpedanceBatch> r;
+    r.single = xr.single && ur.single;
+    const ReleaseGil nogil(ur.m.rows());
+    r.value = B::impedance_at_state(p, xr.m, ur.m, te, s);
+    return r;
+  }
+  static auto ranges(py::handle self, int grid_points, int refine_iterations) {
+    const Plant& p = plant(self);
+    RangeSettings s;
+    s.grid_points = grid_points;
+    s.refine_iterations = refine_iterations;
+    FeatureRanges<P> r;
+    {
+      py::gil_scoped_release nogil;
+      r = compute_ranges(p, s);
+    }
+    return py::make_tuple(Eigen::VectorXd(r.lower), Eigen::VectorXd(r.upper));
+  }
+};
+
 template <class Plant>
 PlantInfo bind_plant(py::module_& m) {
   using Params = typename Plant::Params;
-  using B = PlantBatch<Plant>;
   constexpr int P = Plant::P, S = Plant::S, NF = num_features<P>();
   const std::string cname = Plant::kClassName;
 
@@ -261,131 +353,51 @@ PlantInfo bind_plant(py::module_& m) {
     }
 
   py::class_<Plant> cls(m, cname.c_str(), Plant::kSummary);
+  using Fn = PlantMethods<Plant>;
   cls.def(py::init<const Params&>(), py::arg("params"))
       .def_property_readonly("params", &Plant::params, "Parameters (a copy)")
-      .def_property_readonly(
-          "command_lower", [](const Plant& p) { return Eigen::VectorXd(p.command_box().lower); },
-          "lower corner of the admissible command box, shape (S,)")
-      .def_property_readonly(
-          "command_upper", [](const Plant& p) { return Eigen::VectorXd(p.command_box().upper); },
-          "upper corner of the admissible command box, shape (S,)")
-      .def_property_readonly(
-          "damping", [](const Plant& p) { return Eigen::MatrixXd(p.joint().damping); },
-          "joint viscous damping b, shape (P, P) [N m s/rad]");
+      .def_property_readonly("command_lower", &Fn::command_lower,
+                             "lower corner of the admissible command box, shape (S,)")
+      .def_property_readonly("command_upper", &Fn::command_upper,
+                             "upper corner of the admissible command box, shape (S,)")
+      .def_property_readonly("damping", &Fn::damping,
+                             "joint viscous damping b, shape (P, P) [N m s/rad]");
   using Body = std::decay_t<decltype(std::declval<const Plant&>().joint())>;
   if constexpr (Body::kConstantInertia) {
-    cls.def_property_readonly(
-        "inertia", [](const Plant& p) { return Eigen::MatrixXd(p.joint().inertia); },
-        "link inertia I, shape (P, P) [kg m^2]");
+    cls.def_property_readonly("inertia", &Fn::inertia, "link inertia I, shape (P, P) [kg m^2]");
   } else {
     bind_body_methods<Plant>(cls);
   }
 
   cls.def(
-      "torque",
-      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) {
-        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
-        return joint_output(B::torque(p, a.m, b.m, c.m), a.single && b.single && c.single);
-      },
-      py::arg("q"), py::arg("qdot"), py::arg("u"),
+      "torque", &Fn::torque, py::arg("q"), py::arg("qdot"), py::arg("u"),
       "Joint torque tau(q, qdot, u) [N m] (positive drives q up); q, qdot (P,) or (N, P), u (S,)\n"
       "or (N, S); a single row broadcasts. A float for one point of a one-joint plant.");
-
+  cls.def("stiffness_at", &Fn::stiffness_at, py::arg("q"), py::arg("qdot"), py::arg("u"),
+          "Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]");
+  cls.def("torque_derivatives", &Fn::torque_derivatives, py::arg("q"), py::arg("qdot"),
+          py::arg("u"),
+          "Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.");
   cls.def(
-      "stiffness_at",
-      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) -> py::object {
-        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
-        const MatrixStack K = B::stiffness(p, a.m, b.m, c.m);
-        py::array out = stack_view(K, py::handle());
-        return (a.single && b.single && c.single) ? py::object(out[py::int_(0)]) : py::object(out);
-      },
-      py::arg("q"), py::arg("qdot"), py::arg("u"),
-      "Stiffness K = -dtau/dq (eq. 15) at the given states: (P, P) or (N, P, P) [N m/rad]");
-
-  cls.def(
-      "torque_derivatives",
-      [](const Plant& p, py::handle q, py::handle qdot, py::handle u) {
-        const Rows a = to_rows(q, P, "q"), b = to_rows(qdot, P, "qdot"), c = to_rows(u, S, "u");
-        return Shaped<TorqueDerivativesBatch>{B::torque_derivatives(p, a.m, b.m, c.m),
-                                              a.single && b.single && c.single};
-      },
-      py::arg("q"), py::arg("qdot"), py::arg("u"),
-      "Exact first and mixed second torque derivatives at (q, qdot, u): a TorqueDerivatives.");
-
-  cls.def(
-      "equilibrium",
-      [](const Plant& p, py::handle u, py::handle q_init, py::handle qdot, py::handle tau_ext,
-         const NewtonSettings& s) {
-        const Rows ur = to_rows(u, S, "u");
-        std::optional<Rows> qi, qd;
-        if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
-        if (!qdot.is_none()) qd = to_rows(qdot, P, "qdot");
-        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
-        Shaped<EquilibriumBatch> r;
-        r.single = ur.single && (!qi || qi->single) && (!qd || qd->single);
-        const ReleaseGil nogil(ur.m.rows());
-        r.value = B::equilibrium(p, ur.m, qi ? &qi->m : nullptr, qd ? &qd->m : nullptr, te, s);
-        return r;
-      },
-      py::arg("u"), py::arg("q_init") = py::none(), py::arg("qdot") = py::none(),
-      py::arg("tau_ext") = py::none(), py::arg("settings") = NewtonSettings{},
+      "equilibrium", &Fn::equilibrium, py::arg("u"), py::arg("q_init") = py::none(),
+      py::arg("qdot") = py::none(), py::arg("tau_ext") = py::none(),
+      py::arg("settings") = NewtonSettings{},
       "Equilibrium q0(u) solving tau(q0, qdot, u) + tau_ext = 0 by safeguarded Newton (eq. 14),\n"
       "u (S,) or (N, S) inside the command box, q_init warm start (default: the plant's guess).\n"
       "Returns an EquilibriumResult.");
-
-  cls.def(
-      "impedance",
-      [](const Plant& p, py::handle u, py::handle q_init, py::handle tau_ext,
-         const NewtonSettings& s) {
-        const Rows ur = to_rows(u, S, "u");
-        std::optional<Rows> qi;
-        if (!q_init.is_none()) qi = to_rows(q_init, P, "q_init");
-        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
-        Shaped<ImpedanceBatch> r;
-        r.single = ur.single && (!qi || qi->single);
-        const ReleaseGil nogil(ur.m.rows());
-        r.value = B::impedance(p, ur.m, qi ? &qi->m : nullptr, te, s);
-        return r;
-      },
-      py::arg("u"), py::arg("q_init") = py::none(), py::arg("tau_ext") = py::none(),
-      py::arg("settings") = NewtonSettings{},
-      "Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,\n"
-      "J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, "
-      "residual.");
-
-  cls.def(
-      "impedance_at_state",
-      [](const Plant& p, py::handle x, py::handle u, py::handle tau_ext, const NewtonSettings& s) {
-        const Rows xr = to_rows(x, 2 * P, "x"), ur = to_rows(u, S, "u");
-        const Eigen::VectorXd te = to_vector(tau_ext, "tau_ext", P);
-        Shaped<StateImpedanceBatch> r;
-        r.single = xr.single && ur.single;
-        const ReleaseGil nogil(ur.m.rows());
-        r.value = B::impedance_at_state(p, xr.m, ur.m, te, s);
-        return r;
-      },
-      py::arg("x"), py::arg("u"), py::arg("tau_ext") = py::none(),
-      py::arg("settings") = NewtonSettings{},
-      "Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves\n"
-      "tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,\n"
-      "P_k = d vec(K)/dx. Returns a StateImpedanceResult.");
-
-  cls.def(
-      "ranges",
-      [](const Plant& p, int grid_points, int refine_iterations) {
-        RangeSettings s;
-        s.grid_points = grid_points;
-        s.refine_iterations = refine_iterations;
-        FeatureRanges<P> r;
-        {
-          py::gil_scoped_release nogil;
-          r = compute_ranges(p, s);
-        }
-        return py::make_tuple(Eigen::VectorXd(r.lower), Eigen::VectorXd(r.upper));
-      },
-      py::arg("grid_points") = 0, py::arg("refine_iterations") = 60,
-      "Admissible feature ranges over the command box: (lower, upper), each (NF,) for\n"
-      "phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.");
+  cls.def("impedance", &Fn::impedance, py::arg("u"), py::arg("q_init") = py::none(),
+          py::arg("tau_ext") = py::none(), py::arg("settings") = NewtonSettings{},
+          "Equilibrium impedance per command (eqs. 14-17): an ImpedanceResult with q0, K,\n"
+          "J_q0 = dq0/du, J_k = d vec(K)/du (implicit function theorem), status, iterations, "
+          "residual.");
+  cls.def("impedance_at_state", &Fn::impedance_at_state, py::arg("x"), py::arg("u"),
+          py::arg("tau_ext") = py::none(), py::arg("settings") = NewtonSettings{},
+          "Impedance along states x = (q, qdot) as eqs. (14)-(17) define it: q0 solves\n"
+          "tau(q0, qdot, u) + tau_ext = 0, K and J_k at the current q, P_q0 = dq0/dx,\n"
+          "P_k = d vec(K)/dx. Returns a StateImpedanceResult.");
+  cls.def("ranges", &Fn::ranges, py::arg("grid_points") = 0, py::arg("refine_iterations") = 60,
+          "Admissible feature ranges over the command box: (lower, upper), each (NF,) for\n"
+          "phi = (q0, vech(K)). Grid search (corners included) refined by projected gradient.");
 
   if constexpr (has_closed_forms<Plant>::value) {
     cls.def(

@@ -45,9 +45,67 @@ Vec<double, N> fixed_arg(py::handle v, const char* name) {
   return out;
 }
 
+// The tracker's methods as plain functions whose `self` is a py::handle, so
+// that the plants with the same command and feature sizes share one pybind11
+// instantiation per method (as in plant_binder.hpp).
+template <class Plant>
+struct TrackerMethods {
+  using T = Tracker<Plant>;
+  static constexpr int P = Plant::P, S = Plant::S, NF = T::NF;
+
+  static T& tracker(py::handle self) { return self.cast<T&>(); }
+
+  static Eigen::VectorXi priority(py::handle self) { return tracker(self).priority(); }
+  static Eigen::VectorXd rate_limit(py::handle self) { return tracker(self).rate_limit(); }
+  static Eigen::VectorXd preferred_command(py::handle self) {
+    return tracker(self).preferred_command();
+  }
+  static void reset(py::handle self, py::handle u) { tracker(self).reset(fixed_arg<S>(u, "u")); }
+  static auto step(py::handle self, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
+    Vec<double, S> un;
+    TrackerInfo<P, S> info;
+    tracker(self).step(u, phi_target, &un, &info);
+    return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
+  }
+  static auto step_checked(py::handle self, py::handle u, py::handle phi_target) {
+    T& t = tracker(self);
+    const Vec<double, S> uc = fixed_arg<S>(u, "u");
+    const Vec<double, NF> target = fixed_arg<NF>(phi_target, "phi_target");
+    for (int i = 0; i < S; ++i) require_finite("u", uc[i]);
+    for (int f = 0; f < NF; ++f) require_finite("phi_target", target[f]);
+    check_in_box(t.plant(), "u", RowMatrix(uc.transpose()));
+    Vec<double, S> un;
+    TrackerInfo<P, S> info;
+    t.step(uc, target, &un, &info);
+    return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
+  }
+  static auto step_status(py::handle self, const Vec<double, S>& u,
+                          const Vec<double, NF>& phi_target) {
+    Vec<double, S> un;
+    TrackerInfo<P, S> info;
+    const unsigned st = tracker(self).step(u, phi_target, &un, &info);
+    return py::make_tuple(Eigen::VectorXd(un), st);
+  }
+  static TrackerResult track(py::handle self, py::handle targets, py::handle u_init, bool simulate,
+                             bool servo, py::handle x0, double servo_alpha, Integrator method) {
+    const T& t = tracker(self);
+    const Rows tg = to_rows(targets, NF, "phi_target");
+    TrackOptions opt;
+    opt.simulate = simulate;
+    opt.servo = servo;
+    opt.servo_alpha = servo_alpha;
+    opt.method = method;
+    if (!x0.is_none()) opt.x0 = to_flat(x0, "x0");
+    const Eigen::VectorXd u0 = to_vector(u_init, "u_init", S);
+    py::gil_scoped_release nogil;
+    return impedance_transfer::track(t, tg.m, u0, opt);
+  }
+};
+
 template <class Plant>
 void bind_tracker_for(py::module_& m) {
   using T = Tracker<Plant>;
+  using Fn = TrackerMethods<Plant>;
   constexpr int P = Plant::P, S = Plant::S, NF = T::NF;
   const std::string name = std::string(Plant::kClassName) + "Tracker";
   py::class_<T> cls(
@@ -62,81 +120,33 @@ void bind_tracker_for(py::module_& m) {
                 return T(plant, r, s);
               }),
           py::arg("plant"), py::arg("ranges_lower"), py::arg("ranges_upper"),
-          py::arg("settings") = TrackerSettings{})
-      .def_property_readonly_static("P", [](py::object) { return P; })
-      .def_property_readonly_static("S", [](py::object) { return S; })
-      .def_property_readonly_static("NF", [](py::object) { return NF; })
-      .def_property_readonly("settings", &T::settings)
-      .def_property_readonly(
-          "priority", [](const T& t) { return Eigen::VectorXi(t.priority()); },
-          "per feature: 0 = not tracked, 1 = primary, 2 = secondary")
-      .def_property_readonly(
-          "rate_limit", [](const T& t) { return Eigen::VectorXd(t.rate_limit()); },
-          "resolved |u_dot| limit per command (inf = unlimited)")
-      .def_property_readonly(
-          "preferred_command", [](const T& t) { return Eigen::VectorXd(t.preferred_command()); },
-          "resolved preferred command of the nullspace objective")
-      .def(
-          "reset", [](T& t, py::handle u) { t.reset(fixed_arg<S>(u, "u")); }, py::arg("u"),
-          "Full equilibrium solve at u: the warm start of the next step")
-      .def("invalidate", &T::invalidate,
-           "Forget the warm start (the next step solves from scratch)")
-      .def(
-          "step",
-          [](T& t, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
-            Vec<double, S> un;
-            TrackerInfo<P, S> info;
-            t.step(u, phi_target, &un, &info);
-            return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
-          },
-          py::arg("u"), py::arg("phi_target"),
-          "One control period without argument checks: command u (S,), target phi (NF,) ->\n"
-          "(u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what "
-          "happened.")
-      .def(
-          "step_checked",
-          [](T& t, py::handle u, py::handle phi_target) {
-            const Vec<double, S> uc = fixed_arg<S>(u, "u");
-            const Vec<double, NF> target = fixed_arg<NF>(phi_target, "phi_target");
-            for (int i = 0; i < S; ++i) require_finite("u", uc[i]);
-            for (int f = 0; f < NF; ++f) require_finite("phi_target", target[f]);
-            check_in_box(t.plant(), "u", RowMatrix(uc.transpose()));
-            Vec<double, S> un;
-            TrackerInfo<P, S> info;
-            t.step(uc, target, &un, &info);
-            return py::make_tuple(Eigen::VectorXd(un), to_step_info(info));
-          },
-          py::arg("u"), py::arg("phi_target"),
+          py::arg("settings") = TrackerSettings{});
+  cls.def_property_readonly_static("P", &static_value<int, P>);
+  cls.def_property_readonly_static("S", &static_value<int, S>);
+  cls.def_property_readonly_static("NF", &static_value<int, NF>);
+  cls.def_property_readonly("settings", &T::settings);
+  cls.def_property_readonly("priority", &Fn::priority,
+                            "per feature: 0 = not tracked, 1 = primary, 2 = secondary");
+  cls.def_property_readonly("rate_limit", &Fn::rate_limit,
+                            "resolved |u_dot| limit per command (inf = unlimited)");
+  cls.def_property_readonly("preferred_command", &Fn::preferred_command,
+                            "resolved preferred command of the nullspace objective");
+  cls.def("reset", &Fn::reset, py::arg("u"),
+          "Full equilibrium solve at u: the warm start of the next step");
+  cls.def("invalidate", &T::invalidate,
+          "Forget the warm start (the next step solves from scratch)");
+  cls.def(
+      "step", &Fn::step, py::arg("u"), py::arg("phi_target"),
+      "One control period without argument checks: command u (S,), target phi (NF,) ->\n"
+      "(u_next (S,), TrackerStepInfo). Never raises on NaN: the status flags say what happened.");
+  cls.def("step_checked", &Fn::step_checked, py::arg("u"), py::arg("phi_target"),
           "As step, but raises ValueError (naming the argument) on a wrong shape, a non-finite\n"
-          "value or a command outside the box.")
-      .def(
-          "step_status",
-          [](T& t, const Vec<double, S>& u, const Vec<double, NF>& phi_target) {
-            Vec<double, S> un;
-            TrackerInfo<P, S> info;
-            const unsigned st = t.step(u, phi_target, &un, &info);
-            return py::make_tuple(Eigen::VectorXd(un), st);
-          },
-          py::arg("u"), py::arg("phi_target"),
-          "As step, returning only (u_next, status) (lower overhead)")
-      .def(
-          "track",
-          [](const T& t, py::handle targets, py::handle u_init, bool simulate, bool servo,
-             py::handle x0, double servo_alpha, Integrator method) {
-            const Rows tg = to_rows(targets, NF, "phi_target");
-            TrackOptions opt;
-            opt.simulate = simulate;
-            opt.servo = servo;
-            opt.servo_alpha = servo_alpha;
-            opt.method = method;
-            if (!x0.is_none()) opt.x0 = to_flat(x0, "x0");
-            const Eigen::VectorXd u0 = to_vector(u_init, "u_init", S);
-            py::gil_scoped_release nogil;
-            return track(t, tg.m, u0, opt);
-          },
-          py::arg("phi_target"), py::arg("u_init"), py::arg("simulate") = false,
-          py::arg("servo") = false, py::arg("x0") = py::none(), py::arg("servo_alpha") = 25.0,
-          py::arg("method") = Integrator::RK4,
+          "value or a command outside the box.");
+  cls.def("step_status", &Fn::step_status, py::arg("u"), py::arg("phi_target"),
+          "As step, returning only (u_next, status) (lower overhead)");
+  cls.def("track", &Fn::track, py::arg("phi_target"), py::arg("u_init"),
+          py::arg("simulate") = false, py::arg("servo") = false, py::arg("x0") = py::none(),
+          py::arg("servo_alpha") = 25.0, py::arg("method") = Integrator::RK4,
           "Run the tracker over targets (T, NF) from u_init (S,) on a copy (this object's warm\n"
           "start is untouched), GIL released; with simulate, co-simulate the joint dynamics (with\n"
           "servo lag if servo) from x0 (default: at rest at the equilibrium of u_init). Returns a\n"
