@@ -178,12 +178,12 @@ struct IlqgResult {
 
 // The derivatives of the dynamics and the cost along one trajectory, what the
 // backward pass reads.
-template <class Model>
+template <int NX, int NU>
 struct TrajectoryExpansion {
-  static constexpr int NX = Model::NX, NU = Model::NU;
+  static constexpr int NZ = NX + NU;
   std::vector<Mat<double, NX, NX>> A;
   std::vector<Mat<double, NX, NU>> B;
-  std::vector<typename StepDerivatives<Model>::Hessians> Fzz;  // full DDP only
+  std::vector<std::array<Mat<double, NZ, NZ>, NX>> Fzz;  // full DDP only
   std::vector<CostDerivatives<NX, NU>> L;
   Vec<double, NX> hx;  // terminal cost gradient and Hessian
   Mat<double, NX, NX> hxx;
@@ -196,8 +196,259 @@ struct TrajectoryExpansion {
   }
 };
 
+#if defined(__GNUC__) || defined(__clang__)
+#define IT_NOINLINE __attribute__((noinline))
+#else
+#define IT_NOINLINE
+#endif
+
+// The part of the solver that depends on the model only through its sizes
+// (NX, NU): the workspace, the backward pass with its box QPs and gains, the
+// noise weights and the projected gradient. IlqgSolver<Model> derives from it,
+// so a translation unit compiles this once per size, not once per model (the
+// one-joint plants and the pendulum share (2, 2), and their command-rate forms
+// (4, 2)). The backward pass is kept out of line for that reason; it runs once
+// per iteration, so the call costs nothing measurable.
+template <int NX, int NU>
+class IlqgCore {
+ protected:
+  static constexpr int NZ = NX + NU;
+  using StateVec = Vec<double, NX>;
+  using ControlVec = Vec<double, NU>;
+  using Problem = IlqgProblem<NX, NU>;
+
+  // Workspace: allocated when the horizon changes, reused across solves.
+  void resize(int N) {
+    if (N_ == N) return;
+    N_ = N;
+    X_.assign(N + 1, StateVec::Zero());
+    Xn_ = X_;
+    U_.assign(N, ControlVec::Zero());
+    Un_ = U_;
+    D_.resize(N);
+    Dn_.resize(N);
+    k_.resize(N);
+    K_.resize(N);
+    W_.resize(N);
+    Wprev_.resize(N);
+    R_.resize(N);
+    qp_.resize(N);
+  }
+
+  void increase(double* mu, double* delta) const {
+    *delta = std::max(s_->mu_factor, *delta * s_->mu_factor);
+    *mu = std::min(s_->mu_max, std::max(s_->mu_min, *mu * *delta));
+  }
+  void decrease(double* mu, double* delta) const {
+    *delta = std::min(1.0 / s_->mu_factor, *delta / s_->mu_factor);
+    *mu = *mu * *delta;
+    if (*mu < s_->mu_min) *mu = 0.0;
+  }
+
+  // The noise weights of the nominal, W(U) = 0.5 diag(Q_uu) of a backward pass
+  // at U with the smallest regulariser of 0, mu_min, 10 mu_min, ... for which
+  // Q_uu is positive definite on the free set (the same ladder as the final
+  // gains): a function of U alone, so that Phi(U; W(U)) is a well-defined
+  // expected cost. Leaves that pass's policy (k_, K_), pg_ and dV_.
+  bool refresh_noise_weights() {
+    bool done = backward_pass<true>(0.0);
+    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0)
+      done = backward_pass<true>(mu);
+    return done;
+  }
+
+  double noise_cost(const ControlVec& u, const ControlVec& W) const {
+    if (!p_->noise.active()) return 0.0;
+    return W.dot(p_->noise.scale(u).cwiseAbs2());
+  }
+
+  // Noise term of step t. The applied command u + C(u) eps, C = diag(a + m .* u), enters
+  // both the running cost and the dynamics, so to second order the expected cost-to-go
+  // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
+  // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu], before this step's own noise term). A
+  // refreshing pass (Refresh) computes W(U) so; every other pass reads the frozen
+  // W_. Either way the term's u-dependence through C(u) is added to Q_u, Q_uu
+  // (Todorov & Li 2005).
+  template <bool Refresh>
+  void add_noise(int t, QExpansion<NX, NU>* q) {
+    const auto& nz = p_->noise;
+    if constexpr (Refresh)
+      for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
+    const ControlVec g = nz.scale(U_[t]);
+    for (int k = 0; k < NU; ++k) {
+      q->Qu[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
+      q->Quu[k][k] += 2.0 * W_[t][k] * nz.multiplicative[k] * nz.multiplicative[k];
+    }
+  }
+
+  // Also computes the projected gradient of the nominal (pg_), whose adjoint
+  // recursion reads the same A, B, l per step.
+  // Refresh: the pass that computes the noise weights W(U) of the nominal
+  // (refresh_noise_weights); otherwise the frozen W_ are read.
+  template <bool Refresh = false>
+  IT_NOINLINE bool backward_pass(double mu) {
+    ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
+    for (int i = 0; i < NX; ++i) {
+      V.Vx[i] = D_.hx[i];
+      for (int j = 0; j < NX; ++j) V.Vxx[i][j] = D_.hxx(i, j);
+    }
+    double lam[NX];  // costate of the single-shooting objective at t + 1
+    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
+    double pg = 0.0, dV0 = 0.0, dV1 = 0.0;  // accumulated in registers
+    BoxQpSettings qs;
+    qs.max_iterations = s_->box_qp_iterations;
+    const bool noisy = p_->noise.active();
+    QExpansion<NX, NU> q;
+    const auto* A = D_.A.data();
+    const auto* B = D_.B.data();
+    const auto* L = D_.L.data();
+    const auto* Fzz = s_->second_order ? D_.Fzz.data() : nullptr;
+    const bool hessian_per_step = quad_.per_step_hessian();  // else constant (expand_step)
+    for (int t = N_ - 1; t >= 0; --t) {
+      const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
+      q_expansion<NX, NU>(V, A[t], B[t], L[t], lh, Fzz ? Fzz + t : nullptr, &q);
+      if (noisy) add_noise<Refresh>(t, &q);
+      pg = std::max(pg, adjoint_step(t, lam));
+      // The step's box QP on k: min 0.5 k'(Q_uu + mu I)k + Q_u'k, lower <= u + k <= upper.
+      double H[NU][NU], lo[NU], hi[NU], k[NU];
+      for (int u = 0; u < NU; ++u) {
+        for (int v = 0; v < NU; ++v) H[u][v] = q.Quu[u][v] + (u == v ? mu : 0.0);
+        lo[u] = p_->lower[u] - U_[t][u];
+        hi[u] = p_->upper[u] - U_[t][u];
+      }
+      auto& ws = qp_[t];
+      if (!box_qp_guess<NU>(H, q.Qu, lo, hi, k, &ws)) {
+        Mat<double, NU, NU> Hm;
+        ControlVec g, lom, him, km = k_[t];  // warm start: last iteration's k
+        for (int u = 0; u < NU; ++u) {
+          g[u] = q.Qu[u];
+          lom[u] = lo[u];
+          him[u] = hi[u];
+          for (int v = 0; v < NU; ++v) Hm(u, v) = H[u][v];
+        }
+        if (!box_qp_newton<NU>(Hm, g, lom, him, &km, &ws, qs)) return false;
+        for (int u = 0; u < NU; ++u) k[u] = km[u];
+      }
+      // K = -Q_uu,ff^-1 Q_ux,f on the free rows, 0 on the clamped ones (the
+      // masked factor; not factored at all when every command is clamped).
+      double K[NU][NX];
+      if constexpr (Refresh) {
+        if (!nominal_gains(H, q, K)) return false;
+      } else {
+        bool any_free = false;
+        for (int u = 0; u < NU; ++u) any_free = any_free || ws.free[u] != 0.0;
+        for (int j = 0; j < NX; ++j) {
+          double c[NU];
+          for (int u = 0; u < NU; ++u) c[u] = ws.free[u] != 0.0 ? q.Qux[u][j] : 0.0;
+          if (any_free) ws.llt.solve_in_place(c);
+          for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+        }
+      }
+      for (int u = 0; u < NU; ++u) {
+        k_[t][u] = k[u];
+        for (int j = 0; j < NX; ++j) K_[t](u, j) = K[u][j];
+      }
+      if constexpr (Refresh) {
+        // The value of the nominal's own policy u = u_t + K (x - x_t), without the step k:
+        // then V_xx, and so W(U), is the curvature of its closed-loop cost-to-go.
+        const double none[NU] = {};
+        value_update<NX, NU>(q, none, K, &V, &dV0, &dV1);
+      } else {
+        value_update<NX, NU>(q, k, K, &V, &dV0, &dV1);
+      }
+    }
+    pg_ = pg;
+    dV_ = {dV0, dV1};
+    return true;
+  }
+
+  // Gains of the policy whose expected cost the noise weights W(U) describe:
+  // the LQG feedback K = -Q_uu^-1 Q_ux on every command (Todorov & Li 2005),
+  // the box acting on the nominal only. Gains zeroed on the commands the
+  // step's box QP clamps would make W, and so the expected cost, jump with
+  // every change of that active set, and the weights would never settle.
+  bool nominal_gains(const double (&H)[NU][NU], const QExpansion<NX, NU>& q,
+                     double (&K)[NU][NX]) const {
+    SmallCholesky<NU> llt;
+    if (!llt.compute(H)) return false;
+    for (int j = 0; j < NX; ++j) {
+      double c[NU];
+      for (int u = 0; u < NU; ++u) c[u] = q.Qux[u][j];
+      llt.solve_in_place(c);
+      for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
+    }
+    return true;
+  }
+
+  // One step of the adjoint (costate) recursion of the single-shooting
+  // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
+  // the noise term with the weights W_t of this pass). Returns the step's
+  // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
+  inline double adjoint_step(int t, double (&lam)[NX]) const {
+    const auto& A = D_.A[t];
+    const auto& B = D_.B[t];
+    const auto& l = D_.L[t];
+    const bool noisy = p_->noise.active();
+    double pg = 0.0;
+    for (int u = 0; u < NU; ++u) {
+      double g = l.lu[u];
+      for (int k = 0; k < NX; ++k) g += B(k, u) * lam[k];
+      if (noisy) {
+        const double sc = p_->noise.additive[u] + p_->noise.multiplicative[u] * U_[t][u];
+        g += 2.0 * W_[t][u] * sc * p_->noise.multiplicative[u];
+      }
+      const double ut = U_[t][u];
+      const double step = ut - std::min(p_->upper[u], std::max(p_->lower[u], ut - g));
+      pg = std::max(pg, std::abs(step));
+    }
+    double next[NX];
+    for (int i = 0; i < NX; ++i) {
+      double s = l.lx[i];
+      for (int k = 0; k < NX; ++k) s += A(k, i) * lam[k];
+      next[i] = s;
+    }
+    for (int i = 0; i < NX; ++i) lam[i] = next[i];
+    return pg;
+  }
+
+  // || u - clamp(u - dJ/du) ||_inf of the nominal on its own (the backward pass
+  // computes it on the way when it succeeds).
+  double projected_gradient() const {
+    double lam[NX];
+    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
+    double pg = 0;
+    for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, lam));
+    return pg;
+  }
+
+  const Problem* p_ = nullptr;
+  const IlqgSettings* s_ = nullptr;
+  int N_ = -1;
+  double J_ = 0;
+  double pg_ = 0;  // projected gradient from the last backward pass
+  std::array<double, 2> dV_{{0.0, 0.0}};
+  std::vector<StateVec> X_, Xn_;
+  std::vector<ControlVec> U_, Un_;
+  QuadraticRunningCost<NX, NU> quad_;  // the problem's quadratic running bases
+  TrajectoryExpansion<NX, NU> D_;      // along the nominal X_, U_
+  TrajectoryExpansion<NX, NU> Dn_;     // along the candidate Xn_, Un_ of a full step
+  std::vector<ControlVec> k_;
+  std::vector<Mat<double, NU, NX>> K_;
+  std::vector<ControlVec> W_;          // noise weights 0.5 diag(Q_uu) per step
+  std::vector<ControlVec> Wprev_, R_;  // weights before the refresh, residual W(U) - W
+  double beta_ = 1.0, rr_prev_ = 0.0, J_fixed_ = 0.0;
+  bool have_residual_ = false;
+  static constexpr double kBetaMin = 0.05;
+  // The weights are refreshed once the gradient for the frozen ones is below
+  // this fraction of the fixed-point residual (an inexact outer iteration).
+  static constexpr double kInnerFraction = 0.1;
+  std::vector<BoxQpWorkspace<NU>> qp_;
+};
+
 template <class Model>
-class IlqgSolver {
+class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
+  using Core = IlqgCore<Model::NX, Model::NU>;
+
  public:
   static constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   using StateVec = Vec<double, NX>;
@@ -395,45 +646,38 @@ class IlqgSolver {
   const Model& model() const { return model_; }
 
  private:
-  // Workspace: allocated when the horizon changes, reused across solves.
-  void resize(int N) {
-    if (N_ == N) return;
-    N_ = N;
-    X_.assign(N + 1, StateVec::Zero());
-    Xn_ = X_;
-    U_.assign(N, ControlVec::Zero());
-    Un_ = U_;
-    D_.resize(N);
-    Dn_.resize(N);
-    k_.resize(N);
-    K_.resize(N);
-    W_.resize(N);
-    Wprev_.resize(N);
-    R_.resize(N);
-    qp_.resize(N);
-  }
-
-  void increase(double* mu, double* delta) const {
-    *delta = std::max(s_->mu_factor, *delta * s_->mu_factor);
-    *mu = std::min(s_->mu_max, std::max(s_->mu_min, *mu * *delta));
-  }
-  void decrease(double* mu, double* delta) const {
-    *delta = std::min(1.0 / s_->mu_factor, *delta / s_->mu_factor);
-    *mu = *mu * *delta;
-    if (*mu < s_->mu_min) *mu = 0.0;
-  }
-
-  // The noise weights of the nominal, W(U) = 0.5 diag(Q_uu) of a backward pass
-  // at U with the smallest regulariser of 0, mu_min, 10 mu_min, ... for which
-  // Q_uu is positive definite on the free set (the same ladder as the final
-  // gains): a function of U alone, so that Phi(U; W(U)) is a well-defined
-  // expected cost. Leaves that pass's policy (k_, K_), pg_ and dV_.
-  bool refresh_noise_weights() {
-    bool done = backward_pass<true>(0.0);
-    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0)
-      done = backward_pass<true>(mu);
-    return done;
-  }
+  using Core::backward_pass;
+  using Core::beta_;
+  using Core::D_;
+  using Core::decrease;
+  using Core::Dn_;
+  using Core::dV_;
+  using Core::have_residual_;
+  using Core::increase;
+  using Core::J_;
+  using Core::J_fixed_;
+  using Core::K_;
+  using Core::k_;
+  using Core::kBetaMin;
+  using Core::kInnerFraction;
+  using Core::N_;
+  using Core::noise_cost;
+  using Core::p_;
+  using Core::pg_;
+  using Core::projected_gradient;
+  using Core::qp_;
+  using Core::quad_;
+  using Core::R_;
+  using Core::refresh_noise_weights;
+  using Core::resize;
+  using Core::rr_prev_;
+  using Core::s_;
+  using Core::U_;
+  using Core::Un_;
+  using Core::W_;
+  using Core::Wprev_;
+  using Core::X_;
+  using Core::Xn_;
 
   // One step of the fixed-point iteration on the weights: W <- W + beta (W(U) - W),
   // with the relaxation beta from the last two residuals r = W(U) - W (in the
@@ -469,11 +713,6 @@ class IlqgSolver {
     return pg_fixed;
   }
 
-  double noise_cost(const ControlVec& u, const ControlVec& W) const {
-    if (!p_->noise.active()) return 0.0;
-    return W.dot(p_->noise.scale(u).cwiseAbs2());
-  }
-
   // Open-loop rollout of U_ into X_, with the expansion along it into D_.
   double rollout_open_loop() {
     const auto& c = p_->cost;
@@ -500,14 +739,14 @@ class IlqgSolver {
   // Expands step t's dynamics and running cost at (x, u) into D; returns
   // the next state F(x, u).
   inline StateVec expand_step(int t, const StateVec& x, const ControlVec& u,
-                              TrajectoryExpansion<Model>* D) const {
+                              TrajectoryExpansion<NX, NU>* D) const {
     // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
     running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.per_step_hessian());
     if (s_->second_order)
       return StepDerivatives<Model>::second(model_, x, u, &D->A[t], &D->B[t], &D->Fzz[t]);
     return StepDerivatives<Model>::first(model_, x, u, &D->A[t], &D->B[t]);
   }
-  void expand_terminal(const StateVec& x, TrajectoryExpansion<Model>* D) const {
+  void expand_terminal(const StateVec& x, TrajectoryExpansion<NX, NU>* D) const {
     double h;
     terminal_cost_derivatives(model_, p_->cost, x, &h, &D->hx, &D->hxx);
   }
@@ -516,124 +755,6 @@ class IlqgSolver {
   void compute_derivatives() {
     for (int t = 0; t < N_; ++t) expand_step(t, X_[t], U_[t], &D_);
     expand_terminal(X_[N_], &D_);
-  }
-
-  // Noise term of step t. The applied command u + C(u) eps, C = diag(a + m .* u), enters
-  // both the running cost and the dynamics, so to second order the expected cost-to-go
-  // grows by 0.5 tr(C' Q_uu C) = sum_k W_k (a_k + m_k u_k)^2 with W = 0.5 diag(Q_uu)
-  // (Q_uu = l_uu + B' V_xx' B [+ V_x' . F_uu], before this step's own noise term). A
-  // refreshing pass (Refresh) computes W(U) so; every other pass reads the frozen
-  // W_. Either way the term's u-dependence through C(u) is added to Q_u, Q_uu
-  // (Todorov & Li 2005).
-  template <bool Refresh>
-  void add_noise(int t, QExpansion<NX, NU>* q) {
-    const auto& nz = p_->noise;
-    if constexpr (Refresh)
-      for (int k = 0; k < NU; ++k) W_[t][k] = 0.5 * q->Quu[k][k];
-    const ControlVec g = nz.scale(U_[t]);
-    for (int k = 0; k < NU; ++k) {
-      q->Qu[k] += 2.0 * W_[t][k] * g[k] * nz.multiplicative[k];
-      q->Quu[k][k] += 2.0 * W_[t][k] * nz.multiplicative[k] * nz.multiplicative[k];
-    }
-  }
-
-  // Also computes the projected gradient of the nominal (pg_), whose adjoint
-  // recursion reads the same A, B, l per step.
-  // Refresh: the pass that computes the noise weights W(U) of the nominal
-  // (refresh_noise_weights); otherwise the frozen W_ are read.
-  template <bool Refresh = false>
-  bool backward_pass(double mu) {
-    ValueExpansion<NX> V;  // at t + 1; starts from the terminal cost
-    for (int i = 0; i < NX; ++i) {
-      V.Vx[i] = D_.hx[i];
-      for (int j = 0; j < NX; ++j) V.Vxx[i][j] = D_.hxx(i, j);
-    }
-    double lam[NX];  // costate of the single-shooting objective at t + 1
-    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
-    double pg = 0.0, dV0 = 0.0, dV1 = 0.0;  // accumulated in registers
-    BoxQpSettings qs;
-    qs.max_iterations = s_->box_qp_iterations;
-    const bool noisy = p_->noise.active();
-    QExpansion<NX, NU> q;
-    const auto* A = D_.A.data();
-    const auto* B = D_.B.data();
-    const auto* L = D_.L.data();
-    const auto* Fzz = s_->second_order ? D_.Fzz.data() : nullptr;
-    const bool hessian_per_step = quad_.per_step_hessian();  // else constant (expand_step)
-    for (int t = N_ - 1; t >= 0; --t) {
-      const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
-      q_expansion<NX, NU>(V, A[t], B[t], L[t], lh, Fzz ? Fzz + t : nullptr, &q);
-      if (noisy) add_noise<Refresh>(t, &q);
-      pg = std::max(pg, adjoint_step(t, lam));
-      // The step's box QP on k: min 0.5 k'(Q_uu + mu I)k + Q_u'k, lower <= u + k <= upper.
-      double H[NU][NU], lo[NU], hi[NU], k[NU];
-      for (int u = 0; u < NU; ++u) {
-        for (int v = 0; v < NU; ++v) H[u][v] = q.Quu[u][v] + (u == v ? mu : 0.0);
-        lo[u] = p_->lower[u] - U_[t][u];
-        hi[u] = p_->upper[u] - U_[t][u];
-      }
-      auto& ws = qp_[t];
-      if (!box_qp_guess<NU>(H, q.Qu, lo, hi, k, &ws)) {
-        Mat<double, NU, NU> Hm;
-        ControlVec g, lom, him, km = k_[t];  // warm start: last iteration's k
-        for (int u = 0; u < NU; ++u) {
-          g[u] = q.Qu[u];
-          lom[u] = lo[u];
-          him[u] = hi[u];
-          for (int v = 0; v < NU; ++v) Hm(u, v) = H[u][v];
-        }
-        if (!box_qp_newton<NU>(Hm, g, lom, him, &km, &ws, qs)) return false;
-        for (int u = 0; u < NU; ++u) k[u] = km[u];
-      }
-      // K = -Q_uu,ff^-1 Q_ux,f on the free rows, 0 on the clamped ones (the
-      // masked factor; not factored at all when every command is clamped).
-      double K[NU][NX];
-      if constexpr (Refresh) {
-        if (!nominal_gains(H, q, K)) return false;
-      } else {
-        bool any_free = false;
-        for (int u = 0; u < NU; ++u) any_free = any_free || ws.free[u] != 0.0;
-        for (int j = 0; j < NX; ++j) {
-          double c[NU];
-          for (int u = 0; u < NU; ++u) c[u] = ws.free[u] != 0.0 ? q.Qux[u][j] : 0.0;
-          if (any_free) ws.llt.solve_in_place(c);
-          for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
-        }
-      }
-      for (int u = 0; u < NU; ++u) {
-        k_[t][u] = k[u];
-        for (int j = 0; j < NX; ++j) K_[t](u, j) = K[u][j];
-      }
-      if constexpr (Refresh) {
-        // The value of the nominal's own policy u = u_t + K (x - x_t), without the step k:
-        // then V_xx, and so W(U), is the curvature of its closed-loop cost-to-go.
-        const double none[NU] = {};
-        value_update<NX, NU>(q, none, K, &V, &dV0, &dV1);
-      } else {
-        value_update<NX, NU>(q, k, K, &V, &dV0, &dV1);
-      }
-    }
-    pg_ = pg;
-    dV_ = {dV0, dV1};
-    return true;
-  }
-
-  // Gains of the policy whose expected cost the noise weights W(U) describe:
-  // the LQG feedback K = -Q_uu^-1 Q_ux on every command (Todorov & Li 2005),
-  // the box acting on the nominal only. Gains zeroed on the commands the
-  // step's box QP clamps would make W, and so the expected cost, jump with
-  // every change of that active set, and the weights would never settle.
-  bool nominal_gains(const double (&H)[NU][NU], const QExpansion<NX, NU>& q,
-                     double (&K)[NU][NX]) const {
-    SmallCholesky<NU> llt;
-    if (!llt.compute(H)) return false;
-    for (int j = 0; j < NX; ++j) {
-      double c[NU];
-      for (int u = 0; u < NU; ++u) c[u] = q.Qux[u][j];
-      llt.solve_in_place(c);
-      for (int u = 0; u < NU; ++u) K[u][j] = -c[u];
-    }
-    return true;
   }
 
   // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_;
@@ -657,47 +778,6 @@ class IlqgSolver {
     J += terminal_cost(model_, c, Xn_[N_]);
     if constexpr (Expand) expand_terminal(Xn_[N_], &Dn_);
     return J;
-  }
-
-  // One step of the adjoint (costate) recursion of the single-shooting
-  // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
-  // the noise term with the weights W_t of this pass). Returns the step's
-  // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
-  inline double adjoint_step(int t, double (&lam)[NX]) const {
-    const auto& A = D_.A[t];
-    const auto& B = D_.B[t];
-    const auto& l = D_.L[t];
-    const bool noisy = p_->noise.active();
-    double pg = 0.0;
-    for (int u = 0; u < NU; ++u) {
-      double g = l.lu[u];
-      for (int k = 0; k < NX; ++k) g += B(k, u) * lam[k];
-      if (noisy) {
-        const double sc = p_->noise.additive[u] + p_->noise.multiplicative[u] * U_[t][u];
-        g += 2.0 * W_[t][u] * sc * p_->noise.multiplicative[u];
-      }
-      const double ut = U_[t][u];
-      const double step = ut - std::min(p_->upper[u], std::max(p_->lower[u], ut - g));
-      pg = std::max(pg, std::abs(step));
-    }
-    double next[NX];
-    for (int i = 0; i < NX; ++i) {
-      double s = l.lx[i];
-      for (int k = 0; k < NX; ++k) s += A(k, i) * lam[k];
-      next[i] = s;
-    }
-    for (int i = 0; i < NX; ++i) lam[i] = next[i];
-    return pg;
-  }
-
-  // || u - clamp(u - dJ/du) ||_inf of the nominal on its own (the backward pass
-  // computes it on the way when it succeeds).
-  double projected_gradient() const {
-    double lam[NX];
-    for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
-    double pg = 0;
-    for (int t = N_ - 1; t >= 0; --t) pg = std::max(pg, adjoint_step(t, lam));
-    return pg;
   }
 
   void finish(Result* r, std::chrono::steady_clock::time_point t0, bool ok) {
@@ -738,28 +818,6 @@ class IlqgSolver {
   }
 
   Model model_;
-  const Problem* p_ = nullptr;
-  const IlqgSettings* s_ = nullptr;
-  int N_ = -1;
-  double J_ = 0;
-  double pg_ = 0;  // projected gradient from the last backward pass
-  std::array<double, 2> dV_{{0.0, 0.0}};
-  std::vector<StateVec> X_, Xn_;
-  std::vector<ControlVec> U_, Un_;
-  QuadraticRunningCost<NX, NU> quad_;  // the problem's quadratic running bases
-  TrajectoryExpansion<Model> D_;       // along the nominal X_, U_
-  TrajectoryExpansion<Model> Dn_;      // along the candidate Xn_, Un_ of a full step
-  std::vector<ControlVec> k_;
-  std::vector<Mat<double, NU, NX>> K_;
-  std::vector<ControlVec> W_;          // noise weights 0.5 diag(Q_uu) per step
-  std::vector<ControlVec> Wprev_, R_;  // weights before the refresh, residual W(U) - W
-  double beta_ = 1.0, rr_prev_ = 0.0, J_fixed_ = 0.0;
-  bool have_residual_ = false;
-  static constexpr double kBetaMin = 0.05;
-  // The weights are refreshed once the gradient for the frozen ones is below
-  // this fraction of the fixed-point residual (an inexact outer iteration).
-  static constexpr double kInnerFraction = 0.1;
-  std::vector<BoxQpWorkspace<NU>> qp_;
 };
 
 // Solves many problems (e.g. start states) in parallel threads; each thread
