@@ -9,6 +9,16 @@ option(IT_BUILD_BENCH "Build the benchmark binaries" OFF)
 option(IT_DEV_INPLACE "Write the extension into python/impedance_transfer (development)" OFF)
 option(IT_PREFER_SYSTEM_EIGEN "Use a system Eigen 3.4 before the cmeel-eigen wheel" OFF)
 option(IT_OBJECT_CACHE "Reuse the extension's object files across pip's isolated builds (tools/objcache.py)" ON)
+# pip (scikit-build-core sets SKBUILD) compiles the binding files that share most of their
+# instantiations as one translation unit, so that a cold build does less work. A developer
+# build compiles them one by one, so that a change recompiles one file.
+if(DEFINED SKBUILD)
+  set(IT_GROUPED_BINDINGS_DEFAULT ON)
+else()
+  set(IT_GROUPED_BINDINGS_DEFAULT OFF)
+endif()
+option(IT_GROUPED_BINDINGS "Compile the plant binding files as one unity group"
+       ${IT_GROUPED_BINDINGS_DEFAULT})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -87,7 +97,7 @@ if(IT_BUILD_PYTHON)
   it_stage_headers(pybind11 ${IT_PYBIND11_VERSION} ${IT_PYBIND11_INCLUDE} IT_PYBIND11_STAGED)
 
   # Longest compiles first, so that two cores stay busy to the end of a cold build.
-  set(IT_BINDING_SOURCES ilqg_arms.cpp plants.cpp tracker.cpp dynamics.cpp ilqg.cpp ilqg_servo.cpp
+  set(IT_BINDING_SOURCES tracker.cpp plants.cpp ilqg_arms.cpp dynamics.cpp ilqg.cpp ilqg_servo.cpp
                          module.cpp)
   list(TRANSFORM IT_BINDING_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/)
   file(GLOB IT_BINDING_FOUND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
@@ -97,6 +107,21 @@ if(IT_BUILD_PYTHON)
     endif()
   endforeach()
   Python_add_library(_core MODULE WITH_SOABI ${IT_BINDING_SOURCES})
+  if(IT_GROUPED_BINDINGS)
+    # One group shares most of its instantiations, the plants' physics and AD: plants,
+    # dynamics and the module. The tracker and the ILQG files stay on their own: in a
+    # larger unit GCC optimises their hot loops less well (the tracker's step and the
+    # wrist's hitting solve ran 4-8 % slower from Python). The tracker is a group of one
+    # so that it comes first in the link (unity objects are linked before the others,
+    # in the order of the sources), and the tracker's copies of the functions it shares
+    # with the plants are the ones kept. Measured in bench/README.md.
+    set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set(IT_PLANT_GROUP plants.cpp dynamics.cpp module.cpp)
+    list(TRANSFORM IT_PLANT_GROUP PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/)
+    set_source_files_properties(${IT_PLANT_GROUP} PROPERTIES UNITY_GROUP plants)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/tracker.cpp
+                                PROPERTIES UNITY_GROUP tracker)
+  endif()
   target_include_directories(_core SYSTEM PRIVATE ${IT_PYBIND11_STAGED})
   target_link_libraries(_core PRIVATE impedance_transfer_core Threads::Threads)
   set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
