@@ -96,7 +96,8 @@ if(IT_BUILD_PYTHON)
   list(GET IT_PYBIND11_INFO 1 IT_PYBIND11_VERSION)
   it_stage_headers(pybind11 ${IT_PYBIND11_VERSION} ${IT_PYBIND11_INCLUDE} IT_PYBIND11_STAGED)
 
-  # Longest compiles first, so that two cores stay busy to the end of a cold build.
+  # Longest compiles first, so that two cores stay busy to the end of a cold build; the
+  # tracker first also in the link (IT_GROUPED_BINDINGS below).
   set(IT_BINDING_SOURCES tracker.cpp plants.cpp ilqg_arms.cpp dynamics.cpp ilqg.cpp ilqg_servo.cpp
                          module.cpp)
   list(TRANSFORM IT_BINDING_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/)
@@ -110,8 +111,8 @@ if(IT_BUILD_PYTHON)
   if(IT_GROUPED_BINDINGS)
     # One group shares most of its instantiations, the plants' physics and AD: plants,
     # dynamics and the module. The tracker and the ILQG files stay on their own: in a
-    # larger unit GCC optimises their hot loops less well (the tracker's step and the
-    # wrist's hitting solve ran 4-8 % slower from Python). The tracker is a group of one
+    # larger unit their hot loops ran slower from Python (the tracker's batch by 4-11 %,
+    # the wrist's hitting solve by 5-9 %). The tracker is a group of one
     # so that it comes first in the link (unity objects are linked before the others,
     # in the order of the sources), and the tracker's copies of the functions it shares
     # with the plants are the ones kept. Measured in bench/README.md.
