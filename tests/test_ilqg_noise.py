@@ -69,14 +69,9 @@ def problem(name: str):
 def solve(name: str, m: float, **kw) -> ilqg.IlqgResult:
     noise = ilqg.Noise(multiplicative=m) if m > 0 else None
     if name == "pendulum":
+        kw.setdefault("u_init", np.zeros(2))
         return ilqg.solve(
-            ilqg.VsaPendulum(),
-            [0.0, 0.0],
-            ilqg.pendulum_cost(),
-            horizon=0.5,
-            u_init=np.zeros(2),
-            noise=noise,
-            **kw,
+            ilqg.VsaPendulum(), [0.0, 0.0], ilqg.pendulum_cost(), horizon=0.5, noise=noise, **kw
         )
     return ilqg.solve(HumanWrist(), [Q0, 0.0], ilqg.hitting_cost(), noise=noise, **kw)
 
@@ -218,3 +213,79 @@ def test_independent_optimiser_reaches_the_expected_cost(solutions, case):
     best, U = lbfgsb(phi, start, lo, hi)
     assert best == pytest.approx(r.expected_cost, rel=1e-6, abs=1e-8)
     np.testing.assert_allclose(U, r.controls, atol=2e-3)
+
+
+# -- minimise_expected_cost: Phi(U) itself, W's dependence on U included ----------------------
+DIRECT_CASES = [("wrist", m) for m in (0.1, 0.2, 0.3)] + [("pendulum", m) for m in (0.2, 1.0)]
+
+
+def phi_of(name: str, m: float, U: np.ndarray) -> float:
+    """Phi(U) = J(U) + sum W(U) (m u)^2: the solver's evaluation at U, no iteration."""
+    return solve(name, m, u_init=U, settings=ilqg.IlqgSettings(max_iterations=0)).expected_cost
+
+
+@pytest.fixture(scope="module")
+def direct_solutions():
+    s = ilqg.IlqgSettings(minimise_expected_cost=True)
+    return {case: solve(*case, settings=s) for case in DIRECT_CASES}
+
+
+@pytest.mark.parametrize("case", DIRECT_CASES, ids=[f"{n}-m{m}" for n, m in DIRECT_CASES])
+def test_minimised_expected_cost_converges_below_the_fixed_point(solutions, direct_solutions, case):
+    r = direct_solutions[case]
+    name, m = case
+    assert r.status == ilqg.IlqgStatus.converged, (r.status, r.iterations)
+    assert r.iterations <= ilqg.IlqgSettings().max_iterations
+    # Stationary for Phi to the accuracy of its differenced gradient.
+    assert r.projected_gradient < 1e-6
+    # The reported expected cost is Phi at the solution, with that solution's weights.
+    assert r.expected_cost == pytest.approx(phi_of(name, m, r.controls), rel=1e-12)
+    fixed = solutions[case] if case in solutions else solve(*case)
+    assert r.expected_cost < fixed.expected_cost
+
+
+def test_minimised_expected_cost_is_off_by_default():
+    r = solve("wrist", 0.2)
+    again = solve("wrist", 0.2, settings=ilqg.IlqgSettings(minimise_expected_cost=False))
+    np.testing.assert_array_equal(r.controls, again.controls)
+    assert r.iterations == again.iterations
+
+
+@pytest.mark.parametrize("case", [("wrist", 0.2), ("pendulum", 1.0)], ids=["wrist", "pendulum"])
+def test_independent_optimiser_reaches_the_minimised_expected_cost(direct_solutions, case):
+    """L-BFGS-B on Phi(U), each value the solver's evaluation at U, from the fixed point."""
+    name, m = case
+    r = direct_solutions[case]
+    N = len(r.controls)
+    start = solve(name, m).controls
+
+    def phi(U):
+        return np.array([phi_of(name, m, u) for u in U])
+
+    best, U = lbfgsb(phi, start, r.lower, r.upper)
+    assert best == pytest.approx(r.expected_cost, rel=1e-7, abs=1e-10)
+    np.testing.assert_allclose(U, r.controls, atol=2e-3)
+    assert U.shape == (N, 2)
+
+
+@pytest.mark.parametrize("case", [("wrist", 0.2), ("pendulum", 1.0)], ids=["wrist", "pendulum"])
+def test_minimised_expected_cost_policy_is_better_under_the_noise(
+    solutions, direct_solutions, case
+):
+    """Both policies under the same 10^4 noise draws: the direct one costs less (paired)."""
+    name, m = case
+    fixed = solutions[case]
+    r = direct_solutions[case]
+    eps = np.random.default_rng(11).standard_normal((10_000, len(r.controls), 2))
+    d = closed_loop_costs(name, r, m, eps=eps) - closed_loop_costs(name, fixed, m, eps=eps)
+    assert d.mean() < -3 * d.std(ddof=1) / np.sqrt(d.size), (d.mean(), d.std())
+
+
+@pytest.mark.parametrize("case", [("wrist", 0.1), ("pendulum", 0.2)], ids=["wrist", "pendulum"])
+def test_minimised_expected_cost_matches_monte_carlo(direct_solutions, case):
+    name, m = case
+    r = direct_solutions[case]
+    eps = np.random.default_rng(7).standard_normal((10_000, len(r.controls), 2))
+    mc = closed_loop_costs(name, r, m, eps=eps)
+    se = mc.std(ddof=1) / np.sqrt(len(mc))
+    assert abs(mc.mean() - r.expected_cost) < 3 * se, (mc.mean(), r.expected_cost, se)

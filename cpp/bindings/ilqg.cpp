@@ -51,7 +51,9 @@ void bind_types(py::module_& m) {
       field("line_search_factor", &S::line_search_factor, "f"),
       field("armijo", &S::armijo, "accept if actual >= armijo * predicted decrease"),
       field("max_stall", &S::max_stall, "rejected iterations at mu_max before stalled"),
-      field("box_qp_iterations", &S::box_qp_iterations, "box QP iteration bound"));
+      field("box_qp_iterations", &S::box_qp_iterations, "box QP iteration bound"),
+      field("minimise_expected_cost", &S::minimise_expected_cost,
+            "with noise: minimise Phi(U) with W(U)'s dependence on U, from the fixed point"));
 
   py::class_<IlqgProblemSpec>(m, "IlqgProblemSpec",
                               "Problem of an ILQG solve besides the model and the start state")

@@ -2228,10 +2228,10 @@ class IlqgSettings:
     """
     ILQG solver settings (ilqg.hpp)
     """
-    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
     @typing.overload
-    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool = True, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50) -> None:
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool = True, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
         ...
     @typing.overload
     def __init__(self, **kwargs: typing.Any) -> None:
@@ -2309,6 +2309,14 @@ class IlqgSettings:
         """
     @max_stall.setter
     def max_stall(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def minimise_expected_cost(self) -> bool:
+        """
+        with noise: minimise Phi(U) with W(U)'s dependence on U, from the fixed point
+        """
+    @minimise_expected_cost.setter
+    def minimise_expected_cost(self, arg1: typing.Any) -> None:
         ...
     @property
     def mu_factor(self) -> float:

@@ -17,8 +17,10 @@
 //     while the nominal is optimised for them (a fixed objective: line search
 //     and convergence tests compare values of one function) and then moved
 //     towards W(U) with a relaxation (update_noise_weights); converged means
-//     the projected gradient of Phi(.; W(U)) at U is below tolerance. Zero
-//     noise = iLQR/DDP, untouched by all of this.
+//     the projected gradient of Phi(.; W(U)) at U is below tolerance. With
+//     minimise_expected_cost the solve goes on from there to a stationary
+//     point of Phi(U) = Phi(U; W(U)) itself, W's dependence on U included
+//     (minimise_phi). Zero noise = iLQR/DDP, untouched by all of this.
 //
 // Time convention: x_{t+1} = F(x_t, u_t), t = 0..N-1, running costs on
 // (x_t, u_t), terminal cost on x_N (cost.hpp).
@@ -86,6 +88,10 @@ struct IlqgSettings {
   double armijo = 1e-4;  // accept if actual >= armijo * predicted decrease
   int max_stall = 20;    // rejected iterations at mu_max before Stalled
   int box_qp_iterations = 50;
+  // With noise: minimise Phi(U) = J(U) + sum_t W_t(U) . (a + m u_t)^2 with the
+  // weights' dependence on U (central differences, 2 N NU backward passes per
+  // iteration), from the fixed point on. Off: the fixed point of Todorov & Li.
+  bool minimise_expected_cost = false;
 
   void validate() const {
     if (max_iterations < 0)
@@ -211,6 +217,9 @@ struct TrajectoryExpansion {
 // per iteration, so the call costs nothing measurable.
 template <int NX, int NU>
 class IlqgCore {
+ public:
+  virtual ~IlqgCore() = default;
+
  protected:
   static constexpr int NZ = NX + NU;
   using StateVec = Vec<double, NX>;
@@ -231,6 +240,7 @@ class IlqgCore {
     K_.resize(N);
     W_.resize(N);
     Wprev_.resize(N);
+    G_.assign(N, ControlVec::Zero());
     R_.resize(N);
     qp_.resize(N);
   }
@@ -251,10 +261,36 @@ class IlqgCore {
   // gains): a function of U alone, so that Phi(U; W(U)) is a well-defined
   // expected cost. Leaves that pass's policy (k_, K_), pg_ and dV_.
   bool refresh_noise_weights() {
+    refresh_level_ = -1;
     bool done = backward_pass<true>(0.0);
-    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0)
+    for (double mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) {
+      ++refresh_level_;
       done = backward_pass<true>(mu);
+    }
     return done;
+  }
+
+  // Regulariser of the ladder's rung `level` (-1: 0).
+  double ladder_mu(int level) const {
+    double mu = level < 0 ? 0.0 : s_->mu_min;
+    for (int i = 0; i < level; ++i) mu *= 10.0;
+    return mu;
+  }
+
+  // refresh_noise_weights for a nominal close to one whose rung was `level`:
+  // the same smallest rung, found from there (two passes where it is unchanged).
+  bool refresh_noise_weights_near(int level, int* found) {
+    if (level >= 0 && backward_pass<true>(ladder_mu(level - 1))) {
+      for (--level; level >= 0 && backward_pass<true>(ladder_mu(level - 1));) --level;
+      *found = level;
+      return backward_pass<true>(ladder_mu(level));  // leave that rung's pass
+    }
+    for (; ladder_mu(level) <= s_->mu_max; ++level)
+      if (backward_pass<true>(ladder_mu(level))) {
+        *found = level;
+        return true;
+      }
+    return false;
   }
 
   double noise_cost(const ControlVec& u, const ControlVec& W) const {
@@ -384,7 +420,7 @@ class IlqgCore {
   // objective: lam_t = l_x + A' lam_{t+1}, dJ/du_t = l_u + B' lam_{t+1} (plus
   // the noise term with the weights W_t of this pass). Returns the step's
   // contribution || u_t - clamp(u_t - dJ/du_t) ||_inf to the projected gradient.
-  inline double adjoint_step(int t, double (&lam)[NX]) const {
+  inline double adjoint_step(int t, double (&lam)[NX], ControlVec* grad = nullptr) const {
     const auto& A = D_.A[t];
     const auto& B = D_.B[t];
     const auto& l = D_.L[t];
@@ -396,7 +432,9 @@ class IlqgCore {
       if (noisy) {
         const double sc = p_->noise.additive[u] + p_->noise.multiplicative[u] * U_[t][u];
         g += 2.0 * W_[t][u] * sc * p_->noise.multiplicative[u];
+        if (direct_) g += G_[t][u];
       }
+      if (grad) (*grad)[u] = g;
       const double ut = U_[t][u];
       const double step = ut - std::min(p_->upper[u], std::max(p_->lower[u], ut - g));
       pg = std::max(pg, std::abs(step));
@@ -421,6 +459,222 @@ class IlqgCore {
     return pg;
   }
 
+  // The model's part of minimise_phi (IlqgSolver): the open-loop rollout of U_ with its
+  // expansion into X_, D_ (returns J), the expansion of the steps from t on after u_t
+  // changed, and Phi(U; W) of the nominal with the current weights.
+  virtual double rollout_nominal() = 0;
+  virtual void expand_nominal_from(int t) = 0;
+  virtual double nominal_phi() const = 0;
+
+  // Minimises Phi(U) = J(U) + sum_t W_t(U) . (a + m u_t)^2, W's dependence on U
+  // included, from the nominal the fixed-point iteration left (its budget shared),
+  // by projected L-BFGS over the commands: the gradient is the adjoint's with
+  // the weights held plus G (weight_gradient); the search direction is the
+  // two-loop recursion on the commands not held at a bound (Bertsekas 1982),
+  // the step a backtracking search along the projected path, each trial with
+  // its own weights W(U'). Monotone in Phi, so it cannot cycle as the
+  // fixed-point iteration can; converged: the projected gradient of Phi below
+  // tolerance, or a full step that changes Phi by less than cost_tolerance.
+  void minimise_phi(IlqgInfo* info) {
+    const IlqgSettings& s = *s_;
+    direct_ = true;
+    info->status = IlqgStatus::MaxIterations;
+    if (!refresh_noise_weights()) return;  // no policy at any rung: the fixed point stands
+    const int n = N_ * NU;
+    std::vector<double> x(n), g(n), d(n), xt(n), gt(n);
+    std::vector<std::vector<double>> S, Y;  // curvature pairs, oldest first
+    std::vector<double> rho;
+    auto flat = [&](const std::vector<ControlVec>& v, std::vector<double>* out) {
+      for (int t = 0; t < N_; ++t)
+        for (int k = 0; k < NU; ++k) (*out)[t * NU + k] = v[t][k];
+    };
+    auto lo = [&](int i) { return p_->lower[i % NU]; };
+    auto hi = [&](int i) { return p_->upper[i % NU]; };
+    auto gradient_at_nominal = [&](std::vector<double>* out) {
+      weight_gradient();
+      ++info->noise_updates;
+      double lam[NX];
+      for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
+      ControlVec gt_u;
+      for (int t = N_ - 1; t >= 0; --t) {
+        adjoint_step(t, lam, &gt_u);
+        for (int k = 0; k < NU; ++k) (*out)[t * NU + k] = gt_u[k];
+      }
+    };
+    double phi = nominal_phi();
+    flat(U_, &x);
+    gradient_at_nominal(&g);
+    std::vector<ControlVec> W_keep;
+    while (info->iterations < s.max_iterations) {
+      ++info->iterations;
+      IlqgIteration h;
+      double pg = 0.0;
+      for (int i = 0; i < n; ++i)
+        pg = std::max(pg, std::abs(x[i] - std::min(hi(i), std::max(lo(i), x[i] - g[i]))));
+      h.gradient = pg;
+      h.cost = phi;
+      if (pg <= s.gradient_tolerance) {
+        info->history.push_back(h);
+        info->status = IlqgStatus::Converged;
+        break;
+      }
+      // Held: at a bound with the gradient pushing out of the box.
+      auto held = [&](int i) {
+        return (x[i] <= lo(i) && g[i] > 0.0) || (x[i] >= hi(i) && g[i] < 0.0);
+      };
+      // d = -H g on the free commands, H the L-BFGS inverse Hessian.
+      for (int i = 0; i < n; ++i) d[i] = held(i) ? 0.0 : -g[i];
+      const int mem = static_cast<int>(S.size());
+      std::vector<double> a(mem);
+      auto dot = [&](const std::vector<double>& u, const std::vector<double>& v) {
+        double r = 0.0;
+        for (int i = 0; i < n; ++i)
+          if (!held(i)) r += u[i] * v[i];
+        return r;
+      };
+      for (int j = mem - 1; j >= 0; --j) {
+        a[j] = rho[j] * dot(S[j], d);
+        for (int i = 0; i < n; ++i)
+          if (!held(i)) d[i] -= a[j] * Y[j][i];
+      }
+      const double gamma = mem > 0 ? 1.0 / (rho[mem - 1] * dot(Y[mem - 1], Y[mem - 1])) : 1.0;
+      for (int i = 0; i < n; ++i) d[i] *= gamma;
+      for (int j = 0; j < mem; ++j) {
+        const double b = rho[j] * dot(Y[j], d);
+        for (int i = 0; i < n; ++i)
+          if (!held(i)) d[i] += (a[j] - b) * S[j][i];
+      }
+      // No move out of the box from a bound: then the projected path starts along d.
+      double slope = 0.0;
+      for (int i = 0; i < n; ++i) {
+        if ((x[i] <= lo(i) && d[i] < 0.0) || (x[i] >= hi(i) && d[i] > 0.0)) d[i] = 0.0;
+        slope += g[i] * d[i];
+      }
+      if (!(slope < 0.0) || !std::isfinite(slope) || mem == 0) {
+        // Steepest descent (first iteration, or the memory lost its curvature):
+        // a first step of at most kFirstStep in any command.
+        S.clear(), Y.clear(), rho.clear();
+        double dmax = 0.0;
+        for (int i = 0; i < n; ++i) {
+          d[i] = held(i) ? 0.0 : -g[i];
+          dmax = std::max(dmax, std::abs(d[i]));
+        }
+        const double scale = std::min(1.0, kFirstStep / dmax);
+        for (int i = 0; i < n; ++i) d[i] *= scale;
+      }
+      const double roundoff = 16.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(phi));
+      W_keep = W_;
+      const int level_keep = refresh_level_;
+      bool accepted = false;
+      double alpha = 1.0, phi_new = phi;
+      for (int ls = 0; ls < kSearchSteps; ++ls, alpha *= s.line_search_factor) {
+        double dec = 0.0;  // g . (x(alpha) - x) along the projected path
+        for (int i = 0; i < n; ++i) {
+          xt[i] = std::min(hi(i), std::max(lo(i), x[i] + alpha * d[i]));
+          dec += g[i] * (xt[i] - x[i]);
+        }
+        for (int t = 0; t < N_; ++t)
+          for (int k = 0; k < NU; ++k) Un_[t][k] = xt[t * NU + k];
+        std::swap(X_, Xn_);
+        std::swap(U_, Un_);
+        std::swap(D_, Dn_);
+        // The whole ladder: Phi(U') is defined by its smallest rung, and where
+        // success is not monotone in mu a search from the last rung can miss it.
+        if (std::isfinite(rollout_nominal()) && refresh_noise_weights()) {
+          phi_new = nominal_phi();
+          if (std::isfinite(phi_new) &&
+              ((dec < 0.0 && phi_new <= phi + s.armijo * dec) ||
+               (std::abs(dec) <= roundoff && phi_new <= phi + roundoff))) {
+            accepted = true;
+            break;
+          }
+        }
+        std::swap(X_, Xn_);
+        std::swap(U_, Un_);
+        std::swap(D_, Dn_);
+        W_ = W_keep;
+        refresh_level_ = level_keep;
+      }
+      h.alpha = accepted ? alpha : 0.0;
+      h.accepted = accepted;
+      if (!accepted) {
+        info->history.push_back(h);
+        if (S.empty()) {  // not even a short steepest-descent step lowers Phi
+          info->status = IlqgStatus::Stalled;
+          break;
+        }
+        S.clear(), Y.clear(), rho.clear();
+        continue;
+      }
+      const double change = phi - phi_new;
+      phi = phi_new;
+      h.cost = phi;
+      info->history.push_back(h);
+      gradient_at_nominal(&gt);
+      std::vector<double> sv(n), yv(n);
+      double sy = 0.0, ss = 0.0, yy = 0.0;
+      for (int i = 0; i < n; ++i) {
+        sv[i] = xt[i] - x[i];
+        yv[i] = gt[i] - g[i];
+        sy += sv[i] * yv[i], ss += sv[i] * sv[i], yy += yv[i] * yv[i];
+      }
+      if (sy > 1e-12 * std::sqrt(ss * yy)) {  // keep the inverse Hessian positive definite
+        if (static_cast<int>(S.size()) == kMemory) {
+          S.erase(S.begin()), Y.erase(Y.begin()), rho.erase(rho.begin());
+        }
+        S.push_back(std::move(sv)), Y.push_back(std::move(yv)), rho.push_back(1.0 / sy);
+      }
+      x.swap(xt);
+      g.swap(gt);
+      if (alpha == 1.0 && mem > 0 && std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(phi))) {
+        info->status = IlqgStatus::Converged;
+        break;
+      }
+    }
+  }
+
+  // G_t = d/du_t sum_s W_s(U) . c_s with c_s = (a + m u_s)^2 of the nominal held: central
+  // differences of the refreshed weights, each perturbation of u_t re-expanding the steps
+  // from t on. Leaves the nominal, its weights W(U) and its refresh's policy as they were.
+  void weight_gradient() {
+    c_.resize(N_);
+    for (int t = 0; t < N_; ++t) c_[t] = p_->noise.scale(U_[t]).cwiseAbs2();
+    Xfd_ = X_;
+    Dfd_ = D_;
+    Wfd_ = W_;
+    kfd_ = k_;
+    Kfd_ = K_;
+    const double pg = pg_;
+    const auto dV = dV_;
+    for (int t = 0; t < N_; ++t) {
+      for (int k = 0; k < NU; ++k) {
+        const double u0 = U_[t][k];
+        const double h = kWeightStep * (1.0 + std::abs(u0));
+        double v[2] = {0.0, 0.0};
+        for (int side = 0; side < 2; ++side) {
+          U_[t][k] = u0 + (side == 0 ? h : -h);
+          expand_nominal_from(t);
+          int level = refresh_level_;
+          if (refresh_noise_weights_near(refresh_level_, &level)) {
+            for (int j = 0; j < N_; ++j) v[side] += c_[j].dot(W_[j]);
+          } else {
+            v[side] = std::numeric_limits<double>::quiet_NaN();
+          }
+        }
+        U_[t][k] = u0;
+        const double g = (v[0] - v[1]) / (2.0 * h);
+        G_[t][k] = std::isfinite(g) ? g : 0.0;  // no policy beside U: the fixed-point term
+        for (int j = t + 1; j <= N_; ++j) X_[j] = Xfd_[j];
+        D_ = Dfd_;
+      }
+    }
+    W_ = Wfd_;
+    k_ = kfd_;
+    K_ = Kfd_;
+    pg_ = pg;
+    dV_ = dV;
+  }
+
   const Problem* p_ = nullptr;
   const IlqgSettings* s_ = nullptr;
   int N_ = -1;
@@ -436,6 +690,11 @@ class IlqgCore {
   std::vector<Mat<double, NU, NX>> K_;
   std::vector<ControlVec> W_;          // noise weights 0.5 diag(Q_uu) per step
   std::vector<ControlVec> Wprev_, R_;  // weights before the refresh, residual W(U) - W
+  // Minimising Phi(U): G_t = d/du_t sum_s W_s(U) . (a + m u_s)^2 at the nominal
+  // (the factors (a + m u)^2 held), the gradient through the weights.
+  std::vector<ControlVec> G_;
+  bool direct_ = false;
+  int refresh_level_ = -1;  // ladder rung of the last refresh_noise_weights
   double beta_ = 1.0, rr_prev_ = 0.0, J_fixed_ = 0.0;
   bool have_residual_ = false;
   static constexpr double kBetaMin = 0.05;
@@ -443,6 +702,17 @@ class IlqgCore {
   // this fraction of the fixed-point residual (an inexact outer iteration).
   static constexpr double kInnerFraction = 0.1;
   std::vector<BoxQpWorkspace<NU>> qp_;
+  // weight_gradient's workspace and step (relative to 1 + |u|): central differences of
+  // the weights, accurate to about 1e-12 in G on the wrist and the pendulum.
+  static constexpr double kWeightStep = 1e-6;
+  // minimise_phi: L-BFGS memory, longest first steepest-descent step, backtracking steps.
+  static constexpr int kMemory = 10;
+  static constexpr double kFirstStep = 0.1;
+  static constexpr int kSearchSteps = 30;
+  std::vector<ControlVec> c_, Wfd_, kfd_;
+  std::vector<StateVec> Xfd_;
+  std::vector<Mat<double, NU, NX>> Kfd_;
+  TrajectoryExpansion<NX, NU> Dfd_;
 };
 
 template <class Model>
@@ -508,9 +778,11 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
       k_[t].setZero();
       K_[t].setZero();
       W_[t].setZero();
+      G_[t].setZero();
       qp_[t].reset();  // no active-set guess carried over from another problem
     }
     IlqgInfo& info = r.info;
+    direct_ = false;
     J_ = rollout_open_loop();
     if (!std::isfinite(J_)) {
       info.status = IlqgStatus::Diverged;
@@ -532,7 +804,10 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     int stall = 0;
     bool full_step_taken = true;  // by the last accepted iteration
     info.status = IlqgStatus::MaxIterations;
-    for (int iter = 0; iter < s.max_iterations; ++iter) {
+    // With minimise_expected_cost the fixed point is a warm start: half the budget.
+    const bool direct = noisy && s.minimise_expected_cost;
+    const int budget = direct ? s.max_iterations / 2 : s.max_iterations;
+    for (int iter = 0; iter < budget; ++iter) {
       IlqgIteration h;
       h.mu = mu;
       info.iterations = iter + 1;
@@ -638,6 +913,7 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
         }
       }
     }
+    if (direct && info.status != IlqgStatus::Stalled) minimise_phi(&info);
     info.mu = mu;
     finish(&r, t_start, true);
     return r;
@@ -650,16 +926,19 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
   using Core::beta_;
   using Core::D_;
   using Core::decrease;
+  using Core::direct_;
   using Core::Dn_;
   using Core::dV_;
+  using Core::G_;
   using Core::have_residual_;
   using Core::increase;
   using Core::J_;
   using Core::J_fixed_;
-  using Core::K_;
   using Core::k_;
+  using Core::K_;
   using Core::kBetaMin;
   using Core::kInnerFraction;
+  using Core::minimise_phi;
   using Core::N_;
   using Core::noise_cost;
   using Core::p_;
@@ -712,6 +991,13 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     for (int t = 0; t < N_; ++t) W_[t] = Wprev_[t] + beta_ * R_[t];
     return pg_fixed;
   }
+
+  double rollout_nominal() override { return rollout_open_loop(); }
+  void expand_nominal_from(int t) override {
+    for (int j = t; j < N_; ++j) X_[j + 1] = expand_step(j, X_[j], U_[j], &D_);
+    expand_terminal(X_[N_], &D_);
+  }
+  double nominal_phi() const override { return nominal_cost(); }
 
   // Open-loop rollout of U_ into X_, with the expansion along it into D_.
   double rollout_open_loop() {
@@ -788,8 +1074,8 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
       // sensitivity of the optimal control in DDP mode), else the smallest mu that works.
       double mu = 0.0;
       bool done;
-      if (p_->noise.active()) {  // the weights W(U) of the final nominal, with its gains
-        done = refresh_noise_weights();
+      if (p_->noise.active()) {          // the weights W(U) of the final nominal, with its gains
+        done = refresh_noise_weights();  // with minimise_phi, G_ is at this nominal
       } else {
         done = backward_pass(mu);
         for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
