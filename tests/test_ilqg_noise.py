@@ -289,3 +289,16 @@ def test_minimised_expected_cost_matches_monte_carlo(direct_solutions, case):
     mc = closed_loop_costs(name, r, m, eps=eps)
     se = mc.std(ddof=1) / np.sqrt(len(mc))
     assert abs(mc.mean() - r.expected_cost) < 3 * se, (mc.mean(), r.expected_cost, se)
+
+
+def test_minimised_expected_cost_bounds_its_work():
+    """The differenced gradient is quadratic in the horizon: N x NU is bounded."""
+    s = ilqg.IlqgSettings(minimise_expected_cost=True)
+    with pytest.raises(ValueError, match=r"minimise_expected_cost.*1000.*501 x 2"):
+        ilqg.solve(
+            ilqg.VsaPendulum(), [0.0, 0.0], ilqg.pendulum_cost(), horizon=5.01,
+            noise=ilqg.Noise(multiplicative=0.2), settings=s,
+        )  # fmt: skip
+    # Without noise the setting does nothing, and long horizons stay allowed.
+    r = ilqg.solve(ilqg.VsaPendulum(), [0.0, 0.0], ilqg.pendulum_cost(), horizon=5.01, settings=s)
+    assert r.converged

@@ -753,7 +753,17 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     box.validate();
     p.cost.validate(Model::P, model_has_hand<Model>::value);
     p.noise.validate();
+    // A differenced gradient of Phi(U) costs 2 N NU backward passes, each re-expanding up
+    // to N steps: bounded so that one iteration stays within minutes.
+    if (s.minimise_expected_cost && p.noise.active() &&
+        static_cast<long long>(p.horizon) * NU > kMaxDirectCommands)
+      throw InvalidArgument("minimise_expected_cost needs horizon x commands <= " +
+                            std::to_string(kMaxDirectCommands) + ", got " +
+                            std::to_string(p.horizon) + " x " + std::to_string(NU));
   }
+
+  // minimise_expected_cost: most commands N NU of one problem.
+  static constexpr long long kMaxDirectCommands = 1000;
 
   // Solves from u_init (N commands, clamped into the box; empty: box midpoint).
   Result solve(const Problem& p, const std::vector<ControlVec>& u_init, const IlqgSettings& s) {
