@@ -114,7 +114,8 @@ void bind_types(py::module_& m) {
       .def_readonly("projected_gradient", &R::projected_gradient)
       .def_readonly("backward_failures", &R::backward_failures)
       .def_readonly("noise_updates", &R::noise_updates,
-                    "outer updates of the noise weights (0 without noise)")
+                    "outer updates of the noise weights, with minimise_expected_cost also "
+                    "its gradients (0 without noise)")
       .def_readonly("solve_time_s", &R::solve_time_s)
       .def_readonly("dt", &R::dt, "time step [s]")
       .def_readonly("history", &R::history)

@@ -2195,7 +2195,7 @@ class IlqgResult:
     @property
     def noise_updates(self) -> int:
         """
-        outer updates of the noise weights (0 without noise)
+        outer updates of the noise weights, with minimise_expected_cost also its gradients (0 without noise)
         """
     @property
     def noise_weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:

@@ -166,7 +166,7 @@ struct IlqgInfo {
   double mu = 0;
   double projected_gradient = 0;  // || u - clamp(u - dJ/du) ||_inf at the solution
   int backward_failures = 0;
-  int noise_updates = 0;  // refreshes of the noise weights W(U) (noise only)
+  int noise_updates = 0;  // outer updates of W (noise only), and minimise_phi's gradients
   double solve_time_s = 0;
   std::vector<IlqgIteration> history;
 };
@@ -279,17 +279,13 @@ class IlqgCore {
 
   // refresh_noise_weights for a nominal close to one whose rung was `level`:
   // the same smallest rung, found from there (two passes where it is unchanged).
-  bool refresh_noise_weights_near(int level, int* found) {
+  bool refresh_noise_weights_near(int level) {
     if (level >= 0 && backward_pass<true>(ladder_mu(level - 1))) {
       for (--level; level >= 0 && backward_pass<true>(ladder_mu(level - 1));) --level;
-      *found = level;
       return backward_pass<true>(ladder_mu(level));  // leave that rung's pass
     }
     for (; ladder_mu(level) <= s_->mu_max; ++level)
-      if (backward_pass<true>(ladder_mu(level))) {
-        *found = level;
-        return true;
-      }
+      if (backward_pass<true>(ladder_mu(level))) return true;
     return false;
   }
 
@@ -474,7 +470,8 @@ class IlqgCore {
   // the step a backtracking search along the projected path, each trial with
   // its own weights W(U'). Monotone in Phi, so it cannot cycle as the
   // fixed-point iteration can; converged: the projected gradient of Phi below
-  // tolerance, or a full step that changes Phi by less than cost_tolerance.
+  // tolerance (no cost-change test: L-BFGS steps near the minimum change Phi by
+  // less than cost_tolerance long before the gradient is small).
   void minimise_phi(IlqgInfo* info) {
     const IlqgSettings& s = *s_;
     direct_ = true;
@@ -606,7 +603,6 @@ class IlqgCore {
         S.clear(), Y.clear(), rho.clear();
         continue;
       }
-      const double change = phi - phi_new;
       phi = phi_new;
       h.cost = phi;
       info->history.push_back(h);
@@ -626,10 +622,6 @@ class IlqgCore {
       }
       x.swap(xt);
       g.swap(gt);
-      if (alpha == 1.0 && mem > 0 && std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(phi))) {
-        info->status = IlqgStatus::Converged;
-        break;
-      }
     }
   }
 
@@ -654,8 +646,7 @@ class IlqgCore {
         for (int side = 0; side < 2; ++side) {
           U_[t][k] = u0 + (side == 0 ? h : -h);
           expand_nominal_from(t);
-          int level = refresh_level_;
-          if (refresh_noise_weights_near(refresh_level_, &level)) {
+          if (refresh_noise_weights_near(refresh_level_)) {
             for (int j = 0; j < N_; ++j) v[side] += c_[j].dot(W_[j]);
           } else {
             v[side] = std::numeric_limits<double>::quiet_NaN();
@@ -704,7 +695,7 @@ class IlqgCore {
   std::vector<BoxQpWorkspace<NU>> qp_;
   // weight_gradient's workspace and step (relative to 1 + |u|): central differences of
   // the weights, accurate to about 1e-12 in G on the wrist and the pendulum.
-  static constexpr double kWeightStep = 1e-6;
+  static constexpr double kWeightStep = 1e-5;
   // minimise_phi: L-BFGS memory, longest first steepest-descent step, backtracking steps.
   static constexpr int kMemory = 10;
   static constexpr double kFirstStep = 0.1;
