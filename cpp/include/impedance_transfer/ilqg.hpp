@@ -42,6 +42,7 @@
 #include <utility>
 #include <vector>
 
+#include "impedance_transfer/box_lbfgs.hpp"
 #include "impedance_transfer/box_qp.hpp"
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/ilqg_models.hpp"
@@ -463,167 +464,97 @@ class IlqgCore {
   virtual double nominal_phi() const = 0;
 
   // Minimises Phi(U) = J(U) + sum_t W_t(U) . (a + m u_t)^2, W's dependence on U
-  // included, from the nominal the fixed-point iteration left (its budget shared),
-  // by projected L-BFGS over the commands: the gradient is the adjoint's with
-  // the weights held plus G (weight_gradient); the search direction is the
-  // two-loop recursion on the commands not held at a bound (Bertsekas 1982),
-  // the step a backtracking search along the projected path, each trial with
-  // its own weights W(U'). Monotone in Phi, so it cannot cycle as the
-  // fixed-point iteration can; converged: the projected gradient of Phi below
-  // tolerance (no cost-change test: L-BFGS steps near the minimum change Phi by
-  // less than cost_tolerance long before the gradient is small).
+  // included, from the nominal the fixed-point iteration left, by projected
+  // L-BFGS over the commands (box_lbfgs.hpp; the iteration budget shared). The
+  // gradient is the adjoint's with the weights held plus G (weight_gradient).
+  // Monotone in Phi, so it cannot cycle as the fixed-point iteration can.
   void minimise_phi(IlqgInfo* info) {
-    const IlqgSettings& s = *s_;
     direct_ = true;
     info->status = IlqgStatus::MaxIterations;
     if (!refresh_noise_weights()) return;  // no policy at any rung: the fixed point stands
     const int n = N_ * NU;
-    std::vector<double> x(n), g(n), d(n), xt(n), gt(n);
-    std::vector<std::vector<double>> S, Y;  // curvature pairs, oldest first
-    std::vector<double> rho;
-    auto flat = [&](const std::vector<ControlVec>& v, std::vector<double>* out) {
-      for (int t = 0; t < N_; ++t)
-        for (int k = 0; k < NU; ++k) (*out)[t * NU + k] = v[t][k];
-    };
-    auto lo = [&](int i) { return p_->lower[i % NU]; };
-    auto hi = [&](int i) { return p_->upper[i % NU]; };
-    auto gradient_at_nominal = [&](std::vector<double>* out) {
-      weight_gradient();
-      ++info->noise_updates;
-      double lam[NX];
-      for (int i = 0; i < NX; ++i) lam[i] = D_.hx[i];
-      ControlVec gt_u;
-      for (int t = N_ - 1; t >= 0; --t) {
-        adjoint_step(t, lam, &gt_u);
-        for (int k = 0; k < NU; ++k) (*out)[t * NU + k] = gt_u[k];
+    std::vector<double> x(n), lo(n), hi(n);
+    for (int t = 0; t < N_; ++t)
+      for (int k = 0; k < NU; ++k) {
+        x[t * NU + k] = U_[t][k];
+        lo[t * NU + k] = p_->lower[k];
+        hi[t * NU + k] = p_->upper[k];
       }
-    };
     double phi = nominal_phi();
-    flat(U_, &x);
-    gradient_at_nominal(&g);
-    std::vector<ControlVec> W_keep;
-    while (info->iterations < s.max_iterations) {
-      ++info->iterations;
-      IlqgIteration h;
-      double pg = 0.0;
-      for (int i = 0; i < n; ++i)
-        pg = std::max(pg, std::abs(x[i] - std::min(hi(i), std::max(lo(i), x[i] - g[i]))));
-      h.gradient = pg;
-      h.cost = phi;
-      if (pg <= s.gradient_tolerance) {
-        info->history.push_back(h);
+    BoxLbfgsSettings b;
+    b.max_iterations = s_->max_iterations;
+    b.gradient_tolerance = s_->gradient_tolerance;
+    b.armijo = s_->armijo;
+    b.step_factor = s_->line_search_factor;
+    PhiObjective objective(this, info);
+    switch (box_lbfgs(objective, &x, &phi, lo, hi, b, &info->iterations)) {
+      case BoxLbfgsStatus::Converged:
         info->status = IlqgStatus::Converged;
         break;
-      }
-      // Held: at a bound with the gradient pushing out of the box.
-      auto held = [&](int i) {
-        return (x[i] <= lo(i) && g[i] > 0.0) || (x[i] >= hi(i) && g[i] < 0.0);
-      };
-      // d = -H g on the free commands, H the L-BFGS inverse Hessian.
-      for (int i = 0; i < n; ++i) d[i] = held(i) ? 0.0 : -g[i];
-      const int mem = static_cast<int>(S.size());
-      std::vector<double> a(mem);
-      auto dot = [&](const std::vector<double>& u, const std::vector<double>& v) {
-        double r = 0.0;
-        for (int i = 0; i < n; ++i)
-          if (!held(i)) r += u[i] * v[i];
-        return r;
-      };
-      for (int j = mem - 1; j >= 0; --j) {
-        a[j] = rho[j] * dot(S[j], d);
-        for (int i = 0; i < n; ++i)
-          if (!held(i)) d[i] -= a[j] * Y[j][i];
-      }
-      const double gamma = mem > 0 ? 1.0 / (rho[mem - 1] * dot(Y[mem - 1], Y[mem - 1])) : 1.0;
-      for (int i = 0; i < n; ++i) d[i] *= gamma;
-      for (int j = 0; j < mem; ++j) {
-        const double b = rho[j] * dot(Y[j], d);
-        for (int i = 0; i < n; ++i)
-          if (!held(i)) d[i] += (a[j] - b) * S[j][i];
-      }
-      // No move out of the box from a bound: then the projected path starts along d.
-      double slope = 0.0;
-      for (int i = 0; i < n; ++i) {
-        if ((x[i] <= lo(i) && d[i] < 0.0) || (x[i] >= hi(i) && d[i] > 0.0)) d[i] = 0.0;
-        slope += g[i] * d[i];
-      }
-      if (!(slope < 0.0) || !std::isfinite(slope) || mem == 0) {
-        // Steepest descent (first iteration, or the memory lost its curvature):
-        // a first step of at most kFirstStep in any command.
-        S.clear(), Y.clear(), rho.clear();
-        double dmax = 0.0;
-        for (int i = 0; i < n; ++i) {
-          d[i] = held(i) ? 0.0 : -g[i];
-          dmax = std::max(dmax, std::abs(d[i]));
-        }
-        const double scale = std::min(1.0, kFirstStep / dmax);
-        for (int i = 0; i < n; ++i) d[i] *= scale;
-      }
-      const double roundoff = 16.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(phi));
-      W_keep = W_;
-      const int level_keep = refresh_level_;
-      bool accepted = false;
-      double alpha = 1.0, phi_new = phi;
-      for (int ls = 0; ls < kSearchSteps; ++ls, alpha *= s.line_search_factor) {
-        double dec = 0.0;  // g . (x(alpha) - x) along the projected path
-        for (int i = 0; i < n; ++i) {
-          xt[i] = std::min(hi(i), std::max(lo(i), x[i] + alpha * d[i]));
-          dec += g[i] * (xt[i] - x[i]);
-        }
-        for (int t = 0; t < N_; ++t)
-          for (int k = 0; k < NU; ++k) Un_[t][k] = xt[t * NU + k];
-        std::swap(X_, Xn_);
-        std::swap(U_, Un_);
-        std::swap(D_, Dn_);
-        // The whole ladder: Phi(U') is defined by its smallest rung, and where
-        // success is not monotone in mu a search from the last rung can miss it.
-        if (std::isfinite(rollout_nominal()) && refresh_noise_weights()) {
-          phi_new = nominal_phi();
-          if (std::isfinite(phi_new) &&
-              ((dec < 0.0 && phi_new <= phi + s.armijo * dec) ||
-               (std::abs(dec) <= roundoff && phi_new <= phi + roundoff))) {
-            accepted = true;
-            break;
-          }
-        }
-        std::swap(X_, Xn_);
-        std::swap(U_, Un_);
-        std::swap(D_, Dn_);
-        W_ = W_keep;
-        refresh_level_ = level_keep;
-      }
-      h.alpha = accepted ? alpha : 0.0;
-      h.accepted = accepted;
-      if (!accepted) {
-        info->history.push_back(h);
-        if (S.empty()) {  // not even a short steepest-descent step lowers Phi
-          info->status = IlqgStatus::Stalled;
-          break;
-        }
-        S.clear(), Y.clear(), rho.clear();
-        continue;
-      }
-      phi = phi_new;
-      h.cost = phi;
-      info->history.push_back(h);
-      gradient_at_nominal(&gt);
-      std::vector<double> sv(n), yv(n);
-      double sy = 0.0, ss = 0.0, yy = 0.0;
-      for (int i = 0; i < n; ++i) {
-        sv[i] = xt[i] - x[i];
-        yv[i] = gt[i] - g[i];
-        sy += sv[i] * yv[i], ss += sv[i] * sv[i], yy += yv[i] * yv[i];
-      }
-      if (sy > 1e-12 * std::sqrt(ss * yy)) {  // keep the inverse Hessian positive definite
-        if (static_cast<int>(S.size()) == kMemory) {
-          S.erase(S.begin()), Y.erase(Y.begin()), rho.erase(rho.begin());
-        }
-        S.push_back(std::move(sv)), Y.push_back(std::move(yv)), rho.push_back(1.0 / sy);
-      }
-      x.swap(xt);
-      g.swap(gt);
+      case BoxLbfgsStatus::Stalled:
+        info->status = IlqgStatus::Stalled;
+        break;
+      case BoxLbfgsStatus::MaxIterations:
+        info->status = IlqgStatus::MaxIterations;
+        break;
     }
   }
+
+  // Phi(U) as box_lbfgs sees it: a trial is rolled out as the nominal with its own
+  // weights W(U'), from the whole ladder (Phi(U') is defined by its smallest rung, and
+  // where success is not monotone in mu a search from the last rung can miss it).
+  class PhiObjective final : public BoxLbfgsObjective {
+   public:
+    PhiObjective(IlqgCore* core, IlqgInfo* info) : c_(core), info_(info) {}
+    bool trial(const std::vector<double>& x, double* f) override {
+      auto& c = *c_;
+      W_keep_ = c.W_;
+      level_keep_ = c.refresh_level_;
+      for (int t = 0; t < c.N_; ++t)
+        for (int k = 0; k < NU; ++k) c.Un_[t][k] = x[t * NU + k];
+      std::swap(c.X_, c.Xn_);
+      std::swap(c.U_, c.Un_);
+      std::swap(c.D_, c.Dn_);
+      if (!std::isfinite(c.rollout_nominal()) || !c.refresh_noise_weights()) return false;
+      *f = c.nominal_phi();
+      return true;
+    }
+    void accept() override {}
+    void reject() override {
+      auto& c = *c_;
+      std::swap(c.X_, c.Xn_);
+      std::swap(c.U_, c.Un_);
+      std::swap(c.D_, c.Dn_);
+      c.W_ = W_keep_;
+      c.refresh_level_ = level_keep_;
+    }
+    void gradient(std::vector<double>* g) override {
+      auto& c = *c_;
+      c.weight_gradient();
+      ++info_->noise_updates;
+      double lam[NX];
+      for (int i = 0; i < NX; ++i) lam[i] = c.D_.hx[i];
+      ControlVec gu;
+      for (int t = c.N_ - 1; t >= 0; --t) {
+        c.adjoint_step(t, lam, &gu);
+        for (int k = 0; k < NU; ++k) (*g)[t * NU + k] = gu[k];
+      }
+    }
+    void record(double f, double projected_gradient, double alpha) override {
+      IlqgIteration h;
+      h.cost = f;
+      h.gradient = projected_gradient;
+      h.alpha = alpha;
+      h.accepted = alpha > 0.0;
+      info_->history.push_back(h);
+    }
+
+   private:
+    IlqgCore* c_;
+    IlqgInfo* info_;
+    std::vector<ControlVec> W_keep_;
+    int level_keep_ = -1;
+  };
 
   // G_t = d/du_t sum_s W_s(U) . c_s with c_s = (a + m u_s)^2 of the nominal held: central
   // differences of the refreshed weights, each perturbation of u_t re-expanding the steps
@@ -696,10 +627,6 @@ class IlqgCore {
   // weight_gradient's workspace and step (relative to 1 + |u|): central differences of
   // the weights, accurate to about 1e-12 in G on the wrist and the pendulum.
   static constexpr double kWeightStep = 1e-5;
-  // minimise_phi: L-BFGS memory, longest first steepest-descent step, backtracking steps.
-  static constexpr int kMemory = 10;
-  static constexpr double kFirstStep = 0.1;
-  static constexpr int kSearchSteps = 30;
   std::vector<ControlVec> c_, Wfd_, kfd_;
   std::vector<StateVec> Xfd_;
   std::vector<Mat<double, NU, NX>> Kfd_;
