@@ -91,7 +91,7 @@ struct IlqgSettings {
   int box_qp_iterations = 50;
   // With noise: minimise Phi(U) = J(U) + sum_t W_t(U) . (a + m u_t)^2 with the
   // weights' dependence on U (central differences, 2 N NU backward passes per
-  // iteration), from the fixed point on. Off: the fixed point of Todorov & Li.
+  // gradient), from the fixed point on. Off: the fixed point of Todorov & Li.
   bool minimise_expected_cost = false;
 
   void validate() const {
@@ -624,8 +624,9 @@ class IlqgCore {
   // this fraction of the fixed-point residual (an inexact outer iteration).
   static constexpr double kInnerFraction = 0.1;
   std::vector<BoxQpWorkspace<NU>> qp_;
-  // weight_gradient's workspace and step (relative to 1 + |u|): central differences of
-  // the weights, accurate to about 1e-12 in G on the wrist and the pendulum.
+  // weight_gradient's workspace and step (relative to 1 + |u|). With it the projected
+  // gradient of Phi falls to 1e-10..1e-12 on the wrist and the pendulum, below the
+  // default tolerance (docs/noisy-ilqg.md).
   static constexpr double kWeightStep = 1e-5;
   std::vector<ControlVec> c_, Wfd_, kfd_;
   std::vector<StateVec> Xfd_;
