@@ -236,8 +236,8 @@ def test_minimised_expected_cost_converges_below_the_fixed_point(solutions, dire
     name, m = case
     assert r.status == ilqg.IlqgStatus.converged, (r.status, r.iterations)
     assert r.iterations <= ilqg.IlqgSettings().max_iterations
-    # Stationary for Phi to the accuracy of its differenced gradient.
-    assert r.projected_gradient < 1e-6
+    # Stationary for Phi: its projected gradient, the differenced term through W included.
+    assert r.projected_gradient <= ilqg.IlqgSettings().gradient_tolerance
     # The reported expected cost is Phi at the solution, with that solution's weights.
     assert r.expected_cost == pytest.approx(phi_of(name, m, r.controls), rel=1e-12)
     fixed = solutions[case] if case in solutions else solve(*case)
@@ -245,6 +245,7 @@ def test_minimised_expected_cost_converges_below_the_fixed_point(solutions, dire
 
 
 def test_minimised_expected_cost_is_off_by_default():
+    assert ilqg.IlqgSettings().minimise_expected_cost is False
     r = solve("wrist", 0.2)
     again = solve("wrist", 0.2, settings=ilqg.IlqgSettings(minimise_expected_cost=False))
     np.testing.assert_array_equal(r.controls, again.controls)

@@ -10,6 +10,9 @@ with ``max_iterations=0``, which evaluates Phi and the policy at the given comma
 out the fixed point's and the solver's direct policy under the same 10^4 noise draws, so that the
 difference of their Monte Carlo costs is paired.
 
+Then, for the converged wrist solves, what each solution does: the activation integrals, the
+co-contraction, the strike's onset and the terminal state.
+
 Usage: PYTHONPATH=python python tools/noisy_ilqg_direct.py  (prints Markdown to stdout)
 """
 
@@ -76,6 +79,7 @@ def main() -> None:
         "its projected gradient | MC fixed point | MC direct | paired difference ± SE |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    strategy: list[tuple[float, ilqg.IlqgResult, ilqg.IlqgResult]] = []
     for name, levels in LEVELS.items():
         for m in levels:
             fixed = solve(name, m)
@@ -97,6 +101,23 @@ def main() -> None:
                 f"{direct.cost:.5f} | {direct.projected_gradient:.1e} | "
                 f"{direct.solve_time_s * 1e3:.0f} | {scipy_min.expected_cost:.6f} | {pg:.1e} | "
                 f"{a.mean():.5g} | {b.mean():.5g} | {diff} |"
+            )
+            if name == "wrist" and direct.status == ilqg.IlqgStatus.converged:
+                strategy.append((m, fixed, direct))
+    print()
+    print(
+        "| m | solution | J | integral u1 [s] | integral u2 [s] | co-contraction integral "
+        "min(u1, u2) [s] | u1 > 0.5 from [s] | q(T) [deg] | qdot(T) [rad/s] |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|")
+    for m, *solutions in strategy:
+        for label, r in zip(("fixed point", "direct"), solutions):
+            U, dt = r.controls, r.dt
+            onset = int(np.argmax(U[:, 0] > 0.5)) * dt
+            print(
+                f"| {m:g} | {label} | {r.cost:.5f} | {U[:, 0].sum() * dt:.4f} | "
+                f"{U[:, 1].sum() * dt:.4f} | {np.minimum(U[:, 0], U[:, 1]).sum() * dt:.4f} | "
+                f"{onset:.2f} | {np.rad2deg(r.states[-1, 0]):.2f} | {r.states[-1, 1]:.2f} |"
             )
 
 
