@@ -219,9 +219,14 @@ def test_independent_optimiser_reaches_the_expected_cost(solutions, case):
 DIRECT_CASES = [("wrist", m) for m in (0.1, 0.2, 0.3)] + [("pendulum", m) for m in (0.2, 1.0)]
 
 
+def evaluate(name: str, m: float, U: np.ndarray) -> ilqg.IlqgResult:
+    """Phi(U), W(U) and the policy at the commands U: the solver's evaluation, no iteration."""
+    return solve(name, m, u_init=U, settings=ilqg.IlqgSettings(max_iterations=0))
+
+
 def phi_of(name: str, m: float, U: np.ndarray) -> float:
-    """Phi(U) = J(U) + sum W(U) (m u)^2: the solver's evaluation at U, no iteration."""
-    return solve(name, m, u_init=U, settings=ilqg.IlqgSettings(max_iterations=0)).expected_cost
+    """Phi(U) = J(U) + sum W(U) (m u)^2."""
+    return evaluate(name, m, U).expected_cost
 
 
 @pytest.fixture(scope="module")

@@ -28,15 +28,10 @@ from scipy.optimize import minimize
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from test_ilqg_noise import closed_loop_costs, solve  # noqa: E402
+from test_ilqg_noise import closed_loop_costs, evaluate, solve  # noqa: E402
 
 LEVELS = {"wrist": (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 1.0), "pendulum": (0.2, 0.5, 1.0)}
 H = 1e-6  # central-difference step in the commands
-
-
-def evaluate(name: str, m: float, U: np.ndarray) -> ilqg.IlqgResult:
-    """Phi(U), W(U) and the policy at the commands U, no iteration."""
-    return solve(name, m, u_init=U, settings=ilqg.IlqgSettings(max_iterations=0))
 
 
 def minimise_phi(name: str, m: float, start: ilqg.IlqgResult):

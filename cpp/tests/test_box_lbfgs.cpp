@@ -118,64 +118,64 @@ void box_qps_match_projected_newton() {
   std::printf("box QPs (200, n = 6): max |x - x_newton| = %.2e\n", worst);
 }
 
+// Rosenbrock from (-1.2, 1) in a box, the objective kept for its counters.
+struct RosenbrockRun {
+  explicit RosenbrockRun(bool flip_gradient = false) : f(rosenbrock, nullptr, x) {
+    f.flip_gradient = flip_gradient;
+    f0 = fx = f.value();
+  }
+  BoxLbfgsStatus run(const std::vector<double>& lo, const std::vector<double>& hi,
+                     int max_iterations) {
+    BoxLbfgsSettings s;
+    s.max_iterations = max_iterations;
+    return box_lbfgs(f, &x, &fx, lo, hi, s, &iterations);
+  }
+  std::vector<double> x = {-1.2, 1.0};
+  Function f;
+  double f0 = 0.0, fx = 0.0;
+  int iterations = 0;
+};
+
 void rosenbrock_inside_and_outside_the_box() {
   // Minimum (1, 1) inside the box.
   {
-    std::vector<double> x = {-1.2, 1.0}, lo = {-2.0, -2.0}, hi = {2.0, 2.0};
-    Function f(rosenbrock, nullptr, x);
-    double fx = f.value();
-    int its = 0;
-    BoxLbfgsSettings s;
-    s.max_iterations = 1000;
-    const auto st = box_lbfgs(f, &x, &fx, lo, hi, s, &its);
+    RosenbrockRun r;
+    const auto st = r.run({-2.0, -2.0}, {2.0, 2.0}, 1000);
     CHECK(st == BoxLbfgsStatus::Converged, "rosenbrock inside: status %d", int(st));
-    CHECK(std::abs(x[0] - 1.0) < 1e-8 && std::abs(x[1] - 1.0) < 1e-8,
-          "rosenbrock inside: x = (%.10f, %.10f)", x[0], x[1]);
-    std::printf("rosenbrock, minimum inside: %d iterations, %d trials\n", its, f.trials);
+    CHECK(std::abs(r.x[0] - 1.0) < 1e-8 && std::abs(r.x[1] - 1.0) < 1e-8,
+          "rosenbrock inside: x = (%.10f, %.10f)", r.x[0], r.x[1]);
+    std::printf("rosenbrock, minimum inside: %d iterations, %d trials\n", r.iterations, r.f.trials);
   }
   // x1 <= 0.5: the minimum is on that bound, at x2 = x1^2 = 0.25 with f = 0.25.
   {
-    std::vector<double> x = {-1.2, 1.0}, lo = {-1.5, -1.0}, hi = {0.5, 2.0};
-    Function f(rosenbrock, nullptr, x);
-    double fx = f.value();
-    int its = 0;
-    BoxLbfgsSettings s;
-    s.max_iterations = 1000;
-    const auto st = box_lbfgs(f, &x, &fx, lo, hi, s, &its);
+    RosenbrockRun r;
+    const auto st = r.run({-1.5, -1.0}, {0.5, 2.0}, 1000);
     CHECK(st == BoxLbfgsStatus::Converged, "rosenbrock on the bound: status %d", int(st));
-    CHECK(x[0] == 0.5 && std::abs(x[1] - 0.25) < 1e-9 && std::abs(fx - 0.25) < 1e-14,
-          "rosenbrock on the bound: x = (%.12f, %.12f), f = %.15f", x[0], x[1], fx);
-    std::printf("rosenbrock, minimum on a bound: %d iterations\n", its);
+    CHECK(r.x[0] == 0.5 && std::abs(r.x[1] - 0.25) < 1e-9 && std::abs(r.fx - 0.25) < 1e-14,
+          "rosenbrock on the bound: x = (%.12f, %.12f), f = %.15f", r.x[0], r.x[1], r.fx);
+    std::printf("rosenbrock, minimum on a bound: %d iterations\n", r.iterations);
   }
 }
 
 void statuses() {
   // A gradient of the wrong sign never gives a decrease: stalled, the point unchanged.
   {
-    std::vector<double> x = {-1.2, 1.0}, lo = {-2.0, -2.0}, hi = {2.0, 2.0};
-    Function f(rosenbrock, nullptr, x);
-    f.flip_gradient = true;
-    double fx = f.value();
-    const double f0 = fx;
-    int its = 0;
-    const auto st = box_lbfgs(f, &x, &fx, lo, hi, BoxLbfgsSettings{}, &its);
+    RosenbrockRun r(true);
+    const auto st = r.run({-2.0, -2.0}, {2.0, 2.0}, BoxLbfgsSettings{}.max_iterations);
     CHECK(st == BoxLbfgsStatus::Stalled, "flipped gradient: status %d", int(st));
-    CHECK(its == 1 && fx == f0 && f.accepted == 0 && f.protocol_ok,
-          "flipped gradient: %d iterations, f %.17g against %.17g", its, fx, f0);
-    CHECK(x[0] == -1.2 && x[1] == 1.0 && f.point()[0] == -1.2, "flipped gradient: point moved");
+    CHECK(r.iterations == 1 && r.fx == r.f0 && r.f.accepted == 0 && r.f.protocol_ok,
+          "flipped gradient: %d iterations, f %.17g against %.17g", r.iterations, r.fx, r.f0);
+    CHECK(r.x[0] == -1.2 && r.x[1] == 1.0 && r.f.point()[0] == -1.2,
+          "flipped gradient: point moved");
   }
   // The budget counts on from *iterations.
   {
-    std::vector<double> x = {-1.2, 1.0}, lo = {-2.0, -2.0}, hi = {2.0, 2.0};
-    Function f(rosenbrock, nullptr, x);
-    double fx = f.value();
-    int its = 7;
-    BoxLbfgsSettings s;
-    s.max_iterations = 12;
-    const auto st = box_lbfgs(f, &x, &fx, lo, hi, s, &its);
-    CHECK(st == BoxLbfgsStatus::MaxIterations && its == 12, "budget: status %d, %d iterations",
-          int(st), its);
-    CHECK(fx < 24.2 && fx == f.value(), "budget: f %.6g", fx);
+    RosenbrockRun r;
+    r.iterations = 7;
+    const auto st = r.run({-2.0, -2.0}, {2.0, 2.0}, 12);
+    CHECK(st == BoxLbfgsStatus::MaxIterations && r.iterations == 12,
+          "budget: status %d, %d iterations", int(st), r.iterations);
+    CHECK(r.fx < r.f0 && r.fx == r.f.value(), "budget: f %.6g", r.fx);
   }
 }
 

@@ -1003,8 +1003,10 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
       // sensitivity of the optimal control in DDP mode), else the smallest mu that works.
       double mu = 0.0;
       bool done;
-      if (p_->noise.active()) {          // the weights W(U) of the final nominal, with its gains
-        done = refresh_noise_weights();  // with minimise_phi, G_ is at this nominal
+      if (p_->noise.active()) {
+        // The weights W(U) of the final nominal, with its gains (with minimise_phi, G_
+        // is already at this nominal).
+        done = refresh_noise_weights();
       } else {
         done = backward_pass(mu);
         for (mu = s_->mu_min; !done && mu <= s_->mu_max; mu *= 10.0) done = backward_pass(mu);
