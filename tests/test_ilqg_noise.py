@@ -88,11 +88,18 @@ def open_loop_costs(name: str, U: np.ndarray, x0: np.ndarray) -> np.ndarray:
 
 
 def closed_loop_costs(
-    name: str, r, m: float, eps: np.ndarray | None = None, t0: int = 0, du: np.ndarray | None = None
+    name: str,
+    r,
+    m: float,
+    eps: np.ndarray | None = None,
+    t0: int = 0,
+    du: np.ndarray | None = None,
+    clamp: bool = False,
 ) -> np.ndarray:
     """Costs of the policy u = controls[t] + gains[t] (x - states[t]) from step t0.
 
-    With ``eps`` (B, N, 2): Monte Carlo under u + m u eps. With ``du`` (B, 2): deterministic,
+    With ``eps`` (B, N, 2): Monte Carlo under u + m u eps; with ``clamp`` both the policy's
+    command and the executed one are clamped to the box. With ``du`` (B, 2): deterministic,
     u_t0 shifted by du, plus the noise terms W_s (m u_s)^2 of the steps s > t0.
     """
     step, terminal = problem(name)
@@ -103,7 +110,11 @@ def closed_loop_costs(
     for t in range(t0, len(U)):
         u = U[t] + (X - S[t]) @ L[t].T
         if eps is not None:
+            if clamp:
+                u = np.clip(u, r.lower, r.upper)
             u = u + m * u * eps[:, t]
+            if clamp:
+                u = np.clip(u, r.lower, r.upper)
         elif t == t0:
             u = u + du
         else:

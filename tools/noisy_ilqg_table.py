@@ -1,6 +1,7 @@
 """The convergence table of docs/noisy-ilqg.md: noisy ILQG on the wrist hitting task and the
 VSA pendulum for multiplicative noise m, with a Monte Carlo estimate of each solution's
-closed-loop policy under the same noise (10^4 rollouts, seeded).
+closed-loop policy under the same noise (10^4 rollouts, seeded), and of the same policy with
+its command and the executed command clamped to the box.
 
 Usage: PYTHONPATH=python python tools/noisy_ilqg_table.py  (prints Markdown to stdout)
 """
@@ -24,9 +25,9 @@ def main() -> None:
     warnings.simplefilter("ignore", RuntimeWarning)  # diverging rollouts at large m
     print(
         "| task | m | status | iterations | outer updates | cost J | expected cost | "
-        "Monte Carlo ± SE | (MC - expected) / SE |"
+        "Monte Carlo ± SE | (MC - expected) / SE | MC clamped to the box ± SE |"
     )
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     strategy = []
     for name, levels in LEVELS.items():
         for m in levels:
@@ -35,9 +36,12 @@ def main() -> None:
             mc = closed_loop_costs(name, r, m, eps=eps)
             se = mc.std(ddof=1) / np.sqrt(len(mc))
             z = f"{(mc.mean() - r.expected_cost) / se:+.1f}" if m > 0 and np.isfinite(se) else "n/a"
+            mcc = closed_loop_costs(name, r, m, eps=eps, clamp=True)
+            sec = mcc.std(ddof=1) / np.sqrt(len(mcc))
             print(
                 f"| {name} | {m:g} | {r.status.name} | {r.iterations} | {r.noise_updates} | "
-                f"{r.cost:.5f} | {r.expected_cost:.5f} | {mc.mean():.5g} ± {se:.3g} | {z} |"
+                f"{r.cost:.5f} | {r.expected_cost:.5f} | {mc.mean():.5g} ± {se:.3g} | {z} | "
+                f"{mcc.mean():.5g} ± {sec:.3g} |"
             )
             if name == "wrist":
                 U = r.controls
