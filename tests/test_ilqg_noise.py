@@ -260,6 +260,20 @@ def test_minimised_expected_cost_converges_below_the_fixed_point(solutions, dire
     assert r.expected_cost < fixed.expected_cost
 
 
+@pytest.mark.parametrize("case", [("wrist", 0.2), ("pendulum", 1.0)], ids=["wrist", "pendulum"])
+def test_minimised_expected_cost_does_not_depend_on_threads(direct_solutions, case):
+    """The gradient's perturbations shared out among threads: the same solve, bit for bit."""
+    r = direct_solutions[case]
+    for threads in (2, 3):
+        again = solve(
+            *case, settings=ilqg.IlqgSettings(minimise_expected_cost=True), threads=threads
+        )
+        np.testing.assert_array_equal(again.controls, r.controls)
+        np.testing.assert_array_equal(again.gains, r.gains)
+        assert again.expected_cost == r.expected_cost
+        assert (again.iterations, again.noise_updates) == (r.iterations, r.noise_updates)
+
+
 def test_minimised_expected_cost_is_off_by_default():
     assert ilqg.IlqgSettings().minimise_expected_cost is False
     r = solve("wrist", 0.2)

@@ -11,8 +11,9 @@ namespace impedance_transfer::bindings {
 
 inline const char* kSolveDoc =
     "ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for\n"
-    "all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL\n"
-    "released. Returns a list of IlqgResult.";
+    "all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond\n"
+    "one per start state go to the gradient of minimise_expected_cost), GIL released.\n"
+    "Returns a list of IlqgResult.";
 
 // Warm starts as C++ matrices (list of (N, NU) arrays).
 inline std::vector<RowMatrix> warm_start_list(const py::list& u_init, Eigen::Index nu) {

@@ -4584,106 +4584,121 @@ class VsaPendulum:
 def ilqg_solve(dynamics: VsaPendulum, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: IdealVSADynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: MaccepaDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: EdinburghSEADynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: HumanWristDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: QbMoveDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: HumanArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: MaccepaArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: QbMoveArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: CoupledVsaArmDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: IdealVSAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: MaccepaServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: EdinburghSEAServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 @typing.overload
 def ilqg_solve(dynamics: QbMoveServoDynamics, x0: typing.Any, problem: IlqgProblemSpec, u_init: list = [], method: Integrator = ..., threads: typing.SupportsInt | typing.SupportsIndex = 1) -> list[IlqgResult]:
     """
     ILQG solve from each start state (rows of x0, (B, NX)) with one warm start (N, NU) for
-    all or one per start state in u_init; C++ threads (threads <= 0: all cores), GIL
-    released. Returns a list of IlqgResult.
+    all or one per start state in u_init; C++ threads (threads <= 0: all cores; those beyond
+    one per start state go to the gradient of minimise_expected_cost), GIL released.
+    Returns a list of IlqgResult.
     """
 MAX_SERVO_ALPHA: float = 10000.0
 PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove), PlantInfo(human_arm), PlantInfo(maccepa_arm), PlantInfo(qbmove_arm), PlantInfo(coupled_vsa_arm)]

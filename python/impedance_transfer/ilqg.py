@@ -553,7 +553,8 @@ def solve_batch(
         Warm start: ``(NU,)`` held over the horizon, ``(N, NU)`` shared by all problems, or
         ``(B, N, NU)`` one per start state; default: the box midpoint.
     threads : int, optional
-        Number of C++ threads; 0 (default) uses all cores.
+        Number of C++ threads; 0 (default) uses all cores. With fewer start states than
+        threads, the rest go to each solve's gradient of ``minimise_expected_cost``.
     force_field : HandForceField, optional
         As for :func:`solve`.
 
@@ -601,6 +602,7 @@ def solve(
     noise: Noise | None = None,
     u_previous: ArrayLike | None = None,
     force_field: Any = None,
+    threads: int = 1,
 ) -> IlqgResult:
     """Solve one ILQG problem from a start state.
 
@@ -634,6 +636,9 @@ def solve(
         u_{-1} for command-rate costs; default: the rate is counted from t = 1.
     force_field : HandForceField, optional
         A hand force field on an arm plant (e.g. :func:`impedance_transfer.arm.divergent_field`).
+    threads : int, optional
+        C++ threads for the gradient of ``settings.minimise_expected_cost`` with noise (2 N NU
+        perturbed backward passes); 0 uses all cores. The result does not depend on it.
 
     Returns
     -------
@@ -646,8 +651,8 @@ def solve(
     TypeError
         If ``plant``, ``cost`` or ``settings`` has the wrong type.
     ValueError
-        If ``x0`` is not one state, the horizon is not a whole number of positive steps, or an
-        input is misshapen or not finite.
+        If ``x0`` is not one state, the horizon is not a whole number of positive steps,
+        ``threads`` is negative, or an input is misshapen or not finite.
 
     See Also
     --------
@@ -669,6 +674,6 @@ def solve(
         servo_alpha,
         noise,
         u_previous,
-        threads=1,
+        threads=threads,
         force_field=force_field,
     )[0]

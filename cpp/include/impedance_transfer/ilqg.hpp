@@ -37,6 +37,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -462,6 +463,9 @@ class IlqgCore {
   virtual double rollout_nominal() = 0;
   virtual void expand_nominal_from(int t) = 0;
   virtual double nominal_phi() const = 0;
+  // A copy of the solver in its current state (the model and the workspace), for the
+  // threads of weight_gradient.
+  virtual std::unique_ptr<IlqgCore> clone() const = 0;
 
   // Minimises Phi(U) = J(U) + sum_t W_t(U) . (a + m u_t)^2, W's dependence on U
   // included, from the nominal the fixed-point iteration left, by projected
@@ -559,6 +563,9 @@ class IlqgCore {
   // G_t = d/du_t sum_s W_s(U) . c_s with c_s = (a + m u_s)^2 of the nominal held: central
   // differences of the refreshed weights, each perturbation of u_t re-expanding the steps
   // from t on. Leaves the nominal, its weights W(U) and its refresh's policy as they were.
+  // The 2 N NU perturbations are independent: with gradient_threads_ > 1 they are shared
+  // out among copies of the solver. Each starts from the nominal's box-QP guesses, so that
+  // G does not depend on the number of threads.
   void weight_gradient() {
     c_.resize(N_);
     for (int t = 0; t < N_; ++t) c_[t] = p_->noise.scale(U_[t]).cwiseAbs2();
@@ -567,34 +574,54 @@ class IlqgCore {
     Wfd_ = W_;
     kfd_ = k_;
     Kfd_ = K_;
+    qpfd_ = qp_;
     const double pg = pg_;
     const auto dV = dV_;
-    for (int t = 0; t < N_; ++t) {
-      for (int k = 0; k < NU; ++k) {
-        const double u0 = U_[t][k];
-        const double h = kWeightStep * (1.0 + std::abs(u0));
-        double v[2] = {0.0, 0.0};
-        for (int side = 0; side < 2; ++side) {
-          U_[t][k] = u0 + (side == 0 ? h : -h);
-          expand_nominal_from(t);
-          if (refresh_noise_weights_near(refresh_level_)) {
-            for (int j = 0; j < N_; ++j) v[side] += c_[j].dot(W_[j]);
-          } else {
-            v[side] = std::numeric_limits<double>::quiet_NaN();
-          }
-        }
-        U_[t][k] = u0;
-        const double g = (v[0] - v[1]) / (2.0 * h);
-        G_[t][k] = std::isfinite(g) ? g : 0.0;  // no policy beside U: the fixed-point term
-        for (int j = t + 1; j <= N_; ++j) X_[j] = Xfd_[j];
-        D_ = Dfd_;
-      }
+    const int n = N_ * NU;
+    const int workers = std::max(1, std::min(gradient_threads_, n));
+    if (workers == 1) {
+      for (int i = 0; i < n; ++i) G_[i / NU][i % NU] = weight_difference(i / NU, i % NU);
+    } else {
+      std::vector<std::unique_ptr<IlqgCore>> copies;
+      for (int w = 1; w < workers; ++w) copies.push_back(clone());
+      auto work = [&](IlqgCore* c, int first) {
+        for (int i = first; i < n; i += workers)
+          G_[i / NU][i % NU] = c->weight_difference(i / NU, i % NU);
+      };
+      std::vector<std::thread> pool;
+      pool.reserve(workers - 1);
+      for (int w = 1; w < workers; ++w) pool.emplace_back(work, copies[w - 1].get(), w);
+      work(this, 0);
+      for (auto& th : pool) th.join();
     }
     W_ = Wfd_;
     k_ = kfd_;
     K_ = Kfd_;
+    qp_ = qpfd_;
     pg_ = pg;
     dV_ = dV;
+  }
+
+  // G_t,k by central differences (weight_gradient), from the nominal and back to it.
+  double weight_difference(int t, int k) {
+    const double u0 = U_[t][k];
+    const double h = kWeightStep * (1.0 + std::abs(u0));
+    double v[2] = {0.0, 0.0};
+    for (int side = 0; side < 2; ++side) {
+      U_[t][k] = u0 + (side == 0 ? h : -h);
+      qp_ = qpfd_;
+      expand_nominal_from(t);
+      if (refresh_noise_weights_near(refresh_level_)) {
+        for (int j = 0; j < N_; ++j) v[side] += c_[j].dot(W_[j]);
+      } else {
+        v[side] = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+    U_[t][k] = u0;
+    for (int j = t + 1; j <= N_; ++j) X_[j] = Xfd_[j];
+    D_ = Dfd_;
+    const double g = (v[0] - v[1]) / (2.0 * h);
+    return std::isfinite(g) ? g : 0.0;  // no policy beside U: the fixed-point term
   }
 
   const Problem* p_ = nullptr;
@@ -624,6 +651,7 @@ class IlqgCore {
   // this fraction of the fixed-point residual (an inexact outer iteration).
   static constexpr double kInnerFraction = 0.1;
   std::vector<BoxQpWorkspace<NU>> qp_;
+  int gradient_threads_ = 1;  // threads of weight_gradient
   // weight_gradient's workspace and step (relative to 1 + |u|). With it the projected
   // gradient of Phi falls to 1e-10..1e-12 on the wrist and the pendulum, below the
   // default tolerance (docs/noisy-ilqg.md).
@@ -631,6 +659,7 @@ class IlqgCore {
   std::vector<ControlVec> c_, Wfd_, kfd_;
   std::vector<StateVec> Xfd_;
   std::vector<Mat<double, NU, NX>> Kfd_;
+  std::vector<BoxQpWorkspace<NU>> qpfd_;
   TrajectoryExpansion<NX, NU> Dfd_;
 };
 
@@ -648,6 +677,10 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
   using Result = IlqgResult<NX, NU>;
 
   explicit IlqgSolver(const Model& model) : model_(model) {}
+
+  // Threads for the gradient of minimise_expected_cost (2 N NU perturbed backward passes);
+  // the result does not depend on it.
+  void set_gradient_threads(int threads) { this->gradient_threads_ = std::max(1, threads); }
 
   // A problem with the model's own command box.
   Problem make_problem(const StateVec& x0, int horizon, const Cost<NX, NU>& cost) const {
@@ -927,6 +960,10 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     expand_terminal(X_[N_], &D_);
   }
   double nominal_phi() const override { return nominal_cost(); }
+  std::unique_ptr<Core> clone() const override {
+    Core* copy = new IlqgSolver(*this);  // the private base is accessible here only
+    return std::unique_ptr<Core>(copy);
+  }
 
   // Open-loop rollout of U_ into X_, with the expansion along it into D_.
   double rollout_open_loop() {
@@ -1062,10 +1099,13 @@ std::vector<IlqgResult<Model::NX, Model::NU>> solve_batch(
   }
   std::vector<IlqgResult<Model::NX, Model::NU>> out(n);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Threads beyond one per problem go to each solve's gradient of minimise_expected_cost.
+  const int gradient_threads = std::max(1, threads / std::max(1, n));
   threads = std::max(1, std::min(threads, n));
   static const std::vector<Vec<double, Model::NU>> none;
   auto work = [&](int first) {
     IlqgSolver<Model> solver(model);
+    solver.set_gradient_threads(gradient_threads);
     for (int i = first; i < n; i += threads)
       out[i] = solver.solve(problems[i], u_init.empty() ? none : u_init[i], s);
   };
