@@ -48,6 +48,7 @@
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/ilqg_models.hpp"
 #include "impedance_transfer/jet2.hpp"
+#include "impedance_transfer/parallel.hpp"
 #include "impedance_transfer/riccati.hpp"
 #include "impedance_transfer/step_derivatives.hpp"
 
@@ -584,15 +585,11 @@ class IlqgCore {
     } else {
       std::vector<std::unique_ptr<IlqgCore>> copies;
       for (int w = 1; w < workers; ++w) copies.push_back(clone());
-      auto work = [&](IlqgCore* c, int first) {
-        for (int i = first; i < n; i += workers)
+      run_shares(workers, [&](int w) {
+        IlqgCore* c = w == 0 ? this : copies[w - 1].get();
+        for (int i = w; i < n; i += workers)
           G_[i / NU][i % NU] = c->weight_difference(i / NU, i % NU);
-      };
-      std::vector<std::thread> pool;
-      pool.reserve(workers - 1);
-      for (int w = 1; w < workers; ++w) pool.emplace_back(work, copies[w - 1].get(), w);
-      work(this, 0);
-      for (auto& th : pool) th.join();
+      });
     }
     W_ = Wfd_;
     k_ = kfd_;
@@ -1103,20 +1100,12 @@ std::vector<IlqgResult<Model::NX, Model::NU>> solve_batch(
   const int gradient_threads = std::max(1, threads / std::max(1, n));
   threads = std::max(1, std::min(threads, n));
   static const std::vector<Vec<double, Model::NU>> none;
-  auto work = [&](int first) {
+  run_shares(threads, [&](int first) {
     IlqgSolver<Model> solver(model);
     solver.set_gradient_threads(gradient_threads);
     for (int i = first; i < n; i += threads)
       out[i] = solver.solve(problems[i], u_init.empty() ? none : u_init[i], s);
-  };
-  if (threads == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (int i = 0; i < threads; ++i) pool.emplace_back(work, i);
-    for (auto& th : pool) th.join();
-  }
+  });
   return out;
 }
 
