@@ -580,17 +580,13 @@ class IlqgCore {
     const auto dV = dV_;
     const int n = N_ * NU;
     const int workers = std::max(1, std::min(gradient_threads_, n));
-    if (workers == 1) {
-      for (int i = 0; i < n; ++i) G_[i / NU][i % NU] = weight_difference(i / NU, i % NU);
-    } else {
-      std::vector<std::unique_ptr<IlqgCore>> copies;
-      for (int w = 1; w < workers; ++w) copies.push_back(clone());
-      run_shares(workers, [&](int w) {
-        IlqgCore* c = w == 0 ? this : copies[w - 1].get();
-        for (int i = w; i < n; i += workers)
-          G_[i / NU][i % NU] = c->weight_difference(i / NU, i % NU);
-      });
-    }
+    std::vector<std::unique_ptr<IlqgCore>> copies;  // share 0 runs on this solver
+    for (int w = 1; w < workers; ++w) copies.push_back(clone());
+    run_shares(workers, [&](int w) {
+      IlqgCore* c = w == 0 ? this : copies[w - 1].get();
+      for (int i = w; i < n; i += workers)
+        G_[i / NU][i % NU] = c->weight_difference(i / NU, i % NU);
+    });
     W_ = Wfd_;
     k_ = kfd_;
     K_ = Kfd_;
