@@ -273,21 +273,34 @@ def test_controller_example_runs(prefix: Path, tmp_path: Path) -> None:
 
 
 # -- the CI gate ------------------------------------------------------------------------------
-def _gate(tmp_path: Path, loop_ns: float, bench_ns: float, allocations: int = 0) -> int:
+def _gate(
+    tmp_path: Path,
+    loop_ns: float,
+    bench_ns: float,
+    allocations: int = 0,
+    newton: float = 1.0,
+    paced: bool = True,
+) -> int:
     loop = {
         "cycles": 5000,
         "rate_hz": 1000.0,
+        "spin_us": 900.0,
         "scheduler": "SCHED_OTHER",
         "controllers": [
             {
                 "plant": "maccepa",
                 "step_ns": {"median": loop_ns},
+                "mean_newton_iterations": newton,
                 "allocations": allocations,
                 "errors": 0,
             }
         ],
     }
-    bench = {"plants": [{"plant": "maccepa", "step": {"median": bench_ns}}]}
+    row: dict[str, object] = {"plant": "maccepa", "step": {"median": 0.9 * bench_ns}}
+    bench: dict[str, object] = {"plants": [row]}
+    if paced:
+        row["paced"] = {"step": {"median": bench_ns}, "mean_newton_iterations": 1.0}
+        bench["paced"] = {"rate_hz": 1000.0, "spin_us": 900.0, "scheduler": "SCHED_OTHER"}
     (tmp_path / "loop.json").write_text(json.dumps(loop))
     (tmp_path / "bench.json").write_text(json.dumps(bench))
     script = ROOT / "examples" / "cpp_controller" / "compare_bench.py"
@@ -302,3 +315,5 @@ def test_compare_bench_gate(tmp_path: Path) -> None:
     assert _gate(tmp_path, 320.0, 281.0) == 1  # 13.9 % slower
     assert _gate(tmp_path, 240.0, 281.0) == 1  # 14.6 % faster: not the same work
     assert _gate(tmp_path, 281.0, 281.0, allocations=1) == 1
+    assert _gate(tmp_path, 281.0, 281.0, newton=1.5) == 1  # different work per step
+    assert _gate(tmp_path, 281.0, 281.0, paced=False) == 1  # no figure measured as the loop's

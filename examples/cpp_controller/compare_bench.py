@@ -3,8 +3,12 @@
     python examples/cpp_controller/compare_bench.py LOOP.json BENCH.json [--tolerance 0.10]
 
 LOOP.json is ``cpp_controller --json``'s report, BENCH.json ``impedance-transfer-bench-tracker
---json``'s. For each plant of the loop: the two step medians and their ratio (a table); exits 1
-where a ratio is further than the tolerance from 1, or where update() allocated or failed.
+--json --paced HZ``'s. For each plant of the loop: its step median against the benchmark's
+paced median (one step per period at the loop's rate and spin, timed by the same clock reads:
+the same measurement) and against the tight loop's (100,000 steps back to back, warm caches).
+Exits 1 where update() allocated or failed, where the two did different work (their mean
+Newton steps per update differ), or where the loop's median is further than the tolerance from
+the paced one.
 """
 
 from __future__ import annotations
@@ -22,18 +26,48 @@ def main() -> int:
     parser.add_argument("--tolerance", type=float, default=0.10, help="largest |ratio - 1|")
     args = parser.parse_args()
     loop = json.loads(args.loop.read_text())
-    bench = {p["plant"]: p for p in json.loads(args.bench.read_text())["plants"]}
-    print(f"control loop: {loop['cycles']} cycles at {loop['rate_hz']:.0f} Hz, {loop['scheduler']}")
-    print(f"{'plant':<16} {'loop median':>12} {'bench median':>13} {'ratio':>7} {'alloc':>6}")
+    report = json.loads(args.bench.read_text())
+    bench = {p["plant"]: p for p in report["plants"]}
+    paced = report.get("paced")
     failed = []
+    if paced is None:
+        failed.append("the benchmark ran without --paced: no step measured as the loop's")
+    elif (
+        abs(paced["rate_hz"] - loop["rate_hz"]) > 1e-9 * loop["rate_hz"]
+        or abs(paced["spin_us"] - loop["spin_us"]) > 0.5
+    ):
+        failed.append(
+            f"the benchmark paced at {paced['rate_hz']:g} Hz, spin {paced['spin_us']:g} us; "
+            f"the loop ran at {loop['rate_hz']:g} Hz, spin {loop['spin_us']:g} us"
+        )
+    print(
+        f"control loop: {loop['cycles']} cycles at {loop['rate_hz']:.0f} Hz, spin "
+        f"{loop['spin_us']:.0f} us, {loop['scheduler']}; benchmark paced: "
+        f"{paced['scheduler'] if paced else '-'}"
+    )
+    print(
+        f"{'plant':<16} {'loop':>8} {'paced':>8} {'ratio':>6} {'tight':>8} {'ratio':>6} "
+        f"{'newton loop / bench':>20} {'alloc':>6}"
+    )
     for c in loop["controllers"]:
         name = c["plant"]
-        if name not in bench:
-            failed.append(f"{name}: not in the benchmark's output")
+        if name not in bench or "paced" not in bench[name]:
+            failed.append(f"{name}: no paced figure in the benchmark's output")
             continue
-        mine, theirs = c["step_ns"]["median"], bench[name]["step"]["median"]
+        b = bench[name]
+        mine, theirs, tight = (
+            c["step_ns"]["median"],
+            b["paced"]["step"]["median"],
+            b["step"]["median"],
+        )
         ratio = mine / theirs
-        print(f"{name:<16} {mine:>10.0f} ns {theirs:>10.0f} ns {ratio:>7.3f} {c['allocations']:>6}")
+        nl, nb = c["mean_newton_iterations"], b["paced"]["mean_newton_iterations"]
+        print(
+            f"{name:<16} {mine:>8.0f} {theirs:>8.0f} {ratio:>6.3f} {tight:>8.0f} "
+            f"{mine / tight:>6.3f} {nl:>9.3f} / {nb:<9.3f} {c['allocations']:>6}"
+        )
+        if abs(nl - nb) > 0.01:
+            failed.append(f"{name}: {nl:.3f} Newton steps per update against {nb:.3f}")
         if abs(ratio - 1.0) > args.tolerance:
             failed.append(f"{name}: step median ratio {ratio:.3f} outside 1 +- {args.tolerance}")
         if c["allocations"] or c["errors"]:

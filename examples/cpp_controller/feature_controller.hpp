@@ -54,12 +54,14 @@ struct UpdateLog {
   std::vector<double> error;      // size x num_features, normalised target - phi
   std::vector<double> joint_lag;  // size x joints, (q - q0) / range of q0
   std::vector<unsigned> status;
-  long errors = 0;  // updates that returned ERROR
+  std::vector<int> newton;  // Newton steps of the equilibrium solve (the step's work)
+  long errors = 0;          // updates that returned ERROR
 
   void reserve(std::size_t n, int nf, int p) {
     capacity = n, num_features = nf, joints = p;
     time.assign(n, 0.0), step_ns.assign(n, 0.0), update_ns.assign(n, 0.0);
     error.assign(n * nf, 0.0), joint_lag.assign(n * p, 0.0), status.assign(n, 0u);
+    newton.assign(n, 0);
     size = dropped = 0;
     errors = 0;
   }
@@ -128,6 +130,7 @@ class FeatureTrackingController final : public ControllerInterface {
       log_.time[k] = time;
       log_.step_ns[k] = static_cast<double>(t1 - t0);
       log_.status[k] = status;
+      log_.newton[k] = info_.newton_iterations;
       for (int f = 0; f < NF; ++f) log_.error[k * NF + f] = info_.error[f];
       for (int j = 0; j < P; ++j) {
         const double span = ranges_.upper[j] - ranges_.lower[j];

@@ -324,8 +324,10 @@ int main(int argc, char** argv) {
     std::vector<double> update(L.update_ns.begin(), L.update_ns.begin() + L.size);
     std::vector<double> se(nf, 0.0), emax(nf, 0.0), lag(p, 0.0);
     long counted = 0, box = 0, rate_limited = 0, damped = 0, not_converged = 0;
+    double newton = 0;
     for (std::size_t k = 0; k < L.size; ++k) {
       const unsigned s = L.status[k];
+      newton += L.newton[k];
       box += (s & impedance_transfer::kTrackerBoxActive) != 0;
       rate_limited += (s & impedance_transfer::kTrackerRateLimited) != 0;
       damped += (s & impedance_transfer::kTrackerDamped) != 0;
@@ -341,6 +343,7 @@ int main(int argc, char** argv) {
     }
     for (int f = 0; f < nf; ++f) se[f] = counted ? std::sqrt(se[f] / counted) : NAN;
     for (int j = 0; j < p; ++j) lag[j] = counted ? std::sqrt(lag[j] / counted) : NAN;
+    if (L.size) newton /= static_cast<double>(L.size);
     const Percentiles Ps = percentiles(step), Pu = percentiles(update);
     total_allocations += e.allocations;
     total_errors += L.errors;
@@ -348,8 +351,10 @@ int main(int argc, char** argv) {
                 e.plant.c_str(), e.profile.c_str(), L.size, e.allocations, L.errors);
     row("  tracker step", Ps);
     row("  update()", Pu);
-    std::printf("  status: box active %ld, rate limited %ld, damped %ld, Newton unconverged %ld\n",
-                box, rate_limited, damped, not_converged);
+    std::printf(
+        "  status: box active %ld, rate limited %ld, damped %ld, Newton unconverged %ld; "
+        "mean Newton steps %.3f\n",
+        box, rate_limited, damped, not_converged, newton);
     std::printf("  normalised feature error after 0.5 s (RMSE / max):");
     for (int f = 0; f < nf; ++f)
       std::printf(" %s %.2e / %.2e", e.feature_names[f].c_str(), se[f], emax[f]);
@@ -365,8 +370,9 @@ int main(int argc, char** argv) {
       std::fprintf(jf,
                    ",\n   \"allocations\": %ld, \"errors\": %ld, \"status_counts\": "
                    "{\"box_active\": %ld, \"rate_limited\": %ld, \"damped\": %ld, "
-                   "\"not_converged\": %ld},\n   \"feature_rmse_normalised\": {",
-                   e.allocations, L.errors, box, rate_limited, damped, not_converged);
+                   "\"not_converged\": %ld}, \"mean_newton_iterations\": %.3f,\n"
+                   "   \"feature_rmse_normalised\": {",
+                   e.allocations, L.errors, box, rate_limited, damped, not_converged, newton);
       for (int f = 0; f < nf; ++f)
         std::fprintf(jf, "%s\"%s\": %.4e", f ? ", " : "", e.feature_names[f].c_str(), se[f]);
       std::fprintf(jf, "},\n   \"feature_max_error_normalised\": {");
