@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import arm
+from .. import _checks, arm
 from ..plants import REGISTRY, Plant
 from .engines import execute
 
@@ -64,13 +64,24 @@ STUDY_HORIZONS: tuple[StudyHorizon, ...] = (
 _FIELD_BETA, _FIELD_START, _FIELD_TARGET = 50.0, (0.0, 0.30), (0.0, 0.50)
 
 
+#: The bound on :func:`probe_commands`' ``steps``: ILQG's and ``simulate``'s horizon bound.
+MAX_PROBE_STEPS = 10**6
+
+
 def probe_commands(plant: Plant, steps: int, dt: float, seed: int = 0) -> NDArray[np.float64]:
     """A seeded command sequence over the plant's whole box, shape ``(steps, S)``.
 
     Each command is a sum of three sinusoids of random frequency (0.3-3 Hz), amplitude (5-15 %
     of the box) and phase around the box centre, with a step of 15 % of the box at a random
-    time, clipped to the box.
+    time, clipped to the box. ``steps`` is at most :data:`MAX_PROBE_STEPS` (the library's
+    horizon bound; ``(steps, S)`` doubles, 48 MB for the six-command arm).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``steps`` is not an integer in [1, :data:`MAX_PROBE_STEPS`].
     """
+    steps = _checks.integer("steps", steps, lo=1, hi=MAX_PROBE_STEPS)
     rng = np.random.default_rng(seed)
     lo, hi = plant.command_bounds
     t = dt * np.arange(steps)[:, None]

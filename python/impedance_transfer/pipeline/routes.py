@@ -213,6 +213,13 @@ def direct(
 # ---------------------------------------------------------------------------------------------
 
 
+def _size(name: str, value: Any, lo: int, hi: int) -> int:
+    """An integer setting in [lo, hi]; integral floats (a sweep's ``linspace`` value) too."""
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    return _checks.integer(name, value, lo=lo, hi=hi)
+
+
 @dataclass(frozen=True)
 class FeatureSettings:
     """Tracker use in the feature routes.
@@ -266,20 +273,18 @@ class FeatureSettings:
             raise ValueError(
                 f"start must be 'command_for', 'centre' or 'reachable', got {self.start!r}"
             )
-        if int(self.start_grid) != self.start_grid or self.start_grid < 3:
-            raise ValueError(f"start_grid must be an integer >= 3, got {self.start_grid!r}")
-        if int(self.substeps) != self.substeps or self.substeps < 1:
-            raise ValueError(f"substeps must be a positive integer, got {self.substeps!r}")
+        # Bounds (docs/reliability.md): start_grid ** S grid commands at most 10^5 for S = 2
+        # (Tracker.command_for bounds the larger S), settle_periods rows of targets.
+        _size("start_grid", self.start_grid, 3, 316)
+        _size("substeps", self.substeps, 1, 1000)
         if not (np.isfinite(self.gain) and 0 < self.gain <= 1):
             raise ValueError(f"gain must be in (0, 1], got {self.gain!r}")
-        if int(self.settle_periods) != self.settle_periods or self.settle_periods < 0:
-            raise ValueError(f"settle_periods must be >= 0, got {self.settle_periods!r}")
+        _size("settle_periods", self.settle_periods, 0, 10**6)
         if self.reseed_error is not None and not (
             np.isfinite(self.reseed_error) and self.reseed_error > 0
         ):
             raise ValueError(f"reseed_error must be positive or None, got {self.reseed_error!r}")
-        if int(self.reseed_refine) != self.reseed_refine or self.reseed_refine < 0:
-            raise ValueError(f"reseed_refine must be an integer >= 0, got {self.reseed_refine!r}")
+        _size("reseed_refine", self.reseed_refine, 0, 10**6)  # Tracker.command_for's bound
 
     @classmethod
     def for_arms(cls) -> FeatureSettings:

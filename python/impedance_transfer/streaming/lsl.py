@@ -34,6 +34,7 @@ except ImportError as e:  # pylsl is the optional extra [lsl]; only this module 
         "impedance_transfer.streaming.lsl needs pylsl: pip install 'impedance-transfer[lsl]'"
     ) from e
 
+from .. import _checks
 from ..emg.io import EmgRecording
 from .online import ChunkInfo, OnlinePipeline, StreamStatus
 
@@ -52,6 +53,14 @@ __all__ = [
 #: :func:`run_online` waits on an idle stream before it checks the stall timeout and the
 #: duration again, and adds no latency (a pull returns as soon as a sample arrives).
 PULL_TIMEOUT = 0.02
+
+#: The bound on a run's samples (``run_online``'s ``max_samples``, and ``duration`` times the
+#: stream's rate): every sample and output is kept, about 0.2 kB per sample for 8 channels
+#: with the features and commands of a six-command robot, so 2 GB at the bound.
+MAX_RUN_SAMPLES = 10**7
+
+#: The bound on :class:`EmgInlet`'s ``max_buflen`` [s].
+MAX_BUFLEN_S = 3600
 
 
 def _stream_info(name: str, stype: str, labels: Sequence[str], fs: float, source_id: str) -> Any:
@@ -95,7 +104,7 @@ class EmgInlet:
     resolve_timeout : float, optional
         Longest wait [s] for the stream to be found and opened.
     max_buflen : int, optional
-        Inlet buffer [s].
+        Inlet buffer [s], in [1, 3600] (liblsl holds that many seconds of samples).
 
     Raises
     ------
@@ -124,6 +133,7 @@ class EmgInlet:
         resolve_timeout: float = 5.0,
         max_buflen: int = 60,
     ) -> None:
+        max_buflen = _checks.integer("max_buflen", max_buflen, lo=1, hi=MAX_BUFLEN_S)
         terms = []
         if source_id is not None:
             terms.append(f"source_id='{source_id}'")
@@ -321,9 +331,10 @@ def run_online(
     outlet : ImpedanceOutlet, optional
         Where the outputs are published.
     max_samples : int, optional
-        Samples to consume.
+        Samples to consume, in [1, :data:`MAX_RUN_SAMPLES`]: the run keeps every sample and
+        output in memory.
     duration : float, optional
-        Wall-clock limit [s].
+        Wall-clock limit [s]; at most :data:`MAX_RUN_SAMPLES` samples of the stream.
     stall_timeout : float, optional
         A stream silent this long [s] ends the run (status stalled).
     pull_timeout : float, optional
@@ -341,6 +352,16 @@ def run_online(
     """
     if max_samples is None and duration is None:
         raise ValueError("give max_samples or duration, or the run could not end but by a stall")
+    if max_samples is not None:
+        max_samples = _checks.integer("max_samples", max_samples, lo=1, hi=MAX_RUN_SAMPLES)
+    if duration is not None:
+        d = _checks.real("duration", duration)
+        if not (d > 0 and d * inlet.fs <= MAX_RUN_SAMPLES):
+            raise ValueError(
+                f"duration must be > 0 and at most {MAX_RUN_SAMPLES} samples of the stream "
+                f"({MAX_RUN_SAMPLES / inlet.fs:g} s at {inlet.fs:g} Hz), got {duration!r}"
+            )
+        duration = d
     if not float(stall_timeout) > 0:
         raise ValueError(f"stall_timeout must be positive, got {stall_timeout!r}")
     if pipeline.channels != inlet.n_channels:
@@ -476,10 +497,14 @@ class ReplayOutlet:
         self.speed = float(speed)
         if not self.speed > 0:
             raise ValueError(f"speed must be positive, got {speed!r}")
-        self.chunk = int(chunk)
+        self.chunk = _checks.integer("chunk", chunk, lo=1, hi=max(1, rec.n_samples))
         self.drop = {int(i) for i in drop}
         self.nan_at = {int(i) for i in nan_at}
-        self.stop_after = rec.n_samples if stop_after is None else int(stop_after)
+        self.stop_after = (
+            rec.n_samples
+            if stop_after is None
+            else _checks.integer("stop_after", stop_after, lo=0, hi=rec.n_samples)
+        )
         self.wait_for_consumer = float(wait_for_consumer)
         self._outlet = pylsl.StreamOutlet(
             emg_stream_info(name, rec.channels, rec.fs, source_id),

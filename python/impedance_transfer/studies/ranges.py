@@ -13,6 +13,7 @@ import numpy as np
 
 from .. import plotting
 from ..plants import REGISTRY, Plant
+from .bounds import size
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +46,7 @@ def command_map(plant: Plant, grid: int) -> dict[str, Any]:
     plant : impedance_transfer.plants.Plant
         A plant with P = 1 and S = 2.
     grid : int
-        Points per command axis.
+        Points per command axis, in [2, 1000] (:data:`.bounds.SIZE_BOUNDS`).
 
     Returns
     -------
@@ -54,6 +55,7 @@ def command_map(plant: Plant, grid: int) -> dict[str, Any]:
         [N m/rad] of shape ``(grid, grid)`` (row i at u2[i]), and the axis "labels": what
         :func:`impedance_transfer.plotting.plot_command_maps` takes.
     """
+    grid = size("grid", grid)
     lo, hi = plant.command_bounds
     u1 = np.linspace(lo[0], hi[0], grid)
     u2 = np.linspace(lo[1], hi[1], grid)
@@ -89,8 +91,7 @@ def run(grid: int = 61) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     ValueError
         If ``grid`` is not an integer >= 2.
     """
-    if isinstance(grid, bool) or int(grid) != grid or grid < 2:
-        raise ValueError(f"grid must be an integer >= 2 (points per command axis), got {grid!r}")
+    grid = size("grid", grid)  # points per command axis, in [2, 1000]
     report: dict[str, Any] = {}
     maps = []
     for name, cls in REGISTRY.items():
@@ -184,6 +185,7 @@ def main(out: Path = Path("out"), grid: int = 61) -> dict[str, Any]:
     OSError
         If the folder or a file cannot be written.
     """
+    size("grid", grid)  # before any work: the maps come last
     report, maps = run(grid)
     print(table(report))
     paths = write(report, maps, out)

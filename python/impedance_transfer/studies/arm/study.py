@@ -52,6 +52,7 @@ from ...pipeline import (
 )
 from ...plants import HumanArm, Plant
 from ...reachable import ReachableFeatures, reachable_features
+from ..bounds import size
 from .calibration import calibrated_arms
 from .scoring import (
     compare_ellipses,
@@ -201,9 +202,7 @@ class ArmStudySettings:
             "warm_iterations",
             "reachable_samples",
         ):
-            v = getattr(self, name)
-            if int(v) != v or v < 1:
-                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+            size(name, getattr(self, name))  # studies.bounds.SIZE_BOUNDS
         if not (math.isfinite(self.alpha) and self.alpha < 0):
             raise ValueError(f"alpha must be negative (cost convention), got {self.alpha!r}")
         if self.learner not in METHODS:

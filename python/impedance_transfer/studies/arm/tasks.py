@@ -36,6 +36,7 @@ from ... import arm, ilqg
 from ...pipeline.task import Task
 from ...pipeline.task import command_noise as command_noise
 from ...plants import Plant
+from ..bounds import size
 
 __all__ = ["SUBSTEPS", "FieldReachingTask", "HittingTask2D", "command_noise", "start_states"]
 
@@ -187,8 +188,7 @@ class FieldReachingTask(Task):
             raise ValueError(f"beta must be finite and >= 0 [N/m], got {self.beta!r}")
         if len(self.weights) != 4 or not all(math.isfinite(w) and w > 0 for w in self.weights):
             raise ValueError(f"weights must be 4 positive values, got {self.weights!r}")
-        if int(self.rollouts) != self.rollouts or self.rollouts < 1:
-            raise ValueError(f"rollouts must be a positive integer, got {self.rollouts!r}")
+        size("rollouts", self.rollouts)  # studies.bounds.SIZE_BOUNDS
         for name in ("success_radius", "lateral_limit"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):

@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 from scipy import optimize
 
 from ...plants import HumanWrist, Integrator, Plant
+from ..bounds import size
 
 __all__ = [
     "DEFAULT_BOUNDS",
@@ -228,6 +229,7 @@ class IdentificationSettings:
             If ``free`` is empty, names an unknown parameter or one twice, a bound is not
             lower < upper, or ``weight_qdot`` is negative.
         """
+        size("max_nfev", self.max_nfev)  # studies.bounds.SIZE_BOUNDS
         if not self.free:
             raise ValueError("free is empty: nothing to identify")
         for n in self.free:

@@ -50,6 +50,7 @@ from ...pipeline import (
 )
 from ...plants import EdinburghSEA, Plant
 from ...plotting import plot_fig9
+from ..bounds import size
 from .identification import Identification, IdentificationSettings, Segment, identify_wrist
 from .preprocessing import (
     AlignedTrial,
@@ -181,10 +182,7 @@ class HumanHittingSettings:
         ValueError
             If a setting is out of range or unknown.
         """
-        if int(self.mwal_iterations) != self.mwal_iterations or self.mwal_iterations < 1:
-            raise ValueError(
-                f"mwal_iterations must be a positive integer, got {self.mwal_iterations!r}"
-            )
+        size("mwal_iterations", self.mwal_iterations)  # studies.bounds.SIZE_BOUNDS
         if not (self.mwal_alpha > 0 and math.isfinite(self.mwal_alpha)):
             raise ValueError(
                 f"mwal_alpha must be > 0: it is the reward-convention rate (Sec. IV-C: +300), "

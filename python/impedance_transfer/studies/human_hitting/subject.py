@@ -39,6 +39,7 @@ from ... import ilqg
 from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist, Plant
+from ..bounds import size
 
 __all__ = [
     "SubjectParams",
@@ -165,8 +166,7 @@ class SyntheticSettings:
         w = np.asarray(self.weights, dtype=float)
         if w.shape != (3,) or np.any(w <= 0) or not np.all(np.isfinite(w)):
             raise ValueError(f"weights must be 3 positive numbers, got {self.weights!r}")
-        if self.trials_per_start < 1:
-            raise ValueError(f"trials_per_start must be >= 1, got {self.trials_per_start!r}")
+        size("trials_per_start", self.trials_per_start)  # studies.bounds.SIZE_BOUNDS
         if not self.start_positions_deg:
             raise ValueError("start_positions_deg is empty")
         r = self.fs * self.control_dt

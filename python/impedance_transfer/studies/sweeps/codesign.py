@@ -36,6 +36,7 @@ from ...hitting import HittingTask, hitting_values, solve_hitting
 from ...mwal import Demonstrations, MWALSettings, mwal
 from ...pipeline import feature, inverse_optimal, score
 from ...plants import EdinburghSEA, Maccepa, Plant
+from ..bounds import size
 from ..table1 import REGIME_DEFAULTS, Table1Settings, ilqg_forward, start_states
 from ..table1.calibration import calibrated_robots
 from ..table1.expert import expert_for
@@ -133,6 +134,12 @@ def expert_setup(
     ValueError
         If the regime is unknown.
     """
+    for name, v in (
+        ("n_demonstrations", n_demonstrations),
+        ("n_evaluation", n_evaluation),
+        ("mwal_iterations", mwal_iterations),
+    ):
+        size(name, v)  # studies.bounds.SIZE_BOUNDS, before any solve
     task = HittingTask()
     ils = Table1Settings().ilqg_settings()  # the study's ILQG tolerance
     w_true = np.asarray(task.weights, dtype=float)
@@ -239,10 +246,10 @@ def design_task(
     st = expert_setup(
         expert,
         int(seed),
-        int(n_demonstrations),
-        int(n_evaluation),
+        size("n_demonstrations", n_demonstrations),
+        size("n_evaluation", n_evaluation),
         None if alpha is None else float(alpha),
-        int(mwal_iterations),
+        size("mwal_iterations", mwal_iterations),
     )
     params = _design(robot, st.robots[robot], scale or {}, values or {})
     plant = _CLASSES[robot](**params)

@@ -30,6 +30,7 @@ from ...mwal import MWALSettings, weight_error
 from ...pipeline import demonstrate, learn_weights
 from ...plants import HumanArm
 from ..arm.tasks import FieldReachingTask, HittingTask2D
+from ..bounds import size
 
 __all__ = ["identification_task", "markdown", "report", "summarise"]
 
@@ -83,6 +84,13 @@ def identification_task(
     ValueError
         If ``task`` is unknown or a setting is invalid.
     """
+    for name, v in (
+        ("n_demonstrations", n_demonstrations),
+        ("demo_iterations", demo_iterations),
+        ("mwal_iterations", mwal_iterations),
+        ("warm_iterations", warm_iterations),
+    ):
+        size(name, v)  # studies.bounds.SIZE_BOUNDS, before any solve
     tasks = {"hitting": HittingTask2D, "field": FieldReachingTask}
     if task not in tasks:
         raise ValueError(f"task must be one of {sorted(tasks)}, got {task!r}")

@@ -32,6 +32,7 @@ from scipy.optimize import brentq
 
 from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist, Plant
+from ..bounds import size
 from ..table1 import PAPER
 from ..table1.expert import PAPER_EXPERT_COST, start_grid
 from .robustness import CELLS, table1_task
@@ -216,6 +217,7 @@ def behaviour(
     ValueError
         If a change is invalid.
     """
+    n_starts = size("n_starts", n_starts)  # studies.bounds.SIZE_BOUNDS
     wrist, task = _plant_and_task(changes or {})
     X0 = start_grid(start_deg, n_starts)
     w = np.asarray(task.weights, dtype=float)
@@ -348,6 +350,7 @@ def fit_single(
     """
     if table1 not in ("full", "quick", "none"):
         raise ValueError(f"table1 must be 'full', 'quick' or 'none', got {table1!r}")
+    n_scan, n_starts = size("n_scan", n_scan), size("n_starts", n_starts)
     p = PARAMETERS[parameter] if parameter in PARAMETERS else None
     if p is None:
         raise ValueError(f"unknown parameter {parameter!r}; known: {sorted(PARAMETERS)}")
@@ -434,6 +437,8 @@ def fit_pair(
         raise ValueError(f"pair must be two different names of {sorted(PARAMETERS)}, got {pair!r}")
     if table1 not in ("full", "quick", "none"):
         raise ValueError(f"table1 must be 'full', 'quick' or 'none', got {table1!r}")
+    n_first, n_scan = size("n_first", n_first), size("n_scan", n_scan)
+    n_starts = size("n_starts", n_starts)
     a, b = sorted(pair, key=lambda n: PARAMETERS[n].steps_of is None)  # discrete one first
     pa, pb = PARAMETERS[a], PARAMETERS[b]
     contour: list[dict[str, float]] = []
@@ -516,6 +521,8 @@ def parameter_off_task(
     ValueError
         If the kind is unknown or its arguments are missing or invalid.
     """
+    for name, count in (("n_starts", n_starts), ("n_scan", n_scan), ("n_first", n_first)):
+        size(name, count)  # studies.bounds.SIZE_BOUNDS, before any solve
     if kind == "scan":
         if parameter not in PARAMETERS:
             raise ValueError(f"scan needs a parameter of {sorted(PARAMETERS)}, got {parameter!r}")

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ...hitting import HittingTask
+from ..bounds import size
 from ..table1 import PAPER, Table1Settings
 from ..table1 import run as run_table1
 
@@ -212,7 +213,7 @@ def table1_task(
         ("mwal_iterations", mwal_iterations),
     ):
         if v is not None:
-            kw[name] = int(v)
+            kw[name] = size(name, v)  # studies.bounds.SIZE_BOUNDS
     s = Table1Settings.quick(**kw) if quick else Table1Settings(**kw)
     res = run_table1(s)
     sm = res.summary

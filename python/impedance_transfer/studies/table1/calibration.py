@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 from scipy.optimize import minimize
 
 from ...plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
+from ..bounds import size
 
 __all__ = [
     "CapabilityTargets",
@@ -242,8 +243,7 @@ def calibrate_maccepa(
     """
     if criterion not in MACCEPA_CRITERIA:
         raise ValueError(f"criterion must be one of {MACCEPA_CRITERIA}, got {criterion!r}")
-    if int(grid) != grid or grid < 3:
-        raise ValueError(f"grid must be an integer >= 3, got {grid!r}")
+    size("grid", grid, bound="calibration_grid")  # studies.bounds.SIZE_BOUNDS
     e = HumanWrist() if expert is None and criterion == "torque" else expert
     t = capability_targets(e) if targets is None else targets
     if not (np.isfinite(t.k_max) and t.k_max > 0):
@@ -299,6 +299,13 @@ class SEAFitSettings:
     xatol: float = 1e-6
     fatol: float = 1e-14
     max_evaluations: int = 4000
+
+    def __post_init__(self) -> None:
+        size("max_evaluations", self.max_evaluations)  # studies.bounds.SIZE_BOUNDS
+        if not isinstance(self.grids, (tuple, list)) or not self.grids:
+            raise ValueError(f"grids must be a non-empty tuple of integers, got {self.grids!r}")
+        for g in self.grids:
+            size("grids", g, bound="fit_grid")
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,7 @@ from scipy.optimize import brentq
 from ... import ilqg
 from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist, Plant
+from ..bounds import size
 
 #: The regimes ``expert_for`` knows.
 EXPERT_REGIMES = ("printed", "paper_cost")
@@ -177,14 +178,16 @@ def start_grid(start_deg: tuple[float, float] = (-20.0, 0.0), n: int = 21) -> ND
     start_deg : tuple of float, optional
         (low, high) [deg].
     n : int, optional
-        Number of start states.
+        Number of start states, in [1, 1000] (the bound of ``n_starts``,
+        :data:`..bounds.SIZE_BOUNDS`).
 
     Returns
     -------
     numpy.ndarray
         (q [rad], qdot = 0), shape ``(n, 2)``.
     """
-    q = np.deg2rad(np.linspace(float(start_deg[0]), float(start_deg[1]), int(n)))
+    n = size("n", n, bound="n_starts")
+    q = np.deg2rad(np.linspace(float(start_deg[0]), float(start_deg[1]), n))
     return np.stack([q, np.zeros_like(q)], axis=1)
 
 

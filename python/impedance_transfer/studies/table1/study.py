@@ -62,6 +62,7 @@ from ...pipeline import (
 )
 from ...plants import Plant
 from ...plotting import plot_fig5, plot_fig6
+from ..bounds import size
 from .calibration import MACCEPA_CRITERIA, calibrated_robots
 from .expert import EXPERT_REGIMES, expert_for
 
@@ -222,9 +223,7 @@ class Table1Settings:
         if self.expert not in EXPERT_REGIMES:
             raise ValueError(f"expert must be one of {EXPERT_REGIMES}, got {self.expert!r}")
         for name in ("n_demonstrations", "n_evaluation", "mwal_iterations"):
-            v = getattr(self, name)
-            if int(v) != v or v < 1:
-                raise ValueError(f"{name} must be a positive integer, got {v!r}")
+            size(name, getattr(self, name))  # studies.bounds.SIZE_BOUNDS
         if self.resolved("maccepa_calibration") not in MACCEPA_CRITERIA:
             raise ValueError(
                 f"maccepa_calibration must be one of {MACCEPA_CRITERIA}, got "

@@ -40,6 +40,7 @@ from tqdm import tqdm
 from ... import emg, plants, plotting
 from ...emg import Normaliser
 from ...tracker import Tracker, TrackerSettings, TrackerStatus
+from ..bounds import size
 from .metrics import aligned_rmse, reachable_distance, spike_match, tracking_lag, tracking_rmse
 
 log = logging.getLogger(__name__)
@@ -116,8 +117,7 @@ class TeleopSettings:
                 raise ValueError(f"{n} must be positive and finite, got {getattr(self, n)!r}")
         if not float(self.skip) >= 0:
             raise ValueError(f"skip must be >= 0 [s], got {self.skip!r}")
-        if int(self.reach_grid) < 2:
-            raise ValueError(f"reach_grid must be >= 2 points per command, got {self.reach_grid!r}")
+        size("reach_grid", self.reach_grid)  # points per command; studies.bounds.SIZE_BOUNDS
         if not self.robots:
             raise ValueError("robots must name at least one robot")
         for r in self.robots:
