@@ -2,7 +2,8 @@
 bound, exception types, overflow for finite input, errors that name the argument, the bound
 C++ tracker's casts, values inside otherwise valid files, and the command line. The fuzz
 campaign's generators (``tools/fuzz_cases.py``: ``t_sizes``, ``t_exception_types``,
-``t_overflow``, ``t_named``, ``t_core``, ``t_reader_values``, ``t_cli``) draw many more of each.
+``t_overflow``, ``t_named``, ``t_core``, ``t_reader_values``, ``t_cli``, ``t_study_sizes``) draw
+many more of each.
 """
 
 from __future__ import annotations
@@ -117,6 +118,72 @@ def test_biopatrec_repetitions_are_bounded(tmp_path):
     scipy.io.savemat(p, {"recSession": {**session, "nR": 3.0, "cT": 1e-9, "rT": 0.0}})
     with pytest.raises(RecordingError, match=r"rep\.mat: recSession\.cT = 1e-09"):
         emg_io.read_biopatrec(p)
+
+
+# -- the studies' sizes and the other size arguments outside the core ----------------------
+def _raises_at_once(fn, match, exc=ValueError):
+    t0 = time.perf_counter()
+    with pytest.raises(exc, match=match):
+        fn()
+    assert time.perf_counter() - t0 < 1.0  # checked before any solve
+
+
+def test_study_settings_are_bounded():
+    from impedance_transfer.studies.arm.study import ArmStudySettings
+    from impedance_transfer.studies.bounds import SIZE_BOUNDS
+    from impedance_transfer.studies.table1 import Table1Settings
+
+    Table1Settings(n_demonstrations=1000, mwal_iterations=10**5).validate()
+    Table1Settings(n_evaluation=8.0).validate()  # a sweep's integral float
+    with pytest.raises(ValueError, match=r"n_demonstrations must be an integer in \[1, 1000\]"):
+        Table1Settings(n_demonstrations=1001).validate()
+    with pytest.raises(TypeError, match="mwal_iterations must be an integer, got inf"):
+        ArmStudySettings(mwal_iterations=math.inf).validate()
+    with pytest.raises(ValueError, match=r"reachable_samples must be an integer in \[1, 100000\]"):
+        ArmStudySettings(reachable_samples=10**6).validate()
+    assert SIZE_BOUNDS["demo_iterations"][1] == 10**5  # ILQG's max_iterations bound
+
+
+def test_study_functions_check_their_sizes_before_the_study():
+    from impedance_transfer.studies import ranges
+    from impedance_transfer.studies.sweeps import ioc, parameter_off, robustness
+
+    _raises_at_once(lambda: ranges.run(10**5), r"grid must be an integer in \[2, 1000\]")
+    _raises_at_once(lambda: ranges.command_map(it.Maccepa(), 1001), r"grid .*got 1001")
+    _raises_at_once(lambda: ioc.identification_task(n_demonstrations=10**12), "n_demonstrations")
+    _raises_at_once(lambda: robustness.table1_task(mwal_iterations=10**6), "mwal_iterations")
+    _raises_at_once(lambda: parameter_off.fit_single("T", n_scan=1), r"n_scan .*\[2, 1000\]")
+    _raises_at_once(lambda: parameter_off.behaviour({}, n_starts="5"), "n_starts", TypeError)
+
+
+def test_probe_commands_and_route_settings_are_bounded():
+    from impedance_transfer.mujoco.compare import MAX_PROBE_STEPS, probe_commands
+    from impedance_transfer.pipeline.routes import FeatureSettings
+
+    assert probe_commands(it.Maccepa(), 10, 1e-3).shape == (10, 2)
+    _raises_at_once(
+        lambda: probe_commands(it.Maccepa(), MAX_PROBE_STEPS + 1, 1e-3),
+        r"steps must be an integer in \[1, 1000000\]",
+    )
+    with pytest.raises(ValueError, match=r"settle_periods must be an integer in \[0, 1000000\]"):
+        FeatureSettings(settle_periods=10**9)
+    assert FeatureSettings(start_grid=21.0).start_grid == 21.0
+
+
+def test_lsl_reader_sizes_are_bounded():
+    lsl = pytest.importorskip("impedance_transfer.streaming.lsl", reason="pylsl is not installed")
+
+    class Inlet:
+        fs, n_channels, query = 2000.0, 2, "stub"
+
+    _raises_at_once(
+        lambda: lsl.run_online(Inlet(), None, max_samples=lsl.MAX_RUN_SAMPLES + 1),
+        r"max_samples must be an integer in \[1, 10000000\]",
+    )
+    _raises_at_once(
+        lambda: lsl.run_online(Inlet(), None, duration=1e6), r"duration .*5000 s at 2000 Hz"
+    )
+    _raises_at_once(lambda: lsl.EmgInlet(name="x", max_buflen=10**6), "max_buflen")
 
 
 # -- exception types: ValueError / TypeError (or their documented subclasses) -----------------

@@ -1143,6 +1143,249 @@ def t_sizes(src: Source) -> Call:
     )
 
 
+#: The studies' size bounds (impedance_transfer.studies.bounds.SIZE_BOUNDS) and the bounds of
+#: the other size arguments outside the library's core, as documented.
+STUDY_SIZE_BOUNDS: dict[str, tuple[int, int]] = {
+    "n_demonstrations": (1, 1000),
+    "n_evaluation": (1, 1000),
+    "mwal_iterations": (1, 10**5),
+    "demo_iterations": (1, 10**5),
+    "warm_iterations": (1, 10**5),
+    "reachable_samples": (1, 10**5),
+    "rollouts": (1, 10**4),
+    "n_starts": (1, 1000),
+    "n_scan": (2, 1000),
+    "n_first": (2, 1000),
+    "trials_per_start": (1, 1000),
+    "max_nfev": (1, 10**5),
+    "max_evaluations": (1, 10**6),
+    "reach_grid": (2, 1000),
+    "grid": (2, 1000),
+    "calibration_grid": (3, 201),
+    "fit_grid": (2, 100),
+    "start_grid": (3, 316),
+    "substeps": (1, 1000),
+    "settle_periods": (0, 10**6),
+    "reseed_refine": (0, 10**6),
+    "probe_steps": (1, 10**6),
+    "max_samples": (1, 10**7),
+    "max_buflen": (1, 3600),
+}
+
+
+def _study_size(src: Source, bound: str, cheap: bool) -> tuple[Any, bool]:
+    """A size for the setting with ``bound``: (value, invalid?). ``cheap``: a valid value may be
+    drawn (the call does no work with it); otherwise only values that must raise at once."""
+    lo, hi = STUDY_SIZE_BOUNDS[bound]
+    past = (hi + 1, 10 * hi, 10**12, 10**30, lo - 1, -1, 2.5, math.inf, math.nan, "5", None)
+    v = src.pick(((lo, hi, (lo + hi) // 2, float(hi)) + past) if cheap else past)
+    ok = isinstance(v, (int, float)) and not isinstance(v, bool) and float(v).is_integer()
+    return v, not (ok and lo <= v <= hi)
+
+
+def t_study_sizes(src: Source) -> Call:
+    """The size settings of the studies and of the functions outside the core (MuJoCo's probe,
+    the LSL reader, the routes' settings): at their bound (where a valid call does no work)
+    and past it, with floats, infinities and non-numbers."""
+    from impedance_transfer.pipeline.routes import FeatureSettings
+    from impedance_transfer.studies import ranges
+    from impedance_transfer.studies.arm.study import ArmStudySettings
+    from impedance_transfer.studies.arm.tasks import FieldReachingTask
+    from impedance_transfer.studies.human_hitting.identification import IdentificationSettings
+    from impedance_transfer.studies.human_hitting.study import HumanHittingSettings
+    from impedance_transfer.studies.human_hitting.subject import SyntheticSettings
+    from impedance_transfer.studies.sweeps import codesign, ioc, parameter_off, robustness
+    from impedance_transfer.studies.table1 import Table1Settings
+    from impedance_transfer.studies.table1 import calibration as cal
+    from impedance_transfer.studies.table1.expert import start_grid
+    from impedance_transfer.studies.teleoperation.study import TeleopSettings
+
+    kind = src.int(0, 7)
+    if kind == 0:  # the settings classes: a valid value at the bound is cheap (no study runs)
+        cls, names = src.pick(
+            (
+                (Table1Settings, ("n_demonstrations", "n_evaluation", "mwal_iterations")),
+                (
+                    ArmStudySettings,
+                    (
+                        "n_demonstrations",
+                        "n_evaluation",
+                        "mwal_iterations",
+                        "demo_iterations",
+                        "warm_iterations",
+                        "reachable_samples",
+                    ),
+                ),
+                (HumanHittingSettings, ("mwal_iterations",)),
+                (SyntheticSettings, ("trials_per_start",)),
+                (IdentificationSettings, ("max_nfev",)),
+            )
+        )
+        name = src.pick(names)
+        v, invalid = _study_size(src, name, cheap=True)
+
+        def settings() -> Any:
+            obj = cls(**{name: v})
+            obj.validate()
+            return getattr(obj, name)
+
+        return Call(f"study_sizes.{cls.__name__}", settings, (name,), invalid, what=f"{v!r}")
+    if kind == 1:  # settings checked on construction
+        cls, name, bound = src.pick(
+            (
+                (TeleopSettings, "reach_grid", "reach_grid"),
+                (FieldReachingTask, "rollouts", "rollouts"),
+                (cal.SEAFitSettings, "max_evaluations", "max_evaluations"),
+                (FeatureSettings, "start_grid", "start_grid"),
+                (FeatureSettings, "substeps", "substeps"),
+                (FeatureSettings, "settle_periods", "settle_periods"),
+                (FeatureSettings, "reseed_refine", "reseed_refine"),
+            )
+        )
+        v, invalid = _study_size(src, bound, cheap=True)
+        return Call(
+            f"study_sizes.{cls.__name__}",
+            lambda: getattr(cls(**{name: v}), name),
+            (name,),
+            invalid,
+            what=f"{v!r}",
+        )
+    if kind == 2:  # SEAFitSettings.grids: each grid
+        v, invalid = _study_size(src, "fit_grid", cheap=True)
+        return Call(
+            "study_sizes.SEAFitSettings",
+            lambda: cal.SEAFitSettings(grids=(7, v)).grids,
+            ("grids",),
+            invalid,
+            what=f"{v!r}",
+        )
+    if kind == 3:  # grids of functions: a valid call runs the work, so only invalid values
+        which = src.pick(("run", "command_map", "main", "calibrate_maccepa", "start_grid"))
+        bound = {"calibrate_maccepa": "calibration_grid", "start_grid": "n_starts"}.get(
+            which, "grid"
+        )
+        v, invalid = _study_size(src, bound, cheap=which == "start_grid")
+        fns: dict[str, Callable[[], Any]] = {
+            "run": lambda: ranges.run(v),
+            "command_map": lambda: ranges.command_map(plant("maccepa"), v),
+            "main": lambda: ranges.main(_tmpdir() / "ranges", v),  # raises before writing
+            "calibrate_maccepa": lambda: cal.calibrate_maccepa(grid=v),
+            "start_grid": lambda: start_grid((-20.0, 0.0), v).shape,
+        }
+        names = ("n",) if which == "start_grid" else ("grid",)
+        return Call(f"study_sizes.{which}", fns[which], names, invalid, what=f"{v!r}")
+    if kind == 4:  # the sweeps' study functions (only invalid values: a valid one runs a study)
+        which = src.pick(
+            (
+                ("ioc", ("n_demonstrations", "demo_iterations", "mwal_iterations")),
+                ("ioc", ("warm_iterations",)),
+                ("robustness", ("n_demonstrations", "n_evaluation", "mwal_iterations")),
+                ("codesign_expert", ("n_demonstrations", "n_evaluation", "mwal_iterations")),
+                ("codesign_design", ("n_demonstrations", "n_evaluation", "mwal_iterations")),
+                ("behaviour", ("n_starts",)),
+                ("fit_single", ("n_scan", "n_starts")),
+                ("fit_pair", ("n_first", "n_scan", "n_starts")),
+                ("parameter_off_task", ("n_starts", "n_scan", "n_first")),
+            )
+        )
+        fn_name, names = which
+        name = src.pick(names)
+        v, invalid = _study_size(src, name, cheap=False)
+        if v is None and fn_name == "robustness":  # None is its default: the whole study
+            v = "5"
+        kw = {name: v}
+        fns = {
+            "ioc": lambda: ioc.identification_task(**kw),
+            "robustness": lambda: robustness.table1_task(**kw),
+            "codesign_expert": lambda: codesign.expert_setup(**kw),
+            "codesign_design": lambda: codesign.design_task(robot="maccepa", **kw),
+            "behaviour": lambda: parameter_off.behaviour({}, **kw),
+            "fit_single": lambda: parameter_off.fit_single("T", **kw),
+            "fit_pair": lambda: parameter_off.fit_pair(("T", "dt"), **kw),
+            "parameter_off_task": lambda: parameter_off.parameter_off_task(
+                "scan", parameter="T", factor=1.0, **kw
+            ),
+        }
+        return Call(f"study_sizes.{fn_name}", fns[fn_name], (name,), invalid, what=f"{v!r}")
+    if kind == 5:  # MuJoCo's probe commands (valid sizes: a seeded array, cheap up to 10^6)
+        from impedance_transfer.mujoco.compare import probe_commands
+
+        v, invalid = _study_size(src, "probe_steps", cheap=True)
+        p = plant(src.pick(("maccepa", "coupled_vsa_arm")))
+        return Call(
+            "study_sizes.probe_commands",
+            lambda: probe_commands(p, v, 1e-3).shape,
+            ("steps",),
+            invalid,
+            what=f"{v!r}",
+        )
+    try:
+        from impedance_transfer.streaming import lsl
+    except ImportError:  # pylsl missing: the reader's bound is not reachable
+        v, invalid = _study_size(src, "n_starts", cheap=True)
+        return Call("study_sizes.start_grid", lambda: start_grid((-20.0, 0.0), v).shape, ("n",),
+                    invalid, what=f"{v!r}")  # fmt: skip
+    if kind == 6:  # run_online: max_samples and duration, checked before the stream is read
+        inlet = _StubInlet()
+        if src.coin(0.5):
+            v, invalid = _study_size(src, "max_samples", cheap=False)
+            return Call(
+                "study_sizes.run_online",
+                lambda: lsl.run_online(inlet, None, max_samples=v),  # type: ignore[arg-type]
+                ("max_samples",),
+                True,
+                what=f"max_samples = {v!r}",
+            )
+        d = src.pick((1e7 / inlet.fs + 1.0, 1e12, math.inf, math.nan, -1.0, 0.0, "5", None))
+        return Call(
+            "study_sizes.run_online",
+            lambda: lsl.run_online(inlet, None, duration=d),  # type: ignore[arg-type]
+            ("duration", "max_samples"),
+            True,
+            what=f"duration = {d!r}",
+        )
+    # EmgInlet's buffer and ReplayOutlet's chunk and stop_after, checked before LSL is touched
+    which = src.pick(("max_buflen", "chunk", "stop_after"))
+    if which == "max_buflen":
+        v, _ = _study_size(src, "max_buflen", cheap=False)
+        return Call(
+            "study_sizes.EmgInlet",
+            lambda: lsl.EmgInlet(source_id="fuzz-none", max_buflen=v, resolve_timeout=0.01),
+            ("max_buflen",),
+            True,
+            what=f"{v!r}",
+        )
+    rec = _emg_recording()
+    n = rec.n_samples
+    v = src.pick(
+        (n + 1, 10 * n, 10**12, -1, 2.5, math.inf, "5") + ((0,) if which == "chunk" else ())
+    )
+    return Call(
+        "study_sizes.ReplayOutlet",
+        lambda: lsl.ReplayOutlet(rec, name="fuzz", source_id="fuzz", **{which: v}),
+        (which,),
+        True,
+        what=f"{which} = {v!r}",
+    )
+
+
+class _StubInlet:
+    """What run_online reads of an inlet before its first pull (the bounds are checked first)."""
+
+    fs = 2000.0
+    n_channels = 2
+    query = "fuzz"
+
+
+def _emg_recording() -> Any:
+    from impedance_transfer.emg.io import EmgRecording
+
+    key = "study_sizes:emg"
+    if key not in _EMG:
+        _EMG[key] = EmgRecording(data=np.zeros((200, 2)), fs=2000.0, channels=("f", "e"))
+    return _EMG[key]
+
+
 def _reachable(name: str) -> Any:
     from impedance_transfer.reachable import reachable_features
 
@@ -1864,12 +2107,18 @@ TARGETS: tuple[tuple[str, float, Callable[[Source], Call]], ...] = (
     ("core", 5, t_core),
     ("reader_values", 3, t_reader_values),
     ("cli", 0.6, t_cli),
+    ("study_sizes", 1.5, t_study_sizes),
 )
 
 
 def draw_call(src: Source) -> Call:
-    """One call, its target drawn by the weights of :data:`TARGETS`."""
-    w = np.array([t[1] for t in TARGETS])
+    """One call, its target drawn by the weights of :data:`TARGETS` (only the generators named
+    in the environment's ``IT_FUZZ_ONLY``, comma-separated, where it is set)."""
+    only = {n for n in os.environ.get("IT_FUZZ_ONLY", "").split(",") if n}
+    targets = [t for t in TARGETS if not only or t[0] in only]
+    if not targets:
+        raise ValueError(f"IT_FUZZ_ONLY names no generator: {sorted(only)}")
+    w = np.array([t[1] for t in targets])
     u = src.unit() * w.sum()
     i = int(np.searchsorted(np.cumsum(w), u, side="right"))
-    return TARGETS[min(i, len(TARGETS) - 1)][2](src)
+    return targets[min(i, len(targets) - 1)][2](src)
