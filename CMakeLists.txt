@@ -106,7 +106,7 @@ if(IT_BUILD_PYTHON)
   # Longest compiles first, so that two cores stay busy to the end of a cold build; the
   # tracker first also in the link (IT_GROUPED_BINDINGS below).
   set(IT_BINDING_SOURCES tracker.cpp plants.cpp ilqg_arms.cpp dynamics.cpp ilqg.cpp ilqg_servo.cpp
-                         module.cpp)
+                         open_loop.cpp module.cpp)
   list(TRANSFORM IT_BINDING_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/)
   file(GLOB IT_BINDING_FOUND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   foreach(src ${IT_BINDING_FOUND})

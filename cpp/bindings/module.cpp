@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   impedance_transfer::bindings::bind_dynamics(m);
   impedance_transfer::bindings::bind_ilqg(m);
   impedance_transfer::bindings::bind_tracker(m);
+  impedance_transfer::bindings::bind_open_loop(m);
 }

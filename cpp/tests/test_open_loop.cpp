@@ -250,6 +250,12 @@ void check_errors() {
           solve_open_loop(m, Vec<double, 2>(0, 0), s, {}, RowMatrix(), 1);
         }),
         "negative max_iterations accepted");
+  CHECK(throws([&] {
+          OpenLoopSpec s = pendulum_spec(10);
+          s.cost_tolerance = -1;
+          solve_open_loop(m, Vec<double, 2>(0, 0), s, {}, RowMatrix(), 1);
+        }),
+        "negative cost_tolerance accepted");
 }
 
 }  // namespace

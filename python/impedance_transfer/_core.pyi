@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BasisKind', 'CostBasis', 'CoupledVsaArm', 'CoupledVsaArmDynamics', 'CoupledVsaArmParams', 'CoupledVsaArmServoDynamics', 'CoupledVsaArmTracker', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HandForceField', 'HumanArm', 'HumanArmDynamics', 'HumanArmParams', 'HumanArmTracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'KktColumns', 'KktExpansion', 'MAX_SERVO_ALPHA', 'Maccepa', 'MaccepaArm', 'MaccepaArmDynamics', 'MaccepaArmParams', 'MaccepaArmServoDynamics', 'MaccepaArmTracker', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveArm', 'QbMoveArmDynamics', 'QbMoveArmParams', 'QbMoveArmServoDynamics', 'QbMoveArmTracker', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TRACKER_MAX_GAIN', 'TRACKER_MAX_NORMALISED_ERROR', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve', 'kkt_expansion']
+__all__: list[str] = ['BasisKind', 'CostBasis', 'CoupledVsaArm', 'CoupledVsaArmDynamics', 'CoupledVsaArmParams', 'CoupledVsaArmServoDynamics', 'CoupledVsaArmTracker', 'EdinburghSEA', 'EdinburghSEADynamics', 'EdinburghSEAParams', 'EdinburghSEAServoDynamics', 'EdinburghSEATracker', 'EquilibriumResult', 'HandForceField', 'HumanArm', 'HumanArmDynamics', 'HumanArmParams', 'HumanArmTracker', 'HumanWrist', 'HumanWristDynamics', 'HumanWristParams', 'HumanWristTracker', 'IdealVSA', 'IdealVSA2', 'IdealVSA2Dynamics', 'IdealVSA2Params', 'IdealVSA2Tracker', 'IdealVSADynamics', 'IdealVSAParams', 'IdealVSAServoDynamics', 'IdealVSATracker', 'IlqgHistory', 'IlqgProblemSpec', 'IlqgResult', 'IlqgSettings', 'IlqgStatus', 'ImpedanceResult', 'Integrator', 'KktColumns', 'KktExpansion', 'MAX_SERVO_ALPHA', 'Maccepa', 'MaccepaArm', 'MaccepaArmDynamics', 'MaccepaArmParams', 'MaccepaArmServoDynamics', 'MaccepaArmTracker', 'MaccepaDynamics', 'MaccepaParams', 'MaccepaServoDynamics', 'MaccepaTracker', 'NewtonSettings', 'OpenLoopSolution', 'OpenLoopSpec', 'OpenLoopStatus', 'PLANTS', 'ParamInfo', 'PlantInfo', 'PlantRole', 'QbMove', 'QbMoveArm', 'QbMoveArmDynamics', 'QbMoveArmParams', 'QbMoveArmServoDynamics', 'QbMoveArmTracker', 'QbMoveDynamics', 'QbMoveParams', 'QbMoveServoDynamics', 'QbMoveTracker', 'SignalInfo', 'SolveStatus', 'StateImpedanceResult', 'TRACKER_FLAGS', 'TRACKER_MAX_GAIN', 'TRACKER_MAX_NORMALISED_ERROR', 'TorqueDerivatives', 'TrackerResult', 'TrackerSettings', 'TrackerStepInfo', 'VsaPendulum', 'ilqg_solve', 'kkt_expansion', 'open_loop_cost', 'open_loop_solve']
 class BasisKind:
     """
     Cost basis functions (cost.hpp)
@@ -3447,6 +3447,214 @@ class NewtonSettings:
     @step_tol.setter
     def step_tol(self, arg1: typing.Any) -> None:
         ...
+class OpenLoopSolution:
+    """
+    An open-loop plan and its sample-average cost
+    """
+    @property
+    def controls(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N, NU) the plan
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def cost(self) -> float:
+        """
+        Phi: the sample-average cost at the plan
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        values of Phi
+        """
+    @property
+    def gradients(self) -> int:
+        """
+        adjoint gradients of Phi
+        """
+    @property
+    def hessian_products(self) -> int:
+        """
+        Gauss-Newton products (CG)
+        """
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def nominal_cost(self) -> float:
+        """
+        cost of the noise-free rollout
+        """
+    @property
+    def projected_gradient(self) -> float:
+        ...
+    @property
+    def sample_costs(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (K,) cost of each sampled rollout
+        """
+    @property
+    def solve_time_s(self) -> float:
+        ...
+    @property
+    def states(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (N + 1, NX) its noise-free rollout
+        """
+    @property
+    def status(self) -> OpenLoopStatus:
+        ...
+class OpenLoopSpec:
+    """
+    Problem of an open-loop solve besides the model, x0, draws
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def bases(self) -> list[CostBasis]:
+        ...
+    @bases.setter
+    def bases(self, arg0: collections.abc.Sequence[CostBasis]) -> None:
+        ...
+    @property
+    def clamp(self) -> bool:
+        """
+        the executed command saturates at the box
+        """
+    @clamp.setter
+    def clamp(self, arg0: bool) -> None:
+        ...
+    @property
+    def cost_tolerance(self) -> float:
+        """
+        relative decrease of Phi that, three steps in a row, also converges
+        """
+    @cost_tolerance.setter
+    def cost_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        time step [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gradient_tolerance(self) -> float:
+        """
+        projected gradient inf-norm
+        """
+    @gradient_tolerance.setter
+    def gradient_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> int:
+        """
+        number of steps N
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def integrate_running(self) -> bool:
+        """
+        running costs times dt
+        """
+    @integrate_running.setter
+    def integrate_running(self, arg0: bool) -> None:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        command box lower (NU,); empty: the plant's
+        """
+    @lower.setter
+    def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_additive(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        a: (NU,) or one value
+        """
+    @noise_additive.setter
+    def noise_additive(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def noise_multiplicative(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        m: (NU,) or one value
+        """
+    @noise_multiplicative.setter
+    def noise_multiplicative(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @upper.setter
+    def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class OpenLoopStatus:
+    """
+    Termination status of an open-loop solve
+    
+    Members:
+    
+      converged
+    
+      max_iterations
+    
+      stalled
+    
+      diverged
+    """
+    __members__: typing.ClassVar[dict[str, OpenLoopStatus]]  # value = {'converged': <OpenLoopStatus.converged: 0>, 'max_iterations': <OpenLoopStatus.max_iterations: 1>, 'stalled': <OpenLoopStatus.stalled: 2>, 'diverged': <OpenLoopStatus.diverged: 3>}
+    converged: typing.ClassVar[OpenLoopStatus]  # value = <OpenLoopStatus.converged: 0>
+    diverged: typing.ClassVar[OpenLoopStatus]  # value = <OpenLoopStatus.diverged: 3>
+    max_iterations: typing.ClassVar[OpenLoopStatus]  # value = <OpenLoopStatus.max_iterations: 1>
+    stalled: typing.ClassVar[OpenLoopStatus]  # value = <OpenLoopStatus.stalled: 2>
+    @typing.overload
+    def __eq__(self, other: OpenLoopStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: OpenLoopStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class ParamInfo:
     """
     One plant parameter: name, unit, doc, default, shape
@@ -4988,6 +5196,117 @@ def kkt_expansion(dynamics: QbMoveServoDynamics, x0: typing.Any, U: typing.Any, 
     and noise that its KKT columns need (inverse_kkt.hpp); KktExpansion.columns(weights)
     gives the per-basis command gradients and, with noise, the noise term's columns at the
     gains of the weights.
+    """
+
+@typing.overload
+def open_loop_cost(dynamics: IdealVSADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: IdealVSA2Dynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: MaccepaDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: EdinburghSEADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: HumanWristDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: QbMoveDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: HumanArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: MaccepaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: QbMoveArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_cost(dynamics: CoupledVsaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
+    """
+@typing.overload
+def open_loop_solve(dynamics: IdealVSADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: MaccepaDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: EdinburghSEADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: HumanWristDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: QbMoveDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: HumanArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: MaccepaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: QbMoveArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
+    """
+@typing.overload
+def open_loop_solve(dynamics: CoupledVsaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+    """
+    Minimises the sample average of the cost over the draws eps (K, N, NU) of the
+    executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 MAX_SERVO_ALPHA: float = 10000.0
 PLANTS: list  # value = [PlantInfo(ideal_vsa), PlantInfo(ideal_vsa_2dof), PlantInfo(maccepa), PlantInfo(edinburgh_sea), PlantInfo(human_wrist), PlantInfo(qbmove), PlantInfo(human_arm), PlantInfo(maccepa_arm), PlantInfo(qbmove_arm), PlantInfo(coupled_vsa_arm)]

@@ -109,10 +109,14 @@ struct OpenLoopSpec {
   bool clamp = true;  // the executed command saturates at the box, as an actuator does
   int max_iterations = 200;
   double gradient_tolerance = 1e-6;  // projected gradient inf-norm of Phi
+  // Relative decrease of Phi below which three accepted steps in a row also converge:
+  // with the clamp, Phi of finitely many draws has kinks (a draw's command meeting the
+  // box), where the projected gradient need not vanish at the minimum.
+  double cost_tolerance = 1e-7;
 };
 
 enum class OpenLoopStatus {
-  Converged = 0,      // projected gradient below tolerance
+  Converged = 0,      // projected gradient, or three relative decreases, below tolerance
   MaxIterations = 1,  // budget spent
   Stalled = 2,        // no step lowers Phi
   Diverged = 3,       // the starting commands give a non-finite Phi
@@ -189,7 +193,7 @@ class SampleAverageCost {
   double value(const std::vector<ControlVec>& U, std::vector<double>* per_sample = nullptr) {
     return evaluate(U, nullptr, per_sample);
   }
-  // Phi(U) and dPhi/dU (N NU, time-major).
+  // Phi(U) and dPhi/dU (N NU, time-major); +inf and NaN where a rollout diverges.
   double value_gradient(const std::vector<ControlVec>& U, std::vector<double>* grad,
                         std::vector<double>* per_sample = nullptr) {
     return evaluate(U, grad, per_sample);
@@ -372,7 +376,10 @@ class SampleAverageCost {
     for (int k = 0; k < S; ++k) phi += costs_[k];
     phi /= S;
     if (per_sample) *per_sample = costs_;
-    if (!std::isfinite(phi)) return std::numeric_limits<double>::infinity();
+    if (!std::isfinite(phi)) {  // a rollout diverged: no gradient
+      if (grad) grad->assign(n, std::numeric_limits<double>::quiet_NaN());
+      return std::numeric_limits<double>::infinity();
+    }
     if (grad) {
       grad->assign(n, 0.0);
       for (int k = 0; k < S; ++k)
@@ -540,7 +547,8 @@ bool newton_direction(const std::vector<Mat<double, Model::NX, Model::NX>>& A,
 // are held (Bertsekas 1982). A Levenberg-Marquardt mu and a backtracking (Armijo)
 // search along the projected path clamp(U + alpha dU): with mu large the step tends
 // to steepest descent, so a failed search raises mu until a step is taken or mu
-// reaches its cap (stalled). Converged: || U - clamp(U - g) ||_inf <= tolerance.
+// reaches its cap (stalled). Converged: || U - clamp(U - g) ||_inf <= gradient_tolerance,
+// or three accepted steps in a row lower Phi by less than cost_tolerance relative.
 template <class Model>
 OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX>& x0,
                                  const OpenLoopSpec& s, std::vector<double> eps,
@@ -554,6 +562,9 @@ OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX
   if (!(s.gradient_tolerance >= 0) || !std::isfinite(s.gradient_tolerance))
     throw InvalidArgument("gradient_tolerance must be finite and >= 0, got " +
                           format_value(s.gradient_tolerance));
+  if (!(s.cost_tolerance >= 0) || !std::isfinite(s.cost_tolerance))
+    throw InvalidArgument("cost_tolerance must be finite and >= 0, got " +
+                          format_value(s.cost_tolerance));
   const auto t0 = std::chrono::steady_clock::now();
   SampleAverageCost<Model> c = make_sample_average_cost(model, x0, s, std::move(eps), threads);
   const int N = s.horizon;
@@ -597,6 +608,7 @@ OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX
   constexpr double kMuMin = 1e-9, kMuMax = 1e10;
   constexpr int kCgIterations = 50;
   double mu = 1e-6;
+  int small = 0;  // accepted steps in a row with a relative decrease below cost_tolerance
   // z = (M + mu I)^-1 r, M the mean model's reduced Hessian; false if not positive definite.
   auto precondition = [&](const std::vector<double>& rhs, std::vector<double>* out) {
     if (!newton_direction<Model>(A, B, Q, QN, rhs, held, mu, &kff, &Kfb, &dz)) return false;
@@ -688,9 +700,11 @@ OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX
           accepted = std::isfinite(ft) && ((dec < 0 && ft <= f + 1e-4 * dec) ||
                                            (std::abs(dec) <= roundoff && ft <= f + roundoff));
         }
-        if (!accepted)
+        // Levenberg-Marquardt: a full step trusts the model more, a step cut twice or
+        // more trusts it less next time.
+        if (!accepted || trials >= 3)
           mu *= 10;
-        else if (trials == 1)  // the full step: trust the model more
+        else if (trials == 1)
           mu = std::max(kMuMin, mu / 10);
       }
       if (!accepted) {
@@ -698,8 +712,13 @@ OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX
         break;
       }
       U.swap(Ut);
+      small = f - ft <= s.cost_tolerance * std::abs(f) ? small + 1 : 0;
       f = c.expand(U, &g);
       ++out.gradients;
+      if (small >= 3) {
+        out.status = OpenLoopStatus::Converged;
+        break;
+      }
     }
   }
   out.cost = c.value_gradient(U, &g, &per);
