@@ -7,6 +7,7 @@ Commands::
     reproduce human-hitting     Sec. IV-C: learning from human hitting, Fig. 9
     reproduce teleop            Sec. IV-B teleoperation study: Fig. 7
     reproduce arm               two-link arms: hitting and a divergent field, three robot arms
+    reproduce burdet            Burdet's divergent field: robust open-loop co-contraction, delays, robots
     teleop                      the same command (the same parser) as ``reproduce teleop``
     sweep CONFIG                a study over a grid of configurations (serial, processes, Ray)
 
@@ -502,6 +503,26 @@ def reproduce_arm(args: argparse.Namespace) -> int:
     return 0
 
 
+def add_burdet(p: argparse.ArgumentParser) -> None:
+    _study_options(p, seed_help="seed of the planners' draws and of the rollout noise")
+
+
+def reproduce_burdet(args: argparse.Namespace) -> int:
+    from .studies import burdet
+
+    s = (
+        burdet.BurdetSettings.quick(args.seed)
+        if args.quick
+        else burdet.BurdetSettings(seed=args.seed)
+    )
+    s.validate()
+    res = burdet.run(s)
+    paths = burdet.write(res, args.out)
+    print(paths["md"].read_text())
+    _wrote(list(paths.values()), args.out)
+    return 0
+
+
 class Study(NamedTuple):
     """One ``reproduce`` study: its help line, its options, its runner (args -> exit code)."""
 
@@ -529,6 +550,12 @@ REPRODUCE_STUDIES: dict[str, Study] = {
         "-> coupled VSA, MACCEPA and qbmove arms by the three routes",
         add_arm,
         reproduce_arm,
+    ),
+    "burdet": Study(
+        "Burdet et al. (2001): selective co-contraction in a divergent field from the robust "
+        "open-loop plan, scored with delayed feedback, transferred to the robot arms",
+        add_burdet,
+        reproduce_burdet,
     ),
 }
 #: Top-level commands that are ``reproduce`` studies under another name (same parser).

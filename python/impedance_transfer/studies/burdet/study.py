@@ -1,0 +1,547 @@
+"""The Burdet study (docs/studies/burdet.md): selective co-contraction in a divergent field.
+
+For the six-muscle human arm, in the null field and in the divergent field of
+:class:`~.task.BurdetTask`:
+
+1. the **deterministic plan** (ILQG without noise: the optimum that ignores the noise), the
+   **ILQG plan** with the task's noise (nominal commands and feedback gains), and the **robust
+   open-loop plan** (:func:`impedance_transfer.open_loop.solve_task`: the sample average over
+   K draws, warm started at the deterministic plan);
+2. their endpoint stiffness ellipses at mid-movement and the co-contraction index;
+3. ``rollouts`` noisy rollouts of each plan on common draws (RK4, ten substeps per step): open
+   loop for every plan, and closed loop through ILQG's gains with a sensorimotor delay of 0, 30,
+   60 and 100 ms (:mod:`impedance_transfer.delay`);
+4. the transfer of the robust plan to the robot arms by the pipeline's routes
+   (:mod:`impedance_transfer.pipeline.routes`): direct (the coupled VSA arm), feature-based in
+   joint space and in task space (which carries the endpoint stiffness ellipse), and the
+   re-plan, the robust open-loop plan on the robot itself with the task's cost (the inverse
+   optimal route with the true weights). Each scored by its ellipse and by open-loop noisy
+   rollouts.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ... import arm, delay, ilqg, open_loop
+from ...pipeline import routes
+from ...pipeline.trajectory import Trajectory
+from ...plants import HumanArm, Plant
+from ...reachable import reachable_features
+from ..arm.calibration import calibrated_arms
+from .analysis import cocontraction_index, ellipse, rollout_summary
+from .task import BURDET_BETA, BurdetTask, lateral_stiffness_range
+
+__all__ = ["BurdetSettings", "ROBOTS", "markdown", "run", "write"]
+
+#: The robot arms, in table order.
+ROBOTS = ("coupled_vsa_arm", "maccepa_arm", "qbmove_arm")
+#: Closed-loop delays [s].
+DELAYS = (0.0, 0.03, 0.06, 0.1)
+#: RK4 substeps per step of the scoring rollouts.
+SUBSTEPS = 10
+
+
+@dataclass
+class BurdetSettings:
+    """Settings of the study.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of the planner's draws (seed) and of the rollouts' draws (seed + 1).
+    samples : int
+        K of the robust plans.
+    rollouts : int
+        Noisy rollouts per plan and delay.
+    max_iterations : int
+        Budget of each robust solve.
+    robots : tuple of str
+        Robot arms to transfer to (a subset of :data:`ROBOTS`).
+    task : BurdetTask
+        The divergent-field task (its ``beta``); the null field is ``beta = 0``.
+    reachable_samples : int
+        Samples of each robot's reachable feature set (the feature routes' start).
+    """
+
+    seed: int = 0
+    samples: int = 64
+    rollouts: int = 1000
+    max_iterations: int = 150
+    robots: tuple[str, ...] = ROBOTS
+    task: BurdetTask = field(default_factory=BurdetTask)
+    reachable_samples: int = 2048
+
+    @classmethod
+    def quick(cls, seed: int = 0) -> BurdetSettings:
+        """The reduced study for CI: fewer samples, rollouts and iterations, one robot."""
+        return cls(
+            seed=seed,
+            samples=24,
+            rollouts=200,
+            max_iterations=40,
+            robots=("coupled_vsa_arm",),
+            reachable_samples=512,
+        )
+
+    def validate(self) -> None:
+        """Raises ValueError on an out-of-range setting."""
+        for name, lo, hi in (
+            ("samples", 1, open_loop.MAX_SAMPLES),
+            ("rollouts", 1, 10**6),
+            ("max_iterations", 0, 100_000),
+        ):
+            v = getattr(self, name)
+            if not isinstance(v, int) or not lo <= v <= hi:
+                raise ValueError(f"{name} must be an integer in [{lo}, {hi}], got {v!r}")
+        if not isinstance(self.seed, int) or self.seed < 0:
+            raise ValueError(f"seed must be an integer >= 0, got {self.seed!r}")
+        unknown = [r for r in self.robots if r not in ROBOTS]
+        if unknown:
+            raise ValueError(f"unknown robots {unknown}; valid: {list(ROBOTS)}")
+        if not isinstance(self.task, BurdetTask) or self.task.beta <= 0:
+            raise ValueError("task must be a BurdetTask with beta > 0")
+
+
+def _start(plant: Plant, task: BurdetTask) -> np.ndarray:
+    return np.r_[arm.inverse_kinematics(plant, task.start), 0.0, 0.0]
+
+
+def _evaluate(
+    plant: Plant,
+    task: BurdetTask,
+    x0: np.ndarray,
+    U: np.ndarray,
+    eps: np.ndarray,
+    gains: np.ndarray | None = None,
+    delays: tuple[float, ...] = (0.0,),
+) -> dict[str, Any]:
+    """Ellipse, co-contraction and rollouts of one plan (open loop, or with gains per delay)."""
+    X = task.simulate(plant, x0, U)
+    mid = task.steps // 2
+    out: dict[str, Any] = {
+        "ellipse": ellipse(plant, X, U, mid),
+        "cocontraction": cocontraction_index(plant, U),
+        "nominal_success": bool(task.success(plant, X)),
+    }
+    r = delay.rollouts(
+        plant,
+        x0,
+        U,
+        eps,
+        dt=task.dt,
+        noise=task.noise,
+        substeps=SUBSTEPS,
+        force_field=task.force_field(),
+    )
+    out["open_loop"] = rollout_summary(plant, task, r.states)
+    out["paths"] = r.states
+    if gains is not None:
+        out["closed_loop"] = {}
+        for d in delays:
+            rc = delay.rollouts(
+                plant,
+                x0,
+                U,
+                eps,
+                dt=task.dt,
+                noise=task.noise,
+                substeps=SUBSTEPS,
+                force_field=task.force_field(),
+                gains=gains,
+                delay_s=d,
+            )
+            out["closed_loop"][f"{round(d * 1000)} ms"] = rollout_summary(plant, task, rc.states)
+    return out
+
+
+def _human(s: BurdetSettings, field_task: BurdetTask, eps: np.ndarray) -> dict[str, Any]:
+    human = HumanArm()
+    x0 = _start(human, field_task)
+    cost = field_task.cost_for(human)
+    common = {
+        "horizon": field_task.horizon,
+        "dt": field_task.dt,
+        "force_field": field_task.force_field(),
+    }
+    settings = ilqg.IlqgSettings(max_iterations=500)
+    t0 = time.perf_counter()
+    det = ilqg.solve(human, x0, cost, settings=settings, **common)
+    noisy = ilqg.solve(
+        human,
+        x0,
+        cost,
+        settings=settings,
+        noise=field_task.noise_model(human),
+        u_init=det.controls,
+        **common,
+    )
+    t1 = time.perf_counter()
+    rob = open_loop.solve(
+        human,
+        x0,
+        cost,
+        field_task.horizon,
+        field_task.dt,
+        noise=field_task.noise_model(human),
+        samples=s.samples,
+        seed=s.seed,
+        u_init=det.controls,
+        force_field=field_task.force_field(),
+        method=field_task.method,
+        max_iterations=s.max_iterations,
+    )
+    t2 = time.perf_counter()
+    plans: dict[str, Any] = {
+        "deterministic": _evaluate(human, field_task, x0, np.asarray(det.controls), eps),
+        "ilqg": _evaluate(
+            human,
+            field_task,
+            x0,
+            np.asarray(noisy.controls),
+            eps,
+            gains=np.asarray(noisy.gains),
+            delays=DELAYS,
+        ),
+        "robust": _evaluate(human, field_task, x0, rob.controls, eps),
+    }
+    plans["deterministic"]["solver"] = {"status": det.status.name, "iterations": det.iterations}
+    plans["ilqg"]["solver"] = {"status": noisy.status.name, "iterations": noisy.iterations}
+    plans["robust"]["solver"] = _solver_record(rob)
+    plans["robust"]["controls"] = rob.controls
+    return {"x0": x0, "plans": plans, "seconds": {"ilqg": t1 - t0, "robust": t2 - t1}}
+
+
+def _solver_record(r: open_loop.OpenLoopResult) -> dict[str, Any]:
+    return {
+        "status": r.status,
+        "iterations": r.iterations,
+        "phi": r.cost,
+        "nominal_cost": r.nominal_cost,
+        "projected_gradient": r.projected_gradient,
+        "samples": r.samples,
+        "solve_time_s": r.solve_time_s,
+    }
+
+
+def _robot(
+    s: BurdetSettings,
+    name: str,
+    robot: Plant,
+    field_task: BurdetTask,
+    demo: Trajectory,
+    eps: np.ndarray,
+    reach: Any,
+) -> dict[str, Any]:
+    human = HumanArm()
+    x0 = _start(robot, field_task)
+    out: dict[str, Any] = {}
+    fs = routes.FeatureSettings.for_arms()
+    candidates: dict[str, Any] = {}
+    if robot.S == human.S:
+        candidates["direct"] = lambda: routes.direct(human, robot, demo, field_task, name, x0=x0)
+    candidates["feature_joint"] = lambda: routes.feature(
+        human, robot, demo, field_task, name, space="joint", settings=fs, reachable=reach, x0=x0
+    )
+    candidates["feature_task_space"] = lambda: routes.feature(
+        human, robot, demo, field_task, name, space="task", settings=fs, reachable=reach, x0=x0
+    )
+    for route, make in candidates.items():
+        try:
+            tr = make()
+        except ValueError as e:  # a route that cannot run on this robot: say why
+            out[route] = {"error": str(e)}
+            continue
+        U = np.asarray(tr.controls)
+        res = _evaluate(robot, field_task, x0, U, eps)
+        if "off_diagonal_residual" in tr.info:
+            res["off_diagonal_residual"] = float(tr.info["off_diagonal_residual"])
+        out[route] = res
+    # The re-plan: the robust open-loop plan on the robot, warm started at its deterministic plan.
+    cost = field_task.cost_for(robot)
+    det = ilqg.solve(
+        robot,
+        x0,
+        cost,
+        horizon=field_task.horizon,
+        dt=field_task.dt,
+        force_field=field_task.force_field(),
+        settings=ilqg.IlqgSettings(max_iterations=500),
+    )
+    rob = open_loop.solve(
+        robot,
+        x0,
+        cost,
+        field_task.horizon,
+        field_task.dt,
+        noise=field_task.noise_model(robot),
+        samples=s.samples,
+        seed=s.seed,
+        u_init=det.controls,
+        force_field=field_task.force_field(),
+        method=field_task.method,
+        max_iterations=s.max_iterations,
+    )
+    out["deterministic"] = _evaluate(robot, field_task, x0, np.asarray(det.controls), eps)
+    out["replan"] = _evaluate(robot, field_task, x0, rob.controls, eps)
+    out["replan"]["solver"] = _solver_record(rob)
+    return out
+
+
+def run(s: BurdetSettings | None = None) -> dict[str, Any]:
+    """Runs the study; the result holds arrays (paths) beside the JSON-ready figures."""
+    s = BurdetSettings() if s is None else s
+    s.validate()
+    t_start = time.perf_counter()
+    human = HumanArm()
+    fields = {"null": s.task.with_beta(0.0), "divergent": s.task}
+    N, S = s.task.steps, human.S
+    res: dict[str, Any] = {
+        "settings": {
+            **{k: v for k, v in asdict(s).items() if k != "task"},
+            "task": s.task.as_dict(),
+            "delays_ms": [round(d * 1000) for d in DELAYS],
+            "substeps": SUBSTEPS,
+            "burdet_beta": BURDET_BETA,
+        },
+        "field_strength": {
+            k: v.tolist() for k, v in lateral_stiffness_range(human, s.task).items()
+        },
+        "human": {},
+        "robots": {},
+        "seconds": {},
+    }
+    rng_eps = {}
+    for fname, ft in fields.items():
+        t0 = time.perf_counter()
+        eps = np.random.default_rng(s.seed + 1).standard_normal((s.rollouts, N, S))
+        rng_eps[fname] = eps
+        res["human"][fname] = _human(s, ft, eps)
+        res["seconds"][f"human_{fname}"] = time.perf_counter() - t0
+    robots, _ = calibrated_arms(human)
+    for name in s.robots:
+        t0 = time.perf_counter()
+        robot = robots[name]
+        reach = reachable_features(robot, s.reachable_samples, seed=s.seed)
+        res["robots"][name] = {}
+        for fname, ft in fields.items():
+            hp = res["human"][fname]
+            demo = Trajectory(
+                route="demonstration",
+                plant="human",
+                states=ft.simulate(human, hp["x0"], hp["plans"]["robust"]["controls"]),
+                controls=hp["plans"]["robust"]["controls"],
+                dt=ft.dt,
+            )
+            eps = np.random.default_rng(s.seed + 1).standard_normal((s.rollouts, N, robot.S))
+            res["robots"][name][fname] = _robot(s, name, robot, ft, demo, eps, reach)
+        res["seconds"][name] = time.perf_counter() - t0
+    res["summary"] = summary(res)
+    res["seconds"]["total"] = time.perf_counter() - t_start
+    return res
+
+
+def _ratio(a: float, b: float) -> float:
+    return a / b if b else float("nan")
+
+
+def _axis_turn(null: dict[str, Any], div: dict[str, Any]) -> float:
+    """How far the major axis turned towards the lateral (x) direction [deg], > 0: towards."""
+
+    def off_lateral(a: float) -> float:
+        return min(a, 180.0 - a)  # angle between the axis and the x axis, in [0, 90]
+
+    return off_lateral(null["major_axis_deg"]) - off_lateral(div["major_axis_deg"])
+
+
+def _shift(plan_null: dict[str, Any], plan_div: dict[str, Any]) -> dict[str, float]:
+    en, ed = plan_null["ellipse"], plan_div["ellipse"]
+    return {
+        "lateral_ratio": _ratio(ed["lateral"], en["lateral"]),
+        "along_change": _ratio(ed["along"], en["along"]) - 1.0,
+        "axis_turn_deg": _axis_turn(en, ed),
+        "cocontraction_ratio": _ratio(plan_div["cocontraction"], plan_null["cocontraction"]),
+    }
+
+
+def summary(res: dict[str, Any]) -> dict[str, Any]:
+    """The must-show figures: the divergent-vs-null shifts and the success rates."""
+    h = res["human"]
+    out: dict[str, Any] = {"human": {}}
+    for plan in ("deterministic", "ilqg", "robust"):
+        out["human"][plan] = {
+            **_shift(h["null"]["plans"][plan], h["divergent"]["plans"][plan]),
+            "success_divergent": h["divergent"]["plans"][plan]["open_loop"]["success"],
+            "success_null": h["null"]["plans"][plan]["open_loop"]["success"],
+        }
+    out["human"]["null_cocontraction_vs_deterministic"] = (
+        _ratio(
+            h["null"]["plans"]["robust"]["cocontraction"],
+            h["null"]["plans"]["deterministic"]["cocontraction"],
+        )
+        - 1.0
+    )
+    out["robots"] = {}
+    for name, r in res["robots"].items():
+        out["robots"][name] = {}
+        for route in r["divergent"]:
+            if "error" in r["divergent"][route] or "error" in r["null"].get(route, {"error": 1}):
+                out["robots"][name][route] = {"error": r["divergent"][route].get("error", "")}
+                continue
+            out["robots"][name][route] = {
+                **_shift(r["null"][route], r["divergent"][route]),
+                "success_divergent": r["divergent"][route]["open_loop"]["success"],
+            }
+    return out
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items() if k not in ("paths", "controls", "x0")}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, (np.floating, float)):
+        return None if not math.isfinite(float(x)) else float(x)
+    if isinstance(x, np.integer):
+        return int(x)
+    return x
+
+
+def _f(v: Any, fmt: str = "{:.2f}") -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return fmt.format(v)
+
+
+def markdown(res: dict[str, Any]) -> str:
+    """The study's tables as Markdown."""
+    st = res["settings"]
+    t = st["task"]
+    lines = [
+        "# Burdet protocol: divergent-field reaching",
+        "",
+        f"Reach {t['start']} -> {t['target']} m in {t['horizon']} s ({st['task']['dt']} s steps); "
+        f"divergent field beta = {t['beta']} N/m (Burdet et al. 2001: {st['burdet_beta']:.0f} N/m "
+        f"on human arms); noise m = {t['noise']}; robust plans: K = {st['samples']} draws; "
+        f"{st['rollouts']} noisy rollouts per plan (RK4, {st['substeps']} substeps per step).",
+        "",
+        "Lateral endpoint stiffness of the human arm along the reach [N/m]: relaxed "
+        + ", ".join(f"{v:.0f}" for v in res["field_strength"]["relaxed"])
+        + "; fully co-contracted "
+        + ", ".join(f"{v:.0f}" for v in res["field_strength"]["cocontracted"])
+        + ".",
+        "",
+        "## Human arm",
+        "",
+        "| field | plan | K_xx lateral [N/m] | K_yy along [N/m] | major axis [deg] | "
+        "co-contraction | open-loop success | lateral SD at T [mm] | solver |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for fname in ("null", "divergent"):
+        for plan, p in res["human"][fname]["plans"].items():
+            e = p["ellipse"]
+            lines.append(
+                f"| {fname} | {plan} | {_f(e['lateral'], '{:.1f}')} | {_f(e['along'], '{:.1f}')} | "
+                f"{_f(e['major_axis_deg'], '{:.0f}')} | {_f(p['cocontraction'], '{:.3f}')} | "
+                f"{_f(p['open_loop']['success'])} | "
+                f"{_f(1000 * p['open_loop']['lateral_sd_end'], '{:.1f}')} | "
+                f"{p['solver']['status']} ({p['solver']['iterations']} it) |"
+            )
+    lines += [
+        "",
+        "Divergent vs null field (mid-movement ellipse):",
+        "",
+        "| plan | lateral stiffness ratio | along-movement change | major axis turned "
+        "towards lateral [deg] | co-contraction ratio | success (divergent) | success (null) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for plan in ("deterministic", "ilqg", "robust"):
+        v = res["summary"]["human"][plan]
+        lines.append(
+            f"| {plan} | {_f(v['lateral_ratio'])} | {_f(100 * v['along_change'], '{:+.0f} %')} | "
+            f"{_f(v['axis_turn_deg'], '{:+.0f}')} | {_f(v['cocontraction_ratio'])} | "
+            f"{_f(v['success_divergent'])} | {_f(v['success_null'])} |"
+        )
+    nc = res["summary"]["human"]["null_cocontraction_vs_deterministic"]
+    lines += [
+        "",
+        f"Null field: the robust plan's co-contraction index differs from the deterministic "
+        f"plan's by {_f(100 * nc, '{:+.1f}')} %.",
+        "",
+        "Closed loop through ILQG's gains with a sensorimotor delay (success rate):",
+        "",
+        "| field | " + " | ".join(f"{d} ms" for d in st["delays_ms"]) + " | open loop |",
+        "|---|" + "---|" * (len(st["delays_ms"]) + 1),
+    ]
+    for fname in ("null", "divergent"):
+        p = res["human"][fname]["plans"]["ilqg"]
+        lines.append(
+            f"| {fname} | "
+            + " | ".join(_f(p["closed_loop"][f"{d} ms"]["success"]) for d in st["delays_ms"])
+            + f" | {_f(p['open_loop']['success'])} |"
+        )
+    lines += [
+        "",
+        "## Robot arms (transfer of the human's robust plan)",
+        "",
+        "| robot | route | field | K_xx [N/m] | K_yy [N/m] | major axis [deg] | "
+        "co-contraction | open-loop success |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for name, r in res["robots"].items():
+        for route in r["divergent"]:
+            for fname in ("null", "divergent"):
+                p = r[fname].get(route, {})
+                if "error" in p:
+                    lines.append(f"| {name} | {route} | {fname} | - ({p['error']}) | | | | |")
+                    continue
+                e = p["ellipse"]
+                lines.append(
+                    f"| {name} | {route} | {fname} | {_f(e['lateral'], '{:.1f}')} | "
+                    f"{_f(e['along'], '{:.1f}')} | {_f(e['major_axis_deg'], '{:.0f}')} | "
+                    f"{_f(p['cocontraction'], '{:.3f}')} | {_f(p['open_loop']['success'])} |"
+                )
+    lines += [
+        "",
+        "| robot | route | lateral stiffness ratio | along-movement change | axis turn [deg] | "
+        "success (divergent) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, r in res["summary"]["robots"].items():
+        for route, v in r.items():
+            if "error" in v:
+                continue
+            lines.append(
+                f"| {name} | {route} | {_f(v['lateral_ratio'])} | "
+                f"{_f(100 * v['along_change'], '{:+.0f} %')} | {_f(v['axis_turn_deg'], '{:+.0f}')} | "
+                f"{_f(v['success_divergent'])} |"
+            )
+    lines += [
+        "",
+        "Seconds: " + ", ".join(f"{k} {v:.1f}" for k, v in res["seconds"].items()) + ".",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write(res: dict[str, Any], out: str | Path) -> dict[str, Path]:
+    """``burdet.json``, ``burdet.md`` and the figures in ``out``."""
+    from .plots import plot_ellipses, plot_paths
+
+    d = Path(out)
+    d.mkdir(parents=True, exist_ok=True)
+    paths = {"json": d / "burdet.json", "md": d / "burdet.md"}
+    paths["json"].write_text(json.dumps(_jsonable(res), indent=1))
+    paths["md"].write_text(markdown(res))
+    paths["ellipses"] = plot_ellipses(res, d / "burdet_ellipses.png")
+    paths["paths"] = plot_paths(res, d / "burdet_paths.png")
+    return paths
