@@ -146,6 +146,34 @@ def cases(skip_long: bool) -> list[tuple[str, str, Callable[[], Any], int]]:
             1,
         ),
     ]
+    from impedance_transfer.mujoco.compare import MAX_PROBE_STEPS, probe_commands
+    from impedance_transfer.studies import ranges as ranges_study
+    from impedance_transfer.studies.bounds import SIZE_BOUNDS
+
+    grid_max = SIZE_BOUNDS["grid"][1]
+    rows += [
+        (
+            "ranges.command_map(grid)",
+            f"grid = {grid_max}: {grid_max}^2 MACCEPA commands",
+            lambda: ranges_study.command_map(mac, grid_max),
+            1,
+        ),
+        (
+            "probe_commands(steps)",
+            "steps = 10^6, coupled VSA arm (S = 6)",
+            lambda: probe_commands(arm, MAX_PROBE_STEPS, 1e-3),
+            3,
+        ),
+        (
+            "FeatureSettings.settle_periods",
+            "10^6 settling periods: Tracker.track of 10^6 targets (MACCEPA)",
+            lambda: it.Tracker(mac).track(
+                np.repeat(0.5 * (cloud.ranges.lower + cloud.ranges.upper)[None], 10**6, axis=0),
+                0.5 * (mac.command_bounds[0] + mac.command_bounds[1]),
+            ),
+            1,
+        ),
+    ]
     wrist_cost = ilqg.hitting_cost()
     rows.append(
         (
@@ -166,8 +194,28 @@ def cases(skip_long: bool) -> list[tuple[str, str, Callable[[], Any], int]]:
                 1,
             )
         )
-        from impedance_transfer.studies import ranges as ranges_study
+        from impedance_transfer.studies.table1 import Table1Settings
+        from impedance_transfer.studies.table1 import run as run_table1
+        from impedance_transfer.studies.table1.calibration import calibrate_maccepa
 
+        cal_max = SIZE_BOUNDS["calibration_grid"][1]
+        rows.append(
+            (
+                "calibrate_maccepa(grid)",
+                f"grid = {cal_max} ({cal_max}^3 torque evaluations), criterion 'torque'",
+                lambda: calibrate_maccepa(criterion="torque", grid=cal_max),
+                1,
+            )
+        )
+        n_demo = SIZE_BOUNDS["n_demonstrations"][1]
+        rows.append(
+            (
+                "study n_demonstrations",
+                f"Table I, quick settings, n_demonstrations = {n_demo}",
+                lambda: run_table1(Table1Settings.quick(n_demonstrations=n_demo)),
+                1,
+            )
+        )
         rows.append(
             (
                 "CLI ranges --grid",

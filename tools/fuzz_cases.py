@@ -33,6 +33,7 @@ import tempfile
 import warnings
 import zipfile
 from collections.abc import Callable, Sequence
+from contextlib import redirect_stdout
 from pathlib import Path
 from typing import Any
 
@@ -283,8 +284,8 @@ def flagged(obj: Any) -> bool:
 
 def classify(call: Call) -> tuple[str, str]:
     """Run a call: (outcome, detail)."""
-    try:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
+    try:  # a call's prints kept off stdout, the campaign's channel to its workers
+        with warnings.catch_warnings(), np.errstate(all="ignore"), redirect_stdout(io.StringIO()):
             warnings.simplefilter("ignore")
             result = call.fn()
     except MemoryError as e:
