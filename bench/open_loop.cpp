@@ -1,8 +1,9 @@
 // Benchmark of the open-loop stochastic optimal control (open_loop.hpp): the
 // six-muscle HumanArm reaching forward through a divergent field (the Burdet
-// study's problem, python/impedance_transfer/studies/burdet/task.py: T = 25
-// steps of 20 ms, RK4, box [0, 1]^6, noise v = u + 0.3 u eps, K = 64 draws),
-// one robust solve from the box midpoint:
+// study's problem, python/impedance_transfer/studies/burdet/task.py: beta = 60
+// N/m, T = 25 steps of 20 ms, RK4, box [0, 1]^6, noise v = u + 0.2 u eps and a
+// 1 N random hand force per step, K = 64 draws), one robust solve from the box
+// midpoint:
 //   - one evaluation of Phi and of Phi with its adjoint gradient;
 //   - the whole solve to convergence (projected gradient 1e-6, at most 300
 //     iterations).
@@ -34,7 +35,7 @@ using Dyn = JointDynamics<HumanArm, false>;
 using Model = Substepped<DiscreteJointModel<Dyn>>;
 
 constexpr int kSteps = 25;
-constexpr double kDt = 0.02, kBeta = 40.0, kNoise = 0.3;
+constexpr double kDt = 0.02, kBeta = 60.0, kNoise = 0.2, kForce = 1.0;
 
 Model model() {
   Dyn dyn{HumanArm()};
@@ -56,6 +57,7 @@ OpenLoopSpec spec() {
              {BasisKind::HandRunningSquaredError, 0, 0.0, 200.0},
              {BasisKind::CommandSquared, -1, 0.0, 0.01}};
   s.noise_multiplicative = Eigen::VectorXd::Constant(1, kNoise);
+  s.force_noise = kForce;
   s.max_iterations = 300;
   s.gradient_tolerance = 1e-6;
   return s;
@@ -68,10 +70,10 @@ Vec<double, 4> start() {  // hand at (0, 0.30) m, elbow flexed, at rest
   return Vec<double, 4>(q1, q2, 0.0, 0.0);
 }
 
-std::vector<double> draws(int K) {
-  std::mt19937_64 rng(2001);
+std::vector<double> draws(int K, int width = 6, unsigned seed = 2001) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
-  std::vector<double> e(static_cast<std::size_t>(K) * kSteps * 6);
+  std::vector<double> e(static_cast<std::size_t>(K) * kSteps * width);
   for (double& v : e) v = n(rng);
   return e;
 }
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
   const Model m = model();
   const OpenLoopSpec s = spec();
   const auto eps = draws(K);
+  const auto feps = draws(K, 2, 2002);  // the hand force's
   std::vector<Row> rows;
   std::vector<int> counts = {1};
   if (cores > 1) counts.push_back(cores);
@@ -115,7 +118,7 @@ int main(int argc, char** argv) {
   std::vector<double> g, g1;
   double base_value = 0, base_grad = 0;
   for (int th : counts) {
-    auto c = make_sample_average_cost(m, start(), s, eps, th);
+    auto c = make_sample_average_cost(m, start(), s, eps, th, feps);
     const Stats sv = time_per_call([&](int) { consume(c.value(U)); }, 5, 15);
     const Stats sg = time_per_call([&](int) { consume(c.value_gradient(U, &g)); }, 3, 15);
     if (th == 1) {
@@ -134,7 +137,7 @@ int main(int argc, char** argv) {
     OpenLoopSolution r;
     for (int rep = 0; rep < repeats; ++rep) {
       const auto t0 = Clock::now();
-      r = solve_open_loop(m, start(), s, eps, RowMatrix(), th);
+      r = solve_open_loop(m, start(), s, eps, RowMatrix(), th, feps);
       t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     }
     if (th == 1) r1 = r, base_solve = median(t);

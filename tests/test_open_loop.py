@@ -229,3 +229,51 @@ def test_delay_bad_input() -> None:
         delay.rollouts(plant, x0, U, np.zeros((2, 4, 6)), dt=0.02, noise=0.1)
     with pytest.raises(ValueError, match="gains"):
         delay.rollouts(plant, x0, U, eps, dt=0.02, noise=0.1, gains=np.zeros((5, 6, 3)))
+
+
+def test_hand_force_noise_gradient_and_rollouts() -> None:
+    plant, task = HumanArm(), FieldReachingTask()
+    N = 8
+    U = _interior(plant, N, np.random.default_rng(4), margin=0.1)
+    eps = open_loop.draws(6, N, plant.S, seed=6)
+    feps = open_loop.force_draws(6, N, seed=6)
+    x0 = task.start_states(plant, np.random.default_rng(0), 1)[0]
+    kw = {
+        "noise": task.noise_model(plant),
+        "eps": eps,
+        "force_field": task.force_field(),
+        "force_noise": 2.0,
+        "force_eps": feps,
+    }
+    cost = task.cost()
+
+    def f(V: np.ndarray) -> float:
+        return open_loop.cost_and_gradient(plant, x0, V, cost, N * task.dt, task.dt, **kw)[0]
+
+    phi, g, _ = open_loop.cost_and_gradient(plant, x0, U, cost, N * task.dt, task.dt, **kw)
+    assert _central_difference_error(f, U, g) < 1e-6
+    kw0 = {**kw, "force_noise": 0.0}
+    assert phi != open_loop.cost_and_gradient(plant, x0, U, cost, N * task.dt, task.dt, **kw0)[0]
+    # the rollouts apply the same impulse as the planner: with one substep and the same draws
+    # the planner's per-sample costs are those of the rollouts' trajectories
+    r = delay.rollouts(
+        plant,
+        x0,
+        U,
+        eps,
+        dt=task.dt,
+        noise=task.noise,
+        substeps=1,
+        force_field=task.force_field(),
+        force_noise=2.0,
+        force_eps=feps,
+    )
+    psi = task.values(plant, r.states[0], r.commands[0])
+    _, _, per = open_loop.cost_and_gradient(plant, x0, U, cost, N * task.dt, task.dt, **kw)
+    assert float(task.true_weights @ psi) == pytest.approx(per[0], rel=1e-9)
+    with pytest.raises(ValueError, match="force_eps"):
+        open_loop.cost_and_gradient(
+            plant, x0, U, cost, N * task.dt, task.dt, eps=eps, force_noise=1.0
+        )
+    with pytest.raises(ValueError, match="arm"):
+        open_loop.solve(HumanWrist(), [0.0, 0.0], ilqg.hitting_cost(), 0.18, 0.01, force_noise=1.0)

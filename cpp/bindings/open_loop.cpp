@@ -12,11 +12,11 @@ namespace impedance_transfer::bindings {
 namespace {
 
 // The draws (K, N, NU) as a flat sample-major vector (K = 0: an empty array).
-std::vector<double> draws(py::handle eps, int N, int NU) {
-  const py::array_t<double> a = as_float_array(eps, "eps");
+std::vector<double> draws(py::handle eps, int N, int NU, const char* name = "eps") {
+  const py::array_t<double> a = as_float_array(eps, name);
   if (a.size() == 0) return {};
   if (a.ndim() != 3 || a.shape(1) != N || a.shape(2) != NU)
-    throw InvalidArgument("eps must have shape (K, " + std::to_string(N) + ", " +
+    throw InvalidArgument(std::string(name) + " must have shape (K, " + std::to_string(N) + ", " +
                           std::to_string(NU) + "), got " + std::to_string(a.ndim()) +
                           " dimensions of size " + std::to_string(a.size()));
   return std::vector<double>(a.data(), a.data() + a.size());
@@ -37,24 +37,26 @@ void bind_dyn(py::module_& m) {
   m.def(
       "open_loop_solve",
       [](const Dyn& dyn, py::handle x0, const OpenLoopSpec& spec, py::handle eps, py::handle u_init,
-         Integrator method, int substeps, int threads) {
+         Integrator method, int substeps, int threads, py::handle force_eps) {
         const auto model = model_of(dyn, spec.dt, method, substeps);
         const Eigen::VectorXd x = to_vector(x0, "x0", NX);
         std::vector<double> e = draws(eps, spec.horizon, NU);
+        std::vector<double> fe = draws(force_eps, spec.horizon, 2, "force_eps");
         RowMatrix U0;
         if (!u_init.is_none()) U0 = to_rows(u_init, NU, "u_init").m;
         py::gil_scoped_release nogil;
-        return solve_open_loop(model, Vec<double, NX>(x), spec, std::move(e), U0, threads);
+        return solve_open_loop(model, Vec<double, NX>(x), spec, std::move(e), U0, threads,
+                               std::move(fe));
       },
       py::arg("dynamics"), py::arg("x0"), py::arg("spec"), py::arg("eps"),
       py::arg("u_init") = py::none(), py::arg("method") = Integrator::RK4, py::arg("substeps") = 1,
-      py::arg("threads") = 1,
+      py::arg("threads") = 1, py::arg("force_eps") = py::array_t<double>(),
       "Minimises the sample average of the cost over the draws eps (K, N, NU) of the\n"
       "executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).");
   m.def(
       "open_loop_cost",
       [](const Dyn& dyn, py::handle x0, py::handle U, const OpenLoopSpec& spec, py::handle eps,
-         Integrator method, int substeps, int threads) {
+         Integrator method, int substeps, int threads, py::handle force_eps) {
         const auto model = model_of(dyn, spec.dt, method, substeps);
         const Eigen::VectorXd x = to_vector(x0, "x0", NX);
         const Rows u = to_rows(U, NU, "U");
@@ -63,13 +65,15 @@ void bind_dyn(py::module_& m) {
                                 " rows, got " + std::to_string(u.m.rows()));
         check_rows("U", u.m, NU);
         std::vector<double> e = draws(eps, spec.horizon, NU);
+        std::vector<double> fe = draws(force_eps, spec.horizon, 2, "force_eps");
         std::vector<Vec<double, NU>> Uv(spec.horizon);
         for (int t = 0; t < spec.horizon; ++t) Uv[t] = u.m.row(t).transpose();
         double phi;
         std::vector<double> g, per;
         {
           py::gil_scoped_release nogil;
-          auto c = make_sample_average_cost(model, Vec<double, NX>(x), spec, std::move(e), threads);
+          auto c = make_sample_average_cost(model, Vec<double, NX>(x), spec, std::move(e), threads,
+                                            std::move(fe));
           phi = c.value_gradient(Uv, &g, &per);
           if (c.samples() == 0) per.clear();
         }
@@ -80,6 +84,7 @@ void bind_dyn(py::module_& m) {
       },
       py::arg("dynamics"), py::arg("x0"), py::arg("U"), py::arg("spec"), py::arg("eps"),
       py::arg("method") = Integrator::RK4, py::arg("substeps") = 1, py::arg("threads") = 1,
+      py::arg("force_eps") = py::array_t<double>(),
       "(Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).");
 }
 
@@ -103,6 +108,8 @@ void bind_open_loop(py::module_& m) {
       .def_readwrite("noise_additive", &S::noise_additive, "a: (NU,) or one value")
       .def_readwrite("noise_multiplicative", &S::noise_multiplicative, "m: (NU,) or one value")
       .def_readwrite("clamp", &S::clamp, "the executed command saturates at the box")
+      .def_readwrite("force_noise", &S::force_noise,
+                     "sigma_f [N] of a random hand force per step (arms), draws force_eps")
       .def_readwrite("max_iterations", &S::max_iterations)
       .def_readwrite("gradient_tolerance", &S::gradient_tolerance, "projected gradient inf-norm")
       .def_readwrite("cost_tolerance", &S::cost_tolerance,

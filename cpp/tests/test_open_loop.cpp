@@ -157,6 +157,19 @@ void check_arm_gradient() {
   }
 }
 
+void check_force_noise_gradient() {
+  const int N = 12, K = 5;
+  const ArmModel m = arm_model(0.02, 2, 40.0);
+  OpenLoopSpec s = arm_spec(N, 0.02);
+  s.force_noise = 3.0;
+  auto c = make_sample_average_cost(m, arm_start(), s, draws(K, N, 6, 29), 2, draws(K, N, 2, 31));
+  const auto U = random_commands(m, N, 37, 0.15);
+  const double e = gradient_error(c, U, 1e-6);
+  CHECK(e < 1e-6, "arm gradient with hand-force noise: relative error %.3g", e);
+  auto c0 = make_sample_average_cost(m, arm_start(), arm_spec(N, 0.02), draws(K, N, 6, 29), 2);
+  CHECK(c.value(U) != c0.value(U), "the hand force does not change Phi");
+}
+
 void check_substep_jacobians() {
   const int k = 4;
   const ArmModel m = arm_model(0.02, k, 40.0);
@@ -256,6 +269,20 @@ void check_errors() {
           solve_open_loop(m, Vec<double, 2>(0, 0), s, {}, RowMatrix(), 1);
         }),
         "negative cost_tolerance accepted");
+  CHECK(throws([&] {
+          OpenLoopSpec s = pendulum_spec(10);
+          s.force_noise = 1.0;
+          make_sample_average_cost(m, Vec<double, 2>(0, 0), s, draws(1, 10, 2, 1), 1,
+                                   draws(1, 10, 2, 2));
+        }),
+        "force noise on a plant without a hand accepted");
+  CHECK(throws([&] {
+          const ArmModel a = arm_model(0.02, 1, 0.0);
+          OpenLoopSpec s = arm_spec(10, 0.02);
+          s.force_noise = 1.0;
+          make_sample_average_cost(a, arm_start(), s, draws(2, 10, 6, 1), 1, draws(1, 10, 2, 2));
+        }),
+        "force draws of the wrong size accepted");
 }
 
 }  // namespace
@@ -263,6 +290,7 @@ void check_errors() {
 int main() {
   check_pendulum_gradient();
   check_arm_gradient();
+  check_force_noise_gradient();
   check_substep_jacobians();
   check_threads();
   check_solve();

@@ -3543,6 +3543,14 @@ class OpenLoopSpec:
     def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def force_noise(self) -> float:
+        """
+        sigma_f [N] of a random hand force per step (arms), draws force_eps
+        """
+    @force_noise.setter
+    def force_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def gradient_tolerance(self) -> float:
         """
         projected gradient inf-norm
@@ -5197,113 +5205,112 @@ def kkt_expansion(dynamics: QbMoveServoDynamics, x0: typing.Any, U: typing.Any, 
     gives the per-basis command gradients and, with noise, the noise term's columns at the
     gains of the weights.
     """
-
 @typing.overload
-def open_loop_cost(dynamics: IdealVSADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: IdealVSADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: IdealVSA2Dynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: IdealVSA2Dynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: MaccepaDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: MaccepaDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: EdinburghSEADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: EdinburghSEADynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: HumanWristDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: HumanWristDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: QbMoveDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: QbMoveDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: HumanArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: HumanArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: MaccepaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: MaccepaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: QbMoveArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: QbMoveArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_cost(dynamics: CoupledVsaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+def open_loop_cost(dynamics: CoupledVsaArmDynamics, x0: typing.Any, U: typing.Any, spec: OpenLoopSpec, eps: typing.Any, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> tuple[float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     """
     (Phi, dPhi/dU (N, NU), per-sample costs (K,)) of the commands U (N, NU).
     """
 @typing.overload
-def open_loop_solve(dynamics: IdealVSADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: IdealVSADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: IdealVSA2Dynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: MaccepaDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: MaccepaDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: EdinburghSEADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: EdinburghSEADynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: HumanWristDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: HumanWristDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: QbMoveDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: QbMoveDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: HumanArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: HumanArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: MaccepaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: MaccepaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: QbMoveArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: QbMoveArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).
     """
 @typing.overload
-def open_loop_solve(dynamics: CoupledVsaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> OpenLoopSolution:
+def open_loop_solve(dynamics: CoupledVsaArmDynamics, x0: typing.Any, spec: OpenLoopSpec, eps: typing.Any, u_init: typing.Any = None, method: Integrator = ..., substeps: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 1, force_eps: typing.Any = ...) -> OpenLoopSolution:
     """
     Minimises the sample average of the cost over the draws eps (K, N, NU) of the
     executed commands clamp(u + (a + m u) eps) from x0, open loop (open_loop.hpp).

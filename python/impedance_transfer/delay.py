@@ -81,6 +81,8 @@ def rollouts(
     force_field: Any = None,
     gains: ArrayLike | None = None,
     delay_s: float = 0.0,
+    force_noise: float = 0.0,
+    force_eps: ArrayLike | None = None,
 ) -> DelayedRollouts:
     """Noisy rollouts of a plan, open loop or with delayed feedback.
 
@@ -106,6 +108,12 @@ def rollouts(
         Feedback gains L, shape ``(N, S, NX)`` (ILQG's ``gains``); None: open loop.
     delay_s : float, optional
         Sensorimotor delay tau [s], a multiple of ``dt / substeps``.
+    force_noise : float, optional
+        sigma_f [N] of a random hand force held over each step (arms), applied as its
+        impulse at the end of the step, ``qdot += M(q)^-1 J(q)' f dt``, as the open-loop
+        planner models it (:func:`impedance_transfer.open_loop.solve`).
+    force_eps : array_like, optional
+        Its standard-normal draws, shape ``(R, N, 2)`` (needed with ``force_noise``).
 
     Returns
     -------
@@ -137,6 +145,16 @@ def rollouts(
         if L.shape != (N, S, nx):
             raise ValueError(f"gains must have shape ({N}, {S}, {nx}), got {L.shape}")
     d = delay_steps(delay_s, dt, k)
+    sf = _checks.real("force_noise", force_noise, lo=0.0, hi=1e4)
+    F = None
+    if sf > 0:
+        if not plant.has_hand:
+            raise ValueError("force_noise needs an arm (a hand the force acts on)")
+        if force_eps is None:
+            raise ValueError("force_noise needs its draws force_eps (R, N, 2)")
+        F = _checks.real_array("force_eps", force_eps, ndim=(3,))
+        if F.shape != (E.shape[0], N, 2):
+            raise ValueError(f"force_eps must have shape ({E.shape[0]}, {N}, 2), got {F.shape}")
     lo, hi = plant.command_bounds
     plant.check_commands(U, "controls")
     h = dt / k
@@ -160,6 +178,13 @@ def rollouts(
             if alive.any():
                 X[alive] = np.asarray(dyn.step(X[alive], v[alive], h))
                 alive &= np.all(np.isfinite(X), axis=1)
+                if F is not None and s == k - 1 and alive.any():
+                    q = X[alive, :2]
+                    tau = np.einsum(
+                        "nji,nj->ni", np.asarray(plant.hand_jacobian(q)), sf * F[alive, t]
+                    )
+                    M = np.asarray(plant.mass_matrix(q))
+                    X[alive, 2:4] += np.linalg.solve(M, tau[..., None])[..., 0] * dt
             fine[alive, t * k + s + 1] = X[alive]
     return DelayedRollouts(
         states=fine[:, ::k].copy(), commands=V, delay_s=float(delay_s), diverged=~alive

@@ -36,7 +36,15 @@ from numpy.typing import ArrayLike, NDArray
 from . import _checks, _core, ilqg
 from .plants import Plant, integrator
 
-__all__ = ["MAX_SAMPLES", "OpenLoopResult", "cost_and_gradient", "draws", "solve", "solve_task"]
+__all__ = [
+    "MAX_SAMPLES",
+    "OpenLoopResult",
+    "cost_and_gradient",
+    "draws",
+    "force_draws",
+    "solve",
+    "solve_task",
+]
 
 #: Most samples K of one problem.
 MAX_SAMPLES = 100_000
@@ -164,6 +172,34 @@ def _eps(
     return np.ascontiguousarray(e), -1
 
 
+def force_draws(samples: int, steps: int, seed: int = 0) -> NDArray[np.float64]:
+    """Standard-normal draws of the hand force, shape ``(samples, steps, 2)``: a stream of
+    ``seed`` separate from the command noise's (:func:`draws`)."""
+    K = _checks.integer("samples", samples, lo=0, hi=MAX_SAMPLES)
+    N = _checks.integer("steps", steps, lo=1, hi=ilqg.MAX_HORIZON_STEPS)
+    s = _checks.integer("seed", seed, lo=0, hi=2**63 - 1)
+    return np.random.default_rng([s, 1]).standard_normal((K, N, 2))
+
+
+def _force(
+    spec: _core.OpenLoopSpec,
+    force_noise: float,
+    force_eps: ArrayLike | None,
+    K: int,
+    n: int,
+    seed: int,
+) -> NDArray[np.float64]:
+    spec.force_noise = _checks.real("force_noise", force_noise, lo=0.0, hi=1e4)
+    if spec.force_noise == 0:
+        return np.zeros((0, n, 2))
+    if force_eps is None:
+        return force_draws(K, n, max(seed, 0))
+    f = _checks.real_array("force_eps", force_eps, ndim=(3,))
+    if f.shape != (K, n, 2):
+        raise ValueError(f"force_eps must have shape ({K}, {n}, 2), got {f.shape}")
+    return np.ascontiguousarray(f)
+
+
 def _threads(threads: int) -> int:
     return _checks.integer("threads", threads, lo=0, hi=4096)
 
@@ -188,6 +224,8 @@ def solve(
     gradient_tolerance: float = 1e-6,
     cost_tolerance: float = 1e-7,
     threads: int = 1,
+    force_noise: float = 0.0,
+    force_eps: ArrayLike | None = None,
 ) -> OpenLoopResult:
     """The open-loop plan that minimises the sample-average cost.
 
@@ -230,6 +268,11 @@ def solve(
         the box) where the projected gradient need not vanish at the minimum.
     threads : int, optional
         C++ threads over the samples (0: all cores); the result does not depend on it.
+    force_noise : float, optional
+        sigma_f [N] of a random hand force held over each step (arms): a disturbance that
+        does not scale with the commands, as the signal-dependent noise does.
+    force_eps : array_like, optional
+        Its standard-normal draws ``(K, N, 2)``; default: :func:`force_draws` of ``seed``.
 
     Returns
     -------
@@ -259,7 +302,8 @@ def solve(
             raise ValueError(f"u_init must have shape ({n}, {nu}) or ({nu},), got {U0.shape}")
         U0 = np.ascontiguousarray(U0)
     k = _checks.integer("substeps", substeps, lo=1, hi=1000)
-    r = _core.open_loop_solve(dyn, x, spec, e, U0, integrator(method), k, _threads(threads))
+    fe = _force(spec, force_noise, force_eps, e.shape[0], n, seed)
+    r = _core.open_loop_solve(dyn, x, spec, e, U0, integrator(method), k, _threads(threads), fe)
     return OpenLoopResult(
         controls=np.asarray(r.controls),
         states=np.asarray(r.states),
@@ -293,6 +337,8 @@ def cost_and_gradient(
     substeps: int = 1,
     clamp: bool = True,
     threads: int = 1,
+    force_noise: float = 0.0,
+    force_eps: ArrayLike | None = None,
 ) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
     """Phi(U), its adjoint gradient and the per-sample costs.
 
@@ -300,6 +346,8 @@ def cost_and_gradient(
     ----------
     plant, x0, cost, horizon, dt, noise, force_field, method, substeps, clamp, threads
         As for :func:`solve`.
+    force_noise, force_eps
+        As for :func:`solve` (``force_eps`` is needed with ``force_noise``).
     U : array_like
         The commands, shape ``(N, NU)``.
     eps : array_like, optional
@@ -325,8 +373,11 @@ def cost_and_gradient(
     spec = _spec(cost, n, dt, noise, clamp, 0, 0.0)
     e = np.zeros((0, n, nu)) if eps is None else _eps(eps, 0, 0, n, nu)[0]
     k = _checks.integer("substeps", substeps, lo=1, hi=1000)
+    if force_noise and force_eps is None:
+        raise ValueError("force_noise needs its draws force_eps (K, N, 2)")
+    fe = _force(spec, force_noise, force_eps, e.shape[0], n, 0)
     phi, g, per = _core.open_loop_cost(
-        dyn, x, np.ascontiguousarray(Ua), spec, e, integrator(method), k, _threads(threads)
+        dyn, x, np.ascontiguousarray(Ua), spec, e, integrator(method), k, _threads(threads), fe
     )
     return float(phi), np.asarray(g), np.asarray(per)
 

@@ -11,6 +11,10 @@
 // which is why this objective, and not ILQG's expected cost, favours
 // co-contraction in an unstable field (Burdet et al. 2001).
 //
+// Optionally a random hand force per step and sample (arms: force_noise), applied as
+// the impulse it gives at the end of the step (Substepped::kick), for a disturbance
+// that the muscles' own noise does not scale with.
+//
 // Gradient: exact, by an adjoint pass through every sampled rollout,
 //   lambda_N = h_x(x_N),  g_t = l_v + B_t' lambda_{t+1},  lambda_t = l_x + A_t' lambda_{t+1},
 //   dPhi/du_t = (1/K) sum_k (1 + m .* eps^k_t) .* g^k_t   (zero where the clamp is active),
@@ -93,6 +97,21 @@ class Substepped {
   Vec<double, NU> command_upper() const { return base_.command_upper(); }
   int substeps() const { return substeps_; }
 
+  // A hand force f [N] held over a step of length h, applied to the state at its end as
+  // the impulse it gives: qdot += M(q)^-1 J(q)' f h (arms: x = (q, qdot)).
+  template <class T>
+  Vec<T, NX> kick(const Vec<T, NX>& x, const Vec<double, 2>& f, double h) const {
+    const auto& body = base_.dynamics().plant().joint();
+    const Vec<T, 2> q = x.template head<2>();
+    const Mat<T, 2, 2> J = body.template hand_jacobian<T>(q);
+    const Vec<T, 2> tau = J.transpose() * f.template cast<T>();
+    const Vec<T, 2> dv = solve_2x2<T>(body.template mass_matrix<T>(q), tau);
+    Vec<T, NX> y = x;
+    y[2] += dv[0] * h;
+    y[3] += dv[1] * h;
+    return y;
+  }
+
  private:
   Base base_;
   int substeps_;
@@ -107,6 +126,9 @@ struct OpenLoopSpec {
   Eigen::VectorXd lower, upper;                          // command box (NU,); empty = the model's
   Eigen::VectorXd noise_additive, noise_multiplicative;  // a, m: (NU,) or one value; empty = 0
   bool clamp = true;  // the executed command saturates at the box, as an actuator does
+  // sigma_f [N]: a random hand force f = sigma_f w per step (w standard normal, one per
+  // axis and step, its own draws), for arms; 0: none.
+  double force_noise = 0.0;
   int max_iterations = 200;
   double gradient_tolerance = 1e-6;  // projected gradient inf-norm of Phi
   // Relative decrease of Phi below which three accepted steps in a row also converge:
@@ -141,6 +163,7 @@ struct OpenLoopLimits {
   static constexpr long kMaxSampleSteps = 100000000;  // K N: the work of one Phi
   static constexpr int kMaxIterations = 100000;
   static constexpr double kMaxNoise = 100.0;
+  static constexpr double kMaxForceNoise = 1e4;  // [N]
 };
 
 struct OpenLoopSolution {
@@ -169,7 +192,8 @@ class SampleAverageCost {
   SampleAverageCost(const Model& model, const StateVec& x0, const Cost<NX, NU>& cost, int horizon,
                     const ControlVec& lower, const ControlVec& upper, const ControlVec& additive,
                     const ControlVec& multiplicative, std::vector<double> eps, bool clamp,
-                    int threads)
+                    int threads, double force_noise = 0.0, std::vector<double> force_eps = {},
+                    double dt = 0.0)
       : model_(model),
         x0_(x0),
         cost_(cost),
@@ -180,7 +204,10 @@ class SampleAverageCost {
         a_(additive),
         m_(multiplicative),
         eps_(std::move(eps)),
-        clamp_(clamp) {
+        clamp_(clamp),
+        sigma_f_(force_noise),
+        feps_(std::move(force_eps)),
+        dt_(dt) {
     K_ = static_cast<int>(eps_.size() / (static_cast<std::size_t>(N_) * NU));
     if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads_ = std::max(1, std::min(threads, std::max(1, K_)));
@@ -322,6 +349,9 @@ class SampleAverageCost {
         w->X[t + 1] = model_.first(w->X[t], w->V[t], &w->A[t], &w->B[t]);
       else
         w->X[t + 1] = model_.template step<double>(w->X[t], w->V[t]);
+      if constexpr (model_has_hand<Model>::value) {
+        if (sigma_f_ > 0 && K_ > 0) perturb(k, t, w, g != nullptr);
+      }
     }
     J += terminal_cost(model_, cost_, w->X[N_]);
     if (!std::isfinite(J)) return std::numeric_limits<double>::infinity();
@@ -354,6 +384,29 @@ class SampleAverageCost {
       }
     }
     return J;
+  }
+
+  // The hand-force impulse of sample k at step t on x_{t+1}; with jac, its Jacobian
+  // chained into (A_t, B_t).
+  void perturb(int k, int t, Work* w, bool jac) const {
+    const double* e = feps_.data() + (static_cast<std::size_t>(k) * N_ + t) * 2;
+    const Vec<double, 2> f(sigma_f_ * e[0], sigma_f_ * e[1]);
+    StateVec& x = w->X[t + 1];
+    if (!jac) {
+      x = model_.template kick<double>(x, f, dt_);
+      return;
+    }
+    using D = Dual<double, NX>;
+    Vec<D, NX> xd;
+    for (int i = 0; i < NX; ++i) xd[i] = D::variable(x[i], i);
+    const Vec<D, NX> y = model_.template kick<D>(xd, f, dt_);
+    Mat<double, NX, NX> Kx;
+    for (int i = 0; i < NX; ++i) {
+      x[i] = y[i].v;
+      for (int j = 0; j < NX; ++j) Kx(i, j) = y[i].d[j];
+    }
+    w->A[t] = Kx * w->A[t];
+    w->B[t] = Kx * w->B[t];
   }
 
   double evaluate(const std::vector<ControlVec>& U, std::vector<double>* grad,
@@ -397,6 +450,9 @@ class SampleAverageCost {
   ControlVec lo_, hi_, a_, m_;
   std::vector<double> eps_;
   bool clamp_;
+  double sigma_f_ = 0.0;      // hand-force perturbation [N]
+  std::vector<double> feps_;  // its draws, (K, N, 2) sample-major
+  double dt_ = 0.0;           // the step the force is held over
   std::vector<double> costs_, grads_, hv_;
   std::vector<Work> work_;
   std::vector<Expansion> Ex_;  // (S N) of the last expand()
@@ -428,7 +484,7 @@ template <class Model>
 SampleAverageCost<Model> make_sample_average_cost(const Model& model,
                                                   const Vec<double, Model::NX>& x0,
                                                   const OpenLoopSpec& s, std::vector<double> eps,
-                                                  int threads) {
+                                                  int threads, std::vector<double> force_eps = {}) {
   constexpr int NX = Model::NX, NU = Model::NU;
   if (s.horizon < 1 || s.horizon > OpenLoopLimits::kMaxHorizon)
     throw InvalidArgument("horizon (steps) must be in [1, " +
@@ -470,8 +526,23 @@ SampleAverageCost<Model> make_sample_average_cost(const Model& model,
                             format_value(OpenLoopLimits::kMaxNoise) + "], got additive " +
                             format_value(a[k]) + " and multiplicative " + format_value(m[k]) +
                             " for command " + std::to_string(k));
+  if (!(s.force_noise >= 0 && s.force_noise <= OpenLoopLimits::kMaxForceNoise))
+    throw InvalidArgument("force_noise must be in [0, " +
+                          format_value(OpenLoopLimits::kMaxForceNoise) + "] N, got " +
+                          format_value(s.force_noise));
+  if (s.force_noise > 0) {
+    if (!model_has_hand<Model>::value)
+      throw InvalidArgument("force_noise needs an arm (a hand the force acts on)");
+    if (force_eps.size() != eps.size() / NU * 2)
+      throw InvalidArgument("force draws must hold K (N, 2) = " + std::to_string(eps.size() / NU) +
+                            " x 2 values, got " + std::to_string(force_eps.size()));
+    for (double e : force_eps)
+      if (!std::isfinite(e)) throw InvalidArgument("force draws must be finite");
+  } else {
+    force_eps.clear();
+  }
   return SampleAverageCost<Model>(model, x0, cost, s.horizon, lo, hi, a, m, std::move(eps), s.clamp,
-                                  threads);
+                                  threads, s.force_noise, std::move(force_eps), s.dt);
 }
 
 // The Newton step of one Gauss-Newton model of Phi (the samples' mean expansion:
@@ -552,7 +623,8 @@ bool newton_direction(const std::vector<Mat<double, Model::NX, Model::NX>>& A,
 template <class Model>
 OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX>& x0,
                                  const OpenLoopSpec& s, std::vector<double> eps,
-                                 const RowMatrix& U0, int threads) {
+                                 const RowMatrix& U0, int threads,
+                                 std::vector<double> force_eps = {}) {
   constexpr int NX = Model::NX, NU = Model::NU;
   using ControlVec = Vec<double, NU>;
   if (s.max_iterations < 0 || s.max_iterations > OpenLoopLimits::kMaxIterations)
@@ -566,7 +638,8 @@ OpenLoopSolution solve_open_loop(const Model& model, const Vec<double, Model::NX
     throw InvalidArgument("cost_tolerance must be finite and >= 0, got " +
                           format_value(s.cost_tolerance));
   const auto t0 = std::chrono::steady_clock::now();
-  SampleAverageCost<Model> c = make_sample_average_cost(model, x0, s, std::move(eps), threads);
+  SampleAverageCost<Model> c =
+      make_sample_average_cost(model, x0, s, std::move(eps), threads, std::move(force_eps));
   const int N = s.horizon;
   const std::size_t n = static_cast<std::size_t>(N) * NU;
   const ControlVec lo = detail::spec_vector<NU>(s.lower, "lower", model.command_lower());

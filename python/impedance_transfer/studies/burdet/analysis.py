@@ -35,13 +35,29 @@ def ellipse(plant: Plant, states: ArrayLike, controls: ArrayLike, t: int) -> dic
     dict
         ``K`` (2 x 2 list, N/m), ``lateral`` K_xx, ``along`` K_yy, ``eigenvalues`` (ascending),
         ``major_axis_deg`` (the major axis's angle from the x axis, in [0, 180)),
-        ``area`` (pi l1 l2, (N/m)^2) and ``t``.
+        ``area`` (pi l1 l2, (N/m)^2) and ``t``; NaN where the trajectory diverged before
+        step t or the posture is singular.
     """
     X = np.asarray(states, dtype=float)
     U = np.asarray(controls, dtype=float)
     q = X[t, : plant.P]
+    nan = float("nan")
+    missing = {
+        "t": int(t),
+        "K": [[nan, nan], [nan, nan]],
+        "lateral": nan,
+        "along": nan,
+        "eigenvalues": [nan, nan],
+        "major_axis_deg": nan,
+        "area": nan,
+    }
+    if not np.all(np.isfinite(q)):  # the trajectory diverged before step t
+        return missing
     Kq = np.asarray(plant.stiffness(q=q, u=U[t]))
-    K = np.asarray(plant.endpoint_stiffness(q, Kq))
+    try:
+        K = np.asarray(plant.endpoint_stiffness(q, Kq))
+    except ValueError:  # a singular posture
+        return missing
     K = 0.5 * (K + K.T)
     w, V = np.linalg.eigh(K)
     major = V[:, 1]

@@ -58,7 +58,8 @@ class BurdetSettings:
     seed : int
         Seed of the planner's draws (seed) and of the rollouts' draws (seed + 1).
     samples : int
-        K of the robust plans.
+        K of the robust plans (128: with 64 the plan fits its draws and does worse than the
+        deterministic plan on fresh ones, docs/studies/burdet.md).
     rollouts : int
         Noisy rollouts per plan and delay.
     max_iterations : int
@@ -72,7 +73,7 @@ class BurdetSettings:
     """
 
     seed: int = 0
-    samples: int = 64
+    samples: int = 128
     rollouts: int = 1000
     max_iterations: int = 150
     robots: tuple[str, ...] = ROBOTS
@@ -120,6 +121,7 @@ def _evaluate(
     x0: np.ndarray,
     U: np.ndarray,
     eps: np.ndarray,
+    feps: np.ndarray,
     gains: np.ndarray | None = None,
     delays: tuple[float, ...] = (0.0,),
 ) -> dict[str, Any]:
@@ -140,6 +142,8 @@ def _evaluate(
         noise=task.noise,
         substeps=SUBSTEPS,
         force_field=task.force_field(),
+        force_noise=task.force_noise,
+        force_eps=feps,
     )
     out["open_loop"] = rollout_summary(plant, task, r.states)
     out["paths"] = r.states
@@ -157,12 +161,16 @@ def _evaluate(
                 force_field=task.force_field(),
                 gains=gains,
                 delay_s=d,
+                force_noise=task.force_noise,
+                force_eps=feps,
             )
             out["closed_loop"][f"{round(d * 1000)} ms"] = rollout_summary(plant, task, rc.states)
     return out
 
 
-def _human(s: BurdetSettings, field_task: BurdetTask, eps: np.ndarray) -> dict[str, Any]:
+def _human(
+    s: BurdetSettings, field_task: BurdetTask, eps: np.ndarray, feps: np.ndarray
+) -> dict[str, Any]:
     human = HumanArm()
     x0 = _start(human, field_task)
     cost = field_task.cost_for(human)
@@ -197,20 +205,22 @@ def _human(s: BurdetSettings, field_task: BurdetTask, eps: np.ndarray) -> dict[s
         force_field=field_task.force_field(),
         method=field_task.method,
         max_iterations=s.max_iterations,
+        force_noise=field_task.force_noise,
     )
     t2 = time.perf_counter()
     plans: dict[str, Any] = {
-        "deterministic": _evaluate(human, field_task, x0, np.asarray(det.controls), eps),
+        "deterministic": _evaluate(human, field_task, x0, np.asarray(det.controls), eps, feps),
         "ilqg": _evaluate(
             human,
             field_task,
             x0,
             np.asarray(noisy.controls),
             eps,
+            feps,
             gains=np.asarray(noisy.gains),
             delays=DELAYS,
         ),
-        "robust": _evaluate(human, field_task, x0, rob.controls, eps),
+        "robust": _evaluate(human, field_task, x0, rob.controls, eps, feps),
     }
     plans["deterministic"]["solver"] = {"status": det.status.name, "iterations": det.iterations}
     plans["ilqg"]["solver"] = {"status": noisy.status.name, "iterations": noisy.iterations}
@@ -238,6 +248,7 @@ def _robot(
     field_task: BurdetTask,
     demo: Trajectory,
     eps: np.ndarray,
+    feps: np.ndarray,
     reach: Any,
 ) -> dict[str, Any]:
     human = HumanArm()
@@ -260,7 +271,7 @@ def _robot(
             out[route] = {"error": str(e)}
             continue
         U = np.asarray(tr.controls)
-        res = _evaluate(robot, field_task, x0, U, eps)
+        res = _evaluate(robot, field_task, x0, U, eps, feps)
         if "off_diagonal_residual" in tr.info:
             res["off_diagonal_residual"] = float(tr.info["off_diagonal_residual"])
         out[route] = res
@@ -288,9 +299,10 @@ def _robot(
         force_field=field_task.force_field(),
         method=field_task.method,
         max_iterations=s.max_iterations,
+        force_noise=field_task.force_noise,
     )
-    out["deterministic"] = _evaluate(robot, field_task, x0, np.asarray(det.controls), eps)
-    out["replan"] = _evaluate(robot, field_task, x0, rob.controls, eps)
+    out["deterministic"] = _evaluate(robot, field_task, x0, np.asarray(det.controls), eps, feps)
+    out["replan"] = _evaluate(robot, field_task, x0, rob.controls, eps, feps)
     out["replan"]["solver"] = _solver_record(rob)
     return out
 
@@ -318,12 +330,11 @@ def run(s: BurdetSettings | None = None) -> dict[str, Any]:
         "robots": {},
         "seconds": {},
     }
-    rng_eps = {}
     for fname, ft in fields.items():
         t0 = time.perf_counter()
         eps = np.random.default_rng(s.seed + 1).standard_normal((s.rollouts, N, S))
-        rng_eps[fname] = eps
-        res["human"][fname] = _human(s, ft, eps)
+        feps = np.random.default_rng([s.seed + 1, 2]).standard_normal((s.rollouts, N, 2))
+        res["human"][fname] = _human(s, ft, eps, feps)
         res["seconds"][f"human_{fname}"] = time.perf_counter() - t0
     robots, _ = calibrated_arms(human)
     for name in s.robots:
@@ -341,7 +352,8 @@ def run(s: BurdetSettings | None = None) -> dict[str, Any]:
                 dt=ft.dt,
             )
             eps = np.random.default_rng(s.seed + 1).standard_normal((s.rollouts, N, robot.S))
-            res["robots"][name][fname] = _robot(s, name, robot, ft, demo, eps, reach)
+            feps = np.random.default_rng([s.seed + 1, 2]).standard_normal((s.rollouts, N, 2))
+            res["robots"][name][fname] = _robot(s, name, robot, ft, demo, eps, feps, reach)
         res["seconds"][name] = time.perf_counter() - t0
     res["summary"] = summary(res)
     res["seconds"]["total"] = time.perf_counter() - t_start
@@ -381,13 +393,9 @@ def summary(res: dict[str, Any]) -> dict[str, Any]:
             "success_divergent": h["divergent"]["plans"][plan]["open_loop"]["success"],
             "success_null": h["null"]["plans"][plan]["open_loop"]["success"],
         }
-    out["human"]["null_cocontraction_vs_deterministic"] = (
-        _ratio(
-            h["null"]["plans"]["robust"]["cocontraction"],
-            h["null"]["plans"]["deterministic"]["cocontraction"],
-        )
-        - 1.0
-    )
+    out["human"]["null_cocontraction"] = {
+        plan: h["null"]["plans"][plan]["cocontraction"] for plan in ("deterministic", "robust")
+    }
     out["robots"] = {}
     for name, r in res["robots"].items():
         out["robots"][name] = {}
@@ -471,11 +479,11 @@ def markdown(res: dict[str, Any]) -> str:
             f"{_f(v['axis_turn_deg'], '{:+.0f}')} | {_f(v['cocontraction_ratio'])} | "
             f"{_f(v['success_divergent'])} | {_f(v['success_null'])} |"
         )
-    nc = res["summary"]["human"]["null_cocontraction_vs_deterministic"]
+    nc = res["summary"]["human"]["null_cocontraction"]
     lines += [
         "",
-        f"Null field: the robust plan's co-contraction index differs from the deterministic "
-        f"plan's by {_f(100 * nc, '{:+.1f}')} %.",
+        f"Null field: co-contraction index of the robust plan {nc['robust']:.3f}, of the "
+        f"deterministic plan {nc['deterministic']:.3f}.",
         "",
         "Closed loop through ILQG's gains with a sensorimotor delay (success rate):",
         "",
@@ -535,7 +543,7 @@ def markdown(res: dict[str, Any]) -> str:
 
 def write(res: dict[str, Any], out: str | Path) -> dict[str, Path]:
     """``burdet.json``, ``burdet.md`` and the figures in ``out``."""
-    from .plots import plot_ellipses, plot_paths
+    from .figures import plot_ellipses, plot_paths
 
     d = Path(out)
     d.mkdir(parents=True, exist_ok=True)

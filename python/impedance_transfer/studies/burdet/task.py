@@ -13,7 +13,12 @@ the line, success within 2 cm of the target and never 3 cm off the line) with tw
   ``|u|^2``), the coupled VSA arm's six motor angles, the pretension commands of the MACCEPA
   and qbmove arms. Their equilibrium commands (lower bound below 0) carry no effort.
 - **Step and noise.** T = 0.5 s in 25 steps of 20 ms; the executed command is
-  ``u + m (u - lower) eps`` with m = 0.2 (as in the arm study), held over the step.
+  ``u + m (u - lower) eps`` with m = 0.2 (as in the arm study), held over the step, and a
+  random hand force of sigma_f = 1 N per axis is held over each step. In this muscle model the
+  command noise shifts each muscle's rest length by ``g_r m u eps``, so its effect on the hand
+  grows with the activation at least as fast as the stiffness does: command noise alone never
+  rewards co-contraction (docs/studies/burdet.md measures it). A force from outside the muscles
+  is resisted by stiffness without being made larger by it.
 
 Field strength (docs/studies/burdet.md). Burdet et al. (2001) used a few hundred N/m on
 people whose endpoint stiffness is of that order. This model arm is about five times less stiff
@@ -56,6 +61,9 @@ class BurdetTask(FieldReachingTask):
     ----------
     activation_weight : float
         w_u of the normalised command effort.
+    force_noise : float
+        sigma_f [N] of a random hand force held over each step, beside the command noise
+        (the planners' and the rollouts'; module docstring).
     beta, noise, horizon, dt, weights, ...
         As for ``FieldReachingTask``; ``weights[3]`` (the torque effort) is kept small.
     """
@@ -67,6 +75,7 @@ class BurdetTask(FieldReachingTask):
     start_spread: float = 0.0
     weights: tuple[float, float, float, float] = (1000.0, 1.0, 200.0, 1e-6)
     activation_weight: float = 0.01
+    force_noise: float = 1.0
     name = "burdet"
 
     def cost_for(self, plant: Plant) -> ilqg.Cost:

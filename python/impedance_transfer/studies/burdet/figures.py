@@ -34,7 +34,9 @@ def plot_ellipses(res: dict[str, Any], path: Path) -> Path:
         for route in r["divergent"]:
             if "error" in r["divergent"][route] or "error" in r["null"].get(route, {"error": 1}):
                 continue
-            panels.append((f"{name}: {route}", r["null"][route], r["divergent"][route]))
+            pair = (r["null"][route], r["divergent"][route])
+            if all(np.all(np.isfinite(p["ellipse"]["K"])) for p in pair):  # not diverged
+                panels.append((f"{name}: {route}", *pair))
     cols = min(4, len(panels))
     rows = (len(panels) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.2 * rows), squeeze=False)
