@@ -69,11 +69,12 @@ def test_quick_study(quick: tuple[dict, dict]) -> None:
     for f in ("null", "divergent"):
         plans = data["human"][f]["plans"]
         assert set(plans) == {"deterministic", "ilqg", "robust"}
-        cl = plans["ilqg"]["closed_loop"]
-        assert list(cl) == ["0 ms", "30 ms", "60 ms", "100 ms"]
-        # undelayed feedback beats every delay of 60 ms or more
-        assert cl["0 ms"]["success"] >= cl["60 ms"]["success"] >= 0
-        assert cl["0 ms"]["success"] >= cl["100 ms"]["success"]
+        for plan in ("ilqg", "robust"):
+            cl = plans[plan]["closed_loop"]
+            assert list(cl) == ["0 ms", "30 ms", "60 ms", "100 ms"]
+            # undelayed feedback beats every delay of 60 ms or more
+            assert cl["0 ms"]["success"] >= cl["60 ms"]["success"] >= 0
+            assert cl["0 ms"]["success"] >= cl["100 ms"]["success"]
         for p in plans.values():
             assert 0.0 <= p["open_loop"]["success"] <= 1.0
             assert math.isfinite(p["ellipse"]["lateral"])

@@ -10,7 +10,8 @@ For the six-muscle human arm, in the null field and in the divergent field of
 2. their endpoint stiffness ellipses at mid-movement and the co-contraction index;
 3. ``rollouts`` noisy rollouts of each plan on common draws (RK4, ten substeps per step): open
    loop for every plan, and closed loop through ILQG's gains with a sensorimotor delay of 0, 30,
-   60 and 100 ms (:mod:`impedance_transfer.delay`);
+   60 and 100 ms (:mod:`impedance_transfer.delay`), and the robust plan closed loop through
+   the noisy ILQG policy's gains about it;
 4. the transfer of the robust plan to the robot arms by the pipeline's routes
    (:mod:`impedance_transfer.pipeline.routes`): direct (the coupled VSA arm), feature-based in
    joint space and in task space (which carries the endpoint stiffness ellipse), and the
@@ -220,13 +221,39 @@ def _human(
             gains=np.asarray(noisy.gains),
             delays=DELAYS,
         ),
-        "robust": _evaluate(human, field_task, x0, rob.controls, eps, feps),
+        "robust": _evaluate(
+            human,
+            field_task,
+            x0,
+            rob.controls,
+            eps,
+            feps,
+            gains=_gains_about(human, field_task, x0, rob.controls),
+            delays=DELAYS,
+        ),
     }
     plans["deterministic"]["solver"] = {"status": det.status.name, "iterations": det.iterations}
     plans["ilqg"]["solver"] = {"status": noisy.status.name, "iterations": noisy.iterations}
     plans["robust"]["solver"] = _solver_record(rob)
     plans["robust"]["controls"] = rob.controls
     return {"x0": x0, "plans": plans, "seconds": {"ilqg": t1 - t0, "robust": t2 - t1}}
+
+
+def _gains_about(plant: Plant, task: BurdetTask, x0: np.ndarray, U: np.ndarray) -> np.ndarray:
+    """The noisy ILQG policy's gains about the commands U (one backward pass, U kept): the
+    feedback the robust plan gets when it is scored closed loop."""
+    r = ilqg.solve(
+        plant,
+        x0,
+        task.cost_for(plant),
+        horizon=task.horizon,
+        dt=task.dt,
+        force_field=task.force_field(),
+        noise=task.noise_model(plant),
+        u_init=U,
+        settings=ilqg.IlqgSettings(max_iterations=0),
+    )
+    return np.asarray(r.gains)
 
 
 def _solver_record(r: open_loop.OpenLoopResult) -> dict[str, Any]:
@@ -485,18 +512,20 @@ def markdown(res: dict[str, Any]) -> str:
         f"Null field: co-contraction index of the robust plan {nc['robust']:.3f}, of the "
         f"deterministic plan {nc['deterministic']:.3f}.",
         "",
-        "Closed loop through ILQG's gains with a sensorimotor delay (success rate):",
+        "Closed loop with a sensorimotor delay (success rate): ILQG's plan through its gains, "
+        "and the robust plan through the noisy ILQG policy's gains about it:",
         "",
-        "| field | " + " | ".join(f"{d} ms" for d in st["delays_ms"]) + " | open loop |",
-        "|---|" + "---|" * (len(st["delays_ms"]) + 1),
+        "| field | plan | " + " | ".join(f"{d} ms" for d in st["delays_ms"]) + " | open loop |",
+        "|---|---|" + "---|" * (len(st["delays_ms"]) + 1),
     ]
     for fname in ("null", "divergent"):
-        p = res["human"][fname]["plans"]["ilqg"]
-        lines.append(
-            f"| {fname} | "
-            + " | ".join(_f(p["closed_loop"][f"{d} ms"]["success"]) for d in st["delays_ms"])
-            + f" | {_f(p['open_loop']['success'])} |"
-        )
+        for plan in ("ilqg", "robust"):
+            p = res["human"][fname]["plans"][plan]
+            lines.append(
+                f"| {fname} | {plan} | "
+                + " | ".join(_f(p["closed_loop"][f"{d} ms"]["success"]) for d in st["delays_ms"])
+                + f" | {_f(p['open_loop']['success'])} |"
+            )
     lines += [
         "",
         "## Robot arms (transfer of the human's robust plan)",
