@@ -237,7 +237,11 @@ class SampleAverageCost {
     const int S = std::max(1, K_);
     const std::size_t n = static_cast<std::size_t>(N_) * NU;
     hv_.assign(static_cast<std::size_t>(S) * n, 0.0);
-    const int shares = std::min(threads_, S);
+    // A product costs tens of nanoseconds per sample and step, less than starting a thread
+    // (parallel.hpp starts them per call): threads only for large problems.
+    constexpr long kSampleStepsPerThread = 20000;
+    const int shares = static_cast<int>(std::min<long>(
+        std::min(threads_, S), 1 + static_cast<long>(S) * N_ / kSampleStepsPerThread));
     run_shares(shares, [&](int sh) {
       std::vector<StateVec> dx(N_ + 1);
       for (int k = sh * S / shares; k < (sh + 1) * S / shares; ++k) {
