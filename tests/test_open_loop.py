@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from impedance_transfer import HumanArm, HumanWrist, arm, delay, ilqg, open_loop
+from impedance_transfer.hitting import HittingTask
 from impedance_transfer.plants import REGISTRY
 from impedance_transfer.studies.arm.tasks import FieldReachingTask, HittingTask2D
 
@@ -140,9 +141,16 @@ def test_deterministic_open_loop_matches_ilqg() -> None:
     assert r.sample_costs.shape == (0,)
 
 
-@pytest.mark.parametrize("task", [FieldReachingTask(), HittingTask2D()], ids=["field", "hit"])
-def test_pipeline_tasks(task) -> None:
-    plant = HumanArm()
+@pytest.mark.parametrize(
+    ("task", "plant"),
+    [
+        (FieldReachingTask(), HumanArm()),
+        (HittingTask2D(), HumanArm()),
+        (HittingTask(), HumanWrist()),
+    ],
+    ids=["field", "planar-hit", "wrist-hit"],
+)
+def test_pipeline_tasks(task, plant) -> None:
     x0 = task.start_states(plant, np.random.default_rng(0), 1)[0]
     r = open_loop.solve_task(task, plant, x0, samples=4, max_iterations=3)
     assert r.controls.shape == (task.steps, plant.S)
