@@ -170,6 +170,14 @@ def test_probe_commands_and_route_settings_are_bounded():
     assert FeatureSettings(start_grid=21.0).start_grid == 21.0
 
 
+def test_synthetic_emg_sizes_are_bounded():
+    from impedance_transfer.emg import synthetic
+
+    _raises_at_once(lambda: synthetic.synthetic_teleop_emg(1e9), r"2\.9e\+10 samples, above")
+    with pytest.raises(ValueError, match=r"spikes must be an integer in \[1, 1000\]"):
+        synthetic.TeleopProtocol(spikes=0)
+
+
 def test_lsl_reader_sizes_are_bounded():
     lsl = pytest.importorskip("impedance_transfer.streaming.lsl", reason="pylsl is not installed")
 

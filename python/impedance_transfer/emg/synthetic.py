@@ -15,6 +15,7 @@ import numpy as np
 import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _checks
 from .filters import _positive, as_signal
 from .io import WRIST_CHANNELS, EmgRecording
 
@@ -25,6 +26,11 @@ __all__ = [
     "synthetic_teleop_emg",
     "teleop_activations",
 ]
+
+
+#: The bound on the samples of :func:`synthetic_teleop_emg`'s recordings (the protocol and its
+#: two calibrations, two channels): 10^7 samples, 0.7 GB of arrays while they are drawn.
+MAX_SYNTHETIC_SAMPLES = 10**7
 
 
 @dataclass(frozen=True)
@@ -86,6 +92,7 @@ class TeleopProtocol:
             )
         _positive("period", self.period)
         _positive("spike_width", self.spike_width)
+        _checks.integer("spikes", self.spikes, lo=1, hi=1000)  # one raised cosine each
         for n in ("relaxed_tone", "movement_amplitude", "spike_amplitude", "tensed_level"):
             v = getattr(self, n)
             if not 0 <= v <= 1:
@@ -277,14 +284,23 @@ def synthetic_teleop_emg(
     Raises
     ------
     ValueError
-        If ``fs`` or ``calibration_time`` is not positive, or as for :func:`synthesise_emg`.
+        If ``fs`` or ``calibration_time`` is not positive, the recordings would hold more than
+        :data:`MAX_SYNTHETIC_SAMPLES` samples, or as for :func:`synthesise_emg`.
     """
     p = TeleopProtocol() if protocol is None else protocol
     fs = _positive("fs", fs)
+    cal = _positive("calibration_time", calibration_time)
+    total = (p.duration + 2 * cal) * fs
+    if total > MAX_SYNTHETIC_SAMPLES:  # checked before any sample is drawn
+        raise ValueError(
+            f"fs = {fs:g} Hz over the protocol's {p.duration:g} s and two calibrations of "
+            f"calibration_time = {cal:g} s asks for {total:.3g} samples, above the bound of "
+            f"{MAX_SYNTHETIC_SAMPLES:.0e}"
+        )
     n = int(round(p.duration * fs))
     act = teleop_activations(np.arange(n) / fs, p)
     raw = synthesise_emg(act, fs, seed=seed, **emg_kw)
-    nc = int(round(_positive("calibration_time", calibration_time) * fs))
+    nc = int(round(cal * fs))
     rest = synthesise_emg(np.zeros((nc, 2)), fs, seed=seed + 1, **emg_kw)
     mvc = synthesise_emg(np.ones((nc, 2)), fs, seed=seed + 2, **emg_kw)
     segs = {k: [(int(round(a * fs)), int(round(b * fs)))] for k, (a, b) in p.phase_bounds().items()}
