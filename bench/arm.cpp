@@ -10,16 +10,22 @@
 //     overhead, also reported) and in blocks of 100; heap allocations counted
 //     over the timed steps (alloc_counter.hpp); the two trackers' next commands
 //     compared from the same inputs.
-// (b) ILQG on the six-muscle HumanArm reaching problem (arm_reach.hpp: T = 50,
-//     dt = 0.01, RK4, box [0, 1]^6, with and without a divergent field), our
-//     solver's time per solve and optimum. Built twice from this file: the plain
-//     binary's baseline is our iLQR mode; the peer target
+// (b) ILQG on the arm reaching problem (arm_reach.hpp: T = 50, dt = 0.01, RK4,
+//     the box of each arm, with and without a divergent field) on every
+//     registered arm, and on HumanArm at T = 50 to 5000 over the same 0.5 s:
+//     our solver's time per solve and optimum, with default settings (the mode
+//     by rule) and in DDP mode. Built twice from this file: the plain binary's
+//     baseline is our DDP mode; the peer target
 //     impedance-transfer-bench-arm-crocoddyl (bench/peers) adds crocoddyl's
-//     BoxFDDP and BoxDDP on the same discrete problem and uses BoxFDDP as the
-//     baseline.
+//     BoxFDDP and BoxDDP on the same discrete model (the library's) and uses
+//     BoxFDDP at th_stop 1e-12, which reaches our optimum, as the baseline.
+//
+// (c) What one step's derivatives cost on each arm (time_derivatives).
 //
 // Usage: impedance-transfer-bench-arm [--json] [--steps N] [--repeats R]
-//                                     [--tracker-only | --ilqg-only]
+//                                     [--horizons T1,T2,...]
+//                                     [--tracker-only | --ilqg-only |
+//                                      --derivatives-only]
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -29,6 +35,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -358,24 +365,27 @@ struct Row {
   std::string status;
 };
 
-IlqgSettings bench_settings(bool ddp) {  // as bench/ilqg.cpp
+// Our settings: the defaults (the mode by rule, ilqg.hpp's uses_second_order)
+// or DDP forced; the tolerances as bench/ilqg.cpp's.
+IlqgSettings bench_settings(int mode) {  // -1 default, 1 DDP
   IlqgSettings s;
-  s.second_order = ddp;
-  s.max_iterations = 500;
+  if (mode >= 0) s.second_order = mode == 1;
+  s.max_iterations = 2000;
   s.cost_tolerance = 1e-12;
   s.gradient_tolerance = 1e-9;
   return s;
 }
 
 template <class Model>
-Row run_ours(const Model& model, const IlqgProblem<4, 6>& p, const std::vector<V6>& u0, bool ddp,
-             int repeats, const std::string& label) {
+Row run_ours(const Model& model, const IlqgProblem<Model::NX, Model::NU>& p,
+             const std::vector<Vec<double, Model::NU>>& u0, int mode, int repeats) {
   IlqgSolver<Model> solver(model);
-  const IlqgSettings s = bench_settings(ddp);
-  IlqgResult<4, 6> r;
+  const IlqgSettings s = bench_settings(mode);
+  IlqgResult<Model::NX, Model::NU> r;
   Row row;
   row.time = time_it([&] { r = solver.solve(p, u0, s); }, repeats);
-  row.solver = label;
+  const bool ddp = uses_second_order<Model>(s, p.cost);
+  row.solver = mode < 0 ? (ddp ? "ours default (DDP)" : "ours default (iLQR)") : "ours DDP";
   row.horizon = p.horizon;
   row.cost = r.info.cost;
   row.iterations = r.info.iterations;
@@ -398,6 +408,53 @@ void finish_group(std::vector<Row>& rows, std::size_t first, const std::string& 
   }
 }
 
+// (c) What one step's derivatives cost on an arm model, each per step (median
+// of 9 blocks of n evaluations along a spread of states): the step, the
+// closed-form A, B (step_jacobians.hpp), A, B by forward-mode AD through the
+// step, F_zz by duals over the closed form (what DDP uses) and by second-order
+// jets through the step.
+struct DerivativeCosts {
+  double step = 0, closed = 0, ad = 0, fzz_duals = 0, fzz_jets = 0;  // us per step
+};
+template <class Model>
+DerivativeCosts time_derivatives(const Model& model, const V4& x0) {
+  constexpr int NU = Model::NU;
+  using SD = StepDerivatives<Model>;
+  const Vec<double, NU> u = 0.5 * (model.command_lower() + model.command_upper());
+  Mat<double, 4, 4> A;
+  Mat<double, 4, NU> B;
+  typename SD::Hessians H;
+  double sink = 0;
+  auto per_call = [&](auto&& f, int n) {
+    std::vector<double> t;
+    for (int b = 0; b < 9; ++b) {
+      const auto a = Clock::now();
+      for (int i = 0; i < n; ++i) {
+        V4 x = x0;
+        x[0] += 1e-3 * std::sin(0.1 * i);
+        x[2] += 0.5 * std::cos(0.07 * i);
+        sink += f(x);
+      }
+      t.push_back(std::chrono::duration<double>(Clock::now() - a).count() * 1e6 / n);
+    }
+    std::sort(t.begin(), t.end());
+    return t[4];
+  };
+  DerivativeCosts c;
+  c.step = per_call([&](const V4& x) { return model.template step<double>(x, u)[0]; }, 20000);
+  c.closed = per_call(
+      [&](const V4& x) { return model.step_derivatives(x, u, &A, &B, nullptr)[0] + A(2, 0); },
+      20000);
+  c.ad =
+      per_call([&](const V4& x) { return SD::first_ad(model, x, u, &A, &B)[0] + A(2, 0); }, 5000);
+  c.fzz_duals = per_call(
+      [&](const V4& x) { return model.step_derivatives(x, u, &A, &B, &H)[0] + H[2](0, 0); }, 1000);
+  c.fzz_jets = per_call(
+      [&](const V4& x) { return SD::second_ad(model, x, u, &A, &B, &H)[0] + H[2](0, 0); }, 1000);
+  if (sink == 0.123456789) std::printf(" ");  // keep the work
+  return c;
+}
+
 }  // namespace
 
 #ifdef IT_WITH_CROCODDYL
@@ -405,19 +462,22 @@ void finish_group(std::vector<Row>& rows, std::size_t first, const std::string& 
 #endif
 
 int main(int argc, char** argv) {
-  bool json = false, tracker_part = true, ilqg_part = true;
+  bool json = false, tracker_part = true, ilqg_part = true, derivative_part = true;
   int steps = 100000, repeats = 0;
   double beta = 100.0, nullspace_gain = 10.0;
   ArmReach defaults;
   double w_activation = defaults.w_activation, w_effort = defaults.w_effort;
-  double th_stop_tight = 1e-12;  // crocoddyl's th_stop of the extra rows
+  double th_stop_tight = 1e-12;                 // crocoddyl's th_stop of the baseline rows
+  std::vector<int> horizons = {50, 500, 5000};  // the scaling rows (--horizons)
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json"))
       json = true;
     else if (!std::strcmp(argv[i], "--tracker-only"))
-      ilqg_part = false;
+      ilqg_part = derivative_part = false;
     else if (!std::strcmp(argv[i], "--ilqg-only"))
-      tracker_part = false;
+      tracker_part = derivative_part = false;
+    else if (!std::strcmp(argv[i], "--derivatives-only"))
+      tracker_part = ilqg_part = false;
     else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
       steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
@@ -432,12 +492,24 @@ int main(int argc, char** argv) {
       w_effort = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--th-stop") && i + 1 < argc)
       th_stop_tight = std::atof(argv[++i]);
-    else {
+    else if (!std::strcmp(argv[i], "--horizons") && i + 1 < argc) {
+      horizons.clear();
+      for (const char* c = argv[++i]; *c;) {
+        char* end = nullptr;
+        const long T = std::strtol(c, &end, 10);
+        if (end == c || T < 1 || T > 100000) {
+          std::fprintf(stderr, "--horizons takes steps in [1, 100000] separated by commas\n");
+          return 2;
+        }
+        horizons.push_back(static_cast<int>(T));
+        c = *end == ',' ? end + 1 : end;
+      }
+    } else {
       std::fprintf(
           stderr,
           "usage: %s [--json] [--steps N >= 1000] [--repeats R >= 1] [--beta N/m] "
           "[--nullspace-gain 1/s] [--activation-effort W] [--torque-effort W] [--th-stop T] "
-          "[--tracker-only | --ilqg-only]\n",
+          "[--horizons T1,T2,...] [--tracker-only | --ilqg-only | --derivatives-only]\n",
           argv[0]);
       return 2;
     }
@@ -486,22 +558,38 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   double model_gap = 0;  // ArmRk4 against the library, worst relative deviation
 #ifdef IT_WITH_CROCODDYL
-  const std::string baseline = "crocoddyl BoxFDDP";
+  char tight[48];
+  std::snprintf(tight, sizeof tight, "crocoddyl BoxFDDP (%.0e)", th_stop_tight);
+  const std::string baseline = tight;  // the peer at our optimum
 #else
-  const std::string baseline = "ours iLQR (AD)";
+  const std::string baseline = "ours DDP";
 #endif
+  std::vector<std::pair<std::string, DerivativeCosts>> drows;
+  if (derivative_part) {
+    ArmReach reach;
+    reach.beta = beta;  // field on: every term of the flow
+    auto one = [&](auto plant) {
+      drows.emplace_back(decltype(plant)::kName,
+                         time_derivatives(reach.model(plant), reach.x0(plant.joint())));
+    };
+    one(HumanArm());
+    one(MaccepaArm());
+    one(QbMoveArm());
+    one(CoupledVsaArm());
+  }
+
   if (ilqg_part) {
-    const HumanArm arm;
+    // The hand-written HumanArm model must be the library's problem: check it on a
+    // spread of states and commands, with and without the field, before timing anything.
+    const HumanArm human;
     for (double b : {0.0, beta}) {
       ArmReach reach;
       reach.beta = b;
       reach.w_activation = w_activation;
       reach.w_effort = w_effort;
-      const ArmModel model = reach.model(arm);
-      const ArmRk4 rk4(arm, reach);
-      const V4 x0 = reach.x0(arm.joint());
-      // The hand-written model must be the library's problem: check it on a
-      // spread of states and commands before timing anything.
+      const ArmModel model = reach.model(human);
+      const ArmRk4 rk4(human, reach);
+      const V4 x0 = reach.x0(human.joint());
       for (int k = 0; k < 64; ++k) {
         const double a = 0.37 * k;
         const V4 x = x0 + V4(0.3 * std::sin(a), 0.3 * std::cos(1.3 * a), 2 * std::sin(2.1 * a),
@@ -510,27 +598,58 @@ int main(int argc, char** argv) {
         for (int m = 0; m < 6; ++m) u[m] = 0.5 + 0.5 * std::sin(a + 1.1 * m);
         model_gap = std::max(model_gap, rk4.check(model, x, u));
       }
-      if (model_gap > 1e-9) {
-        std::fprintf(stderr, "arm_reach.hpp's hand-written model deviates from the library by %g\n",
-                     model_gap);
-        return 1;
-      }
-      IlqgSolver<ArmModel> maker(model);
-      const IlqgProblem<4, 6> p = maker.make_problem(x0, reach.horizon, reach.cost());
-      const std::vector<V6> u0(reach.horizon, V6::Constant(0.5));  // box midpoint, peers alike
-      const int R = repeats > 0 ? repeats : 21;
+    }
+    if (model_gap > 1e-9) {
+      std::fprintf(stderr, "arm_reach.hpp's hand-written model deviates from the library by %g\n",
+                   model_gap);
+      return 1;
+    }
+    const int R = repeats > 0 ? repeats : 21;
+    // One problem on one arm: ours (default settings, and DDP) and crocoddyl,
+    // all on the library's discrete model, from the box midpoint.
+    auto group = [&](auto plant, const ArmReach& reach, const std::string& problem, int reps,
+                     bool all_solvers) {
+      const auto model = reach.model(plant);
+      using Model = std::decay_t<decltype(model)>;
+      constexpr int NU = Model::NU;
+      IlqgSolver<Model> maker(model);
+      const V4 x0 = reach.x0(plant.joint());
+      const Cost<4, NU> cost = reach.cost<NU>();
+      const IlqgProblem<4, NU> p = maker.make_problem(x0, reach.horizon, cost);
+      const Vec<double, NU> mid = 0.5 * (model.command_lower() + model.command_upper());
+      const std::vector<Vec<double, NU>> u0(reach.horizon, mid);
       const std::size_t first = rows.size();
-      rows.push_back(run_ours(model, p, u0, true, R, "ours DDP (AD)"));
-      rows.push_back(run_ours(model, p, u0, false, R, "ours iLQR (AD)"));
-      rows.push_back(run_ours(ArmClosedForm(model, rk4), p, u0, false, R, "ours iLQR (closed)"));
+      rows.push_back(run_ours(model, p, u0, -1, reps));
+      if (all_solvers) rows.push_back(run_ours(model, p, u0, 1, reps));
 #ifdef IT_WITH_CROCODDYL
-      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, false, 1e-9, R, time_it));
-      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, true, 1e-9, R, time_it));
-      rows.push_back(run_crocoddyl_arm(rk4, x0, u0, false, th_stop_tight, R, time_it));
+      if (all_solvers) {
+        rows.push_back(run_crocoddyl_arm(model, cost, x0, u0, false, 1e-9, reps, time_it));
+        rows.push_back(run_crocoddyl_arm(model, cost, x0, u0, true, 1e-9, reps, time_it));
+      }
+      rows.push_back(run_crocoddyl_arm(model, cost, x0, u0, false, th_stop_tight, reps, time_it));
 #endif
-      finish_group(rows, first,
-                   b == 0.0 ? "reach" : "reach_field_" + std::to_string(static_cast<int>(b)),
-                   baseline);
+      finish_group(rows, first, std::string(decltype(plant)::kName) + " " + problem, baseline);
+    };
+    for (double b : {0.0, beta}) {
+      ArmReach reach;
+      reach.beta = b;
+      reach.w_activation = w_activation;
+      reach.w_effort = w_effort;
+      const std::string problem =
+          b == 0.0 ? "reach" : "reach_field_" + std::to_string(static_cast<int>(b));
+      group(human, reach, problem, R, true);
+      group(MaccepaArm(), reach, problem, R, true);
+      group(QbMoveArm(), reach, problem, R, true);
+      group(CoupledVsaArm(), reach, problem, R, true);
+    }
+    // How a solve grows with the horizon: the same 0.5 s reach at dt = 0.5 / T.
+    for (int T : horizons) {
+      ArmReach reach;
+      reach.w_activation = w_activation;
+      reach.w_effort = w_effort;
+      reach.horizon = T;
+      reach.dt = 0.5 / T;
+      group(human, reach, "reach_T" + std::to_string(T), std::max(3, R * 50 / T), false);
     }
   }
 
@@ -557,6 +676,14 @@ int main(int argc, char** argv) {
           r.baseline.median, r.baseline.p99, r.baseline.p999, r.baseline_block,
           r.baseline.median / r.step.median, r.allocations, r.mean_newton, r.box_active, r.damped,
           r.not_converged, r.rms_error, r.baseline_rms_error, r.max_command_gap);
+    }
+    std::printf("\n], \"step_derivatives_us\": [");
+    for (std::size_t i = 0; i < drows.size(); ++i) {
+      const DerivativeCosts& c = drows[i].second;
+      std::printf(
+          "%s\n  {\"plant\": \"%s\", \"step\": %.4g, \"closed_AB\": %.4g, \"ad_AB\": %.4g, "
+          "\"Fzz_duals\": %.4g, \"Fzz_jets\": %.4g}",
+          i ? "," : "", drows[i].first.c_str(), c.step, c.closed, c.ad, c.fzz_duals, c.fzz_jets);
     }
     std::printf("\n], \"model_check_max_relative_deviation\": %.3g, \"ilqg\": [", model_gap);
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -597,15 +724,29 @@ int main(int argc, char** argv) {
           "constant-work\npayload of the step's median length timed after every step (the "
           "machine's own tail).\n\n");
     }
+    if (!drows.empty()) {
+      std::printf(
+          "step derivatives, RK4 at dt = 0.01 s, field on [us per step; in steps]: the step, A, B "
+          "closed form,\nA, B by AD through the step, F_zz by duals over the closed form (DDP), "
+          "F_zz by second-order jets\n");
+      std::printf("%-18s %8s %14s %14s %14s %14s\n", "plant", "step", "closed A,B", "AD A,B",
+                  "F_zz duals", "F_zz jets");
+      for (const auto& [name, c] : drows)
+        std::printf("%-18s %8.3f %7.3f (%4.1f) %7.3f (%4.1f) %7.3f (%4.0f) %7.3f (%4.0f)\n",
+                    name.c_str(), c.step, c.closed, c.closed / c.step, c.ad, c.ad / c.step,
+                    c.fzz_duals, c.fzz_duals / c.step, c.fzz_jets, c.fzz_jets / c.step);
+      std::printf("\n");
+    }
     if (!rows.empty()) {
       std::printf(
-          "ILQG, HumanArm reach (0, 0.30) -> (0, 0.45) m, T = 50, dt = 0.01, RK4, warm start u = "
-          "0.5,\neffort %g int |u|^2 + %g int |tau|^2; reach_field_B: divergent field of B N/m\n",
+          "ILQG, arm reach (0, 0.30) -> (0, 0.45) m, T = 50, dt = 0.01, RK4, warm start: the box "
+          "midpoint,\neffort %g int |u|^2 + %g int |tau|^2; reach_field_B: divergent field of B "
+          "N/m; reach_TN: T = N\nover the same 0.5 s\n",
           w_activation, w_effort);
-      std::printf("%-20s %-26s %4s %16s %9s %6s %5s %-14s %10s %9s %8s\n", "problem", "solver", "T",
+      std::printf("%-32s %-26s %4s %16s %9s %6s %5s %-14s %10s %9s %8s\n", "problem", "solver", "T",
                   "cost", "gap", "iters", "full", "status", "time [ms]", "IQR [ms]", "ratio");
       for (const Row& r : rows)
-        std::printf("%-20s %-26s %4d %16.9f %9.1e %6d %5d %-14s %10.4f %9.4f %8.4f\n",
+        std::printf("%-32s %-26s %4d %16.9f %9.1e %6d %5d %-14s %10.4f %9.4f %8.4f\n",
                     r.problem.c_str(), r.solver.c_str(), r.horizon, r.cost, r.cost_gap,
                     r.iterations, r.full_iterations, r.status.c_str(), 1e3 * r.time.median,
                     1e3 * (r.time.q75 - r.time.q25), r.ratio);

@@ -1,5 +1,5 @@
-// The six-muscle arm reaching problem of bench/arm.cpp, shared by our ILQG rows
-// and the crocoddyl peer (bench/peers/crocoddyl_arm.hpp):
+// The arm reaching problem of bench/arm.cpp, shared by our ILQG rows and the
+// crocoddyl peer (bench/peers/crocoddyl_arm.hpp), on every registered arm:
 //
 //   HumanArm (links.hpp, muscle_joint.hpp), x = (q, qdot), u in [0, 1]^6, RK4 at
 //   dt = 0.01 s, T = 50 steps, from the hand at `start` (zero velocity), with an
@@ -16,12 +16,14 @@
 //   solver crawls (bench/README.md); the benchmark's default is w_u = 1e-2,
 //   w_e = 0.
 //
-// ArmRk4 writes the same discrete problem a second time, by hand: the arm's
+// ArmRk4 writes the HumanArm problem a second time, by hand: the arm's
 // xdot = f(x, u) with its analytic Jacobians f_x, f_u (M^-1 r with the
 // derivative of M(q), Coriolis, muscle law and field terms), the RK4 step with
 // its Jacobians by the chain rule through the four stages, and the cost with its
-// exact gradient and Hessian. It is what a crocoddyl user writes for an action
-// model; check() compares it with the library (values and AD Jacobians).
+// exact gradient and Hessian. It is independent of the library's code, so
+// check() compares the library with it (values, the closed-form and the AD
+// Jacobians, cost expansions) before the benchmark times anything; the solvers
+// themselves all run on the library's model.
 #pragma once
 
 #include <cmath>
@@ -69,8 +71,9 @@ struct ArmReach {
 
   // arm.field_reaching_cost(start, target, weights)'s bases in the same order,
   // then the effort bases with a nonzero weight.
-  Cost<4, 6> cost() const {
-    Cost<4, 6> c;
+  template <int NU = 6>
+  Cost<4, NU> cost() const {
+    Cost<4, NU> c;
     c.dt = dt;
     c.integrate_running = true;
     c.bases = {{BasisKind::HandTerminalSquaredError, 0, target[0], w_position},
@@ -93,10 +96,13 @@ struct ArmReach {
     return V4(q1, q2, 0.0, 0.0);
   }
 
-  ArmModel model(const HumanArm& arm) const {
-    ArmDyn dyn(arm);
+  // The discrete model of any arm plant (the library's: closed-form step
+  // derivatives, step_jacobians.hpp).
+  template <class Plant>
+  DiscreteJointModel<JointDynamics<Plant>> model(const Plant& arm) const {
+    JointDynamics<Plant> dyn(arm);
     if (beta != 0.0) dyn.set_force_field(field());
-    return ArmModel(dyn, dt, Integrator::RK4);
+    return DiscreteJointModel<JointDynamics<Plant>>(dyn, dt, Integrator::RK4);
   }
 };
 
@@ -308,7 +314,8 @@ class ArmRk4 {
   }
 
   // Largest relative deviation from the library at (x, u): step value,
-  // step Jacobians (AD), running and terminal cost values and expansions.
+  // step Jacobians (AD and closed form), running and terminal cost values and
+  // expansions.
   double check(const ArmModel& model, const V4& x, const V6& u) const {
     auto rel = [](const auto& a, const auto& b) {
       return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
@@ -319,6 +326,10 @@ class ArmRk4 {
     model.dynamics().step_jacobians(x, u, r_.dt, Integrator::RK4, &xn_ref, &Aref, &Bref);
     const V4 xn = step(x, u, &A, &B);
     double worst = std::max({rel(xn, xn_ref), rel(A, Aref), rel(B, Bref)});
+    M44 Ac;  // the library's closed form (step_jacobians.hpp)
+    M46 Bc;
+    const V4 xc = model.step_derivatives(x, u, &Ac, &Bc, nullptr);
+    worst = std::max({worst, rel(xc, xn_ref), rel(Ac, A), rel(Bc, B)});
     const Cost<4, 6> c = r_.cost();
     const QuadraticRunningCost<4, 6> q(c);
     CostDerivatives<4, 6> d;
@@ -351,47 +362,6 @@ class ArmRk4 {
   HandForceField field_;
   ArmReach r_;
   bool field_on_ = false;
-};
-
-// Our solver on the same model with ArmRk4's closed-form A, B (iLQR only:
-// ILQG asks for F_zz in DDP mode, which this model takes from the library's
-// second-order jets): the same derivative code as the crocoddyl peer.
-class ArmClosedForm {
- public:
-  static constexpr int NX = 4, NU = 6, P = 2;
-  static constexpr bool kHasHand = true;
-
-  ArmClosedForm(const ArmModel& model, const ArmRk4& rk4) : model_(model), rk4_(rk4) {}
-
-  template <class T>
-  Vec<T, NX> step(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
-    return model_.template step<T>(x, u);
-  }
-  template <class T>
-  Vec<T, P> actuator_torque(const Vec<T, NX>& x, const Vec<T, NU>& u) const {
-    return model_.template actuator_torque<T>(x, u);
-  }
-  template <class T>
-  Vec<T, 2> hand_position(const Vec<T, NX>& x) const {
-    return model_.template hand_position<T>(x);
-  }
-  template <class T>
-  Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
-    return model_.template hand_velocity<T>(x);
-  }
-  Vec<double, NU> command_lower() const { return model_.command_lower(); }
-  Vec<double, NU> command_upper() const { return model_.command_upper(); }
-
-  Vec<double, NX> step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u,
-                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B,
-                                   std::array<Mat<double, NX + NU, NX + NU>, NX>* Fzz) const {
-    if (Fzz) return StepDerivatives<ArmModel>::second_ad(model_, x, u, A, B, Fzz);
-    return rk4_.step(x, u, A, B);
-  }
-
- private:
-  ArmModel model_;
-  ArmRk4 rk4_;
 };
 
 }  // namespace impedance_transfer::bench

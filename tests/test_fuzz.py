@@ -205,7 +205,13 @@ def test_settings_errors_name_the_field(cls, data):
         assert "incompatible" not in str(e)
     else:  # an accepted value has the field's type
         got = getattr(s, name)
-        assert type(got) is type(default) or isinstance(default, list), (name, value, got)
+        # a tri-state setting (default None, e.g. IlqgSettings.second_order) takes a bool
+        tri_state = default is None and (got is None or isinstance(got, bool))
+        assert type(got) is type(default) or isinstance(default, list) or tri_state, (
+            name,
+            value,
+            got,
+        )
     with pytest.raises(TypeError, match="unknown setting 'no_such_field'"):
         cls(no_such_field=1)
 

@@ -191,6 +191,8 @@ template <class T>
 const char* type_label() {
   if constexpr (std::is_same_v<T, bool>)
     return "a bool";
+  else if constexpr (std::is_same_v<T, std::optional<bool>>)
+    return "a bool or None";
   else if constexpr (std::is_integral_v<T>)
     return "an int";
   else if constexpr (std::is_floating_point_v<T>)
@@ -214,6 +216,12 @@ T named_cast(py::handle v, const std::string& where) {
             std::to_string(std::numeric_limits<T>::max()) + "], got " + std::string(py::str(i)));
       }
     }
+  } else if constexpr (std::is_same_v<T, std::optional<bool>>) {
+    // a tri-state setting: None, or a bool (no truth value of another type)
+    if (v.is_none()) return std::nullopt;
+    if (py::isinstance<py::bool_>(v) ||
+        std::string(py::str(py::type::handle_of(v).attr("__name__"))) == "bool_")
+      return v.cast<bool>();
   } else {
     try {
       return v.cast<T>();

@@ -42,7 +42,9 @@ void bind_types(py::module_& m) {
       s, field("max_iterations", &S::max_iterations, "iteration budget"),
       field("cost_tolerance", &S::cost_tolerance, "relative cost change after a full step"),
       field("gradient_tolerance", &S::gradient_tolerance, "projected gradient inf-norm"),
-      field("second_order", &S::second_order, "DDP: second-order dynamics terms"),
+      field("second_order", &S::second_order,
+            "True: DDP (second-order dynamics terms); False: iLQR; None: by rule for the "
+            "plant and cost (docs/ilqg-modes.md)"),
       field("mu_init", &S::mu_init, "initial Levenberg-Marquardt regulariser on Q_uu"),
       field("mu_min", &S::mu_min, "below this mu is set to 0"),
       field("mu_max", &S::mu_max, "cap of mu"),
@@ -117,6 +119,8 @@ void bind_types(py::module_& m) {
                     "outer updates of the noise weights, with minimise_expected_cost also "
                     "its gradients (0 without noise)")
       .def_readonly("solve_time_s", &R::solve_time_s)
+      .def_readonly("second_order", &R::second_order,
+                    "the mode the solve ended in: DDP (True) or iLQR (False)")
       .def_readonly("dt", &R::dt, "time step [s]")
       .def_readonly("history", &R::history)
       .def(

@@ -104,7 +104,8 @@ int main() {
     Eigen::VectorXd w(reach.bases.size());
     for (std::size_t i = 0; i < reach.bases.size(); ++i)
       w[static_cast<Eigen::Index>(i)] = reach.bases[i].weight;
-    const KktColumns c = kkt_columns(m, p, r.controls, w, s.second_order, s.mu_min, s.mu_max);
+    const KktColumns c = kkt_columns(m, p, r.controls, w, uses_second_order<decltype(m)>(s, p.cost),
+                                     s.mu_min, s.mu_max);
     CHECK(c.noise_ok, "noise columns: no positive definite Q_uu");
     double dw = 0.0, wmax = 0.0;
     for (int t = 0; t < p.horizon; ++t)

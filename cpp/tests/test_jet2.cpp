@@ -2,7 +2,9 @@
 // elementary function against nested duals (autodiff.hpp), which compute the
 // same value, gradient and Hessian independently; then the full-DDP step
 // Hessians F_zz of every ILQG model (pendulum and each plant under RK4)
-// against nested duals and against central differences of the AD Jacobians.
+// against nested duals and against central differences of the Jacobians;
+// the plant models' closed-form A, B (step_jacobians.hpp) against AD, in
+// force fields, with servo states and under both integrators.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -175,14 +177,22 @@ int main() {
   static_assert(has_step_derivatives<VsaPendulum>::value,
                 "the pendulum has closed-form derivatives");
   static_assert(!has_step_derivatives<AutodiffOnly<VsaPendulum>>::value, "AutodiffOnly hides it");
-  static_assert(!has_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value,
-                "plant models use AD");
+  static_assert(has_step_derivatives<DiscreteJointModel<JointDynamics<HumanArm>>>::value &&
+                    cheap_step_derivatives<DiscreteJointModel<JointDynamics<HumanArm>>>::value &&
+                    !cheap_second_derivatives<DiscreteJointModel<JointDynamics<HumanArm>>>::value,
+                "the arms have closed-form A, B (step_jacobians.hpp), F_zz by duals over them");
+  static_assert(!has_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value &&
+                    !cheap_step_derivatives<DiscreteJointModel<JointDynamics<Maccepa>>>::value,
+                "the one-joint models use AD");
   static_assert(has_step_derivatives<WithPreviousCommand<VsaPendulum>>::value &&
                     cheap_step_derivatives<WithPreviousCommand<VsaPendulum>>::value,
                 "u_{t-1} in the state embeds the closed form");
   static_assert(!cheap_step_derivatives<
                     WithPreviousCommand<DiscreteJointModel<JointDynamics<Maccepa>>>>::value,
                 "embedding AD derivatives keeps them out of the line search's rollout");
+  static_assert(
+      !has_step_derivatives<AutodiffOnly<DiscreteJointModel<JointDynamics<HumanArm>>>>::value,
+      "AutodiffOnly hides the plant models' closed form too");
   VsaPendulum pend;
   check_model("VSA pendulum", pend, Vec<double, 2>(0.4, -0.7), Vec<double, 2>(1.1, 2.5));
   // u_{t-1} in the state: the embedded base derivatives against AD through the
@@ -207,5 +217,62 @@ int main() {
                   WithPreviousCommand<decltype(m)>(m), xa, u);
     }
   });
+  // The closed form's other branches: a hand force field (stiffness and damping) on every
+  // arm, the servo states of the one-joint robots, and the Euler step.
+  HandForceField field;
+  field.stiffness << 80.0, 10.0, 10.0, -5.0;
+  field.damping << 3.0, -1.0, 2.0, 4.0;
+  field.origin << 0.05, 0.35;
+  auto with_field = [&](auto plant) {
+    using Plant = decltype(plant);
+    JointDynamics<Plant> dyn(plant);
+    dyn.set_force_field(field);
+    const auto& box = plant.command_box();
+    const Vec<double, Plant::S> u = box.lower + 0.43 * (box.upper - box.lower);
+    const Vec<double, 4> x(0.7, 1.3, -0.8, 1.9);
+    for (Integrator method : {Integrator::RK4, Integrator::Euler})
+      check_model((std::string(Plant::kName) + " in a force field").c_str(),
+                  DiscreteJointModel<JointDynamics<Plant>>(dyn, 0.02, method), x, u);
+  };
+  with_field(HumanArm());
+  with_field(MaccepaArm());
+  with_field(QbMoveArm());
+  with_field(CoupledVsaArm());
+  {
+    HumanArm::Params damped;  // the arm's muscle damping on: dtau/dqdot != 0
+    damped.b0 = 54.1;
+    damped.g_b = 108.1;
+    with_field(HumanArm(damped));
+  }
+  // The one-joint models run on AD in ILQG; the closed form covers them (and their servo
+  // states) all the same: step_with_jacobians against forward-mode AD.
+  auto one_joint = [](auto dyn, const char* name) {
+    using Dyn = decltype(dyn);
+    using Model = DiscreteJointModel<Dyn>;
+    const auto& box = dyn.plant().command_box();
+    const Vec<double, Dyn::NU> u = box.lower + 0.29 * (box.upper - box.lower);
+    Vec<double, Dyn::NX> x;
+    x.setConstant(0.1);
+    if constexpr (Dyn::kHasServo)
+      x.template segment<Dyn::S>(2 * Dyn::P) = box.lower + 0.55 * (box.upper - box.lower);
+    for (Integrator method : {Integrator::RK4, Integrator::Euler}) {
+      const Model m(dyn, 0.005, method);
+      Mat<double, Dyn::NX, Dyn::NX> A, Aa;
+      Mat<double, Dyn::NX, Dyn::NU> B, Ba;
+      const auto y = step_with_jacobians<Dyn, double>(dyn, x, u, 0.005, method, &A, &B);
+      const auto ya = StepDerivatives<Model>::first_ad(m, x, u, &Aa, &Ba);
+      CHECK((y - ya).norm() <= 1e-14 * (1 + ya.norm()) &&
+                (A - Aa).norm() <= 1e-12 * (1 + Aa.norm()) &&
+                (B - Ba).norm() <= 1e-12 * (1 + Ba.norm()),
+            "%s: closed-form step Jacobians vs AD (A %g, B %g)", name, (A - Aa).norm(),
+            (B - Ba).norm());
+    }
+  };
+  one_joint(JointDynamics<Maccepa, true>(Maccepa(), 30.0), "maccepa with servo");
+  one_joint(JointDynamics<QbMove, true>(QbMove(), 30.0), "qbmove with servo");
+  one_joint(JointDynamics<EdinburghSEA, true>(EdinburghSEA(), 30.0), "edinburgh_sea with servo");
+  one_joint(JointDynamics<HumanWrist>(HumanWrist()), "human_wrist");
+  one_joint(JointDynamics<IdealVSA<1>>(IdealVSA<1>()), "ideal_vsa");
+  one_joint(JointDynamics<IdealVSA<2>>(IdealVSA<2>()), "ideal_vsa_2dof");
   return impedance_transfer_test::report();
 }

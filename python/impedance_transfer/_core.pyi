@@ -2289,6 +2289,11 @@ class IlqgResult:
         per-basis values (MWAL, eqs. 20-23)
         """
     @property
+    def second_order(self) -> bool:
+        """
+        the mode the solve ended in: DDP (True) or iLQR (False)
+        """
+    @property
     def solve_time_s(self) -> float:
         ...
     @property
@@ -2309,7 +2314,7 @@ class IlqgSettings:
     def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
     @typing.overload
-    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool = True, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool | None = None, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
         ...
     @typing.overload
     def __init__(self, **kwargs: typing.Any) -> None:
@@ -2429,9 +2434,9 @@ class IlqgSettings:
     def mu_min(self, arg1: typing.Any) -> None:
         ...
     @property
-    def second_order(self) -> bool:
+    def second_order(self) -> bool | None:
         """
-        DDP: second-order dynamics terms
+        True: DDP (second-order dynamics terms); False: iLQR; None: by rule for the plant and cost (docs/ilqg-modes.md)
         """
     @second_order.setter
     def second_order(self, arg1: typing.Any) -> None:

@@ -6,6 +6,12 @@ regularisation, line search, optional second-order (DDP) dynamics terms, control
 noise, batch solves over C++ threads with the GIL released and one warm start per problem.
 Settings and results are the bound C++ structs (every default lives in C++).
 
+The mode: ``IlqgSettings(second_order=True)`` is DDP, ``False`` iLQR; the default ``None``
+chooses by rule (docs/ilqg-modes.md): DDP on the constant-inertia plants; on the arms iLQR
+where the cost has a positive command (or command-rate) basis on every command, DDP
+otherwise, and an iLQR so chosen that has not converged in half of ``max_iterations`` goes on
+as DDP. The result's ``second_order`` says which mode the solve ended in.
+
 A cost is a list of :class:`Basis` (kind, index, target, weight); the per-basis values ``psi``
 of the solution are what MWAL needs (eqs. 20-23). Time convention: N = round(horizon / dt)
 steps, x_{t+1} = F(x_t, u_t); running bases are summed over t = 0..N-1 (times dt when
@@ -63,7 +69,8 @@ IlqgSettings = _core.IlqgSettings
 #: An ILQG solution: states (N+1, NX), controls (N, NU), gains L (N, NU, NX) with the
 #: closed-loop policy u = clamp(controls[t] + L[t] (x - states[t])) (``policy(t, x)``),
 #: feedforward, psi per basis, cost, expected_cost, status, converged, iterations, mu,
-#: projected_gradient, backward_failures, solve_time_s, history, dt, and
+#: projected_gradient, backward_failures, solve_time_s, history, dt, second_order (the mode
+#: the solve ended in: DDP or iLQR), and
 #: gains_previous_command (N, NU, NU) with a command-rate cost (else None). With noise:
 #: noise_weights W (N, NU), expected_cost = cost + sum W (a + m u)^2 (the policy's feedback
 #: unclamped, docs/noisy-ilqg.md), and noise_updates.
@@ -623,7 +630,8 @@ def solve(
     u_init : array_like, optional
         Warm start, ``(N, NU)`` or ``(NU,)`` held; default: the box midpoint.
     settings : IlqgSettings, optional
-        Tolerances, regularisation, line search; default ``IlqgSettings()``.
+        Tolerances, regularisation, line search, mode; default ``IlqgSettings()`` (the mode
+        by rule, see the module docstring).
     servo : bool, optional
         Include the servo lag (x then has 2 P + 2 S entries); for the one-joint robots (ILQG
         on an arm runs on its joint dynamics).

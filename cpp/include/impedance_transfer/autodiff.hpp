@@ -196,6 +196,31 @@ inline Dual<T, N> cos(const Dual<T, N>& a) {
   using std::sin;
   return chain(a, T(cos(a.v)), T(-sin(a.v)));
 }
+// sin a and cos a together: one libm call for a double (GNU sincos), and for
+// a dual the pair of its value shared by both derivatives. Any other scalar
+// (jets, nested duals) uses its own sin and cos.
+inline void sin_cos(double a, double* s, double* c) {
+#if defined(__GLIBC__)
+  ::sincos(a, s, c);
+#else
+  *s = std::sin(a);
+  *c = std::cos(a);
+#endif
+}
+template <int N>
+inline void sin_cos(const Dual<double, N>& a, Dual<double, N>* s, Dual<double, N>* c) {
+  double sv, cv;
+  sin_cos(a.v, &sv, &cv);
+  *s = chain(a, sv, cv);
+  *c = chain(a, cv, -sv);
+}
+template <class T>
+inline void sin_cos(const T& a, T* s, T* c) {
+  using std::cos;
+  using std::sin;
+  *s = sin(a);
+  *c = cos(a);
+}
 template <class T, int N>
 inline Dual<T, N> tan(const Dual<T, N>& a) {
   using std::tan;

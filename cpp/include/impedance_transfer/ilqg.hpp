@@ -38,6 +38,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -79,9 +80,10 @@ struct IlqgSettings {
   int max_iterations = 200;
   double cost_tolerance = 1e-12;     // |J_old - J_new| <= tol (1 + |J|) after a full step
   double gradient_tolerance = 1e-9;  // || u - clamp(u - dJ/du) ||_inf <= tol
-  // Full DDP: add V_x . F_zz to Q_xx, Q_ux, Q_uu. On by default: the bilinear
-  // stiffness terms of VSAs make it cut iterations 5-10x (bench/README.md).
-  bool second_order = true;
+  // Full DDP (true): add V_x . F_zz to Q_xx, Q_ux, Q_uu; iLQR (false): without.
+  // Unset (the default): chosen by rule for the model and the cost
+  // (uses_second_order below).
+  std::optional<bool> second_order;
   double mu_init = 1e-6;       // LM regulariser on Q_uu
   double mu_min = 1e-10;       // below this mu is set to 0
   double mu_max = 1e10;        // cap (bounds mu, does not stop the solver)
@@ -124,6 +126,41 @@ struct IlqgSettings {
                             std::to_string(box_qp_iterations));
   }
 };
+
+// The mode a solve runs in: IlqgSettings::second_order where set, else by rule.
+//  - Constant-inertia models (the one-joint plants, the two-joint ideal VSA):
+//    DDP. Their step's second derivatives cover at most eight variables and
+//    cost a few steps, and the bilinear stiffness terms of VSAs make DDP cut the
+//    iterations 5-10x (bench/README.md).
+//  - The arms (a two-link body with a hand): iLQR where the cost puts curvature
+//    on every command directly (a command_squared or command_rate_squared basis
+//    with a positive weight on each command), DDP otherwise. F_zz costs tens of
+//    times A, B there (step_jacobians.hpp), so DDP pays only where Gauss-Newton
+//    lacks curvature: with a torque effort alone an antagonist pair's
+//    co-contraction is flat in the cost, and iLQR does not converge in
+//    thousands of iterations where DDP does in tens to hundreds. An iLQR the
+//    rule chose that has not converged in half the iteration budget goes on in
+//    DDP mode (IlqgSolver::solve): the default converges where DDP does
+//    (docs/ilqg-modes.md).
+template <class Model, int NX, int NU>
+bool uses_second_order(const IlqgSettings& s, const Cost<NX, NU>& cost) {
+  if (s.second_order) return *s.second_order;
+  if constexpr (!model_has_hand<Model>::value) {
+    (void)cost;
+    return true;
+  } else {
+    bool covered[NU] = {};
+    for (const CostBasis& b : cost.bases) {
+      if (!(b.weight > 0) ||
+          (b.kind != BasisKind::CommandSquared && b.kind != BasisKind::CommandRateSquared))
+        continue;
+      for (int k = 0; k < NU; ++k) covered[k] = covered[k] || b.index < 0 || b.index == k;
+    }
+    for (int k = 0; k < NU; ++k)
+      if (!covered[k]) return true;
+    return false;
+  }
+}
 
 // Control-multiplicative noise: the command applied is
 // u + diag(additive + multiplicative .* u) eps, eps ~ N(0, I) (Todorov & Li 2005).
@@ -170,6 +207,9 @@ struct IlqgInfo {
   double projected_gradient = 0;  // || u - clamp(u - dJ/du) ||_inf at the solution
   int backward_failures = 0;
   int noise_updates = 0;  // outer updates of W (noise only), and minimise_phi's gradients
+  // The mode this solve ended in: DDP (true) or iLQR (uses_second_order; the
+  // rule's iLQR goes on in DDP mode after half the budget).
+  bool second_order = true;
   double solve_time_s = 0;
   std::vector<IlqgIteration> history;
 };
@@ -337,7 +377,7 @@ class IlqgCore {
     const auto* A = D_.A.data();
     const auto* B = D_.B.data();
     const auto* L = D_.L.data();
-    const auto* Fzz = s_->second_order ? D_.Fzz.data() : nullptr;
+    const auto* Fzz = ddp_ ? D_.Fzz.data() : nullptr;
     const bool hessian_per_step = quad_.per_step_hessian();  // else constant (expand_step)
     for (int t = N_ - 1; t >= 0; --t) {
       const auto& lh = hessian_per_step ? L[t] : quad_.hessian[t == 0 ? 0 : 1];
@@ -619,6 +659,7 @@ class IlqgCore {
 
   const Problem* p_ = nullptr;
   const IlqgSettings* s_ = nullptr;
+  bool ddp_ = true;  // this solve's mode (uses_second_order)
   int N_ = -1;
   double J_ = 0;
   double pg_ = 0;  // projected gradient from the last backward pass
@@ -667,6 +708,7 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
   using Problem = IlqgProblem<NX, NU>;
   // Whether the line search's full step expands along its rollout (solve).
   static constexpr bool kExpandInRollout = cheap_step_derivatives<Model>::value;
+  static constexpr bool kExpandSecondInRollout = cheap_second_derivatives<Model>::value;
   using Result = IlqgResult<NX, NU>;
 
   explicit IlqgSolver(const Model& model) : model_(model) {}
@@ -727,6 +769,8 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     p_ = &p;
     quad_ = QuadraticRunningCost<NX, NU>(p.cost);
     s_ = &s;
+    this->ddp_ = uses_second_order<Model>(s, p.cost);
+    r.info.second_order = this->ddp_;
     const ControlVec mid = 0.5 * (p.lower + p.upper);
     for (int t = 0; t < N; ++t) {
       U_[t] = u_init.empty() ? mid : ControlVec(u_init[t].cwiseMax(p.lower).cwiseMin(p.upper));
@@ -762,7 +806,18 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     // With minimise_expected_cost the fixed point is a warm start: half the budget.
     const bool direct = noisy && s.minimise_expected_cost;
     const int budget = direct ? s.max_iterations / 2 : s.max_iterations;
+    // The rule's iLQR is a bet on Gauss-Newton curvature being enough: where it
+    // has not converged in half the budget (large residuals, ill-conditioned
+    // commands), the rest of the solve runs in DDP mode from its nominal.
+    const int switch_at = !s.second_order && !this->ddp_ ? budget / 2 : -1;
     for (int iter = 0; iter < budget; ++iter) {
+      if (iter == switch_at) {
+        this->ddp_ = true;
+        compute_derivatives();
+        mu = s.mu_init;
+        delta = 1.0;
+        info.second_order = true;
+      }
       IlqgIteration h;
       h.mu = mu;
       info.iterations = iter + 1;
@@ -825,7 +880,8 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
       // would cost more than all the shared steps save.
       bool expanded = false;
       for (int ls = 0; ls < s.line_search_steps; ++ls, alpha *= s.line_search_factor) {
-        expanded = kExpandInRollout && ls == 0 && full_step_taken;
+        expanded =
+            (this->ddp_ ? kExpandSecondInRollout : kExpandInRollout) && ls == 0 && full_step_taken;
         J_new = expanded ? forward_pass<true>(alpha) : forward_pass<false>(alpha);
         if (!std::isfinite(J_new)) continue;
         const double predicted = -(alpha * dV_[0] + alpha * alpha * dV_[1]);
@@ -987,7 +1043,7 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
                               TrajectoryExpansion<NX, NU>* D) const {
     // The Hessian only where it varies (backward_pass reads quad_'s otherwise).
     running_cost_derivatives(model_, p_->cost, quad_, x, u, t, &D->L[t], quad_.per_step_hessian());
-    if (s_->second_order)
+    if (this->ddp_)
       return StepDerivatives<Model>::second(model_, x, u, &D->A[t], &D->B[t], &D->Fzz[t]);
     return StepDerivatives<Model>::first(model_, x, u, &D->A[t], &D->B[t]);
   }

@@ -19,10 +19,12 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/dynamics.hpp"
 #include "impedance_transfer/step_derivatives.hpp"
+#include "impedance_transfer/step_jacobians.hpp"
 
 namespace impedance_transfer {
 
@@ -33,6 +35,7 @@ class DiscreteJointModel {
   static constexpr int NX = Dyn::NX;
   static constexpr int NU = Dyn::NU;
   static constexpr int P = Dyn::P;
+  static constexpr int NZ = NX + NU;
   static constexpr bool kHasHand = Dyn::kHasHand;  // task-space cost bases (cost.hpp)
   using Dynamics = Dyn;
 
@@ -59,6 +62,44 @@ class DiscreteJointModel {
   }
   Vec<double, NU> command_lower() const { return dyn_.plant().command_box().lower; }
   Vec<double, NU> command_upper() const { return dyn_.plant().command_box().upper; }
+
+  // The arms' step with its closed-form A, B (step_jacobians.hpp), and F_zz
+  // where asked: the same code on duals over z = (x, u), whose derivative parts
+  // are the rows of d[A B]/dz (half of second-order jets' work on the arms).
+  // The one-joint models keep forward-mode AD (StepDerivatives): with two
+  // states and at most six commands it costs as little (bench/README.md).
+  template <class Dy = Dyn, std::enable_if_t<!Dy::Body::kConstantInertia, int> = 0>
+  Vec<double, NX> step_derivatives(const Vec<double, NX>& x, const Vec<double, NU>& u,
+                                   Mat<double, NX, NX>* A, Mat<double, NX, NU>* B,
+                                   std::array<Mat<double, NZ, NZ>, NX>* Fzz) const {
+    if (!Fzz) return step_with_jacobians<Dyn, double>(dyn_, x, u, dt_, method_, A, B);
+    using D = Dual<double, NZ>;
+    Vec<D, NX> xd;
+    Vec<D, NU> ud;
+    seed_state_command<D>(x, u, &xd, &ud);
+    Mat<D, NX, NX> Ad;
+    Mat<D, NX, NU> Bd;
+    const Vec<D, NX> y = step_with_jacobians<Dyn, D>(dyn_, xd, ud, dt_, method_, &Ad, &Bd);
+    Vec<double, NX> value;
+    for (int i = 0; i < NX; ++i) {
+      value[i] = y[i].v;
+      auto& H = (*Fzz)[i];
+      for (int j = 0; j < NX; ++j) {
+        (*A)(i, j) = Ad(i, j).v;
+        for (int b = 0; b < NZ; ++b) H(j, b) = Ad(i, j).d[b];
+      }
+      for (int k = 0; k < NU; ++k) {
+        (*B)(i, k) = Bd(i, k).v;
+        for (int b = 0; b < NZ; ++b) H(NX + k, b) = Bd(i, k).d[b];
+      }
+      H = (0.5 * (H + H.transpose())).eval();  // equal up to rounding
+    }
+    return value;
+  }
+  // On the arms A, B cost about two steps, F_zz tens: the line search expands
+  // its full-step trial only without F_zz (ilqg.hpp).
+  static constexpr bool kCheapStepDerivatives = !Dyn::Body::kConstantInertia;
+  static constexpr bool kCheapSecondDerivatives = false;
   double dt() const { return dt_; }
   const Dyn& dynamics() const { return dyn_; }
 
@@ -193,6 +234,7 @@ class WithPreviousCommand {
   static constexpr int kPreviousCommandOffset = NXB;
   static constexpr bool kHasHand = model_has_hand<Base>::value;
   static constexpr bool kCheapStepDerivatives = cheap_step_derivatives<Base>::value;
+  static constexpr bool kCheapSecondDerivatives = cheap_second_derivatives<Base>::value;
   using CostModel = Base;  // the costs read the leading NXB states only
 
   explicit WithPreviousCommand(const Base& base) : base_(base) {}

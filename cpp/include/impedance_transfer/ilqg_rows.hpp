@@ -46,7 +46,8 @@ struct IlqgSolution {
   int iterations = 0;
   double cost = 0, expected_cost = 0, mu = 0, projected_gradient = 0, solve_time_s = 0;
   int backward_failures = 0;
-  int noise_updates = 0;  // outer updates of the noise weights
+  int noise_updates = 0;     // outer updates of the noise weights
+  bool second_order = true;  // DDP (true) or iLQR: the mode the solve ended in
   double dt = 0;
   IlqgHistory history;
 
@@ -189,6 +190,7 @@ IlqgSolution to_solution(const IlqgResult<NX, NU>& r, const IlqgProblem<NX, NU>&
   s.projected_gradient = r.info.projected_gradient;
   s.backward_failures = r.info.backward_failures;
   s.noise_updates = r.info.noise_updates;
+  s.second_order = r.info.second_order;
   s.solve_time_s = r.info.solve_time_s;
   s.dt = p.cost.dt;
   const auto& h = r.info.history;

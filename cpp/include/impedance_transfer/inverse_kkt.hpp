@@ -83,7 +83,7 @@ class KktExpansionBase {
 
 // For problem p (its bases, box and noise; the weights of p's bases are
 // ignored). With second_order the value recursion carries the DDP terms
-// V_x . F_zz, as the planner does with IlqgSettings::second_order. The
+// V_x . F_zz, as the planner does in DDP mode (uses_second_order, ilqg.hpp). The
 // regulariser ladder of the gains is the planner's (0, mu_min, 10 mu_min, ...
 // <= mu_max).
 template <class Model>
@@ -273,7 +273,8 @@ std::unique_ptr<KktExpansionBase> kkt_expansion_rows(const Model& model, const E
   Uv.reserve(static_cast<std::size_t>(U.rows()));
   for (Eigen::Index t = 0; t < U.rows(); ++t) Uv.push_back(row_at<NU>(U, t));
   const IlqgSettings& s = a.settings;
-  return std::make_unique<KktExpansion<Model>>(model, p, Uv, s.second_order, s.mu_min, s.mu_max);
+  return std::make_unique<KktExpansion<Model>>(model, p, Uv, uses_second_order<Model>(s, p.cost),
+                                               s.mu_min, s.mu_max);
 }
 
 }  // namespace impedance_transfer

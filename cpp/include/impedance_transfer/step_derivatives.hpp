@@ -102,4 +102,12 @@ template <class M>
 struct cheap_step_derivatives<M, std::void_t<decltype(M::kCheapStepDerivatives)>>
     : std::bool_constant<M::kCheapStepDerivatives> {};
 
+// The same for the second derivatives F_zz of DDP: as cheap as A, B unless the
+// model says otherwise (kCheapSecondDerivatives).
+template <class M, class = void>
+struct cheap_second_derivatives : cheap_step_derivatives<M> {};
+template <class M>
+struct cheap_second_derivatives<M, std::void_t<decltype(M::kCheapSecondDerivatives)>>
+    : std::bool_constant<M::kCheapSecondDerivatives> {};
+
 }  // namespace impedance_transfer

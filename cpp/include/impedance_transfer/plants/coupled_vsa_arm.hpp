@@ -95,6 +95,30 @@ class CoupledVsaArm {
     return tau;
   }
 
+  // The torque with its Jacobians on any scalar (step_jacobians.hpp), k_i = kappa exp(a s_i):
+  //   dtau/dq = -A' diag(k) A,  dtau/dqdot = 0,  dtau/du_i = rho k_i A_i'.
+  template <class T>
+  Vec<T, P> torque_and_jacobians(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u,
+                                 Mat<T, P, P>* tq, Mat<T, P, P>* tv, Mat<T, P, S>* tu) const {
+    using std::exp;
+    Vec<T, P> tau = Vec<T, P>::Zero();
+    tq->setZero();
+    tv->setZero();
+    for (int i = 0; i < 6; ++i) {
+      T s = p_.rho * u[i];
+      for (int j = 0; j < 2; ++j) s -= p_.A(i, j) * (q[j] - p_.q_c[j]);
+      const T e = exp(p_.a * s);
+      const T F = (p_.kappa / p_.a) * (e - 1.0);
+      const T k = p_.kappa * e;
+      for (int j = 0; j < 2; ++j) {
+        tau[j] += p_.A(i, j) * F;
+        (*tu)(j, i) = (p_.rho * p_.A(i, j)) * k;
+        for (int m = 0; m < 2; ++m) (*tq)(j, m) -= (p_.A(i, j) * p_.A(i, m)) * k;
+      }
+    }
+    return tau;
+  }
+
   // Closed form of the torque's derivatives (plant.hpp): with k_i = kappa exp(a s_i),
   //   d tau / d q = -A' diag(k) A,   d tau / d u_k = rho k_k A_k',
   //   d(d tau_j / d q_m) / d q_l = a sum_i k_i A_ij A_im A_il,

@@ -159,6 +159,46 @@ class MuscleJoint {
     return tau;
   }
 
+  // The torque with its Jacobians in closed form (step_jacobians.hpp): the law
+  // is bilinear, so with dl_m = p_m + g_r,m u_m - A_m q and T_m its tension,
+  //   dtau/dq = -A' K_m A,  dtau/dqdot = -A' B_m A,
+  //   dtau/du_m = A_m' (g_k dl_m + k_m g_r,m - g_b A_m qdot).
+  template <class T>
+  Vec<T, P> torque_and_jacobians(const Vec<T, P>& q, const Vec<T, P>& qdot, const Vec<T, S>& u,
+                                 Mat<T, P, P>* tq, Mat<T, P, P>* tv, Mat<T, P, S>* tu) const {
+    Vec<T, P> tau = Vec<T, P>::Zero();
+    tq->setZero();
+    tv->setZero();
+    const bool damped = p_.b0 != 0.0 || p_.g_b != 0.0;
+    for (int m = 0; m < M_; ++m) {
+      T dl = T(p_.pretension[m]) + p_.g_r[m] * u[m];
+      T dldot = T(0.0);
+      for (int j = 0; j < P_; ++j) {
+        dl -= p_.A(m, j) * q[j];
+        dldot += p_.A(m, j) * qdot[j];
+      }
+      const T km = p_.k0 + p_.g_k * u[m];
+      T tension = km * dl;
+      T dT_du = p_.g_k * dl + km * p_.g_r[m];
+      T bm = T(0.0);
+      if (damped) {
+        bm = p_.b0 + p_.g_b * u[m];
+        tension -= bm * dldot;
+        dT_du -= p_.g_b * dldot;
+      }
+      for (int j = 0; j < P_; ++j) {
+        tau[j] += p_.A(m, j) * tension;
+        (*tu)(j, m) = p_.A(m, j) * dT_du;
+        for (int i = 0; i < P_; ++i) {
+          const double aa = p_.A(m, j) * p_.A(m, i);
+          (*tq)(j, i) -= aa * km;
+          if (damped) (*tv)(j, i) -= aa * bm;
+        }
+      }
+    }
+    return tau;
+  }
+
   // Eq. (31): q0 = (A' K_m A)^-1 A' K_m (l_q0 - l_0 + diag(g_r) u).
   Vec<double, P> closed_form_equilibrium(const Vec<double, S>& u) const {
     const Vec<double, S> km = (Vec<double, S>::Constant(p_.k0) + p_.g_k * u);

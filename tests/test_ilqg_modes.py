@@ -1,0 +1,100 @@
+"""ILQG's mode (docs/ilqg-modes.md): ``IlqgSettings.second_order`` unset chooses DDP or iLQR
+by rule, a set value forces it, and every result says which mode ran."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+from impedance_transfer import arm, ilqg, plants
+
+START, TARGET = (0.0, 0.30), (0.0, 0.45)
+
+
+def _reach(effort: ilqg.Basis) -> ilqg.Cost:
+    """The arm study's reach bases with ``effort`` in place of the torque effort."""
+    c = arm.field_reaching_cost(START, TARGET)
+    return ilqg.Cost(c.bases[:-1] + (effort,), integrate=c.integrate)
+
+
+def _solve(
+    plant: plants.Plant, cost: ilqg.Cost, second_order: bool | None, horizon: float = 0.5
+) -> ilqg.IlqgResult:
+    x0 = np.concatenate([arm.inverse_kinematics(plant, START), [0.0, 0.0]])
+    s = ilqg.IlqgSettings(max_iterations=400, second_order=second_order)
+    return ilqg.solve(plant, x0, cost, horizon=horizon, dt=0.02, settings=s)
+
+
+def test_default_is_unset_and_round_trips() -> None:
+    s = ilqg.IlqgSettings()
+    assert s.second_order is None
+    assert "second_order=None" in repr(s)
+    assert pickle.loads(pickle.dumps(s)).second_order is None
+    for v in (True, False):
+        assert pickle.loads(pickle.dumps(ilqg.IlqgSettings(second_order=v))).second_order is v
+
+
+def test_wrong_type_names_the_setting() -> None:
+    with pytest.raises(TypeError, match="second_order must be a bool or None"):
+        ilqg.IlqgSettings(second_order="yes")  # type: ignore[arg-type]
+    s = ilqg.IlqgSettings()
+    with pytest.raises(TypeError, match="second_order"):
+        s.second_order = 1.5  # type: ignore[assignment]
+
+
+@pytest.mark.parametrize(
+    ("effort", "ddp"),
+    [
+        (ilqg.command_squared(weight=1e-2), False),  # curvature on every command: iLQR
+        (ilqg.command_rate_squared(weight=1e-4), False),
+        (ilqg.torque_squared(weight=1e-3), True),  # co-contraction flat in the cost: DDP
+        (ilqg.command_squared(command=0, weight=1e-2), True),  # one command only: DDP
+    ],
+)
+def test_rule_on_an_arm(effort: ilqg.Basis, ddp: bool) -> None:
+    cost = _reach(effort)
+    default = _solve(plants.HumanArm(), cost, None)
+    forced = _solve(plants.HumanArm(), cost, ddp)
+    assert default.second_order is ddp
+    assert forced.second_order is ddp
+    # The default run is the forced mode's run, exactly.
+    assert default.iterations == forced.iterations
+    np.testing.assert_array_equal(default.controls, forced.controls)
+    other = _solve(plants.HumanArm(), cost, not ddp)
+    assert other.second_order is (not ddp)
+
+
+def test_one_joint_plants_default_to_ddp() -> None:
+    res = ilqg.solve(plants.HumanWrist(), [np.deg2rad(-10), 0.0], ilqg.hitting_cost())
+    assert res.converged and res.second_order is True
+    res = ilqg.solve(
+        plants.HumanWrist(),
+        [np.deg2rad(-10), 0.0],
+        ilqg.hitting_cost(),
+        settings=ilqg.IlqgSettings(second_order=False),
+    )
+    assert res.second_order is False
+
+
+def test_both_modes_reach_one_optimum_on_the_arm() -> None:
+    """Where both converge, iLQR (the default here) and DDP end at the same cost."""
+    cost = _reach(ilqg.command_squared(weight=1e-2))
+    a = _solve(plants.HumanArm(), cost, None)
+    b = _solve(plants.HumanArm(), cost, True)
+    assert a.converged and b.converged
+    assert a.cost == pytest.approx(b.cost, rel=1e-7)
+
+
+def test_rule_ilqr_goes_on_as_ddp_after_half_the_budget() -> None:
+    """A 15 cm reach in 0.2 s leaves large residuals: Gauss-Newton crawls (iLQR alone does
+    not converge in the budget), so the default switches to DDP at iteration 200 of 400
+    and converges to DDP's optimum."""
+    cost = _reach(ilqg.command_squared(weight=1e-2))
+    ilqr = _solve(plants.HumanArm(), cost, False, horizon=0.2)
+    ddp = _solve(plants.HumanArm(), cost, True, horizon=0.2)
+    default = _solve(plants.HumanArm(), cost, None, horizon=0.2)
+    assert not ilqr.converged and ddp.converged
+    assert default.converged and default.second_order is True
+    assert default.iterations > 200
+    assert default.cost == pytest.approx(ddp.cost, rel=1e-9)
