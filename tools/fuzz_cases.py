@@ -41,6 +41,7 @@ import impedance_transfer as it
 import numpy as np
 from impedance_transfer import ilqg
 from impedance_transfer.plants import REGISTRY, NewtonSettings
+from impedance_transfer.studies.bounds import SIZE_BOUNDS
 
 OUTCOMES = (
     "finite",
@@ -1147,23 +1148,7 @@ def t_sizes(src: Source) -> Call:
 #: The studies' size bounds (impedance_transfer.studies.bounds.SIZE_BOUNDS) and the bounds of
 #: the other size arguments outside the library's core, as documented.
 STUDY_SIZE_BOUNDS: dict[str, tuple[int, int]] = {
-    "n_demonstrations": (1, 1000),
-    "n_evaluation": (1, 1000),
-    "mwal_iterations": (1, 10**5),
-    "demo_iterations": (1, 10**5),
-    "warm_iterations": (1, 10**5),
-    "reachable_samples": (1, 10**5),
-    "rollouts": (1, 10**4),
-    "n_starts": (1, 1000),
-    "n_scan": (2, 1000),
-    "n_first": (2, 1000),
-    "trials_per_start": (1, 1000),
-    "max_nfev": (1, 10**5),
-    "max_evaluations": (1, 10**6),
-    "reach_grid": (2, 1000),
-    "grid": (2, 1000),
-    "calibration_grid": (3, 201),
-    "fit_grid": (2, 100),
+    **SIZE_BOUNDS,
     "start_grid": (3, 316),
     "substeps": (1, 1000),
     "settle_periods": (0, 10**6),

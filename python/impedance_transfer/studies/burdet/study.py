@@ -169,6 +169,33 @@ def _evaluate(
     return out
 
 
+def _robust_plan(
+    s: BurdetSettings,
+    field_task: BurdetTask,
+    plant: Any,
+    x0: np.ndarray,
+    cost: ilqg.Cost,
+    u_init: Any,
+) -> open_loop.OpenLoopResult:
+    """The robust open-loop plan of ``cost`` on ``plant`` in the task's field, with the task's
+    command and hand-force noise, warm started at ``u_init``."""
+    return open_loop.solve(
+        plant,
+        x0,
+        cost,
+        field_task.horizon,
+        field_task.dt,
+        noise=field_task.noise_model(plant),
+        samples=s.samples,
+        seed=s.seed,
+        u_init=u_init,
+        force_field=field_task.force_field(),
+        method=field_task.method,
+        max_iterations=s.max_iterations,
+        force_noise=field_task.force_noise,
+    )
+
+
 def _human(
     s: BurdetSettings, field_task: BurdetTask, eps: np.ndarray, feps: np.ndarray
 ) -> dict[str, Any]:
@@ -193,21 +220,7 @@ def _human(
         **common,
     )
     t1 = time.perf_counter()
-    rob = open_loop.solve(
-        human,
-        x0,
-        cost,
-        field_task.horizon,
-        field_task.dt,
-        noise=field_task.noise_model(human),
-        samples=s.samples,
-        seed=s.seed,
-        u_init=det.controls,
-        force_field=field_task.force_field(),
-        method=field_task.method,
-        max_iterations=s.max_iterations,
-        force_noise=field_task.force_noise,
-    )
+    rob = _robust_plan(s, field_task, human, x0, cost, det.controls)
     t2 = time.perf_counter()
     plans: dict[str, Any] = {
         "deterministic": _evaluate(human, field_task, x0, np.asarray(det.controls), eps, feps),
@@ -313,21 +326,7 @@ def _robot(
         force_field=field_task.force_field(),
         settings=ilqg.IlqgSettings(max_iterations=500),
     )
-    rob = open_loop.solve(
-        robot,
-        x0,
-        cost,
-        field_task.horizon,
-        field_task.dt,
-        noise=field_task.noise_model(robot),
-        samples=s.samples,
-        seed=s.seed,
-        u_init=det.controls,
-        force_field=field_task.force_field(),
-        method=field_task.method,
-        max_iterations=s.max_iterations,
-        force_noise=field_task.force_noise,
-    )
+    rob = _robust_plan(s, field_task, robot, x0, cost, det.controls)
     out["deterministic"] = _evaluate(robot, field_task, x0, np.asarray(det.controls), eps, feps)
     out["replan"] = _evaluate(robot, field_task, x0, rob.controls, eps, feps)
     out["replan"]["solver"] = _solver_record(rob)
