@@ -221,6 +221,29 @@ inline void sin_cos(const T& a, T* s, T* c) {
   *s = sin(a);
   *c = cos(a);
 }
+// sin and cos of a + b from those of a and b: on doubles and duals the angle-sum
+// formulas, four products in place of another libm call; any other scalar takes
+// sin_cos of the sum (products of its derivative parts would cost more).
+inline void sin_cos_sum(double, double, double sa, double ca, double sb, double cb, double* s,
+                        double* c) {
+  *s = sa * cb + ca * sb;
+  *c = ca * cb - sa * sb;
+}
+template <int N>
+inline void sin_cos_sum(const Dual<double, N>& a, const Dual<double, N>& b,
+                        const Dual<double, N>& sa, const Dual<double, N>& ca,
+                        const Dual<double, N>& sb, const Dual<double, N>& cb, Dual<double, N>* s,
+                        Dual<double, N>* c) {
+  const double sv = sa.v * cb.v + ca.v * sb.v, cv = ca.v * cb.v - sa.v * sb.v;
+  const Dual<double, N> ab = a + b;
+  *s = chain(ab, sv, cv);
+  *c = chain(ab, cv, -sv);
+}
+template <class T>
+inline void sin_cos_sum(const T& a, const T& b, const T&, const T&, const T&, const T&, T* s,
+                        T* c) {
+  sin_cos(T(a + b), s, c);
+}
 template <class T, int N>
 inline Dual<T, N> tan(const Dual<T, N>& a) {
   using std::tan;

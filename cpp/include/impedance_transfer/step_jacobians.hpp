@@ -117,7 +117,7 @@ Vec<T, Dyn::NX> flow_with_jacobians(const Dyn& dyn, const Vec<T, Dyn::NX>& x,
       // J' F with F = K_f (x_h - o) + B_f J qdot, and dJ/dq_i from the kinematics.
       T s1, c1, s12, c12;
       sin_cos(q[0], &s1, &c1);
-      sin_cos(T(q[0] + q[1]), &s12, &c12);
+      sin_cos_sum(q[0], q[1], s1, c1, s2, c2, &s12, &c12);
       const Vec<T, 2> xh = body.template hand_at<T>(s1, c1, s12, c12);
       const Mat<T, 2, 2> J = body.template hand_jacobian_at<T>(s1, c1, s12, c12);
       Mat<T, 2, 2> dJ[2];
