@@ -227,7 +227,73 @@ void check_hand_costs(const char* name, const Model& model, const Vec<double, Mo
         std::abs((running_cost(model, c, a, u, 3) - running_cost(model, c, b, u, 3)) / (2 * e) -
                  d.lx[i]));
   }
-  CHECK(rerr < 1e-7, "%s: running hand basis gradient %.3e", name, rerr);
+  double rherr = 0;
+  for (int i = 0; i < NX; ++i) {
+    Vec<double, NX> a = x, b = x;
+    a[i] += e;
+    b[i] -= e;
+    CostDerivatives<NX, NU> da, db;
+    running_cost_derivatives(model, c, q, a, u, 3, &da, true);
+    running_cost_derivatives(model, c, q, b, u, 3, &db, true);
+    rherr = std::max(rherr, ((da.lx - db.lx) / (2 * e) - d.lxx.col(i)).cwiseAbs().maxCoeff());
+  }
+  CHECK(rerr < 1e-7 && rherr < 1e-6, "%s: running hand basis: gradient %.3e, Hessian %.3e", name,
+        rerr, rherr);
+
+  // The closed-form kinematics (hand_kinematics) against second-order jets through x_h(q).
+  using CM = typename cost_model<Model>::type;
+  if constexpr (has_hand_kinematics<CM>::value) {
+    constexpr int NC = CM::NX;
+    const CM& cm = cost_model<Model>::of(model);
+    const Vec<double, NC> xc = x.template head<NC>();
+    Vec<Jet2<NC>, NC> xj;
+    for (int i = 0; i < NC; ++i) xj[i] = Jet2<NC>::variable(xc[i], i);
+    double jerr = 0;
+    for (const auto& b : c.bases) {
+      if (b.kind != BasisKind::HandTerminalSquaredError) continue;
+      const Jet2<NC> ej = hand_basis<CM, Jet2<NC>>(cm, b, xj);
+      double v = 0;
+      Vec<double, NC> g = Vec<double, NC>::Zero();
+      Mat<double, NC, NC> H = Mat<double, NC, NC>::Zero();
+      add_hand_squared_error(cm, b, xc, 1.0, &v, &g, &H);
+      jerr = std::max(jerr, std::abs(v - ej.v));
+      for (int i = 0; i < NC; ++i) {
+        jerr = std::max(jerr, std::abs(g[i] - ej.g[i]));
+        for (int j = 0; j < NC; ++j) jerr = std::max(jerr, std::abs(H(i, j) - ej.hessian(i, j)));
+      }
+    }
+    CHECK(jerr < 1e-13, "%s: closed-form hand bases vs jets %.3e", name, jerr);
+    // Gauss-Newton: 2 J_i' J_i w from the closed form and from the jets' residual gradient.
+    double gerr2 = 0;
+    for (const auto& b : c.bases) {
+      if (b.kind != BasisKind::HandTerminalSquaredError) continue;
+      const Jet2<NC> ej = hand_basis_expansion<CM, NC>(cm, b, xj, true);
+      double v = 0;
+      Vec<double, NC> g = Vec<double, NC>::Zero();
+      Mat<double, NC, NC> H = Mat<double, NC, NC>::Zero();
+      add_hand_squared_error(cm, b, xc, 1.0, &v, &g, &H, true);
+      for (int i = 0; i < NC; ++i)
+        for (int j = 0; j < NC; ++j) gerr2 = std::max(gerr2, std::abs(H(i, j) - ej.hessian(i, j)));
+    }
+    CHECK(gerr2 < 1e-13, "%s: Gauss-Newton hand bases, closed form vs jets %.3e", name, gerr2);
+  }
+  // The Gauss-Newton expansions are positive semidefinite and keep the exact gradient.
+  CostDerivatives<NX, NU> dg;
+  running_cost_derivatives(model, c, q, x, u, 3, &dg, true, true);
+  Mat<double, NX + NU, NX + NU> Hz;
+  Hz << dg.lxx, dg.lux.transpose(), dg.lux, dg.luu;
+  const double lmin =
+      Eigen::SelfAdjointEigenSolver<Mat<double, NX + NU, NX + NU>>(Hz).eigenvalues().minCoeff();
+  double h1;
+  Vec<double, NX> gx1;
+  Mat<double, NX, NX> H1;
+  terminal_cost_derivatives(model, c, x, &h1, &gx1, &H1, true);
+  const double tmin =
+      Eigen::SelfAdjointEigenSolver<Mat<double, NX, NX>>(H1).eigenvalues().minCoeff();
+  CHECK(lmin > -1e-10 * Hz.cwiseAbs().maxCoeff() && tmin > -1e-10 * H1.cwiseAbs().maxCoeff() &&
+            (dg.lx - d.lx).cwiseAbs().maxCoeff() < 1e-14 &&
+            (gx1 - hx).cwiseAbs().maxCoeff() < 1e-14 && std::abs(h1 - h0) < 1e-14,
+        "%s: Gauss-Newton expansions: smallest eigenvalues %.3e, %.3e", name, lmin, tmin);
   bool threw = false;
   try {
     c.validate(2, false);

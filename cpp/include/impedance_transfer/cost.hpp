@@ -346,6 +346,54 @@ T hand_basis(const Model& model, const CostBasis& b, const Vec<T, Model::NX>& x)
   }
 }
 
+// Whether a model with a hand gives x_h, J and dJ/dq in closed form
+// (JointDynamics::hand_kinematics); the others' task-space bases expand on jets.
+template <class Model, class = void>
+struct has_hand_kinematics : std::false_type {};
+template <class Model>
+struct has_hand_kinematics<Model, std::void_t<decltype(&Model::hand_kinematics)>>
+    : model_has_hand<Model> {};
+
+// Adds w e, with e = (x_h[i] - target)^2, to *value and its gradient and Hessian over
+// the angles to g, H: de/dq_a = 2 r J_ia, d2e/dq_a dq_b = 2 (J_ia J_ib + r dJ_ia/dq_b),
+// r = x_h[i] - target (the kinematics in closed form).
+template <class Model, class G, class H>
+void add_hand_squared_error(const Model& model, const CostBasis& b, const Vec<double, Model::NX>& x,
+                            double w, double* value, G* g, H* h, bool gauss_newton = false) {
+  Vec<double, 2> xh;
+  Mat<double, 2, 2> J, dJ[2];
+  model.hand_kinematics(x, &xh, &J, dJ);
+  const int i = b.index;
+  const double r = xh[i] - b.target;
+  *value += w * r * r;
+  for (int a = 0; a < 2; ++a) {
+    (*g)[a] += 2.0 * w * r * J(i, a);
+    for (int c = 0; c < 2; ++c)
+      (*h)(a, c) += 2.0 * w * (J(i, a) * J(i, c) + (gauss_newton ? 0.0 : r * dJ[c](i, a)));
+  }
+}
+
+// A task-space basis on second-order jets with, for gauss_newton, its Gauss-Newton
+// Hessian: 2 g_r g_r' for e = r^2 (the residual's own curvature dropped) and none for the
+// hand-velocity basis (linear in the hand velocity, bilinear in q and qdot).
+template <class Model, int N>
+Jet2<N> hand_basis_expansion(const Model& model, const CostBasis& b, const Vec<Jet2<N>, N>& x,
+                             bool gauss_newton) {
+  Jet2<N> e = hand_basis<Model, Jet2<N>>(model, b, x);
+  if constexpr (model_has_hand<Model>::value) {
+    if (!gauss_newton) return e;
+    if (b.kind == BasisKind::HandTerminalVelocity) {
+      e.h.fill(0.0);
+      return e;
+    }
+    const Jet2<N> r = model.template hand_position<Jet2<N>>(x)[b.index] - b.target;
+    for (int i = 0; i < N; ++i)
+      for (int k = i; k < N; ++k) e.h[Jet2<N>::index(i, k)] = 2.0 * r.g[i] * r.g[k];
+  }
+  (void)gauss_newton;
+  return e;
+}
+
 template <class Model>
 double terminal_basis_value(const Model& model, const CostBasis& b,
                             const Vec<double, Model::NX>& x) {
@@ -377,14 +425,16 @@ double terminal_cost(const Model& model, const Cost<Model::NX, Model::NU>& c,
 // Exact expansion of the weighted running cost (scaled by s) at (x, u, t):
 // the quadratic bases from q (built from c), the torque basis by second-order
 // AD through the plant's actuator torque. With hessian = false and no torque
-// basis only the gradient is written (the Hessian is q.hessian's).
+// basis only the gradient is written (the Hessian is q.hessian's). With
+// gauss_newton the torque and task-space bases' Hessians drop their residuals'
+// curvature (positive semidefinite; ILQG's fallback in iLQR mode).
 template <class Model>
 inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
                                      const QuadraticRunningCost<Model::NX, Model::NU>& q,
                                      const Vec<double, Model::NX>& x,
                                      const Vec<double, Model::NU>& u, int t,
-                                     CostDerivatives<Model::NX, Model::NU>* d,
-                                     bool hessian = true) {
+                                     CostDerivatives<Model::NX, Model::NU>* d, bool hessian = true,
+                                     bool gauss_newton = false) {
   constexpr int NX = Model::NX, NU = Model::NU, NZ = NX + NU;
   const int v = t == 0 ? 0 : 1;
   const auto& H = q.H[v];
@@ -411,11 +461,16 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
   if constexpr (model_has_hand<Model>::value) {
     for (const auto& b : c.bases) {
       if (b.kind != BasisKind::HandRunningSquaredError) continue;
+      if constexpr (has_hand_kinematics<CM>::value) {
+        double value = 0.0;
+        add_hand_squared_error(cm, b, xc, s * b.weight, &value, &d->lx, &d->lxx, gauss_newton);
+        continue;
+      }
       // The hand depends on x only: second-order jets over x.
       using J = Jet2<NC>;
       Vec<J, NC> xd;
       for (int i = 0; i < NC; ++i) xd[i] = J::variable(xc[i], i);
-      const J e = hand_basis<CM, J>(cm, b, xd);
+      const J e = hand_basis_expansion<CM, NC>(cm, b, xd, gauss_newton);
       const double w = s * b.weight;
       for (int i = 0; i < NC; ++i) {
         d->lx[i] += w * e.g[i];
@@ -435,6 +490,15 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
     J e(0.0);
     for (int j = 0; j < tau.size(); ++j)
       if (b.index < 0 || b.index == j) e += tau[j] * tau[j];
+    if (gauss_newton) {  // 2 sum_j g_j g_j' over the torques' gradients: tau . tau_zz dropped
+      for (int i = 0; i < NC + NU; ++i)
+        for (int k = i; k < NC + NU; ++k) {
+          double h = 0.0;
+          for (int j = 0; j < tau.size(); ++j)
+            if (b.index < 0 || b.index == j) h += 2.0 * tau[j].g[i] * tau[j].g[k];
+          e.h[J::index(i, k)] = h;
+        }
+    }
     for (int i = 0; i < NC + NU; ++i) {
       const double gi = w * e.g[i];
       if (i < NC)
@@ -454,23 +518,33 @@ inline void running_cost_derivatives(const Model& model, const Cost<Model::NX, M
   }
 }
 
-// Exact expansion of the weighted terminal cost at x_N (the task-space bases by
-// second-order jets through the hand kinematics).
+// Exact expansion of the weighted terminal cost at x_N (the task-space bases from
+// the closed-form hand kinematics, or by second-order jets through them); with
+// gauss_newton their Hessians as in running_cost_derivatives.
 template <class Model>
 void terminal_cost_derivatives(const Model& model, const Cost<Model::NX, Model::NU>& c,
                                const Vec<double, Model::NX>& x, double* h,
-                               Vec<double, Model::NX>* hx, Mat<double, Model::NX, Model::NX>* hxx) {
+                               Vec<double, Model::NX>* hx, Mat<double, Model::NX, Model::NX>* hxx,
+                               bool gauss_newton = false) {
   using CM = typename cost_model<Model>::type;
   constexpr int NC = CM::NX;  // the leading states the hand reads
   *h = 0;
   hx->setZero();
   hxx->setZero();
   for (const auto& b : c.bases) {
+    if constexpr (has_hand_kinematics<CM>::value) {
+      if (b.kind == BasisKind::HandTerminalSquaredError) {
+        add_hand_squared_error(cost_model<Model>::of(model), b,
+                               Vec<double, NC>(x.template head<NC>()), b.weight, h, hx, hxx,
+                               gauss_newton);
+        continue;
+      }
+    }
     if (is_hand_basis(b.kind) && is_terminal(b.kind)) {
       using J = Jet2<NC>;
       Vec<J, NC> xd;
       for (int i = 0; i < NC; ++i) xd[i] = J::variable(x[i], i);
-      const J e = hand_basis<CM, J>(cost_model<Model>::of(model), b, xd);
+      const J e = hand_basis_expansion<CM, NC>(cost_model<Model>::of(model), b, xd, gauss_newton);
       *h += b.weight * e.v;
       for (int i = 0; i < NC; ++i) {
         (*hx)[i] += b.weight * e.g[i];

@@ -68,6 +68,19 @@ class JointDynamics {
     static_assert(kHasHand, "hand_position needs a body with kinematics (TwoLinkArm)");
     return plant_.joint().template hand<T>(Vec<T, 2>(x.template head<2>()));
   }
+  // x_h, J = dx_h/dq and dJ/dq_i at the state's angles, in closed form (links.hpp):
+  // what the task-space cost bases' expansion needs, without jets (cost.hpp).
+  void hand_kinematics(const Vec<double, NX>& x, Vec<double, 2>* xh, Mat<double, 2, 2>* J,
+                       Mat<double, 2, 2> dJ[2]) const {
+    static_assert(kHasHand, "hand_kinematics needs a body with kinematics (TwoLinkArm)");
+    double s1, c1, s12, c12;
+    sin_cos(x[0], &s1, &c1);
+    sin_cos(x[0] + x[1], &s12, &c12);
+    const Body& body = plant_.joint();
+    *xh = body.template hand_at<double>(s1, c1, s12, c12);
+    *J = body.template hand_jacobian_at<double>(s1, c1, s12, c12);
+    Body::template hand_jacobian_derivatives<double>(*J, dJ);
+  }
   template <class T>
   Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
     static_assert(kHasHand, "hand_velocity needs a body with kinematics (TwoLinkArm)");
@@ -118,7 +131,7 @@ class JointDynamics {
       if (field_.active()) {
         T s1, c1, s12, c12;
         sin_cos(T(x[0]), &s1, &c1);
-        sin_cos(T(x[0] + x[1]), &s12, &c12);
+        sin_cos_sum(T(x[0]), T(x[1]), s1, c1, s2, c2, &s12, &c12);
         const Mat<T, 2, 2> J = body.template hand_jacobian_at<T>(s1, c1, s12, c12);
         const Vec<T, 2> F =
             field_.force<T>(body.template hand_at<T>(s1, c1, s12, c12), Vec<T, 2>(J * qdot));

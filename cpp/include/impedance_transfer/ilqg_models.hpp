@@ -60,6 +60,10 @@ class DiscreteJointModel {
   Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
     return dyn_.template hand_velocity<T>(x);
   }
+  void hand_kinematics(const Vec<double, NX>& x, Vec<double, 2>* xh, Mat<double, 2, 2>* J,
+                       Mat<double, 2, 2> dJ[2]) const {
+    dyn_.hand_kinematics(x, xh, J, dJ);
+  }
   Vec<double, NU> command_lower() const { return dyn_.plant().command_box().lower; }
   Vec<double, NU> command_upper() const { return dyn_.plant().command_box().upper; }
 

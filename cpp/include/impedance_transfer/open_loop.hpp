@@ -93,6 +93,10 @@ class Substepped {
   Vec<T, 2> hand_velocity(const Vec<T, NX>& x) const {
     return base_.template hand_velocity<T>(x);
   }
+  void hand_kinematics(const Vec<double, NX>& x, Vec<double, 2>* xh, Mat<double, 2, 2>* J,
+                       Mat<double, 2, 2> dJ[2]) const {
+    base_.hand_kinematics(x, xh, J, dJ);
+  }
   Vec<double, NU> command_lower() const { return base_.command_lower(); }
   Vec<double, NU> command_upper() const { return base_.command_upper(); }
   int substeps() const { return substeps_; }
