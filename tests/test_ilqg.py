@@ -397,6 +397,7 @@ def test_every_plant_solves():
         ({"cost": ilqg.Cost((ilqg.Basis("torque_squared", 0, 0.0, np.inf),))}, "weight"),
         ({"settings": ilqg.IlqgSettings(max_iterations=-1)}, "max_iterations"),
         ({"settings": ilqg.IlqgSettings(mu_factor=0.5)}, "mu_factor"),
+        ({"settings": ilqg.IlqgSettings(gauss_newton_mu=-1.0)}, "gauss_newton_mu"),
         ({"noise": ilqg.Noise(additive=np.nan)}, "noise"),
         ({"method": "midpoint"}, "method"),
     ],

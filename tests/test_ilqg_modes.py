@@ -98,3 +98,25 @@ def test_rule_ilqr_goes_on_as_ddp_after_half_the_budget() -> None:
     assert default.converged and default.second_order is True
     assert default.iterations > 200
     assert default.cost == pytest.approx(ddp.cost, rel=1e-9)
+
+
+def test_gauss_newton_fallback_converges_the_qbmove_field_reach() -> None:
+    """The benchmark's qbmove field reach (bench/arm_reach.hpp: 100 N/m, T = 50, an effort on
+    the commands): far from the target the hand error's curvature makes Q_uu indefinite, and
+    the fallback to the cost's Gauss-Newton Hessian at mu >= gauss_newton_mu keeps iLQR from
+    crawling at mu ~ 1e5 until the DDP switch."""
+    plant = plants.QbMoveArm()
+    x0 = np.concatenate([arm.inverse_kinematics(plant, START), [0.0, 0.0]])
+    cost = _reach(ilqg.command_squared(weight=1e-2))
+    field = arm.divergent_field(100.0, START, TARGET)
+    r = ilqg.solve(
+        plant,
+        x0,
+        cost,
+        horizon=0.5,
+        dt=0.01,
+        force_field=field,
+        settings=ilqg.IlqgSettings(max_iterations=2000),
+    )
+    assert r.converged and r.second_order is False
+    assert r.iterations < 500

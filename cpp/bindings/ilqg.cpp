@@ -40,7 +40,9 @@ void bind_types(py::module_& m) {
   py::class_<S> s(m, "IlqgSettings", "ILQG solver settings (ilqg.hpp)");
   def_settings(
       s, field("max_iterations", &S::max_iterations, "iteration budget"),
-      field("cost_tolerance", &S::cost_tolerance, "relative cost change after a full step"),
+      field("cost_tolerance", &S::cost_tolerance,
+            "relative cost change after a full step, or (iLQR) predicted decrease of the "
+            "full step with mu below mu_min"),
       field("gradient_tolerance", &S::gradient_tolerance, "projected gradient inf-norm"),
       field("second_order", &S::second_order,
             "True: DDP (second-order dynamics terms); False: iLQR; None: by rule for the "
@@ -49,6 +51,9 @@ void bind_types(py::module_& m) {
       field("mu_min", &S::mu_min, "below this mu is set to 0"),
       field("mu_max", &S::mu_max, "cap of mu"),
       field("mu_factor", &S::mu_factor, "schedule factor (Tassa et al. 2012)"),
+      field("gauss_newton_mu", &S::gauss_newton_mu,
+            "iLQR: a backward pass failing at mu >= this is retried with the cost's "
+            "Gauss-Newton Hessian"),
       field("line_search_steps", &S::line_search_steps, "step sizes 1, f, f^2, ..."),
       field("line_search_factor", &S::line_search_factor, "f"),
       field("armijo", &S::armijo, "accept if actual >= armijo * predicted decrease"),

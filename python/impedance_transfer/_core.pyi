@@ -2311,10 +2311,10 @@ class IlqgSettings:
     """
     ILQG solver settings (ilqg.hpp)
     """
-    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
     @typing.overload
-    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool | None = None, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool | None = None, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, gauss_newton_mu: typing.SupportsFloat | typing.SupportsIndex = 100.0, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
         ...
     @typing.overload
     def __init__(self, **kwargs: typing.Any) -> None:
@@ -2348,10 +2348,18 @@ class IlqgSettings:
     @property
     def cost_tolerance(self) -> float:
         """
-        relative cost change after a full step
+        relative cost change after a full step, or (iLQR) predicted decrease of the full step with mu below mu_min
         """
     @cost_tolerance.setter
     def cost_tolerance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gauss_newton_mu(self) -> float:
+        """
+        iLQR: a backward pass failing at mu >= this is retried with the cost's Gauss-Newton Hessian
+        """
+    @gauss_newton_mu.setter
+    def gauss_newton_mu(self, arg1: typing.Any) -> None:
         ...
     @property
     def gradient_tolerance(self) -> float:

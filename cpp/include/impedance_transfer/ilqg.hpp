@@ -56,7 +56,7 @@
 namespace impedance_transfer {
 
 enum class IlqgStatus {
-  Converged = 0,      // projected gradient or relative cost change below tolerance
+  Converged = 0,      // projected gradient, cost change or predicted decrease below tolerance
   MaxIterations = 1,  // iteration budget spent
   Stalled = 2,        // no acceptable step with mu at its cap for max_stall iterations
   Diverged = 3,       // the initial rollout is not finite
@@ -78,16 +78,21 @@ inline const char* ilqg_status_name(IlqgStatus s) {
 
 struct IlqgSettings {
   int max_iterations = 200;
-  double cost_tolerance = 1e-12;     // |J_old - J_new| <= tol (1 + |J|) after a full step
+  // |J_old - J_new| <= tol (1 + |J|) after a full step, or (iLQR) the predicted decrease
+  // of the full step below it with mu below mu_min.
+  double cost_tolerance = 1e-12;
   double gradient_tolerance = 1e-9;  // || u - clamp(u - dJ/du) ||_inf <= tol
   // Full DDP (true): add V_x . F_zz to Q_xx, Q_ux, Q_uu; iLQR (false): without.
   // Unset (the default): chosen by rule for the model and the cost
   // (uses_second_order below).
   std::optional<bool> second_order;
-  double mu_init = 1e-6;       // LM regulariser on Q_uu
-  double mu_min = 1e-10;       // below this mu is set to 0
-  double mu_max = 1e10;        // cap (bounds mu, does not stop the solver)
-  double mu_factor = 1.6;      // schedule factor (Tassa et al. 2012)
+  double mu_init = 1e-6;   // LM regulariser on Q_uu
+  double mu_min = 1e-10;   // below this mu is set to 0
+  double mu_max = 1e10;    // cap (bounds mu, does not stop the solver)
+  double mu_factor = 1.6;  // schedule factor (Tassa et al. 2012)
+  // iLQR: a backward pass that fails at mu >= gauss_newton_mu is retried with the
+  // cost's Gauss-Newton Hessian (its residuals' curvature dropped, cost.hpp).
+  double gauss_newton_mu = 100.0;
   int line_search_steps = 12;  // alphas 1, f, f^2, ...
   double line_search_factor = 0.5;
   double armijo = 1e-4;  // accept if actual >= armijo * predicted decrease
@@ -108,6 +113,7 @@ struct IlqgSettings {
     require_positive("mu_max", mu_max);
     if (!(mu_max >= mu_min))
       throw InvalidArgument("mu_max must be >= mu_min, got " + format_value(mu_max));
+    require_nonnegative("gauss_newton_mu", gauss_newton_mu);
     require_positive("mu_factor", mu_factor);
     if (!(mu_factor > 1))
       throw InvalidArgument("mu_factor must be > 1, got " + format_value(mu_factor));
@@ -821,7 +827,16 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
       IlqgIteration h;
       h.mu = mu;
       info.iterations = iter + 1;
-      if (!backward_pass(mu)) {  // Q_uu not positive definite on the free set
+      bool ok = backward_pass(mu);
+      if (!ok && !this->ddp_ && mu >= s.gauss_newton_mu) {
+        // Far from the optimum the task-space residuals' curvature can make Q_uu
+        // indefinite at any moderate mu, and at a large mu the steps shrink to
+        // gradient steps (the qbmove arm's field reach, docs/ilqg-modes.md): the
+        // Gauss-Newton model is positive semidefinite at every mu.
+        expand_costs(true);
+        ok = backward_pass(mu);
+      }
+      if (!ok) {  // Q_uu not positive definite on the free set
         ++info.backward_failures;
         increase(&mu, &delta);
         h.cost = J_;
@@ -856,7 +871,14 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
           inner_small = false;
           continue;
         }
-      } else if (h.gradient <= s.gradient_tolerance) {
+      } else if (h.gradient <= s.gradient_tolerance ||
+                 (!this->ddp_ && mu <= s.mu_min &&
+                  h.expected_reduction <= s.cost_tolerance * (1.0 + std::abs(J_)))) {
+        // Stationary, or (iLQR) the unregularised quadratic model promises less than
+        // the cost tolerance from its full step: without this test steps at round-off
+        // level go on being accepted at alpha < 1. DDP takes that step: its last full
+        // step squares the error, and the inverse problems read the demonstration's
+        // stationarity.
         h.cost = J_;
         info.history.push_back(h);
         info.status = IlqgStatus::Converged;
@@ -1052,6 +1074,15 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     terminal_cost_derivatives(model_, p_->cost, x, &h, &D->hx, &D->hxx);
   }
 
+  // The cost's expansion along the nominal into D_ (the dynamics' kept), with the
+  // Gauss-Newton Hessians where asked.
+  void expand_costs(bool gauss_newton) {
+    for (int t = 0; t < N_; ++t)
+      running_cost_derivatives(model_, p_->cost, quad_, X_[t], U_[t], t, &D_.L[t],
+                               quad_.per_step_hessian(), gauss_newton);
+    double h;
+    terminal_cost_derivatives(model_, p_->cost, X_[N_], &h, &D_.hx, &D_.hxx, gauss_newton);
+  }
   // Expansion along the nominal X_, U_ into D_.
   void compute_derivatives() {
     for (int t = 0; t < N_; ++t) expand_step(t, X_[t], U_[t], &D_);
