@@ -7,6 +7,7 @@
 #pragma once
 
 #include "impedance_transfer/links.hpp"
+#include "impedance_transfer/plants/diagonal_arm.hpp"
 #include "impedance_transfer/plants/maccepa.hpp"
 
 namespace impedance_transfer {
@@ -90,16 +91,12 @@ class MaccepaArm {
   template <class T>
   Vec<T, P> torque_and_jacobians(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u,
                                  Mat<T, P, P>* tq, Mat<T, P, P>* tv, Mat<T, P, S>* tu) const {
-    Vec<T, P> tau;
-    tq->setZero();
-    tv->setZero();
-    tu->setZero();
-    for (int j = 0; j < 2; ++j) {
-      tau[j] = maccepa_torque_partials<T>(p_.B, p_.C, p_.r, p_.kappa[j], q[j], u[j], u[2 + j],
-                                          &(*tu)(j, j), &(*tu)(j, 2 + j));
-      (*tq)(j, j) = -(*tu)(j, j);
-    }
-    return tau;
+    return diagonal_arm_torque<T>(
+        q, u,
+        [&](int j, const T& qj, const T& u1, const T& u2, T* d1, T* d2) {
+          return maccepa_torque_partials<T>(p_.B, p_.C, p_.r, p_.kappa[j], qj, u1, u2, d1, d2);
+        },
+        tq, tv, tu);
   }
 
   Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const { return u.head<2>(); }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "impedance_transfer/links.hpp"
+#include "impedance_transfer/plants/diagonal_arm.hpp"
 #include "impedance_transfer/plants/maccepa_arm.hpp"
 #include "impedance_transfer/plants/qbmove.hpp"
 
@@ -73,16 +74,12 @@ class QbMoveArm {
   template <class T>
   Vec<T, P> torque_and_jacobians(const Vec<T, P>& q, const Vec<T, P>& /*qdot*/, const Vec<T, S>& u,
                                  Mat<T, P, P>* tq, Mat<T, P, P>* tv, Mat<T, P, S>* tu) const {
-    Vec<T, P> tau;
-    tq->setZero();
-    tv->setZero();
-    tu->setZero();
-    for (int j = 0; j < 2; ++j) {
-      tau[j] = qbmove_torque_partials<T>(p_.a, p_.k, q[j], u[j], u[2 + j], &(*tu)(j, j),
-                                         &(*tu)(j, 2 + j));
-      (*tq)(j, j) = -(*tu)(j, j);
-    }
-    return tau;
+    return diagonal_arm_torque<T>(
+        q, u,
+        [&](int, const T& qj, const T& r, const T& d, T* d1, T* d2) {
+          return qbmove_torque_partials<T>(p_.a, p_.k, qj, r, d, d1, d2);
+        },
+        tq, tv, tu);
   }
 
   Vec<double, P> equilibrium_guess(const Vec<double, S>& u) const { return u.head<2>(); }
