@@ -365,14 +365,12 @@ struct Row {
   std::string status;
 };
 
-// Our settings: the defaults (the mode by rule, ilqg.hpp's uses_second_order)
-// or DDP forced; the tolerances as bench/ilqg.cpp's.
+// Our settings: the defaults (the mode by rule, ilqg.hpp's uses_second_order, and the
+// default tolerances) or DDP forced; every solver gets 2000 iterations.
 IlqgSettings bench_settings(int mode) {  // -1 default, 1 DDP
   IlqgSettings s;
   if (mode >= 0) s.second_order = mode == 1;
   s.max_iterations = 2000;
-  s.cost_tolerance = 1e-12;
-  s.gradient_tolerance = 1e-9;
   return s;
 }
 
