@@ -1,10 +1,12 @@
 // C++ unit test of the core (no Python): for every plant of the registry,
 // AD derivatives vs central differences, Newton equilibrium residual, K > 0,
-// the wrist's closed form (eq. 31) and RK4 step Jacobians vs differences.
+// the wrist's closed form (eq. 31), RK4 step Jacobians vs differences, and the
+// doubles' sin_cos (sincos.hpp) against the standard library.
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -12,6 +14,7 @@
 #include "impedance_transfer/dynamics.hpp"
 #include "impedance_transfer/impedance.hpp"
 #include "impedance_transfer/plants.hpp"
+#include "impedance_transfer/sincos.hpp"
 
 #include "check.hpp"
 
@@ -167,7 +170,41 @@ void check_impedance_solves() {
       worst_regular, worst_singular, worst_min_norm, worst_newton);
 }
 
+// sincos_reduced against std::sin and std::cos (correctly rounded to within
+// an ulp in glibc): at most 2 ulp of the value apart over |x| <= 1e5, from
+// tiny angles (where sin x = x matters relatively) up; the standard library's
+// own values beyond that and for inf and NaN.
+void check_sincos() {
+  std::mt19937_64 gen(11);
+  double worst_ulp = 0.0;
+  for (double range : {1e-9, 1e-3, 0.8, 4.0, 100.0, 1e5}) {
+    std::uniform_real_distribution<double> X(-range, range);
+    for (int i = 0; i < 200000; ++i) {
+      const double x = X(gen);
+      double s, c;
+      sincos_reduced(x, &s, &c);
+      const double rs = std::sin(x), rc = std::cos(x);
+      const double us = std::nextafter(std::abs(rs), INFINITY) - std::abs(rs);
+      const double uc = std::nextafter(std::abs(rc), INFINITY) - std::abs(rc);
+      worst_ulp = std::max(worst_ulp, std::max(std::abs(s - rs) / us, std::abs(c - rc) / uc));
+    }
+  }
+  CHECK(worst_ulp <= 2.0, "sincos_reduced: %g ulp from std::sin/cos", worst_ulp);
+  for (double x : {1e6, -3e7, 1e300}) {
+    double s, c;
+    sincos_reduced(x, &s, &c);
+    CHECK(s == std::sin(x) && c == std::cos(x), "sincos_reduced(%g) is the library's", x);
+  }
+  double s, c;
+  sincos_reduced(NAN, &s, &c);
+  CHECK(std::isnan(s) && std::isnan(c), "sincos_reduced(NaN) is NaN");
+  sincos_reduced(INFINITY, &s, &c);
+  CHECK(std::isnan(s) && std::isnan(c), "sincos_reduced(inf) is NaN");
+  std::printf("sincos_reduced: at most %g ulp from std::sin, std::cos\n", worst_ulp);
+}
+
 int main() {
+  check_sincos();
   static_assert(has_closed_torque_derivatives<CoupledVsaArm>::value,
                 "the coupled arm's closed-form derivatives are checked above");
   for_each_plant_type([](auto p) { check_plant<decltype(p)>(); });

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "impedance_transfer/sincos.hpp"
+
 // Inlining is left to the compiler: forcing it (always_inline, flatten) cost
 // compile time and measured within 4 % in the ILQG and tracker benchmarks.
 namespace impedance_transfer {
@@ -196,17 +198,10 @@ inline Dual<T, N> cos(const Dual<T, N>& a) {
   using std::sin;
   return chain(a, T(cos(a.v)), T(-sin(a.v)));
 }
-// sin a and cos a together: one libm call for a double (GNU sincos), and for
-// a dual the pair of its value shared by both derivatives. Any other scalar
-// (jets, nested duals) uses its own sin and cos.
-inline void sin_cos(double a, double* s, double* c) {
-#if defined(__GLIBC__)
-  ::sincos(a, s, c);
-#else
-  *s = std::sin(a);
-  *c = std::cos(a);
-#endif
-}
+// sin a and cos a together: for a double one reduction and two polynomials
+// (sincos.hpp), and for a dual the pair of its value shared by both derivatives.
+// Any other scalar (jets, nested duals) uses its own sin and cos.
+inline void sin_cos(double a, double* s, double* c) { sincos_reduced(a, s, c); }
 template <int N>
 inline void sin_cos(const Dual<double, N>& a, Dual<double, N>* s, Dual<double, N>* c) {
   double sv, cv;

@@ -170,6 +170,26 @@ Vec<T, Dyn::NX> flow_with_jacobians(const Dyn& dyn, const Vec<T, Dyn::NX>& x,
   return xdot;
 }
 
+// c + h f_x M, a stage of the RK4 chain rule below. Without servo states
+// f_x = [0 I; a_q a_v] over x = (q, qdot) (flow_with_jacobians): the top rows of
+// f_x M are M's bottom rows, so only the bottom rows take a product.
+template <class Dyn, class T, int C>
+inline Mat<T, Dyn::NX, C> stage_jacobian(const Mat<T, Dyn::NX, C>& c, double h,
+                                         const Mat<T, Dyn::NX, Dyn::NX>& fx,
+                                         const Mat<T, Dyn::NX, C>& M) {
+  constexpr int P = Dyn::P, NX = Dyn::NX;
+  if constexpr (!Dyn::kHasServo && NX == 2 * P) {
+    Mat<T, NX, C> out = c;
+    out.template topRows<P>() += h * M.template bottomRows<P>();
+    out.template bottomRows<P>().noalias() +=
+        h * (fx.template block<P, P>(P, 0) * M.template topRows<P>() +
+             fx.template block<P, P>(P, P) * M.template bottomRows<P>());
+    return out;
+  } else {
+    return c + h * (fx * M);
+  }
+}
+
 // One integrator step with A = dF/dx, B = dF/du (zero-order hold on u).
 template <class Dyn, class T>
 Vec<T, Dyn::NX> step_with_jacobians(const Dyn& dyn, const Vec<T, Dyn::NX>& x,
@@ -192,15 +212,15 @@ Vec<T, Dyn::NX> step_with_jacobians(const Dyn& dyn, const Vec<T, Dyn::NX>& x,
   const MU K1u = fu;
   const Vec<T, NX> k2 =
       flow_with_jacobians<Dyn, T>(dyn, Vec<T, NX>(x + (0.5 * dt) * k1), u, &fx, &fu);
-  const MX K2x = fx + (0.5 * dt) * (fx * K1x);
-  const MU K2u = fu + (0.5 * dt) * (fx * K1u);
+  const MX K2x = stage_jacobian<Dyn, T, NX>(fx, 0.5 * dt, fx, K1x);
+  const MU K2u = stage_jacobian<Dyn, T, NU>(fu, 0.5 * dt, fx, K1u);
   const Vec<T, NX> k3 =
       flow_with_jacobians<Dyn, T>(dyn, Vec<T, NX>(x + (0.5 * dt) * k2), u, &fx, &fu);
-  const MX K3x = fx + (0.5 * dt) * (fx * K2x);
-  const MU K3u = fu + (0.5 * dt) * (fx * K2u);
+  const MX K3x = stage_jacobian<Dyn, T, NX>(fx, 0.5 * dt, fx, K2x);
+  const MU K3u = stage_jacobian<Dyn, T, NU>(fu, 0.5 * dt, fx, K2u);
   const Vec<T, NX> k4 = flow_with_jacobians<Dyn, T>(dyn, Vec<T, NX>(x + dt * k3), u, &fx, &fu);
-  const MX K4x = fx + dt * (fx * K3x);
-  const MU K4u = fu + dt * (fx * K3u);
+  const MX K4x = stage_jacobian<Dyn, T, NX>(fx, dt, fx, K3x);
+  const MU K4u = stage_jacobian<Dyn, T, NU>(fu, dt, fx, K3u);
   const double w = dt / 6.0;
   *A = w * (K1x + 2.0 * K2x + 2.0 * K3x + K4x);
   for (int i = 0; i < NX; ++i) (*A)(i, i) += 1.0;
