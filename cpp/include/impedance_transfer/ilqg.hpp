@@ -835,6 +835,10 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
         // Gauss-Newton model is positive semidefinite at every mu.
         expand_costs(true);
         ok = backward_pass(mu);
+        // The step (k, K, dV) is the Gauss-Newton model's; the expansion goes back to
+        // the exact one, which the next pass, the noise weights and the final gains read
+        // (the line search reads none of it).
+        expand_costs(false);
       }
       if (!ok) {  // Q_uu not positive definite on the free set
         ++info.backward_failures;
