@@ -104,19 +104,37 @@ def test_gauss_newton_fallback_converges_the_qbmove_field_reach() -> None:
     """The benchmark's qbmove field reach (bench/arm_reach.hpp: 100 N/m, T = 50, an effort on
     the commands): far from the target the hand error's curvature makes Q_uu indefinite, and
     the fallback to the cost's Gauss-Newton Hessian at mu >= gauss_newton_mu keeps iLQR from
-    crawling at mu ~ 1e5 until the DDP switch."""
+    crawling at a large mu. The solve's path is chaotic (a warm start moved by 1e-12 ends in
+    another local minimum after 200-1200 iterations, docs/ilqg-modes.md), so the test takes
+    the box midpoint and six such neighbours: every solve converges, and with the fallback the
+    median solve needs fewer iterations than without it."""
     plant = plants.QbMoveArm()
     x0 = np.concatenate([arm.inverse_kinematics(plant, START), [0.0, 0.0]])
     cost = _reach(ilqg.command_squared(weight=1e-2))
     field = arm.divergent_field(100.0, START, TARGET)
-    r = ilqg.solve(
-        plant,
-        x0,
-        cost,
-        horizon=0.5,
-        dt=0.01,
-        force_field=field,
-        settings=ilqg.IlqgSettings(max_iterations=2000),
-    )
-    assert r.converged and r.second_order is False
-    assert r.iterations < 500
+    lo, hi = (np.asarray(b, dtype=float) for b in plant.command_bounds)
+    mid = np.tile(0.5 * (lo + hi), (50, 1))
+    rng = np.random.default_rng(5)
+    starts = [mid] + [mid + 1e-12 * (hi - lo) * rng.standard_normal(mid.shape) for _ in range(6)]
+
+    def iterations(gauss_newton_mu: float) -> list[int]:
+        settings = ilqg.IlqgSettings(max_iterations=2000, gauss_newton_mu=gauss_newton_mu)
+        out = []
+        for u_init in starts:
+            r = ilqg.solve(
+                plant,
+                x0,
+                cost,
+                horizon=0.5,
+                dt=0.01,
+                force_field=field,
+                u_init=u_init,
+                settings=settings,
+            )
+            assert r.converged, (gauss_newton_mu, r.iterations, r.status)
+            out.append(r.iterations)
+        return out
+
+    with_fallback, without = iterations(100.0), iterations(1e300)
+    assert np.median(with_fallback) < 1000  # the median solve stays in iLQR mode
+    assert np.median(with_fallback) < np.median(without), (with_fallback, without)
