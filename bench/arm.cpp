@@ -21,9 +21,13 @@
 //     BoxFDDP at th_stop 1e-12, which reaches our optimum, as the baseline.
 //
 // (c) What one step's derivatives cost on each arm (time_derivatives).
+// (d) With --spread N: the reaches of (b) from the box midpoint and N - 1
+//     neighbours moved by 1e-12 of each command's range (the same starts for
+//     every solver), one timed solve each. On the non-convex arms a solve's path
+//     is chaotic, so one start says little about a solver's time or minimum.
 //
 // Usage: impedance-transfer-bench-arm [--json] [--steps N] [--repeats R]
-//                                     [--horizons T1,T2,...]
+//                                     [--horizons T1,T2,...] [--spread N]
 //                                     [--tracker-only | --ilqg-only |
 //                                      --derivatives-only]
 #include <Eigen/SVD>
@@ -34,6 +38,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -406,6 +411,55 @@ void finish_group(std::vector<Row>& rows, std::size_t first, const std::string& 
   }
 }
 
+// (d) One solver's solves of one problem from the spread of warm starts.
+struct SpreadRow {
+  std::string problem, solver;
+  std::vector<int> iterations;
+  std::vector<double> times, costs;  // [s], J
+  int ddp_switches = 0;              // ours: solves that ended in DDP mode
+};
+
+template <class T>
+T median_of(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The box midpoint and n - 1 neighbours, each command moved by 1e-12 of its range
+// times a standard normal draw (seed 17).
+template <class Model>
+std::vector<std::vector<Vec<double, Model::NU>>> spread_starts(const Model& model, int T, int n) {
+  constexpr int NU = Model::NU;
+  const Vec<double, NU> lo = model.command_lower(), hi = model.command_upper();
+  const Vec<double, NU> mid = 0.5 * (lo + hi);
+  std::mt19937 gen(17);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<std::vector<Vec<double, NU>>> starts(n, std::vector<Vec<double, NU>>(T, mid));
+  for (int k = 1; k < n; ++k)
+    for (auto& u : starts[k])
+      for (int j = 0; j < NU; ++j) u[j] += 1e-12 * (hi[j] - lo[j]) * z(gen);
+  return starts;
+}
+
+template <class Model>
+SpreadRow spread_ours(const Model& model, const IlqgProblem<Model::NX, Model::NU>& p,
+                      const std::vector<std::vector<Vec<double, Model::NU>>>& starts) {
+  IlqgSolver<Model> solver(model);
+  const IlqgSettings s = bench_settings(-1);
+  SpreadRow row;
+  row.solver = "ours default";
+  solver.solve(p, starts[0], s);  // warm up
+  for (const auto& u0 : starts) {
+    const auto a = Clock::now();
+    const auto r = solver.solve(p, u0, s);
+    row.times.push_back(std::chrono::duration<double>(Clock::now() - a).count());
+    row.iterations.push_back(r.info.iterations);
+    row.costs.push_back(r.info.cost);
+    row.ddp_switches += r.info.second_order && !uses_second_order<Model>(s, p.cost);
+  }
+  return row;
+}
+
 // (c) What one step's derivatives cost on an arm model, each per step (median
 // of 9 blocks of n evaluations along a spread of states): the step, the
 // closed-form A, B (step_jacobians.hpp), A, B by forward-mode AD through the
@@ -467,6 +521,7 @@ int main(int argc, char** argv) {
   double w_activation = defaults.w_activation, w_effort = defaults.w_effort;
   double th_stop_tight = 1e-12;                 // crocoddyl's th_stop of the baseline rows
   std::vector<int> horizons = {50, 500, 5000};  // the scaling rows (--horizons)
+  int spread = 0;                               // warm starts of part (d); 0: off
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json"))
       json = true;
@@ -488,6 +543,8 @@ int main(int argc, char** argv) {
       w_activation = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--torque-effort") && i + 1 < argc)
       w_effort = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--spread") && i + 1 < argc)
+      spread = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--th-stop") && i + 1 < argc)
       th_stop_tight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--horizons") && i + 1 < argc) {
@@ -507,13 +564,18 @@ int main(int argc, char** argv) {
           stderr,
           "usage: %s [--json] [--steps N >= 1000] [--repeats R >= 1] [--beta N/m] "
           "[--nullspace-gain 1/s] [--activation-effort W] [--torque-effort W] [--th-stop T] "
-          "[--horizons T1,T2,...] [--tracker-only | --ilqg-only | --derivatives-only]\n",
+          "[--horizons T1,T2,...] [--spread N] [--tracker-only | --ilqg-only | "
+          "--derivatives-only]\n",
           argv[0]);
       return 2;
     }
   }
   if (steps < 1000) {
     std::fprintf(stderr, "--steps must be >= 1000, got %d\n", steps);
+    return 2;
+  }
+  if (spread < 0 || spread > 1000) {
+    std::fprintf(stderr, "--spread must be in [0, 1000], got %d\n", spread);
     return 2;
   }
   if (repeats < 0) {
@@ -651,6 +713,64 @@ int main(int argc, char** argv) {
     }
   }
 
+  std::vector<SpreadRow> srows;
+  if (ilqg_part && spread > 0) {
+    auto spread_group = [&](auto plant, const ArmReach& reach, const std::string& problem) {
+      const auto model = reach.model(plant);
+      using Model = std::decay_t<decltype(model)>;
+      constexpr int NU = Model::NU;
+      IlqgSolver<Model> maker(model);
+      const V4 x0 = reach.x0(plant.joint());
+      const Cost<4, NU> cost = reach.cost<NU>();
+      const IlqgProblem<4, NU> p = maker.make_problem(x0, reach.horizon, cost);
+      const auto starts = spread_starts(model, reach.horizon, spread);
+      const std::string name = std::string(decltype(plant)::kName) + " " + problem;
+      srows.push_back(spread_ours(model, p, starts));
+      srows.back().problem = name;
+#ifdef IT_WITH_CROCODDYL
+      SpreadRow c;
+      c.problem = name;
+      c.solver = baseline;
+      for (const auto& u0 : starts) {
+        const Row r = run_crocoddyl_arm(model, cost, x0, u0, false, th_stop_tight, 1, time_it);
+        c.times.push_back(r.time.median);
+        c.iterations.push_back(r.iterations);
+        c.costs.push_back(r.cost);
+      }
+      srows.push_back(c);
+#endif
+    };
+    for (double b : {0.0, beta}) {
+      ArmReach reach;
+      reach.beta = b;
+      reach.w_activation = w_activation;
+      reach.w_effort = w_effort;
+      const std::string problem =
+          b == 0.0 ? "reach" : "reach_field_" + std::to_string(static_cast<int>(b));
+      spread_group(HumanArm(), reach, problem);
+      spread_group(MaccepaArm(), reach, problem);
+      spread_group(QbMoveArm(), reach, problem);
+      spread_group(CoupledVsaArm(), reach, problem);
+    }
+  }
+  // Per start, ours against the row after it (the baseline, same starts): the
+  // median time ratio and the share of starts where ours ends no higher (1e-9).
+  auto paired = [&](std::size_t i, double* ratio, double* lower) {
+    *ratio = 0;
+    *lower = 0;
+    if (i + 1 >= srows.size() || srows[i + 1].problem != srows[i].problem) return false;
+    const SpreadRow &a = srows[i], &b = srows[i + 1];
+    std::vector<double> r;
+    int n_lower = 0;
+    for (std::size_t k = 0; k < a.times.size(); ++k) {
+      r.push_back(a.times[k] / b.times[k]);
+      n_lower += a.costs[k] <= b.costs[k] * (1 + 1e-9);
+    }
+    *ratio = median_of(r);
+    *lower = static_cast<double>(n_lower) / a.times.size();
+    return true;
+  };
+
   if (json) {
     std::printf(
         "{\"bench\": \"arm\", \"steps\": %d, \"beta\": %g, \"nullspace_gain\": %g, "
@@ -694,6 +814,26 @@ int main(int argc, char** argv) {
           i ? "," : "", r.problem.c_str(), r.solver.c_str(), r.horizon, r.cost, r.cost_gap,
           r.iterations, r.full_iterations, r.status.c_str(), r.time.median, r.time.q25, r.time.q75,
           r.baseline.c_str(), r.ratio);
+    }
+    std::printf("\n], \"spread\": [");
+    for (std::size_t i = 0; i < srows.size(); ++i) {
+      const SpreadRow& r = srows[i];
+      double ratio, lower;
+      const bool has_pair = paired(i, &ratio, &lower);
+      const auto [it_lo, it_hi] = std::minmax_element(r.iterations.begin(), r.iterations.end());
+      const auto [c_lo, c_hi] = std::minmax_element(r.costs.begin(), r.costs.end());
+      std::printf(
+          "%s\n  {\"problem\": \"%s\", \"solver\": \"%s\", \"starts\": %zu, "
+          "\"iterations\": {\"median\": %d, \"min\": %d, \"max\": %d}, \"time_s_median\": "
+          "%.6g, \"cost\": {\"median\": %.10g, \"min\": %.10g, \"max\": %.10g}, "
+          "\"ddp_switches\": %d",
+          i ? "," : "", r.problem.c_str(), r.solver.c_str(), r.times.size(),
+          median_of(r.iterations), *it_lo, *it_hi, median_of(r.times), median_of(r.costs), *c_lo,
+          *c_hi, r.ddp_switches);
+      if (has_pair)
+        std::printf(", \"paired_time_ratio_median\": %.4g, \"share_no_higher\": %.4g", ratio,
+                    lower);
+      std::printf("}");
     }
     std::printf("\n]}\n");
   } else {
@@ -752,6 +892,33 @@ int main(int argc, char** argv) {
           "ratio = median time / median time of %s in the same process; gap = relative cost above\n"
           "the group's best; hand-written model vs library: %.1e relative (worst of 128 points).\n",
           baseline.c_str(), model_gap);
+    }
+    if (!srows.empty()) {
+      std::printf(
+          "\nwarm-start spread: the box midpoint and %d neighbours 1e-12 of the range away, one "
+          "solve each\n",
+          spread - 1);
+      std::printf("%-32s %-26s %16s %12s %10s %22s %5s %8s %7s\n", "problem", "solver",
+                  "iters med [range]", "", "time [ms]", "cost median [range]", "DDP", "ratio",
+                  "no hi");
+      for (std::size_t i = 0; i < srows.size(); ++i) {
+        const SpreadRow& r = srows[i];
+        double ratio, lower;
+        const bool has_pair = paired(i, &ratio, &lower);
+        const auto [it_lo, it_hi] = std::minmax_element(r.iterations.begin(), r.iterations.end());
+        const auto [c_lo, c_hi] = std::minmax_element(r.costs.begin(), r.costs.end());
+        char range[32], costs[64];
+        std::snprintf(range, sizeof range, "[%d, %d]", *it_lo, *it_hi);
+        std::snprintf(costs, sizeof costs, "%.4g [%.4g, %.4g]", median_of(r.costs), *c_lo, *c_hi);
+        std::printf("%-32s %-26s %16d %12s %10.2f %22s %5d", r.problem.c_str(), r.solver.c_str(),
+                    median_of(r.iterations), range, 1e3 * median_of(r.times), costs,
+                    r.ddp_switches);
+        if (has_pair) std::printf(" %8.3f %7.2f", ratio, lower);
+        std::printf("\n");
+      }
+      std::printf(
+          "ratio = median over the starts of ours / the next row's time from the same start; no "
+          "hi = share\nof starts where ours ends no higher than it (1e-9 relative).\n");
     }
   }
   return 0;

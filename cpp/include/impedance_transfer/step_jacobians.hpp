@@ -172,13 +172,14 @@ Vec<T, Dyn::NX> flow_with_jacobians(const Dyn& dyn, const Vec<T, Dyn::NX>& x,
 
 // c + h f_x M, a stage of the RK4 chain rule below. Without servo states
 // f_x = [0 I; a_q a_v] over x = (q, qdot) (flow_with_jacobians): the top rows of
-// f_x M are M's bottom rows, so only the bottom rows take a product.
+// f_x M are M's bottom rows, so only the bottom rows take a product. On doubles
+// only: on the duals of DDP's F_zz the dense product measured 5 % faster.
 template <class Dyn, class T, int C>
 inline Mat<T, Dyn::NX, C> stage_jacobian(const Mat<T, Dyn::NX, C>& c, double h,
                                          const Mat<T, Dyn::NX, Dyn::NX>& fx,
                                          const Mat<T, Dyn::NX, C>& M) {
   constexpr int P = Dyn::P, NX = Dyn::NX;
-  if constexpr (!Dyn::kHasServo && NX == 2 * P) {
+  if constexpr (!Dyn::kHasServo && NX == 2 * P && std::is_same_v<T, double>) {
     Mat<T, NX, C> out = c;
     out.template topRows<P>() += h * M.template bottomRows<P>();
     out.template bottomRows<P>().noalias() +=
