@@ -1,15 +1,16 @@
 // sin x and cos x together on doubles, for the arms' kinematics and flow.
 //
 // Every RK4 stage of a two-link arm takes the sine and cosine of its joint
-// angles, and glibc's sincos saves and restores the floating-point rounding
-// mode on each call, which costs more than the polynomial itself. Here:
+// angles. glibc's sincos also saves and restores the floating-point rounding
+// mode on each call; this reduction and polynomial pair takes about half its
+// time. Here:
 //   x = k pi/2 + r, |r| <= pi/4 (Cody-Waite: pi/2 split into two 33-bit parts
 //   and a tail, so k p1 and k p2 are exact for |k| < 2^20),
 //   sin r, cos r by their Taylor series to r^15 and r^16 (the first omitted
-//   terms are below 7e-17 at |r| = pi/4) in Horner form,
-// then the quadrant k mod 4 picks and signs them. The error against the
-// correctly rounded values is within 2 ulp of 1 for |x| <= 1e5 (test_core);
-// any other argument (large, inf, NaN) goes to the standard library.
+//   terms are below 5e-17 at |r| = pi/4) in Horner form,
+// then the quadrant k mod 4 picks and signs them. For |x| <= 1e5 the values
+// are within 2 ulp of std::sin and std::cos (test_core); any other argument
+// (large, inf, NaN) goes to the standard library.
 #pragma once
 
 #include <cmath>
