@@ -100,6 +100,21 @@ def test_rule_ilqr_goes_on_as_ddp_after_half_the_budget() -> None:
     assert default.cost == pytest.approx(ddp.cost, rel=1e-9)
 
 
+def test_rule_ilqr_keeps_a_small_budget_in_ilqr_mode() -> None:
+    """The switch to DDP waits for iteration 100 (kRuleIlqrIterations) even where half the
+    budget comes sooner: a re-solve of tens of iterations stays in the cheap mode. On the
+    15 cm reach in 0.2 s, which iLQR does not converge, a budget of 100 runs iLQR throughout
+    and one of 101 ends in DDP mode."""
+    cost = _reach(ilqg.command_squared(weight=1e-2))
+    plant = plants.HumanArm()
+    x0 = np.concatenate([arm.inverse_kinematics(plant, START), [0.0, 0.0]])
+    for k, ddp in ((1, False), (20, False), (100, False), (101, True)):
+        s = ilqg.IlqgSettings(max_iterations=k)
+        r = ilqg.solve(plant, x0, cost, horizon=0.2, dt=0.02, settings=s)
+        assert not r.converged and r.iterations == k
+        assert r.second_order is ddp, k
+
+
 def test_gauss_newton_fallback_converges_the_qbmove_field_reach() -> None:
     """The benchmark's qbmove field reach (bench/arm_reach.hpp: 100 N/m, T = 50, an effort on
     the commands): far from the target the hand error's curvature makes Q_uu indefinite, and

@@ -9,8 +9,9 @@ Settings and results are the bound C++ structs (every default lives in C++).
 The mode: ``IlqgSettings(second_order=True)`` is DDP, ``False`` iLQR; the default ``None``
 chooses by rule (docs/ilqg-modes.md): DDP on the constant-inertia plants; on the arms iLQR
 where the cost has a positive command (or command-rate) basis on every command, DDP
-otherwise, and an iLQR so chosen that has not converged in half of ``max_iterations`` goes on
-as DDP. The result's ``second_order`` says which mode the solve ended in.
+otherwise, and an iLQR so chosen that has not converged in half of ``max_iterations``, and in
+at least 100 iterations, goes on as DDP. The result's ``second_order`` says which mode the
+solve ended in.
 
 A cost is a list of :class:`Basis` (kind, index, target, weight); the per-basis values ``psi``
 of the solution are what MWAL needs (eqs. 20-23). Time convention: N = round(horizon / dt)

@@ -145,9 +145,12 @@ struct IlqgSettings {
 //    lacks curvature: with a torque effort alone an antagonist pair's
 //    co-contraction is flat in the cost, and iLQR does not converge in
 //    thousands of iterations where DDP does in tens to hundreds. An iLQR the
-//    rule chose that has not converged in half the iteration budget goes on in
-//    DDP mode (IlqgSolver::solve): the default converges where DDP does
-//    (docs/ilqg-modes.md).
+//    rule chose that has not converged in half the iteration budget, and in at
+//    least kRuleIlqrIterations, goes on in DDP mode (IlqgSolver::solve): the
+//    default converges where DDP does (docs/ilqg-modes.md), and a small budget
+//    (a receding-horizon re-solve) stays in the cheap mode.
+inline constexpr int kRuleIlqrIterations = 100;
+
 template <class Model, int NX, int NU>
 bool uses_second_order(const IlqgSettings& s, const Cost<NX, NU>& cost) {
   if (s.second_order) return *s.second_order;
@@ -214,7 +217,8 @@ struct IlqgInfo {
   int backward_failures = 0;
   int noise_updates = 0;  // outer updates of W (noise only), and minimise_phi's gradients
   // The mode this solve ended in: DDP (true) or iLQR (uses_second_order; the
-  // rule's iLQR goes on in DDP mode after half the budget).
+  // rule's iLQR goes on in DDP mode after half the budget, and after at least
+  // kRuleIlqrIterations).
   bool second_order = true;
   double solve_time_s = 0;
   std::vector<IlqgIteration> history;
@@ -814,8 +818,13 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     const int budget = direct ? s.max_iterations / 2 : s.max_iterations;
     // The rule's iLQR is a bet on Gauss-Newton curvature being enough: where it
     // has not converged in half the budget (large residuals, ill-conditioned
-    // commands), the rest of the solve runs in DDP mode from its nominal.
-    const int switch_at = !s.second_order && !this->ddp_ ? budget / 2 : -1;
+    // commands), the rest of the solve runs in DDP mode from its nominal. Not
+    // before kRuleIlqrIterations: a budget of tens of iterations (a warm-started
+    // re-solve) would otherwise spend half of it in DDP iterations that cost
+    // ten times as much on an arm, where a converging iLQR needs 50-100.
+    const int switch_at = !s.second_order && !this->ddp_
+                              ? std::max(budget / 2, std::min(budget, kRuleIlqrIterations))
+                              : -1;
     for (int iter = 0; iter < budget; ++iter) {
       if (iter == switch_at) {
         this->ddp_ = true;
