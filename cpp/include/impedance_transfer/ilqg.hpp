@@ -820,8 +820,9 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     // has not converged in half the budget (large residuals, ill-conditioned
     // commands), the rest of the solve runs in DDP mode from its nominal. Not
     // before kRuleIlqrIterations: a budget of tens of iterations (a warm-started
-    // re-solve) would otherwise spend half of it in DDP iterations that cost
-    // ten times as much on an arm, where a converging iLQR needs 50-100.
+    // re-solve) would otherwise spend half of it in DDP iterations, which cost
+    // more than ten iLQR iterations on an arm (bench/README.md), where a
+    // converging iLQR needs 50-130.
     const int switch_at = !s.second_order && !this->ddp_
                               ? std::max(budget / 2, std::min(budget, kRuleIlqrIterations))
                               : -1;
