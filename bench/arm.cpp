@@ -616,7 +616,8 @@ int main(int argc, char** argv) {
   }
 
   std::vector<Row> rows;
-  double model_gap = 0;  // ArmRk4 against the library, worst relative deviation
+  std::vector<SpreadRow> srows;  // part (d)
+  double model_gap = 0;          // ArmRk4 against the library, worst relative deviation
 #ifdef IT_WITH_CROCODDYL
   char tight[48];
   std::snprintf(tight, sizeof tight, "crocoddyl BoxFDDP (%.0e)", th_stop_tight);
@@ -666,7 +667,8 @@ int main(int argc, char** argv) {
     }
     const int R = repeats > 0 ? repeats : 21;
     // One problem on one arm: ours (default settings, and DDP) and crocoddyl,
-    // all on the library's discrete model, from the box midpoint.
+    // all on the library's discrete model, from the box midpoint; with all_solvers
+    // and --spread also part (d), ours and the baseline from the spread of starts.
     auto group = [&](auto plant, const ArmReach& reach, const std::string& problem, int reps,
                      bool all_solvers) {
       const auto model = reach.model(plant);
@@ -688,7 +690,24 @@ int main(int argc, char** argv) {
       }
       rows.push_back(run_crocoddyl_arm(model, cost, x0, u0, false, th_stop_tight, reps, time_it));
 #endif
-      finish_group(rows, first, std::string(decltype(plant)::kName) + " " + problem, baseline);
+      const std::string name = std::string(decltype(plant)::kName) + " " + problem;
+      finish_group(rows, first, name, baseline);
+      if (!all_solvers || spread == 0) return;
+      const auto starts = spread_starts(model, reach.horizon, spread);
+      srows.push_back(spread_ours(model, p, starts));
+      srows.back().problem = name;
+#ifdef IT_WITH_CROCODDYL
+      SpreadRow c;
+      c.problem = name;
+      c.solver = baseline;
+      for (const auto& start : starts) {
+        const Row r = run_crocoddyl_arm(model, cost, x0, start, false, th_stop_tight, 1, time_it);
+        c.times.push_back(r.time.median);
+        c.iterations.push_back(r.iterations);
+        c.costs.push_back(r.cost);
+      }
+      srows.push_back(c);
+#endif
     };
     for (double b : {0.0, beta}) {
       ArmReach reach;
@@ -713,46 +732,6 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::vector<SpreadRow> srows;
-  if (ilqg_part && spread > 0) {
-    auto spread_group = [&](auto plant, const ArmReach& reach, const std::string& problem) {
-      const auto model = reach.model(plant);
-      using Model = std::decay_t<decltype(model)>;
-      constexpr int NU = Model::NU;
-      IlqgSolver<Model> maker(model);
-      const V4 x0 = reach.x0(plant.joint());
-      const Cost<4, NU> cost = reach.cost<NU>();
-      const IlqgProblem<4, NU> p = maker.make_problem(x0, reach.horizon, cost);
-      const auto starts = spread_starts(model, reach.horizon, spread);
-      const std::string name = std::string(decltype(plant)::kName) + " " + problem;
-      srows.push_back(spread_ours(model, p, starts));
-      srows.back().problem = name;
-#ifdef IT_WITH_CROCODDYL
-      SpreadRow c;
-      c.problem = name;
-      c.solver = baseline;
-      for (const auto& u0 : starts) {
-        const Row r = run_crocoddyl_arm(model, cost, x0, u0, false, th_stop_tight, 1, time_it);
-        c.times.push_back(r.time.median);
-        c.iterations.push_back(r.iterations);
-        c.costs.push_back(r.cost);
-      }
-      srows.push_back(c);
-#endif
-    };
-    for (double b : {0.0, beta}) {
-      ArmReach reach;
-      reach.beta = b;
-      reach.w_activation = w_activation;
-      reach.w_effort = w_effort;
-      const std::string problem =
-          b == 0.0 ? "reach" : "reach_field_" + std::to_string(static_cast<int>(b));
-      spread_group(HumanArm(), reach, problem);
-      spread_group(MaccepaArm(), reach, problem);
-      spread_group(QbMoveArm(), reach, problem);
-      spread_group(CoupledVsaArm(), reach, problem);
-    }
-  }
   // Per start, ours against the row after it (the baseline, same starts): the
   // median time ratio and the share of starts where ours ends no higher (1e-9).
   auto paired = [&](std::size_t i, double* ratio, double* lower) {
