@@ -1669,7 +1669,8 @@ NON_NUMBERS: tuple[Any, ...] = ("5", None, [1], 1j, object(), {"a": 1}, b"x")
 
 
 def t_exception_types(src: Source) -> Call:
-    """Arguments that used to escape as OverflowError, FileNotFoundError, IsADirectoryError."""
+    """Arguments that must raise a named error, not OverflowError, FileNotFoundError or
+    IsADirectoryError."""
     from impedance_transfer import endpoint, reachable
     from impedance_transfer.emg import io as emg_io
     from impedance_transfer.sweep import config as sweep_config
