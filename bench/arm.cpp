@@ -732,22 +732,39 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Per start, ours against the row after it (the baseline, same starts): the
-  // median time ratio and the share of starts where ours ends no higher (1e-9).
-  auto paired = [&](std::size_t i, double* ratio, double* lower) {
-    *ratio = 0;
-    *lower = 0;
-    if (i + 1 >= srows.size() || srows[i + 1].problem != srows[i].problem) return false;
-    const SpreadRow &a = srows[i], &b = srows[i + 1];
+  // One spread row's medians and ranges and, per start, ours against the row after it
+  // (the baseline, same starts): the median time ratio and the share of starts where
+  // ours ends no higher (1e-9).
+  struct SpreadSummary {
+    int it_median, it_min, it_max;
+    double time_median, cost_median, cost_min, cost_max;
+    bool has_pair = false;
+    double ratio = 0, lower = 0;
+  };
+  auto summarise = [&](std::size_t i) {
+    const SpreadRow& a = srows[i];
+    SpreadSummary m;
+    const auto [it_lo, it_hi] = std::minmax_element(a.iterations.begin(), a.iterations.end());
+    const auto [c_lo, c_hi] = std::minmax_element(a.costs.begin(), a.costs.end());
+    m.it_median = median_of(a.iterations);
+    m.it_min = *it_lo;
+    m.it_max = *it_hi;
+    m.time_median = median_of(a.times);
+    m.cost_median = median_of(a.costs);
+    m.cost_min = *c_lo;
+    m.cost_max = *c_hi;
+    if (i + 1 >= srows.size() || srows[i + 1].problem != a.problem) return m;
+    const SpreadRow& b = srows[i + 1];
     std::vector<double> r;
     int n_lower = 0;
     for (std::size_t k = 0; k < a.times.size(); ++k) {
       r.push_back(a.times[k] / b.times[k]);
       n_lower += a.costs[k] <= b.costs[k] * (1 + 1e-9);
     }
-    *ratio = median_of(r);
-    *lower = static_cast<double>(n_lower) / a.times.size();
-    return true;
+    m.has_pair = true;
+    m.ratio = median_of(r);
+    m.lower = static_cast<double>(n_lower) / a.times.size();
+    return m;
   };
 
   if (json) {
@@ -797,21 +814,17 @@ int main(int argc, char** argv) {
     std::printf("\n], \"spread\": [");
     for (std::size_t i = 0; i < srows.size(); ++i) {
       const SpreadRow& r = srows[i];
-      double ratio, lower;
-      const bool has_pair = paired(i, &ratio, &lower);
-      const auto [it_lo, it_hi] = std::minmax_element(r.iterations.begin(), r.iterations.end());
-      const auto [c_lo, c_hi] = std::minmax_element(r.costs.begin(), r.costs.end());
+      const SpreadSummary m = summarise(i);
       std::printf(
           "%s\n  {\"problem\": \"%s\", \"solver\": \"%s\", \"starts\": %zu, "
           "\"iterations\": {\"median\": %d, \"min\": %d, \"max\": %d}, \"time_s_median\": "
           "%.6g, \"cost\": {\"median\": %.10g, \"min\": %.10g, \"max\": %.10g}, "
           "\"ddp_switches\": %d",
-          i ? "," : "", r.problem.c_str(), r.solver.c_str(), r.times.size(),
-          median_of(r.iterations), *it_lo, *it_hi, median_of(r.times), median_of(r.costs), *c_lo,
-          *c_hi, r.ddp_switches);
-      if (has_pair)
-        std::printf(", \"paired_time_ratio_median\": %.4g, \"share_no_higher\": %.4g", ratio,
-                    lower);
+          i ? "," : "", r.problem.c_str(), r.solver.c_str(), r.times.size(), m.it_median, m.it_min,
+          m.it_max, m.time_median, m.cost_median, m.cost_min, m.cost_max, r.ddp_switches);
+      if (m.has_pair)
+        std::printf(", \"paired_time_ratio_median\": %.4g, \"share_no_higher\": %.4g", m.ratio,
+                    m.lower);
       std::printf("}");
     }
     std::printf("\n]}\n");
@@ -882,17 +895,14 @@ int main(int argc, char** argv) {
                   "no hi");
       for (std::size_t i = 0; i < srows.size(); ++i) {
         const SpreadRow& r = srows[i];
-        double ratio, lower;
-        const bool has_pair = paired(i, &ratio, &lower);
-        const auto [it_lo, it_hi] = std::minmax_element(r.iterations.begin(), r.iterations.end());
-        const auto [c_lo, c_hi] = std::minmax_element(r.costs.begin(), r.costs.end());
+        const SpreadSummary m = summarise(i);
         char range[32], costs[64];
-        std::snprintf(range, sizeof range, "[%d, %d]", *it_lo, *it_hi);
-        std::snprintf(costs, sizeof costs, "%.4g [%.4g, %.4g]", median_of(r.costs), *c_lo, *c_hi);
+        std::snprintf(range, sizeof range, "[%d, %d]", m.it_min, m.it_max);
+        std::snprintf(costs, sizeof costs, "%.4g [%.4g, %.4g]", m.cost_median, m.cost_min,
+                      m.cost_max);
         std::printf("%-32s %-26s %16d %12s %10.2f %22s %5d", r.problem.c_str(), r.solver.c_str(),
-                    median_of(r.iterations), range, 1e3 * median_of(r.times), costs,
-                    r.ddp_switches);
-        if (has_pair) std::printf(" %8.3f %7.2f", ratio, lower);
+                    m.it_median, range, 1e3 * m.time_median, costs, r.ddp_switches);
+        if (m.has_pair) std::printf(" %8.3f %7.2f", m.ratio, m.lower);
         std::printf("\n");
       }
       std::printf(
