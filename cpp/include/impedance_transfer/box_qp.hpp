@@ -11,6 +11,7 @@
 
 #include <array>
 
+#include "impedance_transfer/inline.hpp"
 #include "impedance_transfer/plant.hpp"
 #include "impedance_transfer/small_cholesky.hpp"
 
@@ -67,11 +68,12 @@ Vec<double, n> clamped_set(const Vec<double, n>& x, const Vec<double, n>& grad,
 // bound they crossed, frees the clamped ones pulled inward, and tries again,
 // at most `attempts` times (it can cycle on general H). False when that runs
 // out or a free-set Hessian is not positive definite (then box_qp_newton
-// decides). Plain arrays so that an inlining caller keeps them in registers.
+// decides). Plain arrays so that an inlining caller keeps them in registers, and
+// always inlined for it (inline.hpp).
 template <int n>
-inline bool box_qp_guess(const double (&H)[n][n], const double (&g)[n], const double (&lo)[n],
-                         const double (&hi)[n], double (&x)[n], BoxQpWorkspace<n>* ws,
-                         int attempts = n + 2) {
+IT_ALWAYS_INLINE bool box_qp_guess(const double (&H)[n][n], const double (&g)[n],
+                                   const double (&lo)[n], const double (&hi)[n], double (&x)[n],
+                                   BoxQpWorkspace<n>* ws, int attempts = n + 2) {
   for (int attempt = 0; attempt < attempts; ++attempt) {
     double xg[n], M[n][n];
     bool fr[n];

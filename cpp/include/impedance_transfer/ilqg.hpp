@@ -48,6 +48,7 @@
 #include "impedance_transfer/box_qp.hpp"
 #include "impedance_transfer/cost.hpp"
 #include "impedance_transfer/ilqg_models.hpp"
+#include "impedance_transfer/inline.hpp"
 #include "impedance_transfer/jet2.hpp"
 #include "impedance_transfer/parallel.hpp"
 #include "impedance_transfer/riccati.hpp"
@@ -255,11 +256,6 @@ struct TrajectoryExpansion {
   }
 };
 
-#if defined(__GNUC__) || defined(__clang__)
-#define IT_NOINLINE __attribute__((noinline))
-#else
-#define IT_NOINLINE
-#endif
 
 // The part of the solver that depends on the model only through its sizes
 // (NX, NU): the workspace, the backward pass with its box QPs and gains, the

@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "impedance_transfer/autodiff.hpp"
+#include "impedance_transfer/inline.hpp"
 
 namespace impedance_transfer {
 
@@ -154,12 +155,14 @@ inline Jet2<N> operator-(S a, const Jet2<N>& b) {
   Jet2<N> r = -b;
   return r += static_cast<double>(a);
 }
+// Scaling by a double is most of F_zz's jet arithmetic (DDP on the AD plants):
+// kept inline (inline.hpp).
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-inline Jet2<N> operator*(Jet2<N> a, S b) {
+IT_ALWAYS_INLINE Jet2<N> operator*(Jet2<N> a, S b) {
   return a *= static_cast<double>(b);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
-inline Jet2<N> operator*(S a, Jet2<N> b) {
+IT_ALWAYS_INLINE Jet2<N> operator*(S a, Jet2<N> b) {
   return b *= static_cast<double>(a);
 }
 template <int N, class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
