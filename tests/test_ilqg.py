@@ -398,6 +398,7 @@ def test_every_plant_solves():
         ({"settings": ilqg.IlqgSettings(max_iterations=-1)}, "max_iterations"),
         ({"settings": ilqg.IlqgSettings(mu_factor=0.5)}, "mu_factor"),
         ({"settings": ilqg.IlqgSettings(gauss_newton_mu=-1.0)}, "gauss_newton_mu"),
+        ({"settings": ilqg.IlqgSettings(max_extension=0.9)}, "max_extension"),
         ({"noise": ilqg.Noise(additive=np.nan)}, "noise"),
         ({"method": "midpoint"}, "method"),
     ],

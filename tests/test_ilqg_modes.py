@@ -153,3 +153,53 @@ def test_gauss_newton_fallback_converges_the_qbmove_field_reach() -> None:
     with_fallback, without = iterations(100.0), iterations(1e300)
     assert np.median(with_fallback) < 1000  # the median solve stays in iLQR mode
     assert np.median(with_fallback) < np.median(without), (with_fallback, without)
+
+
+def _field_reach(settings: ilqg.IlqgSettings) -> ilqg.IlqgResult:
+    """The benchmark's human arm field reach (bench/arm_reach.hpp: 100 N/m, T = 50)."""
+    plant = plants.HumanArm()
+    x0 = np.concatenate([arm.inverse_kinematics(plant, START), [0.0, 0.0]])
+    return ilqg.solve(
+        plant,
+        x0,
+        _reach(ilqg.command_squared(weight=1e-2)),
+        horizon=0.5,
+        dt=0.01,
+        force_field=arm.divergent_field(100.0, START, TARGET),
+        settings=settings,
+    )
+
+
+def test_extension_shortens_the_field_reach_tail() -> None:
+    """The divergent field's negative curvature, which iLQR's model lacks, makes every full
+    step fall short: without the longer steps the solve ends in a linear tail (about 0.75
+    per iteration). With them it reaches the same optimum in far fewer iterations, and a
+    longer step never follows a longer step (the full step between corrects the overshoot)."""
+    default = _field_reach(ilqg.IlqgSettings(max_iterations=400))
+    plain = _field_reach(ilqg.IlqgSettings(max_iterations=400, max_extension=1.0))
+    assert default.converged and plain.converged
+    assert default.second_order is False and plain.second_order is False
+    assert default.cost == pytest.approx(plain.cost, rel=1e-8)
+    assert default.iterations < 0.8 * plain.iterations, (default.iterations, plain.iterations)
+    a = default.history.alpha
+    longer = a > 1.0
+    assert longer.sum() >= 5
+    assert np.all(a <= 8.0)
+    assert not np.any(longer[1:] & longer[:-1])
+    assert np.all(plain.history.alpha <= 1.0)
+    ceiling = _field_reach(ilqg.IlqgSettings(max_iterations=400, max_extension=2.0))
+    assert ceiling.converged and np.all(ceiling.history.alpha <= 2.0)
+    assert ceiling.cost == pytest.approx(plain.cost, rel=1e-8)
+
+
+def test_ddp_mode_takes_no_longer_step() -> None:
+    """DDP's model carries the curvature that iLQR's lacks: its line search stays at alpha <= 1."""
+    r = _field_reach(ilqg.IlqgSettings(max_iterations=400, second_order=True))
+    assert r.converged and r.second_order is True
+    assert np.all(r.history.alpha <= 1.0)
+
+
+@pytest.mark.parametrize("value", [0.5, 0.0, -2.0, float("nan"), float("inf")])
+def test_max_extension_out_of_range_names_it(value: float) -> None:
+    with pytest.raises(ValueError, match="max_extension"):
+        _field_reach(ilqg.IlqgSettings(max_extension=value))

@@ -54,6 +54,9 @@ void bind_types(py::module_& m) {
       field("gauss_newton_mu", &S::gauss_newton_mu,
             "iLQR: a backward pass failing at mu >= this is retried with the cost's "
             "Gauss-Newton Hessian"),
+      field("max_extension", &S::max_extension,
+            "iLQR: after a full step that beat its predicted decrease, one longer step along "
+            "it (alpha up to this) is tried; 1 turns it off"),
       field("line_search_steps", &S::line_search_steps, "step sizes 1, f, f^2, ..."),
       field("line_search_factor", &S::line_search_factor, "f"),
       field("armijo", &S::armijo, "accept if actual >= armijo * predicted decrease"),
@@ -81,7 +84,8 @@ void bind_types(py::module_& m) {
   py::class_<IlqgHistory>(m, "IlqgHistory", "Per-iteration history of an ILQG solve")
       .def_readonly("cost", &IlqgHistory::cost, "(expected) cost after each iteration")
       .def_readonly("mu", &IlqgHistory::mu, "regulariser of the backward pass")
-      .def_readonly("alpha", &IlqgHistory::alpha, "accepted step size, 0 if rejected")
+      .def_readonly("alpha", &IlqgHistory::alpha,
+                    "accepted step size (above 1: an iLQR longer step), 0 if rejected")
       .def_readonly("expected_reduction", &IlqgHistory::expected_reduction)
       .def_readonly("gradient", &IlqgHistory::gradient, "projected gradient at the start")
       .def_readonly("accepted", &IlqgHistory::accepted);

@@ -2113,7 +2113,7 @@ class IlqgHistory:
     @property
     def alpha(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        accepted step size, 0 if rejected
+        accepted step size (above 1: an iLQR longer step), 0 if rejected
         """
     @property
     def cost(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2311,10 +2311,10 @@ class IlqgSettings:
     """
     ILQG solver settings (ilqg.hpp)
     """
-    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
+    def __getstate__(self) -> tuple[typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any, typing.Any]:
         ...
     @typing.overload
-    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool | None = None, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, gauss_newton_mu: typing.SupportsFloat | typing.SupportsIndex = 100.0, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
+    def __init__(self, *, max_iterations: typing.SupportsInt | typing.SupportsIndex = 200, cost_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, gradient_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, second_order: bool | None = None, mu_init: typing.SupportsFloat | typing.SupportsIndex = 1e-06, mu_min: typing.SupportsFloat | typing.SupportsIndex = 1e-10, mu_max: typing.SupportsFloat | typing.SupportsIndex = 10000000000.0, mu_factor: typing.SupportsFloat | typing.SupportsIndex = 1.6, gauss_newton_mu: typing.SupportsFloat | typing.SupportsIndex = 100.0, max_extension: typing.SupportsFloat | typing.SupportsIndex = 8.0, line_search_steps: typing.SupportsInt | typing.SupportsIndex = 12, line_search_factor: typing.SupportsFloat | typing.SupportsIndex = 0.5, armijo: typing.SupportsFloat | typing.SupportsIndex = 0.0001, max_stall: typing.SupportsInt | typing.SupportsIndex = 20, box_qp_iterations: typing.SupportsInt | typing.SupportsIndex = 50, minimise_expected_cost: bool = False) -> None:
         ...
     @typing.overload
     def __init__(self, **kwargs: typing.Any) -> None:
@@ -2384,6 +2384,14 @@ class IlqgSettings:
         """
     @line_search_steps.setter
     def line_search_steps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_extension(self) -> float:
+        """
+        iLQR: after a full step that beat its predicted decrease, one longer step along it (alpha up to this) is tried; 1 turns it off
+        """
+    @max_extension.setter
+    def max_extension(self, arg1: typing.Any) -> None:
         ...
     @property
     def max_iterations(self) -> int:

@@ -94,6 +94,9 @@ struct IlqgSettings {
   // iLQR: a backward pass that fails at mu >= gauss_newton_mu is retried with the
   // cost's Gauss-Newton Hessian (its residuals' curvature dropped, cost.hpp).
   double gauss_newton_mu = 100.0;
+  // iLQR: after a full step that did better than its model predicted, one longer
+  // step along the same search direction, alpha <= max_extension; 1 turns it off.
+  double max_extension = 8.0;
   int line_search_steps = 12;  // alphas 1, f, f^2, ...
   double line_search_factor = 0.5;
   double armijo = 1e-4;  // accept if actual >= armijo * predicted decrease
@@ -115,6 +118,9 @@ struct IlqgSettings {
     if (!(mu_max >= mu_min))
       throw InvalidArgument("mu_max must be >= mu_min, got " + format_value(mu_max));
     require_nonnegative("gauss_newton_mu", gauss_newton_mu);
+    if (!(max_extension >= 1 && std::isfinite(max_extension)))
+      throw InvalidArgument("max_extension must be finite and >= 1, got " +
+                            format_value(max_extension));
     require_positive("mu_factor", mu_factor);
     if (!(mu_factor > 1))
       throw InvalidArgument("mu_factor must be > 1, got " + format_value(mu_factor));
@@ -255,7 +261,6 @@ struct TrajectoryExpansion {
     L.resize(N);
   }
 };
-
 
 // The part of the solver that depends on the model only through its sizes
 // (NX, NU): the workspace, the backward pass with its box QPs and gains, the
@@ -808,6 +813,7 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
     double mu = s.mu_init, delta = 1.0;
     int stall = 0;
     bool full_step_taken = true;  // by the last accepted iteration
+    bool extended = false;        // the last iteration took a longer step
     info.status = IlqgStatus::MaxIterations;
     // With minimise_expected_cost the fixed point is a warm start: half the budget.
     const bool direct = noisy && s.minimise_expected_cost;
@@ -924,6 +930,14 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
           break;
         }
       }
+      // Not right after a longer step: this full step corrects the directions the
+      // Gauss-Newton model gets right, which that step overshot (try_extension).
+      if (accepted && alpha == 1.0 && !this->ddp_ && !noisy && !extended && s.max_extension > 1.0) {
+        alpha = try_extension(&J_new, &expanded);
+        extended = alpha > 1.0;
+      } else {
+        extended = false;
+      }
       if (accepted) {
         const double change = J_ - J_new;
         std::swap(X_, Xn_);
@@ -933,7 +947,7 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
           std::swap(D_, Dn_);
         else
           compute_derivatives();
-        full_step_taken = alpha == 1.0;
+        full_step_taken = alpha >= 1.0;
         decrease(&mu, &delta);
         stall = 0;
         h.alpha = alpha;
@@ -941,11 +955,11 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
         h.cost = J_;
         info.history.push_back(h);
         const bool small = std::abs(change) <= s.cost_tolerance * (1.0 + std::abs(J_));
-        if (!noisy && alpha == 1.0 && small) {
+        if (!noisy && alpha >= 1.0 && small) {
           info.status = IlqgStatus::Converged;
           break;
         }
-        inner_small = alpha == 1.0 && small;
+        inner_small = alpha >= 1.0 && small;
       } else {
         increase(&mu, &delta);
         h.cost = J_;
@@ -1097,6 +1111,36 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
   void compute_derivatives() {
     for (int t = 0; t < N_; ++t) expand_step(t, X_[t], U_[t], &D_);
     expand_terminal(X_[N_], &D_);
+  }
+
+  // iLQR's model lacks V_x . F_zz. Where that term is negative along the search
+  // direction (a destabilising field: the human arm's field reach,
+  // docs/ilqg-modes.md) the model overestimates the curvature, every full step
+  // falls short by a similar factor and the solve ends in a slow linear tail.
+  // A full step that beats its prediction shows it: the quadratic in alpha
+  // through J(0), its slope dV_0 and J(1) = *J_full has its minimum at
+  // alpha* = -dV_0 / (2 c), c = J(1) - J(0) - dV_0. One rollout at alpha*
+  // (at most max_extension) replaces the full step's candidate if it does
+  // better; otherwise the full step is rolled out again (rare; the candidate
+  // buffers are not doubled for it). Below kMinExtension the gain would not pay
+  // for the rollout. Returns the step size taken; *J_full and *expanded follow
+  // the candidate in Xn_, Un_ (and Dn_).
+  IT_NOINLINE double try_extension(double* J_full, bool* expanded) {
+    constexpr double kMinExtension = 1.5;
+    const double c = *J_full - J_ - dV_[0];
+    const double a = c > 0 ? std::min(-dV_[0] / (2.0 * c), s_->max_extension) : s_->max_extension;
+    if (!(a >= kMinExtension)) return 1.0;
+    double alpha = a;
+    for (int trial = 0; trial < 2; ++trial) {  // one rollout site: this is not hot code
+      const double J = forward_pass<kExpandInRollout>(alpha);
+      if (alpha == 1.0 || (std::isfinite(J) && J < *J_full)) {
+        *J_full = J;
+        *expanded = kExpandInRollout;
+        return alpha;
+      }
+      alpha = 1.0;
+    }
+    return 1.0;  // not reached
   }
 
   // Closed-loop rollout u = clamp(u_t + alpha k_t + K_t (x - x_t)) into Xn_, Un_;
