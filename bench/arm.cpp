@@ -28,6 +28,7 @@
 //
 // Usage: impedance-transfer-bench-arm [--json] [--steps N] [--repeats R]
 //                                     [--horizons T1,T2,...] [--spread N]
+//                                     [--max-extension A]
 //                                     [--tracker-only | --ilqg-only |
 //                                      --derivatives-only]
 #include <Eigen/SVD>
@@ -370,12 +371,17 @@ struct Row {
   std::string status;
 };
 
+// --max-extension: IlqgSettings::max_extension of our solves (1: iLQR without its
+// longer steps, the same binary's A/B of that setting).
+double max_extension = IlqgSettings{}.max_extension;
+
 // Our settings: the defaults (the mode by rule, ilqg.hpp's uses_second_order, and the
 // default tolerances) or DDP forced; every solver gets 2000 iterations.
 IlqgSettings bench_settings(int mode) {  // -1 default, 1 DDP
   IlqgSettings s;
   if (mode >= 0) s.second_order = mode == 1;
   s.max_iterations = 2000;
+  s.max_extension = max_extension;
   return s;
 }
 
@@ -545,6 +551,8 @@ int main(int argc, char** argv) {
       w_effort = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spread") && i + 1 < argc)
       spread = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--max-extension") && i + 1 < argc)
+      max_extension = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--th-stop") && i + 1 < argc)
       th_stop_tight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--horizons") && i + 1 < argc) {
@@ -564,8 +572,8 @@ int main(int argc, char** argv) {
           stderr,
           "usage: %s [--json] [--steps N >= 1000] [--repeats R >= 1] [--beta N/m] "
           "[--nullspace-gain 1/s] [--activation-effort W] [--torque-effort W] [--th-stop T] "
-          "[--horizons T1,T2,...] [--spread N] [--tracker-only | --ilqg-only | "
-          "--derivatives-only]\n",
+          "[--horizons T1,T2,...] [--spread N] [--max-extension A >= 1] "
+          "[--tracker-only | --ilqg-only | --derivatives-only]\n",
           argv[0]);
       return 2;
     }
@@ -586,6 +594,10 @@ int main(int argc, char** argv) {
       !(nullspace_gain > 0 && std::isfinite(nullspace_gain))) {
     std::fprintf(stderr, "--beta and --nullspace-gain must be finite and > 0, got %g and %g\n",
                  beta, nullspace_gain);
+    return 2;
+  }
+  if (!(max_extension >= 1 && std::isfinite(max_extension))) {
+    std::fprintf(stderr, "--max-extension must be finite and >= 1, got %g\n", max_extension);
     return 2;
   }
   if (!(th_stop_tight > 0 && std::isfinite(th_stop_tight))) {
@@ -770,8 +782,9 @@ int main(int argc, char** argv) {
   if (json) {
     std::printf(
         "{\"bench\": \"arm\", \"steps\": %d, \"beta\": %g, \"nullspace_gain\": %g, "
-        "\"activation_effort\": %g, \"torque_effort\": %g, \"unit_tracker\": \"ns per step\", ",
-        steps, beta, nullspace_gain, w_activation, w_effort);
+        "\"activation_effort\": %g, \"torque_effort\": %g, \"max_extension\": %g, "
+        "\"unit_tracker\": \"ns per step\", ",
+        steps, beta, nullspace_gain, w_activation, w_effort, max_extension);
     std::printf("\"tracker\": [");
     for (size_t i = 0; i < trows.size(); ++i) {
       const TrackerRow& r = trows[i];
@@ -871,8 +884,8 @@ int main(int argc, char** argv) {
       std::printf(
           "ILQG, arm reach (0, 0.30) -> (0, 0.45) m, T = 50, dt = 0.01, RK4, warm start: the box "
           "midpoint,\neffort %g int |u|^2 + %g int |tau|^2; reach_field_B: divergent field of B "
-          "N/m; reach_TN: T = N\nover the same 0.5 s\n",
-          w_activation, w_effort);
+          "N/m; reach_TN: T = N\nover the same 0.5 s; our max_extension %g\n",
+          w_activation, w_effort, max_extension);
       std::printf("%-32s %-26s %4s %16s %9s %6s %5s %-14s %10s %9s %8s\n", "problem", "solver", "T",
                   "cost", "gap", "iters", "full", "status", "time [ms]", "IQR [ms]", "ratio");
       for (const Row& r : rows)
