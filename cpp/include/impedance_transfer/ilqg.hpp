@@ -5,7 +5,9 @@
 //   - Levenberg-Marquardt regularisation mu I on Q_uu with the adaptive
 //     schedule of Tassa et al. 2012; the cap mu_max bounds mu, it does not
 //     stop the solver (docs/models.md),
-//   - backtracking line search on the actual vs predicted decrease,
+//   - backtracking line search on the actual vs predicted decrease; in iLQR
+//     mode, after a full step that beat its prediction, one longer step
+//     along it from a quadratic fit of J(alpha) (try_extension),
 //   - optional second-order dynamics terms V_x . F_zz (full DDP),
 //   - control-multiplicative (signal-dependent) noise
 //       u_noisy = u + diag(sigma_add + sigma_mult .* u) eps,  eps ~ N(0, I):
@@ -1121,17 +1123,20 @@ class IlqgSolver : private IlqgCore<Model::NX, Model::NU> {
   // through J(0), its slope dV_0 and J(1) = *J_full has its minimum at
   // alpha* = -dV_0 / (2 c), c = J(1) - J(0) - dV_0. One rollout at alpha*
   // (at most max_extension) replaces the full step's candidate if it does
-  // better; otherwise the full step is rolled out again (rare; the candidate
-  // buffers are not doubled for it). Below kMinExtension the gain would not pay
-  // for the rollout. Returns the step size taken; *J_full and *expanded follow
-  // the candidate in Xn_, Un_ (and Dn_).
+  // better; otherwise the full step is rolled out again (the candidate buffers
+  // are not doubled for it: on the benchmark's problems few trials fail,
+  // docs/ilqg-modes.md). Below kMinExtension the gain would not pay for the
+  // rollout. Returns the step size taken; *J_full and *expanded follow the
+  // candidate in Xn_, Un_ (and Dn_).
   IT_NOINLINE double try_extension(double* J_full, bool* expanded) {
     constexpr double kMinExtension = 1.5;
     const double c = *J_full - J_ - dV_[0];
     const double a = c > 0 ? std::min(-dV_[0] / (2.0 * c), s_->max_extension) : s_->max_extension;
     if (!(a >= kMinExtension)) return 1.0;
     double alpha = a;
-    for (int trial = 0; trial < 2; ++trial) {  // one rollout site: this is not hot code
+    // One call site for both rollouts: one more inlined copy of forward_pass,
+    // not two, in units that instantiate many solvers (inline.hpp).
+    for (int trial = 0; trial < 2; ++trial) {
       const double J = forward_pass<kExpandInRollout>(alpha);
       if (alpha == 1.0 || (std::isfinite(J) && J < *J_full)) {
         *J_full = J;
