@@ -38,6 +38,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <functional>
 #include <random>
 #include <string>
@@ -596,8 +597,10 @@ int main(int argc, char** argv) {
                  beta, nullspace_gain);
     return 2;
   }
-  if (!(max_extension >= 1 && std::isfinite(max_extension))) {
-    std::fprintf(stderr, "--max-extension must be finite and >= 1, got %g\n", max_extension);
+  try {
+    bench_settings(-1).validate();  // --max-extension, by the settings' own rule
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "--max-extension: %s\n", e.what());
     return 2;
   }
   if (!(th_stop_tight > 0 && std::isfinite(th_stop_tight))) {
