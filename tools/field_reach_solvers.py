@@ -20,6 +20,7 @@ Prints a Markdown table: iterations, gradient evaluations, J relative to DDP's a
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from collections.abc import Callable
 
@@ -32,6 +33,7 @@ from scipy.optimize import minimize
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--newton-iterations", type=int, default=300)
+    ap.add_argument("--trace", action="store_true", help="print each Newton iteration to stderr")
     args = ap.parse_args()
     task, plant = FieldReachingTask(), HumanArm()
     X0 = task.start_states(plant, np.random.default_rng(0), 1)
@@ -83,7 +85,7 @@ def main() -> None:
 
     calls[0] = 0
     t0 = time.perf_counter()
-    it, J = projected_newton(objective, mid, lo, hi, args.newton_iterations)
+    it, J = projected_newton(objective, mid, lo, hi, args.newton_iterations, args.trace)
     rows.append(("projected Newton, exact Hessian", it, calls[0], J, time.perf_counter() - t0))
 
     print("| solver | iterations | gradients | J / J_DDP - 1 | time [s] |")
@@ -98,10 +100,12 @@ def projected_newton(
     lo: np.ndarray,
     hi: np.ndarray,
     iterations: int,
+    trace: bool = False,
     h: float = 1e-6,
 ) -> tuple[int, float]:
     """Bertsekas' projected Newton with Levenberg-Marquardt damping lam on the free block;
-    returns (iterations, J). Converged: projected gradient below 1e-9."""
+    returns (iterations, J). Converged: projected gradient below 1e-9. ``trace`` prints J,
+    the number of free commands and the free block's extreme eigenvalues per iteration."""
     lam = 1e-6
     J, g = objective(u)
     for it in range(iterations):
@@ -118,6 +122,12 @@ def projected_newton(
         eps = min(1e-3, pg)  # the epsilon-active set: at a bound, pushed outward
         free = ~(((u <= lo + eps) & (g > 0)) | ((u >= hi - eps) & (g < 0)))
         Hf = H[np.ix_(free, free)]
+        if trace:
+            ev = np.linalg.eigvalsh(Hf)
+            print(
+                f"{it} J {J:.10g} free {free.sum()} eig [{ev[0]:.2e}, {ev[-1]:.2e}]",
+                file=sys.stderr,
+            )
         while np.linalg.eigvalsh(Hf + lam * np.eye(Hf.shape[0]))[0] <= 0:
             lam = max(10 * lam, 1e-8)
         d = np.zeros_like(u)
