@@ -13,6 +13,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "impedance_transfer/batch.hpp"
@@ -201,11 +202,19 @@ const char* type_label() {
     return "a value of the field's type";
 }
 
+// Python's bool or NumPy's (numpy.bool, named bool_ before NumPy 2); Python
+// counts a bool as an int.
+inline bool is_bool(py::handle v) {
+  if (py::isinstance<py::bool_>(v)) return true;
+  const std::string name = py::str(py::type::handle_of(v).attr("__name__"));
+  return name == "bool" || name == "bool_";
+}
+
 template <class T>
 T named_cast(py::handle v, const std::string& where) {
   if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     // an exact integer (no float, no bool), within the C++ range
-    if (!py::isinstance<py::bool_>(v) && (py::isinstance<py::int_>(v) || PyIndex_Check(v.ptr()))) {
+    if (!is_bool(v) && (py::isinstance<py::int_>(v) || PyIndex_Check(v.ptr()))) {
       const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
       if (!i) throw py::error_already_set();
       try {
@@ -219,9 +228,15 @@ T named_cast(py::handle v, const std::string& where) {
   } else if constexpr (std::is_same_v<T, std::optional<bool>>) {
     // a tri-state setting: None, or a bool (no truth value of another type)
     if (v.is_none()) return std::nullopt;
-    if (py::isinstance<py::bool_>(v) ||
-        std::string(py::str(py::type::handle_of(v).attr("__name__"))) == "bool_")
-      return v.cast<bool>();
+    if (is_bool(v)) return v.cast<bool>();
+  } else if constexpr (std::is_floating_point_v<T>) {
+    // a real number, not a bool
+    if (!is_bool(v)) {
+      try {
+        return v.cast<T>();
+      } catch (py::cast_error&) {
+      }
+    }
   } else {
     try {
       return v.cast<T>();
@@ -296,6 +311,24 @@ inline std::vector<std::string> names_or_none(const py::object& v, const std::st
   return out;
 }
 
+// A number argument of a typed signature that refuses a bool, which pybind11's
+// int and float casters take (a Python bool is an int).
+template <class T>
+struct NoBool {
+  T value{};
+};
+template <class T>
+using typed_arg_t =
+    std::conditional_t<std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, NoBool<T>, T>;
+template <class T>
+const T& unwrap(const NoBool<T>& v) {
+  return v.value;
+}
+template <class T>
+const T& unwrap(const T& v) {
+  return v;
+}
+
 template <class S>
 std::string settings_name() {
   return std::string(py::str(py::type::of<S>().attr("__name__")));
@@ -304,17 +337,19 @@ std::string settings_name() {
 template <class S, class... M, class... A>
 void def_settings(py::class_<S>& c, Field<S, M, A>... f) {
   const S d{};
-  c.def(py::init([f...](const A&... v) {
-          S s;
+  // The typed signature documents each setting's type and default; its number
+  // arguments refuse a bool (NoBool), so such a call falls through to the next.
+  c.def(py::init([f...](const typed_arg_t<A>&... v) {
+          S s{};
           const std::string cls = settings_name<S>() + ".";
-          ((s.*(f.member) = f.from(v, cls + f.name)), ...);
+          ((s.*(f.member) = f.from(unwrap(v), cls + f.name)), ...);
           return s;
         }),
         py::kw_only(), (py::arg(f.name) = py::cast(d.*(f.member)))...);
   // Reached when the typed signature does not match: the same construction
   // from any Python values, with errors that name the setting and the value.
   c.def(py::init([f...](const py::kwargs& kw) {
-          S s;
+          S s{};
           const std::string cls = settings_name<S>();
           for (const auto& item : kw) {
             const std::string key = py::str(item.first);
@@ -366,3 +401,21 @@ void def_settings(py::class_<S>& c, Field<S, M, A>... f) {
 }
 
 }  // namespace impedance_transfer::bindings
+
+namespace pybind11::detail {
+template <class T>
+struct type_caster<impedance_transfer::bindings::NoBool<T>> {
+  PYBIND11_TYPE_CASTER(impedance_transfer::bindings::NoBool<T>, make_caster<T>::name);
+  bool load(handle src, bool convert) {
+    if (impedance_transfer::bindings::is_bool(src)) return false;
+    make_caster<T> inner;
+    if (!inner.load(src, convert)) return false;
+    value.value = cast_op<T>(inner);
+    return true;
+  }
+  static handle cast(const impedance_transfer::bindings::NoBool<T>& v, return_value_policy policy,
+                     handle parent) {
+    return make_caster<T>::cast(v.value, policy, parent);
+  }
+};
+}  // namespace pybind11::detail
