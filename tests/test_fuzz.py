@@ -216,6 +216,66 @@ def test_settings_errors_name_the_field(cls, data):
         cls(no_such_field=1)
 
 
+@pytest.mark.parametrize("cls", SETTINGS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("flag", [True, np.True_], ids=["bool", "numpy_bool"])
+def test_a_bool_is_no_number_of_a_setting(cls, flag):
+    numeric = [
+        n
+        for n, d in cls().as_dict().items()
+        if isinstance(d, (int, float)) and not isinstance(d, bool)
+    ]
+    assert numeric
+    for name in numeric:
+        with pytest.raises(TypeError, match=f"{cls.__name__}.{name} must be an? (int|float)"):
+            cls(**{name: flag})
+        s = cls()
+        with pytest.raises(TypeError, match=f"{cls.__name__}.{name} must be"):
+            setattr(s, name, flag)
+    # NumPy's numbers are numbers
+    name = numeric[0]
+    d = cls().as_dict()[name]
+    s = cls(**{name: np.int64(3) if isinstance(d, int) else np.float32(0.5)})
+    assert getattr(s, name) == (3 if isinstance(d, int) else 0.5)
+
+
+def test_a_numpy_bool_is_a_bool_setting():
+    assert ilqg.IlqgSettings(second_order=np.True_).second_order is True
+    s = ilqg.IlqgSettings()
+    s.minimise_expected_cost = np.True_
+    assert s.minimise_expected_cost is True
+
+
+def test_settings_signature_documents_defaults():
+    doc = ilqg.IlqgSettings.__init__.__doc__
+    assert "max_iterations: typing.SupportsInt" in doc and "= 200" in doc, doc
+
+
+@pytest.mark.parametrize(
+    "kw, field",
+    [
+        ({"kind": 3}, "kind"),
+        ({"kind": "torque_squared", "index": True}, "index"),
+        ({"kind": "torque_squared", "index": 1.5}, "index"),
+        ({"kind": "torque_squared", "weight": "a"}, "weight"),
+        ({"kind": "torque_squared", "weight": np.True_}, "weight"),
+        ({"kind": "terminal_squared_error", "target": None}, "target"),
+        ({"kind": "terminal_squared_error", "target": 1 + 1j}, "target"),
+    ],
+)
+def test_basis_types_are_checked_when_built(kw, field):
+    with pytest.raises(TypeError, match=f"Basis.{field} must be"):
+        ilqg.Basis(**kw)
+
+
+def test_basis_constructors_check_types():
+    with pytest.raises(TypeError, match="Basis.weight must be a real number, got 'a'"):
+        ilqg.torque_squared(weight="a")
+    with pytest.raises(TypeError, match="Basis.index must be an int"):
+        ilqg.torque_squared(joint="0")
+    b = ilqg.Basis("torque_squared", np.int64(-1), np.float32(0.0), np.float64(2.0))
+    assert b.core().weight == 2.0
+
+
 @pytest.mark.parametrize("name", sorted(REGISTRY))
 @FAST
 @given(data=st.data())

@@ -633,6 +633,7 @@ def t_ilqg(src: Source) -> Call:
     ok = True
     kind = src.int(0, 6)
     settings = ilqg.IlqgSettings(max_iterations=30)
+    first_basis: Callable[[], ilqg.Basis] | None = None
     if kind == 0:
         x0, ok, what = corrupt_array(src, x0, may_batch=False)
         names = ("x0",)
@@ -660,12 +661,13 @@ def t_ilqg(src: Source) -> Call:
         kindname = src.pick(
             ("torque_squared", "terminal_squared_error", "command_squared", "running_squared_error")
         )
-        b = ilqg.Basis(
-            kindname,
-            index=0 if kindname != "torque_squared" else -1,
-            **({"weight": w} if which == "weight" else {"target": t}),
-        )
-        bases = [b, *bases]
+        index = 0 if kindname != "torque_squared" else -1
+        extra = {"weight": w} if which == "weight" else {"target": t}
+
+        def make() -> ilqg.Basis:  # built in the call: a Basis checks its types when built
+            return ilqg.Basis(kindname, index=index, **extra)
+
+        first_basis = make
         names = (which,)
         v = w if which == "weight" else t
         ok = (
@@ -703,7 +705,8 @@ def t_ilqg(src: Source) -> Call:
         ok = h in (0.05,)
 
     def solve() -> Any:
-        return ilqg.solve(p, x0, ilqg.Cost(tuple(bases)), settings=settings, **kw)
+        first = [first_basis()] if first_basis is not None else []
+        return ilqg.solve(p, x0, ilqg.Cost((*first, *bases)), settings=settings, **kw)
 
     return Call("ilqg.solve", solve, names, invalid=not ok)
 

@@ -9,6 +9,7 @@ or a reshape message from deep inside NumPy, and a size argument never asks for 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 import os
@@ -17,7 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["MAX_THREADS", "integer", "real", "real_array", "threads"]
+__all__ = ["MAX_THREADS", "field_types", "integer", "real", "real_array", "threads"]
 
 #: Upper bound of every C++ thread-count argument (``threads``; 0 means all cores).
 MAX_THREADS = 1024
@@ -69,6 +70,47 @@ def real(
     if hi is not None and v > hi:
         raise ValueError(f"{name} must be <= {hi:g}, got {value!r}")
     return v
+
+
+#: What a field of each simple annotation must hold, and how an error says it.
+_FIELD_KINDS = {"float": "a real number", "int": "an integer", "bool": "a bool"}
+
+
+def _holds(kind: str, v: Any) -> bool:
+    flag = isinstance(v, (bool, np.bool_))
+    if kind == "bool":
+        return flag
+    if kind == "int":  # a float of integral value too, as a sweep's grid gives (8.0)
+        integral_float = isinstance(v, float) and v.is_integer()
+        return not flag and (isinstance(v, numbers.Integral) or integral_float)
+    return not flag and isinstance(v, numbers.Real)
+
+
+def field_types(obj: Any) -> None:
+    """Check the fields of the dataclass instance ``obj`` whose annotation is ``float``,
+    ``int`` or ``bool`` (or one of them ``| None``): a real number, an integer (or a float of
+    integral value), a bool (a bool is neither number). Their values and the other fields are
+    the class's own to check.
+
+    Raises
+    ------
+    TypeError
+        Naming ``Class.field`` and the value.
+    """
+    for f in dataclasses.fields(obj):
+        ann = str(f.type if isinstance(f.type, str) else getattr(f.type, "__name__", ""))
+        parts = [a.strip() for a in ann.split("|")]
+        optional = "None" in parts
+        kinds = [a for a in parts if a != "None"]
+        if len(kinds) != 1 or kinds[0] not in _FIELD_KINDS:
+            continue
+        v = getattr(obj, f.name)
+        if (v is None and optional) or _holds(kinds[0], v):
+            continue
+        what = _FIELD_KINDS[kinds[0]] + (" or None" if optional else "")
+        raise TypeError(
+            f"{type(obj).__name__}.{f.name} must be {what}, got {v!r} ({type(v).__name__})"
+        )
 
 
 def integer(name: str, value: Any, *, lo: int, hi: int) -> int:

@@ -81,6 +81,7 @@ class HittingTask(Task):
     method: str = "rk4"
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         if isinstance(self.weights, str):
             raise TypeError(f"weights must be 3 finite values (eq. 33), got {self.weights!r}")
         w = _checks.real_array("weights", self.weights, ndim=(1,))

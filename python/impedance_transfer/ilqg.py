@@ -29,6 +29,7 @@ For example, the hitting task of eq. (33) for the wrist, from q(0) = -10 deg at 
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 from typing import Any
 
@@ -86,6 +87,10 @@ BasisKind = _core.BasisKind
 VsaPendulum = _core.VsaPendulum
 
 
+def _type(v: Any) -> str:
+    return type(v).__name__
+
+
 @dataclass(frozen=True)
 class Basis:
     """One cost basis psi_i with its weight w_i.
@@ -102,6 +107,12 @@ class Basis:
     weight : float, optional
         The weight w_i.
 
+    Raises
+    ------
+    TypeError
+        If ``kind`` is not a str, ``index`` not an int, or ``target`` or ``weight`` not a real
+        number (a bool is none of these). Their values are checked when a solve reads the cost.
+
     See Also
     --------
     terminal_position_error, negative_terminal_velocity, torque_squared, state_error
@@ -111,6 +122,20 @@ class Basis:
     index: int = 0
     target: float = 0.0
     weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        # The types when it is built; the values (a known kind, an index the plant has,
+        # finite numbers, the sign rule) when a solve checks the cost against its plant.
+        kind: Any = self.kind
+        index: Any = self.index
+        if not isinstance(kind, str):
+            raise TypeError(f"Basis.kind must be a str, got {kind!r} ({_type(kind)})")
+        if isinstance(index, (bool, np.bool_)) or not isinstance(index, numbers.Integral):
+            raise TypeError(f"Basis.index must be an int, got {index!r} ({_type(index)})")
+        for name in ("target", "weight"):
+            v = getattr(self, name)
+            if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+                raise TypeError(f"Basis.{name} must be a real number, got {v!r} ({_type(v)})")
 
     def core(self) -> _core.CostBasis:
         """The bound C++ ``CostBasis``.

@@ -270,6 +270,7 @@ class MWALSettings:
         ValueError
             If a setting is out of range or alpha's sign does not fit ``convention``.
         """
+        _checks.field_types(self)
         if self.convention not in ("cost", "reward"):
             raise ValueError(f"convention must be 'cost' or 'reward', got {self.convention!r}")
         a = _checks.real("alpha", self.alpha)

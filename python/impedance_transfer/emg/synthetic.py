@@ -84,6 +84,7 @@ class TeleopProtocol:
     ramp: float = 0.5
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         _positive("duration", self.duration)
         if not 0 < self.t1 < self.t2 < self.duration:
             raise ValueError(

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _checks
 from ..plants import Integrator, Plant
 from .engines import MujocoPlant
 from .mjcf import _f, model_xml
@@ -74,6 +75,7 @@ class BallSettings:
     friction: float = 0.5
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         for name in (
             "physics_dt",
             "ball_mass",
@@ -84,13 +86,8 @@ class BallSettings:
             "contact_dampratio",
             "friction",
         ):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
-        if not (isinstance(self.model_substeps, int) and 1 <= self.model_substeps <= 1000):
-            raise ValueError(
-                f"model_substeps must be an integer in [1, 1000], got {self.model_substeps!r}"
-            )
+            _checks.real(name, getattr(self, name), lo=0.0, lo_open=True)
+        _checks.integer("model_substeps", self.model_substeps, lo=1, hi=1000)
 
     def substeps(self, dt: float) -> int:
         """MuJoCo steps per task step of ``dt`` [s]."""

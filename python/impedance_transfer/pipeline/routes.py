@@ -269,6 +269,7 @@ class FeatureSettings:
     reseed_refine: int = 200
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         if self.start not in ("command_for", "centre", "reachable"):
             raise ValueError(
                 f"start must be 'command_for', 'centre' or 'reachable', got {self.start!r}"

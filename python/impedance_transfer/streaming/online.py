@@ -79,6 +79,7 @@ class OnlineSettings:
     gap_tolerance: float = 1.5
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         if not float(self.gap_tolerance) > 1.0:
             raise ValueError(
                 f"gap_tolerance must exceed 1 (sample periods), got {self.gap_tolerance!r}"

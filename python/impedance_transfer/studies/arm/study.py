@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
-from ... import ilqg
+from ... import _checks, ilqg
 from ...mwal import MWALResult, MWALSettings, weight_error
 from ...pipeline import (
     METHODS,
@@ -194,6 +194,7 @@ class ArmStudySettings:
         ValueError
             If a setting is out of range.
         """
+        _checks.field_types(self)
         for name in (
             "n_demonstrations",
             "n_evaluation",

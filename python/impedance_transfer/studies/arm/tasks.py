@@ -111,6 +111,7 @@ class HittingTask2D(Task):
         return start_states(plant, self, rng, n)[0]
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         _check_common(self)
         if len(self.weights) != 3 or not all(math.isfinite(w) and w > 0 for w in self.weights):
             raise ValueError(f"weights must be 3 positive values, got {self.weights!r}")
@@ -185,6 +186,7 @@ class FieldReachingTask(Task):
         return start_states(plant, self, rng, n)[0]
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         _check_common(self)
         if not (math.isfinite(self.beta) and self.beta >= 0):
             raise ValueError(f"beta must be finite and >= 0 [N/m], got {self.beta!r}")

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from ... import arm, delay, ilqg, open_loop
+from ... import _checks, arm, delay, ilqg, open_loop
 from ...pipeline import routes
 from ...pipeline.trajectory import Trajectory
 from ...plants import HumanArm, Plant
@@ -116,17 +116,15 @@ class BurdetSettings:
 
     def validate(self) -> None:
         """Raises ValueError on an out-of-range setting."""
+        _checks.field_types(self)
         for name, lo, hi in (
             ("samples", 1, open_loop.MAX_SAMPLES),
             ("rollouts", 1, 10**6),
             ("max_iterations", 0, 100_000),
         ):
-            v = getattr(self, name)
-            if not isinstance(v, int) or not lo <= v <= hi:
-                raise ValueError(f"{name} must be an integer in [{lo}, {hi}], got {v!r}")
+            _checks.integer(name, getattr(self, name), lo=lo, hi=hi)
         size("reachable_samples", self.reachable_samples)  # studies.bounds.SIZE_BOUNDS
-        if not isinstance(self.seed, int) or self.seed < 0:
-            raise ValueError(f"seed must be an integer >= 0, got {self.seed!r}")
+        _checks.integer("seed", self.seed, lo=0, hi=2**63 - 1)
         unknown = [r for r in self.robots if r not in ROBOTS]
         if unknown:
             raise ValueError(f"unknown robots {unknown}; valid: {list(ROBOTS)}")

@@ -34,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import optimize
 
+from ... import _checks
 from ...plants import HumanWrist, Integrator, Plant
 from ..bounds import size
 
@@ -229,6 +230,7 @@ class IdentificationSettings:
             If ``free`` is empty, names an unknown parameter or one twice, a bound is not
             lower < upper, or ``weight_qdot`` is negative.
         """
+        _checks.field_types(self)
         size("max_nfev", self.max_nfev)  # studies.bounds.SIZE_BOUNDS
         if not self.free:
             raise ValueError("free is empty: nothing to identify")

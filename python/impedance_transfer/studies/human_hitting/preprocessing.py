@@ -90,6 +90,7 @@ class PreprocessSettings:
         ValueError
             If a setting is out of range or the horizon is not a whole number of steps.
         """
+        _checks.field_types(self)
         for name in ("angle_cutoff_hz", "emg_cutoff_hz", "horizon", "dt", "label_tolerance_deg"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):

@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
+from ... import _checks
 from ...emg.io import TrialRecording, read_trials
 from ...hitting import BASIS_NAMES, HittingTask, impact_metrics
 from ...mwal import MWALResult, MWALSettings
@@ -182,6 +183,7 @@ class HumanHittingSettings:
         ValueError
             If a setting is out of range or unknown.
         """
+        _checks.field_types(self)
         size("mwal_iterations", self.mwal_iterations)  # studies.bounds.SIZE_BOUNDS
         if not (self.mwal_alpha > 0 and math.isfinite(self.mwal_alpha)):
             raise ValueError(

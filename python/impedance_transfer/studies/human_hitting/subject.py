@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import optimize, signal
 
-from ... import ilqg
+from ... import _checks, ilqg
 from ...emg.io import WRIST_CHANNELS, TrialRecording, write_trial
 from ...hitting import HittingTask, solve_hitting
 from ...plants import HumanWrist, Plant
@@ -77,6 +77,9 @@ class SubjectParams:
     b0: float = 48.0
     g_b: float = 125.0
     damping: float = 5e-3
+
+    def __post_init__(self) -> None:
+        _checks.field_types(self)
 
     def plant(self) -> Plant:
         """The subject's wrist, ``HumanWrist.preset("full_muscle_model")`` with these values."""
@@ -163,6 +166,7 @@ class SyntheticSettings:
             If a setting is out of range, or the control step is not a whole number of
             samples or the horizon not a whole number of control steps.
         """
+        _checks.field_types(self)
         w = np.asarray(self.weights, dtype=float)
         if w.shape != (3,) or np.any(w <= 0) or not np.all(np.isfinite(w)):
             raise ValueError(f"weights must be 3 positive numbers, got {self.weights!r}")

@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import minimize
 
+from ... import _checks
 from ...plants import ConvergenceWarning, EdinburghSEA, FeatureRanges, HumanWrist, Maccepa, Plant
 from ..bounds import size
 
@@ -301,6 +302,7 @@ class SEAFitSettings:
     max_evaluations: int = 4000
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         size("max_evaluations", self.max_evaluations)  # studies.bounds.SIZE_BOUNDS
         if not isinstance(self.grids, (tuple, list)) or not self.grids:
             raise ValueError(f"grids must be a non-empty tuple of integers, got {self.grids!r}")

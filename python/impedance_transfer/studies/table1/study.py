@@ -220,6 +220,7 @@ class Table1Settings:
         ValueError
             If a setting is out of range or unknown.
         """
+        _checks.field_types(self)
         if self.expert not in EXPERT_REGIMES:
             raise ValueError(f"expert must be one of {EXPERT_REGIMES}, got {self.expert!r}")
         for name in ("n_demonstrations", "n_evaluation", "mwal_iterations"):

@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 from tqdm import tqdm
 
-from ... import emg, plants, plotting
+from ... import _checks, emg, plants, plotting
 from ...emg import Normaliser
 from ...tracker import Tracker, TrackerSettings, TrackerStatus
 from ..bounds import size
@@ -109,6 +109,7 @@ class TeleopSettings:
     filter: emg.FilterSettings = field(default_factory=emg.FilterSettings)
 
     def __post_init__(self) -> None:
+        _checks.field_types(self)
         for n in ("control_dt", "kappa_p", "max_lag", "servo_alpha") + (
             ("rate_limit",) if self.rate_limit is not None else ()
         ):
