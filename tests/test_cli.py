@@ -202,6 +202,23 @@ def test_input_errors_are_one_line(bad_files, argv, names, capsys) -> None:
     assert_one_line_error(main_in_process(argv, capsys), *names)
 
 
+@pytest.mark.skipif(sys.platform != "linux", reason="needs /proc, where no folder can be made")
+def test_an_output_folder_that_cannot_be_made_fails_before_the_study(capsys) -> None:
+    # /proc passes a permission check for root, but mkdir fails there: the folder is tried
+    line = assert_one_line_error(
+        main_in_process(["reproduce", "arm", "--quick", "--out", "/proc/it-no-such"], capsys),
+        "--out",
+    )
+    assert "cannot write to /proc/it-no-such" in line
+
+
+def test_output_dir_leaves_no_folder_behind(tmp_path) -> None:
+    from impedance_transfer.cli import output_dir
+
+    assert output_dir(str(tmp_path / "new" / "a")) == tmp_path / "new" / "a"
+    assert not (tmp_path / "new").exists()  # the study creates it when it writes
+
+
 def test_grid_zero_fails_before_writing(tmp_path) -> None:
     """In a subprocess: the real exit status and stderr of the installed entry point."""
     assert_one_line_error(run_cli("ranges", "--grid", "0", "--out", str(tmp_path / "o")), "--grid")

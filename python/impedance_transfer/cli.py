@@ -25,8 +25,8 @@ from __future__ import annotations
 import argparse
 import logging
 import math
-import os
 import sys
+import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -160,7 +160,12 @@ def existing_dir(text: str) -> Path:
 
 
 def output_dir(text: str) -> Path:
-    """An argparse type: a folder that exists and is writable, or can be created."""
+    """An argparse type: a folder that exists and is writable, or can be created.
+
+    Tried before any work, so that a study never runs to its end and then fails to save: a
+    file is created and removed in it, and a folder that does not exist yet is created and
+    removed again (permission bits alone do not say it, e.g. for root or under /proc).
+    """
     p = Path(text)
     if p.exists() and not p.is_dir():
         raise argparse.ArgumentTypeError(f"{text} exists and is not a folder")
@@ -169,8 +174,19 @@ def output_dir(text: str) -> Path:
         parent = parent.parent
     if not parent.is_dir():
         raise argparse.ArgumentTypeError(f"cannot create {text}: {parent} is not a folder")
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise argparse.ArgumentTypeError(f"{parent} is not writable")
+    created = [d for d in [p, *p.parents] if not d.exists()]
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=p):
+            pass
+    except OSError as e:
+        raise argparse.ArgumentTypeError(f"cannot write to {text}: {e.strerror}") from None
+    finally:
+        for d in created:  # innermost first
+            try:
+                d.rmdir()
+            except OSError:
+                pass
     return p
 
 
