@@ -63,3 +63,15 @@ def test_closed_forms_where_the_plant_has_them(name: str) -> None:
             plant.closed_form_equilibrium(u)
         with pytest.raises(NotImplementedError, match="no closed-form stiffness"):
             plant.closed_form_stiffness(u)
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY))
+def test_a_scalar_parameter_refuses_a_bool_or_a_string(name: str) -> None:
+    cls = REGISTRY[name]
+    scalars = [p for p in cls.info.params if not p.shape]
+    assert scalars
+    for p in scalars:
+        for v in (True, np.True_, "1.0"):
+            with pytest.raises(TypeError, match=rf"\b{p.name} must be a float, got"):
+                cls(**{p.name: v})
+        cls(**{p.name: np.float32(p.default)})  # NumPy's floats are floats

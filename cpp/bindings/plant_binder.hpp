@@ -90,14 +90,7 @@ void bind_field(py::class_<Params>& c, const char* fname, const char* unit, cons
     c.def_property(
         fname, [get](const Params& p) { return get(const_cast<Params&>(p)); },
         [get, name = std::string(fname)](Params& p, py::object v) {
-          double x;
-          try {
-            x = v.cast<double>();
-          } catch (py::cast_error&) {
-            throw InvalidArgument(name + " must be a float, got " +
-                                  std::string(py::str(py::repr(v))));
-          }
-          get(p) = x;
+          get(p) = named_cast<double>(v, name);  // a TypeError naming it (a bool is no float)
         },
         (std::string(doc) + " [" + unit + "]").c_str());
     info->push_back({fname, unit, doc, py::float_(default_value), {}});
