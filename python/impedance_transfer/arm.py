@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _checks, _core
 from .ilqg import (
     Basis,
     Cost,
@@ -111,12 +111,12 @@ def divergent_field(beta: float, start: ArrayLike, target: ArrayLike) -> Any:
 
     Raises
     ------
+    TypeError
+        If ``beta`` is not a real number.
     ValueError
         If ``beta`` is negative or not finite, or start and target coincide.
     """
-    b = float(beta)
-    if not (math.isfinite(b) and b >= 0):
-        raise ValueError(f"beta must be finite and >= 0 [N/m], got {beta!r}")
+    b = _checks.real("beta [N/m]", beta, lo=0.0)
     a, c = _point(start, "start"), _point(target, "target")
     d = c - a
     length = float(np.linalg.norm(d))

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _checks
 from ..pipeline.trajectory import Trajectory
 from ..plants import Integrator, Plant
 from .mjcf import body_spec, model_xml
@@ -108,7 +109,7 @@ class MujocoPlant:
         self.mj = require_mujoco()
         self.plant = plant
         self.servo = servo
-        self.alpha = float(servo_alpha)
+        self.alpha = _checks.real("servo_alpha [1/s]", servo_alpha, lo=0.0, lo_open=True)
         self.P, self.S = plant.P, plant.S
         self.nx = 2 * self.P + (2 * self.S if servo else 0)
         self.model = self.mj.MjModel.from_xml_string(

@@ -21,7 +21,7 @@ from typing import Any, Callable, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import ilqg
+from .. import _checks, ilqg
 from ..inverse_kkt import InverseKktResult, inverse_kkt
 from ..mwal import Demonstrations, ForwardResult, MWALResult, MWALSettings, mwal, weight_error
 from ..plants import Plant
@@ -170,7 +170,7 @@ def learn_weights(
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     D, level = _data(demonstrations)
     if noise is not None:
-        level = float(noise)
+        level = _checks.real("noise", noise, lo=0.0)
     elif not math.isfinite(level):
         level = float(task.noise)
     w_true = task.true_weights

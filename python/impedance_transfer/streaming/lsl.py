@@ -494,9 +494,7 @@ class ReplayOutlet:
         wait_for_consumer: float = 5.0,
     ) -> None:
         self.rec = rec
-        self.speed = float(speed)
-        if not self.speed > 0:
-            raise ValueError(f"speed must be positive, got {speed!r}")
+        self.speed = _checks.real("speed", speed, lo=0.0, lo_open=True)
         self.chunk = _checks.integer("chunk", chunk, lo=1, hi=max(1, rec.n_samples))
         self.drop = {int(i) for i in drop}
         self.nan_at = {int(i) for i in nan_at}
@@ -505,7 +503,7 @@ class ReplayOutlet:
             if stop_after is None
             else _checks.integer("stop_after", stop_after, lo=0, hi=rec.n_samples)
         )
-        self.wait_for_consumer = float(wait_for_consumer)
+        self.wait_for_consumer = _checks.real("wait_for_consumer [s]", wait_for_consumer, lo=0.0)
         self._outlet = pylsl.StreamOutlet(
             emg_stream_info(name, rec.channels, rec.fs, source_id),
             chunk_size=0,
