@@ -483,3 +483,13 @@ def test_cli_sweep_of_a_huge_grid_prints_one_line(tmp_path, capsys):
     assert cli.main(["sweep", str(spec), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert "huge.toml" in err and "above the bound" in err and len(err.splitlines()) == 1
+
+
+def test_divergent_field_strength_is_a_real_number():
+    from impedance_transfer import arm
+
+    for bad in (True, "50"):
+        with pytest.raises(TypeError, match=r"beta \[N/m\] must be a real number"):
+            arm.divergent_field(bad, (0.0, 0.3), (0.0, 0.45))
+    with pytest.raises(ValueError, match=r"beta \[N/m\] must be >= 0"):
+        arm.divergent_field(-1.0, (0.0, 0.3), (0.0, 0.45))
