@@ -75,3 +75,30 @@ def test_a_scalar_parameter_refuses_a_bool_or_a_string(name: str) -> None:
             with pytest.raises(TypeError, match=rf"\b{p.name} must be a float, got"):
                 cls(**{p.name: v})
         cls(**{p.name: np.float32(p.default)})  # NumPy's floats are floats
+
+
+def _torque_at_midpoint(p: Plant) -> np.ndarray:
+    lo, hi = p.command_bounds
+    return p.torque(np.zeros(p.P), np.zeros(p.P), 0.5 * (lo + hi))
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY))
+def test_a_plant_pickles_and_copies_with_its_parameters(name: str) -> None:
+    import copy
+    import pickle
+
+    cls = REGISTRY[name]
+    first = next(p for p in cls.info.params if not p.shape)
+    p = cls(**{first.name: first.default * (1 + 1e-3)})  # not the defaults
+    for q in (pickle.loads(pickle.dumps(p)), copy.deepcopy(p), copy.copy(p)):
+        assert type(q) is cls and q.params == p.params
+        np.testing.assert_array_equal(_torque_at_midpoint(q), _torque_at_midpoint(p))
+
+
+def test_a_plant_goes_to_a_process_pool() -> None:
+    from concurrent.futures import ProcessPoolExecutor
+
+    p = plants.Maccepa(B=0.03)
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        (tau,) = pool.map(_torque_at_midpoint, [p])
+    np.testing.assert_array_equal(tau, _torque_at_midpoint(p))

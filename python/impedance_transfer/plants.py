@@ -413,6 +413,11 @@ class Plant:
             given = ", ".join(f"{k}={v!r}" for k, v in overrides.items())
             raise ValueError(f"{type(self).__name__}({given}): {e}") from None
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # A plant is its parameters: pickle, copy.deepcopy and process pools rebuild it from
+        # them (its C++ model is not picklable itself).
+        return (_from_params, (type(self), self.params))
+
     @classmethod
     def preset(cls, name: str, **overrides: Any) -> Plant:
         """The plant with one of its named parameter sets (``type(plant).info.presets``).
@@ -1263,6 +1268,11 @@ def _plant_class(info: Any) -> type[Plant]:
         doc = f"{factory.__doc__.strip()}; keyword overrides as the constructor's."
         ns[preset] = _preset_method(preset, doc)
     return type(info.class_name, (Plant,), ns)
+
+
+def _from_params(cls: type[Plant], params: dict[str, Any]) -> Plant:
+    """The plant of class ``cls`` with ``params`` (``Plant.params``): what unpickles one."""
+    return cls(**params)
 
 
 #: Every plant of the C++ registry, by name; the contract tests run on each entry.
