@@ -317,7 +317,8 @@ class Plant:
     with units, parameter fields with units, docs and defaults, presets). Construct a subclass,
     not this class. A plant's named parameter sets are :meth:`preset` (also one class method
     per preset, e.g. ``EdinburghSEA.hardware()``); plants with ``has_closed_form`` also give
-    :meth:`closed_form_equilibrium` and :meth:`closed_form_stiffness`.
+    :meth:`closed_form_equilibrium` and :meth:`closed_form_stiffness`. A plant pickles and
+    copies (``copy.deepcopy``, process pools) as its :attr:`params`.
 
     Parameters
     ----------
@@ -331,7 +332,8 @@ class Plant:
     Raises
     ------
     TypeError
-        If ``params`` has the wrong type or a keyword names no parameter of the plant.
+        If ``params`` has the wrong type, a keyword names no parameter of the plant, or a
+        value has the wrong type (a string, or a bool for a number).
     ValueError
         If a value is invalid (non-finite, out of range, an empty command box); the message
         names the parameter and the value.
