@@ -415,3 +415,68 @@ def test_bad_plant_type_raises_type_error():
         ilqg.solve("wrist", [0, 0], ilqg.hitting_cost())
     with pytest.raises(TypeError, match="cost"):
         ilqg.solve(HumanWrist(), [0, 0], [("torque_squared", 0)])
+
+
+# -- results as data: pickle, copy, process pools -------------------------------------------
+RESULT_FIELDS = (
+    "states", "controls", "gains", "feedforward", "noise_weights", "gains_previous_command",
+    "psi", "lower", "upper", "status", "converged", "iterations", "cost", "expected_cost", "mu",
+    "projected_gradient", "solve_time_s", "dt", "backward_failures", "noise_updates",
+    "second_order",
+)  # fmt: skip
+
+
+def _assert_same_result(a, b, same_solve: bool = True) -> None:
+    for name in RESULT_FIELDS:
+        if name == "solve_time_s" and not same_solve:
+            continue
+        x, y = getattr(a, name), getattr(b, name)
+        if x is None or y is None:
+            assert x is None and y is None, name
+        else:
+            np.testing.assert_array_equal(np.asarray(x), np.asarray(y), err_msg=name)
+    for name in ("cost", "mu", "alpha", "expected_reduction", "gradient", "accepted"):
+        np.testing.assert_array_equal(getattr(a.history, name), getattr(b.history, name))
+
+
+def _noisy_hitting(x0):
+    return ilqg.solve(HumanWrist(), x0, ilqg.hitting_cost(), noise=ilqg.Noise(multiplicative=0.2))
+
+
+def test_a_result_pickles_and_copies(wrist):
+    import copy
+    import pickle
+
+    noisy = _noisy_hitting([Q0, 0.0])
+    assert noisy.noise_updates > 0
+    rate = ilqg.solve(
+        wrist,
+        [Q0, 0.0],
+        ilqg.Cost((ilqg.terminal_position_error(0.3), ilqg.command_rate_squared(weight=1e-5))),
+        horizon=0.1,
+        u_previous=[0.5, 0.5],
+    )
+    assert rate.gains_previous_command is not None
+    for r in (noisy, rate):
+        for q in (pickle.loads(pickle.dumps(r)), copy.deepcopy(r), copy.copy(r)):
+            _assert_same_result(q, r)
+            np.testing.assert_array_equal(
+                q.policy(2, r.states[2] + 0.01), r.policy(2, r.states[2] + 0.01)
+            )
+
+
+def test_a_result_comes_back_from_a_process_pool():
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        (r,) = pool.map(_noisy_hitting, [[Q0, 0.0]])
+    _assert_same_result(r, _noisy_hitting([Q0, 0.0]), same_solve=False)  # but its time
+
+
+def test_a_corrupt_pickled_result_is_refused():
+    r = ilqg.solve(HumanWrist(), [Q0, 0.0], ilqg.hitting_cost())
+    state = r.__getstate__()
+    bad = (state[0][:-1], *state[1:])  # one state row short
+    q = ilqg.IlqgResult.__new__(ilqg.IlqgResult)
+    with pytest.raises(ValueError, match="shapes do not fit"):
+        q.__setstate__(bad)

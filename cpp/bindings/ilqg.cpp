@@ -10,6 +10,24 @@ namespace impedance_transfer::bindings {
 
 namespace {
 
+// Pickling: a solution is plain data (matrices, numbers, the status), so its state is a
+// tuple of its fields, checked for consistent shapes when it is read back.
+py::tuple stack_state(const MatrixStack& m) {
+  return py::make_tuple(m.n, m.rows, m.cols,
+                        Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                            m.data.data(), static_cast<Eigen::Index>(m.data.size()))));
+}
+MatrixStack stack_from_state(const py::handle& h) {
+  const auto t = h.cast<py::tuple>();
+  if (t.size() != 4) throw InvalidArgument("a pickled matrix stack must hold 4 values");
+  MatrixStack m(t[0].cast<Eigen::Index>(), t[1].cast<Eigen::Index>(), t[2].cast<Eigen::Index>());
+  const auto v = t[3].cast<Eigen::VectorXd>();
+  if (m.n < 0 || m.rows < 0 || m.cols < 0 || v.size() != m.n * m.rows * m.cols)
+    throw InvalidArgument("a pickled matrix stack's data does not fit its shape");
+  for (Eigen::Index i = 0; i < v.size(); ++i) m.data[static_cast<std::size_t>(i)] = v[i];
+  return m;
+}
+
 void bind_types(py::module_& m) {
   py::enum_<BasisKind>(m, "BasisKind", "Cost basis functions (cost.hpp)")
       .value("terminal_squared_error", BasisKind::TerminalSquaredError)
@@ -88,7 +106,23 @@ void bind_types(py::module_& m) {
                     "accepted step size (above 1: an iLQR longer step), 0 if rejected")
       .def_readonly("expected_reduction", &IlqgHistory::expected_reduction)
       .def_readonly("gradient", &IlqgHistory::gradient, "projected gradient at the start")
-      .def_readonly("accepted", &IlqgHistory::accepted);
+      .def_readonly("accepted", &IlqgHistory::accepted)
+      .def(py::pickle(
+          [](const IlqgHistory& h) {
+            return py::make_tuple(h.cost, h.mu, h.alpha, h.expected_reduction, h.gradient,
+                                  h.accepted);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw InvalidArgument("a pickled IlqgHistory must hold 6 values");
+            IlqgHistory h;
+            h.cost = t[0].cast<Eigen::VectorXd>();
+            h.mu = t[1].cast<Eigen::VectorXd>();
+            h.alpha = t[2].cast<Eigen::VectorXd>();
+            h.expected_reduction = t[3].cast<Eigen::VectorXd>();
+            h.gradient = t[4].cast<Eigen::VectorXd>();
+            h.accepted = t[5].cast<Eigen::Matrix<bool, Eigen::Dynamic, 1>>();
+            return h;
+          }));
 
   using R = IlqgSolution;
   py::class_<R>(m, "IlqgResult",
@@ -155,7 +189,47 @@ void bind_types(py::module_& m) {
           },
           py::arg("t"), py::arg("x"), py::arg("lower") = py::none(), py::arg("upper") = py::none(),
           "Closed-loop command at step t for states x (NX,) or (B, NX), clamped to [lower, upper]\n"
-          "(default: the solve's command box)");
+          "(default: the solve's command box)")
+      .def(py::pickle(
+          [](const R& r) {
+            return py::make_tuple(r.states, r.controls, stack_state(r.gains), r.feedforward,
+                                  r.noise_weights, stack_state(r.gains_previous_command), r.psi,
+                                  r.lower, r.upper, r.status, r.iterations,
+                                  py::make_tuple(r.cost, r.expected_cost, r.mu,
+                                                 r.projected_gradient, r.solve_time_s, r.dt),
+                                  r.backward_failures, r.noise_updates, r.second_order, r.history);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 16) throw InvalidArgument("a pickled IlqgResult must hold 16 values");
+            R r;
+            r.states = t[0].cast<RowMatrix>();
+            r.controls = t[1].cast<RowMatrix>();
+            r.gains = stack_from_state(t[2]);
+            r.feedforward = t[3].cast<RowMatrix>();
+            r.noise_weights = t[4].cast<RowMatrix>();
+            r.gains_previous_command = stack_from_state(t[5]);
+            r.psi = t[6].cast<Eigen::VectorXd>();
+            r.lower = t[7].cast<Eigen::VectorXd>();
+            r.upper = t[8].cast<Eigen::VectorXd>();
+            r.status = t[9].cast<IlqgStatus>();
+            r.iterations = t[10].cast<int>();
+            const auto d = t[11].cast<py::tuple>();
+            r.cost = d[0].cast<double>();
+            r.expected_cost = d[1].cast<double>();
+            r.mu = d[2].cast<double>();
+            r.projected_gradient = d[3].cast<double>();
+            r.solve_time_s = d[4].cast<double>();
+            r.dt = d[5].cast<double>();
+            r.backward_failures = t[12].cast<int>();
+            r.noise_updates = t[13].cast<int>();
+            r.second_order = t[14].cast<bool>();
+            r.history = t[15].cast<IlqgHistory>();
+            const Eigen::Index N = r.controls.rows(), NU = r.controls.cols();
+            if (r.states.rows() != N + 1 || r.gains.n != N || r.gains.rows != NU ||
+                r.gains.cols != r.states.cols() || r.lower.size() != NU || r.upper.size() != NU)
+              throw InvalidArgument("a pickled IlqgResult's shapes do not fit together");
+            return r;
+          }));
 
   py::class_<KktColumns>(m, "KktColumns",
                          "First-order optimality conditions of a demonstration, linear in the "

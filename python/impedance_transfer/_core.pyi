@@ -2107,6 +2107,10 @@ class IlqgHistory:
     """
     Per-iteration history of an ILQG solve
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def accepted(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
         ...
@@ -2210,6 +2214,10 @@ class IlqgResult:
     """
     ILQG solution: the closed-loop policy u = clamp(controls[t] + gains[t] (x - states[t]))
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], tuple, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], tuple, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], IlqgStatus, int, tuple[float, float, float, float, float, float], int, int, bool, IlqgHistory]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     def policy(self, t: typing.SupportsInt | typing.SupportsIndex, x: typing.Any, lower: typing.Any = None, upper: typing.Any = None) -> typing.Any:
         """
         Closed-loop command at step t for states x (NX,) or (B, NX), clamped to [lower, upper]

@@ -75,7 +75,7 @@ IlqgSettings = _core.IlqgSettings
 #: the solve ended in: DDP or iLQR), and
 #: gains_previous_command (N, NU, NU) with a command-rate cost (else None). With noise:
 #: noise_weights W (N, NU), expected_cost = cost + sum W (a + m u)^2 (the policy's feedback
-#: unclamped, docs/noisy-ilqg.md), and noise_updates.
+#: unclamped, docs/noisy-ilqg.md), and noise_updates. It pickles and copies (process pools).
 IlqgResult = _core.IlqgResult
 #: Per-iteration record of a solve (IlqgResult.history).
 IlqgHistory = _core.IlqgHistory
