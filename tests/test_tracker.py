@@ -332,3 +332,37 @@ def test_command_for_finds_the_target_on_a_folded_map():
         # The grid's features are computed once per tracker; a fresh tracker agrees exactly.
         np.testing.assert_array_equal(u, Tracker(robot).command_for(target))
     assert len(tr._grid_cache) == 1
+
+
+# -- results as data: pickle and copy --------------------------------------------------------
+TRACK_FIELDS = ("u", "phi", "error", "status", "newton_iterations", "sigma_min", "u_next", "x")
+
+
+@pytest.mark.parametrize("simulate", [False, True], ids=["features", "simulated"])
+def test_a_track_result_and_a_step_info_pickle(simulate):
+    import copy
+    import pickle
+
+    robot = plants.CoupledVsaArm()
+    tr = Tracker(robot)
+    lo, hi = robot.command_bounds
+    u = 0.5 * (lo + hi)
+    target = np.tile(robot.features(u), (20, 1)) * (1 + 0.02 * np.linspace(0, 1, 20)[:, None])
+    r = tr.track(target, u, simulate=simulate)
+    for q in (pickle.loads(pickle.dumps(r)), copy.deepcopy(r)):
+        for name in TRACK_FIELDS:
+            a, b = getattr(r, name), getattr(q, name)
+            assert (a is None) == (b is None), name
+            if a is not None:
+                np.testing.assert_array_equal(a, b, err_msg=name)
+        assert (q.dt, q.P, q.servo) == (r.dt, r.P, r.servo)
+        np.testing.assert_array_equal(q.k, r.k)
+    _, info = tr.step(u, target[0])
+    back = pickle.loads(pickle.dumps(info))
+    assert back.status == info.status and back.newton_iterations == info.newton_iterations
+    np.testing.assert_array_equal(back.phi, info.phi)
+    state = r.__getstate__()
+    bad = (state[0][:-1], *state[1:])  # one command row short
+    q = type(r).__new__(type(r))
+    with pytest.raises(ValueError, match="shapes do not fit"):
+        q.__setstate__(bad)

@@ -232,7 +232,20 @@ void bind_types(py::module_& m) {
       .def_readonly("sigma_min", &StepInfo::sigma_min, "smallest singular value of normalised J")
       .def_readonly("damping", &StepInfo::damping, "DLS damping lambda used")
       .def_readonly("newton_iterations", &StepInfo::newton_iterations)
-      .def_readonly("residual", &StepInfo::residual, "equilibrium residual [N m]");
+      .def_readonly("residual", &StepInfo::residual, "equilibrium residual [N m]")
+      .def(py::pickle(
+          [](const StepInfo& i) {
+            return py::make_tuple(i.status, i.phi, i.error, i.u_dot, i.sigma_min, i.damping,
+                                  i.residual, i.newton_iterations);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 8)
+              throw InvalidArgument("a pickled TrackerStepInfo must hold 8 values");
+            return StepInfo{t[0].cast<unsigned>(),        t[1].cast<Eigen::VectorXd>(),
+                            t[2].cast<Eigen::VectorXd>(), t[3].cast<Eigen::VectorXd>(),
+                            t[4].cast<double>(),          t[5].cast<double>(),
+                            t[6].cast<double>(),          t[7].cast<int>()};
+          }));
 
   using R = TrackerResult;
   py::class_<R>(m, "TrackerResult",
@@ -257,6 +270,36 @@ void bind_types(py::module_& m) {
       .def_readonly("dt", &R::dt, "control period [s]")
       .def_readonly("P", &R::P)
       .def_readonly("servo", &R::servo, "x includes the servo states")
+      .def(py::pickle(
+          [](const R& r) {
+            return py::make_tuple(r.u, r.phi, r.error, r.status, r.newton_iterations, r.sigma_min,
+                                  r.u_next, r.x, r.dt, r.P, r.servo);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 11)
+              throw InvalidArgument("a pickled TrackerResult must hold 11 values");
+            R r;
+            r.u = t[0].cast<RowMatrix>();
+            r.phi = t[1].cast<RowMatrix>();
+            r.error = t[2].cast<RowMatrix>();
+            r.status = t[3].cast<Eigen::Matrix<unsigned, Eigen::Dynamic, 1>>();
+            r.newton_iterations = t[4].cast<Eigen::VectorXi>();
+            r.sigma_min = t[5].cast<Eigen::VectorXd>();
+            r.u_next = t[6].cast<Eigen::VectorXd>();
+            r.x = t[7].cast<RowMatrix>();
+            r.dt = t[8].cast<double>();
+            r.P = t[9].cast<int>();
+            r.servo = t[10].cast<bool>();
+            const Eigen::Index T = r.u.rows();
+            const bool fits = r.phi.rows() == T && r.error.rows() == T && r.status.size() == T &&
+                              r.newton_iterations.size() == T && r.sigma_min.size() == T &&
+                              r.u_next.size() == r.u.cols() && r.phi.cols() == r.error.cols() &&
+                              r.P >= 1 && r.phi.cols() >= r.P &&
+                              (r.x.rows() == 0 || r.x.rows() == T + 1);
+            if (!fits)
+              throw InvalidArgument("a pickled TrackerResult's shapes do not fit together");
+            return r;
+          }))
       .def_property_readonly(
           "u_after",
           [](const R& r) {

@@ -4698,6 +4698,10 @@ class TrackerResult:
     A tracked trajectory: u[t] is the command held over period t, phi[t] its features;
     u[0] = u_init, u[t + 1] = step(u[t], phi_target[t]); x[t + 1] is the state after period t.
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.uint32], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], float, int, bool]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     def flagged(self, flag: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
         """
         (T,) whether each period's status has `flag` set
@@ -4912,6 +4916,10 @@ class TrackerStepInfo:
     """
     Diagnostics of one tracker step
     """
+    def __getstate__(self) -> tuple[int, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, float, float, int]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def damping(self) -> float:
         """
