@@ -191,6 +191,8 @@ class ArmStudySettings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If a setting is out of range.
         """

@@ -115,7 +115,7 @@ class BurdetSettings:
         )
 
     def validate(self) -> None:
-        """Raises ValueError on an out-of-range setting."""
+        """Raises TypeError on a wrong-typed setting, ValueError on an out-of-range one."""
         _checks.field_types(self)
         for name, lo, hi in (
             ("samples", 1, open_loop.MAX_SAMPLES),

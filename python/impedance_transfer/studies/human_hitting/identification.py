@@ -226,6 +226,8 @@ class IdentificationSettings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If ``free`` is empty, names an unknown parameter or one twice, a bound is not
             lower < upper, or ``weight_qdot`` is negative.

@@ -87,6 +87,8 @@ class PreprocessSettings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If a setting is out of range or the horizon is not a whole number of steps.
         """

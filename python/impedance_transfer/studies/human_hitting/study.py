@@ -180,6 +180,8 @@ class HumanHittingSettings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If a setting is out of range or unknown.
         """

@@ -162,6 +162,8 @@ class SyntheticSettings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If a setting is out of range, or the control step is not a whole number of
             samples or the horizon not a whole number of control steps.

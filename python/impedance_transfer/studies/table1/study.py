@@ -217,6 +217,8 @@ class Table1Settings:
 
         Raises
         ------
+        TypeError
+            If a number or bool setting has the wrong type.
         ValueError
             If a setting is out of range or unknown.
         """
