@@ -1,7 +1,7 @@
 """The arm study's noise-free field reach against general box-constrained optimisers
 (docs/ilqg-modes.md, "The arm study's field reach").
 
-    PYTHONPATH=python python tools/field_reach_solvers.py [--newton-iterations K]
+    PYTHONPATH=python python tools/field_reach_solvers.py [--newton-iterations K] [--trace]
 
 The six-muscle arm, ``FieldReachingTask()`` at its defaults without noise, the first start of
 ``start_states(..., default_rng(0), 1)``, every solver from the box midpoint. The problem is
