@@ -217,3 +217,14 @@ def test_pipeline_at_another_rate_than_the_stream_is_rejected(chain):
     finally:
         inlet.close()
         del out
+
+
+def test_the_replay_checks_its_numbers_before_it_opens_a_stream(chain):
+    rec = chain[0]
+    for kw, exc, name in (
+        ({"speed": True}, TypeError, "speed"),
+        ({"speed": 0.0}, ValueError, "speed"),
+        ({"wait_for_consumer": "5"}, TypeError, r"wait_for_consumer \[s\]"),
+    ):
+        with pytest.raises(exc, match=rf"{name} must be"):
+            lsl.ReplayOutlet(rec, name="it-bad", source_id=f"it-bad-{uuid.uuid4().hex}", **kw)

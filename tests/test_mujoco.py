@@ -256,3 +256,12 @@ def test_ball_rejects_bad_input() -> None:
         BallSettings(ball_mass=-1.0)
     with pytest.raises(ValueError, match="whole number of physics_dt"):
         hit_ball(robot, {"a": U}, x0, task, BallSettings(physics_dt=3e-3))
+
+
+@needs_mujoco
+def test_the_engine_checks_servo_alpha():
+    from impedance_transfer.mujoco.engines import MujocoPlant
+
+    for bad, exc in ((True, TypeError), ("25", TypeError), (0.0, ValueError)):
+        with pytest.raises(exc, match=r"servo_alpha \[1/s\] must be"):
+            MujocoPlant(Maccepa(), 0.01, servo=True, servo_alpha=bad)
